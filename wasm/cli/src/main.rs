@@ -1,0 +1,443 @@
+//! `sanwalk`: the native command. evolve, the paper's experiment, replay and bench, parallel
+//! across cores with plain threads; every number comes from the kernel, so a run here equals
+//! the same run in the browser.
+
+use kernel::eval::{self, Outcome, Settings, REPLAY_MIN_STEPS, REPLAY_SECONDS};
+use kernel::ga::Operators;
+use kernel::genome::Genome;
+use kernel::run::{self, Generation};
+use kernel::sim::DEFAULT_RATE_HZ;
+use serde_json::{json, Value};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+
+const USAGE: &str = "sanwalk: evolve human walking gaits (Ueda, Lee & Yachida)
+
+usage:
+  sanwalk evolve --step M [--pop 1000] [--gens 100] [--seed S] [--threads N] [--out FILE]
+  sanwalk paper [--pop 1000] [--gens 100] [--seed S] [--threads N] [--json]
+  sanwalk replay FILE|CODE [--seconds 20] [--step M] [--trace FILE.csv]
+  sanwalk bench [--json] [--threads N]";
+
+/// The paper's five step lengths (m): the paper gives none, these are our reading.
+const PAPER_STEPS: [f64; 5] = [0.30, 0.40, 0.50, 0.60, 0.70];
+/// Evaluation time during evolution (s) [model 6].
+const EVAL_SECONDS: f64 = 10.0;
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("evolve") => evolve_cmd(&Args::parse(&args[1..])),
+        Some("paper") => paper_cmd(&Args::parse(&args[1..])),
+        Some("replay") => replay_cmd(&Args::parse(&args[1..])),
+        Some("bench") => bench_cmd(&Args::parse(&args[1..])),
+        Some("-h" | "--help" | "help") => {
+            println!("{USAGE}");
+            Ok(())
+        }
+        _ => Err(format!("unknown or missing sub-command\n\n{USAGE}")),
+    };
+    if let Err(e) = result {
+        eprintln!("sanwalk: {e}");
+        std::process::exit(2);
+    }
+}
+
+/// Flags as `--name value` (or bare `--name`), plus positional words.
+struct Args {
+    flags: Vec<(String, Option<String>)>,
+    words: Vec<String>,
+}
+
+impl Args {
+    fn parse(args: &[String]) -> Args {
+        let mut flags = Vec::new();
+        let mut words = Vec::new();
+        let mut i = 0;
+        while i < args.len() {
+            if let Some(name) = args[i].strip_prefix("--") {
+                let value = args.get(i + 1).filter(|v| !v.starts_with("--")).cloned();
+                if value.is_some() {
+                    i += 1;
+                }
+                flags.push((name.to_string(), value));
+            } else {
+                words.push(args[i].clone());
+            }
+            i += 1;
+        }
+        Args { flags, words }
+    }
+
+    fn has(&self, name: &str) -> bool {
+        self.flags.iter().any(|(n, _)| n == name)
+    }
+
+    fn text(&self, name: &str) -> Option<&str> {
+        self.flags
+            .iter()
+            .find(|(n, _)| n == name)
+            .and_then(|(_, v)| v.as_deref())
+    }
+
+    fn number<T: std::str::FromStr>(&self, name: &str, default: T) -> Result<T, String> {
+        match self.text(name) {
+            None if self.has(name) => Err(format!("--{name} needs a value")),
+            None => Ok(default),
+            Some(v) => v
+                .parse()
+                .map_err(|_| format!("--{name}: '{v}' is not a valid number")),
+        }
+    }
+
+    fn in_range<T: std::str::FromStr + PartialOrd + std::fmt::Display + Copy>(
+        &self,
+        name: &str,
+        default: T,
+        lo: T,
+        hi: T,
+    ) -> Result<T, String> {
+        let v = self.number(name, default)?;
+        if v < lo || v > hi {
+            return Err(format!("--{name} {v} is out of range ({lo} to {hi})"));
+        }
+        Ok(v)
+    }
+
+    fn threads(&self) -> Result<usize, String> {
+        let all = std::thread::available_parallelism().map_or(1, |n| n.get());
+        self.in_range("threads", all, 1, 256)
+    }
+}
+
+/// Evaluate a population on `threads` threads. Work is handed out in small blocks from a
+/// shared counter (walks end early at different times), and results land by index.
+fn evaluate_all(population: &[Genome], settings: &Settings, threads: usize) -> Vec<Outcome> {
+    const BLOCK: usize = 4;
+    let mut out = vec![None; population.len()];
+    let next = AtomicUsize::new(0);
+    let slots: Vec<std::sync::Mutex<&mut [Option<Outcome>]>> =
+        out.chunks_mut(BLOCK).map(std::sync::Mutex::new).collect();
+    std::thread::scope(|scope| {
+        for _ in 0..threads.min(population.len().div_ceil(BLOCK)).max(1) {
+            scope.spawn(|| loop {
+                let b = next.fetch_add(1, Ordering::Relaxed);
+                if b >= slots.len() {
+                    break;
+                }
+                let mut slot = slots[b].lock().unwrap();
+                for (k, o) in slot.iter_mut().enumerate() {
+                    *o = Some(eval::evaluate(&population[b * BLOCK + k], settings));
+                }
+            });
+        }
+    });
+    drop(slots);
+    out.into_iter()
+        .map(|o| o.expect("every genome evaluated"))
+        .collect()
+}
+
+fn metrics_json(o: &Outcome) -> Value {
+    json!({
+        "fitness": o.fitness,
+        "distance": o.distance,
+        "steps": o.steps,
+        "step_length": o.step_length,
+        "walked": o.excluded == kernel::Exclusion::None,
+        "excluded_reason": if o.excluded == kernel::Exclusion::None { Value::Null } else { json!(o.excluded.name()) },
+        "time": o.time,
+        "cadence": o.cadence,
+        "knee_range": o.knee_range,
+        "clearance": o.clearance,
+        "speed": o.speed,
+    })
+}
+
+/// One line per generation. Everything before the `|` is deterministic; the rate after it
+/// is a measurement.
+fn generation_line(g: &Generation, evals_per_s: f64) -> String {
+    let o = &g.best_outcome;
+    format!(
+        "generation {:>4}  best {:>8.5}  mean {:>8.5}  step_length {:>6.4} m  distance {:>7.3} m  | {:>8.0} evals/s",
+        g.index, o.fitness, g.mean_fitness, o.step_length, o.distance, evals_per_s
+    )
+}
+
+struct RunSpec {
+    target: f64,
+    pop: usize,
+    gens: u64,
+    seed: u64,
+    threads: usize,
+}
+
+/// Evolve at one step length, printing generation lines when `verbose`; also finds the first
+/// generation whose best walks in its 20 s replay.
+fn run_one(spec: &RunSpec, verbose: bool) -> (run::Evolved, Option<u64>) {
+    let settings = Settings::new(spec.target, EVAL_SECONDS);
+    let mut first_walk = None;
+    let mut clock = Instant::now();
+    let evolved = run::evolve(
+        spec.seed,
+        spec.pop,
+        spec.gens,
+        &Operators::default(),
+        |pop| evaluate_all(pop, &settings, spec.threads),
+        |g, pop| {
+            let rate = spec.pop as f64 / clock.elapsed().as_secs_f64();
+            if first_walk.is_none()
+                && g.best_outcome.distance > 0.0
+                && run::walks(&pop[g.best], spec.target)
+            {
+                first_walk = Some(g.index);
+            }
+            if verbose {
+                println!("{}", generation_line(g, rate));
+            }
+            clock = Instant::now();
+        },
+    );
+    (evolved, first_walk)
+}
+
+fn evolve_cmd(a: &Args) -> Result<(), String> {
+    if !a.has("step") {
+        return Err("evolve needs --step M (the step length to walk at, in metres)".into());
+    }
+    let spec = RunSpec {
+        target: a.in_range("step", 0.5, 0.05, 2.0)?,
+        pop: a.in_range("pop", 1000, 2, 100_000)?,
+        gens: a.in_range("gens", 100, 1, 100_000)?,
+        seed: a.number("seed", 1)?,
+        threads: a.threads()?,
+    };
+    let (evolved, first_walk) = run_one(&spec, true);
+    let best = &evolved.population[evolved.best];
+    let out = json!({
+        "code": best.to_code(),
+        "target": spec.target,
+        "seed": spec.seed,
+        "pop": spec.pop,
+        "gens": spec.gens,
+        "generations_to_walk": first_walk,
+        "metrics": metrics_json(&evolved.outcomes[evolved.best]),
+        "replay": metrics_json(&run::replay(best, spec.target)),
+    });
+    let text = serde_json::to_string_pretty(&out).unwrap();
+    match a.text("out") {
+        Some(path) => {
+            std::fs::write(path, text + "\n").map_err(|e| format!("cannot write {path}: {e}"))?
+        }
+        None => println!("{text}"),
+    }
+    Ok(())
+}
+
+fn paper_cmd(a: &Args) -> Result<(), String> {
+    let pop = a.in_range("pop", 1000, 2, 100_000)?;
+    let gens = a.in_range("gens", 100, 1, 100_000)?;
+    let seed: u64 = a.number("seed", 1)?;
+    let threads = a.threads()?;
+    let json_out = a.has("json");
+    let mut rows = Vec::new();
+    if !json_out {
+        println!("The paper's experiment: population {pop}, {gens} generations, seed {seed}");
+        println!(
+            "{:>7} {:>12} {:>9} {:>6} {:>7} {:>11}  code",
+            "target", "step_length", "distance", "steps", "walked", "gens_to_walk"
+        );
+    }
+    for target in PAPER_STEPS {
+        let started = Instant::now();
+        let (evolved, first_walk) = run_one(
+            &RunSpec {
+                target,
+                pop,
+                gens,
+                seed,
+                threads,
+            },
+            false,
+        );
+        let pick = run::pick_walker(&evolved, target, 20);
+        let genome = &evolved.population[pick];
+        let r = run::replay(genome, target);
+        let walked = r.walks(target, REPLAY_MIN_STEPS);
+        let row = json!({
+            "target": target,
+            "step_length": r.step_length,
+            "distance": r.distance,
+            "steps": r.steps,
+            "walked": walked,
+            "generations_to_walk": first_walk,
+            "code": genome.to_code(),
+            "seconds": started.elapsed().as_secs_f64(),
+        });
+        if !json_out {
+            println!(
+                "{:>7.2} {:>12.4} {:>9.3} {:>6} {:>7} {:>11}  {}",
+                target,
+                r.step_length,
+                r.distance,
+                r.steps,
+                if walked { "yes" } else { "no" },
+                first_walk.map_or("-".into(), |g| g.to_string()),
+                genome.to_code()
+            );
+        }
+        rows.push(row);
+    }
+    if json_out {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&Value::Array(rows)).unwrap()
+        );
+    }
+    Ok(())
+}
+
+/// A genome from a code, or from a JSON file with a `code` field (what `evolve --out` writes).
+fn load_genome(arg: &str) -> Result<Genome, String> {
+    if std::path::Path::new(arg).is_file() {
+        let text = std::fs::read_to_string(arg).map_err(|e| format!("cannot read {arg}: {e}"))?;
+        let code = match serde_json::from_str::<Value>(&text) {
+            Ok(v) => v
+                .get("code")
+                .and_then(Value::as_str)
+                .map(str::to_string)
+                .ok_or(format!("{arg} has no \"code\" field"))?,
+            Err(_) => text.trim().to_string(),
+        };
+        return Genome::from_code(&code).map_err(|e| format!("{arg}: {e}"));
+    }
+    Genome::from_code(arg).map_err(|e| e.to_string())
+}
+
+fn replay_cmd(a: &Args) -> Result<(), String> {
+    let arg = a
+        .words
+        .first()
+        .ok_or("replay needs a genome: a code or a JSON file from evolve --out")?;
+    let genome = load_genome(arg)?;
+    let mut settings = Settings::new(a.in_range("step", 0.5, 0.05, 2.0)?, REPLAY_SECONDS);
+    settings.seconds = a.in_range("seconds", REPLAY_SECONDS, 0.1, 3600.0)?;
+    let outcome = if let Some(path) = a.text("trace") {
+        let (frames, outcome) = eval::trajectory(&genome, &settings, 60)?;
+        let mut csv = kernel::Frame::COLUMNS.join(",") + "\n";
+        for f in &frames {
+            let v = f.to_array();
+            csv.push_str(&format!("{:.6},{}", v[0], f.stance.letter()));
+            for x in &v[2..] {
+                csv.push_str(&format!(",{x:.6}"));
+            }
+            csv.push('\n');
+        }
+        std::fs::write(path, csv).map_err(|e| format!("cannot write {path}: {e}"))?;
+        outcome
+    } else {
+        eval::evaluate(&genome, &settings)
+    };
+    let mut m = metrics_json(&outcome);
+    m["code"] = json!(genome.to_code());
+    m["seconds"] = json!(settings.seconds);
+    println!("{}", serde_json::to_string(&m).unwrap());
+    Ok(())
+}
+
+fn machine() -> String {
+    let cpu = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("model name"))
+                .map(|l| l.split(':').nth(1).unwrap_or("").trim().to_string())
+        })
+        .unwrap_or_else(|| "unknown CPU".into());
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    format!(
+        "{cpu}, {cores} cores, {} {}",
+        std::env::consts::OS,
+        std::env::consts::ARCH
+    )
+}
+
+fn bench_cmd(a: &Args) -> Result<(), String> {
+    // A fixed genome set: the first 2000 of seed 1's generation 0 (mostly fall early, like
+    // the start of a run) and a walking gait evolved once (see BENCHMARKS.md).
+    let settings = Settings::new(0.5, EVAL_SECONDS);
+    let population = kernel::ga::initial_population(1, 2000);
+    let threads_all = a.threads()?;
+    let mut results = Vec::new();
+    for threads in [1, threads_all] {
+        // Count physics steps: simulated time x rate.
+        let start = Instant::now();
+        let outcomes = evaluate_all(&population, &settings, threads);
+        let secs = start.elapsed().as_secs_f64();
+        let steps: f64 = outcomes
+            .iter()
+            .map(|o| o.time * DEFAULT_RATE_HZ as f64)
+            .sum();
+        results.push(json!({
+            "threads": threads,
+            "evals_per_s": population.len() as f64 / secs,
+            "steps_per_s": steps / secs,
+            "simulated_s_per_s": steps / DEFAULT_RATE_HZ as f64 / secs,
+            "set": "random generation 0 (seed 1, 2000 genomes)",
+        }));
+        if threads_all == 1 {
+            break;
+        }
+    }
+    // Full-length walks: no early exit, the cost of a gait that walks its 10 s.
+    let mut walkers = Vec::new();
+    for s in 1..=40u64 {
+        let g = Genome::random(&mut kernel::rng::SplitMix64::stream(s, 0, 0));
+        walkers.push(g);
+    }
+    let start = Instant::now();
+    let mut steps = 0.0;
+    let mut long = Settings::new(0.5, EVAL_SECONDS);
+    long.seconds = EVAL_SECONDS;
+    let mut sim_count = 0;
+    for g in &walkers {
+        let mut sim = kernel::Sim::new(&long.body, g, long.rate_hz);
+        sim.ground = false;
+        // Without exclusions: time a full 10 s of stepping regardless of the gait.
+        for _ in 0..(EVAL_SECONDS * DEFAULT_RATE_HZ as f64) as usize {
+            sim.step();
+            if sim.excluded != kernel::Exclusion::None {
+                break;
+            }
+        }
+        steps += sim.step_index as f64;
+        sim_count += 1;
+    }
+    let _ = sim_count;
+    let raw_secs = start.elapsed().as_secs_f64();
+    let report = json!({
+        "machine": machine(),
+        "rate_hz": DEFAULT_RATE_HZ,
+        "integrator": "RK4",
+        "runs": results,
+        "step_loop_steps_per_s": steps / raw_secs,
+    });
+    if a.has("json") {
+        println!("{}", serde_json::to_string_pretty(&report).unwrap());
+    } else {
+        println!("sanwalk bench on {}", machine());
+        println!(
+            "physics: RK4 at {DEFAULT_RATE_HZ} Hz (one step = 1/{DEFAULT_RATE_HZ} s simulated)"
+        );
+        for r in report["runs"].as_array().unwrap() {
+            println!(
+                "  {:>2} thread(s): {:>9.0} evals/s  {:>11.0} steps/s  {:>9.0} simulated s/s",
+                r["threads"],
+                r["evals_per_s"].as_f64().unwrap(),
+                r["steps_per_s"].as_f64().unwrap(),
+                r["simulated_s_per_s"].as_f64().unwrap()
+            );
+        }
+    }
+    Ok(())
+}

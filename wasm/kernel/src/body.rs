@@ -1,0 +1,83 @@
+//! Body parameters of the planar lower-body model [paper 3.1]: data, not constants in code.
+//! Defaults follow Winter's anthropometric table for a 70 kg, 1.75 m adult.
+
+/// One leg segment: thigh or shin (the shin carries the foot's mass).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Segment {
+    /// Length in metres.
+    pub length: f64,
+    /// Mass in kilograms.
+    pub mass: f64,
+    /// Centre of mass as a fraction of the length from the proximal joint.
+    pub com: f64,
+    /// Radius of gyration about the centre of mass, as a fraction of the length.
+    pub gyration: f64,
+}
+
+impl Segment {
+    /// Moment of inertia about the segment's own centre of mass (kg m²).
+    pub fn inertia(&self) -> f64 {
+        let r = self.gyration * self.length;
+        self.mass * r * r
+    }
+}
+
+/// The whole body: pelvis (with the virtual upper body) as a point mass at the hip joint,
+/// two thighs, two shins, point feet.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Body {
+    pub thigh: Segment,
+    pub shin: Segment,
+    /// Pelvis plus the upper body it carries, lumped at the hip joint.
+    pub pelvis_mass: f64,
+    /// Gravitational acceleration (m/s²).
+    pub gravity: f64,
+    /// Peak actuator torques (N m): human-plausible limits [model 4].
+    pub hip_torque_max: f64,
+    pub knee_torque_max: f64,
+    /// Knee hyper-extension stop: a stiff spring-damper below zero flexion.
+    pub knee_stop_stiffness: f64,
+    pub knee_stop_damping: f64,
+    /// Weak straight knee [3.3.3]: eq. 1's knee torque is scaled from `knee_weak_floor`
+    /// at a straight knee up to 1 at `knee_weak_angle` of flexion and beyond.
+    pub knee_weak_floor: f64,
+    pub knee_weak_angle: f64,
+}
+
+impl Default for Body {
+    fn default() -> Self {
+        Body {
+            thigh: Segment {
+                length: 0.43,
+                mass: 7.0,
+                com: 0.433,
+                gyration: 0.323,
+            },
+            shin: Segment {
+                length: 0.43,
+                mass: 4.3,
+                com: 0.433,
+                gyration: 0.302,
+            },
+            pelvis_mass: 47.4,
+            gravity: 9.81,
+            hip_torque_max: 200.0,
+            knee_torque_max: 200.0,
+            knee_stop_stiffness: 3000.0,
+            knee_stop_damping: 30.0,
+            knee_weak_floor: 0.3,
+            knee_weak_angle: 0.35,
+        }
+    }
+}
+
+impl Body {
+    /// Leg length, hip to foot with the knee straight.
+    pub fn leg_length(&self) -> f64 {
+        self.thigh.length + self.shin.length
+    }
+
+    pub fn total_mass(&self) -> f64 {
+        self.pelvis_mass + 2.0 * (self.thigh.mass + self.shin.mass)
+    }
+}

@@ -1,0 +1,291 @@
+//! Evaluation [paper 4]: simulate a genome from the fixed starting pose for a fixed time and
+//! score it. Excluded as unnatural: a hip or knee that gets too low, a state that stops being
+//! finite (the walk stops there). Distance above a threshold earns a high score, and a mean
+//! step length close to the one asked for earns more.
+
+use crate::body::Body;
+use crate::dynamics::{Pose, Side};
+use crate::genome::Genome;
+use crate::sim::{Exclusion, Sim, Strike, DEFAULT_RATE_HZ};
+
+/// What an evaluation needs besides the genome.
+#[derive(Clone, Debug)]
+pub struct Settings {
+    /// The step length the user asked for (m).
+    pub target: f64,
+    /// Simulated time (s); the paper's fixed time, read as 10 s.
+    pub seconds: f64,
+    pub rate_hz: u32,
+    pub body: Body,
+}
+
+impl Settings {
+    pub fn new(target: f64, seconds: f64) -> Settings {
+        Settings {
+            target,
+            seconds,
+            rate_hz: DEFAULT_RATE_HZ,
+            body: Body::default(),
+        }
+    }
+}
+
+/// The numbers of one simulated walk.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Outcome {
+    pub fitness: f64,
+    /// Forward travel of the hip (m).
+    pub distance: f64,
+    /// Heel strikes that counted as steps.
+    pub steps: u32,
+    /// Mean step length over the steps after the first (m); 0 with fewer than two steps.
+    pub step_length: f64,
+    pub excluded: Exclusion,
+    /// Simulated time before the end or the exclusion (s).
+    pub time: f64,
+    /// Steps per minute.
+    pub cadence: f64,
+    /// Range of knee flexion over both legs after the first second (rad).
+    pub knee_range: f64,
+    /// Mean over steps of the swing foot's highest point (m).
+    pub clearance: f64,
+    /// Mean forward speed of the hip (m/s).
+    pub speed: f64,
+}
+
+/// Number of f64s per outcome in flat arrays (the WASM boundary, the CLI's JSON).
+pub const METRICS_LEN: usize = 10;
+
+impl Outcome {
+    pub fn to_array(&self) -> [f64; METRICS_LEN] {
+        [
+            self.fitness,
+            self.distance,
+            self.steps as f64,
+            self.step_length,
+            self.excluded as u32 as f64,
+            self.time,
+            self.cadence,
+            self.knee_range,
+            self.clearance,
+            self.speed,
+        ]
+    }
+
+    /// Whether this walk, simulated for the replay time, counts as walking at `target`: not
+    /// excluded, at least `min_steps` steps, mean step length within 10% of the target.
+    pub fn walks(&self, target: f64, min_steps: u32) -> bool {
+        self.excluded == Exclusion::None
+            && self.steps >= min_steps
+            && (self.step_length - target).abs() <= 0.1 * target
+    }
+}
+
+/// Steps a 20 s replay must take to count as walking.
+pub const REPLAY_MIN_STEPS: u32 = 15;
+/// The replay's length (s).
+pub const REPLAY_SECONDS: f64 = 20.0;
+
+/// The score. How the paper's terms combine is ours [model 6]; it is shaped so a GA can climb
+/// from random nets: first survive, then move forward, then step, then walk far enough, then
+/// match the step length. Every term is bounded, so the fitness is finite for every genome.
+pub fn fitness(o: &Outcome, target: f64, seconds: f64) -> f64 {
+    let alive = o.time / seconds;
+    // Walking means covering, in the fixed time, 0.8 steps a second at the asked step length.
+    let threshold = 0.8 * target * seconds;
+    let progress = (o.distance / threshold).clamp(-1.0, 1.0);
+    let stepping = (o.steps as f64 / seconds).min(1.0);
+    let matching = if o.steps >= 3 {
+        let e = (o.step_length - target) / target;
+        libm::exp(-(e / 0.25) * (e / 0.25)) + 2.0 * libm::exp(-(e / 0.07) * (e / 0.07))
+    } else {
+        0.0
+    };
+    let walking = o.excluded == Exclusion::None && o.distance >= threshold;
+    let weight = if walking { 1.0 } else { 0.25 };
+    alive + progress + 0.5 * stepping + alive * matching * weight + walking as u32 as f64
+}
+
+/// Running sums for an outcome, fed one step at a time.
+struct Tally {
+    start_x: f64,
+    steps: u32,
+    length_sum: f64,
+    knee_min: f64,
+    knee_max: f64,
+    clearance_sum: f64,
+    swing_peak: f64,
+}
+
+impl Tally {
+    fn new(sim: &Sim) -> Tally {
+        Tally {
+            start_x: sim.hip_x,
+            steps: 0,
+            length_sum: 0.0,
+            knee_min: f64::INFINITY,
+            knee_max: f64::NEG_INFINITY,
+            clearance_sum: 0.0,
+            swing_peak: 0.0,
+        }
+    }
+
+    #[inline]
+    fn record(&mut self, sim: &Sim, strike: Option<Strike>, track_knees: bool) {
+        if let Some(s) = strike {
+            if self.steps > 0 {
+                self.length_sum += s.length;
+            }
+            self.steps += 1;
+            self.clearance_sum += self.swing_peak;
+            self.swing_peak = 0.0;
+        } else {
+            self.swing_peak = self.swing_peak.max(sim.swing_foot_y);
+        }
+        if track_knees {
+            for side in [Side::Left, Side::Right] {
+                let knee = sim.walker.joint_angles(side).0[1];
+                self.knee_min = self.knee_min.min(knee);
+                self.knee_max = self.knee_max.max(knee);
+            }
+        }
+    }
+
+    fn outcome(&self, sim: &Sim, settings: &Settings) -> Outcome {
+        let time = sim.time();
+        let distance = sim.hip_x - self.start_x;
+        let mut o = Outcome {
+            fitness: 0.0,
+            distance,
+            steps: self.steps,
+            step_length: if self.steps >= 2 {
+                self.length_sum / (self.steps - 1) as f64
+            } else {
+                0.0
+            },
+            excluded: sim.excluded,
+            time,
+            cadence: if time > 0.0 {
+                60.0 * self.steps as f64 / time
+            } else {
+                0.0
+            },
+            knee_range: if self.knee_max >= self.knee_min {
+                self.knee_max - self.knee_min
+            } else {
+                0.0
+            },
+            clearance: if self.steps > 0 {
+                self.clearance_sum / self.steps as f64
+            } else {
+                0.0
+            },
+            speed: if time > 0.0 { distance / time } else { 0.0 },
+        };
+        o.fitness = fitness(&o, settings.target, settings.seconds);
+        o
+    }
+}
+
+/// Simulate `genome` for `settings.seconds` (or until excluded), calling `watch` after every
+/// step with the strike it made, if any.
+pub fn simulate(
+    genome: &Genome,
+    settings: &Settings,
+    mut watch: impl FnMut(&Sim, Option<Strike>),
+) -> Outcome {
+    let mut sim = Sim::new(&settings.body, genome, settings.rate_hz);
+    let mut tally = Tally::new(&sim);
+    let total = (settings.seconds * settings.rate_hz as f64).round() as u64;
+    let settle = settings.rate_hz as u64;
+    while sim.step_index < total && sim.excluded == Exclusion::None {
+        let strike = sim.step();
+        tally.record(&sim, strike, sim.step_index > settle);
+        watch(&sim, strike);
+    }
+    tally.outcome(&sim, settings)
+}
+
+/// Evaluate one genome.
+pub fn evaluate(genome: &Genome, settings: &Settings) -> Outcome {
+    simulate(genome, settings, |_, _| {})
+}
+
+/// One frame of a trajectory: the `replay --trace` row.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Frame {
+    pub time: f64,
+    pub stance: Side,
+    pub pose: Pose,
+    /// hip_l, knee_l, hip_r, knee_r (rad).
+    pub angles: [f64; 4],
+}
+
+impl Frame {
+    pub fn of(sim: &Sim) -> Frame {
+        let ([hl, kl], _) = sim.walker.joint_angles(Side::Left);
+        let ([hr, kr], _) = sim.walker.joint_angles(Side::Right);
+        Frame {
+            time: sim.time(),
+            stance: sim.walker.stance,
+            pose: sim.walker.pose(),
+            angles: [hl, kl, hr, kr],
+        }
+    }
+
+    pub const COLUMNS: [&'static str; 16] = [
+        "t", "stance", "hip_x", "hip_y", "knee_l_x", "knee_l_y", "foot_l_x", "foot_l_y",
+        "knee_r_x", "knee_r_y", "foot_r_x", "foot_r_y", "hip_l", "knee_l", "hip_r", "knee_r",
+    ];
+
+    /// The frame as 16 numbers in `COLUMNS` order (stance 0 = left, 1 = right).
+    pub fn to_array(&self) -> [f64; 16] {
+        let p = &self.pose;
+        [
+            self.time,
+            self.stance as u32 as f64,
+            p.hip[0],
+            p.hip[1],
+            p.knee[0][0],
+            p.knee[0][1],
+            p.foot[0][0],
+            p.foot[0][1],
+            p.knee[1][0],
+            p.knee[1][1],
+            p.foot[1][0],
+            p.foot[1][1],
+            self.angles[0],
+            self.angles[1],
+            self.angles[2],
+            self.angles[3],
+        ]
+    }
+}
+
+/// Frames at `fps` (which must divide the physics rate) from t = 0, and the outcome.
+/// Stops at the end or at an exclusion (the last frame then shows where it fell).
+pub fn trajectory(
+    genome: &Genome,
+    settings: &Settings,
+    fps: u32,
+) -> Result<(Vec<Frame>, Outcome), String> {
+    if fps == 0 || !settings.rate_hz.is_multiple_of(fps) {
+        return Err(format!(
+            "frame rate {fps} must divide the physics rate {} Hz",
+            settings.rate_hz
+        ));
+    }
+    let every = (settings.rate_hz / fps) as u64;
+    let mut frames = Vec::with_capacity((settings.seconds * fps as f64) as usize + 2);
+    frames.push(Frame::of(&Sim::new(
+        &settings.body,
+        genome,
+        settings.rate_hz,
+    )));
+    let outcome = simulate(genome, settings, |sim, _| {
+        if sim.step_index % every == 0 || sim.excluded != Exclusion::None {
+            frames.push(Frame::of(sim));
+        }
+    });
+    Ok((frames, outcome))
+}

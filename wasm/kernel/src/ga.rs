@@ -1,0 +1,207 @@
+//! The genetic algorithm [paper 4, 5]. The paper names no operators; ours:
+//! - elitism: the best 2% (at least one) pass unchanged;
+//! - selection: tournaments of three, the fitter wins (ties to the lower index);
+//! - crossover: uniform, gene by gene, with probability 0.9 (otherwise a copy of one parent);
+//! - mutation: each weight becomes another value in -2..=2 with probability 1/60, each real
+//!   moves by a normal step of 0.1 of its range with probability 1/10, clamped to its bounds.
+//!
+//! Child i of generation g+1 draws only from the stream (seed, g + 1, i), and generation 0's
+//! individual i from (seed, 0, i): who computes what cannot change the run.
+
+use crate::genome::{Genome, FREE_WEIGHTS, REAL_COUNT};
+use crate::rng::SplitMix64;
+
+#[derive(Clone, Debug)]
+pub struct Operators {
+    pub elite_fraction: f64,
+    pub tournament: u32,
+    pub crossover: f64,
+    pub weight_mutation: f64,
+    pub real_mutation: f64,
+    pub real_step: f64,
+}
+
+impl Default for Operators {
+    fn default() -> Self {
+        Operators {
+            elite_fraction: 0.02,
+            tournament: 3,
+            crossover: 0.9,
+            weight_mutation: 1.0 / 60.0,
+            real_mutation: 0.1,
+            real_step: 0.1,
+        }
+    }
+}
+
+/// Generation 0: random genomes.
+pub fn initial_population(seed: u64, size: usize) -> Vec<Genome> {
+    (0..size)
+        .map(|i| Genome::random(&mut SplitMix64::stream(seed, 0, i as u64)))
+        .collect()
+}
+
+/// Fitness with NaN as the worst, so that ordering is total.
+#[inline]
+fn key(f: f64) -> f64 {
+    if f.is_nan() {
+        f64::NEG_INFINITY
+    } else {
+        f
+    }
+}
+
+/// Index of the fittest individual, the lowest index on ties. None for an empty population.
+pub fn best_index(fitness: &[f64]) -> Option<usize> {
+    let mut best: Option<usize> = None;
+    for (i, &f) in fitness.iter().enumerate() {
+        if best.is_none_or(|b| key(f) > key(fitness[b])) {
+            best = Some(i);
+        }
+    }
+    best
+}
+
+/// Indices from fittest to least fit, ties by index.
+pub fn ranking(fitness: &[f64]) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..fitness.len()).collect();
+    order.sort_by(|&a, &b| key(fitness[b]).total_cmp(&key(fitness[a])).then(a.cmp(&b)));
+    order
+}
+
+/// Breed generation `generation + 1` from `population` (generation `generation`) and its
+/// fitness. The new population has the same size.
+pub fn next_generation(
+    seed: u64,
+    generation: u64,
+    population: &[Genome],
+    fitness: &[f64],
+    ops: &Operators,
+) -> Vec<Genome> {
+    assert_eq!(population.len(), fitness.len());
+    let n = population.len();
+    if n == 0 {
+        return Vec::new();
+    }
+    let order = ranking(fitness);
+    let elites = ((n as f64 * ops.elite_fraction) as usize).clamp(1, n);
+    let mut next: Vec<Genome> = order[..elites]
+        .iter()
+        .map(|&i| population[i].clone())
+        .collect();
+    for child in elites..n {
+        let mut rng = SplitMix64::stream(seed, generation + 1, child as u64);
+        let a = tournament(&mut rng, fitness, ops.tournament);
+        let mut g = population[a].clone();
+        if rng.chance(ops.crossover) {
+            let b = &population[tournament(&mut rng, fitness, ops.tournament)];
+            for i in 0..REAL_COUNT {
+                if rng.chance(0.5) {
+                    g.reals[i] = b.reals[i];
+                }
+            }
+            for i in 0..FREE_WEIGHTS {
+                if rng.chance(0.5) {
+                    g.weights[i] = b.weights[i];
+                }
+            }
+        }
+        mutate(&mut g, &mut rng, ops);
+        next.push(g);
+    }
+    next
+}
+
+fn tournament(rng: &mut SplitMix64, fitness: &[f64], size: u32) -> usize {
+    let mut best = rng.below(fitness.len() as u32) as usize;
+    for _ in 1..size {
+        let other = rng.below(fitness.len() as u32) as usize;
+        let (fo, fb) = (key(fitness[other]), key(fitness[best]));
+        if fo > fb || (fo == fb && other < best) {
+            best = other;
+        }
+    }
+    best
+}
+
+pub fn mutate(g: &mut Genome, rng: &mut SplitMix64, ops: &Operators) {
+    for w in g.weights.iter_mut() {
+        if rng.chance(ops.weight_mutation) {
+            // Another of the five values, uniformly.
+            let shift = 1 + rng.below(4) as i8;
+            *w = (*w + 2 + shift) % 5 - 2;
+        }
+    }
+    for r in g.reals.iter_mut() {
+        if rng.chance(ops.real_mutation) {
+            let step = rng.normalish() * ops.real_step * 65535.0;
+            *r = (*r as f64 + step).round().clamp(0.0, 65535.0) as u16;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn best_index_prefers_lowest_index_and_ignores_nan() {
+        assert_eq!(best_index(&[1.0, 3.0, 3.0, f64::NAN]), Some(1));
+        assert_eq!(best_index(&[f64::NAN, 0.5]), Some(1));
+        assert_eq!(best_index(&[]), None);
+    }
+
+    #[test]
+    fn elites_survive_and_children_stay_valid() {
+        let pop = initial_population(5, 100);
+        let fitness: Vec<f64> = (0..100).map(|i| ((i * 37) % 100) as f64).collect();
+        let next = next_generation(5, 0, &pop, &fitness, &Operators::default());
+        assert_eq!(next.len(), 100);
+        let top = ranking(&fitness);
+        assert_eq!(next[0], pop[top[0]]);
+        assert_eq!(next[1], pop[top[1]]);
+        for g in &next {
+            assert!(g.weights.iter().all(|w| (-2..=2).contains(w)));
+            assert_eq!(Genome::from_bytes(&g.to_bytes()).unwrap(), *g);
+        }
+        // Breeding is a pure function of its inputs.
+        assert_eq!(
+            next,
+            next_generation(5, 0, &pop, &fitness, &Operators::default())
+        );
+        assert_ne!(
+            next,
+            next_generation(6, 0, &pop, &fitness, &Operators::default())
+        );
+    }
+
+    #[test]
+    fn selection_favours_the_fit() {
+        // With fitness equal to the index, tournaments of three pick from the top on average.
+        let fitness: Vec<f64> = (0..1000).map(|i| i as f64).collect();
+        let mut rng = SplitMix64::new(1);
+        let mean: f64 = (0..10_000)
+            .map(|_| tournament(&mut rng, &fitness, 3) as f64)
+            .sum::<f64>()
+            / 10_000.0;
+        // The expected maximum of three uniform draws is 3/4 of the range.
+        assert!((mean - 750.0).abs() < 15.0, "{mean}");
+    }
+
+    #[test]
+    fn weight_mutation_never_keeps_the_value_it_changes() {
+        let mut rng = SplitMix64::new(2);
+        let ops = Operators {
+            weight_mutation: 1.0,
+            real_mutation: 0.0,
+            ..Operators::default()
+        };
+        let g0 = Genome::random(&mut rng);
+        let mut g = g0.clone();
+        mutate(&mut g, &mut rng, &ops);
+        for i in 0..FREE_WEIGHTS {
+            assert_ne!(g.weights[i], g0.weights[i]);
+            assert!((-2..=2).contains(&g.weights[i]));
+        }
+    }
+}

@@ -1,0 +1,490 @@
+//! The genome [paper 4]: the real parameters of the controller and the free integer weights
+//! of the mirror-symmetric network, with a compact versioned binary codec (the share link).
+//!
+//! Real parameters are stored as 16-bit levels across documented bounds, so a genome and its
+//! decoded link are the same genome bit for bit: nothing is rounded on the way through a URL.
+
+use crate::rng::SplitMix64;
+use std::fmt;
+
+/// Number of free weights: 240 connections halved by mirror symmetry [3.3.1].
+pub const FREE_WEIGHTS: usize = 120;
+
+/// One real gene: its name (as the paper and docs call it), bounds and unit.
+#[derive(Clone, Copy, Debug)]
+pub struct RealGene {
+    pub name: &'static str,
+    pub min: f64,
+    pub max: f64,
+    pub unit: &'static str,
+}
+
+macro_rules! genes {
+    ($($id:ident = $name:literal, $min:expr, $max:expr, $unit:literal;)*) => {
+        /// Index of each real gene in `Genome::reals`.
+        #[allow(non_camel_case_types, clippy::upper_case_acronyms)]
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        #[repr(usize)]
+        pub enum Gene { $($id),* }
+        impl Gene {
+            /// Every real gene, in storage order.
+            pub const ALL: &'static [Gene] = &[$(Gene::$id),*];
+        }
+        /// Bounds of the real genes, in `Gene` order.
+        pub const REAL_GENES: &[RealGene] = &[$(RealGene { name: $name, min: $min, max: $max, unit: $unit }),*];
+    };
+}
+
+genes! {
+    K1 = "k1 (node rise rate)", 1.0, 60.0, "1/s";
+    K2 = "k2 (node fall rate)", 1.0, 60.0, "1/s";
+    Ks = "ks (swing stiffness)", 20.0, 400.0, "N m/rad";
+    Kd = "kd (swing damping)", 1.0, 40.0, "N m s/rad";
+    StanceFactor = "stance factor", 1.0, 6.0, "";
+    StanceHipFront = "stance hip-front threshold", 0.0, 0.8, "rad";
+    StanceHipBack = "stance hip-back threshold", -0.8, 0.0, "rad";
+    StanceKneeBack = "stance knee-back threshold", 0.02, 1.2, "rad";
+    SwingHipFront = "swing hip-front threshold", 0.0, 0.8, "rad";
+    SwingHipBack = "swing hip-back threshold", -0.8, 0.0, "rad";
+    SwingKneeBack = "swing knee-back threshold", 0.02, 1.2, "rad";
+    StanceHipMin = "stance hip target at -2", -0.8, 0.8, "rad";
+    StanceHipMax = "stance hip target at +2", -0.8, 0.8, "rad";
+    StanceKneeMin = "stance knee target at -2", 0.0, 1.5, "rad";
+    StanceKneeMax = "stance knee target at +2", 0.0, 1.5, "rad";
+    SwingHipMin = "swing hip target at -2", -0.8, 1.0, "rad";
+    SwingHipMax = "swing hip target at +2", -0.8, 1.0, "rad";
+    SwingKneeMin = "swing knee target at -2", 0.0, 1.8, "rad";
+    SwingKneeMax = "swing knee target at +2", 0.0, 1.8, "rad";
+    SwingAssist = "swing assist", 0.0, 1.0, "of gravity moment";
+    StanceAssist = "stance assist", 0.0, 1.0, "of gravity moment";
+}
+
+pub const REAL_COUNT: usize = REAL_GENES.len();
+const LEVELS: f64 = 65535.0;
+
+/// A genome: real genes as 16-bit levels, free weights as integers in -2..=2.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct Genome {
+    pub reals: [u16; REAL_COUNT],
+    pub weights: [i8; FREE_WEIGHTS],
+}
+
+impl Genome {
+    /// The value of real gene `g` within its bounds.
+    #[inline]
+    pub fn real(&self, g: Gene) -> f64 {
+        let spec = &REAL_GENES[g as usize];
+        spec.min + (spec.max - spec.min) * (self.reals[g as usize] as f64 / LEVELS)
+    }
+
+    /// Set real gene `g` to the level nearest `value` (clamped to the bounds).
+    pub fn set_real(&mut self, g: Gene, value: f64) {
+        let spec = &REAL_GENES[g as usize];
+        let t = ((value - spec.min) / (spec.max - spec.min)).clamp(0.0, 1.0);
+        self.reals[g as usize] = (t * LEVELS + 0.5) as u16;
+    }
+
+    /// A uniformly random genome from `rng`.
+    pub fn random(rng: &mut SplitMix64) -> Genome {
+        let mut g = Genome {
+            reals: [0; REAL_COUNT],
+            weights: [0; FREE_WEIGHTS],
+        };
+        for r in g.reals.iter_mut() {
+            *r = (rng.next_u64() >> 48) as u16;
+        }
+        for w in g.weights.iter_mut() {
+            *w = rng.below(5) as i8 - 2;
+        }
+        g
+    }
+
+    /// Every real at one bound and every weight at -2 or 2 (for sweeps of extreme genomes).
+    pub fn extreme(rng: &mut SplitMix64) -> Genome {
+        let mut g = Genome {
+            reals: [0; REAL_COUNT],
+            weights: [0; FREE_WEIGHTS],
+        };
+        for r in g.reals.iter_mut() {
+            *r = if rng.chance(0.5) { 0 } else { u16::MAX };
+        }
+        for w in g.weights.iter_mut() {
+            *w = if rng.chance(0.5) { -2 } else { 2 };
+        }
+        g
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Binary codec, version 1:
+//   byte 0            version (1)
+//   bytes 1..43       21 real genes, u16 little-endian each
+//   bytes 43..88      120 weights, 3 bits each (w + 2, in 0..=4), little-endian bit order
+//   bytes 88..90      CRC-16/CCITT-FALSE of bytes 0..88, big-endian
+// 90 bytes; as base64url without padding, 120 characters.
+
+pub const CODEC_VERSION: u8 = 1;
+const REALS_AT: usize = 1;
+const WEIGHTS_AT: usize = REALS_AT + 2 * REAL_COUNT;
+const CRC_AT: usize = WEIGHTS_AT + (FREE_WEIGHTS * 3).div_ceil(8);
+/// Bytes of one encoded genome.
+pub const GENOME_BYTES: usize = CRC_AT + 2;
+/// Characters of one genome's text form.
+pub const CODE_CHARS: usize = (GENOME_BYTES * 8).div_ceil(6);
+
+/// Why bytes or text are not a genome. Every malformed input ends here, never in a panic.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum DecodeError {
+    Empty,
+    Length { got: usize, want: usize },
+    Character { at: usize },
+    Padding,
+    Version { got: u8 },
+    Checksum,
+    Weight { index: usize, level: u8 },
+}
+
+impl fmt::Display for DecodeError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            DecodeError::Empty => write!(f, "the gait code is empty"),
+            DecodeError::Length { got, want } => write!(
+                f,
+                "the gait code has the wrong length ({got} instead of {want}): it was probably cut off or has extra text"
+            ),
+            DecodeError::Character { at } => write!(
+                f,
+                "the gait code has a character that cannot be in it (position {})",
+                at + 1
+            ),
+            DecodeError::Padding => write!(f, "the gait code's last character is damaged"),
+            DecodeError::Version { got } => write!(
+                f,
+                "the gait code is from another version of sanwalk (format {got}; this one reads format {CODEC_VERSION})"
+            ),
+            DecodeError::Checksum => {
+                write!(f, "the gait code is damaged (its checksum does not match)")
+            }
+            DecodeError::Weight { index, level } => write!(
+                f,
+                "the gait code is damaged (weight {index} has the impossible value {level})"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for DecodeError {}
+
+/// CRC-16/CCITT-FALSE: polynomial 0x1021, initial 0xFFFF. Detects every single- and
+/// double-bit error and every odd number of flipped bits in a code this short.
+pub fn crc16(bytes: &[u8]) -> u16 {
+    let mut crc: u16 = 0xFFFF;
+    for &b in bytes {
+        crc ^= (b as u16) << 8;
+        for _ in 0..8 {
+            crc = if crc & 0x8000 != 0 {
+                (crc << 1) ^ 0x1021
+            } else {
+                crc << 1
+            };
+        }
+    }
+    crc
+}
+
+impl Genome {
+    /// The genome's bytes in codec version 1.
+    pub fn to_bytes(&self) -> [u8; GENOME_BYTES] {
+        let mut out = [0u8; GENOME_BYTES];
+        self.write_bytes(&mut out);
+        out
+    }
+
+    /// Write the genome into `out` (exactly `GENOME_BYTES` long).
+    pub fn write_bytes(&self, out: &mut [u8]) {
+        assert_eq!(out.len(), GENOME_BYTES);
+        out.fill(0);
+        out[0] = CODEC_VERSION;
+        for (i, r) in self.reals.iter().enumerate() {
+            out[REALS_AT + 2 * i..REALS_AT + 2 * i + 2].copy_from_slice(&r.to_le_bytes());
+        }
+        for (i, &w) in self.weights.iter().enumerate() {
+            let level = (w + 2) as u32;
+            let bit = i * 3;
+            let word = (level << (bit % 8)) as u16;
+            out[WEIGHTS_AT + bit / 8] |= word as u8;
+            if bit % 8 > 5 {
+                out[WEIGHTS_AT + bit / 8 + 1] |= (word >> 8) as u8;
+            }
+        }
+        let crc = crc16(&out[..CRC_AT]);
+        out[CRC_AT..].copy_from_slice(&crc.to_be_bytes());
+    }
+
+    /// Decode bytes; any damage gives an error.
+    pub fn from_bytes(bytes: &[u8]) -> Result<Genome, DecodeError> {
+        if bytes.is_empty() {
+            return Err(DecodeError::Empty);
+        }
+        // Version first: a code from another version may legitimately have another length.
+        if bytes[0] != CODEC_VERSION {
+            return Err(DecodeError::Version { got: bytes[0] });
+        }
+        if bytes.len() != GENOME_BYTES {
+            return Err(DecodeError::Length {
+                got: bytes.len(),
+                want: GENOME_BYTES,
+            });
+        }
+        let crc = u16::from_be_bytes([bytes[CRC_AT], bytes[CRC_AT + 1]]);
+        if crc16(&bytes[..CRC_AT]) != crc {
+            return Err(DecodeError::Checksum);
+        }
+        let mut g = Genome {
+            reals: [0; REAL_COUNT],
+            weights: [0; FREE_WEIGHTS],
+        };
+        for (i, r) in g.reals.iter_mut().enumerate() {
+            *r = u16::from_le_bytes([bytes[REALS_AT + 2 * i], bytes[REALS_AT + 2 * i + 1]]);
+        }
+        for (i, w) in g.weights.iter_mut().enumerate() {
+            let bit = i * 3;
+            let lo = bytes[WEIGHTS_AT + bit / 8] as u16;
+            let hi = if bit % 8 > 5 {
+                bytes[WEIGHTS_AT + bit / 8 + 1] as u16
+            } else {
+                0
+            };
+            let level = (((hi << 8) | lo) >> (bit % 8)) as u8 & 0b111;
+            if level > 4 {
+                return Err(DecodeError::Weight { index: i, level });
+            }
+            *w = level as i8 - 2;
+        }
+        Ok(g)
+    }
+
+    /// The text form: base64url without padding.
+    pub fn to_code(&self) -> String {
+        base64url_encode(&self.to_bytes())
+    }
+
+    /// Parse the text form; surrounding white space is forgiven, nothing else.
+    pub fn from_code(code: &str) -> Result<Genome, DecodeError> {
+        let code = code.trim();
+        if code.is_empty() {
+            return Err(DecodeError::Empty);
+        }
+        let bytes = base64url_decode(code)?;
+        Genome::from_bytes(&bytes)
+    }
+}
+
+const ALPHABET: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_";
+
+pub fn base64url_encode(bytes: &[u8]) -> String {
+    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
+    for chunk in bytes.chunks(3) {
+        let b = [
+            chunk[0],
+            *chunk.get(1).unwrap_or(&0),
+            *chunk.get(2).unwrap_or(&0),
+        ];
+        let n = ((b[0] as u32) << 16) | ((b[1] as u32) << 8) | b[2] as u32;
+        let chars = chunk.len() + 1;
+        for k in 0..chars {
+            out.push(ALPHABET[(n >> (18 - 6 * k)) as usize & 63] as char);
+        }
+    }
+    out
+}
+
+/// Strict base64url decoding: no padding, no foreign characters, no stray trailing bits.
+pub fn base64url_decode(text: &str) -> Result<Vec<u8>, DecodeError> {
+    let text = text.as_bytes();
+    if text.len() % 4 == 1 {
+        return Err(DecodeError::Length {
+            got: text.len(),
+            want: CODE_CHARS,
+        });
+    }
+    let mut out = Vec::with_capacity(text.len() * 3 / 4);
+    for (c, chunk) in text.chunks(4).enumerate() {
+        let mut n: u32 = 0;
+        for (k, &ch) in chunk.iter().enumerate() {
+            let v = match ch {
+                b'A'..=b'Z' => ch - b'A',
+                b'a'..=b'z' => ch - b'a' + 26,
+                b'0'..=b'9' => ch - b'0' + 52,
+                b'-' => 62,
+                b'_' => 63,
+                _ => return Err(DecodeError::Character { at: c * 4 + k }),
+            };
+            n |= (v as u32) << (18 - 6 * k);
+        }
+        let bytes = chunk.len() - 1;
+        let keep = 24 - 8 * bytes as u32;
+        if n & ((1u32 << keep) - 1) != 0 && chunk.len() < 4 {
+            return Err(DecodeError::Padding);
+        }
+        for k in 0..bytes {
+            out.push((n >> (16 - 8 * k)) as u8);
+        }
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn random_genomes(n: usize, seed: u64) -> Vec<Genome> {
+        (0..n)
+            .map(|i| Genome::random(&mut SplitMix64::stream(seed, 0, i as u64)))
+            .collect()
+    }
+
+    #[test]
+    fn a_genome_is_small_enough_for_a_link() {
+        assert_eq!(GENOME_BYTES, 90);
+        assert_eq!(CODE_CHARS, 120);
+        let g = &random_genomes(1, 1)[0];
+        assert_eq!(g.to_code().len(), CODE_CHARS);
+    }
+
+    #[test]
+    fn round_trip_over_ten_thousand_random_genomes() {
+        for g in random_genomes(10_000, 7) {
+            let code = g.to_code();
+            assert_eq!(Genome::from_code(&code).unwrap(), g);
+            assert_eq!(Genome::from_bytes(&g.to_bytes()).unwrap(), g);
+        }
+        // And the extremes, where weights are all ±2 and reals at their bounds.
+        let mut rng = SplitMix64::new(3);
+        for _ in 0..1000 {
+            let g = Genome::extreme(&mut rng);
+            assert_eq!(Genome::from_code(&g.to_code()).unwrap(), g);
+        }
+    }
+
+    #[test]
+    fn real_genes_stay_in_bounds_and_set_real_is_nearest() {
+        let mut g = random_genomes(1, 2)[0].clone();
+        for (i, spec) in REAL_GENES.iter().enumerate() {
+            let gene = Gene::ALL[i];
+            let v = g.real(gene);
+            assert!(v >= spec.min && v <= spec.max, "{} = {v}", spec.name);
+            g.set_real(gene, spec.max + 10.0);
+            assert_eq!(g.real(gene), spec.max);
+            g.set_real(gene, spec.min - 10.0);
+            assert_eq!(g.real(gene), spec.min);
+        }
+    }
+
+    /// Damaged inputs of every kind: each must give an error, never a panic and never a genome.
+    #[test]
+    fn damaged_codes_are_errors_never_panics() {
+        let genomes = random_genomes(500, 11);
+        let mut rng = SplitMix64::new(99);
+        let mut cases = 0;
+        for g in &genomes {
+            let bytes = g.to_bytes();
+            let code = g.to_code();
+            // Truncated (bytes and text).
+            for cut in [0, 1, GENOME_BYTES / 2, GENOME_BYTES - 1] {
+                assert!(Genome::from_bytes(&bytes[..cut]).is_err());
+                cases += 1;
+            }
+            let cut = 1 + rng.below(CODE_CHARS as u32 - 1) as usize;
+            assert!(Genome::from_code(&code[..cut]).is_err(), "cut at {cut}");
+            cases += 1;
+            // Extended.
+            let mut longer = bytes.to_vec();
+            longer.push(rng.next_u64() as u8);
+            assert!(Genome::from_bytes(&longer).is_err());
+            assert!(Genome::from_code(&format!("{code}A")).is_err());
+            assert!(Genome::from_code(&format!("{code}AAAA")).is_err());
+            cases += 3;
+            // Every single bit flipped, one at a time, is caught.
+            for bit in 0..GENOME_BYTES * 8 {
+                let mut b = bytes;
+                b[bit / 8] ^= 1 << (bit % 8);
+                assert!(
+                    Genome::from_bytes(&b).is_err(),
+                    "bit {bit} flipped went unnoticed"
+                );
+                cases += 1;
+            }
+            // A flipped character in the text.
+            let at = rng.below(CODE_CHARS as u32) as usize;
+            let mut chars: Vec<u8> = code.clone().into_bytes();
+            chars[at] = if chars[at] == b'A' { b'B' } else { b'A' };
+            assert!(Genome::from_code(std::str::from_utf8(&chars).unwrap()).is_err());
+            cases += 1;
+            // Wrong version.
+            let mut b = bytes;
+            b[0] = 2 + rng.below(254) as u8;
+            assert!(matches!(
+                Genome::from_bytes(&b),
+                Err(DecodeError::Version { .. })
+            ));
+            cases += 1;
+        }
+        // Random bytes and random text of random lengths.
+        for _ in 0..20_000 {
+            let n = rng.below(200) as usize;
+            let bytes: Vec<u8> = (0..n).map(|_| rng.next_u64() as u8).collect();
+            assert!(Genome::from_bytes(&bytes).is_err());
+            let text: String = (0..n).map(|_| (32 + rng.below(95) as u8) as char).collect();
+            assert!(Genome::from_code(&text).is_err());
+            let b64: String = (0..CODE_CHARS)
+                .map(|_| ALPHABET[rng.below(64) as usize] as char)
+                .collect();
+            assert!(Genome::from_code(&b64).is_err());
+            cases += 3;
+        }
+        // Non-ASCII text must not panic on char boundaries.
+        assert!(Genome::from_code("ü".repeat(60).as_str()).is_err());
+        assert!(Genome::from_code(&"A".repeat(5_000_000)).is_err());
+        assert!(cases > 10_000, "{cases}");
+    }
+
+    #[test]
+    fn messages_say_what_is_wrong() {
+        let g = &random_genomes(1, 5)[0];
+        let code = g.to_code();
+        let short = Genome::from_code(&code[..60]).unwrap_err().to_string();
+        assert!(short.contains("wrong length"), "{short}");
+        let bad = Genome::from_code(&format!("{}*{}", &code[..10], &code[11..])).unwrap_err();
+        assert_eq!(bad, DecodeError::Character { at: 10 });
+        let mut b = g.to_bytes();
+        b[0] = 9;
+        let other = Genome::from_bytes(&b).unwrap_err().to_string();
+        assert!(other.contains("another version"), "{other}");
+    }
+
+    #[test]
+    fn base64url_matches_rfc4648_vectors() {
+        // RFC 4648 section 10 test vectors, without padding.
+        let cases = [
+            ("", ""),
+            ("f", "Zg"),
+            ("fo", "Zm8"),
+            ("foo", "Zm9v"),
+            ("foob", "Zm9vYg"),
+            ("fooba", "Zm9vYmE"),
+            ("foobar", "Zm9vYmFy"),
+        ];
+        for (plain, coded) in cases {
+            assert_eq!(base64url_encode(plain.as_bytes()), coded);
+            assert_eq!(base64url_decode(coded).unwrap(), plain.as_bytes());
+        }
+        assert_eq!(base64url_encode(&[0xfb, 0xff]), "-_8");
+        assert!(base64url_decode("Zh").is_err(), "stray bits are rejected");
+    }
+
+    #[test]
+    fn crc16_matches_its_check_value() {
+        assert_eq!(crc16(b"123456789"), 0x29B1);
+    }
+}

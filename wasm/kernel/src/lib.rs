@@ -1,0 +1,21 @@
+//! sanwalk's kernel: the walking model of Ueda, Lee & Yachida, "Human Walking Animation with
+//! Genetic Algorithm", as pure, deterministic Rust. No wasm-bindgen here: the binding crate
+//! and the `sanwalk` command both build on this.
+
+// Index loops read like the equations they implement (M_ij, sums over j); keep them.
+#![allow(clippy::needless_range_loop)]
+
+pub mod body;
+pub mod dynamics;
+pub mod eval;
+pub mod ga;
+pub mod genome;
+pub mod network;
+pub mod rng;
+pub mod run;
+pub mod sim;
+
+pub use body::Body;
+pub use eval::{evaluate, trajectory, Frame, Outcome, Settings, METRICS_LEN};
+pub use genome::{DecodeError, Genome, GENOME_BYTES};
+pub use sim::{Exclusion, Sim};

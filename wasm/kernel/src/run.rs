@@ -1,0 +1,87 @@
+//! The GA loop, the same natively and in the browser (docs/interface.md): evaluate the whole
+//! generation, report it, breed the next once. Who evaluates is the caller's business (threads
+//! natively, Web Workers in the browser); results are placed by index, so it cannot matter.
+
+use crate::eval::{evaluate, Outcome, Settings, REPLAY_MIN_STEPS, REPLAY_SECONDS};
+use crate::ga::{best_index, initial_population, next_generation, ranking, Operators};
+use crate::genome::Genome;
+
+/// A generation's summary.
+#[derive(Clone, Debug)]
+pub struct Generation {
+    pub index: u64,
+    pub best: usize,
+    pub best_outcome: Outcome,
+    pub mean_fitness: f64,
+}
+
+/// The final population and its outcomes.
+pub struct Evolved {
+    pub population: Vec<Genome>,
+    pub outcomes: Vec<Outcome>,
+    pub best: usize,
+}
+
+/// Run `generations` generations of `size` individuals. `evaluate_all` must return one outcome
+/// per genome, in order; `report` sees each generation with its population.
+pub fn evolve(
+    seed: u64,
+    size: usize,
+    generations: u64,
+    ops: &Operators,
+    mut evaluate_all: impl FnMut(&[Genome]) -> Vec<Outcome>,
+    mut report: impl FnMut(&Generation, &[Genome]),
+) -> Evolved {
+    assert!(size > 0 && generations > 0);
+    let mut population = initial_population(seed, size);
+    let mut g = 0;
+    loop {
+        let outcomes = evaluate_all(&population);
+        assert_eq!(outcomes.len(), population.len());
+        let fitness: Vec<f64> = outcomes.iter().map(|o| o.fitness).collect();
+        let best = best_index(&fitness).expect("a population is never empty");
+        let mean_fitness = fitness.iter().sum::<f64>() / fitness.len() as f64;
+        report(
+            &Generation {
+                index: g,
+                best,
+                best_outcome: outcomes[best],
+                mean_fitness,
+            },
+            &population,
+        );
+        if g + 1 == generations {
+            return Evolved {
+                population,
+                outcomes,
+                best,
+            };
+        }
+        population = next_generation(seed, g, &population, &fitness, ops);
+        g += 1;
+    }
+}
+
+/// The 20 s replay of a genome at a target.
+pub fn replay(genome: &Genome, target: f64) -> Outcome {
+    let mut s = Settings::new(target, REPLAY_SECONDS);
+    s.seconds = REPLAY_SECONDS;
+    evaluate(genome, &s)
+}
+
+/// Whether a genome walks at `target` in its 20 s replay.
+pub fn walks(genome: &Genome, target: f64) -> bool {
+    replay(genome, target).walks(target, REPLAY_MIN_STEPS)
+}
+
+/// The person picks the gait in the end [paper 5]; the command picks for them: among the
+/// `candidates` fittest of the final generation, the fittest one that walks in its 20 s
+/// replay, or the fittest of all when none does.
+pub fn pick_walker(evolved: &Evolved, target: f64, candidates: usize) -> usize {
+    let fitness: Vec<f64> = evolved.outcomes.iter().map(|o| o.fitness).collect();
+    ranking(&fitness)
+        .into_iter()
+        .take(candidates)
+        .find(|&i| walks(&evolved.population[i], target))
+        .unwrap_or(evolved.best)
+}

@@ -1,0 +1,420 @@
+//! One walker driven by its genome: sensors -> network -> actuators -> torques -> dynamics,
+//! with heel strikes and the exclusions of unnatural gaits [paper 2, 3, 4].
+//!
+//! Fixed order each step: read the sensors from the state at the start of the step, update
+//! the network, compute the torques, integrate one fixed time step, then handle a heel strike
+//! inside the step (found by interpolating the swing foot's height to its crossing).
+
+use crate::body::Body;
+use crate::dynamics::{Side, Walker, STANCE_SHIN, STANCE_THIGH, SWING_SHIN, SWING_THIGH};
+use crate::genome::{Gene, Genome};
+use crate::network::{
+    Network, HIP_ACTUATOR, HIP_BACK, HIP_FRONT, KNEE_ACTUATOR, KNEE_BACK, NODES_PER_LEG, TOUCH,
+};
+
+/// Physics steps per second (RK4). 240 Hz divides the export frame rates 24, 30, 60 and 120.
+pub const DEFAULT_RATE_HZ: u32 = 240;
+
+/// A swing foot must rise this high above the ground before its landing counts as a heel
+/// strike: a foot scuffing along the ground is not a step.
+pub const CLEARANCE: f64 = 0.01;
+
+/// Why a gait was stopped early as unnatural [paper 4] or unstable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Exclusion {
+    None = 0,
+    /// The hip fell below 0.7 of the leg length.
+    HipTooLow = 1,
+    /// A knee fell below 0.3 of the leg length.
+    KneeTooLow = 2,
+    /// The state stopped being finite or a joint spun faster than any body can (blew up).
+    Unstable = 3,
+}
+
+impl Exclusion {
+    pub const ALL: [Exclusion; 4] = [
+        Exclusion::None,
+        Exclusion::HipTooLow,
+        Exclusion::KneeTooLow,
+        Exclusion::Unstable,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Exclusion::None => "none",
+            Exclusion::HipTooLow => "hip too low",
+            Exclusion::KneeTooLow => "knee too low",
+            Exclusion::Unstable => "unstable simulation",
+        }
+    }
+
+    pub fn from_code(code: u32) -> Option<Exclusion> {
+        Exclusion::ALL.get(code as usize).copied()
+    }
+}
+
+/// Stance and swing roles index the role-dependent genes.
+const STANCE: usize = 0;
+const SWING: usize = 1;
+
+/// The controller's real parameters, read once from the genome.
+#[derive(Clone, Debug)]
+pub struct Controller {
+    pub ks: f64,
+    pub kd: f64,
+    pub stance_factor: f64,
+    /// Per role: hip-front, hip-back and knee-back thresholds.
+    pub thresholds: [[f64; 3]; 2],
+    /// Per role: target angle at actuator value -2 and +2, for the hip and the knee.
+    pub hip_target: [[f64; 2]; 2],
+    pub knee_target: [[f64; 2]; 2],
+    pub swing_assist: f64,
+    pub stance_assist: f64,
+}
+
+impl Controller {
+    pub fn new(g: &Genome) -> Controller {
+        Controller {
+            ks: g.real(Gene::Ks),
+            kd: g.real(Gene::Kd),
+            stance_factor: g.real(Gene::StanceFactor),
+            thresholds: [
+                [
+                    g.real(Gene::StanceHipFront),
+                    g.real(Gene::StanceHipBack),
+                    g.real(Gene::StanceKneeBack),
+                ],
+                [
+                    g.real(Gene::SwingHipFront),
+                    g.real(Gene::SwingHipBack),
+                    g.real(Gene::SwingKneeBack),
+                ],
+            ],
+            hip_target: [
+                [g.real(Gene::StanceHipMin), g.real(Gene::StanceHipMax)],
+                [g.real(Gene::SwingHipMin), g.real(Gene::SwingHipMax)],
+            ],
+            knee_target: [
+                [g.real(Gene::StanceKneeMin), g.real(Gene::StanceKneeMax)],
+                [g.real(Gene::SwingKneeMin), g.real(Gene::SwingKneeMax)],
+            ],
+            swing_assist: g.real(Gene::SwingAssist),
+            stance_assist: g.real(Gene::StanceAssist),
+        }
+    }
+}
+
+/// Actuator [2.3]: the node value, clamped to [-2, 2], maps linearly onto the target range.
+#[inline]
+fn target_angle(value: f64, range: [f64; 2]) -> f64 {
+    let u = (value.clamp(-2.0, 2.0) + 2.0) * 0.25;
+    range[0] + (range[1] - range[0]) * u
+}
+
+/// A heel strike that counted as a step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Strike {
+    /// The foot that landed.
+    pub side: Side,
+    pub time: f64,
+    /// Forward distance from the old stance foot to the new one.
+    pub length: f64,
+    pub at: [f64; 2],
+}
+
+/// The walker, its network and controller, and the bookkeeping of one simulated walk.
+#[derive(Clone, Debug)]
+pub struct Sim {
+    pub walker: Walker,
+    net: Network,
+    ctrl: Controller,
+    // Body constants the step loop needs, kept flat.
+    hip_torque_max: f64,
+    knee_torque_max: f64,
+    knee_stop: [f64; 2],
+    knee_weak: [f64; 2],
+    /// Gravity moment coefficients: swing leg about the hip (on the thigh and shin angles),
+    /// swing shin about the knee, body above the stance knee.
+    swing_hip_moment: [f64; 2],
+    swing_knee_moment: f64,
+    stance_knee_moment: f64,
+    hip_min: f64,
+    knee_min: f64,
+    /// sin and cos of the chain's angles for the current state, computed once per step.
+    sin: [f64; 4],
+    cos: [f64; 4],
+    pub dt: f64,
+    pub step_index: u64,
+    pub swing_cleared: bool,
+    /// Off for physics tests: no heel strikes, feet pass through the ground.
+    pub ground: bool,
+    /// Off for physics tests: no actuator or assist torques (the knee stop stays).
+    pub actuated: bool,
+    pub excluded: Exclusion,
+    /// The hip's forward position as of the last finite state (distance survives a blow-up).
+    pub hip_x: f64,
+    /// The swing foot's height as of the last step.
+    pub swing_foot_y: f64,
+}
+
+impl Sim {
+    pub fn new(body: &Body, genome: &Genome, rate_hz: u32) -> Sim {
+        let mut walker = Walker::new(body);
+        // Reading for the fixed starting pose: mid-stance on the left foot, the right leg
+        // behind just after toe-off, the hip moving forward at a slow walking speed.
+        let q = [-0.12, -0.08, -0.25, -0.95];
+        let hip_speed = 0.8;
+        let stance_rate =
+            -hip_speed / (body.shin.length * libm::cos(q[0]) + body.thigh.length * libm::cos(q[1]));
+        walker.set(
+            Side::Left,
+            [0.0, 0.0],
+            q,
+            [stance_rate, stance_rate, 2.0, 2.0],
+        );
+        let (t, s) = (body.thigh, body.shin);
+        let g = body.gravity;
+        let above_knee = body.pelvis_mass + t.mass + s.mass;
+        let mut sim = Sim {
+            walker,
+            net: Network::new(genome, genome.real(Gene::K1), genome.real(Gene::K2)),
+            ctrl: Controller::new(genome),
+            hip_torque_max: body.hip_torque_max,
+            knee_torque_max: body.knee_torque_max,
+            knee_stop: [body.knee_stop_stiffness, body.knee_stop_damping],
+            knee_weak: [body.knee_weak_floor, body.knee_weak_angle],
+            swing_hip_moment: [
+                g * (t.mass * t.com * t.length + s.mass * t.length),
+                g * s.mass * s.com * s.length,
+            ],
+            swing_knee_moment: g * s.mass * s.com * s.length,
+            stance_knee_moment: g * (t.mass * (1.0 - t.com) * t.length + above_knee * t.length),
+            hip_min: 0.7 * body.leg_length(),
+            knee_min: 0.3 * body.leg_length(),
+            sin: [0.0; 4],
+            cos: [0.0; 4],
+            dt: 1.0 / rate_hz as f64,
+            step_index: 0,
+            swing_cleared: true,
+            ground: true,
+            actuated: true,
+            excluded: Exclusion::None,
+            hip_x: 0.0,
+            swing_foot_y: 0.0,
+        };
+        sim.refresh_trig();
+        sim.check_exclusion();
+        sim
+    }
+
+    /// Recompute the shared sines and cosines after the state changed.
+    #[inline]
+    fn refresh_trig(&mut self) {
+        for i in 0..4 {
+            (self.sin[i], self.cos[i]) = libm::sincos(self.walker.q[i]);
+        }
+    }
+
+    pub fn time(&self) -> f64 {
+        self.step_index as f64 * self.dt
+    }
+
+    /// Sensor bits of one leg [2.2]: touch, hip-front, hip-back, knee-back.
+    #[inline]
+    fn sensors(&self, side: Side) -> u32 {
+        let role = if side == self.walker.stance {
+            STANCE
+        } else {
+            SWING
+        };
+        let ([hip, knee], _) = self.walker.joint_angles(side);
+        let th = &self.ctrl.thresholds[role];
+        ((role == STANCE) as u32) << TOUCH
+            | ((hip > th[0]) as u32) << HIP_FRONT
+            | ((hip < th[1]) as u32) << HIP_BACK
+            | ((knee > th[2]) as u32) << KNEE_BACK
+    }
+
+    /// Torques of one leg, [hip, knee]: eq. 1 with the stance factor, the weak straight knee,
+    /// the assist torques and the limits [2.3, 3.3.2, 3.3.3].
+    #[inline]
+    fn leg_torques(&self, side: Side, sin: &[f64; 4], hip_falling: bool) -> [f64; 2] {
+        let stance = side == self.walker.stance;
+        let role = if stance { STANCE } else { SWING };
+        let ([hip, knee], [hip_rate, knee_rate]) = self.walker.joint_angles(side);
+        let c = &self.ctrl;
+        let leg = side as usize;
+        let hip_target = target_angle(self.net.actuator(leg, HIP_ACTUATOR), c.hip_target[role]);
+        let knee_target = target_angle(self.net.actuator(leg, KNEE_ACTUATOR), c.knee_target[role]);
+        let factor = if stance { c.stance_factor } else { 1.0 };
+        let (ks, kd) = (c.ks * factor, c.kd * factor);
+        let mut hip_torque = ks * (hip_target - hip) - kd * hip_rate;
+        // Weak straight knee: the straighter the knee, the less it can do.
+        let weak = self.knee_weak[0]
+            + (1.0 - self.knee_weak[0]) * (knee / self.knee_weak[1]).clamp(0.0, 1.0);
+        let mut knee_torque = (ks * (knee_target - knee) - kd * knee_rate) * weak;
+        if stance {
+            // When the body starts to fall, help the stance knee against the weight above it.
+            if hip_falling {
+                let collapse = self.stance_knee_moment * sin[STANCE_THIGH];
+                knee_torque -= c.stance_assist * collapse.max(0.0);
+            }
+        } else {
+            // While the swing leg is being raised, help it against its own weight.
+            if hip_target > hip {
+                let moment = self.swing_hip_moment[0] * sin[SWING_THIGH]
+                    + self.swing_hip_moment[1] * sin[SWING_SHIN];
+                hip_torque += c.swing_assist * moment.max(0.0);
+            }
+            if knee_target > knee {
+                let moment = -self.swing_knee_moment * sin[SWING_SHIN];
+                knee_torque += c.swing_assist * moment.max(0.0);
+            }
+        }
+        [
+            hip_torque.clamp(-self.hip_torque_max, self.hip_torque_max),
+            knee_torque.clamp(-self.knee_torque_max, self.knee_torque_max),
+        ]
+    }
+
+    /// The knee's hyper-extension stop: a stiff one-sided spring-damper below zero flexion.
+    #[inline]
+    fn knee_stop(&self, knee: f64, knee_rate: f64) -> f64 {
+        if knee < 0.0 {
+            (-self.knee_stop[0] * knee - self.knee_stop[1] * knee_rate).max(0.0)
+        } else {
+            0.0
+        }
+    }
+
+    /// Advance one fixed time step. Returns the heel strike that counted as a step, if any.
+    pub fn step(&mut self) -> Option<Strike> {
+        if self.excluded != Exclusion::None {
+            return None;
+        }
+        let w = &self.walker;
+        let (sin, cos) = (self.sin, self.cos);
+        let stance = w.stance;
+        let swing = stance.other();
+        let mut stance_torque = [0.0; 2];
+        let mut swing_torque = [0.0; 2];
+        if self.actuated {
+            let sensors = self.sensors(Side::Left) | self.sensors(Side::Right) << NODES_PER_LEG;
+            self.net.update(sensors, self.dt);
+            let hip_vy = -w.shin * sin[STANCE_SHIN] * w.qd[STANCE_SHIN]
+                - w.thigh * sin[STANCE_THIGH] * w.qd[STANCE_THIGH];
+            stance_torque = self.leg_torques(stance, &sin, hip_vy < 0.0);
+            swing_torque = self.leg_torques(swing, &sin, false);
+        }
+        let w = &self.walker;
+        stance_torque[1] += self.knee_stop(
+            w.q[STANCE_THIGH] - w.q[STANCE_SHIN],
+            w.qd[STANCE_THIGH] - w.qd[STANCE_SHIN],
+        );
+        swing_torque[1] += self.knee_stop(
+            w.q[SWING_THIGH] - w.q[SWING_SHIN],
+            w.qd[SWING_THIGH] - w.qd[SWING_SHIN],
+        );
+        let force = Walker::joint_forces(stance_torque, swing_torque);
+
+        let (y_before, _) = w.swing_foot_height(&sin, &cos);
+        let (q0, qd0) = (w.q, w.qd);
+        let w = &mut self.walker;
+        w.chain
+            .rk4_from(&mut w.q, &mut w.qd, &sin, &cos, &force, self.dt);
+        let mut strike = None;
+        self.refresh_trig();
+        let (y_after, _) = self.walker.swing_foot_height(&self.sin, &self.cos);
+        if y_after > CLEARANCE {
+            self.swing_cleared = true;
+        }
+        if self.ground && y_after < 0.0 {
+            strike = self.land(q0, qd0, force, y_before, y_after);
+            self.refresh_trig();
+        }
+        self.step_index += 1;
+        self.check_exclusion();
+        strike
+    }
+
+    /// The swing foot reached the ground within this step: redo the step up to the crossing,
+    /// swap the feet with a plastic impact, then finish the step on the new stance foot.
+    fn land(
+        &mut self,
+        q0: [f64; 4],
+        qd0: [f64; 4],
+        force: [f64; 4],
+        y_before: f64,
+        y_after: f64,
+    ) -> Option<Strike> {
+        let alpha = if y_before > 0.0 {
+            (y_before / (y_before - y_after)).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let dt = self.dt;
+        let w = &mut self.walker;
+        w.q = q0;
+        w.qd = qd0;
+        w.chain.rk4(&mut w.q, &mut w.qd, &force, alpha * dt);
+        let counted = self.swing_cleared;
+        let from = w.foot;
+        w.heel_strike();
+        let landed = w.stance;
+        let at = w.foot;
+        self.swing_cleared = false;
+        // Double support is not modelled [3.2]: if the foot that just lifted is still driven
+        // into the ground, it lands again at once. A few such alternations converge on the
+        // velocities of double support; each is a re-plant, not a step.
+        for _ in 0..4 {
+            let (mut s, mut c) = ([0.0; 4], [0.0; 4]);
+            for i in 0..4 {
+                (s[i], c[i]) = libm::sincos(w.q[i]);
+            }
+            let (y, vy) = w.swing_foot_height(&s, &c);
+            if y <= 1e-9 && vy < 0.0 {
+                w.heel_strike();
+            } else {
+                break;
+            }
+        }
+        // The joint torques stay on their physical segments: relabel them for the new chain.
+        let relabelled = if w.stance == landed {
+            [force[3], force[2], force[1], force[0]]
+        } else {
+            force
+        };
+        w.chain
+            .rk4(&mut w.q, &mut w.qd, &relabelled, (1.0 - alpha) * dt);
+        counted.then(|| Strike {
+            side: landed,
+            time: (self.step_index as f64 + alpha) * dt,
+            length: at[0] - from[0],
+            at,
+        })
+    }
+
+    fn check_exclusion(&mut self) {
+        let w = &self.walker;
+        let finite = w.q.iter().chain(w.qd.iter()).all(|x| x.is_finite());
+        if !finite || w.qd.iter().any(|x| x.abs() > 200.0) {
+            self.excluded = Exclusion::Unstable;
+            return;
+        }
+        let stance_knee = w.foot[1] + w.shin * self.cos[STANCE_SHIN];
+        let hip = stance_knee + w.thigh * self.cos[STANCE_THIGH];
+        let swing_knee = hip - w.thigh * self.cos[SWING_THIGH];
+        self.hip_x = w.foot[0] - w.shin * self.sin[STANCE_SHIN] - w.thigh * self.sin[STANCE_THIGH];
+        self.swing_foot_y = w.swing_foot_height(&self.sin, &self.cos).0;
+        if hip < self.hip_min {
+            self.excluded = Exclusion::HipTooLow;
+        } else if stance_knee < self.knee_min || swing_knee < self.knee_min {
+            self.excluded = Exclusion::KneeTooLow;
+        }
+    }
+
+    /// Node values of the network (for inspection and tests).
+    pub fn network(&self) -> &Network {
+        &self.net
+    }
+}
