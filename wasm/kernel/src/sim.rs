@@ -19,6 +19,14 @@ pub const DEFAULT_RATE_HZ: u32 = 240;
 /// strike: a foot scuffing along the ground is not a step.
 pub const CLEARANCE: f64 = 0.01;
 
+/// Faster than any joint of a walking body turns (rad/s): beyond it the simulation is
+/// taken as blown up. Walking stays under 10 rad/s; a fast kick reaches about 30.
+pub const MAX_JOINT_RATE: f64 = 40.0;
+
+/// How far a foot may be inside the ground before the walk stops (m): landings are found
+/// to well under this, so only a walker sinking on both feet reaches it.
+pub const GROUND_TOLERANCE: f64 = 0.001;
+
 /// Why a gait was stopped early as unnatural [paper 4] or unstable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Exclusion {
@@ -29,14 +37,18 @@ pub enum Exclusion {
     KneeTooLow = 2,
     /// The state stopped being finite or a joint spun faster than any body can (blew up).
     Unstable = 3,
+    /// A foot went more than 1 mm into the ground: both feet were driven down at once, a
+    /// double support the model does not have [3.2], and the walker sank.
+    Sank = 4,
 }
 
 impl Exclusion {
-    pub const ALL: [Exclusion; 4] = [
+    pub const ALL: [Exclusion; 5] = [
         Exclusion::None,
         Exclusion::HipTooLow,
         Exclusion::KneeTooLow,
         Exclusion::Unstable,
+        Exclusion::Sank,
     ];
 
     pub fn name(self) -> &'static str {
@@ -45,6 +57,7 @@ impl Exclusion {
             Exclusion::HipTooLow => "hip too low",
             Exclusion::KneeTooLow => "knee too low",
             Exclusion::Unstable => "unstable simulation",
+            Exclusion::Sank => "foot sank into the ground",
         }
     }
 
@@ -293,7 +306,7 @@ impl Sim {
             return None;
         }
         let w = &self.walker;
-        let (sin, cos) = (self.sin, self.cos);
+        let sin = self.sin;
         let stance = w.stance;
         let swing = stance.other();
         let mut stance_torque = [0.0; 2];
@@ -317,87 +330,89 @@ impl Sim {
         );
         let force = Walker::joint_forces(stance_torque, swing_torque);
 
-        let (y_before, _) = w.swing_foot_height(&sin, &cos);
-        let (q0, qd0) = (w.q, w.qd);
-        let w = &mut self.walker;
-        w.chain
-            .rk4_from(&mut w.q, &mut w.qd, &sin, &cos, &force, self.dt);
-        let mut strike = None;
-        self.refresh_trig();
-        let (y_after, _) = self.walker.swing_foot_height(&self.sin, &self.cos);
-        if y_after > CLEARANCE {
-            self.swing_cleared = true;
-        }
-        if self.ground && y_after < 0.0 {
-            strike = self.land(q0, qd0, force, y_before, y_after);
-            self.refresh_trig();
-        }
+        let strike = self.integrate(force);
         self.step_index += 1;
         self.check_exclusion();
         strike
     }
 
-    /// The swing foot reached the ground within this step: redo the step up to the crossing,
-    /// swap the feet with a plastic impact, then finish the step on the new stance foot.
-    fn land(
-        &mut self,
-        q0: [f64; 4],
-        qd0: [f64; 4],
-        force: [f64; 4],
-        y_before: f64,
-        y_after: f64,
-    ) -> Option<Strike> {
-        let alpha = if y_before > 0.0 {
-            (y_before / (y_before - y_after)).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        let dt = self.dt;
-        let w = &mut self.walker;
-        w.q = q0;
-        w.qd = qd0;
-        w.chain.rk4(&mut w.q, &mut w.qd, &force, alpha * dt);
-        let counted = self.swing_cleared;
-        let from = w.foot;
-        w.heel_strike();
-        let landed = w.stance;
-        let at = w.foot;
-        self.swing_cleared = false;
-        // Double support is not modelled [3.2]: if the foot that just lifted is still driven
-        // into the ground, it lands again at once. A few such alternations converge on the
-        // velocities of double support; each is a re-plant, not a step.
-        for _ in 0..4 {
-            let (mut s, mut c) = ([0.0; 4], [0.0; 4]);
-            for i in 0..4 {
-                (s[i], c[i]) = libm::sincos(w.q[i]);
-            }
-            let (y, vy) = w.swing_foot_height(&s, &c);
-            if y <= 1e-9 && vy < 0.0 {
-                w.heel_strike();
+    /// Integrate one time step under `force`. When the swing foot reaches the ground inside
+    /// the step, the step is redone up to the crossing (found by interpolating the foot's
+    /// height), the feet swap with a plastic impact, and the rest of the step runs on the new
+    /// stance foot; the same can happen again within the rest of the step. Double support is
+    /// not modelled [3.2]: a foot that lifts but is still driven into the ground lands again
+    /// at once, and such alternations converge on the velocities of double support. Only a
+    /// landing after the foot has cleared the ground counts as a step.
+    fn integrate(&mut self, mut force: [f64; 4]) -> Option<Strike> {
+        const MAX_EVENTS: u32 = 8;
+        let mut strike = None;
+        let mut remaining = self.dt;
+        let mut events = 0;
+        let mut first_rk4 = true;
+        // The two feet's pins while they swap within this step, so a foot that lands back
+        // where it stood is pinned exactly there, to the bit.
+        let mut pins: [Option<[f64; 2]>; 2] = [None, None];
+        pins[self.walker.stance as usize] = Some(self.walker.foot);
+        loop {
+            let (y_before, _) = self.walker.swing_foot_height(&self.sin, &self.cos);
+            let (q0, qd0) = (self.walker.q, self.walker.qd);
+            let w = &mut self.walker;
+            if first_rk4 {
+                w.chain
+                    .rk4_from(&mut w.q, &mut w.qd, &self.sin, &self.cos, &force, remaining);
+                first_rk4 = false;
             } else {
-                break;
+                w.chain.rk4(&mut w.q, &mut w.qd, &force, remaining);
             }
+            self.refresh_trig();
+            let (y_after, _) = self.walker.swing_foot_height(&self.sin, &self.cos);
+            if y_after > CLEARANCE {
+                self.swing_cleared = true;
+            }
+            if !self.ground || y_after >= 0.0 || events == MAX_EVENTS {
+                return strike;
+            }
+            events += 1;
+            let alpha = if y_before > 0.0 {
+                (y_before / (y_before - y_after)).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            let w = &mut self.walker;
+            w.q = q0;
+            w.qd = qd0;
+            if alpha > 0.0 {
+                w.chain.rk4(&mut w.q, &mut w.qd, &force, alpha * remaining);
+            }
+            let from = w.foot;
+            w.heel_strike();
+            let landed = w.stance as usize;
+            match pins[landed] {
+                Some(pin) => w.foot = pin,
+                None => pins[landed] = Some(w.foot),
+            }
+            if self.swing_cleared && strike.is_none() {
+                strike = Some(Strike {
+                    side: w.stance,
+                    time: self.step_index as f64 * self.dt
+                        + (self.dt - remaining)
+                        + alpha * remaining,
+                    length: w.foot[0] - from[0],
+                    at: w.foot,
+                });
+            }
+            self.swing_cleared = false;
+            // The joint torques stay on their physical segments: relabel them for the new chain.
+            force = [force[3], force[2], force[1], force[0]];
+            remaining *= 1.0 - alpha;
+            self.refresh_trig();
         }
-        // The joint torques stay on their physical segments: relabel them for the new chain.
-        let relabelled = if w.stance == landed {
-            [force[3], force[2], force[1], force[0]]
-        } else {
-            force
-        };
-        w.chain
-            .rk4(&mut w.q, &mut w.qd, &relabelled, (1.0 - alpha) * dt);
-        counted.then(|| Strike {
-            side: landed,
-            time: (self.step_index as f64 + alpha) * dt,
-            length: at[0] - from[0],
-            at,
-        })
     }
 
     fn check_exclusion(&mut self) {
         let w = &self.walker;
         let finite = w.q.iter().chain(w.qd.iter()).all(|x| x.is_finite());
-        if !finite || w.qd.iter().any(|x| x.abs() > 200.0) {
+        if !finite || w.qd.iter().any(|x| x.abs() > MAX_JOINT_RATE) {
             self.excluded = Exclusion::Unstable;
             return;
         }
@@ -410,6 +425,8 @@ impl Sim {
             self.excluded = Exclusion::HipTooLow;
         } else if stance_knee < self.knee_min || swing_knee < self.knee_min {
             self.excluded = Exclusion::KneeTooLow;
+        } else if self.ground && w.foot[1].min(self.swing_foot_y) < -GROUND_TOLERANCE {
+            self.excluded = Exclusion::Sank;
         }
     }
 

@@ -1,0 +1,197 @@
+//! The gait walks, and the physics holds while it does: tests over a gait evolved here.
+
+use kernel::eval::{simulate, Settings, REPLAY_MIN_STEPS};
+use kernel::ga::Operators;
+use kernel::genome::Genome;
+use kernel::rng::SplitMix64;
+use kernel::run;
+use kernel::sim::{Exclusion, Sim};
+use std::sync::OnceLock;
+
+/// A walker at 0.5 m, evolved with the small budget the README's table uses (pop 300,
+/// 60 generations, seed 1) and picked as `sanwalk paper` picks.
+fn walker() -> &'static Genome {
+    static WALKER: OnceLock<Genome> = OnceLock::new();
+    WALKER.get_or_init(|| {
+        let settings = Settings::new(0.5, 10.0);
+        let evolved = run::evolve(
+            1,
+            300,
+            60,
+            &Operators::default(),
+            |pop| pop.iter().map(|g| kernel::evaluate(g, &settings)).collect(),
+            |_, _| {},
+        );
+        let pick = run::pick_walker(&evolved, 0.5, 20);
+        evolved.population[pick].clone()
+    })
+}
+
+/// Genomes to check the physics on: the walker and a spread of random ones.
+fn genomes() -> Vec<Genome> {
+    let mut v = vec![walker().clone()];
+    v.extend((0..200).map(|i| Genome::random(&mut SplitMix64::stream(77, 0, i))));
+    v
+}
+
+#[test]
+fn the_evolved_gait_walks_at_the_step_length_asked_for() {
+    let r = run::replay(walker(), 0.5);
+    assert_eq!(r.excluded, Exclusion::None, "{r:?}");
+    assert!(r.steps >= REPLAY_MIN_STEPS, "{r:?}");
+    assert!((r.step_length - 0.5).abs() <= 0.05, "{r:?}");
+    assert!(r.distance > 5.0, "it goes somewhere: {r:?}");
+}
+
+#[test]
+fn the_stance_foot_never_moves_while_it_is_the_stance_foot() {
+    for g in genomes() {
+        let settings = Settings::new(0.5, 20.0);
+        let mut last: Option<(kernel::dynamics::Side, [f64; 2])> = None;
+        simulate(&g, &settings, |sim, _| {
+            let w = &sim.walker;
+            let pose = w.pose();
+            let foot = pose.foot[w.stance as usize];
+            if let Some((side, at)) = last {
+                if side == w.stance {
+                    assert_eq!(
+                        foot,
+                        at,
+                        "stance foot moved at t={} step {} genome {}",
+                        sim.time(),
+                        sim.step_index,
+                        g.to_code()
+                    );
+                }
+            }
+            last = Some((w.stance, foot));
+        });
+    }
+}
+
+/// No foot goes more than 1 mm below the ground in any state of a walk. A walk whose feet
+/// both sink (double support, which the model lacks; random nets do it as they crumple) is
+/// stopped at that step and excluded; the evolved walker never does.
+#[test]
+fn no_foot_goes_more_than_a_millimetre_below_the_ground() {
+    let mut lowest = f64::INFINITY;
+    let mut sank = 0;
+    let all = genomes();
+    for g in &all {
+        let settings = Settings::new(0.5, 20.0);
+        let o = simulate(g, &settings, |sim, _| {
+            if sim.excluded == Exclusion::None {
+                for foot in sim.walker.pose().foot {
+                    lowest = lowest.min(foot[1]);
+                }
+            }
+        });
+        sank += (o.excluded == Exclusion::Sank) as usize;
+    }
+    assert!(lowest >= -0.001, "a foot reached {lowest} m");
+    assert!(sank > 0 && sank < all.len(), "the sweep exercises sinking: {sank} of {}", all.len());
+    assert_ne!(run::replay(walker(), 0.5).excluded, Exclusion::Sank);
+}
+
+#[test]
+fn at_heel_strike_no_point_jumps() {
+    // Over each physics step, no point may move further than its speed allows. The largest
+    // step-to-step displacement at strikes must stay within that of ordinary steps (times a
+    // margin for the strike's own velocity change), so a swap that teleports a point fails.
+    let g = walker();
+    let settings = Settings::new(0.5, 20.0);
+    let mut prev: Option<kernel::dynamics::Pose> = None;
+    let (mut worst_strike, mut worst_plain): (f64, f64) = (0.0, 0.0);
+    let mut strikes = 0;
+    simulate(g, &settings, |sim, strike| {
+        let pose = sim.walker.pose();
+        if let Some(p) = prev {
+            let mut moved: f64 = dist(p.hip, pose.hip);
+            for s in 0..2 {
+                moved = moved
+                    .max(dist(p.knee[s], pose.knee[s]))
+                    .max(dist(p.foot[s], pose.foot[s]));
+            }
+            if strike.is_some() {
+                worst_strike = worst_strike.max(moved);
+                strikes += 1;
+            } else {
+                worst_plain = worst_plain.max(moved);
+            }
+        }
+        prev = Some(pose);
+    });
+    assert!(strikes >= 10);
+    assert!(
+        worst_strike <= 2.0 * worst_plain,
+        "{worst_strike} vs {worst_plain}"
+    );
+    assert!(
+        worst_plain < 0.05,
+        "no point moves 5 cm in 1/240 s: {worst_plain}"
+    );
+}
+
+fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
+}
+
+#[test]
+fn heel_strikes_land_on_the_ground_and_alternate_feet() {
+    let g = walker();
+    let settings = Settings::new(0.5, 20.0);
+    let mut sides = Vec::new();
+    simulate(g, &settings, |sim, strike| {
+        if let Some(s) = strike {
+            assert!(s.at[1].abs() < 1e-3, "landed at height {}", s.at[1]);
+            sides.push(s.side);
+        }
+    });
+    let alternations = sides.windows(2).filter(|w| w[0] != w[1]).count();
+    assert!(
+        alternations as f64 >= 0.9 * (sides.len() - 1) as f64,
+        "{sides:?}"
+    );
+}
+
+#[test]
+fn same_genome_same_walk_bit_for_bit() {
+    let g = walker();
+    let settings = Settings::new(0.5, 20.0);
+    let a = kernel::evaluate(g, &settings);
+    let b = kernel::evaluate(&Genome::from_code(&g.to_code()).unwrap(), &settings);
+    assert_eq!(
+        a.to_array().map(f64::to_bits),
+        b.to_array().map(f64::to_bits)
+    );
+}
+
+/// Wild genomes: random ones and extremes (every weight at -2 or 2, every real at a bound),
+/// 100,000 in all. No panic, every fitness and metric finite, and every exclusion counted.
+#[test]
+fn a_hundred_thousand_wild_genomes_give_finite_results() {
+    let settings = Settings::new(0.5, 10.0);
+    let mut counts = [0u32; 5];
+    let n = 100_000u64;
+    for i in 0..n {
+        let mut rng = SplitMix64::stream(2024, 0, i);
+        let g = if i % 2 == 0 {
+            Genome::random(&mut rng)
+        } else {
+            Genome::extreme(&mut rng)
+        };
+        let o = kernel::evaluate(&g, &settings);
+        for (k, v) in o.to_array().iter().enumerate() {
+            assert!(v.is_finite(), "genome {i}: metric {k} is {v}");
+        }
+        counts[o.excluded as usize] += 1;
+    }
+    assert_eq!(counts.iter().sum::<u32>() as u64, n);
+    // Most random nets fall: the exclusions are doing their job.
+    assert!(
+        counts[Exclusion::HipTooLow as usize] + counts[Exclusion::KneeTooLow as usize]
+            > (n / 2) as u32,
+        "{counts:?}"
+    );
+    eprintln!("exclusions over {n} wild genomes (none, hip, knee, unstable, sank): {counts:?}");
+}
