@@ -363,81 +363,61 @@ fn machine() -> String {
 }
 
 fn bench_cmd(a: &Args) -> Result<(), String> {
-    // A fixed genome set: the first 2000 of seed 1's generation 0 (mostly fall early, like
-    // the start of a run) and a walking gait evolved once (see BENCHMARKS.md).
+    // The fixed genome set: generation 0 of seed 1, 2000 random genomes, evaluated at 0.5 m
+    // for 10 s each, as the start of every run is. Most fall early and exit early.
     let settings = Settings::new(0.5, EVAL_SECONDS);
     let population = kernel::ga::initial_population(1, 2000);
-    let threads_all = a.threads()?;
-    let mut results = Vec::new();
-    for threads in [1, threads_all] {
-        // Count physics steps: simulated time x rate.
-        let start = Instant::now();
-        let outcomes = evaluate_all(&population, &settings, threads);
-        let secs = start.elapsed().as_secs_f64();
-        let steps: f64 = outcomes
-            .iter()
-            .map(|o| o.time * DEFAULT_RATE_HZ as f64)
-            .sum();
-        results.push(json!({
+    let all = a.threads()?;
+    let mut runs = Vec::new();
+    for threads in if all > 1 { vec![1, all] } else { vec![1] } {
+        // Best of three, to step around other load on the machine.
+        let mut best: Option<(f64, f64)> = None;
+        for _ in 0..3 {
+            let start = Instant::now();
+            let outcomes = evaluate_all(&population, &settings, threads);
+            let secs = start.elapsed().as_secs_f64();
+            let steps: f64 = outcomes
+                .iter()
+                .map(|o| (o.time * DEFAULT_RATE_HZ as f64).round())
+                .sum();
+            if best.is_none_or(|(s, _)| secs < s) {
+                best = Some((secs, steps));
+            }
+        }
+        let (secs, steps) = best.unwrap();
+        runs.push(json!({
             "threads": threads,
             "evals_per_s": population.len() as f64 / secs,
             "steps_per_s": steps / secs,
+            "steps_per_s_per_core": steps / secs / threads as f64,
             "simulated_s_per_s": steps / DEFAULT_RATE_HZ as f64 / secs,
-            "set": "random generation 0 (seed 1, 2000 genomes)",
+            "mean_simulated_s": steps / DEFAULT_RATE_HZ as f64 / population.len() as f64,
         }));
-        if threads_all == 1 {
-            break;
-        }
     }
-    // Full-length walks: no early exit, the cost of a gait that walks its 10 s.
-    let mut walkers = Vec::new();
-    for s in 1..=40u64 {
-        let g = Genome::random(&mut kernel::rng::SplitMix64::stream(s, 0, 0));
-        walkers.push(g);
-    }
-    let start = Instant::now();
-    let mut steps = 0.0;
-    let mut long = Settings::new(0.5, EVAL_SECONDS);
-    long.seconds = EVAL_SECONDS;
-    let mut sim_count = 0;
-    for g in &walkers {
-        let mut sim = kernel::Sim::new(&long.body, g, long.rate_hz);
-        sim.ground = false;
-        // Without exclusions: time a full 10 s of stepping regardless of the gait.
-        for _ in 0..(EVAL_SECONDS * DEFAULT_RATE_HZ as f64) as usize {
-            sim.step();
-            if sim.excluded != kernel::Exclusion::None {
-                break;
-            }
-        }
-        steps += sim.step_index as f64;
-        sim_count += 1;
-    }
-    let _ = sim_count;
-    let raw_secs = start.elapsed().as_secs_f64();
     let report = json!({
         "machine": machine(),
-        "rate_hz": DEFAULT_RATE_HZ,
-        "integrator": "RK4",
-        "runs": results,
-        "step_loop_steps_per_s": steps / raw_secs,
+        "integrator": format!("RK4 at {DEFAULT_RATE_HZ} Hz"),
+        "genome_set": "generation 0 of seed 1: 2000 random genomes, 10 s each at 0.5 m",
+        "runs": runs,
     });
     if a.has("json") {
         println!("{}", serde_json::to_string_pretty(&report).unwrap());
-    } else {
-        println!("sanwalk bench on {}", machine());
+        return Ok(());
+    }
+    println!("sanwalk bench on {}", machine());
+    println!(
+        "physics: RK4 at {DEFAULT_RATE_HZ} Hz; set: {}",
+        report["genome_set"].as_str().unwrap()
+    );
+    for r in report["runs"].as_array().unwrap() {
         println!(
-            "physics: RK4 at {DEFAULT_RATE_HZ} Hz (one step = 1/{DEFAULT_RATE_HZ} s simulated)"
+            "  {:>2} thread(s): {:>8.0} evals/s  {:>10.0} steps/s ({:>9.0} per core)  {:>7.0} simulated s/s",
+            r["threads"],
+            r["evals_per_s"].as_f64().unwrap(),
+            r["steps_per_s"].as_f64().unwrap(),
+            r["steps_per_s_per_core"].as_f64().unwrap(),
+            r["simulated_s_per_s"].as_f64().unwrap()
         );
-        for r in report["runs"].as_array().unwrap() {
-            println!(
-                "  {:>2} thread(s): {:>9.0} evals/s  {:>11.0} steps/s  {:>9.0} simulated s/s",
-                r["threads"],
-                r["evals_per_s"].as_f64().unwrap(),
-                r["steps_per_s"].as_f64().unwrap(),
-                r["simulated_s_per_s"].as_f64().unwrap()
-            );
-        }
     }
     Ok(())
 }

@@ -5,7 +5,7 @@ use kernel::ga::Operators;
 use kernel::genome::Genome;
 use kernel::rng::SplitMix64;
 use kernel::run;
-use kernel::sim::{Exclusion, Sim};
+use kernel::sim::Exclusion;
 use std::sync::OnceLock;
 
 /// A walker at 0.5 m, evolved with the small budget the README's table uses (pop 300,
@@ -89,7 +89,11 @@ fn no_foot_goes_more_than_a_millimetre_below_the_ground() {
         sank += (o.excluded == Exclusion::Sank) as usize;
     }
     assert!(lowest >= -0.001, "a foot reached {lowest} m");
-    assert!(sank > 0 && sank < all.len(), "the sweep exercises sinking: {sank} of {}", all.len());
+    assert!(
+        sank > 0 && sank < all.len(),
+        "the sweep exercises sinking: {sank} of {}",
+        all.len()
+    );
     assert_ne!(run::replay(walker(), 0.5).excluded, Exclusion::Sank);
 }
 
@@ -141,7 +145,7 @@ fn heel_strikes_land_on_the_ground_and_alternate_feet() {
     let g = walker();
     let settings = Settings::new(0.5, 20.0);
     let mut sides = Vec::new();
-    simulate(g, &settings, |sim, strike| {
+    simulate(g, &settings, |_, strike| {
         if let Some(s) = strike {
             assert!(s.at[1].abs() < 1e-3, "landed at height {}", s.at[1]);
             sides.push(s.side);
