@@ -1,7 +1,8 @@
 //! The WASM boundary: flat, primitive things only (byte and float arrays, numbers), as the
 //! contract in docs/interface.md says. All behaviour lives in the kernel.
 
-use kernel::eval::{self, Settings};
+use kernel::archive::Archive;
+use kernel::eval::{self, Outcome, Settings};
 use kernel::ga::{self, Operators};
 use kernel::genome::{Genome, GENOME_BYTES};
 use kernel::{Exclusion, METRICS_LEN};
@@ -31,14 +32,10 @@ fn to_bytes(population: &[Genome]) -> Vec<u8> {
 
 fn check_target(target: f64, seconds: f64) -> Result<Settings, JsError> {
     if !(0.05..=2.0).contains(&target) {
-        return Err(JsError::new(&format!(
-            "step length {target} m is outside 0.05-2 m"
-        )));
+        return Err(JsError::new(&format!("step length {target} m is outside 0.05-2 m")));
     }
     if !(seconds > 0.0 && seconds <= 600.0) {
-        return Err(JsError::new(&format!(
-            "simulated time {seconds} s is outside 0-600 s"
-        )));
+        return Err(JsError::new(&format!("simulated time {seconds} s is outside 0-600 s")));
     }
     Ok(Settings::new(target, seconds))
 }
@@ -76,27 +73,12 @@ pub fn evaluate(population: &[u8], target: f64, seconds: f64) -> Result<Vec<f64>
 }
 
 #[wasm_bindgen(js_name = nextPopulation)]
-pub fn next_population(
-    seed: u32,
-    generation: u32,
-    population: &[u8],
-    fitness: &[f64],
-) -> Result<Vec<u8>, JsError> {
+pub fn next_population(seed: u32, generation: u32, population: &[u8], fitness: &[f64]) -> Result<Vec<u8>, JsError> {
     let population = genomes(population)?;
     if population.len() != fitness.len() {
-        return Err(JsError::new(&format!(
-            "{} genomes but {} fitness values",
-            population.len(),
-            fitness.len()
-        )));
+        return Err(JsError::new(&format!("{} genomes but {} fitness values", population.len(), fitness.len())));
     }
-    let next = ga::next_generation(
-        seed as u64,
-        generation as u64,
-        &population,
-        fitness,
-        &Operators::default(),
-    );
+    let next = ga::next_generation(seed as u64, generation as u64, &population, fitness, &Operators::default(), &[]);
     Ok(to_bytes(&next))
 }
 
@@ -136,7 +118,113 @@ pub fn decode_code(code: &str) -> Result<Vec<u8>, JsError> {
 
 #[wasm_bindgen(js_name = excludedReasonName)]
 pub fn excluded_reason_name(code: u32) -> String {
-    Exclusion::from_code(code)
-        .map_or("unknown", |e| e.name())
-        .to_string()
+    Exclusion::from_code(code).map_or("unknown", |e| e.name()).to_string()
+}
+
+/// The BVH text of a genome's walk: `cycles` > 0 exports that many loopable walk cycles,
+/// otherwise `seconds` from the start (see kernel::export for the conventions).
+#[wasm_bindgen]
+pub fn bvh(genome: &[u8], fps: u32, seconds: f64, cycles: u32) -> Result<String, JsError> {
+    let g = Genome::from_bytes(genome).map_err(|e| JsError::new(&e.to_string()))?;
+    let settings = Settings::new(0.5, seconds.max(0.1));
+    let length =
+        if cycles > 0 { kernel::export::Length::Cycles(cycles) } else { kernel::export::Length::Seconds(seconds) };
+    kernel::export::bvh(&g, &settings, fps, length).map_err(|e| JsError::new(&e))
+}
+
+/// `nextPopulation` with the archive's walks taking the places of the last children.
+#[wasm_bindgen(js_name = nextPopulationWith)]
+pub fn next_population_with(
+    seed: u32,
+    generation: u32,
+    population: &[u8],
+    fitness: &[f64],
+    immigrants: &[u8],
+) -> Result<Vec<u8>, JsError> {
+    let population = genomes(population)?;
+    if population.len() != fitness.len() {
+        return Err(JsError::new(&format!("{} genomes but {} fitness values", population.len(), fitness.len())));
+    }
+    let immigrants = genomes(immigrants)?;
+    let next =
+        ga::next_generation(seed as u64, generation as u64, &population, fitness, &Operators::default(), &immigrants);
+    Ok(to_bytes(&next))
+}
+
+/// How many archive walks join each new generation of `pop` with the default operators.
+#[wasm_bindgen(js_name = immigrantCount)]
+pub fn immigrant_count(pop: u32) -> usize {
+    kernel::run::immigrant_count(pop as usize, &Operators::default())
+}
+
+fn outcomes(metrics: &[f64], count: usize) -> Result<Vec<Outcome>, JsError> {
+    if metrics.len() != count * METRICS_LEN {
+        return Err(JsError::new(&format!("{count} genomes but {} metric values", metrics.len())));
+    }
+    metrics
+        .chunks(METRICS_LEN)
+        .map(|m| Outcome::from_array(m).ok_or_else(|| JsError::new("metrics are not finite outcomes")))
+        .collect()
+}
+
+/// The run's archive of distinct walks (MAP-Elites over cadence and knee range), kept in the
+/// kernel so the browser's archive is the native one.
+#[wasm_bindgen]
+pub struct GaitArchive {
+    inner: Archive,
+    target: f64,
+    seconds: f64,
+}
+
+#[wasm_bindgen]
+impl GaitArchive {
+    #[wasm_bindgen(constructor)]
+    pub fn new(target: f64, seconds: f64) -> GaitArchive {
+        GaitArchive { inner: Archive::new(), target, seconds }
+    }
+
+    /// Rebuild a saved archive from `genomes()` and `metrics()`.
+    #[wasm_bindgen(js_name = fromParts)]
+    pub fn from_parts(target: f64, seconds: f64, genomes: &[u8], metrics: &[f64]) -> Result<GaitArchive, JsError> {
+        let inner = Archive::from_parts(genomes, metrics).map_err(|e| JsError::new(&e))?;
+        Ok(GaitArchive { inner, target, seconds })
+    }
+
+    /// File a generation (its genomes and the metrics `evaluate` gave them).
+    pub fn update(&mut self, population: &[u8], metrics: &[f64]) -> Result<(), JsError> {
+        let population = genomes(population)?;
+        let outcomes = outcomes(metrics, population.len())?;
+        self.inner.update(&population, &outcomes, self.target, self.seconds);
+        Ok(())
+    }
+
+    pub fn size(&self) -> usize {
+        self.inner.len()
+    }
+
+    /// The fittest `k` archived genomes (for `nextPopulationWith`).
+    pub fn elites(&self, k: usize) -> Vec<u8> {
+        to_bytes(&self.inner.elites(k))
+    }
+
+    /// The gallery: up to `max` distinct walks, fittest first, as genomes...
+    #[wasm_bindgen(js_name = galleryGenomes)]
+    pub fn gallery_genomes(&self, max: usize) -> Vec<u8> {
+        let g: Vec<Genome> = self.inner.gallery(max).iter().map(|e| e.genome.clone()).collect();
+        to_bytes(&g)
+    }
+
+    /// ...and their metrics, `metricsLen()` each.
+    #[wasm_bindgen(js_name = galleryMetrics)]
+    pub fn gallery_metrics(&self, max: usize) -> Vec<f64> {
+        self.inner.gallery(max).iter().flat_map(|e| e.outcome.to_array()).collect()
+    }
+
+    pub fn genomes(&self) -> Vec<u8> {
+        self.inner.to_parts().0
+    }
+
+    pub fn metrics(&self) -> Vec<f64> {
+        self.inner.to_parts().1
+    }
 }

@@ -17,6 +17,7 @@ usage:
   sanwalk evolve --step M [--pop 1000] [--gens 100] [--seed S] [--threads N] [--out FILE]
   sanwalk paper [--pop 1000] [--gens 100] [--seed S] [--threads N] [--json]
   sanwalk replay FILE|CODE [--seconds 20] [--step M] [--trace FILE.csv]
+                 [--bvh FILE.bvh [--fps 30|60|120] [--cycles N]]
   sanwalk bench [--json] [--threads N]";
 
 /// The paper's five step lengths (m): the paper gives none, these are our reading.
@@ -74,19 +75,14 @@ impl Args {
     }
 
     fn text(&self, name: &str) -> Option<&str> {
-        self.flags
-            .iter()
-            .find(|(n, _)| n == name)
-            .and_then(|(_, v)| v.as_deref())
+        self.flags.iter().find(|(n, _)| n == name).and_then(|(_, v)| v.as_deref())
     }
 
     fn number<T: std::str::FromStr>(&self, name: &str, default: T) -> Result<T, String> {
         match self.text(name) {
             None if self.has(name) => Err(format!("--{name} needs a value")),
             None => Ok(default),
-            Some(v) => v
-                .parse()
-                .map_err(|_| format!("--{name}: '{v}' is not a valid number")),
+            Some(v) => v.parse().map_err(|_| format!("--{name}: '{v}' is not a valid number")),
         }
     }
 
@@ -133,9 +129,7 @@ fn evaluate_all(population: &[Genome], settings: &Settings, threads: usize) -> V
         }
     });
     drop(slots);
-    out.into_iter()
-        .map(|o| o.expect("every genome evaluated"))
-        .collect()
+    out.into_iter().map(|o| o.expect("every genome evaluated")).collect()
 }
 
 fn metrics_json(o: &Outcome) -> Value {
@@ -170,6 +164,11 @@ struct RunSpec {
     gens: u64,
     seed: u64,
     threads: usize,
+    ops: Operators,
+}
+
+fn operators(a: &Args) -> Result<Operators, String> {
+    Ok(Operators { archive_share: a.in_range("archive", 0.0, 0.0, 0.5)?, ..Operators::default() })
 }
 
 /// Evolve at one step length, printing generation lines when `verbose`; also finds the first
@@ -178,18 +177,19 @@ fn run_one(spec: &RunSpec, verbose: bool) -> (run::Evolved, Option<u64>) {
     let settings = Settings::new(spec.target, EVAL_SECONDS);
     let mut first_walk = None;
     let mut clock = Instant::now();
+    let config = run::Config {
+        seed: spec.seed,
+        size: spec.pop,
+        generations: spec.gens,
+        settings: settings.clone(),
+        ops: spec.ops.clone(),
+    };
     let evolved = run::evolve(
-        spec.seed,
-        spec.pop,
-        spec.gens,
-        &Operators::default(),
+        &config,
         |pop| evaluate_all(pop, &settings, spec.threads),
         |g, pop| {
             let rate = spec.pop as f64 / clock.elapsed().as_secs_f64();
-            if first_walk.is_none()
-                && g.best_outcome.distance > 0.0
-                && run::walks(&pop[g.best], spec.target)
-            {
+            if first_walk.is_none() && g.best_outcome.distance > 0.0 && run::walks(&pop[g.best], spec.target) {
                 first_walk = Some(g.index);
             }
             if verbose {
@@ -211,6 +211,7 @@ fn evolve_cmd(a: &Args) -> Result<(), String> {
         gens: a.in_range("gens", 100, 1, 100_000)?,
         seed: a.number("seed", 1)?,
         threads: a.threads()?,
+        ops: operators(a)?,
     };
     let (evolved, first_walk) = run_one(&spec, true);
     let best = &evolved.population[evolved.best];
@@ -222,13 +223,12 @@ fn evolve_cmd(a: &Args) -> Result<(), String> {
         "gens": spec.gens,
         "generations_to_walk": first_walk,
         "metrics": metrics_json(&evolved.outcomes[evolved.best]),
+        "gallery": evolved.archive.gallery(8).iter().map(|e| json!({"code": e.genome.to_code(), "metrics": metrics_json(&e.outcome)})).collect::<Vec<_>>(),
         "replay": metrics_json(&run::replay(best, spec.target)),
     });
     let text = serde_json::to_string_pretty(&out).unwrap();
     match a.text("out") {
-        Some(path) => {
-            std::fs::write(path, text + "\n").map_err(|e| format!("cannot write {path}: {e}"))?
-        }
+        Some(path) => std::fs::write(path, text + "\n").map_err(|e| format!("cannot write {path}: {e}"))?,
         None => println!("{text}"),
     }
     Ok(())
@@ -239,6 +239,7 @@ fn paper_cmd(a: &Args) -> Result<(), String> {
     let gens = a.in_range("gens", 100, 1, 100_000)?;
     let seed: u64 = a.number("seed", 1)?;
     let threads = a.threads()?;
+    let ops = operators(a)?;
     let json_out = a.has("json");
     let mut rows = Vec::new();
     if !json_out {
@@ -250,16 +251,7 @@ fn paper_cmd(a: &Args) -> Result<(), String> {
     }
     for target in PAPER_STEPS {
         let started = Instant::now();
-        let (evolved, first_walk) = run_one(
-            &RunSpec {
-                target,
-                pop,
-                gens,
-                seed,
-                threads,
-            },
-            false,
-        );
+        let (evolved, first_walk) = run_one(&RunSpec { target, pop, gens, seed, threads, ops: ops.clone() }, false);
         let pick = run::pick_walker(&evolved, target, 20);
         let genome = &evolved.population[pick];
         let r = run::replay(genome, target);
@@ -289,10 +281,7 @@ fn paper_cmd(a: &Args) -> Result<(), String> {
         rows.push(row);
     }
     if json_out {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&Value::Array(rows)).unwrap()
-        );
+        println!("{}", serde_json::to_string_pretty(&Value::Array(rows)).unwrap());
     }
     Ok(())
 }
@@ -315,10 +304,7 @@ fn load_genome(arg: &str) -> Result<Genome, String> {
 }
 
 fn replay_cmd(a: &Args) -> Result<(), String> {
-    let arg = a
-        .words
-        .first()
-        .ok_or("replay needs a genome: a code or a JSON file from evolve --out")?;
+    let arg = a.words.first().ok_or("replay needs a genome: a code or a JSON file from evolve --out")?;
     let genome = load_genome(arg)?;
     let mut settings = Settings::new(a.in_range("step", 0.5, 0.05, 2.0)?, REPLAY_SECONDS);
     settings.seconds = a.in_range("seconds", REPLAY_SECONDS, 0.1, 3600.0)?;
@@ -338,6 +324,15 @@ fn replay_cmd(a: &Args) -> Result<(), String> {
     } else {
         eval::evaluate(&genome, &settings)
     };
+    if let Some(path) = a.text("bvh") {
+        let fps = a.number("fps", 60)?;
+        let length = match a.text("cycles") {
+            Some(_) => kernel::export::Length::Cycles(a.number("cycles", 2)?),
+            None => kernel::export::Length::Seconds(settings.seconds),
+        };
+        let text = kernel::export::bvh(&genome, &settings, fps, length)?;
+        std::fs::write(path, text).map_err(|e| format!("cannot write {path}: {e}"))?;
+    }
     let mut m = metrics_json(&outcome);
     m["code"] = json!(genome.to_code());
     m["seconds"] = json!(settings.seconds);
@@ -355,11 +350,7 @@ fn machine() -> String {
         })
         .unwrap_or_else(|| "unknown CPU".into());
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    format!(
-        "{cpu}, {cores} cores, {} {}",
-        std::env::consts::OS,
-        std::env::consts::ARCH
-    )
+    format!("{cpu}, {cores} cores, {} {}", std::env::consts::OS, std::env::consts::ARCH)
 }
 
 fn bench_cmd(a: &Args) -> Result<(), String> {
@@ -376,10 +367,7 @@ fn bench_cmd(a: &Args) -> Result<(), String> {
             let start = Instant::now();
             let outcomes = evaluate_all(&population, &settings, threads);
             let secs = start.elapsed().as_secs_f64();
-            let steps: f64 = outcomes
-                .iter()
-                .map(|o| (o.time * DEFAULT_RATE_HZ as f64).round())
-                .sum();
+            let steps: f64 = outcomes.iter().map(|o| (o.time * DEFAULT_RATE_HZ as f64).round()).sum();
             if best.is_none_or(|(s, _)| secs < s) {
                 best = Some((secs, steps));
             }
@@ -405,10 +393,7 @@ fn bench_cmd(a: &Args) -> Result<(), String> {
         return Ok(());
     }
     println!("sanwalk bench on {}", machine());
-    println!(
-        "physics: RK4 at {DEFAULT_RATE_HZ} Hz; set: {}",
-        report["genome_set"].as_str().unwrap()
-    );
+    println!("physics: RK4 at {DEFAULT_RATE_HZ} Hz; set: {}", report["genome_set"].as_str().unwrap());
     for r in report["runs"].as_array().unwrap() {
         println!(
             "  {:>2} thread(s): {:>8.0} evals/s  {:>10.0} steps/s ({:>9.0} per core)  {:>7.0} simulated s/s",

@@ -3,10 +3,7 @@
 use std::process::Command;
 
 fn sanwalk(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_sanwalk"))
-        .args(args)
-        .output()
-        .expect("sanwalk runs")
+    Command::new(env!("CARGO_BIN_EXE_sanwalk")).args(args).output().expect("sanwalk runs")
 }
 
 fn tmp(name: &str) -> std::path::PathBuf {
@@ -17,33 +14,21 @@ fn tmp(name: &str) -> std::path::PathBuf {
 
 /// The deterministic part of each generation line (the rate after `|` is a measurement).
 fn deterministic_lines(stdout: &[u8]) -> Vec<String> {
-    String::from_utf8_lossy(stdout)
-        .lines()
-        .map(|l| l.split('|').next().unwrap().trim_end().to_string())
-        .collect()
+    String::from_utf8_lossy(stdout).lines().map(|l| l.split('|').next().unwrap().trim_end().to_string()).collect()
 }
 
 #[test]
 fn evolve_is_the_same_on_one_thread_and_on_two() {
     let (a, b) = (tmp("one.json"), tmp("two.json"));
-    let args = [
-        "evolve", "--step", "0.4", "--pop", "80", "--gens", "6", "--seed", "5",
-    ];
+    let args = ["evolve", "--step", "0.4", "--pop", "80", "--gens", "6", "--seed", "5"];
     let one = sanwalk(&[&args[..], &["--threads", "1", "--out", a.to_str().unwrap()]].concat());
     let two = sanwalk(&[&args[..], &["--threads", "2", "--out", b.to_str().unwrap()]].concat());
     assert!(one.status.success() && two.status.success());
     let lines = deterministic_lines(&one.stdout);
     assert_eq!(lines.len(), 6, "one line per generation");
-    assert!(
-        lines[0].starts_with("generation    0  best"),
-        "{}",
-        lines[0]
-    );
+    assert!(lines[0].starts_with("generation    0  best"), "{}", lines[0]);
     assert_eq!(lines, deterministic_lines(&two.stdout));
-    let (ja, jb) = (
-        std::fs::read_to_string(&a).unwrap(),
-        std::fs::read_to_string(&b).unwrap(),
-    );
+    let (ja, jb) = (std::fs::read_to_string(&a).unwrap(), std::fs::read_to_string(&b).unwrap());
     assert_eq!(ja, jb, "identical best genome and metrics");
     let v: serde_json::Value = serde_json::from_str(&ja).unwrap();
     assert_eq!(v["code"].as_str().unwrap().len(), 120);
@@ -70,29 +55,15 @@ fn replay_prints_metrics_and_writes_a_trace_at_60_frames_a_second() {
     ])
     .status
     .success());
-    let code = serde_json::from_str::<serde_json::Value>(&std::fs::read_to_string(&out).unwrap())
-        .unwrap()["code"]
+    let code = serde_json::from_str::<serde_json::Value>(&std::fs::read_to_string(&out).unwrap()).unwrap()["code"]
         .as_str()
         .unwrap()
         .to_string();
     let trace = tmp("trace.csv");
-    let r = sanwalk(&[
-        "replay",
-        &code,
-        "--seconds",
-        "3",
-        "--trace",
-        trace.to_str().unwrap(),
-    ]);
+    let r = sanwalk(&["replay", &code, "--seconds", "3", "--trace", trace.to_str().unwrap()]);
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
     let m: serde_json::Value = serde_json::from_slice(&r.stdout).unwrap();
-    for key in [
-        "distance",
-        "steps",
-        "step_length",
-        "walked",
-        "excluded_reason",
-    ] {
+    for key in ["distance", "steps", "step_length", "walked", "excluded_reason"] {
         assert!(m.get(key).is_some(), "replay output lacks {key}: {m}");
     }
     // The file form gives the same numbers as the code.
@@ -106,20 +77,11 @@ fn replay_prints_metrics_and_writes_a_trace_at_60_frames_a_second() {
         "t,stance,hip_x,hip_y,knee_l_x,knee_l_y,foot_l_x,foot_l_y,knee_r_x,knee_r_y,foot_r_x,foot_r_y,hip_l,knee_l,hip_r,knee_r"
     );
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
-    assert!(rows
-        .iter()
-        .all(|r| r.len() == 16 && (r[1] == "L" || r[1] == "R")));
+    assert!(rows.iter().all(|r| r.len() == 16 && (r[1] == "L" || r[1] == "R")));
     let t_end: f64 = rows.last().unwrap()[0].parse().unwrap();
-    assert!(
-        rows.len() as f64 >= 60.0 * t_end,
-        "{} frames over {t_end} s",
-        rows.len()
-    );
+    assert!(rows.len() as f64 >= 60.0 * t_end, "{} frames over {t_end} s", rows.len());
     let hip_y: f64 = rows[0][3].parse().unwrap();
-    assert!(
-        (0.6..0.9).contains(&hip_y),
-        "y is height above the ground: {hip_y}"
-    );
+    assert!((0.6..0.9).contains(&hip_y), "y is height above the ground: {hip_y}");
 }
 
 #[test]
@@ -136,23 +98,13 @@ fn a_damaged_code_is_a_clear_error() {
 
 #[test]
 fn paper_json_has_a_row_per_step_length() {
-    let r = sanwalk(&[
-        "paper", "--pop", "12", "--gens", "2", "--seed", "1", "--json",
-    ]);
+    let r = sanwalk(&["paper", "--pop", "12", "--gens", "2", "--seed", "1", "--json"]);
     assert!(r.status.success());
     let rows: Vec<serde_json::Value> = serde_json::from_slice(&r.stdout).unwrap();
     let targets: Vec<f64> = rows.iter().map(|r| r["target"].as_f64().unwrap()).collect();
     assert_eq!(targets, [0.3, 0.4, 0.5, 0.6, 0.7]);
     for row in &rows {
-        for key in [
-            "target",
-            "step_length",
-            "distance",
-            "steps",
-            "walked",
-            "generations_to_walk",
-            "code",
-        ] {
+        for key in ["target", "step_length", "distance", "steps", "walked", "generations_to_walk", "code"] {
             assert!(row.get(key).is_some(), "{key} missing in {row}");
         }
     }

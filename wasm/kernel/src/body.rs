@@ -47,18 +47,8 @@ pub struct Body {
 impl Default for Body {
     fn default() -> Self {
         Body {
-            thigh: Segment {
-                length: 0.43,
-                mass: 7.0,
-                com: 0.433,
-                gyration: 0.323,
-            },
-            shin: Segment {
-                length: 0.43,
-                mass: 4.3,
-                com: 0.433,
-                gyration: 0.302,
-            },
+            thigh: Segment { length: 0.43, mass: 7.0, com: 0.433, gyration: 0.323 },
+            shin: Segment { length: 0.43, mass: 4.3, com: 0.433, gyration: 0.302 },
             pelvis_mass: 47.4,
             gravity: 9.81,
             hip_torque_max: 200.0,

@@ -50,23 +50,26 @@ impl<const N: usize> Chain<N> {
 
     /// Accelerations under generalised forces `force`: solves M q'' = force - c - g.
     #[inline]
-    pub fn accelerations(
-        &self,
-        sin: &[f64; N],
-        cos: &[f64; N],
-        qd: &[f64; N],
-        force: &[f64; N],
-    ) -> [f64; N] {
+    pub fn accelerations(&self, sin: &[f64; N], cos: &[f64; N], qd: &[f64; N], force: &[f64; N]) -> [f64; N] {
+        // cos(qi - qj) and sin(qi - qj) from the shared sines and cosines, each pair once.
         let mut m = [[0.0; N]; N];
+        let mut sd = [[0.0; N]; N];
+        for i in 0..N {
+            m[i][i] = self.a[i][i];
+            for j in i + 1..N {
+                let c = cos[i] * cos[j] + sin[i] * sin[j];
+                let s = sin[i] * cos[j] - cos[i] * sin[j];
+                m[i][j] = self.a[i][j] * c;
+                m[j][i] = m[i][j];
+                sd[i][j] = s;
+                sd[j][i] = -s;
+            }
+        }
         let mut rhs = [0.0; N];
         for i in 0..N {
             let mut coriolis = 0.0;
             for j in 0..N {
-                // cos(qi - qj) and sin(qi - qj) from the shared sines and cosines.
-                let cij = cos[i] * cos[j] + sin[i] * sin[j];
-                let sij = sin[i] * cos[j] - cos[i] * sin[j];
-                m[i][j] = self.a[i][j] * cij;
-                coriolis += self.a[i][j] * sij * qd[j] * qd[j];
+                coriolis += self.a[i][j] * sd[i][j] * qd[j] * qd[j];
             }
             rhs[i] = force[i] - coriolis - self.gravity * self.b[i] * sin[i];
         }
@@ -137,32 +140,39 @@ impl<const N: usize> Chain<N> {
     }
 }
 
-/// Solve M x = rhs for a symmetric positive definite M (Cholesky, LDL^T form: no square roots).
+/// Solve M x = rhs for a symmetric positive definite M (LDL^T, no square roots; only the
+/// lower triangle of M is read).
 #[inline]
-pub fn solve_spd<const N: usize>(mut m: [[f64; N]; N], mut rhs: [f64; N]) -> [f64; N] {
+pub fn solve_spd<const N: usize>(m: [[f64; N]; N], mut rhs: [f64; N]) -> [f64; N] {
+    let mut l = [[0.0; N]; N];
+    let mut inv_d = [0.0; N];
+    let mut d = [0.0; N];
     for j in 0..N {
+        let mut dj = m[j][j];
         for k in 0..j {
-            let l = m[j][k];
-            for i in j..N {
-                m[i][j] -= l * m[i][k] * m[k][k];
-            }
+            dj -= l[j][k] * l[j][k] * d[k];
         }
-        let d = m[j][j];
+        d[j] = dj;
+        inv_d[j] = 1.0 / dj;
         for i in j + 1..N {
-            m[i][j] /= d;
+            let mut x = m[i][j];
+            for k in 0..j {
+                x -= l[i][k] * l[j][k] * d[k];
+            }
+            l[i][j] = x * inv_d[j];
         }
     }
     for i in 0..N {
         for k in 0..i {
-            rhs[i] -= m[i][k] * rhs[k];
+            rhs[i] -= l[i][k] * rhs[k];
         }
     }
     for i in 0..N {
-        rhs[i] /= m[i][i];
+        rhs[i] *= inv_d[i];
     }
     for i in (0..N).rev() {
         for k in i + 1..N {
-            rhs[i] -= m[k][i] * rhs[k];
+            rhs[i] -= l[k][i] * rhs[k];
         }
     }
     rhs
@@ -228,26 +238,11 @@ impl Walker {
         let (t, s) = (body.thigh, body.shin);
         let (lt, ls) = (t.length, s.length);
         let points = [
-            PointMass {
-                mass: s.mass,
-                along: [-(1.0 - s.com) * ls, 0.0, 0.0, 0.0],
-            },
-            PointMass {
-                mass: t.mass,
-                along: [-ls, -(1.0 - t.com) * lt, 0.0, 0.0],
-            },
-            PointMass {
-                mass: body.pelvis_mass,
-                along: [-ls, -lt, 0.0, 0.0],
-            },
-            PointMass {
-                mass: t.mass,
-                along: [-ls, -lt, t.com * lt, 0.0],
-            },
-            PointMass {
-                mass: s.mass,
-                along: [-ls, -lt, lt, s.com * ls],
-            },
+            PointMass { mass: s.mass, along: [-(1.0 - s.com) * ls, 0.0, 0.0, 0.0] },
+            PointMass { mass: t.mass, along: [-ls, -(1.0 - t.com) * lt, 0.0, 0.0] },
+            PointMass { mass: body.pelvis_mass, along: [-ls, -lt, 0.0, 0.0] },
+            PointMass { mass: t.mass, along: [-ls, -lt, t.com * lt, 0.0] },
+            PointMass { mass: s.mass, along: [-ls, -lt, lt, s.com * ls] },
         ];
         let inertia = [s.inertia(), t.inertia(), t.inertia(), s.inertia()];
         Walker {
@@ -275,10 +270,7 @@ impl Walker {
     pub fn hip(&self) -> [f64; 2] {
         let (s0, c0) = libm::sincos(self.q[0]);
         let (s1, c1) = libm::sincos(self.q[1]);
-        [
-            self.foot[0] - self.shin * s0 - self.thigh * s1,
-            self.foot[1] + self.shin * c0 + self.thigh * c1,
-        ]
+        [self.foot[0] - self.shin * s0 - self.thigh * s1, self.foot[1] + self.shin * c0 + self.thigh * c1]
     }
 
     /// Hip, knees and feet, indexed by side (0 left, 1 right).
@@ -289,24 +281,12 @@ impl Walker {
         };
         let (e0, e1, e2, e3) = (e(self.q[0]), e(self.q[1]), e(self.q[2]), e(self.q[3]));
         let stance_foot = self.foot;
-        let stance_knee = [
-            stance_foot[0] - self.shin * e0[0],
-            stance_foot[1] - self.shin * e0[1],
-        ];
-        let hip = [
-            stance_knee[0] - self.thigh * e1[0],
-            stance_knee[1] - self.thigh * e1[1],
-        ];
+        let stance_knee = [stance_foot[0] - self.shin * e0[0], stance_foot[1] - self.shin * e0[1]];
+        let hip = [stance_knee[0] - self.thigh * e1[0], stance_knee[1] - self.thigh * e1[1]];
         let swing_knee = [hip[0] + self.thigh * e2[0], hip[1] + self.thigh * e2[1]];
-        let swing_foot = [
-            swing_knee[0] + self.shin * e3[0],
-            swing_knee[1] + self.shin * e3[1],
-        ];
+        let swing_foot = [swing_knee[0] + self.shin * e3[0], swing_knee[1] + self.shin * e3[1]];
         let st = self.stance as usize;
-        let mut pose = Pose {
-            hip,
-            ..Pose::default()
-        };
+        let mut pose = Pose { hip, ..Pose::default() };
         pose.knee[st] = stance_knee;
         pose.foot[st] = stance_foot;
         pose.knee[1 - st] = swing_knee;
@@ -318,15 +298,8 @@ impl Walker {
     /// knee = flexion of the shin behind the thigh) and their rates.
     #[inline]
     pub fn joint_angles(&self, side: Side) -> ([f64; 2], [f64; 2]) {
-        let (thigh, shin) = if side == self.stance {
-            (STANCE_THIGH, STANCE_SHIN)
-        } else {
-            (SWING_THIGH, SWING_SHIN)
-        };
-        (
-            [self.q[thigh], self.q[thigh] - self.q[shin]],
-            [self.qd[thigh], self.qd[thigh] - self.qd[shin]],
-        )
+        let (thigh, shin) = if side == self.stance { (STANCE_THIGH, STANCE_SHIN) } else { (SWING_THIGH, SWING_SHIN) };
+        ([self.q[thigh], self.q[thigh] - self.q[shin]], [self.qd[thigh], self.qd[thigh] - self.qd[shin]])
     }
 
     /// Total mechanical energy, potential from the ground.
@@ -350,12 +323,7 @@ impl Walker {
     /// ([hip, knee] each; a positive knee torque flexes the knee).
     #[inline]
     pub fn joint_forces(stance: [f64; 2], swing: [f64; 2]) -> [f64; 4] {
-        [
-            -stance[1],
-            stance[0] + stance[1],
-            swing[0] + swing[1],
-            -swing[1],
-        ]
+        [-stance[1], stance[0] + stance[1], swing[0] + swing[1], -swing[1]]
     }
 
     /// Heel strike: the swing foot becomes the stance foot at this instant. The impact is
@@ -447,14 +415,8 @@ mod tests {
         let (t, s) = (body.thigh, body.shin);
         let leg = Chain::<2>::new(
             &[
-                PointMass {
-                    mass: t.mass,
-                    along: [t.com * t.length, 0.0],
-                },
-                PointMass {
-                    mass: s.mass,
-                    along: [t.length, s.com * s.length],
-                },
+                PointMass { mass: t.mass, along: [t.com * t.length, 0.0] },
+                PointMass { mass: s.mass, along: [t.length, s.com * s.length] },
             ],
             [t.inertia(), s.inertia()],
             body.gravity,
@@ -484,14 +446,9 @@ mod tests {
             prev = q[0];
         }
         assert!(crossings.len() >= 10);
-        let measured =
-            (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
+        let measured = (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
         let err = (measured - predicted).abs() / predicted;
-        assert!(
-            err < 0.01,
-            "period {measured:.5} s vs predicted {predicted:.5} s ({:.3}%)",
-            err * 100.0
-        );
+        assert!(err < 0.01, "period {measured:.5} s vs predicted {predicted:.5} s ({:.3}%)", err * 100.0);
         // And it is a leg-like period (a 0.86 m leg swings in about a second and a half).
         assert!((1.0..2.0).contains(&predicted), "{predicted}");
     }
@@ -509,12 +466,7 @@ mod tests {
         let mut w = Walker::new(&body);
         w.set(Side::Left, [0.0, 0.0], [pi, pi, 0.0, 0.0], [0.0; 4]);
         let rest = w.energy();
-        w.set(
-            Side::Left,
-            [0.0, 0.0],
-            [pi + 0.2, pi - 0.1, 0.3, 0.1],
-            [0.0; 4],
-        );
+        w.set(Side::Left, [0.0, 0.0], [pi + 0.2, pi - 0.1, 0.3, 0.1], [0.0; 4]);
         let e0 = w.energy();
         let motion = e0 - rest;
         assert!(motion > 5.0, "{motion} J");
@@ -528,23 +480,14 @@ mod tests {
             swing = swing.max((w.q[3]).abs());
         }
         assert!(swing > 0.1, "it swung");
-        assert!(
-            worst / motion < 1e-3,
-            "energy error {:.4}% of the motion's energy",
-            100.0 * worst / motion
-        );
+        assert!(worst / motion < 1e-3, "energy error {:.4}% of the motion's energy", 100.0 * worst / motion);
     }
 
     #[test]
     fn stance_foot_never_moves_and_heel_strike_moves_no_point() {
         let body = Body::default();
         let mut w = Walker::new(&body);
-        w.set(
-            Side::Left,
-            [0.3, 0.0],
-            [-0.2, -0.15, 0.3, 0.2],
-            [-1.0, -1.1, 0.8, 0.3],
-        );
+        w.set(Side::Left, [0.3, 0.0], [-0.2, -0.15, 0.3, 0.2], [-1.0, -1.1, 0.8, 0.3]);
         let start = w.pose();
         for _ in 0..200 {
             let (q, qd) = (&mut w.q, &mut w.qd);
@@ -561,26 +504,14 @@ mod tests {
             assert!(close(before.knee[side], after.knee[side], 1e-12));
             assert!(close(before.foot[side], after.foot[side], 1e-12));
         }
-        assert!(
-            w.energy() <= e_before + 1e-9,
-            "a plastic impact cannot add energy"
-        );
+        assert!(w.energy() <= e_before + 1e-9, "a plastic impact cannot add energy");
     }
 
     /// Angular momentum about a point, from the point masses and segment inertias.
     fn angular_momentum(w: &Walker, about: [f64; 2]) -> f64 {
-        let inertia = [
-            w.chain.a[0][0],
-            w.chain.a[1][1],
-            w.chain.a[2][2],
-            w.chain.a[3][3],
-        ];
+        let inertia = [w.chain.a[0][0], w.chain.a[1][1], w.chain.a[2][2], w.chain.a[3][3]];
         let own: [f64; 4] = std::array::from_fn(|i| {
-            inertia[i]
-                - w.points
-                    .iter()
-                    .map(|p| p.mass * p.along[i] * p.along[i])
-                    .sum::<f64>()
+            inertia[i] - w.points.iter().map(|p| p.mass * p.along[i] * p.along[i]).sum::<f64>()
         });
         let mut h = 0.0;
         for p in &w.points {
@@ -603,22 +534,14 @@ mod tests {
     fn heel_strike_conserves_angular_momentum_about_the_new_stance_foot() {
         let body = Body::default();
         let mut w = Walker::new(&body);
-        w.set(
-            Side::Left,
-            [0.0, 0.0],
-            [-0.25, -0.2, 0.3, 0.25],
-            [-1.2, -1.2, 1.5, 0.2],
-        );
+        w.set(Side::Left, [0.0, 0.0], [-0.25, -0.2, 0.3, 0.25], [-1.2, -1.2, 1.5, 0.2]);
         let strike = w.pose().foot[1];
         let before = angular_momentum(&w, strike);
         let e_before = w.energy();
         w.heel_strike();
         assert_eq!(w.foot, strike);
         let after = angular_momentum(&w, strike);
-        assert!(
-            (after - before).abs() < 1e-9 * before.abs().max(1.0),
-            "{before} -> {after}"
-        );
+        assert!((after - before).abs() < 1e-9 * before.abs().max(1.0), "{before} -> {after}");
         assert!(w.energy() < e_before, "a plastic impact loses energy");
     }
 }

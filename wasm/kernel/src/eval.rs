@@ -21,12 +21,7 @@ pub struct Settings {
 
 impl Settings {
     pub fn new(target: f64, seconds: f64) -> Settings {
-        Settings {
-            target,
-            seconds,
-            rate_hz: DEFAULT_RATE_HZ,
-            body: Body::default(),
-        }
+        Settings { target, seconds, rate_hz: DEFAULT_RATE_HZ, body: Body::default() }
     }
 }
 
@@ -72,12 +67,29 @@ impl Outcome {
         ]
     }
 
+    /// The inverse of `to_array`; None if the numbers cannot be an outcome.
+    pub fn from_array(m: &[f64]) -> Option<Outcome> {
+        if m.len() != METRICS_LEN || m.iter().any(|x| !x.is_finite()) || m[2] < 0.0 {
+            return None;
+        }
+        Some(Outcome {
+            fitness: m[0],
+            distance: m[1],
+            steps: m[2] as u32,
+            step_length: m[3],
+            excluded: Exclusion::from_code(m[4] as u32)?,
+            time: m[5],
+            cadence: m[6],
+            knee_range: m[7],
+            clearance: m[8],
+            speed: m[9],
+        })
+    }
+
     /// Whether this walk, simulated for the replay time, counts as walking at `target`: not
     /// excluded, at least `min_steps` steps, mean step length within 10% of the target.
     pub fn walks(&self, target: f64, min_steps: u32) -> bool {
-        self.excluded == Exclusion::None
-            && self.steps >= min_steps
-            && (self.step_length - target).abs() <= 0.1 * target
+        self.excluded == Exclusion::None && self.steps >= min_steps && (self.step_length - target).abs() <= 0.1 * target
     }
 }
 
@@ -158,28 +170,12 @@ impl Tally {
             fitness: 0.0,
             distance,
             steps: self.steps,
-            step_length: if self.steps >= 2 {
-                self.length_sum / (self.steps - 1) as f64
-            } else {
-                0.0
-            },
+            step_length: if self.steps >= 2 { self.length_sum / (self.steps - 1) as f64 } else { 0.0 },
             excluded: sim.excluded,
             time,
-            cadence: if time > 0.0 {
-                60.0 * self.steps as f64 / time
-            } else {
-                0.0
-            },
-            knee_range: if self.knee_max >= self.knee_min {
-                self.knee_max - self.knee_min
-            } else {
-                0.0
-            },
-            clearance: if self.steps > 0 {
-                self.clearance_sum / self.steps as f64
-            } else {
-                0.0
-            },
+            cadence: if time > 0.0 { 60.0 * self.steps as f64 / time } else { 0.0 },
+            knee_range: if self.knee_max >= self.knee_min { self.knee_max - self.knee_min } else { 0.0 },
+            clearance: if self.steps > 0 { self.clearance_sum / self.steps as f64 } else { 0.0 },
             speed: if time > 0.0 { distance / time } else { 0.0 },
         };
         o.fitness = fitness(&o, settings.target, settings.seconds);
@@ -189,11 +185,7 @@ impl Tally {
 
 /// Simulate `genome` for `settings.seconds` (or until excluded), calling `watch` after every
 /// step with the strike it made, if any.
-pub fn simulate(
-    genome: &Genome,
-    settings: &Settings,
-    mut watch: impl FnMut(&Sim, Option<Strike>),
-) -> Outcome {
+pub fn simulate(genome: &Genome, settings: &Settings, mut watch: impl FnMut(&Sim, Option<Strike>)) -> Outcome {
     let mut sim = Sim::new(&settings.body, genome, settings.rate_hz);
     let mut tally = Tally::new(&sim);
     let total = (settings.seconds * settings.rate_hz as f64).round() as u64;
@@ -225,17 +217,12 @@ impl Frame {
     pub fn of(sim: &Sim) -> Frame {
         let ([hl, kl], _) = sim.walker.joint_angles(Side::Left);
         let ([hr, kr], _) = sim.walker.joint_angles(Side::Right);
-        Frame {
-            time: sim.time(),
-            stance: sim.walker.stance,
-            pose: sim.walker.pose(),
-            angles: [hl, kl, hr, kr],
-        }
+        Frame { time: sim.time(), stance: sim.walker.stance, pose: sim.walker.pose(), angles: [hl, kl, hr, kr] }
     }
 
     pub const COLUMNS: [&'static str; 16] = [
-        "t", "stance", "hip_x", "hip_y", "knee_l_x", "knee_l_y", "foot_l_x", "foot_l_y",
-        "knee_r_x", "knee_r_y", "foot_r_x", "foot_r_y", "hip_l", "knee_l", "hip_r", "knee_r",
+        "t", "stance", "hip_x", "hip_y", "knee_l_x", "knee_l_y", "foot_l_x", "foot_l_y", "knee_r_x", "knee_r_y",
+        "foot_r_x", "foot_r_y", "hip_l", "knee_l", "hip_r", "knee_r",
     ];
 
     /// The frame as 16 numbers in `COLUMNS` order (stance 0 = left, 1 = right).
@@ -264,24 +251,13 @@ impl Frame {
 
 /// Frames at `fps` (which must divide the physics rate) from t = 0, and the outcome.
 /// Stops at the end or at an exclusion (the last frame then shows where it fell).
-pub fn trajectory(
-    genome: &Genome,
-    settings: &Settings,
-    fps: u32,
-) -> Result<(Vec<Frame>, Outcome), String> {
+pub fn trajectory(genome: &Genome, settings: &Settings, fps: u32) -> Result<(Vec<Frame>, Outcome), String> {
     if fps == 0 || !settings.rate_hz.is_multiple_of(fps) {
-        return Err(format!(
-            "frame rate {fps} must divide the physics rate {} Hz",
-            settings.rate_hz
-        ));
+        return Err(format!("frame rate {fps} must divide the physics rate {} Hz", settings.rate_hz));
     }
     let every = (settings.rate_hz / fps) as u64;
     let mut frames = Vec::with_capacity((settings.seconds * fps as f64) as usize + 2);
-    frames.push(Frame::of(&Sim::new(
-        &settings.body,
-        genome,
-        settings.rate_hz,
-    )));
+    frames.push(Frame::of(&Sim::new(&settings.body, genome, settings.rate_hz)));
     let outcome = simulate(genome, settings, |sim, _| {
         if sim.step_index % every == 0 || sim.excluded != Exclusion::None {
             frames.push(Frame::of(sim));

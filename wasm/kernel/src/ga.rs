@@ -19,6 +19,9 @@ pub struct Operators {
     pub weight_mutation: f64,
     pub real_mutation: f64,
     pub real_step: f64,
+    /// Share of each new generation taken from the archive's fittest distinct walks
+    /// (0 = plain elitism).
+    pub archive_share: f64,
 }
 
 impl Default for Operators {
@@ -30,15 +33,14 @@ impl Default for Operators {
             weight_mutation: 1.0 / 60.0,
             real_mutation: 0.1,
             real_step: 0.1,
+            archive_share: 0.0,
         }
     }
 }
 
 /// Generation 0: random genomes.
 pub fn initial_population(seed: u64, size: usize) -> Vec<Genome> {
-    (0..size)
-        .map(|i| Genome::random(&mut SplitMix64::stream(seed, 0, i as u64)))
-        .collect()
+    (0..size).map(|i| Genome::random(&mut SplitMix64::stream(seed, 0, i as u64))).collect()
 }
 
 /// Fitness with NaN as the worst, so that ordering is total.
@@ -77,6 +79,7 @@ pub fn next_generation(
     population: &[Genome],
     fitness: &[f64],
     ops: &Operators,
+    immigrants: &[Genome],
 ) -> Vec<Genome> {
     assert_eq!(population.len(), fitness.len());
     let n = population.len();
@@ -85,10 +88,7 @@ pub fn next_generation(
     }
     let order = ranking(fitness);
     let elites = ((n as f64 * ops.elite_fraction) as usize).clamp(1, n);
-    let mut next: Vec<Genome> = order[..elites]
-        .iter()
-        .map(|&i| population[i].clone())
-        .collect();
+    let mut next: Vec<Genome> = order[..elites].iter().map(|&i| population[i].clone()).collect();
     for child in elites..n {
         let mut rng = SplitMix64::stream(seed, generation + 1, child as u64);
         let a = tournament(&mut rng, fitness, ops.tournament);
@@ -108,6 +108,10 @@ pub fn next_generation(
         }
         mutate(&mut g, &mut rng, ops);
         next.push(g);
+    }
+    let room = n - elites;
+    for (slot, g) in next[n - immigrants.len().min(room)..].iter_mut().zip(immigrants) {
+        *slot = g.clone();
     }
     next
 }
@@ -155,7 +159,7 @@ mod tests {
     fn elites_survive_and_children_stay_valid() {
         let pop = initial_population(5, 100);
         let fitness: Vec<f64> = (0..100).map(|i| ((i * 37) % 100) as f64).collect();
-        let next = next_generation(5, 0, &pop, &fitness, &Operators::default());
+        let next = next_generation(5, 0, &pop, &fitness, &Operators::default(), &[]);
         assert_eq!(next.len(), 100);
         let top = ranking(&fitness);
         assert_eq!(next[0], pop[top[0]]);
@@ -165,14 +169,8 @@ mod tests {
             assert_eq!(Genome::from_bytes(&g.to_bytes()).unwrap(), *g);
         }
         // Breeding is a pure function of its inputs.
-        assert_eq!(
-            next,
-            next_generation(5, 0, &pop, &fitness, &Operators::default())
-        );
-        assert_ne!(
-            next,
-            next_generation(6, 0, &pop, &fitness, &Operators::default())
-        );
+        assert_eq!(next, next_generation(5, 0, &pop, &fitness, &Operators::default(), &[]));
+        assert_ne!(next, next_generation(6, 0, &pop, &fitness, &Operators::default(), &[]));
     }
 
     #[test]
@@ -180,10 +178,7 @@ mod tests {
         // With fitness equal to the index, tournaments of three pick from the top on average.
         let fitness: Vec<f64> = (0..1000).map(|i| i as f64).collect();
         let mut rng = SplitMix64::new(1);
-        let mean: f64 = (0..10_000)
-            .map(|_| tournament(&mut rng, &fitness, 3) as f64)
-            .sum::<f64>()
-            / 10_000.0;
+        let mean: f64 = (0..10_000).map(|_| tournament(&mut rng, &fitness, 3) as f64).sum::<f64>() / 10_000.0;
         // The expected maximum of three uniform draws is 3/4 of the range.
         assert!((mean - 750.0).abs() < 15.0, "{mean}");
     }
@@ -191,11 +186,7 @@ mod tests {
     #[test]
     fn weight_mutation_never_keeps_the_value_it_changes() {
         let mut rng = SplitMix64::new(2);
-        let ops = Operators {
-            weight_mutation: 1.0,
-            real_mutation: 0.0,
-            ..Operators::default()
-        };
+        let ops = Operators { weight_mutation: 1.0, real_mutation: 0.0, ..Operators::default() };
         let g0 = Genome::random(&mut rng);
         let mut g = g0.clone();
         mutate(&mut g, &mut rng, &ops);

@@ -86,10 +86,7 @@ impl Genome {
 
     /// A uniformly random genome from `rng`.
     pub fn random(rng: &mut SplitMix64) -> Genome {
-        let mut g = Genome {
-            reals: [0; REAL_COUNT],
-            weights: [0; FREE_WEIGHTS],
-        };
+        let mut g = Genome { reals: [0; REAL_COUNT], weights: [0; FREE_WEIGHTS] };
         for r in g.reals.iter_mut() {
             *r = (rng.next_u64() >> 48) as u16;
         }
@@ -101,10 +98,7 @@ impl Genome {
 
     /// Every real at one bound and every weight at -2 or 2 (for sweeps of extreme genomes).
     pub fn extreme(rng: &mut SplitMix64) -> Genome {
-        let mut g = Genome {
-            reals: [0; REAL_COUNT],
-            weights: [0; FREE_WEIGHTS],
-        };
+        let mut g = Genome { reals: [0; REAL_COUNT], weights: [0; FREE_WEIGHTS] };
         for r in g.reals.iter_mut() {
             *r = if rng.chance(0.5) { 0 } else { u16::MAX };
         }
@@ -182,11 +176,7 @@ pub fn crc16(bytes: &[u8]) -> u16 {
     for &b in bytes {
         crc ^= (b as u16) << 8;
         for _ in 0..8 {
-            crc = if crc & 0x8000 != 0 {
-                (crc << 1) ^ 0x1021
-            } else {
-                crc << 1
-            };
+            crc = if crc & 0x8000 != 0 { (crc << 1) ^ 0x1021 } else { crc << 1 };
         }
     }
     crc
@@ -231,30 +221,20 @@ impl Genome {
             return Err(DecodeError::Version { got: bytes[0] });
         }
         if bytes.len() != GENOME_BYTES {
-            return Err(DecodeError::Length {
-                got: bytes.len(),
-                want: GENOME_BYTES,
-            });
+            return Err(DecodeError::Length { got: bytes.len(), want: GENOME_BYTES });
         }
         let crc = u16::from_be_bytes([bytes[CRC_AT], bytes[CRC_AT + 1]]);
         if crc16(&bytes[..CRC_AT]) != crc {
             return Err(DecodeError::Checksum);
         }
-        let mut g = Genome {
-            reals: [0; REAL_COUNT],
-            weights: [0; FREE_WEIGHTS],
-        };
+        let mut g = Genome { reals: [0; REAL_COUNT], weights: [0; FREE_WEIGHTS] };
         for (i, r) in g.reals.iter_mut().enumerate() {
             *r = u16::from_le_bytes([bytes[REALS_AT + 2 * i], bytes[REALS_AT + 2 * i + 1]]);
         }
         for (i, w) in g.weights.iter_mut().enumerate() {
             let bit = i * 3;
             let lo = bytes[WEIGHTS_AT + bit / 8] as u16;
-            let hi = if bit % 8 > 5 {
-                bytes[WEIGHTS_AT + bit / 8 + 1] as u16
-            } else {
-                0
-            };
+            let hi = if bit % 8 > 5 { bytes[WEIGHTS_AT + bit / 8 + 1] as u16 } else { 0 };
             let level = (((hi << 8) | lo) >> (bit % 8)) as u8 & 0b111;
             if level > 4 {
                 return Err(DecodeError::Weight { index: i, level });
@@ -285,11 +265,7 @@ const ALPHABET: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwx
 pub fn base64url_encode(bytes: &[u8]) -> String {
     let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
     for chunk in bytes.chunks(3) {
-        let b = [
-            chunk[0],
-            *chunk.get(1).unwrap_or(&0),
-            *chunk.get(2).unwrap_or(&0),
-        ];
+        let b = [chunk[0], *chunk.get(1).unwrap_or(&0), *chunk.get(2).unwrap_or(&0)];
         let n = ((b[0] as u32) << 16) | ((b[1] as u32) << 8) | b[2] as u32;
         let chars = chunk.len() + 1;
         for k in 0..chars {
@@ -303,10 +279,7 @@ pub fn base64url_encode(bytes: &[u8]) -> String {
 pub fn base64url_decode(text: &str) -> Result<Vec<u8>, DecodeError> {
     let text = text.as_bytes();
     if text.len() % 4 == 1 {
-        return Err(DecodeError::Length {
-            got: text.len(),
-            want: CODE_CHARS,
-        });
+        return Err(DecodeError::Length { got: text.len(), want: CODE_CHARS });
     }
     let mut out = Vec::with_capacity(text.len() * 3 / 4);
     for (c, chunk) in text.chunks(4).enumerate() {
@@ -339,9 +312,7 @@ mod tests {
     use super::*;
 
     fn random_genomes(n: usize, seed: u64) -> Vec<Genome> {
-        (0..n)
-            .map(|i| Genome::random(&mut SplitMix64::stream(seed, 0, i as u64)))
-            .collect()
+        (0..n).map(|i| Genome::random(&mut SplitMix64::stream(seed, 0, i as u64))).collect()
     }
 
     #[test]
@@ -409,10 +380,7 @@ mod tests {
             for bit in 0..GENOME_BYTES * 8 {
                 let mut b = bytes;
                 b[bit / 8] ^= 1 << (bit % 8);
-                assert!(
-                    Genome::from_bytes(&b).is_err(),
-                    "bit {bit} flipped went unnoticed"
-                );
+                assert!(Genome::from_bytes(&b).is_err(), "bit {bit} flipped went unnoticed");
                 cases += 1;
             }
             // A flipped character in the text.
@@ -424,10 +392,7 @@ mod tests {
             // Wrong version.
             let mut b = bytes;
             b[0] = 2 + rng.below(254) as u8;
-            assert!(matches!(
-                Genome::from_bytes(&b),
-                Err(DecodeError::Version { .. })
-            ));
+            assert!(matches!(Genome::from_bytes(&b), Err(DecodeError::Version { .. })));
             cases += 1;
         }
         // Random bytes and random text of random lengths.
@@ -437,9 +402,7 @@ mod tests {
             assert!(Genome::from_bytes(&bytes).is_err());
             let text: String = (0..n).map(|_| (32 + rng.below(95) as u8) as char).collect();
             assert!(Genome::from_code(&text).is_err());
-            let b64: String = (0..CODE_CHARS)
-                .map(|_| ALPHABET[rng.below(64) as usize] as char)
-                .collect();
+            let b64: String = (0..CODE_CHARS).map(|_| ALPHABET[rng.below(64) as usize] as char).collect();
             assert!(Genome::from_code(&b64).is_err());
             cases += 3;
         }

@@ -5,9 +5,11 @@
 // Index loops read like the equations they implement (M_ij, sums over j); keep them.
 #![allow(clippy::needless_range_loop)]
 
+pub mod archive;
 pub mod body;
 pub mod dynamics;
 pub mod eval;
+pub mod export;
 pub mod ga;
 pub mod genome;
 pub mod network;

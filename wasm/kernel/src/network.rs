@@ -76,15 +76,7 @@ impl Network {
                 *x = wi as f64;
             }
         }
-        Network {
-            column,
-            input: [0.0; TARGETS],
-            value: [0.0; TARGETS],
-            applied: 0,
-            node_outputs: 0,
-            k1,
-            k2,
-        }
+        Network { column, input: [0.0; TARGETS], value: [0.0; TARGETS], applied: 0, node_outputs: 0, k1, k2 }
     }
 
     /// One update with the sensors' bits (only `SENSOR_MASK` bits may be set): inputs take
@@ -157,9 +149,7 @@ mod tests {
         for s in 0..SOURCES {
             for t in 0..TARGETS {
                 let other = (s / NODES_PER_LEG != t / TARGETS_PER_LEG) as usize;
-                uses[(t % TARGETS_PER_LEG) * SOURCES
-                    + other * NODES_PER_LEG
-                    + s % NODES_PER_LEG] += 1;
+                uses[(t % TARGETS_PER_LEG) * SOURCES + other * NODES_PER_LEG + s % NODES_PER_LEG] += 1;
             }
         }
         assert!(uses.iter().all(|&u| u == 2));
@@ -195,10 +185,7 @@ mod tests {
             net.update(sensors, 0.002);
             let o = net.applied;
             for t in 0..TARGETS {
-                let full: i32 = (0..SOURCES)
-                    .filter(|s| o & (1 << s) != 0)
-                    .map(|s| w[s][t])
-                    .sum();
+                let full: i32 = (0..SOURCES).filter(|s| o & (1 << s) != 0).map(|s| w[s][t]).sum();
                 assert_eq!(net.input[t], full as f64);
             }
         }
@@ -207,10 +194,7 @@ mod tests {
     #[test]
     fn node_values_lag_at_k1_rising_and_k2_falling() {
         // A net whose only weight is touch -> hip actuator (same leg) = 2.
-        let mut g = Genome {
-            reals: [0; crate::genome::REAL_COUNT],
-            weights: [0; FREE_WEIGHTS],
-        };
+        let mut g = Genome { reals: [0; crate::genome::REAL_COUNT], weights: [0; FREE_WEIGHTS] };
         g.weights[HIP_ACTUATOR * SOURCES + TOUCH] = 2;
         let (k1, k2, dt) = (10.0, 2.0, 0.001);
         let mut net = Network::new(&g, k1, k2);
@@ -221,20 +205,13 @@ mod tests {
         let v = net.actuator(0, HIP_ACTUATOR);
         let want = 2.0 * (1.0 - (-1.0f64).exp());
         assert!((v - want).abs() < 0.01, "{v} vs {want}");
-        assert_eq!(
-            net.actuator(1, HIP_ACTUATOR),
-            0.0,
-            "the other leg's touch sensor is off"
-        );
+        assert_eq!(net.actuator(1, HIP_ACTUATOR), 0.0, "the other leg's touch sensor is off");
         for _ in 0..100 {
             net.update(0, dt);
         }
         // Falling at k2 = 2/s for 0.1 s: v e^-0.2.
         let fallen = net.actuator(0, HIP_ACTUATOR);
         assert!((fallen - v * (-0.2f64).exp()).abs() < 0.01, "{fallen}");
-        assert!(
-            net.outputs() & (1 << (SENSORS_PER_LEG + 4)) != 0,
-            "hip actuator output is 1"
-        );
+        assert!(net.outputs() & (1 << (SENSORS_PER_LEG + 4)) != 0, "hip actuator output is 1");
     }
 }

@@ -2,6 +2,7 @@
 //! generation, report it, breed the next once. Who evaluates is the caller's business (threads
 //! natively, Web Workers in the browser); results are placed by index, so it cannot matter.
 
+use crate::archive::Archive;
 use crate::eval::{evaluate, Outcome, Settings, REPLAY_MIN_STEPS, REPLAY_SECONDS};
 use crate::ga::{best_index, initial_population, next_generation, ranking, Operators};
 use crate::genome::Genome;
@@ -13,6 +14,8 @@ pub struct Generation {
     pub best: usize,
     pub best_outcome: Outcome,
     pub mean_fitness: f64,
+    /// Distinct walks in the archive so far (the run's diversity).
+    pub archived: usize,
 }
 
 /// The final population and its outcomes.
@@ -20,20 +23,35 @@ pub struct Evolved {
     pub population: Vec<Genome>,
     pub outcomes: Vec<Outcome>,
     pub best: usize,
+    pub archive: Archive,
 }
 
-/// Run `generations` generations of `size` individuals. `evaluate_all` must return one outcome
-/// per genome, in order; `report` sees each generation with its population.
+/// How many archive walks join each new generation.
+pub fn immigrant_count(size: usize, ops: &Operators) -> usize {
+    (size as f64 * ops.archive_share) as usize
+}
+
+/// What a run is: seed, population size, generations, what to evaluate at, and the operators.
+#[derive(Clone, Debug)]
+pub struct Config {
+    pub seed: u64,
+    pub size: usize,
+    pub generations: u64,
+    pub settings: Settings,
+    pub ops: Operators,
+}
+
+/// Run the GA. `evaluate_all` must return one outcome per genome, in order (evaluated with
+/// `config.settings`); `report` sees each generation with its population.
 pub fn evolve(
-    seed: u64,
-    size: usize,
-    generations: u64,
-    ops: &Operators,
+    config: &Config,
     mut evaluate_all: impl FnMut(&[Genome]) -> Vec<Outcome>,
     mut report: impl FnMut(&Generation, &[Genome]),
 ) -> Evolved {
+    let Config { seed, size, generations, ref settings, ref ops } = *config;
     assert!(size > 0 && generations > 0);
     let mut population = initial_population(seed, size);
+    let mut archive = Archive::new();
     let mut g = 0;
     loop {
         let outcomes = evaluate_all(&population);
@@ -41,23 +59,14 @@ pub fn evolve(
         let fitness: Vec<f64> = outcomes.iter().map(|o| o.fitness).collect();
         let best = best_index(&fitness).expect("a population is never empty");
         let mean_fitness = fitness.iter().sum::<f64>() / fitness.len() as f64;
-        report(
-            &Generation {
-                index: g,
-                best,
-                best_outcome: outcomes[best],
-                mean_fitness,
-            },
-            &population,
-        );
+        archive.update(&population, &outcomes, settings.target, settings.seconds);
+        let archived = archive.len();
+        report(&Generation { index: g, best, best_outcome: outcomes[best], mean_fitness, archived }, &population);
         if g + 1 == generations {
-            return Evolved {
-                population,
-                outcomes,
-                best,
-            };
+            return Evolved { population, outcomes, best, archive };
         }
-        population = next_generation(seed, g, &population, &fitness, ops);
+        let immigrants = archive.elites(immigrant_count(size, ops));
+        population = next_generation(seed, g, &population, &fitness, ops, &immigrants);
         g += 1;
     }
 }

@@ -8,9 +8,7 @@
 use crate::body::Body;
 use crate::dynamics::{Side, Walker, STANCE_SHIN, STANCE_THIGH, SWING_SHIN, SWING_THIGH};
 use crate::genome::{Gene, Genome};
-use crate::network::{
-    Network, HIP_ACTUATOR, HIP_BACK, HIP_FRONT, KNEE_ACTUATOR, KNEE_BACK, NODES_PER_LEG, TOUCH,
-};
+use crate::network::{Network, HIP_ACTUATOR, HIP_BACK, HIP_FRONT, KNEE_ACTUATOR, KNEE_BACK, NODES_PER_LEG, TOUCH};
 
 /// Physics steps per second (RK4). 240 Hz divides the export frame rates 24, 30, 60 and 120.
 pub const DEFAULT_RATE_HZ: u32 = 240;
@@ -43,13 +41,8 @@ pub enum Exclusion {
 }
 
 impl Exclusion {
-    pub const ALL: [Exclusion; 5] = [
-        Exclusion::None,
-        Exclusion::HipTooLow,
-        Exclusion::KneeTooLow,
-        Exclusion::Unstable,
-        Exclusion::Sank,
-    ];
+    pub const ALL: [Exclusion; 5] =
+        [Exclusion::None, Exclusion::HipTooLow, Exclusion::KneeTooLow, Exclusion::Unstable, Exclusion::Sank];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -92,16 +85,8 @@ impl Controller {
             kd: g.real(Gene::Kd),
             stance_factor: g.real(Gene::StanceFactor),
             thresholds: [
-                [
-                    g.real(Gene::StanceHipFront),
-                    g.real(Gene::StanceHipBack),
-                    g.real(Gene::StanceKneeBack),
-                ],
-                [
-                    g.real(Gene::SwingHipFront),
-                    g.real(Gene::SwingHipBack),
-                    g.real(Gene::SwingKneeBack),
-                ],
+                [g.real(Gene::StanceHipFront), g.real(Gene::StanceHipBack), g.real(Gene::StanceKneeBack)],
+                [g.real(Gene::SwingHipFront), g.real(Gene::SwingHipBack), g.real(Gene::SwingKneeBack)],
             ],
             hip_target: [
                 [g.real(Gene::StanceHipMin), g.real(Gene::StanceHipMax)],
@@ -177,14 +162,8 @@ impl Sim {
         // behind just after toe-off, the hip moving forward at a slow walking speed.
         let q = [-0.12, -0.08, -0.25, -0.95];
         let hip_speed = 0.8;
-        let stance_rate =
-            -hip_speed / (body.shin.length * libm::cos(q[0]) + body.thigh.length * libm::cos(q[1]));
-        walker.set(
-            Side::Left,
-            [0.0, 0.0],
-            q,
-            [stance_rate, stance_rate, 2.0, 2.0],
-        );
+        let stance_rate = -hip_speed / (body.shin.length * libm::cos(q[0]) + body.thigh.length * libm::cos(q[1]));
+        walker.set(Side::Left, [0.0, 0.0], q, [stance_rate, stance_rate, 2.0, 2.0]);
         let (t, s) = (body.thigh, body.shin);
         let g = body.gravity;
         let above_knee = body.pelvis_mass + t.mass + s.mass;
@@ -196,10 +175,7 @@ impl Sim {
             knee_torque_max: body.knee_torque_max,
             knee_stop: [body.knee_stop_stiffness, body.knee_stop_damping],
             knee_weak: [body.knee_weak_floor, body.knee_weak_angle],
-            swing_hip_moment: [
-                g * (t.mass * t.com * t.length + s.mass * t.length),
-                g * s.mass * s.com * s.length,
-            ],
+            swing_hip_moment: [g * (t.mass * t.com * t.length + s.mass * t.length), g * s.mass * s.com * s.length],
             swing_knee_moment: g * s.mass * s.com * s.length,
             stance_knee_moment: g * (t.mass * (1.0 - t.com) * t.length + above_knee * t.length),
             hip_min: 0.7 * body.leg_length(),
@@ -235,11 +211,7 @@ impl Sim {
     /// Sensor bits of one leg [2.2]: touch, hip-front, hip-back, knee-back.
     #[inline]
     fn sensors(&self, side: Side) -> u32 {
-        let role = if side == self.walker.stance {
-            STANCE
-        } else {
-            SWING
-        };
+        let role = if side == self.walker.stance { STANCE } else { SWING };
         let ([hip, knee], _) = self.walker.joint_angles(side);
         let th = &self.ctrl.thresholds[role];
         ((role == STANCE) as u32) << TOUCH
@@ -263,8 +235,7 @@ impl Sim {
         let (ks, kd) = (c.ks * factor, c.kd * factor);
         let mut hip_torque = ks * (hip_target - hip) - kd * hip_rate;
         // Weak straight knee: the straighter the knee, the less it can do.
-        let weak = self.knee_weak[0]
-            + (1.0 - self.knee_weak[0]) * (knee / self.knee_weak[1]).clamp(0.0, 1.0);
+        let weak = self.knee_weak[0] + (1.0 - self.knee_weak[0]) * (knee / self.knee_weak[1]).clamp(0.0, 1.0);
         let mut knee_torque = (ks * (knee_target - knee) - kd * knee_rate) * weak;
         if stance {
             // When the body starts to fall, help the stance knee against the weight above it.
@@ -275,8 +246,7 @@ impl Sim {
         } else {
             // While the swing leg is being raised, help it against its own weight.
             if hip_target > hip {
-                let moment = self.swing_hip_moment[0] * sin[SWING_THIGH]
-                    + self.swing_hip_moment[1] * sin[SWING_SHIN];
+                let moment = self.swing_hip_moment[0] * sin[SWING_THIGH] + self.swing_hip_moment[1] * sin[SWING_SHIN];
                 hip_torque += c.swing_assist * moment.max(0.0);
             }
             if knee_target > knee {
@@ -314,20 +284,15 @@ impl Sim {
         if self.actuated {
             let sensors = self.sensors(Side::Left) | self.sensors(Side::Right) << NODES_PER_LEG;
             self.net.update(sensors, self.dt);
-            let hip_vy = -w.shin * sin[STANCE_SHIN] * w.qd[STANCE_SHIN]
-                - w.thigh * sin[STANCE_THIGH] * w.qd[STANCE_THIGH];
+            let hip_vy =
+                -w.shin * sin[STANCE_SHIN] * w.qd[STANCE_SHIN] - w.thigh * sin[STANCE_THIGH] * w.qd[STANCE_THIGH];
             stance_torque = self.leg_torques(stance, &sin, hip_vy < 0.0);
             swing_torque = self.leg_torques(swing, &sin, false);
         }
         let w = &self.walker;
-        stance_torque[1] += self.knee_stop(
-            w.q[STANCE_THIGH] - w.q[STANCE_SHIN],
-            w.qd[STANCE_THIGH] - w.qd[STANCE_SHIN],
-        );
-        swing_torque[1] += self.knee_stop(
-            w.q[SWING_THIGH] - w.q[SWING_SHIN],
-            w.qd[SWING_THIGH] - w.qd[SWING_SHIN],
-        );
+        stance_torque[1] +=
+            self.knee_stop(w.q[STANCE_THIGH] - w.q[STANCE_SHIN], w.qd[STANCE_THIGH] - w.qd[STANCE_SHIN]);
+        swing_torque[1] += self.knee_stop(w.q[SWING_THIGH] - w.q[SWING_SHIN], w.qd[SWING_THIGH] - w.qd[SWING_SHIN]);
         let force = Walker::joint_forces(stance_torque, swing_torque);
 
         let strike = self.integrate(force);
@@ -358,8 +323,7 @@ impl Sim {
             let (q0, qd0) = (self.walker.q, self.walker.qd);
             let w = &mut self.walker;
             if first_rk4 {
-                w.chain
-                    .rk4_from(&mut w.q, &mut w.qd, &self.sin, &self.cos, &force, remaining);
+                w.chain.rk4_from(&mut w.q, &mut w.qd, &self.sin, &self.cos, &force, remaining);
                 first_rk4 = false;
             } else {
                 w.chain.rk4(&mut w.q, &mut w.qd, &force, remaining);
@@ -373,11 +337,7 @@ impl Sim {
                 return strike;
             }
             events += 1;
-            let alpha = if y_before > 0.0 {
-                (y_before / (y_before - y_after)).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
+            let alpha = if y_before > 0.0 { (y_before / (y_before - y_after)).clamp(0.0, 1.0) } else { 0.0 };
             let w = &mut self.walker;
             w.q = q0;
             w.qd = qd0;
@@ -394,9 +354,7 @@ impl Sim {
             if self.swing_cleared && strike.is_none() {
                 strike = Some(Strike {
                     side: w.stance,
-                    time: self.step_index as f64 * self.dt
-                        + (self.dt - remaining)
-                        + alpha * remaining,
+                    time: self.step_index as f64 * self.dt + (self.dt - remaining) + alpha * remaining,
                     length: w.foot[0] - from[0],
                     at: w.foot,
                 });

@@ -14,14 +14,10 @@ fn walker() -> &'static Genome {
     static WALKER: OnceLock<Genome> = OnceLock::new();
     WALKER.get_or_init(|| {
         let settings = Settings::new(0.5, 10.0);
-        let evolved = run::evolve(
-            1,
-            300,
-            60,
-            &Operators::default(),
-            |pop| pop.iter().map(|g| kernel::evaluate(g, &settings)).collect(),
-            |_, _| {},
-        );
+        let config =
+            run::Config { seed: 1, size: 300, generations: 60, settings: settings.clone(), ops: Operators::default() };
+        let evolved =
+            run::evolve(&config, |pop| pop.iter().map(|g| kernel::evaluate(g, &settings)).collect(), |_, _| {});
         let pick = run::pick_walker(&evolved, 0.5, 20);
         evolved.population[pick].clone()
     })
@@ -89,11 +85,7 @@ fn no_foot_goes_more_than_a_millimetre_below_the_ground() {
         sank += (o.excluded == Exclusion::Sank) as usize;
     }
     assert!(lowest >= -0.001, "a foot reached {lowest} m");
-    assert!(
-        sank > 0 && sank < all.len(),
-        "the sweep exercises sinking: {sank} of {}",
-        all.len()
-    );
+    assert!(sank > 0 && sank < all.len(), "the sweep exercises sinking: {sank} of {}", all.len());
     assert_ne!(run::replay(walker(), 0.5).excluded, Exclusion::Sank);
 }
 
@@ -112,9 +104,7 @@ fn at_heel_strike_no_point_jumps() {
         if let Some(p) = prev {
             let mut moved: f64 = dist(p.hip, pose.hip);
             for s in 0..2 {
-                moved = moved
-                    .max(dist(p.knee[s], pose.knee[s]))
-                    .max(dist(p.foot[s], pose.foot[s]));
+                moved = moved.max(dist(p.knee[s], pose.knee[s])).max(dist(p.foot[s], pose.foot[s]));
             }
             if strike.is_some() {
                 worst_strike = worst_strike.max(moved);
@@ -126,14 +116,8 @@ fn at_heel_strike_no_point_jumps() {
         prev = Some(pose);
     });
     assert!(strikes >= 10);
-    assert!(
-        worst_strike <= 2.0 * worst_plain,
-        "{worst_strike} vs {worst_plain}"
-    );
-    assert!(
-        worst_plain < 0.05,
-        "no point moves 5 cm in 1/240 s: {worst_plain}"
-    );
+    assert!(worst_strike <= 2.0 * worst_plain, "{worst_strike} vs {worst_plain}");
+    assert!(worst_plain < 0.05, "no point moves 5 cm in 1/240 s: {worst_plain}");
 }
 
 fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
@@ -152,10 +136,7 @@ fn heel_strikes_land_on_the_ground_and_alternate_feet() {
         }
     });
     let alternations = sides.windows(2).filter(|w| w[0] != w[1]).count();
-    assert!(
-        alternations as f64 >= 0.9 * (sides.len() - 1) as f64,
-        "{sides:?}"
-    );
+    assert!(alternations as f64 >= 0.9 * (sides.len() - 1) as f64, "{sides:?}");
 }
 
 #[test]
@@ -164,10 +145,7 @@ fn same_genome_same_walk_bit_for_bit() {
     let settings = Settings::new(0.5, 20.0);
     let a = kernel::evaluate(g, &settings);
     let b = kernel::evaluate(&Genome::from_code(&g.to_code()).unwrap(), &settings);
-    assert_eq!(
-        a.to_array().map(f64::to_bits),
-        b.to_array().map(f64::to_bits)
-    );
+    assert_eq!(a.to_array().map(f64::to_bits), b.to_array().map(f64::to_bits));
 }
 
 /// Wild genomes: random ones and extremes (every weight at -2 or 2, every real at a bound),
@@ -179,11 +157,7 @@ fn a_hundred_thousand_wild_genomes_give_finite_results() {
     let n = 100_000u64;
     for i in 0..n {
         let mut rng = SplitMix64::stream(2024, 0, i);
-        let g = if i % 2 == 0 {
-            Genome::random(&mut rng)
-        } else {
-            Genome::extreme(&mut rng)
-        };
+        let g = if i % 2 == 0 { Genome::random(&mut rng) } else { Genome::extreme(&mut rng) };
         let o = kernel::evaluate(&g, &settings);
         for (k, v) in o.to_array().iter().enumerate() {
             assert!(v.is_finite(), "genome {i}: metric {k} is {v}");
@@ -193,8 +167,7 @@ fn a_hundred_thousand_wild_genomes_give_finite_results() {
     assert_eq!(counts.iter().sum::<u32>() as u64, n);
     // Most random nets fall: the exclusions are doing their job.
     assert!(
-        counts[Exclusion::HipTooLow as usize] + counts[Exclusion::KneeTooLow as usize]
-            > (n / 2) as u32,
+        counts[Exclusion::HipTooLow as usize] + counts[Exclusion::KneeTooLow as usize] > (n / 2) as u32,
         "{counts:?}"
     );
     eprintln!("exclusions over {n} wild genomes (none, hip, knee, unstable, sank): {counts:?}");

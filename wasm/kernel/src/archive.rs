@@ -1,0 +1,181 @@
+//! Many walks for one step length [paper 5, figure 4]: an archive in the manner of
+//! MAP-Elites. Every evaluated genome that walks (not excluded, far enough) at a step length
+//! within 10% of the target is filed in a cell by its cadence and its knee flexion range
+//! (bins 10% wide on a log scale), and each cell keeps its fittest. The gallery is the
+//! fittest walks that differ from each other by more than 10% in cadence or knee range.
+//!
+//! Filing is in index order and cells are kept in a BTreeMap, so the archive is a pure
+//! function of the run: the same natively and in the browser.
+
+use crate::eval::{Outcome, METRICS_LEN};
+use crate::genome::{Genome, GENOME_BYTES};
+use crate::sim::Exclusion;
+use std::collections::BTreeMap;
+
+/// Most cells kept; past it the least fit cell goes.
+pub const CAPACITY: usize = 64;
+/// Relative width of a cell and the difference that makes two walks distinct.
+pub const DISTINCT: f64 = 0.10;
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Entry {
+    pub genome: Genome,
+    pub outcome: Outcome,
+}
+
+#[derive(Clone, Debug, Default)]
+pub struct Archive {
+    cells: BTreeMap<(i32, i32), Entry>,
+}
+
+/// Whether an evaluated walk belongs in the archive for `target`.
+pub fn qualifies(o: &Outcome, target: f64, seconds: f64) -> bool {
+    o.excluded == Exclusion::None
+        && o.steps >= 3
+        && o.distance >= 0.8 * target * seconds
+        && (o.step_length - target).abs() <= DISTINCT * target
+        && o.cadence > 0.0
+        && o.knee_range > 0.0
+}
+
+fn bin(x: f64) -> i32 {
+    (libm::log(x) / libm::log1p(DISTINCT)).floor() as i32
+}
+
+fn differs(a: &Outcome, b: &Outcome) -> bool {
+    let rel = |x: f64, y: f64| (x - y).abs() > DISTINCT * x.min(y);
+    rel(a.cadence, b.cadence) || rel(a.knee_range, b.knee_range)
+}
+
+impl Archive {
+    pub fn new() -> Archive {
+        Archive::default()
+    }
+
+    pub fn len(&self) -> usize {
+        self.cells.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.cells.is_empty()
+    }
+
+    /// File a generation's walks.
+    pub fn update(&mut self, population: &[Genome], outcomes: &[Outcome], target: f64, seconds: f64) {
+        for (g, o) in population.iter().zip(outcomes) {
+            if !qualifies(o, target, seconds) {
+                continue;
+            }
+            let cell = (bin(o.cadence), bin(o.knee_range));
+            let better = self.cells.get(&cell).is_none_or(|e| o.fitness > e.outcome.fitness);
+            if better {
+                self.cells.insert(cell, Entry { genome: g.clone(), outcome: *o });
+            }
+        }
+        while self.cells.len() > CAPACITY {
+            let worst = self
+                .cells
+                .iter()
+                .min_by(|a, b| a.1.outcome.fitness.total_cmp(&b.1.outcome.fitness))
+                .map(|(k, _)| *k)
+                .unwrap();
+            self.cells.remove(&worst);
+        }
+    }
+
+    /// Entries from fittest to least fit (ties by cell order).
+    pub fn ranked(&self) -> Vec<&Entry> {
+        let mut v: Vec<&Entry> = self.cells.values().collect();
+        v.sort_by(|a, b| b.outcome.fitness.total_cmp(&a.outcome.fitness));
+        v
+    }
+
+    /// The fittest `k` genomes, to keep breeding from.
+    pub fn elites(&self, k: usize) -> Vec<Genome> {
+        self.ranked().into_iter().take(k).map(|e| e.genome.clone()).collect()
+    }
+
+    /// Up to `max` walks, fittest first, each differing from every one before it by more than
+    /// 10% in cadence or knee flexion range.
+    pub fn gallery(&self, max: usize) -> Vec<&Entry> {
+        let mut picked: Vec<&Entry> = Vec::new();
+        for e in self.ranked() {
+            if picked.len() == max {
+                break;
+            }
+            if picked.iter().all(|p| differs(&p.outcome, &e.outcome)) {
+                picked.push(e);
+            }
+        }
+        picked
+    }
+
+    /// Genomes (codec bytes) and their metrics, entry by entry in cell order: what crosses the
+    /// WASM boundary and what a saved run keeps.
+    pub fn to_parts(&self) -> (Vec<u8>, Vec<f64>) {
+        let mut bytes = Vec::with_capacity(self.len() * GENOME_BYTES);
+        let mut metrics = Vec::with_capacity(self.len() * METRICS_LEN);
+        for e in self.cells.values() {
+            bytes.extend_from_slice(&e.genome.to_bytes());
+            metrics.extend_from_slice(&e.outcome.to_array());
+        }
+        (bytes, metrics)
+    }
+
+    /// Rebuild from `to_parts`' output.
+    pub fn from_parts(bytes: &[u8], metrics: &[f64]) -> Result<Archive, String> {
+        if !bytes.len().is_multiple_of(GENOME_BYTES) || bytes.len() / GENOME_BYTES * METRICS_LEN != metrics.len() {
+            return Err("the archive's genomes and metrics do not match in length".into());
+        }
+        let mut a = Archive::new();
+        for (b, m) in bytes.chunks(GENOME_BYTES).zip(metrics.chunks(METRICS_LEN)) {
+            let genome = Genome::from_bytes(b).map_err(|e| format!("archive genome: {e}"))?;
+            let outcome = Outcome::from_array(m).ok_or("archive metrics are damaged")?;
+            a.cells.insert((bin(outcome.cadence), bin(outcome.knee_range)), Entry { genome, outcome });
+        }
+        Ok(a)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rng::SplitMix64;
+
+    fn walk(fitness: f64, cadence: f64, knee: f64) -> Outcome {
+        Outcome {
+            fitness,
+            distance: 5.0,
+            steps: 15,
+            step_length: 0.5,
+            excluded: Exclusion::None,
+            time: 10.0,
+            cadence,
+            knee_range: knee,
+            clearance: 0.05,
+            speed: 0.5,
+        }
+    }
+
+    #[test]
+    fn cells_keep_their_fittest_and_the_gallery_is_distinct() {
+        let genomes: Vec<Genome> = (0..5).map(|i| Genome::random(&mut SplitMix64::new(i))).collect();
+        let outcomes = [
+            walk(5.0, 100.0, 1.0),
+            walk(6.0, 101.0, 1.01), // same cell as the first, fitter
+            walk(4.0, 140.0, 1.0),  // another cadence
+            walk(3.0, 100.0, 0.5),  // another knee range
+            Outcome { excluded: Exclusion::HipTooLow, ..walk(9.0, 70.0, 0.3) },
+        ];
+        let mut a = Archive::new();
+        a.update(&genomes, &outcomes, 0.5, 10.0);
+        assert_eq!(a.len(), 3, "the fallen walk is not filed");
+        let gallery = a.gallery(6);
+        assert_eq!(gallery.len(), 3);
+        assert_eq!(gallery[0].genome, genomes[1]);
+        let (b, m) = a.to_parts();
+        let back = Archive::from_parts(&b, &m).unwrap();
+        assert_eq!(back.ranked(), a.ranked());
+        assert!(Archive::from_parts(&b[1..], &m).is_err());
+    }
+}
