@@ -115,8 +115,19 @@ pub fn fitness(o: &Outcome, target: f64, seconds: f64) -> f64 {
     };
     let walking = o.excluded == Exclusion::None && o.distance >= threshold;
     let weight = if walking { 1.0 } else { 0.25 };
-    alive + progress + 0.5 * stepping + alive * matching * weight + walking as u32 as f64
+    // Human walking keeps to 90-130 steps a minute; left alone, the GA favours a quick
+    // shuffle (about 200 a minute), which looks nothing like a walk.
+    let natural = if walking {
+        let c = (o.cadence - NATURAL_CADENCE) / 40.0;
+        libm::exp(-c * c)
+    } else {
+        0.0
+    };
+    alive + progress + 0.5 * stepping + alive * matching * weight + walking as u32 as f64 + natural
 }
+
+/// The cadence the fitness prefers (steps per minute): a comfortable human walk.
+pub const NATURAL_CADENCE: f64 = 110.0;
 
 /// Running sums for an outcome, fed one step at a time.
 struct Tally {
