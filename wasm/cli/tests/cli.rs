@@ -80,6 +80,19 @@ fn replay_prints_metrics_and_writes_a_trace_at_60_frames_a_second() {
     assert!(rows.iter().all(|r| r.len() == 16 && (r[1] == "L" || r[1] == "R")));
     let t_end: f64 = rows.last().unwrap()[0].parse().unwrap();
     assert!(rows.len() as f64 >= 60.0 * t_end, "{} frames over {t_end} s", rows.len());
+    // BVH from the command: 30 frames a second over the replay, a skeleton named as tools expect.
+    let bvh = tmp("walk.bvh");
+    assert!(sanwalk(&["replay", &code, "--seconds", "3", "--bvh", bvh.to_str().unwrap(), "--fps", "30"])
+        .status
+        .success());
+    let text = std::fs::read_to_string(&bvh).unwrap();
+    assert!(text.starts_with("HIERARCHY\nROOT Hips\n"));
+    for joint in ["LeftUpLeg", "LeftLeg", "LeftFoot", "RightUpLeg", "RightLeg", "RightFoot"] {
+        assert!(text.contains(&format!("JOINT {joint}\n")), "{joint}");
+    }
+    let frames: usize = text.lines().find_map(|l| l.strip_prefix("Frames: ")).unwrap().parse().unwrap();
+    assert_eq!(text.lines().skip_while(|l| !l.starts_with("Frame Time")).count() - 1, frames);
+    assert!(text.contains("Frame Time: 0.03333333"));
     let hip_y: f64 = rows[0][3].parse().unwrap();
     assert!((0.6..0.9).contains(&hip_y), "y is height above the ground: {hip_y}");
 }

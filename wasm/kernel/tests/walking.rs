@@ -8,19 +8,44 @@ use kernel::run;
 use kernel::sim::Exclusion;
 use std::sync::OnceLock;
 
-/// A walker at 0.5 m, evolved with the small budget the README's table uses (pop 300,
-/// 60 generations, seed 1) and picked as `sanwalk paper` picks.
-fn walker() -> &'static Genome {
-    static WALKER: OnceLock<Genome> = OnceLock::new();
-    WALKER.get_or_init(|| {
+/// A run at 0.5 m with the small budget the README's table uses (pop 300, 60 generations,
+/// seed 1).
+fn evolved() -> &'static run::Evolved {
+    static EVOLVED: OnceLock<run::Evolved> = OnceLock::new();
+    EVOLVED.get_or_init(|| {
         let settings = Settings::new(0.5, 10.0);
         let config =
             run::Config { seed: 1, size: 300, generations: 60, settings: settings.clone(), ops: Operators::default() };
-        let evolved =
-            run::evolve(&config, |pop| pop.iter().map(|g| kernel::evaluate(g, &settings)).collect(), |_, _| {});
-        let pick = run::pick_walker(&evolved, 0.5, 20);
-        evolved.population[pick].clone()
+        run::evolve(&config, |pop| pop.iter().map(|g| kernel::evaluate(g, &settings)).collect(), |_, _| {})
     })
+}
+
+/// Its walker, picked as `sanwalk paper` picks.
+fn walker() -> &'static Genome {
+    static WALKER: OnceLock<Genome> = OnceLock::new();
+    WALKER.get_or_init(|| {
+        let e = evolved();
+        e.population[run::pick_walker(e, 0.5, 20)].clone()
+    })
+}
+
+/// The paper's figure 4: different walks for one step length. The run's gallery holds at least
+/// three walks that differ from each other by more than 10% in cadence or knee flexion range,
+/// each walking (20 s replay) within 10% of the target step length.
+#[test]
+fn the_gallery_holds_distinct_walks_at_the_target() {
+    let gallery = evolved().archive.gallery(8);
+    let walking: Vec<_> = gallery.iter().filter(|e| run::walks(&e.genome, 0.5)).collect();
+    assert!(walking.len() >= 3, "{} of {} gallery walks walk in their replay", walking.len(), gallery.len());
+    for (i, a) in walking.iter().enumerate() {
+        for b in &walking[..i] {
+            let rel = |x: f64, y: f64| (x - y).abs() / x.min(y);
+            let (ca, cb) = (a.outcome.cadence, b.outcome.cadence);
+            let (ka, kb) = (a.outcome.knee_range, b.outcome.knee_range);
+            assert!(rel(ca, cb) > 0.1 || rel(ka, kb) > 0.1, "{ca} {cb} {ka} {kb}");
+        }
+        assert!((a.outcome.step_length - 0.5).abs() <= 0.05);
+    }
 }
 
 /// Genomes to check the physics on: the walker and a spread of random ones.
