@@ -104,6 +104,17 @@ pub fn trajectory(genome: &[u8], seconds: f64, fps: u32) -> Result<Vec<f64>, JsE
     Ok(frames.iter().flat_map(|f| f.to_array()).collect())
 }
 
+/// The counted steps of a walk: 4 f64s each, (time s, side 0 = left / 1 = right, x of the
+/// landed foot m, step length m). Footprints come from these, not from stance changes, which
+/// also include re-plants.
+#[wasm_bindgen]
+pub fn steps(genome: &[u8], target: f64, seconds: f64) -> Result<Vec<f64>, JsError> {
+    let settings = check_target(target, seconds)?;
+    let g = Genome::from_bytes(genome).map_err(|e| JsError::new(&e.to_string()))?;
+    let (strikes, _) = eval::steps(&g, &settings);
+    Ok(strikes.iter().flat_map(|s| [s.time, s.side as u32 as f64, s.at[0], s.length]).collect())
+}
+
 #[wasm_bindgen(js_name = encodeCode)]
 pub fn encode_code(genome: &[u8]) -> Result<String, JsError> {
     let g = Genome::from_bytes(genome).map_err(|e| JsError::new(&e.to_string()))?;

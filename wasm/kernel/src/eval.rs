@@ -276,3 +276,10 @@ pub fn trajectory(genome: &Genome, settings: &Settings, fps: u32) -> Result<(Vec
     });
     Ok((frames, outcome))
 }
+
+/// The counted steps of a walk (heel strikes that were steps), and its outcome.
+pub fn steps(genome: &Genome, settings: &Settings) -> (Vec<Strike>, Outcome) {
+    let mut strikes = Vec::new();
+    let outcome = simulate(genome, settings, |_, s| strikes.extend(s));
+    (strikes, outcome)
+}

@@ -115,7 +115,8 @@ pub struct Strike {
     /// The foot that landed.
     pub side: Side,
     pub time: f64,
-    /// Forward distance from the old stance foot to the new one.
+    /// Forward distance from the other foot to the one that landed (negative if it landed
+    /// behind: a backward step).
     pub length: f64,
     pub at: [f64; 2],
 }
@@ -144,6 +145,9 @@ pub struct Sim {
     pub dt: f64,
     pub step_index: u64,
     pub swing_cleared: bool,
+    /// The foot of the last counted step: steps alternate feet, so a foot that lands again
+    /// after a stutter (its re-planted partner kept the body) is not a second step.
+    pub last_step: Option<Side>,
     /// Off for physics tests: no heel strikes, feet pass through the ground.
     pub ground: bool,
     /// Off for physics tests: no actuator or assist torques (the knee stop stays).
@@ -185,6 +189,7 @@ impl Sim {
             dt: 1.0 / rate_hz as f64,
             step_index: 0,
             swing_cleared: true,
+            last_step: Some(Side::Left),
             ground: true,
             actuated: true,
             excluded: Exclusion::None,
@@ -306,8 +311,9 @@ impl Sim {
     /// height), the feet swap with a plastic impact, and the rest of the step runs on the new
     /// stance foot; the same can happen again within the rest of the step. Double support is
     /// not modelled [3.2]: a foot that lifts but is still driven into the ground lands again
-    /// at once, and such alternations converge on the velocities of double support. Only a
-    /// landing after the foot has cleared the ground counts as a step.
+    /// at once, and such alternations converge on the velocities of double support. A landing
+    /// counts as a step only after the foot has cleared the ground, and only by the other foot
+    /// than the last step's.
     fn integrate(&mut self, mut force: [f64; 4]) -> Option<Strike> {
         const MAX_EVENTS: u32 = 8;
         let mut strike = None;
@@ -351,7 +357,8 @@ impl Sim {
                 Some(pin) => w.foot = pin,
                 None => pins[landed] = Some(w.foot),
             }
-            if self.swing_cleared && strike.is_none() {
+            if self.swing_cleared && strike.is_none() && self.last_step != Some(w.stance) {
+                self.last_step = Some(w.stance);
                 strike = Some(Strike {
                     side: w.stance,
                     time: self.step_index as f64 * self.dt + (self.dt - remaining) + alpha * remaining,

@@ -1,0 +1,108 @@
+#!/usr/bin/env node
+// `npm test` (after scripts/setup.mjs): every suite in order, then one closing line
+// `N passed, N failed` summed over all of them. Counts come from cargo's `test result:` lines
+// and vitest's JSON reports; a check without its own test count (fmt, clippy, tsc, the build)
+// counts as one test. Exits non-zero if anything failed.
+import { spawn } from 'node:child_process';
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+const resultsDir = path.join(root, 'test-results');
+fs.mkdirSync(resultsDir, { recursive: true });
+const manifest = ['--manifest-path', 'wasm/Cargo.toml'];
+const npx = path.join(root, 'node_modules', '.bin');
+
+const summary = [];
+let passed = 0;
+let failed = 0;
+
+/** Runs a command, echoing its output live, and returns { code, output }. */
+function run(cmd, args, env = {}) {
+  console.log(`\n=== $ ${cmd} ${args.join(' ')}`);
+  return new Promise((resolve) => {
+    const child = spawn(cmd, args, { cwd: root, env: { ...process.env, ...env }, stdio: ['ignore', 'pipe', 'pipe'] });
+    let output = '';
+    child.stdout.on('data', (d) => {
+      output += d;
+      process.stdout.write(d);
+    });
+    child.stderr.on('data', (d) => {
+      output += d;
+      process.stderr.write(d);
+    });
+    child.on('error', (e) => resolve({ code: 127, output: `${output}\n${e.message}` }));
+    child.on('close', (code) => resolve({ code: code ?? 1, output }));
+  });
+}
+
+function record(name, p, f) {
+  passed += p;
+  failed += f;
+  summary.push(`${f > 0 ? 'FAIL' : 'ok  '} ${name}: ${p} passed, ${f} failed`);
+}
+
+async function check(name, cmd, args) {
+  const { code } = await run(cmd, args);
+  record(name, code === 0 ? 1 : 0, code === 0 ? 0 : 1);
+  return code === 0;
+}
+
+async function cargoTest() {
+  const { code, output } = await run('cargo', ['test', '--release', '--workspace', '--no-fail-fast', ...manifest]);
+  let p = 0;
+  let f = 0;
+  for (const m of output.matchAll(/test result: \w+\. (\d+) passed; (\d+) failed/g)) {
+    p += Number(m[1]);
+    f += Number(m[2]);
+  }
+  // A compile error prints no result line: count it as a failure, never as nothing.
+  if (code !== 0 && f === 0) f = 1;
+  record('cargo test', p, f);
+}
+
+async function vitest(name, config, jsonName) {
+  const json = path.join(resultsDir, jsonName);
+  fs.rmSync(json, { force: true });
+  const { code } = await run(path.join(npx, 'vitest'), [
+    'run',
+    '--config',
+    config,
+    '--reporter=default',
+    '--reporter=json',
+    `--outputFile.json=${json}`,
+  ]);
+  let p = 0;
+  let f = 0;
+  try {
+    const report = JSON.parse(fs.readFileSync(json, 'utf8'));
+    p = report.numPassedTests ?? 0;
+    f = (report.numFailedTests ?? 0) + (report.numRuntimeErrorTestSuites ?? 0);
+    // A file that failed to load has no failed tests but is a failed suite.
+    for (const suite of report.testResults ?? []) {
+      if (suite.status === 'failed' && (suite.assertionResults ?? []).length === 0) f += 1;
+    }
+  } catch {
+    // No report at all: vitest itself could not run.
+  }
+  if (code !== 0 && f === 0) f = 1;
+  if (code === 0 && p === 0) f += 1; // a suite that ran no test is a failure, not a pass
+  record(name, p, f);
+}
+
+const started = Date.now();
+await check('cargo fmt --check', 'cargo', ['fmt', '--all', '--check', ...manifest]);
+await check('cargo clippy', 'cargo', ['clippy', '--workspace', '--all-targets', ...manifest, '--', '-D', 'warnings']);
+await cargoTest();
+await check('tsc --noEmit (strict)', path.join(npx, 'tsc'), ['--noEmit', '-p', 'tsconfig.json']);
+await vitest('vitest unit', 'vitest.config.ts', 'unit.json');
+const built = await check('vite build', path.join(npx, 'vite'), ['build', '--logLevel', 'warn']);
+if (built) await vitest('vitest e2e (Chromium)', 'vitest.e2e.config.ts', 'e2e.json');
+else record('vitest e2e (Chromium): not run, the build failed', 0, 1);
+
+console.log('\n=== summary');
+for (const line of summary) console.log(line);
+console.log(`(${((Date.now() - started) / 1000).toFixed(0)} s)`);
+console.log(`${passed} passed, ${failed} failed`);
+process.exit(failed > 0 ? 1 : 0);

@@ -1,0 +1,151 @@
+// The built site in real Chromium under a sub-path: loads cleanly, runs a small GA to the end
+// in two workers, charts it, draws the walker, and ends with the native CLI's genome.
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { openSite, status, waitForState, watchProblems, type Site } from '../support/browser';
+import { cliEvolveCode } from '../support/cli';
+import { countWalkerPixels } from '../support/pixels';
+
+let site: Site;
+
+beforeAll(async () => {
+  site = await openSite();
+});
+
+afterAll(async () => {
+  await site?.close();
+});
+
+describe('sanwalk in Chromium', () => {
+  it('loads with no console error and no failed request, ready to evolve', async () => {
+    const page = await site.context.newPage();
+    const problems = watchProblems(page);
+    await page.goto(site.server.url);
+    const s = await waitForState(page, ['ready'], 60_000);
+    expect(s.state).toBe('ready');
+    expect(s.history).toEqual([]);
+    await expect(page.locator('#b-evolve').isEnabled()).resolves.toBe(true);
+    await expect(page.locator('#f-step').inputValue()).resolves.toBe('0.50');
+    await expect(page.locator('#f-pop').inputValue()).resolves.toBe('1000');
+    await expect(page.locator('canvas.walker-canvas').count()).resolves.toBe(1);
+    await page.waitForTimeout(500);
+    expect(problems).toEqual({ console: [], pageErrors: [], failedRequests: [] });
+    // Every request stayed under the sub-path and was served.
+    expect(site.server.requests.length).toBeGreaterThan(3);
+    for (const r of site.server.requests) {
+      expect(r.path.startsWith('/sub/dir/')).toBe(true);
+      expect(r.status).toBe(200);
+    }
+    await page.close();
+  });
+
+  it('runs ?step=0.5&pop=60&gens=5&seed=3&workers=2&autostart=1 to the CLI genome', async () => {
+    const page = await site.context.newPage();
+    const problems = watchProblems(page);
+    await page.goto(`${site.server.url}?step=0.5&pop=60&gens=5&seed=3&workers=2&autostart=1`);
+    const s = await waitForState(page, ['done'], 240_000);
+    expect(s.state).toBe('done');
+
+    // Five generations charted, in order, and the uPlot canvases exist.
+    expect(s.history.length).toBe(5);
+    expect(s.history.map((h) => h.generation)).toEqual([0, 1, 2, 3, 4]);
+    for (const h of s.history) expect(h.best).toBeGreaterThanOrEqual(h.mean);
+    await expect(page.locator('#chart .uplot canvas').count()).resolves.toBeGreaterThanOrEqual(2);
+    // The page draws on its next frame.
+    await page.waitForFunction(() => document.querySelector('#p-status')?.textContent?.includes('5 of 5'), undefined, { timeout: 10_000 });
+
+    // Both workers evaluated, and together exactly pop × gens individuals.
+    expect(s.workerEvaluations.length).toBe(2);
+    expect(s.workerEvaluations.filter((n) => n > 0).length).toBeGreaterThanOrEqual(2);
+    expect(s.workerEvaluations.reduce((a, b) => a + b, 0)).toBe(60 * 5);
+
+    // Same result as the native GA.
+    expect(s.bestCode).toBe(cliEvolveCode({ step: 0.5, pop: 60, gens: 5, seed: 3 }));
+    await page.waitForFunction((code) => document.querySelector('#m-code')?.textContent === code, s.bestCode, { timeout: 10_000 });
+
+    // The best gait is drawn: walker-coloured pixels on the 3D canvas.
+    await page.waitForTimeout(1500);
+    const shot = await page.locator('canvas.walker-canvas').screenshot();
+    const { walker, total } = countWalkerPixels(shot);
+    expect(walker).toBeGreaterThan(total * 0.002);
+
+    expect(problems).toEqual({ console: [], pageErrors: [], failedRequests: [] });
+    await page.close();
+  });
+
+  it('pauses between generations, resumes, and resets to an empty history', async () => {
+    const page = await site.context.newPage();
+    await page.goto(`${site.server.url}?pop=40&gens=200&seed=2&workers=2&autostart=1`);
+    await page.waitForFunction(() => (window as unknown as { __sanwalk: { history: unknown[] } }).__sanwalk.history.length >= 2, undefined, { timeout: 120_000 });
+    await page.locator('#b-pause').click();
+    const paused = await waitForState(page, ['paused'], 60_000);
+    await page.waitForTimeout(1000);
+    const still = await status(page);
+    expect(still.state).toBe('paused');
+    expect(still.history.length).toBe(paused.history.length);
+    await expect(page.locator('#b-resume').isEnabled()).resolves.toBe(true);
+    await page.locator('#b-resume').click();
+    await page.waitForFunction((n) => (window as unknown as { __sanwalk: { history: unknown[] } }).__sanwalk.history.length > n, paused.history.length, { timeout: 120_000 });
+    await page.locator('#b-reset').click();
+    await page.waitForTimeout(500);
+    const reset = await status(page);
+    expect(reset.state).toBe('ready');
+    expect(reset.history).toEqual([]);
+    expect(reset.bestCode).toBe('');
+    await page.close();
+  });
+
+  it('fits a phone-size viewport: no sideways scrolling, the view and Evolve visible', async () => {
+    const page = await site.context.newPage();
+    await page.setViewportSize({ width: 390, height: 844 });
+    await page.goto(site.server.url);
+    await waitForState(page, ['ready'], 60_000);
+    const layout = await page.evaluate(() => {
+      const canvas = document.querySelector('canvas.walker-canvas')!.getBoundingClientRect();
+      const panel = document.querySelector('.panel')!.getBoundingClientRect();
+      return { scrollWidth: document.documentElement.scrollWidth, canvasWidth: canvas.width, canvasHeight: canvas.height, canvasTop: canvas.top, panelTop: panel.top };
+    });
+    expect(layout.scrollWidth).toBeLessThanOrEqual(390);
+    expect(layout.canvasWidth).toBeGreaterThan(300);
+    expect(layout.canvasHeight).toBeGreaterThan(150);
+    // Stacked: the view comes first, the controls below it.
+    expect(layout.panelTop).toBeGreaterThan(layout.canvasTop);
+    await expect(page.locator('#b-evolve').isVisible()).resolves.toBe(true);
+    await page.close();
+  });
+
+  it('shows an inline message for invalid settings from the URL, and does not start', async () => {
+    const page = await site.context.newPage();
+    await page.goto(`${site.server.url}?pop=abc&step=1.5&autostart=1`);
+    await waitForState(page, ['ready'], 60_000);
+    await expect(page.locator('#e-population').isVisible()).resolves.toBe(true);
+    await expect(page.locator('#e-population').textContent()).resolves.toMatch(/number/);
+    await expect(page.locator('#e-stepLength').textContent()).resolves.toMatch(/0\.2.*0\.9/);
+    await expect(page.locator('#b-evolve').isDisabled()).resolves.toBe(true);
+    await page.waitForTimeout(500);
+    expect((await status(page)).state).toBe('ready');
+    // Fixing the field clears its message.
+    await page.locator('#f-pop').fill('50');
+    await expect(page.locator('#e-population').isVisible()).resolves.toBe(false);
+    await page.close();
+  });
+
+  it('speaks Japanese with ?lang=ja and switches back to English', async () => {
+    const page = await site.context.newPage();
+    await page.goto(`${site.server.url}?lang=ja`);
+    await expect(page.locator('#b-evolve').textContent()).resolves.toBe('進化開始');
+    await page.locator('#lang').selectOption('en');
+    await expect(page.locator('#b-evolve').textContent()).resolves.toBe('Evolve');
+    await page.close();
+  });
+
+  it('shows a visible message, not a blank page, when the kernel cannot load', async () => {
+    const page = await site.context.newPage();
+    await page.route('**/*.wasm', (route) => route.fulfill({ status: 404, body: 'gone' }));
+    await page.goto(site.server.url);
+    const s = await waitForState(page, ['error'], 60_000);
+    expect(s.state).toBe('error');
+    await expect(page.locator('#messages .message').first().textContent()).resolves.toMatch(/WebAssembly/);
+    await expect(page.locator('#settings').isVisible()).resolves.toBe(true);
+    await page.close();
+  });
+});

@@ -1,0 +1,88 @@
+// Real Chromium (Debian's, through playwright-core) against the production build in dist/,
+// served by our own static server under a sub-path, as a static host would serve it.
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { chromium, type BrowserContext, type ConsoleMessage, type Page } from 'playwright-core';
+import { serveStatic, type StaticServer } from '../../scripts/static-server.mjs';
+import { ROOT } from './kernel-node';
+
+export const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
+export const SUB_PATH = '/sub/dir/';
+
+export interface Site {
+  server: StaticServer;
+  context: BrowserContext;
+  close(): Promise<void>;
+}
+
+export async function openSite(viewport = { width: 1280, height: 800 }): Promise<Site> {
+  const dist = path.join(ROOT, 'dist');
+  if (!fs.existsSync(path.join(dist, 'index.html'))) throw new Error('dist/index.html is missing: run `npx vite build` first');
+  const server = await serveStatic(dist, { prefix: SUB_PATH });
+  const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'sanwalk-chromium-'));
+  const context = await chromium.launchPersistentContext(profile, {
+    executablePath: CHROMIUM,
+    headless: true,
+    viewport,
+    args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
+  });
+  return {
+    server,
+    context,
+    async close() {
+      await context.close();
+      await server.close();
+      fs.rmSync(profile, { recursive: true, force: true });
+    },
+  };
+}
+
+/** Everything that went wrong on a page: console errors, page errors, failed or 4xx/5xx requests. */
+export interface PageProblems {
+  console: string[];
+  pageErrors: string[];
+  failedRequests: string[];
+}
+
+export function watchProblems(page: Page): PageProblems {
+  const problems: PageProblems = { console: [], pageErrors: [], failedRequests: [] };
+  page.on('console', (m: ConsoleMessage) => {
+    if (m.type() === 'error') problems.console.push(m.text());
+  });
+  page.on('pageerror', (e) => problems.pageErrors.push(e.message));
+  page.on('requestfailed', (r) => problems.failedRequests.push(`${r.url()} ${r.failure()?.errorText ?? ''}`));
+  page.on('response', (r) => {
+    if (r.status() >= 400) problems.failedRequests.push(`${r.url()} ${r.status()}`);
+  });
+  return problems;
+}
+
+export interface Status {
+  state: string;
+  generation: number;
+  history: { generation: number; best: number; mean: number; stepLength: number; distance: number }[];
+  bestCode: string;
+  workerEvaluations: number[];
+  bestMetrics: Record<string, number | string> | null;
+  error: string;
+}
+
+export function status(page: Page): Promise<Status> {
+  return page.evaluate(() => JSON.parse(JSON.stringify((window as unknown as { __sanwalk: unknown }).__sanwalk)) as never);
+}
+
+/** Waits until the run reaches one of the states; fails early, with the page's message, on 'error'. */
+export async function waitForState(page: Page, states: string[], timeout: number): Promise<Status> {
+  await page.waitForFunction(
+    (wanted) => {
+      const s = (window as unknown as { __sanwalk?: { state: string } }).__sanwalk;
+      return s !== undefined && (wanted.includes(s.state) || s.state === 'error');
+    },
+    states,
+    { timeout, polling: 100 },
+  );
+  const s = await status(page);
+  if (s.state === 'error' && !states.includes('error')) throw new Error(`page reported an error: ${s.error}`);
+  return s;
+}

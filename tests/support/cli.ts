@@ -1,0 +1,29 @@
+// Runs the native CLI (`sanwalk evolve`), the reference the browser's GA loop must match.
+import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { ROOT } from './kernel-node';
+
+export interface CliEvolve {
+  step: number;
+  pop: number;
+  gens: number;
+  seed: number;
+  threads?: number;
+}
+
+/** The `code` of the genome `sanwalk evolve` returns for these settings. */
+export function cliEvolveCode(args: CliEvolve): string {
+  const out = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'sanwalk-cli-')), 'evolve.json');
+  const cli = [
+    'run', '--quiet', '--release', '--manifest-path', path.join(ROOT, 'wasm', 'Cargo.toml'), '--bin', 'sanwalk', '--',
+    'evolve', '--step', String(args.step), '--pop', String(args.pop), '--gens', String(args.gens), '--seed', String(args.seed),
+    '--out', out,
+  ];
+  if (args.threads !== undefined) cli.push('--threads', String(args.threads));
+  execFileSync('cargo', cli, { cwd: ROOT, stdio: ['ignore', 'ignore', 'inherit'], timeout: 900_000 });
+  const json = JSON.parse(fs.readFileSync(out, 'utf8')) as { code?: unknown };
+  if (typeof json.code !== 'string') throw new Error(`sanwalk evolve wrote no "code" string to ${out}`);
+  return json.code;
+}

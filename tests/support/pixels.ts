@@ -1,0 +1,16 @@
+// Counts walker-coloured pixels in a PNG screenshot (shaded orange: red high, blue low).
+import { PNG } from 'pngjs';
+
+export function isWalkerPixel(r: number, g: number, b: number): boolean {
+  // The walker is #ff5a1f / #e0450f lit and shaded: an orange hue, well saturated.
+  return r > 150 && r - g > 70 && g > 20 && g < 170 && b < 100 && r - b > 110;
+}
+
+export function countWalkerPixels(png: Buffer): { walker: number; total: number } {
+  const image = PNG.sync.read(png);
+  let walker = 0;
+  for (let i = 0; i < image.data.length; i += 4) {
+    if (isWalkerPixel(image.data[i]!, image.data[i + 1]!, image.data[i + 2]!)) walker++;
+  }
+  return { walker, total: image.width * image.height };
+}

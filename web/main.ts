@@ -1,0 +1,15 @@
+// sanwalk's page entry: styles, then the app. If start-up itself fails, say so on the page
+// instead of leaving it blank.
+import './ui/style.css';
+import { startApp } from './ui/app';
+
+try {
+  startApp();
+} catch (error) {
+  const box = document.getElementById('messages') ?? document.body;
+  const message = document.createElement('div');
+  message.className = 'message';
+  message.textContent = `sanwalk could not start: ${error instanceof Error ? error.message : String(error)}`;
+  box.append(message);
+  throw error;
+}

@@ -1,0 +1,352 @@
+// Wires the page: settings form (from the URL too), run buttons, progress, messages, the 3D
+// view of the best gait and the live chart. Also publishes the read-only `window.__sanwalk`
+// status that the e2e tests read.
+import { FitnessChart } from '../chart/fitness-chart';
+import { RunController, type GenerationEvent, type RunSettings, type RunState, type RunStatus } from '../engine/run';
+import { WorkerError } from '../engine/pool';
+import { WalkerView } from '../view/walker-view';
+import { detectLang, formatDuration, onLangChange, setLang, t, translateTree, lang, type Lang, type MessageKey } from './i18n';
+import {
+  SPECS,
+  STEP_PRESETS,
+  defaultSettings,
+  isSettingError,
+  parseSetting,
+  readQuery,
+  toQuery,
+  type SettingError,
+  type SettingName,
+  type Settings,
+} from './settings';
+
+declare global {
+  interface Window {
+    readonly __sanwalk: RunStatus;
+  }
+}
+
+/** The view replays the best gait from this many simulated seconds at this frame rate. */
+const VIEW_SECONDS = 20;
+const VIEW_FPS = 60;
+
+const FIELD_IDS: Record<SettingName, string> = {
+  stepLength: 'f-step',
+  population: 'f-pop',
+  generations: 'f-gens',
+  seed: 'f-seed',
+  workers: 'f-workers',
+};
+
+function $(id: string): HTMLElement {
+  const el = document.getElementById(id);
+  if (!el) throw new Error(`page is missing #${id}`);
+  return el;
+}
+
+function input(id: string): HTMLInputElement {
+  return $(id) as HTMLInputElement;
+}
+
+function formatNumber(value: number, digits: number): string {
+  return Number.isFinite(value) ? value.toFixed(digits) : '–';
+}
+
+export function startApp(): void {
+  const query = new URLSearchParams(location.search);
+  setLang(detectLang(query, navigator.language));
+  const langSelect = $('lang') as HTMLSelectElement;
+  langSelect.value = lang();
+  translateTree(document);
+
+  const messages = new Messages($('messages'));
+  window.addEventListener('error', (e) => messages.show(t('errorGeneric', { message: e.message || String(e.error) })));
+  window.addEventListener('unhandledrejection', (e) => messages.show(t('errorGeneric', { message: errorText(e.reason) })));
+
+  const controller = new RunController();
+  Object.defineProperty(window, '__sanwalk', { get: () => controller.status(), configurable: false, enumerable: true });
+
+  // Settings: defaults, then whatever the URL says (checked like typed input).
+  const defaults = defaultSettings(navigator.hardwareConcurrency);
+  const fromQuery = readQuery(query);
+  const fieldErrors: Partial<Record<SettingName, SettingError>> = {};
+  for (const spec of Object.values(SPECS)) {
+    const text = fromQuery.text[spec.name] ?? String(spec.name === 'stepLength' ? defaults.stepLength.toFixed(2) : defaults[spec.name]);
+    input(FIELD_IDS[spec.name]).value = text;
+  }
+  const stepRange = input('f-step-range');
+  const stepOut = $('step-out');
+  const presets = $('presets');
+  for (const p of STEP_PRESETS) {
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.className = 'preset';
+    b.textContent = p.toFixed(2);
+    b.dataset.step = String(p);
+    b.addEventListener('click', () => {
+      input('f-step').value = p.toFixed(2);
+      validate();
+    });
+    presets.append(b);
+  }
+  stepRange.addEventListener('input', () => {
+    input('f-step').value = Number(stepRange.value).toFixed(2);
+    validate();
+  });
+
+  /** Reads and checks every field, showing inline messages; the settings if all are valid. */
+  function validate(): Settings | null {
+    const values: Partial<Settings> = {};
+    for (const spec of Object.values(SPECS)) {
+      const el = input(FIELD_IDS[spec.name]);
+      const parsed = parseSetting(spec, el.value, t(spec.label));
+      const err = $(`e-${spec.name}`);
+      if (isSettingError(parsed)) {
+        fieldErrors[spec.name] = parsed;
+        err.textContent = t(parsed.key, parsed.values);
+        err.hidden = false;
+        el.setAttribute('aria-invalid', 'true');
+      } else {
+        delete fieldErrors[spec.name];
+        err.hidden = true;
+        el.removeAttribute('aria-invalid');
+        values[spec.name] = parsed;
+      }
+    }
+    const step = values.stepLength;
+    if (step !== undefined) {
+      stepRange.value = String(step);
+      stepOut.textContent = `${step.toFixed(2)} m`;
+    }
+    for (const b of presets.querySelectorAll<HTMLButtonElement>('button')) b.classList.toggle('active', step !== undefined && Math.abs(Number(b.dataset.step) - step) < 1e-9);
+    const invalid = Object.keys(fieldErrors).length > 0;
+    const formError = $('form-error');
+    formError.hidden = !invalid;
+    formError.textContent = invalid ? t('errorFixInputs') : '';
+    updateButtons();
+    return invalid ? null : (values as Settings);
+  }
+
+  for (const spec of Object.values(SPECS)) input(FIELD_IDS[spec.name]).addEventListener('input', () => validate());
+
+  // The view: without WebGL the rest of the page still works, with a message saying why.
+  let view: WalkerView | null = null;
+  let pendingGait: { frames: Float64Array; title: string } | null = null;
+  const viewSettled = WalkerView.create($('view')).then(
+    (v) => {
+      view = v;
+      if (pendingGait) v.show(pendingGait.frames, VIEW_FPS, pendingGait.title);
+    },
+    (error: unknown) => {
+      messages.show(t('errorWebgl', { message: errorText(error) }));
+      $('view').classList.add('view-unavailable');
+    },
+  );
+  const chart = new FitnessChart($('chart'));
+
+  // Progress and metrics.
+  let lastEvent: GenerationEvent | null = null;
+  let shownBest = -Infinity;
+  let viewRequest = 0;
+  let runSettings: Settings | null = null;
+
+  // DOM writes wait for the next frame and are merged, so a burst of generation events costs
+  // one style/layout pass, not one per event: each main-thread task stays short.
+  const pendingDraws = new Set<() => void>();
+  let drawFrame = 0;
+  function schedule(draw: () => void): void {
+    pendingDraws.add(draw);
+    if (drawFrame) return;
+    drawFrame = requestAnimationFrame(() => {
+      drawFrame = 0;
+      const draws = [...pendingDraws];
+      pendingDraws.clear();
+      for (const d of draws) d();
+    });
+  }
+  const updateProgress = (): void => schedule(drawProgress);
+  const updateMetrics = (): void => schedule(drawMetrics);
+
+  function updateButtons(): void {
+    const state = controller.state;
+    const invalid = Object.keys(fieldErrors).length > 0;
+    ($('b-evolve') as HTMLButtonElement).disabled = invalid || state === 'loading';
+    ($('b-pause') as HTMLButtonElement).disabled = state !== 'running';
+    ($('b-resume') as HTMLButtonElement).disabled = state !== 'paused';
+    document.body.dataset.state = state;
+  }
+
+  function drawProgress(): void {
+    const status = $('p-status');
+    const bar = $('p-bar') as HTMLProgressElement;
+    const state = controller.state;
+    const generations = runSettings?.generations ?? 0;
+    const done = lastEvent ? lastEvent.generation + 1 : 0;
+    bar.value = generations > 0 ? done / generations : 0;
+    let text: string;
+    if (state === 'loading') text = t('loading');
+    else if (!lastEvent && state !== 'running') text = t('notStarted');
+    else text = t('generationOf', { i: done, n: generations });
+    if (state === 'paused') text += ` — ${t('paused')}`;
+    if (state === 'done') text += ` — ${t('done')}`;
+    status.textContent = text;
+    $('p-rate').textContent = lastEvent ? t('evalsPerSecond', { n: Math.round(lastEvent.evaluationsPerSecond) }) : '';
+    $('p-eta').textContent = lastEvent && state === 'running' ? t('timeLeft', { t: formatDuration(lastEvent.eta) }) : '';
+  }
+
+  function drawMetrics(): void {
+    const m = lastEvent?.bestMetrics;
+    $('m-step').textContent = m ? `${formatNumber(m.stepLength, 3)} m` : '–';
+    $('m-distance').textContent = m ? `${formatNumber(m.distance, 2)} m` : '–';
+    $('m-steps').textContent = m ? String(m.steps) : '–';
+    $('m-cadence').textContent = m ? `${formatNumber(m.cadence, 0)} ${t('perMinute')}` : '–';
+    $('m-fitness').textContent = m ? formatNumber(lastEvent!.best, 3) : '–';
+    const outcome = $('m-outcome');
+    outcome.textContent = m ? (m.excluded ? `${t('excluded')}: ${m.excludedReason}` : t('walking')) : '–';
+    outcome.title = outcome.textContent;
+    const code = $('m-code') as HTMLAnchorElement;
+    if (lastEvent && runSettings) {
+      code.textContent = lastEvent.bestCode;
+      code.href = `?${toQuery(runSettings)}&code=${lastEvent.bestCode}`;
+    } else {
+      code.textContent = '–';
+      code.removeAttribute('href');
+    }
+  }
+
+  async function showGait(genome: Uint8Array, title: string): Promise<void> {
+    const request = ++viewRequest;
+    const pool = await controller.ensurePool(runSettings?.workers ?? defaults.workers);
+    const frames = await pool.trajectory(genome.slice(), VIEW_SECONDS, VIEW_FPS);
+    // A newer best may have arrived while this one was simulated: show only the latest.
+    if (request !== viewRequest) return;
+    if (view) view.show(frames, VIEW_FPS, title);
+    else pendingGait = { frames, title };
+  }
+
+  controller.listen({
+    state(state: RunState, error?: Error) {
+      if (state === 'error' && error) {
+        const key: MessageKey = error instanceof WorkerError && lastEvent ? 'errorWorker' : lastEvent ? 'errorGeneric' : 'errorWasm';
+        messages.show(t(key, { message: error.message }));
+      }
+      updateButtons();
+      updateProgress();
+    },
+    generation(event) {
+      lastEvent = event;
+      // People count generations from 1 ("generation 5 of 5"); the kernel and history from 0.
+      const shown = event.generation + 1;
+      chart.push({ generation: shown, best: event.best, mean: event.mean, stepLength: event.bestMetrics.stepLength });
+      updateProgress();
+      updateMetrics();
+      // The view follows the best gait so far: switch only when a better one appears.
+      if (event.best > shownBest) {
+        shownBest = event.best;
+        const tag = $('gait-tag');
+        tag.hidden = false;
+        tag.textContent = t('fromGeneration', { g: shown });
+        showGait(event.bestGenome, t('fromGeneration', { g: shown })).catch((e: unknown) => messages.show(t('errorGeneric', { message: errorText(e) })));
+      }
+    },
+  });
+
+  function evolve(): void {
+    const settings = validate();
+    if (!settings) return;
+    messages.clear();
+    runSettings = settings;
+    lastEvent = null;
+    shownBest = -Infinity;
+    chart.reset(settings.stepLength);
+    updateMetrics();
+    history.replaceState(null, '', `?${toQuery(settings)}${query.has('lang') ? `&lang=${lang()}` : ''}`);
+    const run: RunSettings = { ...settings };
+    void controller.evolve(run).then(updateProgress);
+  }
+
+  $('settings').addEventListener('submit', (e) => {
+    e.preventDefault();
+    evolve();
+  });
+  $('b-pause').addEventListener('click', () => controller.pause());
+  $('b-resume').addEventListener('click', () => controller.resume());
+  $('b-reset').addEventListener('click', () => {
+    controller.reset();
+    lastEvent = null;
+    shownBest = -Infinity;
+    chart.reset(runSettings?.stepLength ?? defaults.stepLength);
+    updateMetrics();
+    updateProgress();
+  });
+  langSelect.addEventListener('change', () => setLang(langSelect.value as Lang));
+  onLangChange(() => {
+    translateTree(document);
+    validate();
+    updateProgress();
+    updateMetrics();
+  });
+
+  const initial = validate();
+  runSettings = initial;
+  updateProgress();
+  // Load the kernel at once so the default run is ready when Evolve is pressed.
+  const warm = controller.ensurePool(initial?.workers ?? defaults.workers).then(
+    () => {
+      updateButtons();
+      updateProgress();
+      return true;
+    },
+    () => false,
+  );
+  void warm.then(async (ok) => {
+    if (!ok) return;
+    if (fromQuery.code) {
+      try {
+        const pool = await controller.ensurePool(initial?.workers ?? defaults.workers);
+        const genome = await pool.decodeCode(fromQuery.code);
+        shownBest = Infinity; // a shared gait stays until a new run starts
+        await showGait(genome, t('sharedGait'));
+      } catch (error) {
+        messages.show(`${t('genomeCode')}: ${errorText(error)}`);
+      }
+    }
+    if (fromQuery.autostart && initial) {
+      // Start once the page has finished setting itself up (view, first paint), so the run's
+      // first generations do not share the main thread with page start-up work.
+      await viewSettled;
+      await new Promise<void>((resolve) =>
+        'requestIdleCallback' in window ? requestIdleCallback(() => resolve(), { timeout: 1000 }) : setTimeout(resolve, 100),
+      );
+      evolve();
+    }
+  });
+}
+
+function errorText(error: unknown): string {
+  if (error instanceof Error) return error.message;
+  return String(error);
+}
+
+/** The visible message area: errors stay until dismissed or a new run starts. */
+class Messages {
+  constructor(private readonly el: HTMLElement) {}
+
+  show(text: string): void {
+    const item = document.createElement('div');
+    item.className = 'message';
+    const span = document.createElement('span');
+    span.textContent = text;
+    const close = document.createElement('button');
+    close.type = 'button';
+    close.className = 'dismiss';
+    close.textContent = '×';
+    close.setAttribute('aria-label', t('dismiss'));
+    close.addEventListener('click', () => item.remove());
+    item.append(span, close);
+    this.el.append(item);
+  }
+
+  clear(): void {
+    this.el.replaceChildren();
+  }
+}

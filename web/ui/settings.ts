@@ -1,0 +1,92 @@
+// Run settings: their bounds, defaults, and checking of what a person typed or put in the URL
+// (?step=&pop=&gens=&seed=&workers=&autostart=1). Pure functions, so they are unit-tested.
+import type { MessageKey } from './i18n';
+
+export type SettingName = 'stepLength' | 'population' | 'generations' | 'seed' | 'workers';
+
+export interface SettingSpec {
+  name: SettingName;
+  /** URL query key. */
+  query: string;
+  label: MessageKey;
+  min: number;
+  max: number;
+  integer: boolean;
+  step: number;
+}
+
+/** The paper's five step lengths (model.md §7 reading), m. */
+export const STEP_PRESETS = [0.3, 0.4, 0.5, 0.6, 0.7] as const;
+
+export const SPECS: Record<SettingName, SettingSpec> = {
+  stepLength: { name: 'stepLength', query: 'step', label: 'stepLength', min: 0.2, max: 0.9, integer: false, step: 0.01 },
+  population: { name: 'population', query: 'pop', label: 'population', min: 2, max: 10000, integer: true, step: 1 },
+  generations: { name: 'generations', query: 'gens', label: 'generations', min: 1, max: 10000, integer: true, step: 1 },
+  seed: { name: 'seed', query: 'seed', label: 'seed', min: 0, max: 4294967295, integer: true, step: 1 },
+  workers: { name: 'workers', query: 'workers', label: 'workers', min: 1, max: 16, integer: true, step: 1 },
+};
+
+export interface Settings {
+  stepLength: number;
+  population: number;
+  generations: number;
+  seed: number;
+  workers: number;
+}
+
+/** The paper's experiment size (population 1000, 100 generations) at the middle step length. */
+export function defaultSettings(cores: number): Settings {
+  return {
+    stepLength: 0.5,
+    population: 1000,
+    generations: 100,
+    seed: 1,
+    workers: Math.max(SPECS.workers.min, Math.min(SPECS.workers.max, Math.floor(cores) || 2)),
+  };
+}
+
+export interface SettingError {
+  key: MessageKey;
+  values: Record<string, string | number>;
+}
+
+/** Parses one value; a number or an error saying what is wrong, for an inline message. */
+export function parseSetting(spec: SettingSpec, text: string, fieldLabel: string): number | SettingError {
+  const trimmed = text.trim();
+  // Number('') is 0 and Number('0x10') is 16: accept plain decimals only.
+  if (!/^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/.test(trimmed)) return { key: 'errorMustBeNumber', values: { field: fieldLabel } };
+  const value = Number(trimmed);
+  if (!Number.isFinite(value)) return { key: 'errorMustBeNumber', values: { field: fieldLabel } };
+  if (spec.integer && !Number.isInteger(value)) return { key: 'errorInteger', values: { field: fieldLabel } };
+  if (value < spec.min || value > spec.max) return { key: 'errorRange', values: { field: fieldLabel, min: spec.min, max: spec.max } };
+  return value;
+}
+
+export function isSettingError(v: number | SettingError): v is SettingError {
+  return typeof v !== 'number';
+}
+
+export interface QuerySettings {
+  /** Raw text per setting taken from the URL (only keys present there). */
+  text: Partial<Record<SettingName, string>>;
+  autostart: boolean;
+  /** A genome code to show (?code=), if any. */
+  code: string | null;
+}
+
+export function readQuery(query: URLSearchParams): QuerySettings {
+  const text: Partial<Record<SettingName, string>> = {};
+  for (const spec of Object.values(SPECS)) {
+    const v = query.get(spec.query);
+    if (v !== null) text[spec.name] = v;
+  }
+  const auto = query.get('autostart');
+  return { text, autostart: auto === '1' || auto === 'true', code: query.get('code') };
+}
+
+/** The query string for these settings (share links). */
+export function toQuery(settings: Settings): string {
+  const q = new URLSearchParams();
+  for (const spec of Object.values(SPECS)) q.set(spec.query, String(settings[spec.name]));
+  return q.toString();
+}

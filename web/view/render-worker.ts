@@ -1,0 +1,64 @@
+// A module worker that owns the 3D scene and draws it into an OffscreenCanvas, so WebGL work
+// (slow under software rendering) never blocks the page's main thread. Typed comlink API.
+import * as Comlink from 'comlink';
+import { WalkerScene, type Playback } from './scene';
+
+type FrameCallback = (time: number) => void;
+const scope = self as unknown as { requestAnimationFrame?: (cb: FrameCallback) => number };
+// Dedicated workers have requestAnimationFrame where OffscreenCanvas is supported; else a timer.
+const nextFrame = (cb: FrameCallback): void => {
+  if (scope.requestAnimationFrame) scope.requestAnimationFrame(cb);
+  else setTimeout(() => cb(performance.now()), 16);
+};
+
+let scene: WalkerScene | null = null;
+let last = 0;
+/** Shortest time between two drawn frames (ms): 0 on a GPU, ~30 fps under software WebGL. */
+let minFrameMs = 0;
+
+function loop(now: number): void {
+  if (!scene) return;
+  if (now - last >= minFrameMs) {
+    const dt = Math.min(0.1, Math.max(0, (now - last) / 1000));
+    last = now;
+    scene.advance(dt);
+  }
+  nextFrame(loop);
+}
+
+function need(): WalkerScene {
+  if (!scene) throw new Error('render worker used before init()');
+  return scene;
+}
+
+const api = {
+  init(canvas: OffscreenCanvas, width: number, height: number, pixelRatio: number): void {
+    scene = new WalkerScene(canvas);
+    scene.setSize(width, height, pixelRatio);
+    minFrameMs = scene.softwareRendered ? 30 : 0;
+    last = performance.now();
+    nextFrame(loop);
+  },
+  resize(width: number, height: number, pixelRatio: number): void {
+    need().setSize(width, height, pixelRatio);
+  },
+  show(frames: Float64Array, fps: number): void {
+    need().show(frames, fps);
+  },
+  replay(): void {
+    need().replay();
+  },
+  setPlaying(playing: boolean): void {
+    need().setPlaying(playing);
+  },
+  setSpeed(speed: number): void {
+    need().setSpeed(speed);
+  },
+  playback(): Playback {
+    return need().playback();
+  },
+};
+
+export type RenderWorkerApi = typeof api;
+
+Comlink.expose(api);

@@ -1,0 +1,330 @@
+// The walker's 3D scene and its playback clock, free of the DOM so it can render into an
+// OffscreenCanvas inside a worker (keeping WebGL work off the page's main thread) or, where
+// that is unavailable, into a canvas on the page. Planar model drawn in 3D: x forward, y up,
+// the two legs offset in depth. Footprints mark each heel strike with its step length.
+import * as THREE from 'three';
+import { Trace } from '../engine/kernel';
+import { TRACE_COLUMNS, heelStrikes, type HeelStrike } from './footprints';
+
+/** The walker's colour; the e2e test looks for pixels of this hue on the canvas. */
+export const WALKER_COLOR = 0xff5a1f;
+const WALKER_FAR_COLOR = 0xe0450f;
+const FOOTPRINT_COLOR = 0x34435a;
+const BACKGROUND = 0xeef3f8;
+const LEG_DEPTH = 0.11;
+const THIGH = 0.43;
+const SHIN = 0.43;
+/** Pause at the end of a walk before it loops, so the last footprints can be read. */
+const LOOP_HOLD_S = 1.5;
+
+export type AnyCanvas = HTMLCanvasElement | OffscreenCanvas;
+
+/** What the page shows over the view (time, stance foot), sent back from the scene. */
+export interface Playback {
+  hasGait: boolean;
+  time: number;
+  duration: number;
+  stance: 'L' | 'R';
+  playing: boolean;
+}
+
+function makeTextCanvas(width: number, height: number): AnyCanvas {
+  if (typeof OffscreenCanvas !== 'undefined') return new OffscreenCanvas(width, height);
+  const c = document.createElement('canvas');
+  c.width = width;
+  c.height = height;
+  return c;
+}
+
+function labelSprite(text: string, color: string, scale: number): THREE.Sprite {
+  const canvas = makeTextCanvas(256, 96);
+  const ctx = canvas.getContext('2d') as CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D | null;
+  if (ctx) {
+    ctx.font = '600 52px system-ui, -apple-system, "Segoe UI", sans-serif';
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'middle';
+    ctx.fillStyle = color;
+    ctx.fillText(text, 128, 50);
+  }
+  const texture = new THREE.CanvasTexture(canvas as OffscreenCanvas);
+  texture.colorSpace = THREE.SRGBColorSpace;
+  const sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: texture, transparent: true, depthWrite: false }));
+  sprite.scale.set(scale * 2.67, scale, 1);
+  return sprite;
+}
+
+function disposeSprite(sprite: THREE.Sprite): void {
+  sprite.material.map?.dispose();
+  sprite.material.dispose();
+}
+
+interface Leg {
+  thigh: THREE.Mesh;
+  shin: THREE.Mesh;
+  knee: THREE.Mesh;
+  foot: THREE.Mesh;
+  z: number;
+}
+
+export class WalkerScene {
+  private readonly renderer: THREE.WebGLRenderer;
+  private readonly scene = new THREE.Scene();
+  private readonly camera = new THREE.PerspectiveCamera(32, 16 / 9, 0.05, 200);
+  private readonly walker = new THREE.Group();
+  private readonly pelvis: THREE.Mesh;
+  private readonly legs: [Leg, Leg];
+  private readonly shadow: THREE.Mesh;
+  private readonly footprints = new THREE.Group();
+  private readonly footprintGeometry = new THREE.CircleGeometry(1, 20);
+  private readonly footprintMaterial = new THREE.MeshBasicMaterial({ color: FOOTPRINT_COLOR, transparent: true, opacity: 0.55 });
+  private frames: Float64Array | null = null;
+  private fps = 60;
+  private strikes: HeelStrike[] = [];
+  private shownStrikes = 0;
+  /** Where the last step-length label went, per foot, so shuffling steps do not pile labels up. */
+  private lastLabelX: [number, number] = [-Infinity, -Infinity];
+  private time = 0;
+  private hold = 0;
+  private speed = 1;
+  private playing = true;
+  private cameraX = 0;
+  /** Real seconds since the last frame, for frame-rate independent camera smoothing. */
+  private lastDt = 1 / 60;
+  /** Set when something changed that the next frame must draw. */
+  private dirty = true;
+
+  constructor(canvas: AnyCanvas) {
+    // Throws if WebGL cannot start; the page shows that as a message and keeps working.
+    this.renderer = new THREE.WebGLRenderer({ canvas: canvas as HTMLCanvasElement, antialias: true, powerPreference: 'low-power' });
+    this.renderer.outputColorSpace = THREE.SRGBColorSpace;
+
+    this.scene.background = new THREE.Color(BACKGROUND);
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8a96a8, 1.6));
+    const sun = new THREE.DirectionalLight(0xffffff, 2.2);
+    sun.position.set(2, 4, 3);
+    this.scene.add(sun);
+
+    this.buildGround();
+    this.scene.add(this.footprints);
+
+    // Lambert shading: lit and shaded like the paper's figures, and cheap enough for software
+    // WebGL (phones without a GPU driver, headless test browsers).
+    const near = new THREE.MeshLambertMaterial({ color: WALKER_COLOR });
+    const far = new THREE.MeshLambertMaterial({ color: WALKER_FAR_COLOR });
+    const joint = new THREE.MeshLambertMaterial({ color: 0x2b3442 });
+    this.pelvis = new THREE.Mesh(new THREE.CapsuleGeometry(0.075, LEG_DEPTH * 2, 4, 12), near);
+    this.pelvis.rotation.x = Math.PI / 2;
+    this.walker.add(this.pelvis);
+    const makeLeg = (z: number, material: THREE.Material): Leg => {
+      const thigh = new THREE.Mesh(new THREE.CapsuleGeometry(0.058, THIGH - 0.1, 4, 12), material);
+      const shin = new THREE.Mesh(new THREE.CapsuleGeometry(0.046, SHIN - 0.08, 4, 12), material);
+      const knee = new THREE.Mesh(new THREE.SphereGeometry(0.052, 16, 10), joint);
+      const foot = new THREE.Mesh(new THREE.SphereGeometry(0.048, 16, 10), joint);
+      this.walker.add(thigh, shin, knee, foot);
+      return { thigh, shin, knee, foot, z };
+    };
+    // Left leg nearer the camera (the camera looks from +z).
+    this.legs = [makeLeg(LEG_DEPTH, near), makeLeg(-LEG_DEPTH, far)];
+    this.scene.add(this.walker);
+    this.shadow = new THREE.Mesh(
+      new THREE.CircleGeometry(0.28, 24),
+      new THREE.MeshBasicMaterial({ color: 0x1d2633, transparent: true, opacity: 0.12, depthWrite: false }),
+    );
+    this.shadow.rotation.x = -Math.PI / 2;
+    this.shadow.position.y = 0.002;
+    this.shadow.scale.set(1.2, 0.5, 1);
+    this.scene.add(this.shadow);
+    this.pose();
+    // Compile shaders now, at load, rather than in the middle of a run.
+    this.renderer.compile(this.scene, this.camera);
+  }
+
+  /**
+   * Whether WebGL runs on the CPU (SwiftShader, llvmpipe): then every frame costs CPU time the
+   * GA's workers need, so the render loop draws at a lower rate.
+   */
+  get softwareRendered(): boolean {
+    const gl = this.renderer.getContext();
+    const info = gl.getExtension('WEBGL_debug_renderer_info');
+    const name = String(info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER));
+    return /swiftshader|llvmpipe|software|softpipe/i.test(name);
+  }
+
+  /** Canvas size in CSS pixels and the device pixel ratio. */
+  setSize(width: number, height: number, pixelRatio: number): void {
+    this.renderer.setPixelRatio(Math.min(pixelRatio || 1, 2));
+    this.renderer.setSize(Math.max(1, width), Math.max(1, height), false);
+    this.camera.aspect = Math.max(1, width) / Math.max(1, height);
+    // On a narrow (phone) view, widen the lens so a whole stride stays in frame.
+    this.camera.fov = this.camera.aspect < 1 ? 52 : 32;
+    this.camera.updateProjectionMatrix();
+    this.dirty = true;
+  }
+
+  /** Shows a new gait from its trajectory frames, starting at its beginning. */
+  show(frames: Float64Array, fps: number): void {
+    this.frames = frames;
+    this.fps = fps;
+    this.strikes = heelStrikes(frames);
+    this.replay();
+    this.playing = true;
+  }
+
+  replay(): void {
+    this.time = 0;
+    this.hold = 0;
+    this.clearFootprints();
+    this.cameraX = this.frames ? this.frames[Trace.hipX]! : 0;
+    this.dirty = true;
+  }
+
+  setPlaying(playing: boolean): void {
+    this.playing = playing;
+  }
+
+  setSpeed(speed: number): void {
+    this.speed = speed;
+  }
+
+  get duration(): number {
+    if (!this.frames) return 0;
+    const n = Math.floor(this.frames.length / TRACE_COLUMNS);
+    return n > 0 ? this.frames[(n - 1) * TRACE_COLUMNS + Trace.t]! : 0;
+  }
+
+  playback(): Playback {
+    return {
+      hasGait: this.frames !== null,
+      time: this.time,
+      duration: this.duration,
+      stance: this.frames && this.sample(this.time, Trace.stance) >= 0.5 ? 'R' : 'L',
+      playing: this.playing,
+    };
+  }
+
+  /** Advances the clock by dt real seconds and draws if anything moved. */
+  advance(dt: number): void {
+    this.lastDt = dt;
+    if (this.frames && this.playing) {
+      const end = this.duration;
+      if (this.time >= end) {
+        this.hold += dt;
+        if (this.hold >= LOOP_HOLD_S) this.replay();
+      } else {
+        this.time = Math.min(end, this.time + dt * this.speed);
+      }
+      while (this.shownStrikes < this.strikes.length && this.strikes[this.shownStrikes]!.t <= this.time) {
+        this.addFootprint(this.strikes[this.shownStrikes]!);
+        this.shownStrikes++;
+      }
+      this.dirty = true;
+    }
+    if (!this.dirty) return;
+    this.dirty = false;
+    this.pose();
+    this.renderer.render(this.scene, this.camera);
+  }
+
+  private buildGround(): void {
+    const ground = new THREE.Mesh(new THREE.PlaneGeometry(240, 6), new THREE.MeshLambertMaterial({ color: 0xdfe6ee }));
+    ground.rotation.x = -Math.PI / 2;
+    ground.position.set(100, 0, 0);
+    this.scene.add(ground);
+    const path = new THREE.Mesh(new THREE.PlaneGeometry(240, 0.6), new THREE.MeshBasicMaterial({ color: 0xcdd6e1 }));
+    path.rotation.x = -Math.PI / 2;
+    path.position.set(100, 0.0005, 0);
+    this.scene.add(path);
+    // Metre marks across the walking path with a label at each, and 10 cm ticks along its edge.
+    const metre: number[] = [];
+    const tick: number[] = [];
+    for (let x = -10; x <= 200; x++) {
+      metre.push(x, 0.001, -0.45, x, 0.001, 0.45);
+      for (let d = 1; d < 10; d++) tick.push(x + d / 10, 0.001, 0.3, x + d / 10, 0.001, d === 5 ? 0.4 : 0.35);
+    }
+    const lines = (points: number[], color: number, opacity: number): THREE.LineSegments => {
+      const geometry = new THREE.BufferGeometry();
+      geometry.setAttribute('position', new THREE.Float32BufferAttribute(points, 3));
+      return new THREE.LineSegments(geometry, new THREE.LineBasicMaterial({ color, transparent: true, opacity }));
+    };
+    this.scene.add(lines(metre, 0x5b6b80, 0.9), lines(tick, 0x5b6b80, 0.5));
+    for (let x = -2; x <= 80; x++) {
+      const label = labelSprite(`${x} m`, '#4a5870', 0.12);
+      label.position.set(x, 0.02, 0.62);
+      this.scene.add(label);
+    }
+  }
+
+  private clearFootprints(): void {
+    for (const child of [...this.footprints.children]) {
+      this.footprints.remove(child);
+      if (child instanceof THREE.Sprite) disposeSprite(child);
+    }
+    this.shownStrikes = 0;
+    this.lastLabelX = [-Infinity, -Infinity];
+  }
+
+  private addFootprint(strike: HeelStrike): void {
+    const z = strike.side === 0 ? LEG_DEPTH : -LEG_DEPTH;
+    const print = new THREE.Mesh(this.footprintGeometry, this.footprintMaterial);
+    print.rotation.x = -Math.PI / 2;
+    print.scale.set(0.09, 0.045, 1);
+    print.position.set(strike.x + 0.03, 0.003, z);
+    this.footprints.add(print);
+    if (strike.stepLength !== null && Math.abs(strike.x - this.lastLabelX[strike.side]) > 0.3) {
+      this.lastLabelX[strike.side] = strike.x;
+      const label = labelSprite(`${strike.stepLength.toFixed(2)} m`, '#23324a', 0.1);
+      label.position.set(strike.x, 0.06, z + (strike.side === 0 ? 0.14 : -0.14));
+      this.footprints.add(label);
+    }
+  }
+
+  /** Interpolated value of column c at playback time s. */
+  private sample(s: number, c: number): number {
+    const frames = this.frames!;
+    const n = Math.floor(frames.length / TRACE_COLUMNS);
+    const f = Math.min(Math.max(s * this.fps, 0), n - 1);
+    const i = Math.floor(f);
+    const j = Math.min(i + 1, n - 1);
+    const a = frames[i * TRACE_COLUMNS + c]!;
+    const b = frames[j * TRACE_COLUMNS + c]!;
+    return a + (b - a) * (f - i);
+  }
+
+  private placeSegment(mesh: THREE.Mesh, ax: number, ay: number, bx: number, by: number, z: number): void {
+    mesh.position.set((ax + bx) / 2, (ay + by) / 2, z);
+    mesh.rotation.set(0, 0, Math.atan2(by - ay, bx - ax) - Math.PI / 2);
+  }
+
+  /** Poses the body at the current time of the shown walk, or standing when there is none. */
+  private pose(): void {
+    const frames = this.frames;
+    const get = frames ? (c: number): number => this.sample(this.time, c) : null;
+    const hipX = get ? get(Trace.hipX) : 0;
+    const hipY = get ? get(Trace.hipY) : THIGH + SHIN;
+    this.pelvis.position.set(hipX, hipY, 0);
+    const cols: [number, number, number, number][] = [
+      [Trace.kneeLX, Trace.kneeLY, Trace.footLX, Trace.footLY],
+      [Trace.kneeRX, Trace.kneeRY, Trace.footRX, Trace.footRY],
+    ];
+    this.legs.forEach((leg, side) => {
+      const [kx, ky, fx, fy] = cols[side]!;
+      const knee = get ? [get(kx), get(ky)] : [hipX + (side === 0 ? 0.02 : -0.02), SHIN];
+      const foot = get ? [get(fx), get(fy)] : [hipX + (side === 0 ? 0.03 : -0.03), 0];
+      this.placeSegment(leg.thigh, hipX, hipY, knee[0]!, knee[1]!, leg.z);
+      this.placeSegment(leg.shin, knee[0]!, knee[1]!, foot[0]!, foot[1]!, leg.z);
+      leg.knee.position.set(knee[0]!, knee[1]!, leg.z);
+      leg.foot.position.set(foot[0]!, Math.max(foot[1]!, 0) + 0.03, leg.z);
+    });
+    this.shadow.position.x = hipX;
+    // Follow the hip smoothly so the walker stays centred without jerks at heel strikes.
+    this.cameraX = frames ? this.cameraX + (hipX - this.cameraX) * (1 - Math.exp(-7 * this.lastDt)) : hipX;
+    const back = this.camera.aspect < 1 ? 3.4 : 4.2;
+    this.camera.position.set(this.cameraX + 0.35, 1.15, back);
+    this.camera.lookAt(this.cameraX + 0.15, 0.62, 0);
+  }
+
+  dispose(): void {
+    this.clearFootprints();
+    this.renderer.dispose();
+  }
+}

@@ -1,0 +1,185 @@
+// The best gait's view on the page: a canvas with playback controls (play/pause, speed,
+// replay) and a line of text over it. The scene itself renders in a worker through an
+// OffscreenCanvas when the browser can, and on the page otherwise.
+import * as Comlink from 'comlink';
+import { onLangChange, t } from '../ui/i18n';
+import type { RenderWorkerApi } from './render-worker';
+import type { Playback } from './scene';
+
+const SPEEDS = [0.25, 0.5, 1, 2, 4] as const;
+
+/** The same calls whether the scene lives in a worker or on the page. */
+interface SceneBackend {
+  resize(width: number, height: number, pixelRatio: number): Promise<void> | void;
+  show(frames: Float64Array, fps: number): Promise<void> | void;
+  replay(): Promise<void> | void;
+  setPlaying(playing: boolean): Promise<void> | void;
+  setSpeed(speed: number): Promise<void> | void;
+  playback(): Promise<Playback> | Playback;
+  dispose(): void;
+}
+
+async function workerBackend(canvas: HTMLCanvasElement, width: number, height: number): Promise<SceneBackend> {
+  const worker = new Worker(new URL('./render-worker.ts', import.meta.url), { type: 'module', name: 'sanwalk-render' });
+  const failed = new Promise<never>((_, reject) =>
+    worker.addEventListener('error', (e) => {
+      e.preventDefault();
+      reject(new Error(e.message || 'the render worker could not start'));
+    }),
+  );
+  failed.catch(() => undefined);
+  const api = Comlink.wrap<RenderWorkerApi>(worker);
+  const offscreen = canvas.transferControlToOffscreen();
+  try {
+    await Promise.race([api.init(Comlink.transfer(offscreen, [offscreen]), width, height, devicePixelRatio || 1), failed]);
+  } catch (error) {
+    worker.terminate();
+    throw error;
+  }
+  return {
+    resize: (w, h, r) => api.resize(w, h, r),
+    show: (frames, fps) => api.show(Comlink.transfer(frames, [frames.buffer as ArrayBuffer]), fps),
+    replay: () => api.replay(),
+    setPlaying: (p) => api.setPlaying(p),
+    setSpeed: (s) => api.setSpeed(s),
+    playback: () => api.playback(),
+    dispose: () => {
+      api[Comlink.releaseProxy]();
+      worker.terminate();
+    },
+  };
+}
+
+async function pageBackend(canvas: HTMLCanvasElement, width: number, height: number): Promise<SceneBackend> {
+  // Loaded only where the scene cannot go to a worker, so three.js stays out of the page bundle.
+  const { WalkerScene } = await import('./scene');
+  const scene = new WalkerScene(canvas);
+  scene.setSize(width, height, devicePixelRatio || 1);
+  let last = performance.now();
+  let raf = 0;
+  const loop = (now: number): void => {
+    scene.advance(Math.min(0.1, Math.max(0, (now - last) / 1000)));
+    last = now;
+    raf = requestAnimationFrame(loop);
+  };
+  raf = requestAnimationFrame(loop);
+  return {
+    resize: (w, h, r) => scene.setSize(w, h, r),
+    show: (frames, fps) => scene.show(frames, fps),
+    replay: () => scene.replay(),
+    setPlaying: (p) => scene.setPlaying(p),
+    setSpeed: (s) => scene.setSpeed(s),
+    playback: () => scene.playback(),
+    dispose: () => {
+      cancelAnimationFrame(raf);
+      scene.dispose();
+    },
+  };
+}
+
+export class WalkerView {
+  private playing = true;
+  private title = '';
+  private hudTimer = 0;
+  private readonly resizeObserver: ResizeObserver;
+
+  private constructor(
+    private readonly container: HTMLElement,
+    readonly canvas: HTMLCanvasElement,
+    private readonly backend: SceneBackend,
+    private readonly hud: HTMLElement,
+    private readonly relabel: () => void,
+  ) {
+    this.resizeObserver = new ResizeObserver(() => {
+      void this.backend.resize(this.container.clientWidth, this.container.clientHeight, devicePixelRatio || 1);
+    });
+    this.resizeObserver.observe(container);
+    // The line over the view needs the playback clock a few times a second, not every frame.
+    this.hudTimer = window.setInterval(() => void this.updateHud(), 200);
+  }
+
+  /** Builds the view in `container`; rejects (with the reason) if WebGL cannot start. */
+  static async create(container: HTMLElement): Promise<WalkerView> {
+    const canvas = document.createElement('canvas');
+    canvas.className = 'walker-canvas';
+    canvas.setAttribute('aria-label', 'walker');
+    container.append(canvas);
+    const width = Math.max(1, container.clientWidth);
+    const height = Math.max(1, container.clientHeight);
+    let backend: SceneBackend;
+    try {
+      backend = 'transferControlToOffscreen' in canvas && typeof OffscreenCanvas !== 'undefined'
+        ? await workerBackend(canvas, width, height)
+        : await pageBackend(canvas, width, height);
+    } catch (error) {
+      canvas.remove();
+      throw error;
+    }
+
+    const hud = document.createElement('div');
+    hud.className = 'view-hud';
+    const controls = document.createElement('div');
+    controls.className = 'view-controls';
+    const playButton = document.createElement('button');
+    playButton.type = 'button';
+    playButton.className = 'view-play';
+    const replayButton = document.createElement('button');
+    replayButton.type = 'button';
+    replayButton.className = 'view-replay';
+    const speedLabel = document.createElement('label');
+    speedLabel.className = 'view-speed';
+    const speedText = document.createElement('span');
+    const speedSelect = document.createElement('select');
+    for (const s of SPEEDS) {
+      const option = document.createElement('option');
+      option.value = String(s);
+      option.textContent = `${s}×`;
+      option.selected = s === 1;
+      speedSelect.append(option);
+    }
+    speedLabel.append(speedText, speedSelect);
+    controls.append(playButton, replayButton, speedLabel);
+    container.append(hud, controls);
+
+    let view: WalkerView | null = null;
+    const relabel = (): void => {
+      playButton.textContent = view?.playing === false ? t('play') : t('pauseView');
+      replayButton.textContent = t('replay');
+      speedText.textContent = t('speed');
+      void view?.updateHud();
+    };
+    view = new WalkerView(container, canvas, backend, hud, relabel);
+    relabel();
+    onLangChange(relabel);
+    const v = view;
+    playButton.addEventListener('click', () => v.setPlaying(!v.playing));
+    replayButton.addEventListener('click', () => void backend.replay());
+    speedSelect.addEventListener('change', () => void backend.setSpeed(Number(speedSelect.value)));
+    return view;
+  }
+
+  /** Shows a new gait from its trajectory frames, from its beginning. */
+  show(frames: Float64Array, fps: number, title: string): void {
+    this.title = title;
+    this.playing = true;
+    this.relabel();
+    void this.backend.show(frames, fps);
+  }
+
+  setPlaying(playing: boolean): void {
+    this.playing = playing;
+    void this.backend.setPlaying(playing);
+    this.relabel();
+  }
+
+  private async updateHud(): Promise<void> {
+    const p = await this.backend.playback();
+    this.hud.textContent = p.hasGait ? `${this.title}  ·  t = ${p.time.toFixed(1)} s  ·  ${t('stance')} ${p.stance}` : t('noGaitYet');
+  }
+
+  dispose(): void {
+    window.clearInterval(this.hudTimer);
+    this.resizeObserver.disconnect();
+    this.backend.dispose();
+  }
+}
