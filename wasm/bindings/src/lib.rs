@@ -239,3 +239,24 @@ impl GaitArchive {
         self.inner.to_parts().1
     }
 }
+
+/// Whether a genome walks at `target`: its 20 s replay is not excluded, takes at least 15
+/// steps, and its mean step length is within 10% of the target.
+#[wasm_bindgen]
+pub fn walks(genome: &[u8], target: f64) -> Result<bool, JsError> {
+    check_target(target, 1.0)?;
+    let g = Genome::from_bytes(genome).map_err(|e| JsError::new(&e.to_string()))?;
+    Ok(kernel::run::walks(&g, target))
+}
+
+/// The gait `sanwalk paper` reports for a final generation: among the `candidates` fittest,
+/// the fittest that walks in its 20 s replay, else the fittest of all.
+#[wasm_bindgen(js_name = pickWalker)]
+pub fn pick_walker(population: &[u8], fitness: &[f64], target: f64, candidates: usize) -> Result<usize, JsError> {
+    check_target(target, 1.0)?;
+    let population = genomes(population)?;
+    if population.len() != fitness.len() || population.is_empty() {
+        return Err(JsError::new("pickWalker needs as many fitness values as genomes, and at least one"));
+    }
+    Ok(kernel::run::pick(&population, fitness, target, candidates))
+}

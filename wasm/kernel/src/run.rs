@@ -88,9 +88,14 @@ pub fn walks(genome: &Genome, target: f64) -> bool {
 /// replay, or the fittest of all when none does.
 pub fn pick_walker(evolved: &Evolved, target: f64, candidates: usize) -> usize {
     let fitness: Vec<f64> = evolved.outcomes.iter().map(|o| o.fitness).collect();
-    ranking(&fitness)
+    pick(&evolved.population, &fitness, target, candidates)
+}
+
+/// `pick_walker` over a population and its fitness.
+pub fn pick(population: &[Genome], fitness: &[f64], target: f64, candidates: usize) -> usize {
+    ranking(fitness)
         .into_iter()
         .take(candidates)
-        .find(|&i| walks(&evolved.population[i], target))
-        .unwrap_or(evolved.best)
+        .find(|&i| walks(&population[i], target))
+        .unwrap_or_else(|| best_index(fitness).unwrap_or(0))
 }
