@@ -12,6 +12,10 @@ export default defineConfig({
     assetsInlineLimit: 0,
     // three.js alone is ~500 kB minified; one page, one chunk is fine for a static site.
     chunkSizeWarningLimit: 900,
+    // The app, and the benchmark page `npm run bench` drives (anyone can open it too).
+    rollupOptions: {
+      input: { main: 'index.html', bench: 'bench.html' },
+    },
   },
   worker: {
     format: 'es',

@@ -168,3 +168,24 @@ export function metricsAt(metrics: Float64Array, index: number, stride: number, 
     kneeRange: at(Metric.kneeRange),
   };
 }
+
+/** Whether a genome walks at `target`: its 20 s replay is not excluded, takes at least 15 steps
+ *  and its mean step length is within 10% of the target (the kernel decides, as natively). */
+export function walks(genome: Uint8Array, target: number): boolean {
+  assertReady();
+  return raw.walks(genome, target);
+}
+
+/**
+ * The BVH text of a genome's walk (written by the kernel, so it is byte-identical to
+ * `sanwalk replay CODE --bvh`): `cycles` > 0 exports that many loopable walk cycles from a
+ * left heel strike, otherwise `seconds` from the start. Throws an Error saying why not.
+ */
+export function bvh(genome: Uint8Array, fps: number, seconds: number, cycles: number): string {
+  assertReady();
+  try {
+    return raw.bvh(genome, fps, seconds, cycles);
+  } catch (error) {
+    throw error instanceof Error ? error : new Error(String(error));
+  }
+}
