@@ -1,4 +1,5 @@
-// Live charts of a run with uPlot: best and mean fitness per generation, and below it the best
+// Live charts of a run with uPlot: best and mean fitness per generation (with the run's
+// diversity, the distinct walks in its gait archive, on a right-hand axis), and below it the best
 // individual's step length against the target step length. Both grow as generations arrive.
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
@@ -9,12 +10,15 @@ export interface ChartPoint {
   best: number;
   mean: number;
   stepLength: number;
+  /** Distinct walks in the run's gait archive (the diversity curve); missing counts as 0. */
+  archived?: number;
 }
 
 const BEST = '#1f6feb';
 const MEAN = '#8b98aa';
 const STEP = '#0f9d76';
 const TARGET = '#d4a20b';
+const DIVERSITY = '#8e44ad';
 const MIN_REDRAW_MS = 400;
 
 export class FitnessChart {
@@ -27,6 +31,7 @@ export class FitnessChart {
   private readonly mean: number[] = [];
   private readonly stepLength: number[] = [];
   private readonly target: number[] = [];
+  private readonly archived: number[] = [];
   private targetStep = 0.5;
   private readonly resizeObserver: ResizeObserver;
   /** A pending timer or animation frame of the next redraw (nonzero while one is queued). */
@@ -52,7 +57,7 @@ export class FitnessChart {
   /** Forgets all points; the target line is drawn at this step length. */
   reset(targetStep: number): void {
     this.targetStep = targetStep;
-    for (const a of [this.generations, this.best, this.mean, this.stepLength, this.target]) a.length = 0;
+    for (const a of [this.generations, this.best, this.mean, this.stepLength, this.target, this.archived]) a.length = 0;
     this.update();
   }
 
@@ -62,6 +67,7 @@ export class FitnessChart {
     this.mean.push(point.mean);
     this.stepLength.push(point.stepLength);
     this.target.push(this.targetStep);
+    this.archived.push(point.archived ?? 0);
     this.update();
   }
 
@@ -82,20 +88,22 @@ export class FitnessChart {
         width,
         height,
         title: t('fitness'),
-        scales: generationScale,
+        scales: { ...generationScale, walks: { range: (_u, _min, max) => [0, Math.max(4, max)] } },
         legend: { live: false },
         cursor: { drag: { x: false, y: false } },
         axes: [
           { ...axis, label: t('generation'), labelSize: 18, size: 36 },
           { ...axis, size: 56 },
+          { ...axis, scale: 'walks', side: 1, grid: { show: false }, size: 40, stroke: DIVERSITY },
         ],
         series: [
           { label: t('generation') },
           { label: t('best'), stroke: BEST, width: 2, points: { show: true, size: 4 } },
           { label: t('mean'), stroke: MEAN, width: 1.5, dash: [5, 4] },
+          { label: t('diversity'), scale: 'walks', stroke: DIVERSITY, width: 1.5, points: { show: false } },
         ],
       },
-      [this.generations, this.best, this.mean],
+      [this.generations, this.best, this.mean, this.archived],
       this.fitnessEl,
     );
     this.step = new uPlot(
@@ -122,10 +130,10 @@ export class FitnessChart {
     // The first draw with data (paths, tick text) is by far the slowest: do it now, at load,
     // with a placeholder point, and show the real (possibly empty) data a moment later.
     const warm = [[1, 2], [0, 1], [0, 1]] as uPlot.AlignedData;
-    this.fitness.setData(warm);
+    this.fitness.setData([[1, 2], [0, 1], [0, 1], [0, 1]]);
     this.step.setData(warm);
     window.setTimeout(() => {
-      this.fitness?.setData([this.generations, this.best, this.mean]);
+      this.fitness?.setData([this.generations, this.best, this.mean, this.archived]);
       this.step?.setData([this.generations, this.stepLength, this.target]);
     }, 30);
     this.fixHeights();
@@ -173,7 +181,7 @@ export class FitnessChart {
     const drawFitness = (): void => {
       drawn = this.version;
       this.lastRedraw = performance.now();
-      this.fitness?.setData([this.generations, this.best, this.mean]);
+      this.fitness?.setData([this.generations, this.best, this.mean, this.archived]);
       this.redrawFrame = requestAnimationFrame(drawStep);
     };
     this.redrawFrame = window.setTimeout(() => {

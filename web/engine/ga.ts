@@ -38,16 +38,28 @@ export interface GenerationResult {
   bestMetrics: Float64Array;
   /** All metrics of the generation, `metricsLen` each. */
   metrics: Float64Array;
+  /** The evaluated generation's genomes (what `metrics` are of): the gait archive files them. */
+  population: Uint8Array;
+  /** The bred population of generation + 1 (null after the last generation): what a saved
+   *  run resumes from, so resuming re-evaluates exactly what an uninterrupted run would. */
+  next: Uint8Array | null;
+}
+
+/** Where a resumed run starts: the generation to evaluate next and its population bytes. */
+export interface GaStart {
+  generation: number;
+  population: Uint8Array;
 }
 
 /**
  * Runs the GA, yielding after each generation is evaluated. The caller pauses by not pulling
  * the next value and stops with `return()`; the last yielded `bestGenome` is the run's result.
  */
-export async function* evolve(kernel: GaKernel, settings: GaSettings): AsyncGenerator<GenerationResult, void, void> {
+export async function* evolve(kernel: GaKernel, settings: GaSettings, start?: GaStart): AsyncGenerator<GenerationResult, void, void> {
   const { genomeBytes, metricsLen } = kernel;
-  let population = await kernel.initialPopulation(settings.seed, settings.population);
-  for (let generation = 0; generation < settings.generations; generation++) {
+  let population = start ? start.population.slice() : await kernel.initialPopulation(settings.seed, settings.population);
+  if (population.length !== settings.population * genomeBytes) throw new RangeError(`a population of ${settings.population} needs ${settings.population * genomeBytes} bytes, got ${population.length}`);
+  for (let generation = start?.generation ?? 0; generation < settings.generations; generation++) {
     const metrics = await kernel.evaluate(population, settings.stepLength, settings.seconds);
     const fitness = fitnessOf(metrics, metricsLen);
     const best = await kernel.bestIndex(fitness.slice());
@@ -61,6 +73,8 @@ export async function* evolve(kernel: GaKernel, settings: GaSettings): AsyncGene
       bestGenome: population.slice(best * genomeBytes, (best + 1) * genomeBytes),
       bestMetrics: metrics.slice(best * metricsLen, (best + 1) * metricsLen),
       metrics,
+      population,
+      next: null,
     };
     // Breed before yielding so the next generation is ready when the caller asks for it;
     // the last generation is not bred (its best is the result).
@@ -68,7 +82,10 @@ export async function* evolve(kernel: GaKernel, settings: GaSettings): AsyncGene
       generation + 1 < settings.generations
         ? kernel.nextPopulation(settings.seed, generation, population, fitness)
         : null;
-    if (next) population = await next;
+    if (next) {
+      population = await next;
+      result.next = population.slice();
+    }
     yield result;
   }
 }

@@ -13,6 +13,8 @@ export const Metric = {
   survived: 5,
   cadence: 6,
   kneeRange: 7,
+  clearance: 8,
+  speed: 9,
 } as const;
 
 /** Columns of one trajectory frame (`traceColumns()` f64s each). */
@@ -49,6 +51,10 @@ export interface GaitMetrics {
   survived: number;
   cadence: number;
   kneeRange: number;
+  /** Swing-foot clearance (m) and mean speed (m/s): with cadence and knee range, what tells
+   *  two walks at one step length apart (the gallery shows them). */
+  clearance: number;
+  speed: number;
 }
 
 let ready = false;
@@ -166,6 +172,8 @@ export function metricsAt(metrics: Float64Array, index: number, stride: number, 
     survived: at(Metric.survived),
     cadence: at(Metric.cadence),
     kneeRange: at(Metric.kneeRange),
+    clearance: at(Metric.clearance),
+    speed: at(Metric.speed),
   };
 }
 
@@ -188,4 +196,26 @@ export function bvh(genome: Uint8Array, fps: number, seconds: number, cycles: nu
   } catch (error) {
     throw error instanceof Error ? error : new Error(String(error));
   }
+}
+
+/** The gait `sanwalk paper` reports for a final generation: among the `candidates` fittest, the
+ *  fittest that walks in its 20 s replay, else the fittest of all (kernel::run::pick). */
+export function pickWalker(genomes: Uint8Array, fitness: Float64Array, target: number, candidates: number): number {
+  assertReady();
+  return raw.pickWalker(genomes, fitness, target, candidates);
+}
+
+/** The kernel's archive of distinct walks (MAP-Elites over cadence and knee range). */
+export type GaitArchive = raw.GaitArchive;
+
+/** A new, empty archive for a run at `target` evaluated for `seconds`. */
+export function newGaitArchive(target: number, seconds: number): GaitArchive {
+  assertReady();
+  return new raw.GaitArchive(target, seconds);
+}
+
+/** An archive rebuilt from what `genomes()` and `metrics()` gave. */
+export function gaitArchiveFromParts(target: number, seconds: number, genomes: Uint8Array, metrics: Float64Array): GaitArchive {
+  assertReady();
+  return raw.GaitArchive.fromParts(target, seconds, genomes, metrics);
 }

@@ -10,8 +10,41 @@ import type { WorkerApi } from './worker';
 interface PoolWorker {
   worker: Worker;
   api: Comlink.Remote<WorkerApi>;
-  /** Rejects when the worker fails (script error, wasm trap outside a call, crash). */
-  failed: Promise<never>;
+  /** Why the worker is dead (script error, wasm trap outside a call, crash, killed), or null. */
+  dead: WorkerError | null;
+  /** Calls in flight to fail if the worker dies. A set, not a promise that never settles: every
+   *  call raced against such a promise would stay attached to it, and leak, for the run's life. */
+  waiters: Set<(error: WorkerError) => void>;
+  /** Marks the worker dead and fails its calls: what a crash looks like to the pool
+   *  (terminate() fires no event). */
+  kill(reason: string): void;
+  /** Calls in flight. */
+  busy: number;
+  /** Test hook: a kill to do once the next call is under way. */
+  killOnNextCall: (() => void) | null;
+}
+
+/** A worker that stopped and whose work was given to a fresh one. */
+export interface WorkerFault {
+  worker: number;
+  reason: string;
+}
+
+/** Attempts per piece of work before the run fails: a fault that repeats on a fresh worker is
+ *  not the browser killing a worker but something the kernel does with this input. */
+const MAX_ATTEMPTS = 4;
+/** Deadline floor (ms): start-up, a busy machine, a tab in the background. */
+const DEADLINE_FLOOR_MS = 60_000;
+/** A chunk may take this many times the slowest per-genome time seen so far before it counts
+ *  as hung, so slow phones and a loaded machine do not trip it. */
+const DEADLINE_FACTOR = 20;
+/** Assumed per-genome time before any has been measured (ms); generous on purpose. */
+const FIRST_GUESS_MS_PER_GENOME = 200;
+
+/** How long a call may take before its worker is treated as hung (ms). */
+export function deadlineMs(genomes: number, msPerGenome: number | null): number {
+  const per = msPerGenome ?? FIRST_GUESS_MS_PER_GENOME;
+  return Math.max(DEADLINE_FLOOR_MS, per * Math.max(1, genomes) * DEADLINE_FACTOR + DEADLINE_FLOOR_MS);
 }
 
 export interface KernelSizes {
@@ -48,6 +81,12 @@ export class WorkerPool implements GaKernel {
   readonly evaluationsPerWorker: number[];
   private sizes: KernelSizes | null = null;
   private terminated = false;
+  /** Slowest measured evaluation time per genome (ms), for the deadline. */
+  private msPerGenome: number | null = null;
+  /** Workers replaced after a fault, in all. */
+  faults = 0;
+  /** Told about each replaced worker (the page shows a notice). */
+  onFault: ((fault: WorkerFault) => void) | null = null;
 
   private constructor(size: number) {
     this.workers = Array.from({ length: size }, (_, i) => PoolWorker(i));
@@ -89,19 +128,94 @@ export class WorkerPool implements GaKernel {
     return this.sizes;
   }
 
-  /** A call into one worker that also fails if the worker itself dies meanwhile. */
-  private call<T>(worker: PoolWorker, fn: () => Promise<T>): Promise<T> {
+  /** A call into one worker that also fails if the worker itself dies meanwhile or does not
+   *  answer within `timeoutMs`. */
+  private call<T>(worker: PoolWorker, fn: () => Promise<T>, timeoutMs = 0): Promise<T> {
     if (this.terminated) return Promise.reject(new WorkerError('worker pool was terminated'));
-    return Promise.race([fn(), worker.failed]);
+    if (worker.dead) return Promise.reject(worker.dead);
+    return new Promise<T>((resolve, reject) => {
+      let settled = false;
+      let timer: ReturnType<typeof setTimeout> | undefined;
+      const settle = (): boolean => {
+        if (settled) return false;
+        settled = true;
+        worker.busy--;
+        worker.waiters.delete(fail);
+        if (timer !== undefined) clearTimeout(timer);
+        return true;
+      };
+      const fail = (error: unknown): void => {
+        if (settle()) reject(error);
+      };
+      worker.busy++;
+      worker.waiters.add(fail);
+      if (timeoutMs > 0) timer = setTimeout(() => fail(new WorkerError(`no answer within ${Math.round(timeoutMs / 1000)} s`)), timeoutMs);
+      fn().then((value) => {
+        if (settle()) resolve(value);
+      }, fail);
+      const kill = worker.killOnNextCall;
+      worker.killOnNextCall = null;
+      kill?.();
+    });
   }
 
-  /** Work that is not split (breeding, codec, trajectory) goes to the first worker. */
-  private get first(): PoolWorker {
-    return this.workers[0]!;
+  /**
+   * Work for worker `index`, done again on a fresh worker if that one throws, hangs past the
+   * deadline or dies. `work` is called once per attempt, so it must build its own (transferred)
+   * inputs. The kernel is deterministic, so a redone piece gives the same numbers.
+   */
+  private async robust<T>(index: number, genomes: number, work: (api: Comlink.Remote<WorkerApi>) => Promise<T>): Promise<T> {
+    for (let attempt = 1; ; attempt++) {
+      const worker = this.workers[index]!;
+      try {
+        return await this.call(worker, () => work(worker.api), deadlineMs(genomes, this.msPerGenome));
+      } catch (error) {
+        if (this.terminated || attempt >= MAX_ATTEMPTS) throw error;
+        await this.replace(index, worker, error instanceof Error ? error.message : String(error));
+      }
+    }
+  }
+
+  /** Swaps a faulty worker for a fresh one (once, however many calls noticed the fault). */
+  private async replace(index: number, faulty: PoolWorker, reason: string): Promise<void> {
+    let fresh = this.replacing.get(faulty);
+    if (!fresh) {
+      faulty.kill(reason);
+      faulty.api[Comlink.releaseProxy]();
+      faulty.worker.terminate();
+      const next = PoolWorker(index);
+      this.workers[index] = next;
+      this.faults++;
+      this.onFault?.({ worker: index, reason });
+      fresh = this.call(next, () => next.api.init(), DEADLINE_FLOOR_MS).then(() => undefined);
+      this.replacing.set(faulty, fresh);
+    }
+    await fresh;
+  }
+
+  private readonly replacing = new WeakMap<PoolWorker, Promise<void>>();
+
+  /**
+   * Test hook: stops worker `index` as the browser would, while it works: at once if it has a
+   * call in flight ('now'), else just after its next call is sent ('armed').
+   */
+  killWorker(index: number): 'now' | 'armed' {
+    const w = this.workers[index];
+    if (!w) throw new RangeError(`no worker ${index} in a pool of ${this.workers.length}`);
+    const kill = (): void => {
+      w.worker.terminate();
+      w.kill(`kernel worker ${index} was terminated`);
+    };
+    if (w.busy > 0) {
+      kill();
+      return 'now';
+    }
+    w.killOnNextCall = kill;
+    return 'armed';
   }
 
   initialPopulation(seed: number, pop: number): Promise<Uint8Array> {
-    return this.call(this.first, () => this.first.api.initialPopulation(seed, pop));
+    return this.robust(0, 1, (api) => api.initialPopulation(seed, pop));
   }
 
   async evaluate(genomes: Uint8Array, target: number, seconds: number): Promise<Float64Array> {
@@ -109,43 +223,54 @@ export class WorkerPool implements GaKernel {
     const count = genomes.length / genomeBytes;
     if (!Number.isInteger(count)) throw new RangeError(`population of ${genomes.length} bytes is not whole genomes of ${genomeBytes}`);
     const metrics = new Float64Array(count * metricsLen);
-    const jobs = chunkRanges(count, this.workers.length).map(({ start: first, size }, c) => {
-      const worker = this.workers[c]!;
-      const chunk = genomes.slice(first * genomeBytes, (first + size) * genomeBytes);
-      return this.call(worker, () => worker.api.evaluate(Comlink.transfer(chunk, [chunk.buffer]), target, seconds)).then((part) => {
-        if (part.length !== size * metricsLen) throw new WorkerError(`worker ${c} returned ${part.length} metrics for ${size} genomes`);
-        metrics.set(part, first * metricsLen);
-        this.evaluationsPerWorker[c]! += size;
+    const jobs = chunkRanges(count, this.workers.length).map(async ({ start: first, size }, c) => {
+      const started = performance.now();
+      const part = await this.robust(c, size, (api) => {
+        // A fresh copy per attempt: the transfer empties it.
+        const chunk = genomes.slice(first * genomeBytes, (first + size) * genomeBytes);
+        return api.evaluate(Comlink.transfer(chunk, [chunk.buffer]), target, seconds);
       });
+      if (part.length !== size * metricsLen) throw new WorkerError(`worker ${c} returned ${part.length} metrics for ${size} genomes`);
+      metrics.set(part, first * metricsLen);
+      this.evaluationsPerWorker[c]! += size;
+      const perGenome = (performance.now() - started) / size;
+      this.msPerGenome = Math.max(this.msPerGenome ?? 0, perGenome);
     });
     await Promise.all(jobs);
     return metrics;
   }
 
   nextPopulation(seed: number, generation: number, genomes: Uint8Array, fitness: Float64Array): Promise<Uint8Array> {
-    const g = genomes.slice();
-    const f = fitness.slice();
-    return this.call(this.first, () => this.first.api.nextPopulation(seed, generation, Comlink.transfer(g, [g.buffer]), Comlink.transfer(f, [f.buffer])));
+    // Snapshots now, copied again per attempt (the transfer empties what it sends).
+    const genomesNow = genomes.slice();
+    const fitnessNow = fitness.slice();
+    // Breeding costs far less than evaluating one genome: the deadline floor is plenty.
+    return this.robust(0, 1, (api) => {
+      const g = genomesNow.slice();
+      const f = fitnessNow.slice();
+      return api.nextPopulation(seed, generation, Comlink.transfer(g, [g.buffer]), Comlink.transfer(f, [f.buffer]));
+    });
   }
 
   bestIndex(fitness: Float64Array): Promise<number> {
-    return this.call(this.first, () => this.first.api.bestIndex(fitness));
+    return this.robust(0, 1, (api) => api.bestIndex(fitness));
   }
 
   trajectory(genome: Uint8Array, seconds: number, fps: number): Promise<Float64Array> {
-    return this.call(this.first, () => this.first.api.trajectory(genome, seconds, fps));
+    return this.robust(0, 2, (api) => api.trajectory(genome, seconds, fps));
   }
 
   encodeCode(genome: Uint8Array): Promise<string> {
-    return this.call(this.first, () => this.first.api.encodeCode(genome));
+    return this.robust(0, 1, (api) => api.encodeCode(genome));
   }
 
+  /** Not retried: a code that does not decode fails the same way on any worker. */
   decodeCode(code: string): Promise<Uint8Array> {
-    return this.call(this.first, () => this.first.api.decodeCode(code));
+    return this.call(this.workers[0]!, () => this.workers[0]!.api.decodeCode(code));
   }
 
   excludedReasonName(code: number): Promise<string> {
-    return this.call(this.first, () => this.first.api.excludedReasonName(code));
+    return this.robust(0, 1, (api) => api.excludedReasonName(code));
   }
 
   terminate(): void {
@@ -159,14 +284,23 @@ export class WorkerPool implements GaKernel {
 
 function PoolWorker(index: number): PoolWorker {
   const worker = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module', name: `sanwalk-kernel-${index}` });
-  const failed = new Promise<never>((_, reject) => {
-    worker.addEventListener('error', (event) => {
-      event.preventDefault();
-      reject(new WorkerError(`kernel worker ${index} failed: ${event.message || 'script error (could not load the worker or its wasm)'}`));
-    });
-    worker.addEventListener('messageerror', () => reject(new WorkerError(`kernel worker ${index}: a message could not be decoded`)));
+  const w: PoolWorker = {
+    worker,
+    api: Comlink.wrap<WorkerApi>(worker),
+    dead: null,
+    waiters: new Set(),
+    kill(reason) {
+      w.dead ??= new WorkerError(reason);
+      const dead = w.dead;
+      for (const fail of [...w.waiters]) fail(dead);
+    },
+    busy: 0,
+    killOnNextCall: null,
+  };
+  worker.addEventListener('error', (event) => {
+    event.preventDefault();
+    w.kill(`kernel worker ${index} failed: ${event.message || 'script error (could not load the worker or its wasm)'}`);
   });
-  // Without a handler, an unused rejection would be reported as unhandled.
-  failed.catch(() => undefined);
-  return { worker, api: Comlink.wrap<WorkerApi>(worker), failed };
+  worker.addEventListener('messageerror', () => w.kill(`kernel worker ${index}: a message could not be decoded`));
+  return w;
 }

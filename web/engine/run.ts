@@ -1,9 +1,11 @@
 // The run controller: drives the GA loop over the worker pool with Evolve / Pause / Resume /
 // Reset and reports each generation (best, mean, the best gait's metrics, evaluations per
 // second, time left). Pausing happens between generations: a generation in flight finishes.
-import { evolve, type GaSettings, type GenerationResult } from './ga';
+import { evolve, type GaSettings, type GaStart, type GenerationResult } from './ga';
 import { EVALUATION_SECONDS, Metric, metricsAt, type GaitMetrics } from './kernel';
-import { WorkerPool } from './pool';
+import { WorkerPool, type WorkerFault } from './pool';
+import { RunArchive } from '../gallery/archive';
+import { helperKernel } from '../gallery/helper-client';
 
 export type RunState = 'loading' | 'ready' | 'running' | 'paused' | 'done' | 'error';
 
@@ -22,6 +24,21 @@ export interface HistoryPoint {
   /** The generation's best individual's mean step length and distance walked (m). */
   stepLength: number;
   distance: number;
+  /** How many individuals of the generation were excluded, by exclusion code (index 0: none). */
+  excluded: number[];
+  /** Distinct walks in the run's gait archive after this generation (the diversity curve). */
+  archived: number;
+}
+
+/** An unfinished run as saved: resuming evaluates `start` and continues to the same result. */
+export interface RunCheckpoint {
+  settings: RunSettings;
+  start: GaStart;
+  history: HistoryPoint[];
+  /** Code of the best genome of the last completed generation. */
+  bestCode: string;
+  /** The gait archive's parts (RunArchive.parts()) so a resumed run keeps the native gallery. */
+  archive?: { genomes: Uint8Array; metrics: Float64Array };
 }
 
 export interface GenerationEvent {
@@ -30,16 +47,26 @@ export interface GenerationEvent {
   best: number;
   mean: number;
   bestMetrics: GaitMetrics;
+  /** The best's metrics as the kernel gave them (`metricsLen()` f64s; for export). */
+  bestMetricsRaw: Float64Array;
   bestGenome: Uint8Array;
   bestCode: string;
   evaluationsPerSecond: number;
   /** Estimated seconds until the run ends. */
   eta: number;
+  /** Distinct walks in the run's gait archive so far. */
+  archived: number;
+  /** Individuals excluded by exclusion code (index 0: not excluded). */
+  excluded: number[];
+  /** Where to resume if the page goes away now (null once the last generation is done). */
+  checkpoint: RunCheckpoint | null;
 }
 
 export interface RunListener {
   state?(state: RunState, error?: Error): void;
   generation?(event: GenerationEvent): void;
+  /** A worker stopped and its work was redone on a fresh one (the result is unchanged). */
+  fault?(fault: WorkerFault): void;
 }
 
 /** What tests read on `window.__sanwalk`: a frozen snapshot, replaced on every change. */
@@ -52,6 +79,10 @@ export interface RunStatus {
   readonly workerEvaluations: readonly number[];
   readonly bestMetrics: Readonly<GaitMetrics> | null;
   readonly error: string;
+  /** Workers replaced after a fault since the page loaded. */
+  readonly workerFaults: number;
+  /** The generation a restored run resumes at (-1 if this run was not restored). */
+  readonly resumedFrom: number;
 }
 
 export class RunController {
@@ -68,14 +99,32 @@ export class RunController {
   private generation = -1;
   private generations = 0;
   private errorMessage = '';
+  /** The run's archive of distinct walks (the gallery), or null before a run or if it failed. */
+  archive: RunArchive | null = null;
+  /** Why the archive is missing, if it failed (the run itself goes on without it). */
+  archiveError = '';
+  private archived = 0;
   private readonly listeners = new Set<RunListener>();
   /** Time spent running (not paused), for evaluations per second and the time left. */
   private activeMs = 0;
   private activeSince = 0;
   private evaluationsDone = 0;
+  private workerFaults = 0;
+  private resumedFrom = -1;
+  private settings: RunSettings | null = null;
 
   get state(): RunState {
     return this._state;
+  }
+
+  /** Settings of the run in progress or last run (null before any). */
+  get runSettings(): RunSettings | null {
+    return this.settings ? { ...this.settings } : null;
+  }
+
+  /** The last completed generation (from 0; -1 before the first). */
+  get currentGeneration(): number {
+    return this.generation;
   }
 
   listen(listener: RunListener): () => void {
@@ -97,6 +146,10 @@ export class RunController {
           throw new Error('superseded by a pool of another size');
         }
         this.pool = pool;
+        pool.onFault = (fault) => {
+          this.workerFaults++;
+          for (const l of this.listeners) l.fault?.(fault);
+        };
         if (this._state === 'loading') this.setState('ready');
         return pool;
       },
@@ -122,15 +175,34 @@ export class RunController {
       workerEvaluations: Object.freeze(this.pool ? [...this.pool.evaluationsPerWorker] : []),
       bestMetrics: this.bestMetrics ? Object.freeze({ ...this.bestMetrics }) : null,
       error: this.errorMessage,
+      workerFaults: this.workerFaults,
+      resumedFrom: this.resumedFrom,
     });
   }
 
-  /** Starts a new run with these settings (stopping any run in progress). */
-  async evolve(settings: RunSettings): Promise<void> {
+  /** Test hook (`__sanwalkTest.killWorker`): stops one worker as the browser would. */
+  killWorker(index: number): 'now' | 'armed' {
+    if (!this.pool) throw new Error('no worker pool yet');
+    return this.pool.killWorker(index);
+  }
+
+  /**
+   * Starts a new run with these settings (stopping any run in progress), or continues a saved
+   * one from its checkpoint (a reloaded page): same generations, same result.
+   */
+  async evolve(settings: RunSettings, from?: RunCheckpoint): Promise<void> {
     const id = ++this.runId;
     this.releasePause();
     this.clear();
     this.generations = settings.generations;
+    this.settings = { ...settings };
+    if (from) {
+      this.history = from.history.map((h) => ({ ...h, excluded: [...h.excluded] }));
+      this.generation = from.start.generation - 1;
+      this.resumedFrom = from.start.generation;
+      this.bestCode = from.bestCode;
+      this.evaluationsDone = 0;
+    }
     let pool: WorkerPool;
     try {
       pool = await this.ensurePool(settings.workers);
@@ -139,6 +211,16 @@ export class RunController {
     }
     if (id !== this.runId) return;
     pool.evaluationsPerWorker.fill(0);
+    // The archive only watches the run (breeding stays plain elitism), so the run's result is
+    // the native one whether or not the archive could start.
+    this.archive?.free();
+    this.archive = null;
+    const archive = await this.startArchive(settings.stepLength, from?.archive);
+    if (id !== this.runId) {
+      archive?.free();
+      return;
+    }
+    this.archive = archive;
     const ga: GaSettings = {
       stepLength: settings.stepLength,
       population: settings.population,
@@ -148,7 +230,7 @@ export class RunController {
     };
     this.activeSince = performance.now();
     this.setState('running');
-    const run = evolve(pool, ga);
+    const run = evolve(pool, ga, from?.start);
     try {
       for (;;) {
         const next = await run.next();
@@ -157,6 +239,15 @@ export class RunController {
           return;
         }
         if (next.done) break;
+        if (this.archive) {
+          const filed = this.archive;
+          this.archived = await filed.update(next.value.population, next.value.metrics).catch((error: unknown) => {
+            this.archiveError = error instanceof Error ? error.message : String(error);
+            if (this.archive === filed) this.archive = null;
+            return this.archived;
+          });
+          if (id !== this.runId) return;
+        }
         await this.report(pool, next.value, settings, id);
         if (id !== this.runId) return;
         if (this.pauseRequested) {
@@ -216,6 +307,9 @@ export class RunController {
     this.errorMessage = '';
     this.activeMs = 0;
     this.evaluationsDone = 0;
+    this.resumedFrom = -1;
+    this.archived = 0;
+    this.archiveError = '';
     this.pool?.evaluationsPerWorker.fill(0);
   }
 
@@ -225,12 +319,21 @@ export class RunController {
     const reason = excluded === 0 ? '' : await pool.excludedReasonName(excluded);
     const bestMetrics = metricsAt(result.bestMetrics, 0, stride, () => reason);
     const bestCode = await pool.encodeCode(result.bestGenome.slice());
+    const excludedCounts: number[] = [];
+    for (let i = Metric.excluded; i < result.metrics.length; i += stride) {
+      const code = result.metrics[i]!;
+      // Codes are small whole numbers; anything else would be a kernel bug, not a count to grow.
+      const c = Number.isInteger(code) && code >= 0 && code < 64 ? code : 0;
+      while (excludedCounts.length <= c) excludedCounts.push(0);
+      excludedCounts[c]!++;
+    }
     // Reset or a new run while the worker answered: this generation belongs to no run now.
     if (id !== this.runId) return;
     this.evaluationsDone += settings.population;
     const elapsed = (this.activeMs + performance.now() - this.activeSince) / 1000;
-    const done = result.generation + 1;
-    const eta = done > 0 ? (elapsed / done) * (settings.generations - done) : 0;
+    // A resumed run's rate counts only the generations evaluated since it resumed.
+    const done = result.generation + 1 - Math.max(0, this.resumedFrom);
+    const eta = done > 0 ? (elapsed / done) * (settings.generations - result.generation - 1) : 0;
     this.generation = result.generation;
     this.bestCode = bestCode;
     this.bestMetrics = bestMetrics;
@@ -240,6 +343,8 @@ export class RunController {
       mean: result.mean,
       stepLength: bestMetrics.stepLength,
       distance: bestMetrics.distance,
+      excluded: excludedCounts,
+      archived: this.archived,
     });
     const event: GenerationEvent = {
       generation: result.generation,
@@ -247,12 +352,32 @@ export class RunController {
       best: result.best,
       mean: result.mean,
       bestMetrics,
+      bestMetricsRaw: result.bestMetrics,
       bestGenome: result.bestGenome,
       bestCode,
       evaluationsPerSecond: elapsed > 0 ? this.evaluationsDone / elapsed : 0,
       eta,
+      excluded: excludedCounts,
+      archived: this.archived,
+      checkpoint: result.next
+        ? { settings: { ...settings }, start: { generation: result.generation + 1, population: result.next }, history: this.history, bestCode }
+        : null,
     };
     for (const l of this.listeners) l.generation?.(event);
+  }
+
+  /** The gallery's archive for a new run, or a saved run's restored; null (with the reason in
+   *  `archiveError`) if its worker cannot start. */
+  private async startArchive(target: number, saved?: { genomes: Uint8Array; metrics: Float64Array }): Promise<RunArchive | null> {
+    try {
+      const helper = await helperKernel();
+      const archive = saved ? await RunArchive.restore(helper, target, EVALUATION_SECONDS, saved) : await RunArchive.create(helper, target, EVALUATION_SECONDS);
+      this.archived = archive.size;
+      return archive;
+    } catch (error) {
+      this.archiveError = error instanceof Error ? error.message : String(error);
+      return null;
+    }
   }
 
   private fail(error: unknown): void {

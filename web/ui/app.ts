@@ -4,11 +4,20 @@
 import { FitnessChart } from '../chart/fitness-chart';
 import { RunController, type GenerationEvent, type RunSettings, type RunState, type RunStatus } from '../engine/run';
 import { WorkerError } from '../engine/pool';
+import { EVALUATION_SECONDS, Metric } from '../engine/kernel';
 import { WalkerView } from '../view/walker-view';
+import { mountExportMenu } from '../export/menu';
+import { mountManyWalks } from '../gallery/mount';
+import { mountSavedGaits, type ShownGait } from '../store/saved-gaits';
+import { mountExclusions } from './exclusions';
+import { gaitHref, mountShare } from '../share/share';
+import type { GaitMetrics } from '../engine/kernel';
+import type { RunCheckpoint } from '../engine/run';
 import { detectLang, formatDuration, onLangChange, setLang, t, translateTree, lang, type Lang, type MessageKey } from './i18n';
 import {
   SPECS,
   STEP_PRESETS,
+  clampSetting,
   defaultSettings,
   isSettingError,
   parseSetting,
@@ -59,20 +68,37 @@ export function startApp(): void {
   translateTree(document);
 
   const messages = new Messages($('messages'));
-  window.addEventListener('error', (e) => messages.show(t('errorGeneric', { message: e.message || String(e.error) })));
+  window.addEventListener('error', (e) => {
+    // Chromium reports a layout change during a ResizeObserver callback as an 'error' event;
+    // nothing failed (the observer runs again next frame), so it is not shown as one.
+    if (/ResizeObserver loop/.test(e.message)) return;
+    messages.show(t('errorGeneric', { message: e.message || String(e.error) }));
+  });
   window.addEventListener('unhandledrejection', (e) => messages.show(t('errorGeneric', { message: errorText(e.reason) })));
 
   const controller = new RunController();
   Object.defineProperty(window, '__sanwalk', { get: () => controller.status(), configurable: false, enumerable: true });
+  // The e2e fault test stops a worker mid-generation as a browser would; nothing else.
+  Object.defineProperty(window, '__sanwalkTest', { value: Object.freeze({ killWorker: (i: number) => controller.killWorker(i) }) });
 
   // Settings: defaults, then whatever the URL says (checked like typed input).
   const defaults = defaultSettings(navigator.hardwareConcurrency);
   const fromQuery = readQuery(query);
   const fieldErrors: Partial<Record<SettingName, SettingError>> = {};
+  const clampNotices: string[] = [];
   for (const spec of Object.values(SPECS)) {
-    const text = fromQuery.text[spec.name] ?? String(spec.name === 'stepLength' ? defaults.stepLength.toFixed(2) : defaults[spec.name]);
+    let text = fromQuery.text[spec.name] ?? String(spec.name === 'stepLength' ? defaults.stepLength.toFixed(2) : defaults[spec.name]);
+    // A number out of bounds in the link is clamped (with a notice); a non-number stays, and
+    // its field says why.
+    const clamped = fromQuery.text[spec.name] !== undefined ? clampSetting(spec, text) : null;
+    if (clamped?.clamped) {
+      clampNotices.push(t('settingClamped', { field: t(spec.label), value: text.trim(), min: spec.min, max: spec.max, used: clamped.text }));
+      text = clamped.text;
+    }
     input(FIELD_IDS[spec.name]).value = text;
   }
+  for (const text of clampNotices) messages.show(text);
+  for (const el of $('messages').children) el.classList.add('notice');
   const stepRange = input('f-step-range');
   const stepOut = $('step-out');
   const presets = $('presets');
@@ -131,6 +157,8 @@ export function startApp(): void {
   // The view: without WebGL the rest of the page still works, with a message saying why.
   let view: WalkerView | null = null;
   let pendingGait: { frames: Float64Array; title: string } | null = null;
+  /** The genome of the gait the view shows: what the Export menu exports. */
+  let shownGenome: Uint8Array | null = null;
   const viewSettled = WalkerView.create($('view')).then(
     (v) => {
       view = v;
@@ -142,12 +170,20 @@ export function startApp(): void {
     },
   );
   const chart = new FitnessChart($('chart'));
+  mountExportMenu($('gait-tag').parentElement!, {
+    gait: () => (shownGenome ? { genome: shownGenome } : null),
+    history: () => controller.status().history,
+    chart: $('chart'),
+    view: () => view,
+  });
 
   // Progress and metrics.
   let lastEvent: GenerationEvent | null = null;
   let shownBest = -Infinity;
   let viewRequest = 0;
   let runSettings: Settings | null = null;
+  /** The gait on show with where it came from: what "Save gait" saves. */
+  let shownGait: ShownGait | null = null;
 
   // DOM writes wait for the next frame and are merged, so a burst of generation events costs
   // one style/layout pass, not one per event: each main-thread task stays short.
@@ -180,11 +216,12 @@ export function startApp(): void {
     const bar = $('p-bar') as HTMLProgressElement;
     const state = controller.state;
     const generations = runSettings?.generations ?? 0;
-    const done = lastEvent ? lastEvent.generation + 1 : 0;
+    // A restored run has generations done before any event of this page.
+    const done = lastEvent ? lastEvent.generation + 1 : Math.max(0, controller.currentGeneration + 1);
     bar.value = generations > 0 ? done / generations : 0;
     let text: string;
     if (state === 'loading') text = t('loading');
-    else if (!lastEvent && state !== 'running') text = t('notStarted');
+    else if (!lastEvent && state !== 'running' && done === 0) text = t('notStarted');
     else text = t('generationOf', { i: done, n: generations });
     if (state === 'paused') text += ` — ${t('paused')}`;
     if (state === 'done') text += ` — ${t('done')}`;
@@ -194,19 +231,21 @@ export function startApp(): void {
   }
 
   function drawMetrics(): void {
-    const m = lastEvent?.bestMetrics;
+    // Without a run, a gait opened from a link shows its replay's numbers (web/share).
+    const m = lastEvent?.bestMetrics ?? sharedShown?.metrics;
     $('m-step').textContent = m ? `${formatNumber(m.stepLength, 3)} m` : '–';
     $('m-distance').textContent = m ? `${formatNumber(m.distance, 2)} m` : '–';
     $('m-steps').textContent = m ? String(m.steps) : '–';
     $('m-cadence').textContent = m ? `${formatNumber(m.cadence, 0)} ${t('perMinute')}` : '–';
-    $('m-fitness').textContent = m ? formatNumber(lastEvent!.best, 3) : '–';
+    $('m-fitness').textContent = m ? formatNumber(lastEvent ? lastEvent.best : m.fitness, 3) : '–';
     const outcome = $('m-outcome');
     outcome.textContent = m ? (m.excluded ? `${t('excluded')}: ${m.excludedReason}` : t('walking')) : '–';
     outcome.title = outcome.textContent;
     const code = $('m-code') as HTMLAnchorElement;
-    if (lastEvent && runSettings) {
-      code.textContent = lastEvent.bestCode;
-      code.href = `?${toQuery(runSettings)}&code=${lastEvent.bestCode}`;
+    const shownCode = lastEvent?.bestCode ?? sharedShown?.code;
+    if (shownCode) {
+      code.textContent = shownCode;
+      code.href = gaitHref(shownCode, runSettings);
     } else {
       code.textContent = '–';
       code.removeAttribute('href');
@@ -219,6 +258,7 @@ export function startApp(): void {
     const frames = await pool.trajectory(genome.slice(), VIEW_SECONDS, VIEW_FPS);
     // A newer best may have arrived while this one was simulated: show only the latest.
     if (request !== viewRequest) return;
+    shownGenome = genome.slice();
     if (view) view.show(frames, VIEW_FPS, title);
     else pendingGait = { frames, title };
   }
@@ -236,7 +276,7 @@ export function startApp(): void {
       lastEvent = event;
       // People count generations from 1 ("generation 5 of 5"); the kernel and history from 0.
       const shown = event.generation + 1;
-      chart.push({ generation: shown, best: event.best, mean: event.mean, stepLength: event.bestMetrics.stepLength });
+      chart.push({ generation: shown, best: event.best, mean: event.mean, stepLength: event.bestMetrics.stepLength, archived: event.archived });
       updateProgress();
       updateMetrics();
       // The view follows the best gait so far: switch only when a better one appears.
@@ -245,15 +285,26 @@ export function startApp(): void {
         const tag = $('gait-tag');
         tag.hidden = false;
         tag.textContent = t('fromGeneration', { g: shown });
+        const s = runSettings;
+        // The view shows only the latest request, so this is the gait it is about to show.
+        shownGait = s && { code: event.bestCode, metrics: event.bestMetricsRaw, target: s.stepLength, seed: s.seed, pop: s.population, gens: s.generations, generation: event.generation };
         showGait(event.bestGenome, t('fromGeneration', { g: shown })).catch((e: unknown) => messages.show(t('errorGeneric', { message: errorText(e) })));
       }
     },
   });
 
-  function evolve(): void {
+  /** `from`: a generation 0 to start at ("Evolve from here", web/share). */
+  function evolve(from?: RunCheckpoint): void {
     const settings = validate();
     if (!settings) return;
+    sharedShown = null;
     messages.clear();
+    // Said once more at the run the link asked for, then done with.
+    for (const text of clampNotices.splice(0)) {
+      messages.show(text);
+      $('messages').lastElementChild?.classList.add('notice');
+    }
+    workerNoticeShown = false;
     runSettings = settings;
     lastEvent = null;
     shownBest = -Infinity;
@@ -261,7 +312,7 @@ export function startApp(): void {
     updateMetrics();
     history.replaceState(null, '', `?${toQuery(settings)}${query.has('lang') ? `&lang=${lang()}` : ''}`);
     const run: RunSettings = { ...settings };
-    void controller.evolve(run).then(updateProgress);
+    void controller.evolve(run, from).then(updateProgress);
   }
 
   $('settings').addEventListener('submit', (e) => {
@@ -286,6 +337,121 @@ export function startApp(): void {
     updateMetrics();
   });
 
+  // Issue 6: worker faults are said once per run; exclusions per generation; saved gaits and
+  // the unfinished run in IndexedDB (offered after a reload; resuming continues it).
+  let workerNoticeShown = false;
+  /** A message that is news, not an error: same box, calmer colours. */
+  const notice = (text: string): void => {
+    messages.show(text);
+    $('messages').lastElementChild?.classList.add('notice');
+  };
+  controller.listen({
+    fault() {
+      if (!workerNoticeShown) notice(t('workerRedone'));
+      workerNoticeShown = true;
+    },
+  });
+  mountExclusions($('progress-title').parentElement!, controller);
+  void mountSavedGaits($('settings').parentElement!, $('gait-tag').parentElement!, {
+    controller,
+    notify: notice,
+    messageArea: $('messages'),
+    shown: () => shownGait,
+    show: async (code, title) => {
+      const pool = await controller.ensurePool(runSettings?.workers ?? defaults.workers);
+      const genome = await pool.decodeCode(code);
+      shownBest = Infinity; // stays until a new run starts
+      shownGait = { code, metrics: null, target: runSettings?.stepLength ?? defaults.stepLength, seed: 0, pop: 0, gens: 0, generation: -1 };
+      await showGait(genome, title);
+    },
+    evaluate: async (code, target) => {
+      const pool = await controller.ensurePool(runSettings?.workers ?? defaults.workers);
+      const metrics = await pool.evaluate(await pool.decodeCode(code), target, EVALUATION_SECONDS);
+      const excluded = metrics[Metric.excluded] ?? 0;
+      return { metrics, reason: excluded === 0 ? '' : await pool.excludedReasonName(excluded) };
+    },
+    reasonName: async (code) => (await controller.ensurePool(runSettings?.workers ?? defaults.workers)).excludedReasonName(code),
+    autostart: fromQuery.autostart,
+    restore(c) {
+      // The user may have started something meanwhile: that wins.
+      if (controller.state === 'running' || controller.currentGeneration >= 0) return;
+      for (const spec of Object.values(SPECS)) {
+        const v = c.settings[spec.name];
+        input(FIELD_IDS[spec.name]).value = spec.name === 'stepLength' ? v.toFixed(2) : String(v);
+      }
+      const settings = validate();
+      if (!settings) return;
+      runSettings = settings;
+      lastEvent = null;
+      shownBest = -Infinity;
+      chart.reset(settings.stepLength);
+      for (const h of c.history) chart.push({ generation: h.generation + 1, best: h.best, mean: h.mean, stepLength: h.stepLength, archived: h.archived });
+      void controller.evolve({ ...settings }, c).then(updateProgress);
+      updateProgress();
+      if (c.bestCode) {
+        const g = c.start.generation;
+        void controller
+          .ensurePool(settings.workers)
+          .then((pool) => pool.decodeCode(c.bestCode))
+          .then((genome) => {
+            shownGait = { code: c.bestCode, metrics: null, target: settings.stepLength, seed: settings.seed, pop: settings.population, gens: settings.generations, generation: g - 1 };
+            return showGait(genome, t('fromGeneration', { g }));
+          })
+          .catch((e: unknown) => messages.show(t('errorGeneric', { message: errorText(e) })));
+      }
+    },
+  });
+
+  // Issue 4: share links, embedding and the message API (web/share/share.ts).
+  let sharedShown: { code: string; metrics: GaitMetrics } | null = null;
+  const share = mountShare({
+    controller,
+    card: $('gait-tag').parentElement!.parentElement!,
+    settings: () => {
+      // Read without touching the form (called on every generation).
+      const values: Partial<Settings> = {};
+      for (const spec of Object.values(SPECS)) {
+        const parsed = parseSetting(spec, input(FIELD_IDS[spec.name]).value, '');
+        if (isSettingError(parsed)) return null;
+        values[spec.name] = parsed;
+      }
+      return values as Settings;
+    },
+    applySettings: (text) => {
+      for (const [name, value] of Object.entries(text) as [SettingName, string][]) input(FIELD_IDS[name]).value = value;
+      runSettings = validate();
+    },
+    showShared: (genome, code, metrics) => {
+      controller.reset();
+      lastEvent = null;
+      sharedShown = { code, metrics };
+      shownBest = Infinity; // a shared gait stays until a new run starts
+      chart.reset(runSettings?.stepLength ?? defaults.stepLength);
+      const tag = $('gait-tag');
+      tag.hidden = false;
+      tag.textContent = t('sharedGait');
+      shownGait = { code, metrics: null, target: runSettings?.stepLength ?? defaults.stepLength, seed: 0, pop: 0, gens: 0, generation: -1 };
+      updateMetrics();
+      updateProgress();
+      showGait(genome, t('sharedGait')).catch((e: unknown) => messages.show(t('errorGeneric', { message: errorText(e) })));
+    },
+    evolve: (from) => evolve(from),
+    message: (text) => messages.show(text),
+  });
+
+  // The gallery of distinct walks and paper mode, below the chart (web/gallery, web/paper).
+  mountManyWalks($('chart').closest<HTMLElement>('.stage')!, {
+    controller,
+    run: () => runSettings,
+    budget: () => validate(),
+    showLarge: async (genome, title, code, target) => {
+      shownBest = Infinity; // stays until a new run starts
+      shownGait = { code, metrics: null, target, seed: 0, pop: 0, gens: 0, generation: -1 };
+      await showGait(genome, title);
+    },
+    message: (text) => messages.show(text),
+  });
+
   const initial = validate();
   runSettings = initial;
   updateProgress();
@@ -300,16 +466,9 @@ export function startApp(): void {
   );
   void warm.then(async (ok) => {
     if (!ok) return;
-    if (fromQuery.code) {
-      try {
-        const pool = await controller.ensurePool(initial?.workers ?? defaults.workers);
-        const genome = await pool.decodeCode(fromQuery.code);
-        shownBest = Infinity; // a shared gait stays until a new run starts
-        await showGait(genome, t('sharedGait'));
-      } catch (error) {
-        messages.show(`${t('genomeCode')}: ${errorText(error)}`);
-      }
-    }
+    // `#g=CODE` (or the older `?code=`): that gait walks at once; a bad link says why.
+    await share.openFromPage();
+    share.ready();
     if (fromQuery.autostart && initial) {
       // Start once the page has finished setting itself up (view, first paint), so the run's
       // first generations do not share the main thread with page start-up work.

@@ -20,10 +20,10 @@ export const STEP_PRESETS = [0.3, 0.4, 0.5, 0.6, 0.7] as const;
 
 export const SPECS: Record<SettingName, SettingSpec> = {
   stepLength: { name: 'stepLength', query: 'step', label: 'stepLength', min: 0.2, max: 0.9, integer: false, step: 0.01 },
-  population: { name: 'population', query: 'pop', label: 'population', min: 2, max: 10000, integer: true, step: 1 },
+  population: { name: 'population', query: 'pop', label: 'population', min: 10, max: 10000, integer: true, step: 1 },
   generations: { name: 'generations', query: 'gens', label: 'generations', min: 1, max: 10000, integer: true, step: 1 },
   seed: { name: 'seed', query: 'seed', label: 'seed', min: 0, max: 4294967295, integer: true, step: 1 },
-  workers: { name: 'workers', query: 'workers', label: 'workers', min: 1, max: 16, integer: true, step: 1 },
+  workers: { name: 'workers', query: 'workers', label: 'workers', min: 1, max: 64, integer: true, step: 1 },
 };
 
 export interface Settings {
@@ -82,6 +82,22 @@ export function readQuery(query: URLSearchParams): QuerySettings {
   }
   const auto = query.get('autostart');
   return { text, autostart: auto === '1' || auto === 'true', code: query.get('code') };
+}
+
+/**
+ * A value from the URL brought within bounds: links get mangled or hand-edited, and a link
+ * should still open a run, with a notice saying what was changed. Non-numbers cannot be
+ * clamped (null: the field shows why instead). Whole-number settings are rounded.
+ */
+export function clampSetting(spec: SettingSpec, text: string): { value: number; text: string; clamped: boolean } | null {
+  const trimmed = text.trim();
+  if (!/^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/.test(trimmed)) return null;
+  const raw = Number(trimmed);
+  if (Number.isNaN(raw)) return null;
+  let value = Math.min(spec.max, Math.max(spec.min, raw));
+  if (spec.integer) value = Math.min(spec.max, Math.max(spec.min, Math.round(value)));
+  const clamped = value !== raw;
+  return { value, text: clamped ? (spec.integer ? String(value) : value.toFixed(2)) : trimmed, clamped };
 }
 
 /** The query string for these settings (share links). */

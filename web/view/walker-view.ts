@@ -172,6 +172,17 @@ export class WalkerView {
     this.relabel();
   }
 
+  /** Back to the gait's beginning, playing (the Export menu records the walk from there). */
+  async replay(): Promise<void> {
+    this.setPlaying(true);
+    await this.backend.replay();
+  }
+
+  /** The playback clock of the scene, wherever it renders. */
+  async playback(): Promise<Playback> {
+    return this.backend.playback();
+  }
+
   private async updateHud(): Promise<void> {
     const p = await this.backend.playback();
     this.hud.textContent = p.hasGait ? `${this.title}  ·  t = ${p.time.toFixed(1)} s  ·  ${t('stance')} ${p.stance}` : t('noGaitYet');

@@ -15,6 +15,7 @@ const USAGE: &str = "sanwalk: evolve human walking gaits (Ueda, Lee & Yachida)
 
 usage:
   sanwalk evolve --step M [--pop 1000] [--gens 100] [--seed S] [--threads N] [--out FILE]
+                 [--from CODE|FILE]  (generation 0 with individual 0 replaced: evolve from here)
   sanwalk paper [--pop 1000] [--gens 100] [--seed S] [--threads N] [--json]
   sanwalk replay FILE|CODE [--seconds 20] [--step M] [--trace FILE.csv]
                  [--bvh FILE.bvh [--fps 30|60|120] [--cycles N]]
@@ -165,6 +166,7 @@ struct RunSpec {
     seed: u64,
     threads: usize,
     ops: Operators,
+    from: Option<Genome>,
 }
 
 fn operators(a: &Args) -> Result<Operators, String> {
@@ -183,6 +185,7 @@ fn run_one(spec: &RunSpec, verbose: bool) -> (run::Evolved, Option<u64>) {
         generations: spec.gens,
         settings: settings.clone(),
         ops: spec.ops.clone(),
+        from: spec.from.clone(),
     };
     let evolved = run::evolve(
         &config,
@@ -212,6 +215,7 @@ fn evolve_cmd(a: &Args) -> Result<(), String> {
         seed: a.number("seed", 1)?,
         threads: a.threads()?,
         ops: operators(a)?,
+        from: a.text("from").map(load_genome).transpose()?,
     };
     let (evolved, first_walk) = run_one(&spec, true);
     let best = &evolved.population[evolved.best];
@@ -251,7 +255,8 @@ fn paper_cmd(a: &Args) -> Result<(), String> {
     }
     for target in PAPER_STEPS {
         let started = Instant::now();
-        let (evolved, first_walk) = run_one(&RunSpec { target, pop, gens, seed, threads, ops: ops.clone() }, false);
+        let (evolved, first_walk) =
+            run_one(&RunSpec { target, pop, gens, seed, threads, ops: ops.clone(), from: None }, false);
         let pick = run::pick_walker(&evolved, target, 20);
         let genome = &evolved.population[pick];
         let r = run::replay(genome, target);

@@ -130,3 +130,33 @@ fn bench_names_the_machine_and_reports_rates() {
     assert!(!v["machine"].as_str().unwrap().is_empty());
     assert!(v["runs"][0]["steps_per_s"].as_f64().unwrap() > 0.0);
 }
+
+#[test]
+fn evolve_from_a_genome_starts_with_it() {
+    let out = tmp("from.json");
+    assert!(sanwalk(&[
+        "evolve",
+        "--step",
+        "0.5",
+        "--pop",
+        "30",
+        "--gens",
+        "3",
+        "--seed",
+        "2",
+        "--out",
+        out.to_str().unwrap()
+    ])
+    .status
+    .success());
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let (code, fitness) = (v["code"].as_str().unwrap(), v["metrics"]["fitness"].as_f64().unwrap());
+    // Another seed's generation 0, with this genome as individual 0: its best is at least it.
+    let r = sanwalk(&["evolve", "--step", "0.5", "--pop", "30", "--gens", "1", "--seed", "9", "--from", code]);
+    assert!(r.status.success());
+    let line = String::from_utf8_lossy(&r.stdout).lines().next().unwrap().to_string();
+    let best: f64 = line.split_whitespace().nth(3).unwrap().parse().unwrap();
+    assert!(best >= fitness - 1e-5, "{line} vs {fitness}"); // printed to 5 decimals
+    let bad = sanwalk(&["evolve", "--step", "0.5", "--from", "nonsense"]);
+    assert_eq!(bad.status.code(), Some(2));
+}

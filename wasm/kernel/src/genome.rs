@@ -130,21 +130,33 @@ pub const CODE_CHARS: usize = (GENOME_BYTES * 8).div_ceil(6);
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum DecodeError {
     Empty,
-    Length { got: usize, want: usize },
-    Character { at: usize },
+    /// `unit` is "characters" for the text form, "bytes" for the binary one.
+    Length {
+        got: usize,
+        want: usize,
+        unit: &'static str,
+    },
+    Character {
+        at: usize,
+    },
     Padding,
-    Version { got: u8 },
+    Version {
+        got: u8,
+    },
     Checksum,
-    Weight { index: usize, level: u8 },
+    Weight {
+        index: usize,
+        level: u8,
+    },
 }
 
 impl fmt::Display for DecodeError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             DecodeError::Empty => write!(f, "the gait code is empty"),
-            DecodeError::Length { got, want } => write!(
+            DecodeError::Length { got, want, unit } => write!(
                 f,
-                "the gait code has the wrong length ({got} instead of {want}): it was probably cut off or has extra text"
+                "the gait code has the wrong length ({got} {unit} instead of {want}): it was probably cut off or has extra text"
             ),
             DecodeError::Character { at } => write!(
                 f,
@@ -221,7 +233,7 @@ impl Genome {
             return Err(DecodeError::Version { got: bytes[0] });
         }
         if bytes.len() != GENOME_BYTES {
-            return Err(DecodeError::Length { got: bytes.len(), want: GENOME_BYTES });
+            return Err(DecodeError::Length { got: bytes.len(), want: GENOME_BYTES, unit: "bytes" });
         }
         let crc = u16::from_be_bytes([bytes[CRC_AT], bytes[CRC_AT + 1]]);
         if crc16(&bytes[..CRC_AT]) != crc {
@@ -256,6 +268,10 @@ impl Genome {
             return Err(DecodeError::Empty);
         }
         let bytes = base64url_decode(code)?;
+        // The text's own length, in characters, once the version says which length it needs.
+        if bytes.first() == Some(&CODEC_VERSION) && code.len() != CODE_CHARS {
+            return Err(DecodeError::Length { got: code.len(), want: CODE_CHARS, unit: "characters" });
+        }
         Genome::from_bytes(&bytes)
     }
 }
@@ -279,7 +295,7 @@ pub fn base64url_encode(bytes: &[u8]) -> String {
 pub fn base64url_decode(text: &str) -> Result<Vec<u8>, DecodeError> {
     let text = text.as_bytes();
     if text.len() % 4 == 1 {
-        return Err(DecodeError::Length { got: text.len(), want: CODE_CHARS });
+        return Err(DecodeError::Length { got: text.len(), want: CODE_CHARS, unit: "characters" });
     }
     let mut out = Vec::with_capacity(text.len() * 3 / 4);
     for (c, chunk) in text.chunks(4).enumerate() {
@@ -417,7 +433,13 @@ mod tests {
         let g = &random_genomes(1, 5)[0];
         let code = g.to_code();
         let short = Genome::from_code(&code[..60]).unwrap_err().to_string();
-        assert!(short.contains("wrong length"), "{short}");
+        assert!(short.contains("wrong length (60 characters instead of 120)"), "{short}");
+        let odd = Genome::from_code(&code[..101]).unwrap_err().to_string();
+        assert!(odd.contains("101 characters instead of 120"), "{odd}");
+        let long = Genome::from_code(&format!("{code}AAAA")).unwrap_err().to_string();
+        assert!(long.contains("124 characters instead of 120"), "{long}");
+        let bytes = Genome::from_bytes(&g.to_bytes()[..50]).unwrap_err().to_string();
+        assert!(bytes.contains("50 bytes instead of 90"), "{bytes}");
         let bad = Genome::from_code(&format!("{}*{}", &code[..10], &code[11..])).unwrap_err();
         assert_eq!(bad, DecodeError::Character { at: 10 });
         let mut b = g.to_bytes();

@@ -39,6 +39,9 @@ pub struct Config {
     pub generations: u64,
     pub settings: Settings,
     pub ops: Operators,
+    /// "Evolve from here": generation 0 is the usual random one with individual 0 replaced by
+    /// this genome (as the page's "evolve from here" does).
+    pub from: Option<Genome>,
 }
 
 /// Run the GA. `evaluate_all` must return one outcome per genome, in order (evaluated with
@@ -48,9 +51,12 @@ pub fn evolve(
     mut evaluate_all: impl FnMut(&[Genome]) -> Vec<Outcome>,
     mut report: impl FnMut(&Generation, &[Genome]),
 ) -> Evolved {
-    let Config { seed, size, generations, ref settings, ref ops } = *config;
+    let Config { seed, size, generations, ref settings, ref ops, ref from } = *config;
     assert!(size > 0 && generations > 0);
     let mut population = initial_population(seed, size);
+    if let Some(g) = from {
+        population[0] = g.clone();
+    }
     let mut archive = Archive::new();
     let mut g = 0;
     loop {

@@ -14,8 +14,14 @@ fn evolved() -> &'static run::Evolved {
     static EVOLVED: OnceLock<run::Evolved> = OnceLock::new();
     EVOLVED.get_or_init(|| {
         let settings = Settings::new(0.5, 10.0);
-        let config =
-            run::Config { seed: 1, size: 300, generations: 60, settings: settings.clone(), ops: Operators::default() };
+        let config = run::Config {
+            seed: 1,
+            size: 300,
+            generations: 60,
+            settings: settings.clone(),
+            ops: Operators::default(),
+            from: None,
+        };
         run::evolve(&config, |pop| pop.iter().map(|g| kernel::evaluate(g, &settings)).collect(), |_, _| {})
     })
 }

@@ -1,0 +1,104 @@
+// The gallery and paper mode in Chromium: a small run's gallery walks side by side and equals
+// the native `sanwalk evolve --out` gallery; one is viewed large; the paper's experiment with a
+// small budget fills all five rows with `sanwalk paper`'s numbers, and offers the CSV.
+import fs from 'node:fs';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { openSite, waitForState, watchProblems, type Site } from '../support/browser';
+import { cliGallery, cliPaper, type CliPaperRow } from '../support/gallery-cli';
+import { countWalkerPixels } from '../support/pixels';
+
+let site: Site;
+
+beforeAll(async () => {
+  site = await openSite();
+});
+
+afterAll(async () => {
+  await site?.close();
+});
+
+interface GalleryStatus {
+  state: string;
+  archived: number;
+  codes: string[];
+  picked: number;
+}
+
+interface PaperStatus {
+  state: string;
+  rows: CliPaperRow[];
+  error: string;
+}
+
+describe('gallery and paper mode in Chromium', () => {
+  it('shows the native gallery of ?step=0.5&pop=100&gens=30&seed=1 side by side, and views one large', async () => {
+    const page = await site.context.newPage();
+    const problems = watchProblems(page);
+    await page.goto(`${site.server.url}?step=0.5&pop=100&gens=30&seed=1&workers=2&autostart=1`);
+    const s = await waitForState(page, ['done'], 240_000);
+    // The diversity curve: one archive size per generation, never falling (cells only improve).
+    const archived = (s.history as unknown as { archived: number }[]).map((h) => h.archived);
+    expect(archived.length).toBe(30);
+    for (let i = 1; i < archived.length; i++) expect(archived[i]).toBeGreaterThanOrEqual(archived[i - 1]!);
+    await page.waitForFunction(() => (window as unknown as { __sanwalkGallery: GalleryStatus }).__sanwalkGallery.state === 'shown', undefined, { timeout: 60_000 });
+    const gallery = await page.evaluate(() => JSON.parse(JSON.stringify((window as unknown as { __sanwalkGallery: GalleryStatus }).__sanwalkGallery)) as GalleryStatus);
+    const native = cliGallery({ step: 0.5, pop: 100, gens: 30, seed: 1 });
+    expect(native.length).toBeGreaterThanOrEqual(6);
+    expect(gallery.codes).toEqual(native.map((w) => w.code));
+    expect(gallery.archived).toBe(archived.at(-1));
+    await expect(page.locator('#gallery-list .gallery-walk').count()).resolves.toBe(native.length);
+    // The diversity curve is a series (own right-hand axis) of the fitness panel.
+    await expect(page.locator('.chart-fitness .u-legend').innerText()).resolves.toMatch(/Distinct walks/);
+
+    // All walkers drawn in the one lineup view.
+    await page.locator('#gallery-lineup').scrollIntoViewIfNeeded();
+    await page.waitForTimeout(2500);
+    const shot = await page.locator('#gallery-lineup canvas').screenshot();
+    const { walker, total } = countWalkerPixels(shot);
+    expect(walker).toBeGreaterThan(total * 0.004);
+    if (process.env.SANWALK_SHOTS) fs.writeFileSync(`${process.env.SANWALK_SHOTS}/gallery.png`, await page.screenshot({ fullPage: true }));
+
+    // Viewing the third walk large puts its code in the main view's place.
+    await page.locator('#gallery-list .gallery-walk').nth(2).locator('.gallery-large').click();
+    await page.waitForFunction(() => (window as unknown as { __sanwalkGallery: GalleryStatus }).__sanwalkGallery.picked === 2, undefined, { timeout: 30_000 });
+    await expect(page.locator('#gallery-list .gallery-walk').nth(2).getAttribute('class')).resolves.toMatch(/picked/);
+    await expect(page.locator('#view .view-hud').textContent()).resolves.toMatch(/3/);
+    expect(problems).toEqual({ console: [], pageErrors: [], failedRequests: [] });
+    await page.close();
+  });
+
+  it('runs the paper experiment (pop 60, gens 10, seed 1) to the five rows of sanwalk paper', async () => {
+    const page = await site.context.newPage();
+    const problems = watchProblems(page);
+    await page.goto(`${site.server.url}?pop=60&gens=10&seed=1&workers=2`);
+    await waitForState(page, ['ready'], 60_000);
+    await page.locator('#b-paper').click();
+    await page.waitForFunction(() => ['done', 'error'].includes((window as unknown as { __sanwalkPaper: PaperStatus }).__sanwalkPaper.state), undefined, { timeout: 240_000, polling: 200 });
+    const paper = await page.evaluate(() => JSON.parse(JSON.stringify((window as unknown as { __sanwalkPaper: PaperStatus }).__sanwalkPaper)) as PaperStatus);
+    expect(paper.error).toBe('');
+    expect(paper.state).toBe('done');
+    expect(paper.rows.length).toBe(5);
+    expect(paper.rows).toEqual(cliPaper({ pop: 60, gens: 10, seed: 1 }));
+    // The table shows all five, none left pending, and the CSV has a header and five lines.
+    await expect(page.locator('#paper-table tbody tr.filled').count()).resolves.toBe(5);
+    const csvHref = await page.locator('#paper-csv').getAttribute('href');
+    expect(csvHref).toMatch(/^blob:/);
+    // The page's CSP allows no fetch of blob: URLs; the download is what a person gets anyway.
+    const [download] = await Promise.all([page.waitForEvent('download'), page.locator('#paper-csv').click()]);
+    expect(download.suggestedFilename()).toBe('sanwalk-paper.csv');
+    const csv = fs.readFileSync((await download.path())!, 'utf8');
+    const lines = csv.trimEnd().split('\n');
+    expect(lines.length).toBe(6);
+    expect(lines[1]!.split(',').at(-1)).toBe(paper.rows[0]!.code);
+    // The five walkers side by side (if the lineup could not start, the page says why).
+    const lineupShown = await page.waitForFunction(() => !document.querySelector<HTMLElement>('#paper-lineup')!.hidden, undefined, { timeout: 30_000 }).then(() => true, () => false);
+    expect(lineupShown, await page.locator('#messages').innerText()).toBe(true);
+    await page.locator('#paper-lineup').scrollIntoViewIfNeeded();
+    await page.waitForTimeout(2500);
+    const { walker, total } = countWalkerPixels(await page.locator('#paper-lineup canvas').screenshot());
+    expect(walker).toBeGreaterThan(total * 0.004);
+    if (process.env.SANWALK_SHOTS) fs.writeFileSync(`${process.env.SANWALK_SHOTS}/paper.png`, await page.screenshot({ fullPage: true }));
+    expect(problems).toEqual({ console: [], pageErrors: [], failedRequests: [] });
+    await page.close();
+  });
+});

@@ -1,0 +1,361 @@
+// The Export menu for the gait shown: BVH (from the kernel, the same bytes as `sanwalk replay
+// CODE --bvh`), glTF binary, the trajectory and fitness-history CSVs, the chart as PNG and the
+// view as WebM video. Simulation and file building run in a worker of their own (started on
+// the first export), so the page stays responsive and the GA's workers are not disturbed.
+import * as Comlink from 'comlink';
+import { onLangChange, t, type MessageKey } from '../ui/i18n';
+import type { ExportWorkerApi } from './export-worker';
+import { historyCsv, type HistoryRow } from './formats';
+import { recordWalk, videoUnavailable, type RecordableView, type Recording } from './video';
+
+export interface ExportHooks {
+  /** The gait the view shows, or null before there is one. */
+  gait(): { genome: Uint8Array } | null;
+  /** The run's fitness history, generations from 0. */
+  history(): readonly HistoryRow[];
+  /** The element holding the uPlot panels. */
+  chart: HTMLElement;
+  /** The walker view, or null when WebGL could not start. */
+  view(): RecordableView | null;
+}
+
+export const FRAME_RATES = [30, 60, 120] as const;
+const SECONDS = { min: 0.1, max: 600, default: 10 };
+const CYCLES = { min: 1, max: 100, default: 2 };
+
+type Kind = 'bvh' | 'glb' | 'trace' | 'history' | 'chart' | 'video';
+const KINDS: { kind: Kind; label: MessageKey; hint: MessageKey }[] = [
+  { kind: 'bvh', label: 'exportBvh', hint: 'exportBvhHint' },
+  { kind: 'glb', label: 'exportGlb', hint: 'exportGlbHint' },
+  { kind: 'trace', label: 'exportTrace', hint: 'exportTraceHint' },
+  { kind: 'history', label: 'exportHistory', hint: 'exportHistoryHint' },
+  { kind: 'chart', label: 'exportChart', hint: 'exportChartHint' },
+  { kind: 'video', label: 'exportVideo', hint: 'exportVideoHint' },
+];
+
+let worker: Comlink.Remote<ExportWorkerApi> | null = null;
+function exportWorker(): Comlink.Remote<ExportWorkerApi> {
+  worker ??= Comlink.wrap<ExportWorkerApi>(new Worker(new URL('./export-worker.ts', import.meta.url), { type: 'module', name: 'sanwalk-export' }));
+  return worker;
+}
+
+function el<K extends keyof HTMLElementTagNameMap>(tag: K, className: string, parent?: HTMLElement): HTMLElementTagNameMap[K] {
+  const e = document.createElement(tag);
+  e.className = className;
+  parent?.append(e);
+  return e;
+}
+
+/** Saves `data` as a file through a temporary blob: link (nothing leaves the page). */
+function download(data: Blob, name: string): void {
+  const url = URL.createObjectURL(data);
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  a.hidden = true;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  window.setTimeout(() => URL.revokeObjectURL(url), 60_000);
+}
+
+function errorText(error: unknown): string {
+  return error instanceof Error ? error.message : String(error);
+}
+
+/** Length as typed: a number of seconds or of walk cycles, checked against the kernel's bounds. */
+type Length = { unit: 'seconds' | 'cycles'; value: number };
+
+export function parseLength(unit: 'seconds' | 'cycles', text: string): Length | { error: MessageKey; values: Record<string, number> } {
+  const bounds = unit === 'seconds' ? SECONDS : CYCLES;
+  const value = Number(text.trim());
+  if (text.trim() === '' || !Number.isFinite(value)) return { error: 'exportLengthNumber', values: {} };
+  if (unit === 'cycles' && !Number.isInteger(value)) return { error: 'exportCyclesWhole', values: {} };
+  if (value < bounds.min || value > bounds.max) return { error: 'exportLengthRange', values: { min: bounds.min, max: bounds.max } };
+  return { unit, value };
+}
+
+/** Both uPlot panels, one under the other with their titles and legends, as one PNG. */
+async function chartPng(container: HTMLElement): Promise<Blob> {
+  const panels = [...container.querySelectorAll<HTMLElement>('.uplot')];
+  const parts = panels
+    .map((p) => ({ canvas: p.querySelector('canvas'), title: p.querySelector('.u-title')?.textContent ?? '', legend: legendOf(p) }))
+    .filter((p): p is { canvas: HTMLCanvasElement; title: string; legend: { label: string; color: string }[] } => p.canvas !== null && p.canvas.width > 0);
+  if (parts.length === 0) throw new Error(t('exportNoChart'));
+  // The uPlot canvases are in device pixels; scale the text with them.
+  const scale = parts[0]!.canvas.width / Math.max(1, parts[0]!.canvas.clientWidth || parts[0]!.canvas.width);
+  const head = Math.round(26 * scale);
+  const foot = Math.round(22 * scale);
+  const width = Math.max(...parts.map((p) => p.canvas.width));
+  const height = parts.reduce((h, p) => h + head + p.canvas.height + foot, 0);
+  const out = document.createElement('canvas');
+  out.width = width;
+  out.height = height;
+  const ctx = out.getContext('2d');
+  if (!ctx) throw new Error('no 2D canvas');
+  ctx.fillStyle = '#ffffff';
+  ctx.fillRect(0, 0, width, height);
+  let y = 0;
+  for (const p of parts) {
+    ctx.fillStyle = '#1d2633';
+    ctx.font = `600 ${Math.round(14 * scale)}px system-ui, sans-serif`;
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'middle';
+    ctx.fillText(p.title, width / 2, y + head / 2);
+    y += head;
+    ctx.drawImage(p.canvas, 0, y);
+    y += p.canvas.height;
+    ctx.font = `${Math.round(12 * scale)}px system-ui, sans-serif`;
+    ctx.textAlign = 'left';
+    let x = Math.round(60 * scale);
+    for (const item of p.legend) {
+      ctx.strokeStyle = item.color;
+      ctx.lineWidth = 2 * scale;
+      ctx.beginPath();
+      ctx.moveTo(x, y + foot / 2);
+      ctx.lineTo(x + 18 * scale, y + foot / 2);
+      ctx.stroke();
+      ctx.fillStyle = '#1d2633';
+      ctx.fillText(item.label, x + 24 * scale, y + foot / 2);
+      x += 24 * scale + ctx.measureText(item.label).width + 20 * scale;
+    }
+    y += foot;
+  }
+  return new Promise((resolve, reject) => out.toBlob((b) => (b ? resolve(b) : reject(new Error('the chart could not be encoded'))), 'image/png'));
+}
+
+function legendOf(panel: HTMLElement): { label: string; color: string }[] {
+  const items: { label: string; color: string }[] = [];
+  for (const row of panel.querySelectorAll<HTMLElement>('.u-legend .u-series')) {
+    const marker = row.querySelector<HTMLElement>('.u-marker');
+    const color = marker?.style.borderColor || marker?.style.background || '';
+    const label = row.querySelector('.u-label')?.textContent ?? '';
+    if (color && label) items.push({ label, color });
+  }
+  return items;
+}
+
+/** Builds the menu into `host` (the view card's header). */
+export function mountExportMenu(host: HTMLElement, hooks: ExportHooks): void {
+  const menu = el('details', 'export-menu', host);
+  menu.id = 'export-menu';
+  const summary = el('summary', 'export-summary', menu);
+  const panel = el('div', 'export-panel', menu);
+  const forGait = el('p', 'export-for', panel);
+
+  const motion = el('fieldset', 'export-motion', panel);
+  const motionLegend = el('legend', '', motion);
+  const fpsLabel = el('label', 'export-field', motion);
+  const fpsText = el('span', '', fpsLabel);
+  const fps = el('select', '', fpsLabel);
+  fps.id = 'export-fps';
+  for (const r of FRAME_RATES) {
+    const o = el('option', '', fps);
+    o.value = String(r);
+    o.textContent = `${r} fps`;
+    o.selected = r === 60;
+  }
+  const lengthLabel = el('label', 'export-field', motion);
+  const lengthText = el('span', '', lengthLabel);
+  const length = el('input', '', lengthLabel);
+  length.id = 'export-length';
+  length.type = 'text';
+  length.inputMode = 'decimal';
+  length.value = String(SECONDS.default);
+  length.size = 5;
+  const unit = el('select', '', lengthLabel);
+  unit.id = 'export-unit';
+  const unitSeconds = el('option', '', unit);
+  unitSeconds.value = 'seconds';
+  const unitCycles = el('option', '', unit);
+  unitCycles.value = 'cycles';
+  const lengthError = el('p', 'export-error', motion);
+  lengthError.hidden = true;
+  const cyclesNote = el('p', 'export-note', motion);
+
+  const buttons = el('div', 'export-buttons', panel);
+  const byKind = new Map<Kind, HTMLButtonElement>();
+  for (const k of KINDS) {
+    const b = el('button', 'export-button', buttons);
+    b.type = 'button';
+    b.dataset.export = k.kind;
+    byKind.set(k.kind, b);
+  }
+
+  const status = el('div', 'export-status', panel);
+  status.setAttribute('role', 'status');
+  status.setAttribute('aria-live', 'polite');
+  const bar = el('progress', 'export-progress', status);
+  bar.max = 1;
+  bar.hidden = true;
+  const statusText = el('span', 'export-status-text', status);
+  const stopButton = el('button', 'export-stop', status);
+  stopButton.type = 'button';
+  stopButton.hidden = true;
+
+  let busy = false;
+  let recording: Recording | null = null;
+  let statusKey: { key: MessageKey; values: Record<string, string | number>; error: boolean } | null = null;
+
+  function say(key: MessageKey | null, values: Record<string, string | number> = {}, error = false): void {
+    statusKey = key ? { key, values, error } : null;
+    statusText.textContent = key ? t(key, values) : '';
+    status.classList.toggle('export-failed', error);
+  }
+
+  function length_(): Length | null {
+    const parsed = parseLength(unit.value as 'seconds' | 'cycles', length.value);
+    if ('error' in parsed) {
+      lengthError.textContent = t(parsed.error, parsed.values);
+      lengthError.hidden = false;
+      length.setAttribute('aria-invalid', 'true');
+      return null;
+    }
+    lengthError.hidden = true;
+    length.removeAttribute('aria-invalid');
+    return parsed;
+  }
+
+  function refresh(): void {
+    const gait = hooks.gait() !== null;
+    const len = length_();
+    const cycles = unit.value === 'cycles';
+    cyclesNote.hidden = !cycles;
+    const needs: Record<Kind, boolean> = {
+      bvh: gait && len !== null,
+      // The loopable cycle is cut by the kernel's BVH only; glTF and CSV take seconds.
+      glb: gait && len !== null && !cycles,
+      trace: gait && len !== null && !cycles,
+      history: hooks.history().length > 0,
+      chart: hooks.history().length > 0,
+      video: gait && hooks.view() !== null,
+    };
+    for (const [kind, b] of byKind) b.disabled = busy || !needs[kind];
+    forGait.textContent = gait ? t('exportForGait') : t('exportNoGait');
+  }
+
+  function relabel(): void {
+    summary.textContent = t('export');
+    motionLegend.textContent = t('exportMotion');
+    fpsText.textContent = t('exportFrameRate');
+    lengthText.textContent = t('exportLength');
+    unitSeconds.textContent = t('exportSeconds');
+    unitCycles.textContent = t('exportCycles');
+    cyclesNote.textContent = t('exportCyclesNote');
+    stopButton.textContent = t('exportStop');
+    for (const k of KINDS) {
+      const b = byKind.get(k.kind)!;
+      b.textContent = t(k.label);
+      b.title = t(k.hint);
+    }
+    if (statusKey) say(statusKey.key, statusKey.values, statusKey.error);
+    refresh();
+  }
+
+  async function fileStem(genome: Uint8Array): Promise<string> {
+    // The genome code is base64url: safe in file names. Its start is enough to tell gaits apart.
+    return `sanwalk-${(await exportWorker().code(genome.slice())).slice(0, 10)}`;
+  }
+
+  async function run(kind: Kind): Promise<void> {
+    const gait = hooks.gait();
+    const len = length_();
+    const rate = Number(fps.value);
+    if (kind === 'history') {
+      download(new Blob([historyCsv(hooks.history())], { type: 'text/csv' }), 'sanwalk-fitness-history.csv');
+      say('exportSaved', { name: 'sanwalk-fitness-history.csv' });
+      return;
+    }
+    if (kind === 'chart') {
+      download(await chartPng(hooks.chart), 'sanwalk-chart.png');
+      say('exportSaved', { name: 'sanwalk-chart.png' });
+      return;
+    }
+    if (!gait) throw new Error(t('exportNoGait'));
+    const genome = gait.genome.slice();
+    if (kind === 'video') {
+      await video(genome);
+      return;
+    }
+    if (!len) throw new Error(lengthError.textContent ?? '');
+    say('exportWorking');
+    const stem = await fileStem(genome);
+    const tag = len.unit === 'cycles' ? `${len.value}cycles` : `${len.value}s`;
+    if (kind === 'bvh') {
+      const seconds = len.unit === 'seconds' ? len.value : SECONDS.default;
+      const cycles = len.unit === 'cycles' ? len.value : 0;
+      const text = await exportWorker().bvh(genome, rate, seconds, cycles);
+      const name = `${stem}-${rate}fps-${tag}.bvh`;
+      download(new Blob([text], { type: 'application/octet-stream' }), name);
+      say('exportSaved', { name });
+    } else if (kind === 'glb') {
+      const bytes = await exportWorker().glb(genome, rate, len.value);
+      const name = `${stem}-${rate}fps-${tag}.glb`;
+      download(new Blob([bytes], { type: 'model/gltf-binary' }), name);
+      say('exportSaved', { name });
+    } else if (kind === 'trace') {
+      const text = await exportWorker().traceCsv(genome, len.value);
+      const name = `${stem}-trace-${tag}.csv`;
+      download(new Blob([text], { type: 'text/csv' }), name);
+      say('exportSaved', { name });
+    }
+  }
+
+  async function video(genome: Uint8Array): Promise<void> {
+    const view = hooks.view();
+    const why = videoUnavailable(view?.canvas ?? null);
+    if (!view || why) throw new Error(t('exportVideoUnavailable', { reason: why ?? t('exportNoView') }));
+    const stem = await fileStem(genome);
+    bar.hidden = false;
+    bar.value = 0;
+    stopButton.hidden = false;
+    say('exportRecording', { percent: 0 });
+    recording = recordWalk(view, (fraction) => {
+      bar.value = fraction;
+      say('exportRecording', { percent: Math.round(fraction * 100) });
+    });
+    try {
+      const blob = await recording.done;
+      const name = `${stem}.webm`;
+      download(blob, name);
+      say('exportSaved', { name });
+    } finally {
+      recording = null;
+      bar.hidden = true;
+      stopButton.hidden = true;
+    }
+  }
+
+  buttons.addEventListener('click', (e) => {
+    const b = (e.target as HTMLElement).closest<HTMLButtonElement>('button[data-export]');
+    if (!b || b.disabled || busy) return;
+    busy = true;
+    refresh();
+    run(b.dataset.export as Kind)
+      .catch((error: unknown) => say('exportFailed', { message: errorText(error) }, true))
+      .finally(() => {
+        busy = false;
+        refresh();
+      });
+  });
+  stopButton.addEventListener('click', () => recording?.stop());
+  for (const control of [length, unit, fps]) control.addEventListener('input', refresh);
+  unit.addEventListener('change', () => {
+    length.value = String(unit.value === 'cycles' ? CYCLES.default : SECONDS.default);
+    refresh();
+  });
+  // While open, follow the gait shown and the run (a new best, a reset) a few times a second.
+  let openTimer = 0;
+  menu.addEventListener('toggle', () => {
+    window.clearInterval(openTimer);
+    if (menu.open) openTimer = window.setInterval(refresh, 500);
+    refresh();
+  });
+  // Close on a click outside, like other menus.
+  document.addEventListener('click', (e) => {
+    // Only a person's click: the download links' synthetic clicks must not close it.
+    if (e.isTrusted && menu.open && !menu.contains(e.target as Node) && !recording) menu.open = false;
+  });
+  relabel();
+  onLangChange(relabel);
+}

@@ -1,0 +1,283 @@
+// The gallery card: the run's distinct walks at the target step length walking side by side
+// in one view, each with its features, to pick from [paper 5: in the end a person looks and
+// picks]. A walk can be viewed large (it becomes the main view's gait, so Save and Export act
+// on it), shared by link, or copied as a genome code. Filled when a run pauses or ends.
+import type { RunController, RunState } from '../engine/run';
+import { onLangChange, t, type MessageKey } from '../ui/i18n';
+import { GALLERY_MAX, type GalleryEntry } from './archive';
+import { helperKernel } from './helper-client';
+import { LineupView } from './lineup-view';
+import { doneGallery, walkLink, type DoneGalleryItem, type RunOfGallery } from './links';
+
+/** The lineup replays each walk for this long, at this frame rate (loops on its own length). */
+const LINEUP_SECONDS = 20;
+const LINEUP_FPS = 30;
+
+export interface GalleryHooks {
+  controller: RunController;
+  /** Settings of the run the gallery belongs to (for links), or null. */
+  run(): RunOfGallery | null;
+  /** Shows a genome (with its code) in the main view, titled. */
+  showLarge(genome: Uint8Array, title: string, code: string): Promise<void>;
+  message(text: string): void;
+}
+
+type GalleryState = 'empty' | 'loading' | 'shown' | 'none' | 'error';
+
+/** What tests read on `window.__sanwalkGallery`. */
+export interface GalleryStatus {
+  readonly state: GalleryState;
+  readonly archived: number;
+  readonly codes: readonly string[];
+  readonly walks: readonly { cadence: number; kneeRange: number; stepLength: number }[];
+  readonly picked: number;
+  readonly error: string;
+}
+
+function el<K extends keyof HTMLElementTagNameMap>(tag: K, className: string, parent?: HTMLElement): HTMLElementTagNameMap[K] {
+  const e = document.createElement(tag);
+  if (className) e.className = className;
+  parent?.append(e);
+  return e;
+}
+
+/** Copies text, falling back to a hidden text area where the Clipboard API is unavailable. */
+export async function copyText(text: string): Promise<boolean> {
+  try {
+    await navigator.clipboard.writeText(text);
+    return true;
+  } catch {
+    const area = el('textarea', 'copy-buffer', document.body);
+    area.value = text;
+    area.select();
+    const ok = document.execCommand('copy');
+    area.remove();
+    return ok;
+  }
+}
+
+export class GalleryPanel {
+  private readonly intro: HTMLElement;
+  private readonly statusLine: HTMLElement;
+  private readonly lineupBox: HTMLElement;
+  private readonly list: HTMLElement;
+  private lineup: Promise<LineupView | null> | null = null;
+  private entries: GalleryEntry[] = [];
+  private state: GalleryState = 'empty';
+  private error = '';
+  private picked = -1;
+  private request = 0;
+  private entriesRun: RunOfGallery | null = null;
+  /** The load in flight (or done). */
+  private pending: Promise<void> = Promise.resolve();
+
+  constructor(
+    readonly root: HTMLElement,
+    private readonly hooks: GalleryHooks,
+  ) {
+    const head = el('div', 'card-head', root);
+    el('h2', '', head).dataset.key = 'galleryTitle';
+    this.intro = el('p', 'gallery-intro', root);
+    this.statusLine = el('p', 'gallery-status', root);
+    this.statusLine.id = 'gallery-status';
+    this.lineupBox = el('div', 'lineup', root);
+    this.lineupBox.id = 'gallery-lineup';
+    this.lineupBox.hidden = true;
+    this.list = el('ol', 'gallery-list', root);
+    this.list.id = 'gallery-list';
+    hooks.controller.listen({ state: (s) => this.onState(s) });
+    onLangChange(() => this.render());
+    this.render();
+  }
+
+  status(): GalleryStatus {
+    return Object.freeze({
+      state: this.state,
+      archived: this.hooks.controller.archive?.size ?? 0,
+      codes: Object.freeze(this.entries.map((e) => e.code)),
+      walks: Object.freeze(this.entries.map((e) => Object.freeze({ cadence: e.metrics.cadence, kneeRange: e.metrics.kneeRange, stepLength: e.metrics.stepLength }))),
+      picked: this.picked,
+      error: this.error,
+    });
+  }
+
+  /** The gallery as `sanwalk:done` carries it, once the gallery being loaded is in. */
+  async doneGallery(): Promise<DoneGalleryItem[]> {
+    // Called from another 'done' listener, this panel's own listener may not have run yet:
+    // the listeners run in one synchronous loop, so after one await it has.
+    await null;
+    await this.pending;
+    return doneGallery(this.entries, this.entriesRun);
+  }
+
+  private onState(state: RunState): void {
+    const history = this.hooks.controller.status().history.length;
+    if (state === 'ready' || (state === 'running' && history === 0)) this.clear();
+    else if (state === 'paused' || state === 'done') this.pending = this.load();
+  }
+
+  private clear(): void {
+    this.request++;
+    this.entries = [];
+    this.picked = -1;
+    this.error = '';
+    this.state = 'empty';
+    this.lineupBox.hidden = true;
+    this.render();
+  }
+
+  /** Asks the run's archive for its gallery and shows it. */
+  async load(): Promise<void> {
+    const request = ++this.request;
+    const archive = this.hooks.controller.archive;
+    if (!archive) {
+      const why = this.hooks.controller.archiveError;
+      this.setState(why ? 'error' : 'empty', why);
+      return;
+    }
+    this.setState('loading');
+    try {
+      const entries = await archive.gallery(GALLERY_MAX);
+      if (request !== this.request) return;
+      this.entries = entries;
+      this.entriesRun = this.hooks.run();
+      this.picked = -1;
+      if (entries.length === 0) {
+        this.lineupBox.hidden = true;
+        this.setState('none');
+        return;
+      }
+      this.setState('shown');
+      await this.showLineup(entries, request);
+    } catch (error) {
+      if (request === this.request) this.setState('error', error instanceof Error ? error.message : String(error));
+    }
+  }
+
+  private async showLineup(entries: GalleryEntry[], request: number): Promise<void> {
+    this.lineupBox.hidden = false;
+    this.lineup ??= LineupView.create(this.lineupBox).catch((error: unknown) => {
+      this.hooks.message(t('galleryViewUnavailable', { message: error instanceof Error ? error.message : String(error) }));
+      this.lineupBox.hidden = true;
+      return null;
+    });
+    const helper = await helperKernel();
+    const frames = await Promise.all(entries.map((e) => helper.trajectory(e.genome.slice(), LINEUP_SECONDS, LINEUP_FPS)));
+    const view = await this.lineup;
+    if (!view || request !== this.request) return;
+    view.show(frames.map((f, i) => ({ frames: f, fps: LINEUP_FPS, label: String(i + 1) })));
+  }
+
+  private setState(state: GalleryState, error = ''): void {
+    this.state = state;
+    this.error = error;
+    this.render();
+  }
+
+  private async viewLarge(i: number): Promise<void> {
+    const entry = this.entries[i];
+    if (!entry) return;
+    await this.hooks.showLarge(entry.genome, t('galleryGait', { n: i + 1 }), entry.code);
+    this.picked = i;
+    void this.lineup?.then((v) => v?.pick(i));
+    this.render();
+    document.getElementById('view')?.scrollIntoView({ behavior: 'smooth', block: 'center' });
+  }
+
+  private async copy(text: string, button: HTMLButtonElement): Promise<void> {
+    const ok = await copyText(text);
+    if (!ok) {
+      this.hooks.message(t('copyFailed', { text }));
+      return;
+    }
+    const label = button.textContent;
+    button.textContent = t('copied');
+    setTimeout(() => (button.textContent = label), 1500);
+  }
+
+  private render(): void {
+    for (const h of this.root.querySelectorAll<HTMLElement>('[data-key]')) h.textContent = t(h.dataset.key as MessageKey);
+    this.intro.textContent = t('galleryIntro');
+    const archived = this.hooks.controller.archive?.size ?? 0;
+    const line: Record<GalleryState, string> = {
+      empty: t('galleryEmpty'),
+      loading: t('galleryLoading'),
+      shown: t('galleryCount', { n: archived, shown: this.entries.length }),
+      none: t('galleryNone'),
+      error: t('galleryUnavailable', { message: this.error }),
+    };
+    this.statusLine.textContent = line[this.state];
+    this.statusLine.classList.toggle('field-error', this.state === 'error');
+    this.list.replaceChildren();
+    if (this.state !== 'shown') return;
+    this.entries.forEach((entry, i) => this.list.append(this.card(entry, i)));
+  }
+
+  private card(entry: GalleryEntry, i: number): HTMLElement {
+    const m = entry.metrics;
+    const item = el('li', 'gallery-walk');
+    item.classList.toggle('picked', i === this.picked);
+    item.dataset.code = entry.code;
+    el('h3', '', item).textContent = t('galleryWalk', { n: i + 1 });
+    const dl = el('dl', 'gallery-features', item);
+    const feature = (key: MessageKey, value: string): void => {
+      const row = el('div', '', dl);
+      el('dt', '', row).textContent = t(key);
+      el('dd', '', row).textContent = value;
+    };
+    feature('cadence', `${m.cadence.toFixed(0)} ${t('perMinute')}`);
+    feature('stepLength', `${m.stepLength.toFixed(3)} m`);
+    feature('kneeRange', `${((m.kneeRange * 180) / Math.PI).toFixed(0)}°`);
+    feature('clearance', `${(m.clearance * 100).toFixed(1)} cm`);
+    feature('walkSpeed', `${m.speed.toFixed(2)} m/s`);
+    feature('fitness', m.fitness.toFixed(3));
+    const buttons = el('div', 'gallery-buttons', item);
+    const large = el('button', 'gallery-large', buttons);
+    large.type = 'button';
+    large.textContent = i === this.picked ? t('viewingLarge') : t('viewLarge');
+    large.addEventListener('click', () => void this.viewLarge(i).catch((e: unknown) => this.hooks.message(t('errorGeneric', { message: String(e) }))));
+    const link = walkLink(entry.code, this.entriesRun);
+    const share = el('button', 'gallery-link', buttons);
+    share.type = 'button';
+    share.textContent = t('copyLink');
+    share.title = link;
+    share.addEventListener('click', () => void this.copy(link, share));
+    const code = el('button', 'gallery-code', buttons);
+    code.type = 'button';
+    code.textContent = t('copyCode');
+    code.addEventListener('click', () => void this.copy(entry.code, code));
+    // The Export menu exports the main view's gait: show this walk there, then open the menu.
+    if (document.getElementById('export-menu')) {
+      const exp = el('button', 'gallery-export', buttons);
+      exp.type = 'button';
+      exp.textContent = t('exportWalk');
+      exp.addEventListener('click', () =>
+        void this.viewLarge(i).then(() => {
+          const menu = document.getElementById('export-menu') as HTMLDetailsElement | null;
+          if (menu) menu.open = true;
+        }),
+      );
+    }
+    return item;
+  }
+}
+
+let mounted: GalleryPanel | null = null;
+
+/** Builds the gallery card into `host` and publishes `window.__sanwalkGallery`. */
+export function mountGallery(host: HTMLElement, hooks: GalleryHooks): GalleryPanel {
+  host.classList.add('card', 'gallery-card');
+  host.id ||= 'gallery';
+  const panel = new GalleryPanel(host, hooks);
+  mounted = panel;
+  Object.defineProperty(window, '__sanwalkGallery', { get: () => panel.status(), configurable: true, enumerable: true });
+  return panel;
+}
+
+/**
+ * The `gallery` field for the `sanwalk:done` message: `[{link, metrics}]` of the finished run,
+ * fittest first. Call it on the 'done' state: it waits for the gallery that state starts loading.
+ */
+export function galleryForDone(): Promise<DoneGalleryItem[]> {
+  return mounted ? mounted.doneGallery() : Promise.resolve([]);
+}

@@ -1,0 +1,244 @@
+// Several walks side by side in one three.js scene: the gallery's walks of one run, or paper
+// mode's five step lengths. Each walker walks on its own treadmill (the scene follows each hip,
+// and the ground marks under it slide by at its speed) so gaits of different speeds stay next
+// to each other and can be compared stride for stride. Free of the DOM like view/scene.ts, so
+// it renders into an OffscreenCanvas in a worker (lineup-worker.ts) or on the page.
+import * as THREE from 'three';
+import { Trace } from '../engine/kernel';
+import { TRACE_COLUMNS } from '../view/footprints';
+import { WALKER_COLOR } from '../view/scene';
+
+const FAR_COLOR = 0xe0450f;
+const PICKED_COLOR = 0x1f6feb;
+const BACKGROUND = 0xeef3f8;
+const LEG_DEPTH = 0.09;
+const THIGH = 0.43;
+const SHIN = 0.43;
+/** Metres between two walkers' hips across the view, and the tick spacing of their ground marks. */
+const SLOT = 0.95;
+const TICK = 0.25;
+/** Ground marks show this far either side of a walker's hip. */
+const LANE_HALF = 0.35;
+
+export type AnyCanvas = HTMLCanvasElement | OffscreenCanvas;
+
+function textSprite(text: string, color: string, height: number): THREE.Sprite {
+  const canvas: AnyCanvas = typeof OffscreenCanvas !== 'undefined' ? new OffscreenCanvas(256, 96) : Object.assign(document.createElement('canvas'), { width: 256, height: 96 });
+  const ctx = canvas.getContext('2d') as CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D | null;
+  if (ctx) {
+    ctx.font = '650 56px system-ui, -apple-system, "Segoe UI", sans-serif';
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'middle';
+    ctx.fillStyle = color;
+    ctx.fillText(text, 128, 50);
+  }
+  const texture = new THREE.CanvasTexture(canvas as OffscreenCanvas);
+  texture.colorSpace = THREE.SRGBColorSpace;
+  const sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: texture, transparent: true, depthWrite: false }));
+  sprite.scale.set(height * 2.67, height, 1);
+  return sprite;
+}
+
+interface Leg {
+  thigh: THREE.Mesh;
+  shin: THREE.Mesh;
+  knee: THREE.Mesh;
+  foot: THREE.Mesh;
+  z: number;
+}
+
+/** One walker in its slot: body, ground marks, label, and its walk's frames. */
+interface Walker {
+  group: THREE.Group;
+  pelvis: THREE.Mesh;
+  legs: [Leg, Leg];
+  ticks: THREE.LineSegments;
+  ring: THREE.Mesh;
+  label: THREE.Sprite;
+  frames: Float64Array;
+  fps: number;
+  duration: number;
+}
+
+export class LineupScene {
+  private readonly renderer: THREE.WebGLRenderer;
+  private readonly scene = new THREE.Scene();
+  private readonly camera = new THREE.PerspectiveCamera(30, 16 / 9, 0.05, 100);
+  private readonly near = new THREE.MeshLambertMaterial({ color: WALKER_COLOR });
+  private readonly far = new THREE.MeshLambertMaterial({ color: FAR_COLOR });
+  private readonly joint = new THREE.MeshLambertMaterial({ color: 0x2b3442 });
+  private readonly ringMaterial = new THREE.MeshBasicMaterial({ color: PICKED_COLOR });
+  private readonly tickMaterial = new THREE.LineBasicMaterial({ color: 0x5b6b80 });
+  private readonly thighGeometry = new THREE.CapsuleGeometry(0.055, THIGH - 0.1, 4, 10);
+  private readonly shinGeometry = new THREE.CapsuleGeometry(0.044, SHIN - 0.08, 4, 10);
+  private readonly jointGeometry = new THREE.SphereGeometry(0.05, 12, 8);
+  private readonly pelvisGeometry = new THREE.CapsuleGeometry(0.07, LEG_DEPTH * 2, 4, 10);
+  private walkers: Walker[] = [];
+  private time = 0;
+  private playing = true;
+  private aspect = 16 / 9;
+  private dirty = true;
+
+  constructor(canvas: AnyCanvas) {
+    // Throws if WebGL cannot start; the page shows that as a message and keeps working.
+    this.renderer = new THREE.WebGLRenderer({ canvas: canvas as HTMLCanvasElement, antialias: true, powerPreference: 'low-power' });
+    this.renderer.outputColorSpace = THREE.SRGBColorSpace;
+    this.scene.background = new THREE.Color(BACKGROUND);
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8a96a8, 1.6));
+    const sun = new THREE.DirectionalLight(0xffffff, 2.2);
+    sun.position.set(2, 4, 3);
+    this.scene.add(sun);
+    const ground = new THREE.Mesh(new THREE.PlaneGeometry(60, 4), new THREE.MeshLambertMaterial({ color: 0xdfe6ee }));
+    ground.rotation.x = -Math.PI / 2;
+    this.scene.add(ground);
+    this.frame();
+  }
+
+  get softwareRendered(): boolean {
+    const gl = this.renderer.getContext();
+    const info = gl.getExtension('WEBGL_debug_renderer_info');
+    const name = String(info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER));
+    return /swiftshader|llvmpipe|software|softpipe/i.test(name);
+  }
+
+  get count(): number {
+    return this.walkers.length;
+  }
+
+  setSize(width: number, height: number, pixelRatio: number): void {
+    this.renderer.setPixelRatio(Math.min(pixelRatio || 1, 2));
+    this.renderer.setSize(Math.max(1, width), Math.max(1, height), false);
+    this.aspect = Math.max(1, width) / Math.max(1, height);
+    this.frame();
+  }
+
+  /** Shows these walks, left to right, each labelled (e.g. "1" or "0.30 m"). */
+  show(walks: { frames: Float64Array; fps: number; label: string }[]): void {
+    for (const w of this.walkers) this.removeWalker(w);
+    this.walkers = walks.map((walk, i) => this.addWalker(walk, i, walks.length));
+    this.time = 0;
+    this.frame();
+  }
+
+  /** Marks one walker (the one shown large), or none with -1. */
+  pick(index: number): void {
+    this.walkers.forEach((w, i) => (w.ring.visible = i === index));
+    this.dirty = true;
+  }
+
+  setPlaying(playing: boolean): void {
+    this.playing = playing;
+  }
+
+  advance(dt: number): void {
+    if (this.playing && this.walkers.length > 0) {
+      this.time += dt;
+      this.dirty = true;
+    }
+    if (!this.dirty) return;
+    this.dirty = false;
+    for (const w of this.walkers) this.pose(w);
+    this.renderer.render(this.scene, this.camera);
+  }
+
+  private addWalker(walk: { frames: Float64Array; fps: number; label: string }, index: number, count: number): Walker {
+    const group = new THREE.Group();
+    group.position.x = (index - (count - 1) / 2) * SLOT;
+    const pelvis = new THREE.Mesh(this.pelvisGeometry, this.near);
+    pelvis.rotation.x = Math.PI / 2;
+    group.add(pelvis);
+    const leg = (z: number, material: THREE.Material): Leg => {
+      const l = { thigh: new THREE.Mesh(this.thighGeometry, material), shin: new THREE.Mesh(this.shinGeometry, material), knee: new THREE.Mesh(this.jointGeometry, this.joint), foot: new THREE.Mesh(this.jointGeometry, this.joint), z };
+      group.add(l.thigh, l.shin, l.knee, l.foot);
+      return l;
+    };
+    // Left leg nearer the camera (the camera looks from +z), as in the main view.
+    const legs: [Leg, Leg] = [leg(LEG_DEPTH, this.near), leg(-LEG_DEPTH, this.far)];
+    const points: number[] = [];
+    for (let x = -LANE_HALF - TICK; x <= LANE_HALF + TICK + 1e-9; x += TICK) points.push(x, 0.002, -0.22, x, 0.002, 0.22);
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.Float32BufferAttribute(points, 3));
+    const ticks = new THREE.LineSegments(geometry, this.tickMaterial);
+    group.add(ticks);
+    const ring = new THREE.Mesh(new THREE.RingGeometry(0.26, 0.31, 32), this.ringMaterial);
+    ring.rotation.x = -Math.PI / 2;
+    ring.position.y = 0.004;
+    ring.visible = false;
+    group.add(ring);
+    const label = textSprite(walk.label, '#23324a', 0.16);
+    label.position.set(0, 1.22, 0);
+    group.add(label);
+    this.scene.add(group);
+    const n = Math.floor(walk.frames.length / TRACE_COLUMNS);
+    const duration = n > 0 ? walk.frames[(n - 1) * TRACE_COLUMNS + Trace.t]! : 0;
+    return { group, pelvis, legs, ticks, ring, label, frames: walk.frames, fps: walk.fps, duration };
+  }
+
+  private removeWalker(w: Walker): void {
+    this.scene.remove(w.group);
+    w.ticks.geometry.dispose();
+    w.ring.geometry.dispose();
+    w.label.material.map?.dispose();
+    w.label.material.dispose();
+  }
+
+  /** Value of column c at the walker's time (each walk loops on its own length). */
+  private sample(w: Walker, c: number): number {
+    const n = Math.floor(w.frames.length / TRACE_COLUMNS);
+    if (n === 0) return 0;
+    const s = w.duration > 0 ? this.time % w.duration : 0;
+    const f = Math.min(Math.max(s * w.fps, 0), n - 1);
+    const i = Math.floor(f);
+    const j = Math.min(i + 1, n - 1);
+    const a = w.frames[i * TRACE_COLUMNS + c]!;
+    return a + (w.frames[j * TRACE_COLUMNS + c]! - a) * (f - i);
+  }
+
+  private place(mesh: THREE.Mesh, ax: number, ay: number, bx: number, by: number, z: number): void {
+    mesh.position.set((ax + bx) / 2, (ay + by) / 2, z);
+    mesh.rotation.set(0, 0, Math.atan2(by - ay, bx - ax) - Math.PI / 2);
+  }
+
+  private pose(w: Walker): void {
+    const hipX = this.sample(w, Trace.hipX);
+    const hipY = this.sample(w, Trace.hipY);
+    // Everything relative to the hip: the walker stays in its slot, the ground moves under it.
+    w.pelvis.position.set(0, hipY, 0);
+    const cols: [number, number, number, number][] = [
+      [Trace.kneeLX, Trace.kneeLY, Trace.footLX, Trace.footLY],
+      [Trace.kneeRX, Trace.kneeRY, Trace.footRX, Trace.footRY],
+    ];
+    w.legs.forEach((leg, side) => {
+      const [kx, ky, fx, fy] = cols[side]!;
+      const knee = [this.sample(w, kx) - hipX, this.sample(w, ky)] as const;
+      const foot = [this.sample(w, fx) - hipX, this.sample(w, fy)] as const;
+      this.place(leg.thigh, 0, hipY, knee[0], knee[1], leg.z);
+      this.place(leg.shin, knee[0], knee[1], foot[0], foot[1], leg.z);
+      leg.knee.position.set(knee[0], knee[1], leg.z);
+      leg.foot.position.set(foot[0], Math.max(foot[1], 0) + 0.03, leg.z);
+    });
+    const offset = ((hipX % TICK) + TICK) % TICK;
+    w.ticks.position.x = -offset;
+  }
+
+  /** Camera far enough back that every slot (and a head of label) fits across the view. */
+  private frame(): void {
+    const count = Math.max(1, this.walkers.length);
+    const width = count * SLOT + 0.2;
+    const height = 1.45;
+    const vfov = THREE.MathUtils.degToRad(this.camera.fov);
+    const distH = height / 2 / Math.tan(vfov / 2);
+    const distW = width / 2 / (Math.tan(vfov / 2) * this.aspect);
+    const dist = Math.max(distH, distW) * 1.05;
+    this.camera.aspect = this.aspect;
+    this.camera.position.set(0, 0.95, dist);
+    this.camera.lookAt(0, 0.62, 0);
+    this.camera.updateProjectionMatrix();
+    this.dirty = true;
+  }
+
+  dispose(): void {
+    for (const w of this.walkers) this.removeWalker(w);
+    this.renderer.dispose();
+  }
+}

@@ -1,0 +1,42 @@
+// Links to gallery walks, and the gallery in the shape the `sanwalk:done` message carries.
+// Share URLs are built by web/share (settings in the query, the genome in `#g=`).
+import type { GaitMetrics } from '../engine/kernel';
+import type { ShareMetrics } from '../share/api';
+import { appBase, gaitUrl } from '../share/link';
+import type { GalleryEntry } from './archive';
+
+export interface RunOfGallery {
+  stepLength: number;
+  population: number;
+  generations: number;
+  seed: number;
+}
+
+/** The share URL of one walk of a run (this page's address as the base). */
+export function walkLink(code: string, run: RunOfGallery | null, href = location.href): string {
+  const settings = run ? { step: run.stepLength.toFixed(2), pop: run.population, gens: run.generations, seed: run.seed } : null;
+  return gaitUrl(appBase(href), code, settings).url;
+}
+
+/** A gallery walk's numbers in `sanwalk:done`: the share API's metrics and the gait features. */
+export interface DoneGalleryMetrics extends ShareMetrics {
+  fitness: number;
+  cadence: number;
+  kneeRange: number;
+  clearance: number;
+  speed: number;
+}
+
+export interface DoneGalleryItem {
+  link: string;
+  metrics: DoneGalleryMetrics;
+}
+
+function doneMetrics(m: GaitMetrics): DoneGalleryMetrics {
+  return { distance: m.distance, steps: m.steps, stepLength: m.stepLength, fitness: m.fitness, cadence: m.cadence, kneeRange: m.kneeRange, clearance: m.clearance, speed: m.speed };
+}
+
+/** The `gallery` field of `sanwalk:done`: `[{link, metrics}]`, fittest first. */
+export function doneGallery(entries: readonly GalleryEntry[], run: RunOfGallery | null, href?: string): DoneGalleryItem[] {
+  return entries.map((e) => ({ link: walkLink(e.code, run, href), metrics: doneMetrics(e.metrics) }));
+}

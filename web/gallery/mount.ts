@@ -1,0 +1,41 @@
+// Mounts the gallery and paper mode cards under the main view and chart: the one call app.ts makes.
+import type { RunController } from '../engine/run';
+import type { PaperBudget } from '../paper/paper';
+import { mountPaper } from '../paper/paper-panel';
+import { mountGallery } from './gallery-panel';
+import { helperKernel } from './helper-client';
+import type { RunOfGallery } from './links';
+
+export interface ManyWalksHooks {
+  controller: RunController;
+  /** The settings of the run on show (for share links), or null. */
+  run(): RunOfGallery | null;
+  /** The settings form checked (null if invalid): paper mode's budget and worker count. */
+  budget(): (PaperBudget & { workers: number; stepLength: number }) | null;
+  /** Shows a genome in the main view (it becomes the gait Save and Export act on). */
+  showLarge(genome: Uint8Array, title: string, code: string, target: number): Promise<void>;
+  message(text: string): void;
+}
+
+export function mountManyWalks(stage: HTMLElement, hooks: ManyWalksHooks): void {
+  const galleryHost = document.createElement('article');
+  const paperHost = document.createElement('article');
+  stage.append(galleryHost, paperHost);
+  mountGallery(galleryHost, {
+    controller: hooks.controller,
+    run: hooks.run,
+    showLarge: (genome, title, code) => hooks.showLarge(genome, title, code, hooks.run()?.stepLength ?? hooks.budget()?.stepLength ?? 0.5),
+    message: hooks.message,
+  });
+  // Start the helper worker (the run's archive) while the page is idle, not as a run starts,
+  // when its start-up would share the main thread with the run's first generations.
+  const warm = (): void => void helperKernel().catch(() => undefined);
+  if ('requestIdleCallback' in window) requestIdleCallback(warm, { timeout: 2000 });
+  else setTimeout(warm, 500);
+  mountPaper(paperHost, {
+    controller: hooks.controller,
+    budget: hooks.budget,
+    showLarge: hooks.showLarge,
+    message: hooks.message,
+  });
+}

@@ -1,0 +1,244 @@
+// Paper mode on the page: one button reruns the paper's experiment (all five step lengths with
+// the budget in the settings form) over the GA's worker pool, shows progress, then the table
+// (the rows of `sanwalk paper`), the five walkers side by side, and the table as CSV.
+import type { RunController } from '../engine/run';
+import { helperKernel } from '../gallery/helper-client';
+import { LineupView } from '../gallery/lineup-view';
+import { onLangChange, t, type MessageKey } from '../ui/i18n';
+import { PAPER_STEP_LENGTHS, paperCsv, runPaper, type PaperBudget, type PaperRow } from './paper';
+
+const LINEUP_SECONDS = 20;
+const LINEUP_FPS = 30;
+
+export interface PaperHooks {
+  controller: RunController;
+  /** The budget and worker count from the settings form, or null if the form is invalid. */
+  budget(): (PaperBudget & { workers: number }) | null;
+  /** Shows a genome (its code, the step length it evolved for) in the main view, titled. */
+  showLarge(genome: Uint8Array, title: string, code: string, target: number): Promise<void>;
+  message(text: string): void;
+}
+
+type PaperState = 'idle' | 'running' | 'done' | 'stopped' | 'error';
+
+/** What tests read on `window.__sanwalkPaper`. */
+export interface PaperStatus {
+  readonly state: PaperState;
+  readonly budget: PaperBudget | null;
+  readonly rows: readonly Readonly<Omit<PaperRow, 'genome'>>[];
+  readonly error: string;
+}
+
+function el<K extends keyof HTMLElementTagNameMap>(tag: K, className: string, parent?: HTMLElement): HTMLElementTagNameMap[K] {
+  const e = document.createElement(tag);
+  if (className) e.className = className;
+  parent?.append(e);
+  return e;
+}
+
+export class PaperPanel {
+  private state: PaperState = 'idle';
+  private rows: PaperRow[] = [];
+  private budget: PaperBudget | null = null;
+  private error = '';
+  private token = 0;
+  private progressText = '';
+  private csvUrl = '';
+  private lineup: Promise<LineupView | null> | null = null;
+  private readonly runButton: HTMLButtonElement;
+  private readonly stopButton: HTMLButtonElement;
+  private readonly statusLine: HTMLElement;
+  private readonly bar: HTMLProgressElement;
+  private readonly table: HTMLTableElement;
+  private readonly lineupBox: HTMLElement;
+  private readonly csvLink: HTMLAnchorElement;
+
+  constructor(
+    readonly root: HTMLElement,
+    private readonly hooks: PaperHooks,
+  ) {
+    const head = el('div', 'card-head', root);
+    el('h2', '', head).dataset.key = 'paperTitle';
+    el('p', 'paper-intro', root).dataset.key = 'paperIntro';
+    const buttons = el('div', 'paper-buttons', root);
+    this.runButton = el('button', 'primary', buttons);
+    this.runButton.type = 'button';
+    this.runButton.id = 'b-paper';
+    this.runButton.dataset.key = 'paperRun';
+    this.stopButton = el('button', '', buttons);
+    this.stopButton.type = 'button';
+    this.stopButton.id = 'b-paper-stop';
+    this.stopButton.dataset.key = 'paperStop';
+    this.csvLink = el('a', 'paper-csv', buttons);
+    this.csvLink.id = 'paper-csv';
+    this.csvLink.dataset.key = 'paperCsv';
+    this.csvLink.download = 'sanwalk-paper.csv';
+    this.statusLine = el('p', 'status paper-status', root);
+    this.statusLine.id = 'paper-status';
+    this.bar = el('progress', 'paper-bar', root);
+    this.bar.max = 1;
+    this.bar.value = 0;
+    const scroll = el('div', 'paper-table-wrap', root);
+    this.table = el('table', 'paper-table', scroll);
+    this.table.id = 'paper-table';
+    this.lineupBox = el('div', 'lineup paper-lineup', root);
+    this.lineupBox.id = 'paper-lineup';
+    this.lineupBox.hidden = true;
+    this.runButton.addEventListener('click', () => void this.start());
+    this.stopButton.addEventListener('click', () => this.stop('stopped'));
+    // An ordinary run takes the workers: the experiment stops for it.
+    hooks.controller.listen({ state: (s) => (s === 'running' && this.state === 'running' ? this.stop('stopped') : undefined) });
+    onLangChange(() => this.render());
+    this.render();
+  }
+
+  status(): PaperStatus {
+    return Object.freeze({
+      state: this.state,
+      budget: this.budget,
+      rows: Object.freeze(this.rows.map(({ genome: _genome, ...row }) => Object.freeze(row))),
+      error: this.error,
+    });
+  }
+
+  private stop(state: PaperState): void {
+    if (this.state !== 'running') return;
+    this.token++;
+    this.state = state;
+    this.render();
+  }
+
+  async start(): Promise<void> {
+    const budget = this.hooks.budget();
+    if (!budget) {
+      this.hooks.message(t('errorFixInputs'));
+      return;
+    }
+    const token = ++this.token;
+    this.hooks.controller.reset();
+    this.state = 'running';
+    this.budget = { population: budget.population, generations: budget.generations, seed: budget.seed };
+    this.rows = [];
+    this.error = '';
+    this.bar.value = 0;
+    this.lineupBox.hidden = true;
+    if (this.csvUrl) URL.revokeObjectURL(this.csvUrl);
+    this.csvUrl = '';
+    this.progressText = t('paperProgress', { target: PAPER_STEP_LENGTHS[0].toFixed(2), i: 1, g: 0, n: budget.generations });
+    this.render();
+    try {
+      const [pool, helper] = await Promise.all([this.hooks.controller.ensurePool(budget.workers), helperKernel()]);
+      const cancelled = (): boolean => token !== this.token;
+      let drawQueued = false;
+      const rows = await runPaper(pool, helper, this.budget, {
+        cancelled,
+        progress: (p) => {
+          const target = PAPER_STEP_LENGTHS[p.run]!.toFixed(2);
+          const last = p.generation + 1 === p.generations;
+          this.progressText = last
+            ? t('paperPicking', { target })
+            : t('paperProgress', { target, i: p.run + 1, g: p.generation + 1, n: p.generations });
+          this.bar.value = (p.run + (p.generation + 1) / p.generations) / p.runs;
+          // One DOM update per frame however fast generations come.
+          if (!drawQueued) {
+            drawQueued = true;
+            requestAnimationFrame(() => {
+              drawQueued = false;
+              this.statusLine.textContent = this.progressText;
+            });
+          }
+        },
+        row: (row) => {
+          if (cancelled()) return;
+          this.rows.push(row);
+          this.render();
+        },
+      });
+      if (cancelled()) return;
+      this.rows = rows;
+      this.state = 'done';
+      this.bar.value = 1;
+      this.csvUrl = URL.createObjectURL(new Blob([paperCsv(rows)], { type: 'text/csv' }));
+      this.render();
+      await this.showLineup(rows, token);
+    } catch (error) {
+      if (token !== this.token) return;
+      this.state = 'error';
+      this.error = error instanceof Error ? error.message : String(error);
+      this.render();
+    }
+  }
+
+  private async showLineup(rows: PaperRow[], token: number): Promise<void> {
+    this.lineupBox.hidden = false;
+    this.lineup ??= LineupView.create(this.lineupBox).catch((error: unknown) => {
+      this.hooks.message(t('galleryViewUnavailable', { message: error instanceof Error ? error.message : String(error) }));
+      this.lineupBox.hidden = true;
+      return null;
+    });
+    const helper = await helperKernel();
+    const frames = await Promise.all(rows.map((r) => helper.trajectory(r.genome.slice(), LINEUP_SECONDS, LINEUP_FPS)));
+    const view = await this.lineup;
+    if (!view || token !== this.token) return;
+    view.show(frames.map((f, i) => ({ frames: f, fps: LINEUP_FPS, label: `${rows[i]!.target.toFixed(2)} m` })));
+  }
+
+  private render(): void {
+    for (const h of this.root.querySelectorAll<HTMLElement>('[data-key]')) h.textContent = t(h.dataset.key as MessageKey);
+    const running = this.state === 'running';
+    this.runButton.disabled = running;
+    this.stopButton.disabled = !running;
+    this.csvLink.hidden = !this.csvUrl;
+    if (this.csvUrl) this.csvLink.href = this.csvUrl;
+    else this.csvLink.removeAttribute('href');
+    this.bar.hidden = this.state === 'idle';
+    const walked = this.rows.filter((r) => r.walked).length;
+    const line: Record<PaperState, string> = {
+      idle: '',
+      running: this.progressText,
+      done: t('paperDone', { walked }),
+      stopped: t('paperStopped'),
+      error: t('paperFailed', { message: this.error }),
+    };
+    this.statusLine.textContent = line[this.state];
+    this.statusLine.classList.toggle('field-error', this.state === 'error');
+    this.renderTable();
+  }
+
+  private renderTable(): void {
+    const head = el('thead', '');
+    const hr = el('tr', '', head);
+    const cols: MessageKey[] = ['paperTarget', 'paperAchieved', 'distance', 'steps', 'paperWalked', 'paperFirstWalk'];
+    for (const c of cols) el('th', '', hr).textContent = t(c);
+    el('th', '', hr);
+    const body = el('tbody', '');
+    PAPER_STEP_LENGTHS.forEach((target, i) => {
+      const row = this.rows[i];
+      const tr = el('tr', row ? 'filled' : 'pending', body);
+      // The numbers of `sanwalk paper`'s table (generations counted from 0, as the kernel does).
+      const cells = row
+        ? [`${target.toFixed(2)} m`, `${row.step_length.toFixed(3)} m`, `${row.distance.toFixed(2)} m`, String(row.steps), row.walked ? t('yes') : t('no'), row.generations_to_walk === null ? '–' : String(row.generations_to_walk)]
+        : [`${target.toFixed(2)} m`, '–', '–', '–', '–', '–'];
+      for (const c of cells) el('td', '', tr).textContent = c;
+      const action = el('td', '', tr);
+      if (row) {
+        const b = el('button', 'paper-view', action);
+        b.type = 'button';
+        b.textContent = t('viewLarge');
+        b.addEventListener('click', () => {
+          void this.hooks.showLarge(row.genome, `${t('paperTitle')}: ${target.toFixed(2)} m`, row.code, row.target).then(() => document.getElementById('view')?.scrollIntoView({ behavior: 'smooth', block: 'center' }));
+        });
+      }
+    });
+    this.table.replaceChildren(head, body);
+  }
+}
+
+/** Builds the paper card into `host` and publishes `window.__sanwalkPaper`. */
+export function mountPaper(host: HTMLElement, hooks: PaperHooks): PaperPanel {
+  host.classList.add('card', 'paper-card');
+  host.id ||= 'paper-mode';
+  const panel = new PaperPanel(host, hooks);
+  Object.defineProperty(window, '__sanwalkPaper', { get: () => panel.status(), configurable: true, enumerable: true });
+  return panel;
+}

@@ -1,0 +1,99 @@
+// The paper's experiment [paper 4]: one GA run per step length, 0.30-0.70 m, with one budget
+// (population, generations, seed), exactly as `sanwalk paper` runs it: the same GA loop, the
+// first generation whose best genome walks, and at the end the kernel's pick of the final
+// generation replayed for 20 s. The loop orders kernel calls only, so its table is the CLI's.
+import { evolve, type GaKernel, type GenerationResult } from '../engine/ga';
+import { EVALUATION_SECONDS, Metric, fitnessOf } from '../engine/kernel';
+import type { HelperKernel } from '../gallery/helper';
+
+/** The paper's five step lengths (m), as `sanwalk paper` runs them (the CLI's PAPER_STEPS). */
+export const PAPER_STEP_LENGTHS = [0.3, 0.4, 0.5, 0.6, 0.7] as const;
+/** The replay the table reports, and how many of the fittest the pick looks through (CLI). */
+export const PAPER_REPLAY_SECONDS = 20;
+export const PAPER_PICK_CANDIDATES = 20;
+
+export interface PaperBudget {
+  population: number;
+  generations: number;
+  seed: number;
+}
+
+/** One row of the table: the names and meaning of `sanwalk paper --json`'s fields. */
+export interface PaperRow {
+  target: number;
+  /** Of the picked gait's 20 s replay. */
+  step_length: number;
+  distance: number;
+  steps: number;
+  /** The picked gait walks (not excluded, >= 15 steps, step length within 10%). */
+  walked: boolean;
+  /** First generation (from 0) whose best genome walks, or null if none did. */
+  generations_to_walk: number | null;
+  code: string;
+  /** The picked genome's bytes (for the view; not in the CLI's row). */
+  genome: Uint8Array;
+}
+
+export interface PaperProgress {
+  /** Which step length (0-4) and the generation just evaluated (from 0). */
+  run: number;
+  generation: number;
+  runs: number;
+  generations: number;
+}
+
+/** Runs the experiment; `progress` hears each generation, `row` each finished step length. A
+ *  `cancelled()` that turns true stops it between generations (it then returns what it has). */
+export async function runPaper(
+  ga: GaKernel,
+  helper: HelperKernel,
+  budget: PaperBudget,
+  hooks: { progress?(p: PaperProgress): void; row?(row: PaperRow, index: number): void; cancelled?(): boolean } = {},
+): Promise<PaperRow[]> {
+  const rows: PaperRow[] = [];
+  for (const [run, target] of PAPER_STEP_LENGTHS.entries()) {
+    let firstWalk: number | null = null;
+    let last: GenerationResult | null = null;
+    const loop = evolve(ga, { stepLength: target, population: budget.population, generations: budget.generations, seed: budget.seed, seconds: EVALUATION_SECONDS });
+    for await (const result of loop) {
+      // As the CLI: a generation counts once its best went forward and walks in a 20 s replay.
+      if (firstWalk === null && result.bestMetrics[Metric.distance]! > 0 && (await helper.walks(result.bestGenome.slice(), target))) firstWalk = result.generation;
+      last = result;
+      hooks.progress?.({ run, generation: result.generation, runs: PAPER_STEP_LENGTHS.length, generations: budget.generations });
+      if (hooks.cancelled?.()) {
+        await loop.return();
+        return rows;
+      }
+    }
+    if (!last) throw new Error('the GA ran no generation');
+    const gb = ga.genomeBytes;
+    const pick = await helper.pickWalker(last.population.slice(), fitnessOf(last.metrics, ga.metricsLen), target, PAPER_PICK_CANDIDATES);
+    const genome = last.population.slice(pick * gb, (pick + 1) * gb);
+    const [replay, walked, code] = await Promise.all([
+      helper.replay(genome.slice(), target, PAPER_REPLAY_SECONDS),
+      helper.walks(genome.slice(), target),
+      helper.encodeCode(genome.slice()),
+    ]);
+    const row: PaperRow = {
+      target,
+      step_length: replay[Metric.stepLength]!,
+      distance: replay[Metric.distance]!,
+      steps: replay[Metric.steps]!,
+      walked,
+      generations_to_walk: firstWalk,
+      code,
+      genome,
+    };
+    rows.push(row);
+    hooks.row?.(row, run);
+    if (hooks.cancelled?.()) return rows;
+  }
+  return rows;
+}
+
+/** The table as CSV, the columns of `sanwalk paper`'s table (full precision, so it can be diffed). */
+export function paperCsv(rows: readonly PaperRow[]): string {
+  const header = 'target,step_length,distance,steps,walked,generations_to_walk,code';
+  const lines = rows.map((r) => [r.target.toFixed(2), String(r.step_length), String(r.distance), String(r.steps), r.walked ? 'yes' : 'no', r.generations_to_walk === null ? '' : String(r.generations_to_walk), r.code].join(','));
+  return [header, ...lines].join('\n') + '\n';
+}

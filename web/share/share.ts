@@ -1,0 +1,312 @@
+// Sharing and embedding: the "Share gait" / "Share run" / "Copy embed code" / "Evolve from
+// here" buttons, opening `#g=` links (on load, on a hash change, or by message), the compact
+// `?embed=1` page, and the message API to the page around an <iframe> (api.ts, README.md).
+// Everything from a link or a message is data: it is decoded by the kernel and shown with
+// textContent, never run or inserted as HTML.
+import * as Comlink from 'comlink';
+import type { GaitMetrics } from '../engine/kernel';
+import type { GenerationEvent, RunCheckpoint, RunController } from '../engine/run';
+import { t, type MessageKey } from '../ui/i18n';
+import type { SettingName, Settings } from '../ui/settings';
+import { API_VERSION, parseInbound, type Outbound, type ShareMetrics } from './api';
+import { MAX_SHARE_URL, appBase, embedSnippet, gaitUrl, runUrl, type LinkError, type RunKey } from './link';
+import type { LoadedLink } from './load';
+import type { ShareWorkerApi } from './share-worker';
+import './share.css';
+import { galleryForDone } from '../gallery/gallery-panel';
+
+/** What the app gives this module: its controller and a few small hooks. */
+export interface ShareHost {
+  controller: RunController;
+  /** The form's settings if all are valid. */
+  settings(): Settings | null;
+  /** Puts run settings from a link into the form (checked like typed input). */
+  applySettings(text: Partial<Record<SettingName, string>>): void;
+  /** Stops any run and shows this gait walking, with its replay metrics. */
+  showShared(genome: Uint8Array, code: string, metrics: GaitMetrics): void;
+  /** Starts a run with the form's settings; `from` gives its generation 0. */
+  evolve(from?: RunCheckpoint): void;
+  message(text: string): void;
+  /** The card the share buttons go into. */
+  card: HTMLElement;
+}
+
+/** What e2e tests read on `window.__sanwalkShare`: the gait on show from a link, or the error. */
+export interface ShareStatus {
+  readonly code: string;
+  readonly link: string;
+  readonly metrics: Readonly<ShareMetrics> | null;
+  readonly error: string;
+  readonly embed: '' | 'player' | 'evolver';
+}
+
+declare global {
+  interface Window {
+    readonly __sanwalkShare: ShareStatus;
+  }
+}
+
+const KEY_TO_SETTING: Record<RunKey, SettingName> = { step: 'stepLength', pop: 'population', gens: 'generations', seed: 'seed' };
+
+export function shareMetrics(m: GaitMetrics): ShareMetrics {
+  return { distance: m.distance, steps: m.steps, stepLength: m.stepLength };
+}
+
+function runKeys(s: Settings | null): Partial<Record<RunKey, number>> | null {
+  return s && { step: s.stepLength, pop: s.population, gens: s.generations, seed: s.seed };
+}
+
+/** The relative link of a gait for the page's own genome-code anchor. */
+export function gaitHref(code: string, settings: Settings | null): string {
+  return gaitUrl('', code, runKeys(settings)).url;
+}
+
+function linkMessage(error: LinkError): string {
+  return t(error.key, error.values);
+}
+
+export interface Share {
+  /** Opens the page's own `#g=` (or `?code=`) link, if it has one. */
+  openFromPage(): Promise<void>;
+  /** Posts `sanwalk:ready` to the page around the iframe (once the app can take messages). */
+  ready(): void;
+}
+
+export function mountShare(host: ShareHost): Share {
+  const query = new URLSearchParams(location.search);
+  const embedded = query.get('embed') === '1';
+  const framed = window.parent !== window;
+  const hasGait = new URLSearchParams(location.hash.slice(1)).has('g') || query.has('code');
+  const embed: ShareStatus['embed'] = embedded ? (hasGait ? 'player' : 'evolver') : '';
+  if (embed) document.documentElement.dataset.embed = embed;
+
+  let status: ShareStatus = Object.freeze({ code: '', link: '', metrics: null, error: '', embed });
+  Object.defineProperty(window, '__sanwalkShare', { get: () => status, configurable: false, enumerable: true });
+
+  let worker: Promise<Comlink.Remote<ShareWorkerApi>> | null = null;
+  function shareWorker(): Promise<Comlink.Remote<ShareWorkerApi>> {
+    worker ??= (async () => {
+      const w = new Worker(new URL('./share-worker.ts', import.meta.url), { type: 'module', name: 'sanwalk-share' });
+      const failed = new Promise<never>((_, reject) =>
+        w.addEventListener('error', (e) => {
+          e.preventDefault();
+          reject(new Error(`the share worker failed: ${e.message || 'could not load it or its wasm'}`));
+        }),
+      );
+      failed.catch(() => undefined);
+      const api = Comlink.wrap<ShareWorkerApi>(w);
+      await Promise.race([api.init(), failed]);
+      return api;
+    })();
+    return worker;
+  }
+
+  function post(message: Outbound): void {
+    // The parent may be on any origin (a course page); what is posted is public anyway.
+    if (framed) window.parent.postMessage(message, '*');
+  }
+
+  /** The gait the share buttons act on: the one from a link or the latest best of a run. */
+  let current: { genome: Uint8Array; code: string } | null = null;
+  let lastEvent: GenerationEvent | null = null;
+  /** `sanwalk:start` resumes only a pause that `sanwalk:pause` asked for. */
+  let pausedByMessage = false;
+
+  const base = appBase(location.href);
+  const fullGaitLink = (code: string): string => gaitUrl(base, code, runKeys(host.settings())).url;
+
+  // The buttons.
+  const bar = el('div', 'share-bar');
+  const buttons = el('div', 'share-buttons');
+  const bGait = button('shareGait', 'b-share-gait');
+  const bRun = button('shareRun', 'b-share-run');
+  const bEmbed = button('shareEmbed', 'b-share-embed');
+  const bFrom = button('evolveFromHere', 'b-evolve-from');
+  buttons.append(bGait, bRun, bEmbed, bFrom);
+  const out = el('input', 'share-out') as HTMLInputElement;
+  out.id = 'share-out';
+  out.readOnly = true;
+  out.hidden = true;
+  out.setAttribute('aria-labelledby', 'share-status');
+  const note = el('p', 'share-status');
+  note.id = 'share-status';
+  note.setAttribute('aria-live', 'polite');
+  bar.append(buttons, out, note);
+  host.card.append(bar);
+
+  // In an embed, a way out to the full app.
+  const full = el('a', 'share-full') as HTMLAnchorElement;
+  full.id = 'share-full';
+  full.target = '_blank';
+  full.rel = 'noopener';
+  full.dataset.i18n = 'openFullApp';
+  full.textContent = t('openFullApp');
+  full.hidden = !embed;
+  host.card.querySelector('.card-head')?.append(full);
+
+  function refresh(): void {
+    const running = host.controller.state === 'running';
+    bGait.disabled = !current;
+    bFrom.disabled = !current || running || !host.settings();
+    bRun.disabled = !host.settings();
+    const s = host.settings();
+    full.href = current ? fullGaitLink(current.code) : runUrl(base, runKeys(s) ?? {});
+  }
+
+  async function copy(text: string, what: MessageKey): Promise<void> {
+    out.value = text;
+    out.hidden = false;
+    out.select();
+    let copied = false;
+    try {
+      // A browser may leave the permission question open for ever: give up after a second.
+      await Promise.race([navigator.clipboard.writeText(text), new Promise((_, reject) => setTimeout(() => reject(new Error('no answer')), 1000))]);
+      copied = true;
+    } catch {
+      // No clipboard permission (or not focused): the text is selected in the box to copy.
+    }
+    note.textContent = t(copied ? 'shareCopied' : 'shareCopyByHand', { what: t(what) });
+  }
+
+  bGait.addEventListener('click', () => {
+    refresh();
+    if (!current) return;
+    const link = gaitUrl(base, current.code, runKeys(host.settings()));
+    void copy(link.url, 'shareGait').then(() => {
+      if (!link.fits) note.textContent += ` ${t('shareTooLong', { n: link.url.length, max: MAX_SHARE_URL })}`;
+    });
+  });
+  bRun.addEventListener('click', () => {
+    const s = runKeys(host.settings());
+    if (s) void copy(runUrl(base, s), 'shareRun');
+  });
+  bEmbed.addEventListener('click', () => {
+    refresh();
+    const s = runKeys(host.settings());
+    const src = current ? gaitUrl(base, current.code, s, { embed: '1' }).url : runUrl(base, s ?? {}, { embed: '1' });
+    void copy(embedSnippet(src), 'shareEmbed');
+  });
+  bFrom.addEventListener('click', () => void evolveFromHere());
+
+  async function evolveFromHere(): Promise<void> {
+    const s = host.settings();
+    if (!current || !s) return;
+    try {
+      const api = await shareWorker();
+      const population = await api.seededPopulation(s.seed, s.population, current.genome.slice());
+      host.evolve({ settings: { ...s }, start: { generation: 0, population }, history: [], bestCode: '' });
+    } catch (error) {
+      host.message(t('errorGeneric', { message: error instanceof Error ? error.message : String(error) }));
+    }
+  }
+
+  /** Opens a link (from the page's address or a message); a bad one leaves everything as it was. */
+  async function open(text: string, fromPage: boolean): Promise<void> {
+    let loaded: LoadedLink;
+    try {
+      const api = await shareWorker();
+      loaded = await api.load(text, host.settings()?.stepLength ?? 0.5);
+    } catch (error) {
+      loaded = { ok: false, error: { key: 'errorGeneric', values: { message: error instanceof Error ? error.message : String(error) } } };
+    }
+    if (!loaded.ok) {
+      const message = linkMessage(loaded.error);
+      host.message(fromPage ? `${message} ${t('linkDefaults')}` : message);
+      status = Object.freeze({ ...status, error: message });
+      post({ type: 'sanwalk:error', message });
+      return;
+    }
+    const settings: Partial<Record<SettingName, string>> = {};
+    for (const [k, v] of Object.entries(loaded.settings) as [RunKey, string][]) settings[KEY_TO_SETTING[k]] = v;
+    if (!fromPage && Object.keys(settings).length > 0) host.applySettings(settings);
+    current = { genome: loaded.genome, code: loaded.code };
+    lastEvent = null;
+    host.showShared(loaded.genome, loaded.code, loaded.metrics);
+    const link = fullGaitLink(loaded.code);
+    const metrics = shareMetrics(loaded.metrics);
+    status = Object.freeze({ ...status, code: loaded.code, link, metrics: Object.freeze({ ...metrics }), error: '' });
+    refresh();
+    post({ type: 'sanwalk:gait', link, metrics });
+  }
+
+  host.controller.listen({
+    state(state) {
+      refresh();
+      if (state === 'done' && lastEvent) void postDone(lastEvent);
+    },
+    generation(event) {
+      lastEvent = event;
+      const first = !current;
+      current = { genome: event.bestGenome, code: event.bestCode };
+      // Buttons change only when the first gait appears; the rest is read when clicked.
+      if (first) refresh();
+      post({ type: 'sanwalk:generation', generation: event.generation, best: event.best, mean: event.mean, evaluationsPerSecond: event.evaluationsPerSecond });
+    },
+  });
+
+  async function postDone(event: GenerationEvent): Promise<void> {
+    if (!framed) return;
+    const target = host.controller.runSettings?.stepLength ?? host.settings()?.stepLength ?? 0.5;
+    try {
+      const api = await shareWorker();
+      const metrics = shareMetrics(await api.replay(event.bestGenome.slice(), target));
+      // The run's distinct walks (issue 8), as links with their metrics.
+      const gallery = await galleryForDone();
+      post({ type: 'sanwalk:done', generation: event.generation, best: event.best, link: fullGaitLink(event.bestCode), metrics, gallery });
+    } catch (error) {
+      post({ type: 'sanwalk:error', message: error instanceof Error ? error.message : String(error) });
+    }
+  }
+
+  window.addEventListener('message', (event: MessageEvent) => {
+    // Only the page around the iframe may drive it, and only with a documented message.
+    if (!framed || event.source !== window.parent) return;
+    const message = parseInbound(event.data);
+    if (!message) return;
+    const state = host.controller.state;
+    if (message.type === 'sanwalk:load') void open(message.link, false);
+    else if (message.type === 'sanwalk:pause') {
+      if (state === 'running') {
+        pausedByMessage = true;
+        host.controller.pause();
+      }
+    } else if (state === 'paused' && pausedByMessage) {
+      pausedByMessage = false;
+      host.controller.resume();
+    } else if (state !== 'running' && state !== 'paused') host.evolve();
+  });
+
+  window.addEventListener('hashchange', () => {
+    if (new URLSearchParams(location.hash.slice(1)).has('g')) void open(location.hash, true);
+  });
+
+  refresh();
+  // The worker starts when first needed (a link, a share, the end of an embedded run), not at
+  // load: a third kernel compiling beside the GA's workers would slow the run's start.
+
+  return {
+    async openFromPage() {
+      if (!hasGait) return;
+      await open(location.search + location.hash, true);
+    },
+    ready() {
+      refresh();
+      post({ type: 'sanwalk:ready', version: API_VERSION });
+    },
+  };
+}
+
+function el(tag: string, className: string): HTMLElement {
+  const e = document.createElement(tag);
+  e.className = className;
+  return e;
+}
+
+function button(key: MessageKey, id: string): HTMLButtonElement {
+  const b = document.createElement('button');
+  b.type = 'button';
+  b.id = id;
+  b.dataset.i18n = key;
+  b.textContent = t(key);
+  return b;
+}

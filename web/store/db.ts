@@ -1,0 +1,255 @@
+// The user's work in IndexedDB: saved gaits (those saved by hand and the best of every finished
+// run) and the checkpoint of the unfinished run. IndexedDB may be missing or refuse to open
+// (private mode, a blocked profile) or be full: every failure becomes a StoreError saying which,
+// so the page can say so and keep running without storage.
+import type { RunCheckpoint } from '../engine/run';
+
+const DB_NAME = 'sanwalk';
+const DB_VERSION = 1;
+const GAITS = 'gaits';
+const RUN = 'run';
+/** The one key of the RUN store: there is only ever one unfinished run. */
+const CURRENT = 'current';
+
+export type StoreErrorKind = 'unavailable' | 'full' | 'failed';
+
+export class StoreError extends Error {
+  override name = 'StoreError';
+  constructor(
+    readonly kind: StoreErrorKind,
+    message: string,
+  ) {
+    super(message);
+  }
+}
+
+/** A gait kept in the "Saved gaits" list. */
+export interface SavedGait {
+  id: number;
+  name: string;
+  /** Genome code (base64url of the codec bytes). */
+  code: string;
+  /** Target step length (m) it was evolved and evaluated at. */
+  target: number;
+  /** The run it came from (0 when not from a run, e.g. a shared link). */
+  seed: number;
+  pop: number;
+  gens: number;
+  /** Generation it was best in (from 0), -1 if not from a run. */
+  generation: number;
+  /** The kernel's metrics of the genome (`metricsLen()` f64s, docs/interface.md order). */
+  metrics: number[];
+  /** The exclusion reason's name ('' when not excluded). */
+  excludedReason: string;
+  kind: 'saved' | 'run';
+  savedAt: number;
+}
+
+export type NewGait = Omit<SavedGait, 'id'>;
+
+/** A checkpoint as stored: the population as plain bytes (structured clone keeps Uint8Array). */
+export interface StoredCheckpoint extends RunCheckpoint {
+  savedAt: number;
+}
+
+function describe(error: unknown): string {
+  if (error instanceof DOMException) return `${error.name}: ${error.message}`;
+  if (error instanceof Error) return error.message;
+  return String(error);
+}
+
+/** A failure of a read or write, classified: a full disk is not the same message as a bug. */
+function classify(error: unknown): StoreError {
+  if (error instanceof StoreError) return error;
+  const name = error instanceof DOMException || error instanceof Error ? error.name : '';
+  if (name === 'QuotaExceededError') return new StoreError('full', describe(error));
+  if (name === 'InvalidStateError' || name === 'SecurityError' || name === 'UnknownError') return new StoreError('unavailable', describe(error));
+  return new StoreError('failed', describe(error));
+}
+
+function request<T>(req: IDBRequest<T>): Promise<T> {
+  return new Promise((resolve, reject) => {
+    req.onsuccess = () => resolve(req.result);
+    req.onerror = () => reject(classify(req.error));
+  });
+}
+
+export class GaitStore {
+  private constructor(private readonly db: IDBDatabase) {
+    // Another tab upgrading the schema: let it, this tab's store stops working (writes fail
+    // with a message) rather than blocking that tab.
+    db.onversionchange = () => db.close();
+  }
+
+  /** Opens (creating if needed) the database; a StoreError of kind 'unavailable' if it cannot. */
+  static open(factory: IDBFactory | undefined = globalThis.indexedDB): Promise<GaitStore> {
+    return new Promise<GaitStore>((resolve, reject) => {
+      if (!factory) {
+        reject(new StoreError('unavailable', 'this browser offers no IndexedDB'));
+        return;
+      }
+      let req: IDBOpenDBRequest;
+      try {
+        req = factory.open(DB_NAME, DB_VERSION);
+      } catch (error) {
+        reject(new StoreError('unavailable', describe(error)));
+        return;
+      }
+      req.onupgradeneeded = () => {
+        const db = req.result;
+        if (!db.objectStoreNames.contains(GAITS)) db.createObjectStore(GAITS, { keyPath: 'id', autoIncrement: true });
+        if (!db.objectStoreNames.contains(RUN)) db.createObjectStore(RUN);
+      };
+      req.onsuccess = () => resolve(new GaitStore(req.result));
+      req.onerror = () => {
+        const e = classify(req.error);
+        reject(e.kind === 'full' ? e : new StoreError('unavailable', e.message));
+      };
+      req.onblocked = () => reject(new StoreError('unavailable', 'another tab holds an older version of the database open'));
+    });
+  }
+
+  /** One transaction over `store`; resolves when it commits (so a write is really on disk). */
+  private async tx<T>(store: string, mode: IDBTransactionMode, body: (s: IDBObjectStore) => IDBRequest<T>): Promise<T> {
+    let t: IDBTransaction;
+    try {
+      t = this.db.transaction(store, mode);
+    } catch (error) {
+      throw classify(error);
+    }
+    const done = new Promise<void>((resolve, reject) => {
+      t.oncomplete = () => resolve();
+      t.onerror = () => reject(classify(t.error));
+      t.onabort = () => reject(classify(t.error ?? new DOMException('transaction aborted', 'AbortError')));
+    });
+    let result: Promise<T>;
+    try {
+      result = request(body(t.objectStore(store)));
+    } catch (error) {
+      throw classify(error);
+    }
+    // Either failure is the same failure: keep the other from being reported as unhandled.
+    result.catch(() => undefined);
+    await done;
+    return result;
+  }
+
+  /** Saved gaits, newest first. */
+  async list(): Promise<SavedGait[]> {
+    const all = await this.tx(GAITS, 'readonly', (s) => s.getAll() as IDBRequest<SavedGait[]>);
+    return all.sort((a, b) => b.savedAt - a.savedAt || b.id - a.id);
+  }
+
+  async add(gait: NewGait): Promise<number> {
+    // `id` is left out so the store assigns it.
+    const key = await this.tx(GAITS, 'readwrite', (s) => s.add({ ...gait, metrics: [...gait.metrics] }));
+    return Number(key);
+  }
+
+  async rename(id: number, name: string): Promise<void> {
+    const gait = await this.tx(GAITS, 'readonly', (s) => s.get(id) as IDBRequest<SavedGait | undefined>);
+    if (!gait) throw new StoreError('failed', `no saved gait ${id}`);
+    await this.tx(GAITS, 'readwrite', (s) => s.put({ ...gait, name }));
+  }
+
+  async remove(id: number): Promise<void> {
+    await this.tx(GAITS, 'readwrite', (s) => s.delete(id));
+  }
+
+  async saveCheckpoint(checkpoint: RunCheckpoint): Promise<void> {
+    const stored: StoredCheckpoint = {
+      settings: { ...checkpoint.settings },
+      start: { generation: checkpoint.start.generation, population: checkpoint.start.population.slice() },
+      history: checkpoint.history.map((h) => ({ ...h, excluded: [...h.excluded] })),
+      bestCode: checkpoint.bestCode,
+      savedAt: Date.now(),
+    };
+    if (checkpoint.archive) stored.archive = { genomes: checkpoint.archive.genomes.slice(), metrics: checkpoint.archive.metrics.slice() };
+    await this.tx(RUN, 'readwrite', (s) => s.put(stored, CURRENT));
+  }
+
+  /** The unfinished run, or null; a stored record that does not look like one counts as none. */
+  async loadCheckpoint(): Promise<StoredCheckpoint | null> {
+    const c = await this.tx(RUN, 'readonly', (s) => s.get(CURRENT) as IDBRequest<unknown>);
+    return isCheckpoint(c) ? c : null;
+  }
+
+  async clearCheckpoint(): Promise<void> {
+    await this.tx(RUN, 'readwrite', (s) => s.delete(CURRENT));
+  }
+}
+
+/** Checks a stored checkpoint's shape: it may come from an older version of the app. */
+export function isCheckpoint(value: unknown): value is StoredCheckpoint {
+  if (typeof value !== 'object' || value === null) return false;
+  const c = value as Partial<StoredCheckpoint>;
+  const s = c.settings;
+  const num = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v);
+  return (
+    !!s && num(s.stepLength) && num(s.population) && num(s.generations) && num(s.seed) && num(s.workers) &&
+    !!c.start && num(c.start.generation) && c.start.population instanceof Uint8Array && typeof c.bestCode === 'string' &&
+    c.start.generation > 0 && c.start.generation < s.generations &&
+    Array.isArray(c.history) && c.history.length === c.start.generation &&
+    c.history.every((h) => typeof h === 'object' && h !== null && num(h.generation) && Array.isArray(h.excluded))
+  );
+}
+
+/**
+ * Writes the latest checkpoint without queueing every generation's: while one write is in
+ * flight, newer checkpoints replace each other and only the last is written after it.
+ */
+export class CheckpointWriter {
+  private writing: Promise<void> | null = null;
+  private pending: RunCheckpoint | null = null;
+  /** Bumped by clear(): a write that started before must not bring the checkpoint back. */
+  private epoch = 0;
+
+  constructor(
+    private readonly store: GaitStore,
+    private readonly onError: (error: StoreError) => void,
+  ) {}
+
+  /** Taken when a checkpoint is made; a write with a ticket from before clear() is dropped. */
+  ticket(): number {
+    return this.epoch;
+  }
+
+  write(checkpoint: RunCheckpoint, ticket = this.epoch): void {
+    // Made before the run finished or was reset: writing it would bring the run back.
+    if (ticket !== this.epoch) return;
+    this.pending = checkpoint;
+    if (!this.writing) this.writing = this.drain();
+  }
+
+  private async drain(): Promise<void> {
+    while (this.pending) {
+      const next = this.pending;
+      this.pending = null;
+      const epoch = this.epoch;
+      try {
+        await this.store.saveCheckpoint(next);
+        if (epoch !== this.epoch) await this.store.clearCheckpoint();
+      } catch (error) {
+        this.onError(classify(error));
+      }
+    }
+    this.writing = null;
+  }
+
+  /** Forgets the checkpoint (run finished, reset or replaced by a new run's first write). */
+  async clear(): Promise<void> {
+    this.epoch++;
+    this.pending = null;
+    await this.writing;
+    try {
+      await this.store.clearCheckpoint();
+    } catch (error) {
+      this.onError(classify(error));
+    }
+  }
+
+  /** Resolves once everything written so far is stored. */
+  async flush(): Promise<void> {
+    while (this.writing) await this.writing;
+  }
+}

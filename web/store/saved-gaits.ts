@@ -1,0 +1,386 @@
+// The "Saved gaits" panel and what keeps the user's work across reloads: a "Save gait" button
+// for the gait on show, the best of every finished run filed automatically, and the unfinished
+// run's checkpoint written after every generation (coalesced) so a reload resumes it. Without
+// IndexedDB (private mode, storage full) the panel says so and the rest of the app runs on.
+import { Metric } from '../engine/kernel';
+import type { GenerationEvent, RunCheckpoint, RunController, RunSettings } from '../engine/run';
+import { t, onLangChange, type MessageKey } from '../ui/i18n';
+import { appBase, gaitUrl } from '../share/link';
+import { CheckpointWriter, GaitStore, StoreError, type NewGait, type SavedGait, type StoredCheckpoint } from './db';
+
+/** The gait the view shows, as the page knows it. */
+export interface ShownGait {
+  code: string;
+  /** Kernel metrics if known (a run's best); else they are computed when saving. */
+  metrics: Float64Array | null;
+  target: number;
+  seed: number;
+  pop: number;
+  gens: number;
+  generation: number;
+}
+
+export interface SavedGaitsHooks {
+  controller: RunController;
+  /** Shows a message in the page's message area. */
+  notify(text: string): void;
+  /** The gait on show, or null. */
+  shown(): ShownGait | null;
+  /** Puts a saved gait in the view. */
+  show(code: string, title: string): Promise<void>;
+  /** Continues an unfinished run from its checkpoint (the user chose to resume it). */
+  restore(checkpoint: StoredCheckpoint): void;
+  /** Where the resume offer goes (the page's message area). */
+  messageArea: HTMLElement;
+  /** Whether the page was asked to start a new run at once (?autostart=1): no restore then. */
+  autostart: boolean;
+  /** Kernel metrics and exclusion reason name of one genome (for a gait saved from a link). */
+  evaluate(code: string, target: number): Promise<{ metrics: Float64Array; reason: string }>;
+  reasonName(code: number): Promise<string>;
+}
+
+/** The JSON `sanwalk evolve --out` writes, with the fields a single gait has. */
+export function exportJson(gait: SavedGait): string {
+  const m = gait.metrics;
+  const at = (i: number): number | null => (Number.isFinite(m[i]) ? m[i]! : null);
+  const excluded = m[Metric.excluded] ?? 0;
+  return (
+    JSON.stringify(
+      {
+        code: gait.code,
+        target: gait.target,
+        seed: gait.seed,
+        pop: gait.pop,
+        gens: gait.gens,
+        metrics: {
+          fitness: at(Metric.fitness),
+          distance: at(Metric.distance),
+          steps: at(Metric.steps),
+          step_length: at(Metric.stepLength),
+          walked: excluded === 0,
+          excluded_reason: excluded === 0 ? null : gait.excludedReason,
+          time: at(Metric.survived),
+          cadence: at(Metric.cadence),
+          knee_range: at(Metric.kneeRange),
+          clearance: at(Metric.clearance),
+          speed: at(Metric.speed),
+        },
+      },
+      null,
+      2,
+    ) + '\n'
+  );
+}
+
+/** The page's own address with the gait in the fragment (`#g=CODE`, web/share's form), and
+ *  the run it came from in the query when the link stays short enough. */
+export function shareLink(gait: Pick<SavedGait, 'code' | 'target' | 'seed' | 'pop' | 'gens'>, href: string): string {
+  const run = gait.pop > 0 ? { step: gait.target, pop: gait.pop, gens: gait.gens, seed: gait.seed } : { step: gait.target };
+  return gaitUrl(appBase(href), gait.code, run).url;
+}
+
+function storeMessage(error: unknown): string {
+  const e = error instanceof StoreError ? error : new StoreError('failed', String(error));
+  const key: MessageKey = e.kind === 'full' ? 'storeFull' : e.kind === 'unavailable' ? 'storeUnavailable' : 'storeFailed';
+  return t(key, { message: e.message });
+}
+
+function el<K extends keyof HTMLElementTagNameMap>(tag: K, className = '', text = ''): HTMLElementTagNameMap[K] {
+  const e = document.createElement(tag);
+  if (className) e.className = className;
+  if (text) e.textContent = text;
+  return e;
+}
+
+export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElement, hooks: SavedGaitsHooks): Promise<void> {
+  const section = el('section', 'saved');
+  section.setAttribute('aria-labelledby', 'saved-title');
+  const title = el('h2');
+  title.id = 'saved-title';
+  const note = el('p', 'saved-note');
+  note.id = 'saved-note';
+  note.hidden = true;
+  const list = el('ul', 'saved-list');
+  list.id = 'saved-list';
+  const empty = el('p', 'saved-empty');
+  section.append(title, note, empty, list);
+  panel.append(section);
+
+  const saveButton = el('button', 'save-gait');
+  saveButton.type = 'button';
+  saveButton.id = 'b-save-gait';
+  saveButton.disabled = true;
+  saveAnchor.append(saveButton);
+
+  let store: GaitStore | null = null;
+  let writer: CheckpointWriter | null = null;
+  let gaits: SavedGait[] = [];
+  let storeProblem = '';
+  let problemRepeated = false;
+
+  function translate(): void {
+    title.textContent = t('savedGaits');
+    saveButton.textContent = t('saveGait');
+    empty.textContent = t('savedEmpty');
+    if (storeProblem) note.textContent = storeProblem;
+    render();
+  }
+
+  /** A storage failure: said once in the panel and in the messages; the app goes on. */
+  function storageFailed(error: unknown): void {
+    const text = storeMessage(error);
+    if (text === storeProblem) return;
+    storeProblem = text;
+    note.textContent = text;
+    note.hidden = false;
+    hooks.notify(text);
+  }
+
+  /** After a reload: the unfinished run, to resume or discard (a new run also replaces it). */
+  function offerResume(saved: StoredCheckpoint): void {
+    const box = el('div', 'message resume-offer');
+    box.id = 'resume-offer';
+    const text = el('span', '', t('runRestored', { g: saved.start.generation, n: saved.settings.generations, pop: saved.settings.population, target: saved.settings.stepLength.toFixed(2) }));
+    const resume = el('button', 'primary', t('resumeRun'));
+    resume.type = 'button';
+    resume.id = 'b-resume-saved';
+    const discard = el('button', '', t('discardRun'));
+    discard.type = 'button';
+    discard.id = 'b-discard-saved';
+    const buttons = el('span', 'resume-buttons');
+    buttons.append(resume, discard);
+    box.append(text, buttons);
+    resume.addEventListener('click', () => {
+      box.remove();
+      hooks.restore(saved);
+    });
+    discard.addEventListener('click', () => {
+      box.remove();
+      void writer?.clear();
+    });
+    hooks.messageArea.append(box);
+  }
+
+  function render(): void {
+    empty.hidden = gaits.length > 0 || !store;
+    list.replaceChildren(...gaits.map(item));
+    saveButton.disabled = !store || !hooks.shown();
+  }
+
+  function item(gait: SavedGait): HTMLLIElement {
+    const li = el('li', `saved-item saved-${gait.kind}`);
+    li.dataset.id = String(gait.id);
+    li.dataset.code = gait.code;
+    const name = el('span', 'saved-name', gait.name);
+    name.title = gait.code;
+    const step = gait.metrics[Metric.stepLength];
+    const meta = el(
+      'span',
+      'saved-meta',
+      t('savedMeta', {
+        target: gait.target.toFixed(2),
+        step: step !== undefined && Number.isFinite(step) ? step.toFixed(3) : '–',
+        date: new Date(gait.savedAt).toLocaleString(),
+      }),
+    );
+    const actions = el('span', 'saved-actions');
+    const button = (key: MessageKey, action: string, run: () => void | Promise<void>): HTMLButtonElement => {
+      const b = el('button', `saved-${action}`, t(key));
+      b.type = 'button';
+      b.dataset.action = action;
+      b.addEventListener('click', () => {
+        Promise.resolve(run()).catch((e: unknown) => storageFailed(e));
+      });
+      return b;
+    };
+    actions.append(
+      button('savedShow', 'show', () => hooks.show(gait.code, gait.name)),
+      button('savedRename', 'rename', () => startRename(li, name, gait)),
+      button('savedShare', 'share', () => share(gait)),
+      button('savedExport', 'export', () => download(gait)),
+      button('savedDelete', 'delete', async () => {
+        await store?.remove(gait.id);
+        await refresh();
+      }),
+    );
+    li.append(name, meta, actions);
+    return li;
+  }
+
+  function startRename(li: HTMLLIElement, name: HTMLSpanElement, gait: SavedGait): void {
+    const field = el('input', 'saved-rename-input');
+    field.type = 'text';
+    field.value = gait.name;
+    field.maxLength = 80;
+    field.setAttribute('aria-label', t('savedRename'));
+    let done = false;
+    const finish = async (keep: boolean): Promise<void> => {
+      if (done) return;
+      done = true;
+      const next = field.value.trim();
+      if (keep && next && next !== gait.name) await store?.rename(gait.id, next);
+      await refresh();
+    };
+    field.addEventListener('keydown', (e) => {
+      if (e.key === 'Enter') void finish(true).catch(storageFailed);
+      if (e.key === 'Escape') void finish(false).catch(storageFailed);
+    });
+    field.addEventListener('blur', () => void finish(true).catch(storageFailed));
+    name.replaceWith(field);
+    field.focus();
+    field.select();
+    li.classList.add('renaming');
+  }
+
+  async function share(gait: SavedGait): Promise<void> {
+    const link = shareLink(gait, location.href);
+    try {
+      await navigator.clipboard.writeText(link);
+      hooks.notify(t('savedLinkCopied', { link }));
+    } catch {
+      // No clipboard permission (or an old browser): the link itself, to copy by hand.
+      hooks.notify(t('savedLinkManual', { link }));
+    }
+  }
+
+  function download(gait: SavedGait): void {
+    const blob = new Blob([exportJson(gait)], { type: 'application/json' });
+    const url = URL.createObjectURL(blob);
+    const a = el('a');
+    a.href = url;
+    a.download = `sanwalk-${gait.name.replace(/[^\w.-]+/g, '_').slice(0, 40) || 'gait'}.json`;
+    document.body.append(a);
+    a.click();
+    a.remove();
+    // The download has taken the blob by the next task.
+    setTimeout(() => URL.revokeObjectURL(url), 1000);
+  }
+
+  async function refresh(): Promise<void> {
+    if (!store) return;
+    gaits = await store.list();
+    render();
+  }
+
+  async function add(gait: NewGait): Promise<void> {
+    if (!store) return;
+    await store.add(gait);
+    await refresh();
+  }
+
+  saveButton.addEventListener('click', () => {
+    const shown = hooks.shown();
+    if (!shown || !store) return;
+    saveButton.disabled = true;
+    void (async () => {
+      let metrics = shown.metrics;
+      let reason = '';
+      if (metrics) {
+        const code = metrics[Metric.excluded] ?? 0;
+        reason = code === 0 ? '' : await hooks.reasonName(code);
+      } else {
+        ({ metrics, reason } = await hooks.evaluate(shown.code, shown.target));
+      }
+      await add({
+        name: shown.generation >= 0 ? t('savedNameGeneration', { g: shown.generation + 1, seed: shown.seed }) : t('savedNameLink'),
+        code: shown.code,
+        target: shown.target,
+        seed: shown.seed,
+        pop: shown.pop,
+        gens: shown.gens,
+        generation: shown.generation,
+        metrics: [...metrics],
+        excludedReason: reason,
+        kind: 'saved',
+        savedAt: Date.now(),
+      });
+      hooks.notify(t('savedDone'));
+    })()
+      .catch(storageFailed)
+      .finally(render);
+  });
+
+  onLangChange(translate);
+  translate();
+
+  const { controller } = hooks;
+  let last: { event: GenerationEvent; settings: RunSettings } | null = null;
+
+  controller.listen({
+    state(state) {
+      // A new run (not a restored one) replaces the saved unfinished run from its start.
+      if (state === 'running' && controller.currentGeneration < 0) {
+        // Starting a run clears the messages: say once more that nothing will be kept.
+        if (storeProblem && !problemRepeated) {
+          problemRepeated = true;
+          hooks.notify(storeProblem);
+        }
+        void writer?.clear();
+        document.getElementById('resume-offer')?.remove();
+      }
+      if (state === 'done' && last && store) {
+        const { event, settings } = last;
+        last = null;
+        void writer?.clear();
+        const excluded = event.bestMetricsRaw[Metric.excluded] ?? 0;
+        void add({
+          name: t('savedNameRun', { target: settings.stepLength.toFixed(2), seed: settings.seed, pop: settings.population, gens: settings.generations }),
+          code: event.bestCode,
+          target: settings.stepLength,
+          seed: settings.seed,
+          pop: settings.population,
+          gens: settings.generations,
+          generation: event.generation,
+          metrics: [...event.bestMetricsRaw],
+          excludedReason: excluded === 0 ? '' : event.bestMetrics.excludedReason,
+          kind: 'run',
+          savedAt: Date.now(),
+        }).catch(storageFailed);
+      }
+      render();
+    },
+    generation(event) {
+      const settings = controller.runSettings;
+      if (settings) last = { event, settings };
+      if (event.checkpoint && writer) {
+        const w = writer;
+        const ticket = w.ticket();
+        void withArchive(controller, event.checkpoint).then((c) => w.write(c, ticket));
+      }
+      render();
+    },
+  });
+  // Reset forgets the run, so a reload must not bring it back.
+  document.getElementById('b-reset')?.addEventListener('click', () => {
+    last = null;
+    void writer?.clear();
+  });
+
+  try {
+    store = await GaitStore.open();
+  } catch (error) {
+    storageFailed(error);
+    render();
+    return;
+  }
+  const opened = store;
+  writer = new CheckpointWriter(opened, storageFailed);
+  try {
+    await refresh();
+    const saved = await opened.loadCheckpoint();
+    if (saved && !hooks.autostart) offerResume(saved);
+  } catch (error) {
+    storageFailed(error);
+  }
+}
+
+/** The checkpoint with the gallery's archive, when there is one, so the gallery resumes too. */
+async function withArchive(controller: RunController, checkpoint: RunCheckpoint): Promise<RunCheckpoint> {
+  const archive = controller.archive;
+  if (!archive) return checkpoint;
+  try {
+    return { ...checkpoint, archive: await archive.parts() };
+  } catch {
+    return checkpoint;
+  }
+}
