@@ -11,6 +11,8 @@ export interface CliEvolve {
   gens: number;
   seed: number;
   threads?: number;
+  /** A genome code to start from (`--from`). */
+  from?: string;
 }
 
 /** The `code` of the genome `sanwalk evolve` returns for these settings. */
@@ -22,6 +24,7 @@ export function cliEvolveCode(args: CliEvolve): string {
     '--out', out,
   ];
   if (args.threads !== undefined) cli.push('--threads', String(args.threads));
+  if (args.from !== undefined) cli.push('--from', args.from);
   execFileSync('cargo', cli, { cwd: ROOT, stdio: ['ignore', 'ignore', 'inherit'], timeout: 900_000 });
   const json = JSON.parse(fs.readFileSync(out, 'utf8')) as { code?: unknown };
   if (typeof json.code !== 'string') throw new Error(`sanwalk evolve wrote no "code" string to ${out}`);

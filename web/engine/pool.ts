@@ -53,6 +53,10 @@ export interface KernelSizes {
   traceColumns: number;
 }
 
+/** Chunks per worker in each generation, and the fewest genomes worth a message. */
+const CHUNKS_PER_WORKER = 4;
+const MIN_CHUNK = 8;
+
 export class WorkerError extends Error {
   override name = 'WorkerError';
 }
@@ -223,7 +227,12 @@ export class WorkerPool implements GaKernel {
     const count = genomes.length / genomeBytes;
     if (!Number.isInteger(count)) throw new RangeError(`population of ${genomes.length} bytes is not whole genomes of ${genomeBytes}`);
     const metrics = new Float64Array(count * metricsLen);
-    const jobs = chunkRanges(count, this.workers.length).map(async ({ start: first, size }, c) => {
+    // A few chunks per worker, handed out as workers come free: walks end early at very
+    // different times, so equal-sized halves would leave one worker idle while the other
+    // finishes (measured: 1.64x on 2 workers with halves). Results still land by index.
+    const ranges = chunkRanges(count, Math.min(this.workers.length * CHUNKS_PER_WORKER, Math.ceil(count / MIN_CHUNK)));
+    let next = 0;
+    const runChunk = async (c: number, { start: first, size }: { start: number; size: number }): Promise<void> => {
       const started = performance.now();
       const part = await this.robust(c, size, (api) => {
         // A fresh copy per attempt: the transfer empties it.
@@ -235,6 +244,9 @@ export class WorkerPool implements GaKernel {
       this.evaluationsPerWorker[c]! += size;
       const perGenome = (performance.now() - started) / size;
       this.msPerGenome = Math.max(this.msPerGenome ?? 0, perGenome);
+    };
+    const jobs = this.workers.map(async (_, c) => {
+      while (next < ranges.length) await runChunk(c, ranges[next++]!);
     });
     await Promise.all(jobs);
     return metrics;
