@@ -50,6 +50,7 @@ const wasmFile = path.join(root, 'wasm', 'pkg', 'sanwalk_wasm_bg.wasm');
 pkg.initSync({ module: fs.readFileSync(wasmFile) });
 const population = pkg.initialPopulation(1, 2000);
 const stride = pkg.metricsLen();
+pkg.evaluate(population, 0.5, 10); // untimed warm-up, as in the browser
 let nodeBest = Infinity;
 let nodeSteps = 0;
 for (let i = 0; i < 3; i++) {

@@ -41,6 +41,9 @@ function setStatus(text: string, fraction: number): void {
 /** Best of `tries` timings of evaluating the fixed set on `pool`; returns seconds and steps. */
 async function timeSet(pool: WorkerPool, tries: number): Promise<{ seconds: number; steps: number }> {
   const population = await pool.initialPopulation(SET.seed, SET.size);
+  // One untimed pass first: the engine compiles the kernel's hot code to its optimising tier
+  // while it runs, and the figure is for the code users run after the first seconds.
+  await pool.evaluate(population.slice(), SET.target, EVALUATION_SECONDS);
   let best = Infinity;
   let steps = 0;
   for (let i = 0; i < (QUICK ? 1 : tries); i++) {
