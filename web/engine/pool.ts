@@ -1,7 +1,7 @@
 // A pool of kernel workers. A generation's population is cut into contiguous chunks, one per
 // worker; each chunk's metrics are written back by index into one Float64Array. The kernel
 // guarantees a slice evaluates exactly as it would whole, so the split cannot change results.
-// Buffers are transferred (Comlink.transfer), never shared: no SharedArrayBuffer, so the site
+// Buffers are transferred (Comlink.transfer), never shared: no shared memory, so the site
 // needs no cross-origin-isolation headers.
 import * as Comlink from 'comlink';
 import type { GaKernel } from './ga';

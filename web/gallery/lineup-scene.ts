@@ -6,7 +6,7 @@
 import * as THREE from 'three';
 import { Trace } from '../engine/kernel';
 import { TRACE_COLUMNS } from '../view/footprints';
-import { WALKER_COLOR } from '../view/scene';
+import { WALKER_COLOR, disposeSprite, labelSprite, placeSegment, sampleTrace, type AnyCanvas } from '../view/scene';
 
 const FAR_COLOR = 0xe0450f;
 const PICKED_COLOR = 0x1f6feb;
@@ -20,24 +20,6 @@ const TICK = 0.25;
 /** Ground marks show this far either side of a walker's hip. */
 const LANE_HALF = 0.35;
 
-export type AnyCanvas = HTMLCanvasElement | OffscreenCanvas;
-
-function textSprite(text: string, color: string, height: number): THREE.Sprite {
-  const canvas: AnyCanvas = typeof OffscreenCanvas !== 'undefined' ? new OffscreenCanvas(256, 96) : Object.assign(document.createElement('canvas'), { width: 256, height: 96 });
-  const ctx = canvas.getContext('2d') as CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D | null;
-  if (ctx) {
-    ctx.font = '650 56px system-ui, -apple-system, "Segoe UI", sans-serif';
-    ctx.textAlign = 'center';
-    ctx.textBaseline = 'middle';
-    ctx.fillStyle = color;
-    ctx.fillText(text, 128, 50);
-  }
-  const texture = new THREE.CanvasTexture(canvas as OffscreenCanvas);
-  texture.colorSpace = THREE.SRGBColorSpace;
-  const sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: texture, transparent: true, depthWrite: false }));
-  sprite.scale.set(height * 2.67, height, 1);
-  return sprite;
-}
 
 interface Leg {
   thigh: THREE.Mesh;
@@ -165,7 +147,7 @@ export class LineupScene {
     ring.position.y = 0.004;
     ring.visible = false;
     group.add(ring);
-    const label = textSprite(walk.label, '#23324a', 0.16);
+    const label = labelSprite(walk.label, '#23324a', 0.16);
     label.position.set(0, 1.22, 0);
     group.add(label);
     this.scene.add(group);
@@ -178,25 +160,16 @@ export class LineupScene {
     this.scene.remove(w.group);
     w.ticks.geometry.dispose();
     w.ring.geometry.dispose();
-    w.label.material.map?.dispose();
-    w.label.material.dispose();
+    disposeSprite(w.label);
   }
 
   /** Value of column c at the walker's time (each walk loops on its own length). */
   private sample(w: Walker, c: number): number {
-    const n = Math.floor(w.frames.length / TRACE_COLUMNS);
-    if (n === 0) return 0;
-    const s = w.duration > 0 ? this.time % w.duration : 0;
-    const f = Math.min(Math.max(s * w.fps, 0), n - 1);
-    const i = Math.floor(f);
-    const j = Math.min(i + 1, n - 1);
-    const a = w.frames[i * TRACE_COLUMNS + c]!;
-    return a + (w.frames[j * TRACE_COLUMNS + c]! - a) * (f - i);
+    return sampleTrace(w.frames, w.fps, w.duration > 0 ? this.time % w.duration : 0, c);
   }
 
   private place(mesh: THREE.Mesh, ax: number, ay: number, bx: number, by: number, z: number): void {
-    mesh.position.set((ax + bx) / 2, (ay + by) / 2, z);
-    mesh.rotation.set(0, 0, Math.atan2(by - ay, bx - ax) - Math.PI / 2);
+    placeSegment(mesh, ax, ay, bx, by, z);
   }
 
   private pose(w: Walker): void {

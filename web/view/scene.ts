@@ -36,7 +36,8 @@ function makeTextCanvas(width: number, height: number): AnyCanvas {
   return c;
 }
 
-function labelSprite(text: string, color: string, scale: number): THREE.Sprite {
+/** A text label as a sprite (also the gallery's lineup labels). */
+export function labelSprite(text: string, color: string, scale: number): THREE.Sprite {
   const canvas = makeTextCanvas(256, 96);
   const ctx = canvas.getContext('2d') as CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D | null;
   if (ctx) {
@@ -53,7 +54,7 @@ function labelSprite(text: string, color: string, scale: number): THREE.Sprite {
   return sprite;
 }
 
-function disposeSprite(sprite: THREE.Sprite): void {
+export function disposeSprite(sprite: THREE.Sprite): void {
   sprite.material.map?.dispose();
   sprite.material.dispose();
 }
@@ -64,6 +65,23 @@ interface Leg {
   knee: THREE.Mesh;
   foot: THREE.Mesh;
   z: number;
+}
+
+/** Column c of trajectory frames (at fps) at time s, interpolated between frames. */
+export function sampleTrace(frames: Float64Array, fps: number, s: number, c: number): number {
+  const n = Math.floor(frames.length / TRACE_COLUMNS);
+  if (n === 0) return 0;
+  const f = Math.min(Math.max(s * fps, 0), n - 1);
+  const i = Math.floor(f);
+  const j = Math.min(i + 1, n - 1);
+  const a = frames[i * TRACE_COLUMNS + c]!;
+  return a + (frames[j * TRACE_COLUMNS + c]! - a) * (f - i);
+}
+
+/** Lays a thigh or shin mesh (modelled along y) from joint a to joint b in the x-y plane. */
+export function placeSegment(mesh: THREE.Mesh, ax: number, ay: number, bx: number, by: number, z: number): void {
+  mesh.position.set((ax + bx) / 2, (ay + by) / 2, z);
+  mesh.rotation.set(0, 0, Math.atan2(by - ay, bx - ax) - Math.PI / 2);
 }
 
 export class WalkerScene {
@@ -280,19 +298,11 @@ export class WalkerScene {
 
   /** Interpolated value of column c at playback time s. */
   private sample(s: number, c: number): number {
-    const frames = this.frames!;
-    const n = Math.floor(frames.length / TRACE_COLUMNS);
-    const f = Math.min(Math.max(s * this.fps, 0), n - 1);
-    const i = Math.floor(f);
-    const j = Math.min(i + 1, n - 1);
-    const a = frames[i * TRACE_COLUMNS + c]!;
-    const b = frames[j * TRACE_COLUMNS + c]!;
-    return a + (b - a) * (f - i);
+    return sampleTrace(this.frames!, this.fps, s, c);
   }
 
   private placeSegment(mesh: THREE.Mesh, ax: number, ay: number, bx: number, by: number, z: number): void {
-    mesh.position.set((ax + bx) / 2, (ay + by) / 2, z);
-    mesh.rotation.set(0, 0, Math.atan2(by - ay, bx - ax) - Math.PI / 2);
+    placeSegment(mesh, ax, ay, bx, by, z);
   }
 
   /** Poses the body at the current time of the shown walk, or standing when there is none. */
