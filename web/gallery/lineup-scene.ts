@@ -6,11 +6,10 @@
 import * as THREE from 'three';
 import { Trace } from '../engine/kernel';
 import { TRACE_COLUMNS } from '../view/footprints';
-import { WALKER_COLOR, disposeSprite, labelSprite, placeSegment, sampleTrace, type AnyCanvas } from '../view/scene';
+import { WALKER_COLOR, disposeSprite, labelSprite, lightScene, makeRenderer, placeSegment, sampleTrace, type AnyCanvas } from '../view/scene';
 
 const FAR_COLOR = 0xe0450f;
 const PICKED_COLOR = 0x1f6feb;
-const BACKGROUND = 0xeef3f8;
 const LEG_DEPTH = 0.09;
 const THIGH = 0.43;
 const SHIN = 0.43;
@@ -62,14 +61,8 @@ export class LineupScene {
   private dirty = true;
 
   constructor(canvas: AnyCanvas) {
-    // Throws if WebGL cannot start; the page shows that as a message and keeps working.
-    this.renderer = new THREE.WebGLRenderer({ canvas: canvas as HTMLCanvasElement, antialias: true, powerPreference: 'low-power' });
-    this.renderer.outputColorSpace = THREE.SRGBColorSpace;
-    this.scene.background = new THREE.Color(BACKGROUND);
-    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8a96a8, 1.6));
-    const sun = new THREE.DirectionalLight(0xffffff, 2.2);
-    sun.position.set(2, 4, 3);
-    this.scene.add(sun);
+    this.renderer = makeRenderer(canvas);
+    lightScene(this.scene);
     const ground = new THREE.Mesh(new THREE.PlaneGeometry(60, 4), new THREE.MeshLambertMaterial({ color: 0xdfe6ee }));
     ground.rotation.x = -Math.PI / 2;
     this.scene.add(ground);

@@ -84,6 +84,23 @@ export function placeSegment(mesh: THREE.Mesh, ax: number, ay: number, bx: numbe
   mesh.rotation.set(0, 0, Math.atan2(by - ay, bx - ax) - Math.PI / 2);
 }
 
+/** The renderer every sanwalk scene uses. Throws if WebGL cannot start; the page shows that as
+ *  a message and keeps working. */
+export function makeRenderer(canvas: AnyCanvas): THREE.WebGLRenderer {
+  const renderer = new THREE.WebGLRenderer({ canvas: canvas as HTMLCanvasElement, antialias: true, powerPreference: 'low-power' });
+  renderer.outputColorSpace = THREE.SRGBColorSpace;
+  return renderer;
+}
+
+/** Background and lights shared by the main view and the gallery lineup. */
+export function lightScene(scene: THREE.Scene): void {
+  scene.background = new THREE.Color(BACKGROUND);
+  scene.add(new THREE.HemisphereLight(0xffffff, 0x8a96a8, 1.6));
+  const sun = new THREE.DirectionalLight(0xffffff, 2.2);
+  sun.position.set(2, 4, 3);
+  scene.add(sun);
+}
+
 export class WalkerScene {
   private readonly renderer: THREE.WebGLRenderer;
   private readonly scene = new THREE.Scene();
@@ -112,15 +129,8 @@ export class WalkerScene {
   private dirty = true;
 
   constructor(canvas: AnyCanvas) {
-    // Throws if WebGL cannot start; the page shows that as a message and keeps working.
-    this.renderer = new THREE.WebGLRenderer({ canvas: canvas as HTMLCanvasElement, antialias: true, powerPreference: 'low-power' });
-    this.renderer.outputColorSpace = THREE.SRGBColorSpace;
-
-    this.scene.background = new THREE.Color(BACKGROUND);
-    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8a96a8, 1.6));
-    const sun = new THREE.DirectionalLight(0xffffff, 2.2);
-    sun.position.set(2, 4, 3);
-    this.scene.add(sun);
+    this.renderer = makeRenderer(canvas);
+    lightScene(this.scene);
 
     this.buildGround();
     this.scene.add(this.footprints);
