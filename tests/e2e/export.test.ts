@@ -102,10 +102,10 @@ describe('Export menu', () => {
     await page.locator('#export-length').fill('abc');
     await expect(page.locator('.export-error').isVisible()).resolves.toBe(true);
     await expect(page.locator('button[data-export="bvh"]').isDisabled()).resolves.toBe(true);
-    // Walk cycles: a loopable BVH, and glTF/CSV wait for a length in seconds.
+    // Walk cycles: a loopable BVH, and glTF/CSV cut the same cycles (the kernel's clip).
     await page.locator('#export-unit').selectOption('cycles');
     await expect(page.locator('#export-length').inputValue()).resolves.toBe('2');
-    await expect(page.locator('button[data-export="glb"]').isDisabled()).resolves.toBe(true);
+    await expect(page.locator('button[data-export="glb"]').isDisabled()).resolves.toBe(false);
     const cycles = await exportFile(page, 'bvh');
     expect(cycles.name).toMatch(/-30fps-2cycles\.bvh$/);
     expect(cycles.bytes.toString('utf8')).toMatch(/^HIERARCHY\nROOT Hips/);

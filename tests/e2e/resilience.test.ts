@@ -28,7 +28,9 @@ describe('nothing lost, nothing crashes', () => {
   it('replaces a worker killed in the middle of a generation; the run ends on the native genome', async () => {
     const page = await site.context.newPage();
     const problems = watchProblems(page);
-    await page.goto(`${site.server.url}?step=0.5&pop=100&gens=8&seed=5&workers=2&autostart=1`);
+    // 16 generations leave room after the second kill: an armed kill fires on that worker's next
+    // call, which a run already ending might never make.
+    await page.goto(`${site.server.url}?step=0.5&pop=100&gens=16&seed=5&workers=2&autostart=1`);
     // Kill worker 1 (evaluates only) in generation 2 or 3 and worker 0 (which also breeds) in
     // generation 4 or 5: at once if it is working, else as soon as its next call is under way.
     await historyAtLeast(page, 2);
@@ -40,10 +42,10 @@ describe('nothing lost, nothing crashes', () => {
     expect(['now', 'armed']).toContain(second);
     // Each kill was noticed and its work redone on a fresh worker.
     expect((s as unknown as { workerFaults: number }).workerFaults).toBe(2);
-    expect(s.history.map((h) => h.generation)).toEqual([0, 1, 2, 3, 4, 5, 6, 7]);
+    expect(s.history.map((h) => h.generation)).toEqual(Array.from({ length: 16 }, (_, g) => g));
     // Every individual was evaluated exactly once in the end (redone chunks count once).
-    expect(s.workerEvaluations.reduce((a, b) => a + b, 0)).toBe(100 * 8);
-    expect(s.bestCode).toBe(cliEvolveCode({ step: 0.5, pop: 100, gens: 8, seed: 5 }));
+    expect(s.workerEvaluations.reduce((a, b) => a + b, 0)).toBe(100 * 16);
+    expect(s.bestCode).toBe(cliEvolveCode({ step: 0.5, pop: 100, gens: 16, seed: 5 }));
     await expect(page.locator('#messages .message.notice').first().textContent()).resolves.toMatch(/worker stopped; its work was redone/);
     // The worker's death is handled, not reported as a page error.
     expect(problems.pageErrors).toEqual([]);
@@ -63,7 +65,9 @@ describe('nothing lost, nothing crashes', () => {
     const line = await page.locator('#p-excluded').textContent();
     expect(line).toContain(`${fell} fell`);
     expect(line).toContain(`${blew} blew up`);
-    // The reasons by the kernel's names, with their counts.
+    // The reasons by the kernel's names (fetched from a worker, so they may follow the counts
+    // by a frame), with their counts.
+    await page.waitForFunction(() => [...document.querySelectorAll('#p-excluded-detail li')].every((li) => !li.textContent?.startsWith('#')), undefined, { timeout: 10_000 });
     const details = await page.locator('#p-excluded-detail li').allTextContents();
     const named = last.map((n, code) => ({ n, code })).filter(({ n, code }) => code > 0 && n > 0);
     expect(details.length).toBe(named.length);

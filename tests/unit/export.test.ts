@@ -175,6 +175,17 @@ describe('BVH through three.js BVHLoader', () => {
     expect(frameAt(frames, start + n - 2, Trace.stance)).toBe(1);
   });
 
+  it('glTF and CSV in cycles mode take the same frames the BVH exports', () => {
+    const text = k.bvh(genome, 60, 20, 2);
+    const bvhFrames = Number(/Frames: (\d+)/.exec(text)![1]);
+    const clip = k.clipTrajectory(genome, 60, 20, 2);
+    expect(clip.length / COLS).toBe(bvhFrames);
+    expect(clip[Trace.t]!).toBeGreaterThanOrEqual(2);
+    expect(clip[Trace.stance]!).toBe(0);
+    // Seconds mode is the plain trajectory from the start.
+    expect(Array.from(k.clipTrajectory(genome, 60, 3, 0))).toEqual(Array.from(k.trajectory(genome, 3, 60)));
+  });
+
   it('refuses what it cannot export with a clear Error', () => {
     expect(() => k.bvh(genome, 25, 5, 0)).toThrow(/frame rate 25/);
     expect(() => k.bvh(genome, 60, 5, 1000)).toThrow(/walk cycles/);

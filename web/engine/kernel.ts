@@ -219,3 +219,11 @@ export function gaitArchiveFromParts(target: number, seconds: number, genomes: U
   assertReady();
   return raw.GaitArchive.fromParts(target, seconds, genomes, metrics);
 }
+
+/** The frames an export covers: `cycles` > 0 gives the loopable walk cycles the BVH exports
+ *  (from a left heel strike after 2 s), else `seconds` from the start. Throws when the gait does
+ *  not walk that many cycles. */
+export function clipTrajectory(genome: Uint8Array, fps: number, seconds: number, cycles: number): Float64Array {
+  assertReady();
+  return raw.clipTrajectory(genome, fps, seconds, cycles);
+}

@@ -21,18 +21,21 @@ const api = {
     return kernel.bvh(genome, fps, seconds, cycles);
   },
 
-  /** The trajectory as `sanwalk replay CODE --seconds S --trace FILE.csv` writes it (60 fps). */
-  async traceCsv(genome: Uint8Array, seconds: number): Promise<string> {
+  /** The trajectory as `sanwalk replay CODE --seconds S --trace FILE.csv` writes it (60 fps);
+   *  with `cycles` > 0, the BVH's loopable walk cycles instead. */
+  async traceCsv(genome: Uint8Array, seconds: number, cycles = 0): Promise<string> {
     await whenReady();
-    return traceCsv(kernel.trajectory(genome, seconds, TRACE_FPS), kernel.traceColumns());
+    const frames = cycles > 0 ? kernel.clipTrajectory(genome, TRACE_FPS, seconds, cycles) : kernel.trajectory(genome, seconds, TRACE_FPS);
+    return traceCsv(frames, kernel.traceColumns());
   },
 
-  /** The walker's meshes and its walk over `seconds` at `fps`, as glTF binary. */
-  async glb(genome: Uint8Array, fps: number, seconds: number): Promise<ArrayBuffer> {
+  /** The walker's meshes and its walk over `seconds` at `fps` (or `cycles` walk cycles), as glTF binary. */
+  async glb(genome: Uint8Array, fps: number, seconds: number, cycles = 0): Promise<ArrayBuffer> {
     await whenReady();
     // three.js only loads with the first glTF export.
     const { exportGlb } = await import('./gltf');
-    const bytes = await exportGlb(kernel.trajectory(genome, seconds, fps));
+    const frames = cycles > 0 ? kernel.clipTrajectory(genome, fps, seconds, cycles) : kernel.trajectory(genome, seconds, fps);
+    const bytes = await exportGlb(frames);
     return Comlink.transfer(bytes, [bytes]);
   },
 

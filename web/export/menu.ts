@@ -223,9 +223,9 @@ export function mountExportMenu(host: HTMLElement, hooks: ExportHooks): void {
     cyclesNote.hidden = !cycles;
     const needs: Record<Kind, boolean> = {
       bvh: gait && len !== null,
-      // The loopable cycle is cut by the kernel's BVH only; glTF and CSV take seconds.
-      glb: gait && len !== null && !cycles,
-      trace: gait && len !== null && !cycles,
+      // Walk cycles are cut by the kernel (clipTrajectory), the same for BVH, glTF and CSV.
+      glb: gait && len !== null,
+      trace: gait && len !== null,
       history: hooks.history().length > 0,
       chart: hooks.history().length > 0,
       video: gait && hooks.view() !== null,
@@ -281,20 +281,20 @@ export function mountExportMenu(host: HTMLElement, hooks: ExportHooks): void {
     say('exportWorking');
     const stem = await fileStem(genome);
     const tag = len.unit === 'cycles' ? `${len.value}cycles` : `${len.value}s`;
+    const seconds = len.unit === 'seconds' ? len.value : SECONDS.default;
+    const cycles = len.unit === 'cycles' ? len.value : 0;
     if (kind === 'bvh') {
-      const seconds = len.unit === 'seconds' ? len.value : SECONDS.default;
-      const cycles = len.unit === 'cycles' ? len.value : 0;
       const text = await exportWorker().bvh(genome, rate, seconds, cycles);
       const name = `${stem}-${rate}fps-${tag}.bvh`;
       download(new Blob([text], { type: 'application/octet-stream' }), name);
       say('exportSaved', { name });
     } else if (kind === 'glb') {
-      const bytes = await exportWorker().glb(genome, rate, len.value);
+      const bytes = await exportWorker().glb(genome, rate, seconds, cycles);
       const name = `${stem}-${rate}fps-${tag}.glb`;
       download(new Blob([bytes], { type: 'model/gltf-binary' }), name);
       say('exportSaved', { name });
     } else if (kind === 'trace') {
-      const text = await exportWorker().traceCsv(genome, len.value);
+      const text = await exportWorker().traceCsv(genome, seconds, cycles);
       const name = `${stem}-trace-${tag}.csv`;
       download(new Blob([text], { type: 'text/csv' }), name);
       say('exportSaved', { name });

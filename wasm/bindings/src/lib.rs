@@ -260,3 +260,15 @@ pub fn pick_walker(population: &[u8], fitness: &[f64], target: f64, candidates: 
     }
     Ok(kernel::run::pick(&population, fitness, target, candidates))
 }
+
+/// The frames an export covers, `traceColumns()` each: with `cycles` > 0 the loopable walk
+/// cycles the BVH exports (from a left heel strike after 2 s), else `seconds` from the start.
+#[wasm_bindgen(js_name = clipTrajectory)]
+pub fn clip_trajectory(genome: &[u8], fps: u32, seconds: f64, cycles: u32) -> Result<Vec<f64>, JsError> {
+    let g = Genome::from_bytes(genome).map_err(|e| JsError::new(&e.to_string()))?;
+    let settings = Settings::new(0.5, seconds.max(0.1));
+    let length =
+        if cycles > 0 { kernel::export::Length::Cycles(cycles) } else { kernel::export::Length::Seconds(seconds) };
+    let frames = kernel::export::clip(&g, &settings, fps, length).map_err(|e| JsError::new(&e))?;
+    Ok(frames.iter().flat_map(|f| f.to_array()).collect())
+}

@@ -31,8 +31,9 @@ pub enum Length {
     Cycles(u32),
 }
 
-/// The frames that an export of `length` covers.
-fn clip(genome: &Genome, settings: &Settings, fps: u32, length: Length) -> Result<Vec<Frame>, String> {
+/// The frames that an export of `length` covers (the BVH's, and the page's glTF and CSV in
+/// cycles mode).
+pub fn clip(genome: &Genome, settings: &Settings, fps: u32, length: Length) -> Result<Vec<Frame>, String> {
     let mut s = settings.clone();
     match length {
         Length::Seconds(t) => {
