@@ -5,13 +5,11 @@
 import type { RunController, RunState } from '../engine/run';
 import { onLangChange, t, type MessageKey } from '../ui/i18n';
 import { GALLERY_MAX, type GalleryEntry } from './archive';
-import { helperKernel } from './helper-client';
 import { LineupView } from './lineup-view';
 import { doneGallery, walkLink, type DoneGalleryItem, type RunOfGallery } from './links';
+import { openLineup, showWalks } from './lineup-show';
 
 /** The lineup replays each walk for this long, at this frame rate (loops on its own length). */
-const LINEUP_SECONDS = 20;
-const LINEUP_FPS = 30;
 
 export interface GalleryHooks {
   controller: RunController;
@@ -156,16 +154,9 @@ export class GalleryPanel {
 
   private async showLineup(entries: GalleryEntry[], request: number): Promise<void> {
     this.lineupBox.hidden = false;
-    this.lineup ??= LineupView.create(this.lineupBox).catch((error: unknown) => {
-      this.hooks.message(t('galleryViewUnavailable', { message: error instanceof Error ? error.message : String(error) }));
-      this.lineupBox.hidden = true;
-      return null;
-    });
-    const helper = await helperKernel();
-    const frames = await Promise.all(entries.map((e) => helper.trajectory(e.genome.slice(), LINEUP_SECONDS, LINEUP_FPS)));
-    const view = await this.lineup;
-    if (!view || request !== this.request) return;
-    view.show(frames.map((f, i) => ({ frames: f, fps: LINEUP_FPS, label: String(i + 1) })));
+    this.lineup ??= openLineup(this.lineupBox, (m) => this.hooks.message(m));
+    const labels = entries.map((_, i) => String(i + 1));
+    await showWalks(this.lineup, entries.map((e) => e.genome), labels, () => request === this.request);
   }
 
   private setState(state: GalleryState, error = ''): void {

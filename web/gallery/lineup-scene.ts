@@ -6,13 +6,10 @@
 import * as THREE from 'three';
 import { Trace } from '../engine/kernel';
 import { TRACE_COLUMNS } from '../view/footprints';
-import { WALKER_COLOR, disposeSprite, labelSprite, lightScene, makeRenderer, placeSegment, sampleTrace, type AnyCanvas } from '../view/scene';
+import { SHIN, THIGH, WALKER_COLOR, WALKER_FAR_COLOR as FAR_COLOR, disposeSprite, labelSprite, lightScene, makeRenderer, placeSegment, sampleTrace, type AnyCanvas } from '../view/scene';
 
-const FAR_COLOR = 0xe0450f;
 const PICKED_COLOR = 0x1f6feb;
 const LEG_DEPTH = 0.09;
-const THIGH = 0.43;
-const SHIN = 0.43;
 /** Metres between two walkers' hips across the view, and the tick spacing of their ground marks. */
 const SLOT = 0.95;
 const TICK = 0.25;

@@ -3,6 +3,7 @@
 // It draws only while on screen, so a gallery below the fold costs the GA nothing.
 import * as Comlink from 'comlink';
 import type { LineupWorkerApi } from './lineup-worker';
+import { startCanvasWorker } from '../view/canvas-worker';
 
 export interface LineupWalk {
   frames: Float64Array;
@@ -21,21 +22,7 @@ interface Backend {
 
 async function workerBackend(canvas: HTMLCanvasElement, width: number, height: number): Promise<Backend> {
   const worker = new Worker(new URL('./lineup-worker.ts', import.meta.url), { type: 'module', name: 'sanwalk-lineup' });
-  const failed = new Promise<never>((_, reject) =>
-    worker.addEventListener('error', (e) => {
-      e.preventDefault();
-      reject(new Error(e.message || 'the lineup worker could not start'));
-    }),
-  );
-  failed.catch(() => undefined);
-  const api = Comlink.wrap<LineupWorkerApi>(worker);
-  const offscreen = canvas.transferControlToOffscreen();
-  try {
-    await Promise.race([api.init(Comlink.transfer(offscreen, [offscreen]), width, height, devicePixelRatio || 1), failed]);
-  } catch (error) {
-    worker.terminate();
-    throw error;
-  }
+  const api = await startCanvasWorker<LineupWorkerApi>(worker, canvas, width, height, 'lineup');
   return {
     resize: (w, h, r) => api.resize(w, h, r),
     show: (walks) => api.show(Comlink.transfer(walks, walks.map((w) => w.frames.buffer as ArrayBuffer))),

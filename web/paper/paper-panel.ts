@@ -6,9 +6,8 @@ import { helperKernel } from '../gallery/helper-client';
 import { LineupView } from '../gallery/lineup-view';
 import { onLangChange, t, type MessageKey } from '../ui/i18n';
 import { PAPER_STEP_LENGTHS, paperCsv, runPaper, type PaperBudget, type PaperRow } from './paper';
+import { openLineup, showWalks } from '../gallery/lineup-show';
 
-const LINEUP_SECONDS = 20;
-const LINEUP_FPS = 30;
 
 export interface PaperHooks {
   controller: RunController;
@@ -171,17 +170,11 @@ export class PaperPanel {
 
   private async showLineup(rows: PaperRow[], token: number): Promise<void> {
     this.lineupBox.hidden = false;
-    this.lineup ??= LineupView.create(this.lineupBox).catch((error: unknown) => {
-      this.hooks.message(t('galleryViewUnavailable', { message: error instanceof Error ? error.message : String(error) }));
-      this.lineupBox.hidden = true;
-      return null;
-    });
-    const helper = await helperKernel();
-    const frames = await Promise.all(rows.map((r) => helper.trajectory(r.genome.slice(), LINEUP_SECONDS, LINEUP_FPS)));
-    const view = await this.lineup;
-    if (!view || token !== this.token) return;
-    view.show(frames.map((f, i) => ({ frames: f, fps: LINEUP_FPS, label: `${rows[i]!.target.toFixed(2)} m` })));
+    this.lineup ??= openLineup(this.lineupBox, (m) => this.hooks.message(m));
+    const labels = rows.map((r) => `${r.target.toFixed(2)} m`);
+    await showWalks(this.lineup, rows.map((r) => r.genome), labels, () => token === this.token);
   }
+
 
   private render(): void {
     for (const h of this.root.querySelectorAll<HTMLElement>('[data-key]')) h.textContent = t(h.dataset.key as MessageKey);

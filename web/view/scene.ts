@@ -8,12 +8,14 @@ import { TRACE_COLUMNS, heelStrikes, type HeelStrike } from './footprints';
 
 /** The walker's colour; the e2e test looks for pixels of this hue on the canvas. */
 export const WALKER_COLOR = 0xff5a1f;
-const WALKER_FAR_COLOR = 0xe0450f;
+/** The far leg's colour, a shade darker so the legs read apart side-on. */
+export const WALKER_FAR_COLOR = 0xe0450f;
 const FOOTPRINT_COLOR = 0x34435a;
 const BACKGROUND = 0xeef3f8;
 const LEG_DEPTH = 0.11;
-const THIGH = 0.43;
-const SHIN = 0.43;
+/** Segment lengths the meshes are cut to (the kernel's default body). */
+export const THIGH = 0.43;
+export const SHIN = 0.43;
 /** Pause at the end of a walk before it loops, so the last footprints can be read. */
 const LOOP_HOLD_S = 1.5;
 

@@ -5,6 +5,7 @@ import * as Comlink from 'comlink';
 import { onLangChange, t } from '../ui/i18n';
 import type { RenderWorkerApi } from './render-worker';
 import type { Playback } from './scene';
+import { startCanvasWorker } from './canvas-worker';
 
 const SPEEDS = [0.25, 0.5, 1, 2, 4] as const;
 
@@ -21,21 +22,7 @@ interface SceneBackend {
 
 async function workerBackend(canvas: HTMLCanvasElement, width: number, height: number): Promise<SceneBackend> {
   const worker = new Worker(new URL('./render-worker.ts', import.meta.url), { type: 'module', name: 'sanwalk-render' });
-  const failed = new Promise<never>((_, reject) =>
-    worker.addEventListener('error', (e) => {
-      e.preventDefault();
-      reject(new Error(e.message || 'the render worker could not start'));
-    }),
-  );
-  failed.catch(() => undefined);
-  const api = Comlink.wrap<RenderWorkerApi>(worker);
-  const offscreen = canvas.transferControlToOffscreen();
-  try {
-    await Promise.race([api.init(Comlink.transfer(offscreen, [offscreen]), width, height, devicePixelRatio || 1), failed]);
-  } catch (error) {
-    worker.terminate();
-    throw error;
-  }
+  const api = await startCanvasWorker<RenderWorkerApi>(worker, canvas, width, height, 'render');
   return {
     resize: (w, h, r) => api.resize(w, h, r),
     show: (frames, fps) => api.show(Comlink.transfer(frames, [frames.buffer as ArrayBuffer]), fps),

@@ -1,0 +1,28 @@
+// Walks side by side in a lineup, as the gallery and the paper mode both show them: the view
+// opens once per box (or gives a message and hides the box if it cannot draw), and each walk's
+// frames come from the helper worker's kernel.
+import { t } from '../ui/i18n';
+import { helperKernel } from './helper-client';
+import { LineupView } from './lineup-view';
+
+const LINEUP_SECONDS = 20;
+const LINEUP_FPS = 30;
+
+/** The lineup for `box`, opened once; null (with a message) where it cannot draw. */
+export function openLineup(box: HTMLElement, message: (text: string) => void): Promise<LineupView | null> {
+  box.hidden = false;
+  return LineupView.create(box).catch((error: unknown) => {
+    message(t('galleryViewUnavailable', { message: error instanceof Error ? error.message : String(error) }));
+    box.hidden = true;
+    return null;
+  });
+}
+
+/** Shows `genomes` with their labels, unless `current()` says a newer request took over. */
+export async function showWalks(view: Promise<LineupView | null>, genomes: Uint8Array[], labels: string[], current: () => boolean): Promise<void> {
+  const helper = await helperKernel();
+  const frames = await Promise.all(genomes.map((g) => helper.trajectory(g.slice(), LINEUP_SECONDS, LINEUP_FPS)));
+  const lineup = await view;
+  if (!lineup || !current()) return;
+  lineup.show(frames.map((f, i) => ({ frames: f, fps: LINEUP_FPS, label: labels[i]! })));
+}
