@@ -1,9 +1,10 @@
 // The built site in real Chromium under a sub-path: loads cleanly, runs a small GA to the end
-// in two workers, charts it, draws the walker, and ends with the native CLI's genome.
+// in two workers, charts it (drawn by the chart's worker, read by the cursor), draws the walker,
+// and ends with the native CLI's genome.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openSite, status, waitForState, watchProblems, type Site } from '../support/browser';
 import { cliEvolveCode } from '../support/cli';
-import { countWalkerPixels } from '../support/pixels';
+import { countColourPixels, countWalkerPixels } from '../support/pixels';
 
 let site: Site;
 
@@ -45,11 +46,20 @@ describe('sanwalk in Chromium', () => {
     const s = await waitForState(page, ['done'], 240_000);
     expect(s.state).toBe('done');
 
-    // Five generations charted, in order, and the uPlot canvases exist.
+    // Five generations in the history, in order, and all five drawn by the chart's worker.
     expect(s.history.length).toBe(5);
     expect(s.history.map((h) => h.generation)).toEqual([0, 1, 2, 3, 4]);
     for (const h of s.history) expect(h.best).toBeGreaterThanOrEqual(h.mean);
-    await expect(page.locator('#chart .uplot canvas').count()).resolves.toBeGreaterThanOrEqual(2);
+    await expect(page.locator('#chart canvas.chart-canvas').count()).resolves.toBe(2);
+    await expect.poll(() => page.evaluate(() => (window as unknown as { __sanwalkTest: { chartDrawn(): Promise<{ points: number } | null> } }).__sanwalkTest.chartDrawn().then((d) => d?.points)), { timeout: 10_000 }).toBe(5);
+    // On screen: the best fitness line's blue and the best step length's green.
+    await page.locator('#chart').scrollIntoViewIfNeeded();
+    await expect.poll(async () => countColourPixels(await page.locator('.chart-fitness canvas').screenshot(), '#1f6feb'), { timeout: 10_000 }).toBeGreaterThan(40);
+    expect(countColourPixels(await page.locator('.chart-step canvas').screenshot(), '#0f9d76')).toBeGreaterThan(40);
+    // The cursor reads out the generation under it.
+    const box = (await page.locator('.chart-fitness canvas').boundingBox())!;
+    await page.mouse.move(box.x + box.width - 41, box.y + box.height / 2);
+    await expect.poll(() => page.locator('.chart-fitness .chart-readout').textContent(), { timeout: 10_000 }).toMatch(/^Generation 5 · Best -?\d+\.\d{3} · Mean -?\d+\.\d{3} · Distinct walks \(archive\) \d+$/);
     // The page draws on its next frame.
     await page.waitForFunction(() => document.querySelector('#p-status')?.textContent?.includes('5 of 5'), undefined, { timeout: 10_000 });
 

@@ -12,6 +12,7 @@ import * as validator from 'gltf-validator';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openSite, status, waitForState, watchProblems, type Site } from '../support/browser';
 import { ROOT } from '../support/kernel-node';
+import { countColourPixels } from '../support/pixels';
 
 type ValidatorReport = { issues: { numErrors: number; messages: { code: string; severity: number }[] } };
 const validateBytes = (validator as { validateBytes: (data: Uint8Array) => Promise<ValidatorReport> }).validateBytes;
@@ -143,9 +144,11 @@ describe('Export menu', () => {
     expect(png.width).toBeGreaterThan(200);
     expect(png.height).toBeGreaterThan(300); // two panels, one under the other
     // Not blank: the best-fitness line's blue is drawn.
-    let blue = 0;
-    for (let i = 0; i < png.data.length; i += 4) if (png.data[i]! < 80 && png.data[i + 2]! > 200 && png.data[i + 1]! > 80 && png.data[i + 1]! < 150) blue++;
-    expect(blue).toBeGreaterThan(20);
+    expect(countColourPixels(chart.bytes, '#1f6feb')).toBeGreaterThan(20);
+    // and the step length's green, in the second panel (the lower half).
+    const lower = new PNG({ width: png.width, height: png.height >> 1 });
+    PNG.bitblt(png, lower, 0, png.height - lower.height, png.width, lower.height, 0, 0);
+    expect(countColourPixels(PNG.sync.write(lower), '#0f9d76')).toBeGreaterThan(20);
     if (SHOTS) fs.writeFileSync(path.join(SHOTS, 'export-chart.png'), chart.bytes);
 
     expect(problems).toEqual({ console: [], pageErrors: [], failedRequests: [] });

@@ -48,7 +48,7 @@ describe('gallery and paper mode in Chromium', () => {
     expect(gallery.archived).toBe(archived.at(-1));
     await expect(page.locator('#gallery-list .gallery-walk').count()).resolves.toBe(native.length);
     // The diversity curve is a series (own right-hand axis) of the fitness panel.
-    await expect(page.locator('.chart-fitness .u-legend').innerText()).resolves.toMatch(/Distinct walks/);
+    await expect(page.locator('.chart-fitness .chart-legend').innerText()).resolves.toMatch(/Distinct walks/);
 
     // All walkers drawn in the one lineup view.
     await page.locator('#gallery-lineup').scrollIntoViewIfNeeded();

@@ -14,3 +14,14 @@ export function countWalkerPixels(png: Buffer): { walker: number; total: number 
   }
   return { walker, total: image.width * image.height };
 }
+
+/** Pixels of a PNG within `tolerance` (per channel) of the colour `hex` ('#1f6feb'). */
+export function countColourPixels(png: Buffer, hex: string, tolerance = 40): number {
+  const image = PNG.sync.read(png);
+  const want = [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
+  let n = 0;
+  for (let i = 0; i < image.data.length; i += 4) {
+    if (want.every((v, c) => Math.abs(image.data[i + c]! - v) <= tolerance)) n++;
+  }
+  return n;
+}

@@ -1,210 +1,269 @@
-// Live charts of a run with uPlot: best and mean fitness per generation (with the run's
-// diversity, the distinct walks in its gait archive, on a right-hand axis), and below it the best
-// individual's step length against the target step length. Both grow as generations arrive.
-import uPlot from 'uplot';
-import 'uplot/dist/uPlot.min.css';
+// The run's live charts on the page: best and mean fitness per generation (with the run's
+// diversity, the distinct walks in its gait archive, on a right-hand axis), and the best
+// individual's step length against the target. Titles, legends and the cursor's readout are
+// page text; the panels are canvases drawn by the chart worker (chart-worker.ts) through
+// OffscreenCanvas, or on the page where the browser has no OffscreenCanvas. The page only
+// passes each generation's five numbers on.
+import * as Comlink from 'comlink';
 import { onLangChange, t } from '../ui/i18n';
+import { startCanvasWorker } from '../view/canvas-worker';
+import { PANELS, type ChartLabels, type ChartPoint, type PanelName, type Readout } from './draw';
+import type { ChartWorkerApi } from './chart-worker';
+import type { ChartSize } from './renderer';
 
-export interface ChartPoint {
-  generation: number;
-  best: number;
-  mean: number;
-  stepLength: number;
-  /** Distinct walks in the run's gait archive (the diversity curve); missing counts as 0. */
-  archived?: number;
+export type { ChartPoint } from './draw';
+
+/** The same calls whether the panels are drawn in the worker or on the page. */
+interface ChartBackend {
+  reset(target: number, capacity: number): unknown;
+  push(points: ChartPoint[]): unknown;
+  resize(size: ChartSize): unknown;
+  setLabels(labels: ChartLabels): unknown;
+  hover(panel: PanelName, x: number | null): Promise<Readout | null> | Readout | null;
+  status(): Promise<{ count: number; points: number }> | { count: number; points: number };
+  png(): Promise<Blob>;
+  dispose(): void;
 }
 
-const BEST = '#1f6feb';
-const MEAN = '#8b98aa';
-const STEP = '#0f9d76';
-const TARGET = '#d4a20b';
-const DIVERSITY = '#8e44ad';
-const MIN_REDRAW_MS = 400;
+function labels(): ChartLabels {
+  return {
+    generation: t('generation'),
+    fitnessTitle: t('fitness'),
+    stepTitle: `${t('bestStepLength')} (${t('metres')})`,
+    best: t('best'),
+    mean: t('mean'),
+    diversity: t('diversity'),
+    bestStepLength: t('bestStepLength'),
+    target: t('target'),
+  };
+}
+
+async function workerBackend(canvases: HTMLCanvasElement[], size: ChartSize): Promise<ChartBackend> {
+  const worker = new Worker(new URL('./chart-worker.ts', import.meta.url), { type: 'module', name: 'sanwalk-chart' });
+  const api = await startCanvasWorker<ChartWorkerApi>(worker, canvases, size.width, size.height, 'chart', labels());
+  return {
+    reset: (target, capacity) => api.reset(target, capacity),
+    push: (points) => api.push(points),
+    resize: (s) => api.resize(s),
+    setLabels: (l) => api.setLabels(l),
+    hover: (panel, x) => api.hover(panel, x),
+    status: () => api.status(),
+    png: () => api.png(),
+    dispose: () => {
+      api[Comlink.releaseProxy]();
+      worker.terminate();
+    },
+  };
+}
+
+async function pageBackend(canvases: HTMLCanvasElement[], size: ChartSize): Promise<ChartBackend> {
+  const { ChartRenderer } = await import('./renderer');
+  const [fitness, step] = canvases as [HTMLCanvasElement, HTMLCanvasElement];
+  const fctx = fitness.getContext('2d');
+  const sctx = step.getContext('2d');
+  if (!fctx || !sctx) throw new Error('this browser gives no 2D canvas for the chart');
+  const chart = new ChartRenderer({ fitness: { canvas: fitness, ctx: fctx }, step: { canvas: step, ctx: sctx } }, size, labels());
+  return {
+    reset: (target, capacity) => chart.reset(target, capacity),
+    push: (points) => chart.push(points),
+    resize: (s) => chart.resize(s),
+    setLabels: (l) => chart.setLabels(l),
+    hover: (panel, x) => chart.hover(panel, x),
+    status: () => chart.status(),
+    png: () => {
+      const canvas = chart.picture((w, h) => Object.assign(document.createElement('canvas'), { width: w, height: h })) as HTMLCanvasElement;
+      return new Promise((resolve, reject) => canvas.toBlob((b) => (b ? resolve(b) : reject(new Error('the chart could not be encoded'))), 'image/png'));
+    },
+    dispose: () => undefined,
+  };
+}
+
+interface Panel {
+  name: PanelName;
+  root: HTMLElement;
+  title: HTMLElement;
+  readout: HTMLElement;
+  canvas: HTMLCanvasElement;
+  legend: HTMLElement;
+}
 
 export class FitnessChart {
-  private readonly fitnessEl: HTMLElement;
-  private readonly stepEl: HTMLElement;
-  private fitness: uPlot | null = null;
-  private step: uPlot | null = null;
-  private readonly generations: number[] = [];
-  private readonly best: number[] = [];
-  private readonly mean: number[] = [];
-  private readonly stepLength: number[] = [];
-  private readonly target: number[] = [];
-  private readonly archived: number[] = [];
-  private targetStep = 0.5;
-  private readonly resizeObserver: ResizeObserver;
-  /** A pending timer or animation frame of the next redraw (nonzero while one is queued). */
-  private redrawFrame = 0;
-  private lastRedraw = 0;
-  private heightFrame = 0;
-  /** Counts data changes, so a change during a two-frame redraw is not lost. */
-  private version = 0;
+  private readonly panels: Panel[];
+  private backend: ChartBackend | null = null;
+  /** Why the chart could not start, once that is known ('' while it starts or once it has). */
+  private failure = '';
+  private readonly ready: Promise<ChartBackend | null>;
+  /** Points not yet passed on: sent together once per task, however many arrived. */
+  private pending: ChartPoint[] = [];
+  private flushQueued = false;
   private width = 0;
+  private readonly resizeObserver: ResizeObserver;
+  private hoverFrame = 0;
+  private hoverAt: { panel: Panel; x: number | null } | null = null;
 
   constructor(private readonly container: HTMLElement) {
-    this.fitnessEl = document.createElement('div');
-    this.fitnessEl.className = 'chart-panel chart-fitness';
-    this.stepEl = document.createElement('div');
-    this.stepEl.className = 'chart-panel chart-step';
-    container.append(this.fitnessEl, this.stepEl);
-    this.build();
+    this.panels = (['fitness', 'step'] as const).map((name) => this.makePanel(name));
+    container.append(...this.panels.map((p) => p.root));
+    this.relabel();
+    const size = this.size();
+    this.width = size.width;
+    this.ready = this.start(size);
     this.resizeObserver = new ResizeObserver(() => this.resize());
     this.resizeObserver.observe(container);
-    onLangChange(() => this.build());
-  }
-
-  /** Forgets all points; the target line is drawn at this step length. */
-  reset(targetStep: number): void {
-    this.targetStep = targetStep;
-    for (const a of [this.generations, this.best, this.mean, this.stepLength, this.target, this.archived]) a.length = 0;
-    this.update();
-  }
-
-  push(point: ChartPoint): void {
-    this.generations.push(point.generation);
-    this.best.push(point.best);
-    this.mean.push(point.mean);
-    this.stepLength.push(point.stepLength);
-    this.target.push(this.targetStep);
-    this.archived.push(point.archived ?? 0);
-    this.update();
-  }
-
-  private size(): { width: number; height: number } {
-    const width = Math.max(200, Math.floor(this.container.clientWidth));
-    return { width, height: width < 500 ? 150 : 170 };
-  }
-
-  private build(): void {
-    this.fitness?.destroy();
-    this.step?.destroy();
-    const { width, height } = this.size();
-    this.width = width;
-    const axis = { stroke: '#5b6b80', grid: { stroke: '#e3e9f0', width: 1 }, ticks: { stroke: '#e3e9f0', width: 1 } };
-    const generationScale = { x: { time: false } };
-    this.fitness = new uPlot(
-      {
-        width,
-        height,
-        title: t('fitness'),
-        scales: { ...generationScale, walks: { range: (_u, _min, max) => [0, Math.max(4, max)] } },
-        legend: { live: false },
-        cursor: { drag: { x: false, y: false } },
-        axes: [
-          { ...axis, label: t('generation'), labelSize: 18, size: 36 },
-          { ...axis, size: 56 },
-          { ...axis, scale: 'walks', side: 1, grid: { show: false }, size: 40, stroke: DIVERSITY },
-        ],
-        series: [
-          { label: t('generation') },
-          { label: t('best'), stroke: BEST, width: 2, points: { show: true, size: 4 } },
-          { label: t('mean'), stroke: MEAN, width: 1.5, dash: [5, 4] },
-          { label: t('diversity'), scale: 'walks', stroke: DIVERSITY, width: 1.5, points: { show: false } },
-        ],
-      },
-      [this.generations, this.best, this.mean, this.archived],
-      this.fitnessEl,
-    );
-    this.step = new uPlot(
-      {
-        width,
-        height,
-        title: `${t('bestStepLength')} (${t('metres')})`,
-        scales: { ...generationScale, y: { range: (_u, min, max) => [Math.min(0, min), Math.max(1, max)] } },
-        legend: { live: false },
-        cursor: { drag: { x: false, y: false } },
-        axes: [
-          { ...axis, label: t('generation'), labelSize: 18, size: 36 },
-          { ...axis, size: 56 },
-        ],
-        series: [
-          { label: t('generation') },
-          { label: t('bestStepLength'), stroke: STEP, width: 2, points: { show: true, size: 4 } },
-          { label: t('target'), stroke: TARGET, width: 1.5, dash: [6, 4] },
-        ],
-      },
-      [this.generations, this.stepLength, this.target],
-      this.stepEl,
-    );
-    // The first draw with data (paths, tick text) is by far the slowest: do it now, at load,
-    // with a placeholder point, and show the real (possibly empty) data a moment later.
-    const warm = [[1, 2], [0, 1], [0, 1]] as uPlot.AlignedData;
-    this.fitness.setData([[1, 2], [0, 1], [0, 1], [0, 1]]);
-    this.step.setData(warm);
-    window.setTimeout(() => {
-      this.fitness?.setData([this.generations, this.best, this.mean, this.archived]);
-      this.step?.setData([this.generations, this.stepLength, this.target]);
-    }, 30);
-    this.fixHeights();
-  }
-
-  /**
-   * Pins each panel's height to what it has now and lets CSS contain it, so redrawing a chart
-   * every generation never relayouts the rest of the page.
-   */
-  private fixHeights(): void {
-    for (const el of [this.fitnessEl, this.stepEl]) {
-      el.classList.remove('sized');
-      el.style.height = '';
-    }
-    // uPlot applies a new size in a microtask; measure once it has, before the next paint.
-    cancelAnimationFrame(this.heightFrame);
-    this.heightFrame = requestAnimationFrame(() => {
-      for (const el of [this.fitnessEl, this.stepEl]) {
-        el.style.height = `${Math.ceil(el.getBoundingClientRect().height)}px`;
-        el.classList.add('sized');
-      }
+    onLangChange(() => {
+      this.relabel();
+      void this.ready.then((b) => b?.setLabels(labels()));
     });
   }
 
-  /**
-   * Redraws soon, once however many points arrived meanwhile. The two panels draw in separate
-   * frames, at most a few times a second: under software rendering a uPlot draw plus handing
-   * its canvas to the compositor takes tens of milliseconds, and no main-thread task may be long.
-   */
-  private update(): void {
-    this.version++;
-    this.queueRedraw();
+  /** Forgets all points; the target line is drawn at this step length. `capacity`: the run's
+   *  generations, so the chart makes room for them once. */
+  reset(targetStep: number, capacity = 0): void {
+    this.pending = [];
+    for (const p of this.panels) p.readout.textContent = '';
+    void this.ready.then((b) => b?.reset(targetStep, capacity));
   }
 
-  private queueRedraw(): void {
-    if (this.redrawFrame) return;
-    const wait = Math.max(0, this.lastRedraw + MIN_REDRAW_MS - performance.now());
-    let drawn = 0;
-    const drawStep = (): void => {
-      this.step?.setData([this.generations, this.stepLength, this.target]);
-      this.redrawFrame = 0;
-      // Points that arrived after the fitness panel drew: go round once more.
-      if (this.version !== drawn) this.queueRedraw();
-    };
-    const drawFitness = (): void => {
-      drawn = this.version;
-      this.lastRedraw = performance.now();
-      this.fitness?.setData([this.generations, this.best, this.mean, this.archived]);
-      this.redrawFrame = requestAnimationFrame(drawStep);
-    };
-    this.redrawFrame = window.setTimeout(() => {
-      this.redrawFrame = requestAnimationFrame(drawFitness);
-    }, wait);
+  push(point: ChartPoint): void {
+    this.pending.push({ generation: point.generation, best: point.best, mean: point.mean, stepLength: point.stepLength, archived: point.archived ?? 0 });
+    if (this.flushQueued) return;
+    this.flushQueued = true;
+    // Points that arrive together (a restored run's history) go over in one message.
+    setTimeout(() => {
+      this.flushQueued = false;
+      const points = this.pending;
+      this.pending = [];
+      if (points.length > 0) void this.ready.then((b) => b?.push(points));
+    }, 0);
+  }
+
+  /** How often the panels were drawn and with how many points; null if the chart failed. */
+  async drawn(): Promise<{ count: number; points: number } | null> {
+    const b = await this.ready;
+    return b ? b.status() : null;
+  }
+
+  /** Both panels with their titles and legends as one PNG. */
+  async png(): Promise<Blob> {
+    const b = await this.ready;
+    if (!b) throw new Error(this.failure || t('exportNoChart'));
+    return b.png();
+  }
+
+  dispose(): void {
+    this.resizeObserver.disconnect();
+    cancelAnimationFrame(this.hoverFrame);
+    void this.ready.then((b) => b?.dispose());
+  }
+
+  private makePanel(name: PanelName): Panel {
+    const root = document.createElement('div');
+    root.className = `chart-panel chart-${name}`;
+    const head = document.createElement('div');
+    head.className = 'chart-head';
+    const title = document.createElement('h3');
+    title.className = 'chart-title';
+    const readout = document.createElement('p');
+    readout.className = 'chart-readout';
+    head.append(title, readout);
+    const canvas = document.createElement('canvas');
+    canvas.className = 'chart-canvas';
+    canvas.setAttribute('role', 'img');
+    const legend = document.createElement('ul');
+    legend.className = 'chart-legend';
+    root.append(head, canvas, legend);
+    const panel: Panel = { name, root, title, readout, canvas, legend };
+    canvas.addEventListener('pointermove', (e) => this.hover(panel, e.offsetX));
+    canvas.addEventListener('pointerleave', () => this.hover(panel, null));
+    return panel;
+  }
+
+  private relabel(): void {
+    const words = labels();
+    for (const p of this.panels) {
+      const spec = PANELS[p.name];
+      p.title.textContent = words[spec.title];
+      p.canvas.setAttribute('aria-label', `${words[spec.title]}: ${spec.series.map((s) => words[s.label]).join(', ')} / ${words.generation}`);
+      p.legend.replaceChildren(
+        ...spec.series.map((s) => {
+          const li = document.createElement('li');
+          const swatch = document.createElement('span');
+          swatch.className = `chart-swatch chart-swatch-${s.key}`;
+          li.append(swatch, words[s.label]);
+          return li;
+        }),
+      );
+    }
+  }
+
+  private size(): ChartSize {
+    const width = Math.max(200, Math.floor(this.container.clientWidth));
+    return { width, height: width < 500 ? 150 : 170, pixelRatio: devicePixelRatio || 1 };
+  }
+
+  private async start(size: ChartSize): Promise<ChartBackend | null> {
+    for (const p of this.panels) {
+      p.canvas.style.width = `${size.width}px`;
+      p.canvas.style.height = `${size.height}px`;
+    }
+    const canvases = this.panels.map((p) => p.canvas);
+    try {
+      const offscreen = 'transferControlToOffscreen' in HTMLCanvasElement.prototype && typeof OffscreenCanvas !== 'undefined';
+      if (offscreen) {
+        try {
+          return (this.backend = await workerBackend(canvases, size));
+        } catch {
+          // The worker could not start: draw on the page, on fresh canvases (these were handed over).
+          for (const p of this.panels) {
+            const fresh = p.canvas.cloneNode() as HTMLCanvasElement;
+            fresh.addEventListener('pointermove', (e) => this.hover(p, e.offsetX));
+            fresh.addEventListener('pointerleave', () => this.hover(p, null));
+            p.canvas.replaceWith(fresh);
+            p.canvas = fresh;
+          }
+        }
+      }
+      return (this.backend = await pageBackend(this.panels.map((p) => p.canvas), size));
+    } catch (error) {
+      this.failure = error instanceof Error ? error.message : String(error);
+      for (const p of this.panels) p.readout.textContent = this.failure;
+      return null;
+    }
   }
 
   private resize(): void {
     const size = this.size();
-    // Only a change of width matters: resizing a uPlot reallocates its canvases, which is slow,
-    // and the container's height changes with the charts themselves.
+    // Only a change of width matters: the height is the chart's own.
     if (size.width === this.width) return;
     this.width = size.width;
-    this.fitness?.setSize(size);
-    this.step?.setSize(size);
-    this.fixHeights();
+    for (const p of this.panels) {
+      p.canvas.style.width = `${size.width}px`;
+      p.canvas.style.height = `${size.height}px`;
+    }
+    void this.ready.then((b) => b?.resize(size));
   }
 
-  dispose(): void {
-    cancelAnimationFrame(this.redrawFrame);
-    clearTimeout(this.redrawFrame);
-    this.resizeObserver.disconnect();
-    this.fitness?.destroy();
-    this.step?.destroy();
+  /** Reads the values under the cursor, once a frame however often the pointer moves. */
+  private hover(panel: Panel, x: number | null): void {
+    this.hoverAt = { panel, x };
+    if (this.hoverFrame) return;
+    this.hoverFrame = requestAnimationFrame(() => {
+      this.hoverFrame = 0;
+      const at = this.hoverAt;
+      const b = this.backend;
+      if (!at || !b) return;
+      void Promise.resolve(b.hover(at.panel.name, at.x)).then((r) => this.showReadout(at.panel, r));
+    });
+  }
+
+  private showReadout(panel: Panel, r: Readout | null): void {
+    for (const p of this.panels) if (p !== panel) p.readout.textContent = '';
+    if (!r) {
+      panel.readout.textContent = '';
+      return;
+    }
+    const words = labels();
+    const digits = (label: keyof ChartLabels): number => (label === 'diversity' ? 0 : 3);
+    panel.readout.textContent = [`${words.generation} ${r.generation}`, ...r.values.map((v) => `${words[v.label]} ${v.value.toFixed(digits(v.label))}`)].join(' · ');
   }
 }

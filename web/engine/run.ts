@@ -4,8 +4,11 @@
 import { evolve, type GaSettings, type GaStart, type GenerationResult } from './ga';
 import { EVALUATION_SECONDS, Metric, metricsAt, type GaitMetrics } from './kernel';
 import { WorkerPool, type WorkerFault } from './pool';
+import { EXCLUSION_CODES, RunHistory, type HistoryPoint } from './history';
 import { RunArchive } from '../gallery/archive';
 import { helperKernel } from '../gallery/helper-client';
+
+export type { HistoryPoint } from './history';
 
 export type RunState = 'loading' | 'ready' | 'running' | 'paused' | 'done' | 'error';
 
@@ -17,24 +20,12 @@ export interface RunSettings {
   workers: number;
 }
 
-export interface HistoryPoint {
-  generation: number;
-  best: number;
-  mean: number;
-  /** The generation's best individual's mean step length and distance walked (m). */
-  stepLength: number;
-  distance: number;
-  /** How many individuals of the generation were excluded, by exclusion code (index 0: none). */
-  excluded: number[];
-  /** Distinct walks in the run's gait archive after this generation (the diversity curve). */
-  archived: number;
-}
-
 /** An unfinished run as saved: resuming evaluates `start` and continues to the same result. */
 export interface RunCheckpoint {
   settings: RunSettings;
   start: GaStart;
-  history: HistoryPoint[];
+  /** Generations 0 .. start.generation-1. */
+  readonly history: readonly HistoryPoint[];
   /** Code of the best genome of the last completed generation. */
   bestCode: string;
   /** The gait archive's parts (RunArchive.parts()) so a resumed run keeps the native gallery. */
@@ -93,7 +84,7 @@ export class RunController {
   private resumeWaiter: (() => void) | null = null;
   private pauseRequested = false;
   private _state: RunState = 'ready';
-  private history: HistoryPoint[] = [];
+  private history = new RunHistory(0);
   private bestCode = '';
   private bestMetrics: GaitMetrics | null = null;
   private generation = -1;
@@ -120,6 +111,16 @@ export class RunController {
   /** Settings of the run in progress or last run (null before any). */
   get runSettings(): RunSettings | null {
     return this.settings ? { ...this.settings } : null;
+  }
+
+  /** Generations in the run's history (a resumed run's include those before it resumed). */
+  get historyLength(): number {
+    return this.history.length;
+  }
+
+  /** The run's history as points, generation 0 first. */
+  historyPoints(): HistoryPoint[] {
+    return this.history.points();
   }
 
   /** The last completed generation (from 0; -1 before the first). */
@@ -170,7 +171,7 @@ export class RunController {
       state: this._state,
       generation: this.generation,
       generations: this.generations,
-      history: Object.freeze(this.history.map((h) => Object.freeze({ ...h }))),
+      history: Object.freeze(this.history.points().map((h) => Object.freeze(h))),
       bestCode: this.bestCode,
       workerEvaluations: Object.freeze(this.pool ? [...this.pool.evaluationsPerWorker] : []),
       bestMetrics: this.bestMetrics ? Object.freeze({ ...this.bestMetrics }) : null,
@@ -196,8 +197,9 @@ export class RunController {
     this.clear();
     this.generations = settings.generations;
     this.settings = { ...settings };
+    this.history = new RunHistory(settings.generations);
     if (from) {
-      this.history = from.history.map((h) => ({ ...h, excluded: [...h.excluded] }));
+      this.history = RunHistory.from(from.history, settings.generations);
       this.generation = from.start.generation - 1;
       this.resumedFrom = from.start.generation;
       this.bestCode = from.bestCode;
@@ -300,7 +302,7 @@ export class RunController {
 
   private clear(): void {
     this.pauseRequested = false;
-    this.history = [];
+    this.history = new RunHistory(0);
     this.bestCode = '';
     this.bestMetrics = null;
     this.generation = -1;
@@ -319,14 +321,16 @@ export class RunController {
     const reason = excluded === 0 ? '' : await pool.excludedReasonName(excluded);
     const bestMetrics = metricsAt(result.bestMetrics, 0, stride, () => reason);
     const bestCode = await pool.encodeCode(result.bestGenome.slice());
-    const excludedCounts: number[] = [];
+    const excludedCounts = new Array<number>(EXCLUSION_CODES).fill(0);
+    let codes = 1;
     for (let i = Metric.excluded; i < result.metrics.length; i += stride) {
       const code = result.metrics[i]!;
       // Codes are small whole numbers; anything else would be a kernel bug, not a count to grow.
-      const c = Number.isInteger(code) && code >= 0 && code < 64 ? code : 0;
-      while (excludedCounts.length <= c) excludedCounts.push(0);
+      const c = Number.isInteger(code) && code >= 0 && code < EXCLUSION_CODES ? code : 0;
       excludedCounts[c]!++;
+      codes = Math.max(codes, c + 1);
     }
+    excludedCounts.length = codes;
     // Reset or a new run while the worker answered: this generation belongs to no run now.
     if (id !== this.runId) return;
     this.evaluationsDone += settings.population;
@@ -359,9 +363,7 @@ export class RunController {
       eta,
       excluded: excludedCounts,
       archived: this.archived,
-      checkpoint: result.next
-        ? { settings: { ...settings }, start: { generation: result.generation + 1, population: result.next }, history: this.history, bestCode }
-        : null,
+      checkpoint: result.next ? checkpointOf(settings, { generation: result.generation + 1, population: result.next }, this.history, bestCode) : null,
     };
     for (const l of this.listeners) l.generation?.(event);
   }
@@ -391,4 +393,20 @@ export class RunController {
     this._state = state;
     for (const l of this.listeners) l.state?.(state);
   }
+}
+
+/** A checkpoint whose history is made from the run's when it is read (when it is saved), and is
+ *  the history up to its own generation however far the run has gone since. It keeps no points
+ *  of its own: the page holds on to the last generation's event, and a history copied into it
+ *  would be the run's whole history again, growing with the run. */
+function checkpointOf(settings: RunSettings, start: GaStart, history: RunHistory, bestCode: string): RunCheckpoint {
+  const generations = start.generation;
+  return {
+    settings: { ...settings },
+    start,
+    get history() {
+      return history.points(generations);
+    },
+    bestCode,
+  };
 }

@@ -13,8 +13,8 @@ export interface ExportHooks {
   gait(): { genome: Uint8Array } | null;
   /** The run's fitness history, generations from 0. */
   history(): readonly HistoryRow[];
-  /** The element holding the uPlot panels. */
-  chart: HTMLElement;
+  /** Both chart panels with their titles and legends as one PNG (web/chart). */
+  chartPng(): Promise<Blob>;
   /** The walker view, or null when WebGL could not start. */
   view(): RecordableView | null;
 }
@@ -73,66 +73,6 @@ export function parseLength(unit: 'seconds' | 'cycles', text: string): Length | 
   if (unit === 'cycles' && !Number.isInteger(value)) return { error: 'exportCyclesWhole', values: {} };
   if (value < bounds.min || value > bounds.max) return { error: 'exportLengthRange', values: { min: bounds.min, max: bounds.max } };
   return { unit, value };
-}
-
-/** Both uPlot panels, one under the other with their titles and legends, as one PNG. */
-async function chartPng(container: HTMLElement): Promise<Blob> {
-  const panels = [...container.querySelectorAll<HTMLElement>('.uplot')];
-  const parts = panels
-    .map((p) => ({ canvas: p.querySelector('canvas'), title: p.querySelector('.u-title')?.textContent ?? '', legend: legendOf(p) }))
-    .filter((p): p is { canvas: HTMLCanvasElement; title: string; legend: { label: string; color: string }[] } => p.canvas !== null && p.canvas.width > 0);
-  if (parts.length === 0) throw new Error(t('exportNoChart'));
-  // The uPlot canvases are in device pixels; scale the text with them.
-  const scale = parts[0]!.canvas.width / Math.max(1, parts[0]!.canvas.clientWidth || parts[0]!.canvas.width);
-  const head = Math.round(26 * scale);
-  const foot = Math.round(22 * scale);
-  const width = Math.max(...parts.map((p) => p.canvas.width));
-  const height = parts.reduce((h, p) => h + head + p.canvas.height + foot, 0);
-  const out = document.createElement('canvas');
-  out.width = width;
-  out.height = height;
-  const ctx = out.getContext('2d');
-  if (!ctx) throw new Error('no 2D canvas');
-  ctx.fillStyle = '#ffffff';
-  ctx.fillRect(0, 0, width, height);
-  let y = 0;
-  for (const p of parts) {
-    ctx.fillStyle = '#1d2633';
-    ctx.font = `600 ${Math.round(14 * scale)}px system-ui, sans-serif`;
-    ctx.textAlign = 'center';
-    ctx.textBaseline = 'middle';
-    ctx.fillText(p.title, width / 2, y + head / 2);
-    y += head;
-    ctx.drawImage(p.canvas, 0, y);
-    y += p.canvas.height;
-    ctx.font = `${Math.round(12 * scale)}px system-ui, sans-serif`;
-    ctx.textAlign = 'left';
-    let x = Math.round(60 * scale);
-    for (const item of p.legend) {
-      ctx.strokeStyle = item.color;
-      ctx.lineWidth = 2 * scale;
-      ctx.beginPath();
-      ctx.moveTo(x, y + foot / 2);
-      ctx.lineTo(x + 18 * scale, y + foot / 2);
-      ctx.stroke();
-      ctx.fillStyle = '#1d2633';
-      ctx.fillText(item.label, x + 24 * scale, y + foot / 2);
-      x += 24 * scale + ctx.measureText(item.label).width + 20 * scale;
-    }
-    y += foot;
-  }
-  return new Promise((resolve, reject) => out.toBlob((b) => (b ? resolve(b) : reject(new Error('the chart could not be encoded'))), 'image/png'));
-}
-
-function legendOf(panel: HTMLElement): { label: string; color: string }[] {
-  const items: { label: string; color: string }[] = [];
-  for (const row of panel.querySelectorAll<HTMLElement>('.u-legend .u-series')) {
-    const marker = row.querySelector<HTMLElement>('.u-marker');
-    const color = marker?.style.borderColor || marker?.style.background || '';
-    const label = row.querySelector('.u-label')?.textContent ?? '';
-    if (color && label) items.push({ label, color });
-  }
-  return items;
 }
 
 /** Builds the menu into `host` (the view card's header). */
@@ -221,13 +161,14 @@ export function mountExportMenu(host: HTMLElement, hooks: ExportHooks): void {
     const len = length_();
     const cycles = unit.value === 'cycles';
     cyclesNote.hidden = !cycles;
+    const history = hooks.history().length > 0;
     const needs: Record<Kind, boolean> = {
       bvh: gait && len !== null,
       // Walk cycles are cut by the kernel (clipTrajectory), the same for BVH, glTF and CSV.
       glb: gait && len !== null,
       trace: gait && len !== null,
-      history: hooks.history().length > 0,
-      chart: hooks.history().length > 0,
+      history,
+      chart: history,
       video: gait && hooks.view() !== null,
     };
     for (const [kind, b] of byKind) b.disabled = busy || !needs[kind];
@@ -267,7 +208,7 @@ export function mountExportMenu(host: HTMLElement, hooks: ExportHooks): void {
       return;
     }
     if (kind === 'chart') {
-      download(await chartPng(hooks.chart), 'sanwalk-chart.png');
+      download(await hooks.chartPng(), 'sanwalk-chart.png');
       say('exportSaved', { name: 'sanwalk-chart.png' });
       return;
     }

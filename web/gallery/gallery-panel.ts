@@ -109,7 +109,7 @@ export class GalleryPanel {
   }
 
   private onState(state: RunState): void {
-    const history = this.hooks.controller.status().history.length;
+    const history = this.hooks.controller.historyLength;
     if (state === 'ready' || (state === 'running' && history === 0)) this.clear();
     else if (state === 'paused' || state === 'done') this.pending = this.load();
   }

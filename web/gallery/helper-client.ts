@@ -1,6 +1,7 @@
 // The page's handle on the helper worker (helper-worker.ts): started on first use, one per page.
 import * as Comlink from 'comlink';
 import type { HelperKernel } from './helper';
+import { Lifeline } from '../engine/lifeline';
 
 let shared: Promise<HelperKernel> | null = null;
 
@@ -12,17 +13,15 @@ export function helperKernel(): Promise<HelperKernel> {
 
 async function start(): Promise<HelperKernel> {
   const worker = new Worker(new URL('./helper-worker.ts', import.meta.url), { type: 'module', name: 'sanwalk-gallery' });
-  const failed = new Promise<never>((_, reject) =>
-    worker.addEventListener('error', (e) => {
-      e.preventDefault();
-      shared = null;
-      reject(new Error(`the gallery worker failed: ${e.message || 'could not load it or its wasm'}`));
-    }),
-  );
-  failed.catch(() => undefined);
+  const lifeline = new Lifeline();
+  worker.addEventListener('error', (e) => {
+    e.preventDefault();
+    shared = null;
+    lifeline.fail(new Error(`the gallery worker failed: ${e.message || 'could not load it or its wasm'}`));
+  });
   const remote = Comlink.wrap<HelperKernel>(worker);
   // Every call also fails if the worker dies meanwhile, rather than waiting for ever.
-  const call = <T>(p: Promise<T>): Promise<T> => Promise.race([p, failed]);
+  const call = <T>(p: Promise<T>): Promise<T> => lifeline.guard(p);
   const helper: HelperKernel = {
     sizes: () => call(remote.sizes()),
     archiveCreate: (t, s) => call(remote.archiveCreate(t, s)),

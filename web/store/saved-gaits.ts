@@ -164,6 +164,12 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
   function render(): void {
     empty.hidden = gaits.length > 0 || !store;
     list.replaceChildren(...gaits.map(item));
+    updateSave();
+  }
+
+  /** Only the Save button follows the run: rebuilding the list each generation would throw
+   *  away a rename being typed. */
+  function updateSave(): void {
     saveButton.disabled = !store || !hooks.shown();
   }
 
@@ -347,7 +353,7 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
         const ticket = w.ticket();
         void withArchive(controller, event.checkpoint).then((c) => w.write(c, ticket));
       }
-      render();
+      updateSave();
     },
   });
   // Reset forgets the run, so a reload must not bring it back.

@@ -78,8 +78,11 @@ export function startApp(): void {
 
   const controller = new RunController();
   Object.defineProperty(window, '__sanwalk', { get: () => controller.status(), configurable: false, enumerable: true });
-  // The e2e fault test stops a worker mid-generation as a browser would; nothing else.
-  Object.defineProperty(window, '__sanwalkTest', { value: Object.freeze({ killWorker: (i: number) => controller.killWorker(i) }) });
+  // For the e2e tests: stopping a worker mid-generation as a browser would, and how often the
+  // chart (drawn in its worker) has drawn; nothing else.
+  Object.defineProperty(window, '__sanwalkTest', {
+    value: Object.freeze({ killWorker: (i: number) => controller.killWorker(i), chartDrawn: () => chart.drawn() }),
+  });
 
   // Settings: defaults, then whatever the URL says (checked like typed input).
   const defaults = defaultSettings(navigator.hardwareConcurrency);
@@ -172,8 +175,8 @@ export function startApp(): void {
   const chart = new FitnessChart($('chart'));
   mountExportMenu($('gait-tag').parentElement!, {
     gait: () => (shownGenome ? { genome: shownGenome } : null),
-    history: () => controller.status().history,
-    chart: $('chart'),
+    history: () => controller.historyPoints(),
+    chartPng: () => chart.png(),
     view: () => view,
   });
 
@@ -308,7 +311,7 @@ export function startApp(): void {
     runSettings = settings;
     lastEvent = null;
     shownBest = -Infinity;
-    chart.reset(settings.stepLength);
+    chart.reset(settings.stepLength, settings.generations);
     updateMetrics();
     history.replaceState(null, '', `?${toQuery(settings)}${query.has('lang') ? `&lang=${lang()}` : ''}`);
     const run: RunSettings = { ...settings };
@@ -384,7 +387,7 @@ export function startApp(): void {
       runSettings = settings;
       lastEvent = null;
       shownBest = -Infinity;
-      chart.reset(settings.stepLength);
+      chart.reset(settings.stepLength, settings.generations);
       for (const h of c.history) chart.push({ generation: h.generation + 1, best: h.best, mean: h.mean, stepLength: h.stepLength, archived: h.archived });
       void controller.evolve({ ...settings }, c).then(updateProgress);
       updateProgress();

@@ -1,0 +1,224 @@
+// The run's history and its chart, in Node: the history keeps every generation it is given,
+// in columns sized once for the run; the chart's axes cover the data with round numbers; a
+// series is drawn through its points (and, for a run longer than the panel is wide, through
+// each pixel column's range, at a cost of the width, not the run); the cursor reads the values
+// of the generation under it. The drawing is checked on a context that records its calls.
+import { describe, expect, it } from 'vitest';
+import { EXCLUSION_CODES, RunHistory, type HistoryPoint } from '../../web/engine/history';
+import { ChartColumns, drawPanel, generationAt, generationTicks, niceTicks, plotArea, type ChartLabels, type Context2D } from '../../web/chart/draw';
+import { ChartRenderer, type PictureCanvas } from '../../web/chart/renderer';
+
+const LABELS: ChartLabels = {
+  generation: 'Generation',
+  fitnessTitle: 'Fitness',
+  stepTitle: 'Best step length (m)',
+  best: 'Best',
+  mean: 'Mean',
+  diversity: 'Distinct walks',
+  bestStepLength: 'Best step length',
+  target: 'Target',
+};
+
+interface Call {
+  name: string;
+  args: unknown[];
+  strokeStyle: unknown;
+  fillStyle: unknown;
+}
+
+/** A 2D context that records each call with the stroke and fill styles at the time. */
+function recorder(): { ctx: Context2D; calls: Call[] } {
+  const calls: Call[] = [];
+  const state: Record<string | symbol, unknown> = { strokeStyle: '#000', fillStyle: '#000' };
+  const ctx = new Proxy(state, {
+    get(target, key) {
+      if (key === 'measureText') return (text: string) => ({ width: text.length * 6 });
+      if (key in target) return target[key];
+      return (...args: unknown[]) => calls.push({ name: String(key), args, strokeStyle: target.strokeStyle, fillStyle: target.fillStyle });
+    },
+    set(target, key, value) {
+      target[key] = value;
+      return true;
+    },
+  }) as unknown as Context2D;
+  return { ctx, calls };
+}
+
+/** The points a series' path goes through: the moveTo/lineTo calls stroked in `color`. */
+function path(calls: Call[], color: string): [number, number][] {
+  const points: [number, number][] = [];
+  let current: [number, number][] = [];
+  for (const c of calls) {
+    if (c.name === 'beginPath') current = [];
+    else if (c.name === 'moveTo' || c.name === 'lineTo') current.push([c.args[0] as number, c.args[1] as number]);
+    else if (c.name === 'stroke' && c.strokeStyle === color) points.push(...current);
+  }
+  return points;
+}
+
+function point(g: number, over: Partial<HistoryPoint> = {}): HistoryPoint {
+  return { generation: g, best: 1 + g / 10, mean: g / 20, stepLength: 0.3 + g / 100, distance: 10 + g, excluded: [5, 0, 2], archived: Math.floor(g / 3), ...over };
+}
+
+describe('run history', () => {
+  it('gives back every generation it was given, as points', () => {
+    const h = new RunHistory(50);
+    for (let g = 0; g < 50; g++) h.push(point(g));
+    expect(h.length).toBe(50);
+    for (let g = 0; g < 50; g++) expect(h.at(g)).toEqual(point(g));
+    expect(h.points(20)).toEqual(Array.from({ length: 20 }, (_, g) => point(g)));
+  });
+
+  it('keeps exclusion counts by code, as long as the highest code that occurred', () => {
+    const h = new RunHistory(3);
+    h.push(point(0, { excluded: [10] }));
+    h.push(point(1, { excluded: [3, 0, 0, 0, 7] }));
+    // A code past the row's room is a kernel bug: counted as not excluded, not dropped.
+    h.push(point(2, { excluded: [...new Array<number>(EXCLUSION_CODES).fill(0), 4] }));
+    expect(h.at(0).excluded).toEqual([10]);
+    expect(h.at(1).excluded).toEqual([3, 0, 0, 0, 7]);
+    expect(h.at(2).excluded).toEqual([4]);
+  });
+
+  it('restores a saved run and goes on from it', () => {
+    const saved = Array.from({ length: 7 }, (_, g) => point(g));
+    const h = RunHistory.from(saved, 10);
+    h.push(point(7));
+    expect(h.points()).toEqual([...saved, point(7)]);
+  });
+
+  it('refuses generations out of order and past the run', () => {
+    const h = new RunHistory(2);
+    expect(() => h.push(point(1))).toThrow(/expected generation 0/);
+    h.push(point(0));
+    h.push(point(1));
+    expect(() => h.push(point(2))).toThrow(/full/);
+    expect(() => h.at(2)).toThrow(RangeError);
+  });
+});
+
+describe('chart axes', () => {
+  it.each([
+    [0, 1, 5],
+    [-0.78, 1, 5],
+    [0, 4.56, 4],
+    [1234, 98765, 6],
+    [0.0012, 0.0049, 3],
+  ])('ticks over [%s, %s] are round and cover it', (lo, hi, count) => {
+    const { ticks, decimals } = niceTicks(lo, hi, count);
+    expect(ticks.length).toBeGreaterThanOrEqual(2);
+    expect(ticks.length).toBeLessThanOrEqual(2 * count + 2);
+    const step = ticks[1]! - ticks[0]!;
+    const mantissa = step / 10 ** Math.floor(Math.log10(step));
+    expect([1, 2, 5, 10].some((m) => Math.abs(m - mantissa) < 1e-6)).toBe(true);
+    for (const v of ticks) {
+      expect(v).toBeGreaterThanOrEqual(lo - 1e-9);
+      expect(v).toBeLessThanOrEqual(hi + 1e-9);
+      expect(Number(v.toFixed(decimals))).toBeCloseTo(v, 9);
+    }
+    expect(ticks[0]! - lo).toBeLessThan(step + 1e-9);
+    expect(hi - ticks[ticks.length - 1]!).toBeLessThan(step + 1e-9);
+  });
+
+  it('generation ticks are whole numbers from 1', () => {
+    expect(generationTicks(1, 30, 10)).toEqual([1, 5, 10, 15, 20, 25, 30]);
+    const long = generationTicks(1, 10_000, 8);
+    expect(long[0]).toBe(1);
+    for (const g of long) expect(Number.isInteger(g)).toBe(true);
+    expect(long.length).toBeLessThanOrEqual(10);
+  });
+});
+
+describe('chart drawing', () => {
+  const W = 600;
+  const H = 170;
+
+  function columns(n: number, best: (i: number) => number): ChartColumns {
+    const c = new ChartColumns();
+    c.reset(0.5, n);
+    for (let i = 0; i < n; i++) c.push({ generation: i + 1, best: best(i), mean: best(i) / 2, stepLength: 0.4, archived: 2 });
+    return c;
+  }
+
+  it('draws the best fitness through each generation, higher fitness higher up', () => {
+    const data = columns(30, (i) => i * 0.1);
+    const { ctx, calls } = recorder();
+    drawPanel(ctx, 'fitness', W, H, data, LABELS, 0);
+    const best = path(calls, '#1f6feb');
+    expect(best.length).toBe(30);
+    const a = plotArea(W, H);
+    expect(best[0]![0]).toBeCloseTo(a.left, 6);
+    expect(best[29]![0]).toBeCloseTo(a.right, 6);
+    for (let i = 1; i < 30; i++) {
+      expect(best[i]![0]).toBeGreaterThan(best[i - 1]![0]);
+      expect(best[i]![1]).toBeLessThan(best[i - 1]![1]); // canvas y grows downwards
+    }
+    for (const [, y] of best) {
+      expect(y).toBeGreaterThanOrEqual(a.top - 1e-9);
+      expect(y).toBeLessThanOrEqual(a.bottom + 1e-9);
+    }
+    // The axis's numbers: a label for the generation axis and round fitness values.
+    const text = calls.filter((c) => c.name === 'fillText').map((c) => String(c.args[0]));
+    expect(text).toContain('Generation');
+    expect(text).toContain('30');
+  });
+
+  it('a run longer than the panel is wide costs the width, and keeps its highest point', () => {
+    const n = 10_000;
+    const data = columns(n, (i) => (i === 6_543 ? 50 : Math.sin(i / 300)));
+    const { ctx, calls } = recorder();
+    drawPanel(ctx, 'fitness', W, H, data, LABELS, 0);
+    const best = path(calls, '#1f6feb');
+    const a = plotArea(W, H);
+    expect(best.length).toBeLessThanOrEqual(2 * (a.right - a.left + 2));
+    // The spike of one generation in ten thousand is still drawn, high above all the rest
+    // (values 50 against at most 1, on an axis from 0 to a round number above 50).
+    const middle = (a.top + a.bottom) / 2;
+    const high = best.filter(([, y]) => y < middle);
+    expect(high.length).toBeGreaterThanOrEqual(1);
+    expect(high.length).toBeLessThanOrEqual(2);
+    expect(high[0]![1]).toBeLessThan(a.top + (a.bottom - a.top) * 0.25);
+  });
+
+  it('the target step length is one dashed line across the step-length panel', () => {
+    const data = columns(10, () => 1);
+    const { ctx, calls } = recorder();
+    drawPanel(ctx, 'step', W, H, data, LABELS, 0);
+    const target = path(calls, '#d4a20b');
+    expect(target.length).toBe(2);
+    expect(target[0]![1]).toBeCloseTo(target[1]![1], 9);
+    expect(calls.some((c) => c.name === 'setLineDash' && (c.args[0] as number[]).length > 0)).toBe(true);
+  });
+
+  it('the cursor reads the generation under it, and rings it on both panels', () => {
+    const canvas = (): { canvas: PictureCanvas; ctx: Context2D; calls: Call[] } => {
+      const { ctx, calls } = recorder();
+      return { canvas: { width: 0, height: 0, getContext: () => ctx }, ctx, calls };
+    };
+    const fitness = canvas();
+    const step = canvas();
+    const chart = new ChartRenderer({ fitness, step }, { width: W, height: H, pixelRatio: 2 }, LABELS);
+    expect(fitness.canvas.width).toBe(2 * W);
+    chart.reset(0.5, 20);
+    const points = Array.from({ length: 20 }, (_, i) => ({ generation: i + 1, best: 3 + i, mean: 1 + i, stepLength: 0.45, archived: i }));
+    chart.push(points);
+    const a = plotArea(W, H);
+    const x = a.left + ((12 - 1) / 19) * (a.right - a.left); // generation 12
+    expect(generationAt(W, H, 20, x)).toBe(12);
+    fitness.calls.length = 0;
+    step.calls.length = 0;
+    const r = chart.hover('fitness', x + 3);
+    expect(r?.generation).toBe(12);
+    expect(r?.values.map((v) => [v.label, v.value])).toEqual([
+      ['best', 14],
+      ['mean', 12],
+      ['diversity', 11],
+    ]);
+    for (const panel of [fitness, step]) expect(panel.calls.filter((c) => c.name === 'arc' && (c.args[2] as number) === 4).length).toBeGreaterThan(0);
+    expect(chart.hover('step', null)).toBeNull();
+    expect(chart.hover('step', x)?.values.map((v) => [v.label, v.value])).toEqual([
+      ['bestStepLength', 0.45],
+      ['target', 0.5],
+    ]);
+  });
+});

@@ -1,0 +1,409 @@
+// Drawing the run's two charts on 2D canvases: best and mean fitness per generation (with the
+// run's diversity, the distinct walks in its gait archive, on a right-hand axis), and the best
+// individual's step length against the target step length. Free of the DOM, so the chart worker
+// (chart-worker.ts) and the page's fallback (no OffscreenCanvas) draw with the same code.
+//
+// Written for this one job rather than with a charting library: it runs once per generation
+// for the whole run, and a general library's code, compiled by the JIT as the run goes on, was
+// most of the page's heap growth over a long run (scripts/heap-check.mjs).
+
+export type Context2D = CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D;
+export type PanelName = 'fitness' | 'step';
+
+/** One generation as the chart takes it (generations shown from 1, as people count them). */
+export interface ChartPoint {
+  generation: number;
+  best: number;
+  mean: number;
+  stepLength: number;
+  /** Distinct walks in the run's gait archive (the diversity curve); missing counts as 0. */
+  archived?: number;
+}
+
+/** The words on the chart, in the page's language. */
+export interface ChartLabels {
+  generation: string;
+  fitnessTitle: string;
+  stepTitle: string;
+  best: string;
+  mean: string;
+  diversity: string;
+  bestStepLength: string;
+  target: string;
+}
+
+export const COLORS = {
+  best: '#1f6feb',
+  mean: '#8b98aa',
+  step: '#0f9d76',
+  target: '#d4a20b',
+  diversity: '#8e44ad',
+  axis: '#5b6b80',
+  grid: '#e3e9f0',
+  text: '#1d2633',
+  cursor: '#9aa7b8',
+} as const;
+
+const FONT = '11px system-ui, -apple-system, "Segoe UI", sans-serif';
+
+/** A series of a panel and how it is drawn. */
+export interface SeriesLook {
+  key: 'best' | 'mean' | 'archived' | 'stepLength' | 'target';
+  label: keyof ChartLabels;
+  color: string;
+  width: number;
+  dash?: number[];
+  /** Dots at each generation while there is room for them. */
+  dots?: boolean;
+  /** On the right-hand axis (the diversity count). */
+  right?: boolean;
+}
+
+export const PANELS: Record<PanelName, { title: keyof ChartLabels; series: SeriesLook[] }> = {
+  fitness: {
+    title: 'fitnessTitle',
+    series: [
+      { key: 'best', label: 'best', color: COLORS.best, width: 2, dots: true },
+      { key: 'mean', label: 'mean', color: COLORS.mean, width: 1.5, dash: [5, 4] },
+      { key: 'archived', label: 'diversity', color: COLORS.diversity, width: 1.5, right: true },
+    ],
+  },
+  step: {
+    title: 'stepTitle',
+    series: [
+      { key: 'stepLength', label: 'bestStepLength', color: COLORS.step, width: 2, dots: true },
+      { key: 'target', label: 'target', color: COLORS.target, width: 1.5, dash: [6, 4] },
+    ],
+  },
+};
+
+/** A run's points in columns that grow by doubling: one typed array per series. */
+export class ChartColumns {
+  length = 0;
+  private cap = 0;
+  best = new Float64Array(0);
+  mean = new Float64Array(0);
+  stepLength = new Float64Array(0);
+  archived = new Float64Array(0);
+  target = 0.5;
+
+  /** Forgets all points, keeping room for `capacity` (a run's generations). */
+  reset(target: number, capacity = 0): void {
+    this.length = 0;
+    this.target = target;
+    if (capacity > this.cap) this.grow(capacity);
+  }
+
+  push(p: ChartPoint): void {
+    if (this.length >= this.cap) this.grow(Math.max(64, this.cap * 2));
+    const i = this.length++;
+    this.best[i] = p.best;
+    this.mean[i] = p.mean;
+    this.stepLength[i] = p.stepLength;
+    this.archived[i] = p.archived ?? 0;
+  }
+
+  /** Value `i` of a series (the target is the same at every generation). */
+  value(key: SeriesLook['key'], i: number): number {
+    return key === 'target' ? this.target : this[key][i]!;
+  }
+
+  private grow(cap: number): void {
+    const grown = (a: Float64Array<ArrayBuffer>): Float64Array<ArrayBuffer> => {
+      const b = new Float64Array(cap);
+      b.set(a.subarray(0, this.length));
+      return b;
+    };
+    this.best = grown(this.best);
+    this.mean = grown(this.mean);
+    this.stepLength = grown(this.stepLength);
+    this.archived = grown(this.archived);
+    this.cap = cap;
+  }
+}
+
+/** About `count` round tick values (1, 2 or 5 times a power of ten) covering [lo, hi]. */
+export function niceTicks(lo: number, hi: number, count: number): { ticks: number[]; decimals: number } {
+  if (!(hi > lo) || !Number.isFinite(lo) || !Number.isFinite(hi)) return { ticks: [lo], decimals: 0 };
+  const raw = (hi - lo) / Math.max(1, count);
+  const power = 10 ** Math.floor(Math.log10(raw));
+  const step = [1, 2, 5, 10].map((m) => m * power).find((s) => s >= raw) ?? 10 * power;
+  const ticks: number[] = [];
+  for (let v = Math.ceil(lo / step - 1e-9) * step; v <= hi + step * 1e-9; v += step) ticks.push(Math.abs(v) < step * 1e-9 ? 0 : v);
+  return { ticks, decimals: Math.max(0, -Math.floor(Math.log10(step) + 1e-9)) };
+}
+
+/** Whole-number generation ticks (1, 2, 5, 10, ... apart) over [lo, hi]. */
+export function generationTicks(lo: number, hi: number, count: number): number[] {
+  const step = Math.max(1, niceTicksStep(hi - lo, count));
+  const ticks: number[] = [];
+  for (let v = Math.ceil(lo / step) * step; v <= hi; v += step) ticks.push(v);
+  if (ticks.length === 0 || ticks[0]! > lo) ticks.unshift(lo);
+  return ticks;
+}
+
+function niceTicksStep(span: number, count: number): number {
+  const raw = span / Math.max(1, count);
+  if (!(raw > 0)) return 1;
+  const power = 10 ** Math.floor(Math.log10(raw));
+  return Math.round([1, 2, 5, 10].map((m) => m * power).find((s) => s >= raw) ?? 10 * power);
+}
+
+/** The range a panel's left axis shows for its data. */
+export function valueRange(panel: PanelName, lo: number, hi: number): [number, number] {
+  if (!Number.isFinite(lo) || !Number.isFinite(hi)) return [0, 1];
+  if (panel === 'step') return [Math.min(0, lo), Math.max(1, hi)];
+  const bottom = Math.min(0, lo);
+  const top = hi > bottom ? hi + (hi - bottom) * 0.05 : bottom + 1;
+  return [bottom, top];
+}
+
+/** Where a panel's plot sits in its canvas (CSS pixels): the same on both panels, so a
+ *  generation sits at the same x in each (the right margin holds the distinct-walks axis). */
+export function plotArea(width: number, height: number): { left: number; top: number; right: number; bottom: number } {
+  return { left: 52, top: 10, right: width - 40, bottom: height - 36 };
+}
+
+/** What the cursor reads at one generation: the values of each series there. */
+export interface Readout {
+  generation: number;
+  values: { label: keyof ChartLabels; value: number; color: string }[];
+}
+
+/** The generation (from 1) under CSS x `x` on a panel of `width`, or -1 if there are no points. */
+export function generationAt(width: number, height: number, count: number, x: number): number {
+  if (count === 0) return -1;
+  const a = plotArea(width, height);
+  const hi = Math.max(2, count);
+  const g = Math.round(1 + ((x - a.left) / Math.max(1, a.right - a.left)) * (hi - 1));
+  return Math.min(count, Math.max(1, g));
+}
+
+/** The readout at generation `g` (from 1). */
+export function readoutAt(panel: PanelName, data: ChartColumns, g: number): Readout | null {
+  if (g < 1 || g > data.length) return null;
+  return { generation: g, values: PANELS[panel].series.map((s) => ({ label: s.label, value: data.value(s.key, g - 1), color: s.color })) };
+}
+
+/**
+ * Draws one panel into `ctx` (already scaled to CSS pixels, and cleared) over a `width` x `height` area:
+ * grid, axes with their numbers, the series, and a cursor line at generation `cursor` (from 1)
+ * if it is one of the points. Long runs are drawn as each pixel column's range, so the cost
+ * stays that of the canvas width, not of the run's length.
+ */
+export function drawPanel(ctx: Context2D, panel: PanelName, width: number, height: number, data: ChartColumns, labels: ChartLabels, cursor: number): void {
+  const a = plotArea(width, height);
+  const n = data.length;
+  const hiGen = Math.max(2, n);
+  const x = (g: number): number => a.left + ((g - 1) / (hiGen - 1)) * (a.right - a.left);
+
+  const series = PANELS[panel].series;
+  let lo = Infinity;
+  let hi = -Infinity;
+  let walks = 0;
+  for (const s of series) {
+    for (let i = 0; i < n; i++) {
+      const v = data.value(s.key, i);
+      if (!Number.isFinite(v)) continue;
+      if (s.right) walks = Math.max(walks, v);
+      else {
+        lo = Math.min(lo, v);
+        hi = Math.max(hi, v);
+      }
+    }
+  }
+  if (panel === 'step') {
+    lo = Math.min(lo, data.target);
+    hi = Math.max(hi, data.target);
+  }
+  const [r0, r1] = n === 0 ? valueRange(panel, 0, panel === 'step' ? data.target : 1) : valueRange(panel, lo, hi);
+  // The axis runs from tick to tick, so the lowest and highest values have numbers beside them.
+  const rows = Math.max(2, Math.round((a.bottom - a.top) / 30));
+  const yt = niceTicks(r0, r1, rows);
+  const step = yt.ticks.length > 1 ? yt.ticks[1]! - yt.ticks[0]! : 0;
+  const y0 = step > 0 && yt.ticks[0]! > r0 ? yt.ticks[0]! - step : r0;
+  const y1 = step > 0 && yt.ticks[yt.ticks.length - 1]! < r1 ? yt.ticks[yt.ticks.length - 1]! + step : r1;
+  if (step > 0) {
+    if (y0 < yt.ticks[0]!) yt.ticks.unshift(y0);
+    if (y1 > yt.ticks[yt.ticks.length - 1]!) yt.ticks.push(y1);
+  }
+  const y = (v: number): number => a.bottom - ((v - y0) / (y1 - y0)) * (a.bottom - a.top);
+  const walksTop = Math.max(4, walks);
+  const yRight = (v: number): number => a.bottom - (v / walksTop) * (a.bottom - a.top);
+
+  ctx.font = FONT;
+  ctx.lineWidth = 1;
+  ctx.setLineDash([]);
+
+  // Grid and the left axis's numbers.
+  ctx.strokeStyle = COLORS.grid;
+  ctx.fillStyle = COLORS.axis;
+  ctx.textAlign = 'right';
+  ctx.textBaseline = 'middle';
+  ctx.beginPath();
+  for (const v of yt.ticks) {
+    const py = Math.round(y(v)) + 0.5;
+    ctx.moveTo(a.left, py);
+    ctx.lineTo(a.right, py);
+  }
+  const xt = generationTicks(1, hiGen, Math.max(2, Math.round((a.right - a.left) / 70)));
+  for (const g of xt) {
+    const px = Math.round(x(g)) + 0.5;
+    ctx.moveTo(px, a.top);
+    ctx.lineTo(px, a.bottom + 4);
+  }
+  ctx.stroke();
+  for (const v of yt.ticks) ctx.fillText(v.toFixed(yt.decimals), a.left - 6, y(v));
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'top';
+  for (const g of xt) ctx.fillText(String(g), x(g), a.bottom + 6);
+  ctx.fillText(labels.generation, (a.left + a.right) / 2, a.bottom + 21);
+
+  // The right axis: distinct walks, whole numbers, in the diversity colour.
+  if (series.some((s) => s.right)) {
+    ctx.fillStyle = COLORS.diversity;
+    ctx.textAlign = 'left';
+    ctx.textBaseline = 'middle';
+    const wt = generationTicks(0, walksTop, Math.max(2, Math.round((a.bottom - a.top) / 30)));
+    for (const v of wt) ctx.fillText(String(v), a.right + 6, yRight(v));
+  }
+
+  ctx.strokeStyle = COLORS.axis;
+  ctx.beginPath();
+  ctx.moveTo(a.left + 0.5, a.top);
+  ctx.lineTo(a.left + 0.5, a.bottom + 0.5);
+  ctx.lineTo(a.right, a.bottom + 0.5);
+  ctx.stroke();
+
+  // The series, clipped to the plot.
+  ctx.save();
+  ctx.beginPath();
+  ctx.rect(a.left - 4, a.top - 4, a.right - a.left + 8, a.bottom - a.top + 8);
+  ctx.clip();
+  const columnsPerPoint = (a.right - a.left) / Math.max(1, n - 1);
+  for (const s of series) {
+    const py = s.right ? yRight : y;
+    ctx.strokeStyle = s.color;
+    ctx.lineWidth = s.width;
+    ctx.setLineDash(s.dash ?? []);
+    ctx.beginPath();
+    if (s.key === 'target') {
+      ctx.moveTo(a.left, py(data.target));
+      ctx.lineTo(a.right, py(data.target));
+    } else if (columnsPerPoint >= 1) {
+      for (let i = 0; i < n; i++) {
+        const v = data.value(s.key, i);
+        if (i === 0) ctx.moveTo(x(i + 1), py(v));
+        else ctx.lineTo(x(i + 1), py(v));
+      }
+    } else {
+      // More generations than pixels: each pixel column's lowest and highest value.
+      let column = -1;
+      let cLo = 0;
+      let cHi = 0;
+      const flush = (): void => {
+        if (column < 0) return;
+        ctx.lineTo(column, py(cLo));
+        ctx.lineTo(column, py(cHi));
+      };
+      for (let i = 0; i < n; i++) {
+        const v = data.value(s.key, i);
+        const c = Math.round(x(i + 1));
+        if (c !== column) {
+          flush();
+          if (column < 0) ctx.moveTo(c, py(v));
+          column = c;
+          cLo = v;
+          cHi = v;
+        } else {
+          cLo = Math.min(cLo, v);
+          cHi = Math.max(cHi, v);
+        }
+      }
+      flush();
+    }
+    ctx.stroke();
+    if (s.dots && columnsPerPoint >= 6) {
+      ctx.fillStyle = s.color;
+      ctx.beginPath();
+      for (let i = 0; i < n; i++) {
+        const px = x(i + 1);
+        const pv = py(data.value(s.key, i));
+        ctx.moveTo(px + 2, pv);
+        ctx.arc(px, pv, 2, 0, 2 * Math.PI);
+      }
+      ctx.fill();
+    }
+  }
+  ctx.restore();
+  ctx.setLineDash([]);
+
+  // The cursor: a line at the generation read out, and a ring on each series there.
+  if (cursor >= 1 && cursor <= n) {
+    const px = Math.round(x(cursor)) + 0.5;
+    ctx.strokeStyle = COLORS.cursor;
+    ctx.lineWidth = 1;
+    ctx.setLineDash([3, 3]);
+    ctx.beginPath();
+    ctx.moveTo(px, a.top);
+    ctx.lineTo(px, a.bottom);
+    ctx.stroke();
+    ctx.setLineDash([]);
+    for (const s of series) {
+      if (s.key === 'target') continue;
+      ctx.strokeStyle = s.color;
+      ctx.fillStyle = '#ffffff';
+      ctx.lineWidth = 2;
+      ctx.beginPath();
+      ctx.arc(px, (s.right ? yRight : y)(data.value(s.key, cursor - 1)), 4, 0, 2 * Math.PI);
+      ctx.fill();
+      ctx.stroke();
+    }
+  }
+}
+
+/** Height of the title band and the legend band of a panel in the exported picture (CSS px). */
+const PICTURE_HEAD = 26;
+const PICTURE_FOOT = 22;
+
+/** Size in CSS pixels of the exported picture of both panels of `width` x `height`. */
+export function pictureSize(width: number, height: number): { width: number; height: number } {
+  return { width, height: 2 * (PICTURE_HEAD + height + PICTURE_FOOT) };
+}
+
+/** Both panels one under the other with their titles and legends, on white: the PNG export. */
+export function drawPicture(ctx: Context2D, width: number, height: number, data: ChartColumns, labels: ChartLabels): void {
+  const size = pictureSize(width, height);
+  ctx.fillStyle = '#ffffff';
+  ctx.fillRect(0, 0, size.width, size.height);
+  let top = 0;
+  for (const panel of ['fitness', 'step'] as const) {
+    ctx.fillStyle = COLORS.text;
+    ctx.font = `600 14px system-ui, -apple-system, "Segoe UI", sans-serif`;
+    ctx.textAlign = 'left';
+    ctx.textBaseline = 'middle';
+    ctx.fillText(labels[PANELS[panel].title], 12, top + PICTURE_HEAD / 2);
+    top += PICTURE_HEAD;
+    ctx.save();
+    ctx.translate(0, top);
+    drawPanel(ctx, panel, width, height, data, labels, 0);
+    ctx.restore();
+    top += height;
+    ctx.font = '12px system-ui, -apple-system, "Segoe UI", sans-serif';
+    let x = 52;
+    for (const s of PANELS[panel].series) {
+      ctx.strokeStyle = s.color;
+      ctx.lineWidth = 2;
+      ctx.setLineDash(s.dash ?? []);
+      ctx.beginPath();
+      ctx.moveTo(x, top + PICTURE_FOOT / 2);
+      ctx.lineTo(x + 18, top + PICTURE_FOOT / 2);
+      ctx.stroke();
+      ctx.setLineDash([]);
+      ctx.fillStyle = COLORS.text;
+      ctx.fillText(labels[s.label], x + 24, top + PICTURE_FOOT / 2);
+      x += 24 + ctx.measureText(labels[s.label]).width + 20;
+    }
+    top += PICTURE_FOOT;
+  }
+}

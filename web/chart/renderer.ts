@@ -1,0 +1,113 @@
+// The chart's state and drawing loop: the points, the words, the size and the cursor, drawn
+// into two canvases (one per panel) at most a few times a second. The chart worker runs one
+// over OffscreenCanvases; without OffscreenCanvas the page runs one itself.
+import { ChartColumns, drawPanel, drawPicture, generationAt, pictureSize, readoutAt, type ChartLabels, type ChartPoint, type Context2D, type PanelName, type Readout } from './draw';
+
+/** However many points arrive, the panels redraw at most this often (ms). */
+const MIN_REDRAW_MS = 250;
+
+export interface ChartSize {
+  width: number;
+  height: number;
+  pixelRatio: number;
+}
+
+/** A canvas for the exported picture: OffscreenCanvas in a worker, either kind on the page. */
+export type PictureCanvas = { width: number; height: number; getContext(kind: '2d'): Context2D | null };
+
+export class ChartRenderer {
+  private readonly data = new ChartColumns();
+  private cursor = 0;
+  private timer: ReturnType<typeof setTimeout> | null = null;
+  private lastDraw = -Infinity;
+  /** Panels drawn, for tests: how many times, and with how many points the last time. */
+  private drawn = { count: 0, points: 0 };
+
+  constructor(
+    private readonly panels: Record<PanelName, { canvas: PictureCanvas; ctx: Context2D }>,
+    private size: ChartSize,
+    private labels: ChartLabels,
+  ) {
+    this.applySize();
+    this.draw();
+  }
+
+  /** Forgets all points; `capacity` is the run's length, to make room once. */
+  reset(target: number, capacity: number): void {
+    this.data.reset(target, capacity);
+    this.cursor = 0;
+    this.schedule();
+  }
+
+  push(points: readonly ChartPoint[]): void {
+    for (const p of points) this.data.push(p);
+    this.schedule();
+  }
+
+  resize(size: ChartSize): void {
+    this.size = size;
+    this.applySize();
+    this.draw();
+  }
+
+  setLabels(labels: ChartLabels): void {
+    this.labels = labels;
+    this.draw();
+  }
+
+  /** The values at CSS x `x` of `panel` (null: the cursor left), drawn as a cursor on both. */
+  hover(panel: PanelName, x: number | null): Readout | null {
+    const g = x === null ? 0 : generationAt(this.size.width, this.size.height, this.data.length, x);
+    if (g !== this.cursor) {
+      this.cursor = g;
+      this.draw();
+    }
+    return readoutAt(panel, this.data, g);
+  }
+
+  /** How often the panels were drawn and with how many points (what the page's tests read). */
+  status(): { count: number; points: number } {
+    return { ...this.drawn };
+  }
+
+  /** Both panels with titles and legends in one picture, in device pixels. */
+  picture(make: (width: number, height: number) => PictureCanvas): PictureCanvas {
+    const { width, height, pixelRatio } = this.size;
+    const css = pictureSize(width, height);
+    const canvas = make(Math.round(css.width * pixelRatio), Math.round(css.height * pixelRatio));
+    const ctx = canvas.getContext('2d');
+    if (!ctx) throw new Error('no 2D canvas for the picture');
+    ctx.setTransform(pixelRatio, 0, 0, pixelRatio, 0, 0);
+    drawPicture(ctx, width, height, this.data, this.labels);
+    return canvas;
+  }
+
+  private applySize(): void {
+    const { width, height, pixelRatio } = this.size;
+    for (const { canvas } of Object.values(this.panels)) {
+      canvas.width = Math.round(width * pixelRatio);
+      canvas.height = Math.round(height * pixelRatio);
+    }
+  }
+
+  /** Draws soon: at once if the last draw was long enough ago, else when it will be. */
+  private schedule(): void {
+    if (this.timer !== null) return;
+    const wait = Math.max(0, this.lastDraw + MIN_REDRAW_MS - performance.now());
+    this.timer = setTimeout(() => {
+      this.timer = null;
+      this.draw();
+    }, wait);
+  }
+
+  private draw(): void {
+    this.lastDraw = performance.now();
+    const { width, height, pixelRatio } = this.size;
+    for (const [panel, { ctx }] of Object.entries(this.panels) as [PanelName, { ctx: Context2D }][]) {
+      ctx.setTransform(pixelRatio, 0, 0, pixelRatio, 0, 0);
+      ctx.clearRect(0, 0, width, height);
+      drawPanel(ctx, panel, width, height, this.data, this.labels, this.cursor);
+    }
+    this.drawn = { count: this.drawn.count + 1, points: this.data.length };
+  }
+}
