@@ -16,6 +16,11 @@ export class Lifeline {
     return this.error;
   }
 
+  /** Calls in flight: each one's only hold on the lifeline, let go when it settles. */
+  get inFlight(): number {
+    return this.waiters.size;
+  }
+
   /** Marks the worker dead: every call in flight, and every later one, rejects with `error`. */
   fail(error: Error): void {
     if (this.error) return;

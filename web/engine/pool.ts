@@ -6,15 +6,14 @@
 import * as Comlink from 'comlink';
 import type { GaKernel } from './ga';
 import type { WorkerApi } from './worker';
+import { Lifeline } from './lifeline';
 
 interface PoolWorker {
   worker: Worker;
   api: Comlink.Remote<WorkerApi>;
-  /** Why the worker is dead (script error, wasm trap outside a call, crash, killed), or null. */
-  dead: WorkerError | null;
-  /** Calls in flight to fail if the worker dies. A set, not a promise that never settles: every
-   *  call raced against such a promise would stay attached to it, and leak, for the run's life. */
-  waiters: Set<(error: WorkerError) => void>;
+  /** Fails the worker's calls in flight, and every later one, once it is dead (script error,
+   *  wasm trap outside a call, crash, killed). */
+  lifeline: Lifeline;
   /** Marks the worker dead and fails its calls: what a crash looks like to the pool
    *  (terminate() fires no event). */
   kill(reason: string): void;
@@ -136,30 +135,19 @@ export class WorkerPool implements GaKernel {
    *  answer within `timeoutMs`. */
   private call<T>(worker: PoolWorker, fn: () => Promise<T>, timeoutMs = 0): Promise<T> {
     if (this.terminated) return Promise.reject(new WorkerError('worker pool was terminated'));
-    if (worker.dead) return Promise.reject(worker.dead);
-    return new Promise<T>((resolve, reject) => {
-      let settled = false;
-      let timer: ReturnType<typeof setTimeout> | undefined;
-      const settle = (): boolean => {
-        if (settled) return false;
-        settled = true;
-        worker.busy--;
-        worker.waiters.delete(fail);
-        if (timer !== undefined) clearTimeout(timer);
-        return true;
-      };
-      const fail = (error: unknown): void => {
-        if (settle()) reject(error);
-      };
-      worker.busy++;
-      worker.waiters.add(fail);
-      if (timeoutMs > 0) timer = setTimeout(() => fail(new WorkerError(`no answer within ${Math.round(timeoutMs / 1000)} s`)), timeoutMs);
-      fn().then((value) => {
-        if (settle()) resolve(value);
-      }, fail);
-      const kill = worker.killOnNextCall;
-      worker.killOnNextCall = null;
-      kill?.();
+    if (worker.lifeline.died) return Promise.reject(worker.lifeline.died);
+    worker.busy++;
+    let timer: ReturnType<typeof setTimeout> | undefined;
+    const answer = new Promise<T>((resolve, reject) => {
+      if (timeoutMs > 0) timer = setTimeout(() => reject(new WorkerError(`no answer within ${Math.round(timeoutMs / 1000)} s`)), timeoutMs);
+      fn().then(resolve, reject);
+    });
+    const kill = worker.killOnNextCall;
+    worker.killOnNextCall = null;
+    kill?.();
+    return worker.lifeline.guard(answer).finally(() => {
+      worker.busy--;
+      clearTimeout(timer);
     });
   }
 
@@ -299,12 +287,9 @@ function PoolWorker(index: number): PoolWorker {
   const w: PoolWorker = {
     worker,
     api: Comlink.wrap<WorkerApi>(worker),
-    dead: null,
-    waiters: new Set(),
+    lifeline: new Lifeline(),
     kill(reason) {
-      w.dead ??= new WorkerError(reason);
-      const dead = w.dead;
-      for (const fail of [...w.waiters]) fail(dead);
+      w.lifeline.fail(new WorkerError(reason));
     },
     busy: 0,
     killOnNextCall: null,
