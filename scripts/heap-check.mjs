@@ -18,6 +18,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 import { serveStatic } from './static-server.mjs';
+import { heapSnapshot } from './heap-snapshot.mjs';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const arg = (name, fallback) => {
@@ -60,33 +61,11 @@ try {
     return usedSize;
   }
 
-  /** Bytes of the heap snapshot by kind: compiled code (V8 'code' nodes) and all the rest. */
+  /** The heap snapshot's bytes: compiled code, everything else, and by kind of node. */
   async function split() {
-    await cdp.send('HeapProfiler.collectGarbage');
-    const chunks = [];
-    const onChunk = (e) => chunks.push(e.chunk);
-    cdp.on('HeapProfiler.addHeapSnapshotChunk', onChunk);
-    await cdp.send('HeapProfiler.takeHeapSnapshot', { reportProgress: false });
-    cdp.off('HeapProfiler.addHeapSnapshotChunk', onChunk);
-    if (process.env.HEAP_SNAPSHOT) fs.writeFileSync(`${process.env.HEAP_SNAPSHOT}-${splits.length}.heapsnapshot`, chunks.join(''));
-    const snap = JSON.parse(chunks.join(''));
-    const fields = snap.snapshot.meta.node_fields;
-    const types = snap.snapshot.meta.node_types[0];
-    const typeAt = fields.indexOf('type');
-    const sizeAt = fields.indexOf('self_size');
-    const nameAt = fields.indexOf('name');
-    let code = 0;
-    let other = 0;
-    const byName = new Map();
-    for (let i = 0; i < snap.nodes.length; i += fields.length) {
-      const type = types[snap.nodes[i + typeAt]];
-      const size = snap.nodes[i + sizeAt];
-      if (type === 'code') code += size;
-      else other += size;
-      const key = `${type}:${String(snap.strings[snap.nodes[i + nameAt]]).slice(0, 60)}`;
-      byName.set(key, (byName.get(key) ?? 0) + size);
-    }
-    return { code, other, byName };
+    const snap = await heapSnapshot(cdp);
+    if (process.env.HEAP_SNAPSHOT) fs.writeFileSync(`${process.env.HEAP_SNAPSHOT}-${splits.length}.heapsnapshot`, snap.text);
+    return { code: snap.code, other: snap.other, byName: new Map([...snap.byKind].map(([k, v]) => [k, v.size])) };
   }
   const splits = [];
 

@@ -1,0 +1,80 @@
+// Nothing a run does per generation stays behind on the page (issue 6, point 5, as a test): the
+// page's heap is counted, object by object, at generation 40 and at generation 140 of one run,
+// and no kind of object that a generation makes (promises and their reactions, plain objects,
+// arrays, closures, boxed numbers) has grown by anything like one per generation. Counts, not
+// bytes: V8's compiled code grows as the JIT warms up, which is not a leak, and `npm run heap`
+// reports the bytes over the issue's 500 generations.
+import type { CDPSession, Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { heapSnapshot, type HeapSummary } from '../../scripts/heap-snapshot.mjs';
+import { openSite, watchProblems, type Site } from '../support/browser';
+
+let site: Site;
+
+beforeAll(async () => {
+  site = await openSite();
+});
+
+afterAll(async () => {
+  await site?.close();
+});
+
+/** The page driven and read through CDP's own evaluation: Playwright's helpers would put their
+ *  own objects into the heap being counted. */
+async function run(cdp: CDPSession, expression: string): Promise<unknown> {
+  const r = (await cdp.send('Runtime.evaluate', { expression, returnByValue: true })) as { result: { value: unknown } };
+  return r.result.value;
+}
+
+async function until(cdp: CDPSession, test: string, timeout: number): Promise<void> {
+  const end = Date.now() + timeout;
+  for (;;) {
+    const state = await run(cdp, 'window.__sanwalk.state');
+    if (state === 'error') throw new Error(`page error: ${String(await run(cdp, 'window.__sanwalk.error'))}`);
+    if (await run(cdp, test)) return;
+    if (Date.now() > end) throw new Error(`timed out waiting for ${test}`);
+    await new Promise((r) => setTimeout(r, 100));
+  }
+}
+
+/** Pauses after generation `g` (counted from 1) and counts the heap. */
+async function countAt(page: Page, cdp: CDPSession, g: number): Promise<HeapSummary> {
+  await until(cdp, `window.__sanwalk.generation + 1 >= ${g}`, 240_000);
+  await run(cdp, "document.getElementById('b-pause').click()");
+  await until(cdp, "window.__sanwalk.state === 'paused'", 60_000);
+  // The gallery loads when a run pauses: let it finish before counting.
+  await page.waitForTimeout(1000);
+  return heapSnapshot(cdp);
+}
+
+/** Kinds of heap node a generation's work creates; a leak of one per generation shows in them. */
+const KINDS = ['object:Promise', 'native:system / PromiseReaction', 'object:Object', 'object:Array', 'number:heap number', 'closure:', 'object:system / Context'];
+
+describe('memory over a run', () => {
+  it('keeps no objects per generation: counts at generation 140 are those at generation 40', async () => {
+    const page = await site.context.newPage();
+    const problems = watchProblems(page);
+    const cdp = await site.context.newCDPSession(page);
+    await cdp.send('HeapProfiler.enable');
+    await page.goto(`${site.server.url}?step=0.5&pop=30&gens=200&seed=2&workers=2&autostart=1&lang=en`);
+    const before = await countAt(page, cdp, 40);
+    await run(cdp, "document.getElementById('b-resume').click()");
+    const after = await countAt(page, cdp, 140);
+    const generations = Number(await run(cdp, 'window.__sanwalk.generation')) + 1 - 40;
+    expect(generations).toBeGreaterThanOrEqual(100);
+
+    const count = (s: HeapSummary, prefix: string): number => {
+      let n = 0;
+      for (const [kind, v] of s.byKind) if (kind === prefix || (prefix.endsWith(':') ? kind.startsWith(prefix) : kind.startsWith(`${prefix} `))) n += v.count;
+      return n;
+    };
+    const growth = Object.fromEntries(KINDS.map((k) => [k, count(after, k) - count(before, k)]));
+    // A leak of one object per generation would be 100 or more here (the gallery helper's raced
+    // calls, fixed, left 2 promises and 4 closures a generation); measured without one: 0 to 4.
+    for (const k of KINDS) expect(growth[k], `${k}: ${growth[k]} more after ${generations} generations`).toBeLessThan(generations / 2);
+    // And the objects' bytes: within 5% (the compiled code is left out; it is the JIT's).
+    expect(after.other / before.other, `everything but code: ${before.other} -> ${after.other} bytes`).toBeLessThan(1.05);
+    expect(problems).toEqual({ console: [], pageErrors: [], failedRequests: [] });
+    await page.close();
+  });
+});
