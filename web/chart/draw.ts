@@ -125,9 +125,7 @@ export class ChartColumns {
 /** About `count` round tick values (1, 2 or 5 times a power of ten) covering [lo, hi]. */
 export function niceTicks(lo: number, hi: number, count: number): { ticks: number[]; decimals: number } {
   if (!(hi > lo) || !Number.isFinite(lo) || !Number.isFinite(hi)) return { ticks: [lo], decimals: 0 };
-  const raw = (hi - lo) / Math.max(1, count);
-  const power = 10 ** Math.floor(Math.log10(raw));
-  const step = [1, 2, 5, 10].map((m) => m * power).find((s) => s >= raw) ?? 10 * power;
+  const step = niceStep(hi - lo, count);
   const ticks: number[] = [];
   for (let v = Math.ceil(lo / step - 1e-9) * step; v <= hi + step * 1e-9; v += step) ticks.push(Math.abs(v) < step * 1e-9 ? 0 : v);
   return { ticks, decimals: Math.max(0, -Math.floor(Math.log10(step) + 1e-9)) };
@@ -135,18 +133,18 @@ export function niceTicks(lo: number, hi: number, count: number): { ticks: numbe
 
 /** Whole-number generation ticks (1, 2, 5, 10, ... apart) over [lo, hi]. */
 export function generationTicks(lo: number, hi: number, count: number): number[] {
-  const step = Math.max(1, niceTicksStep(hi - lo, count));
+  const step = hi > lo ? Math.max(1, Math.round(niceStep(hi - lo, count))) : 1;
   const ticks: number[] = [];
   for (let v = Math.ceil(lo / step) * step; v <= hi; v += step) ticks.push(v);
   if (ticks.length === 0 || ticks[0]! > lo) ticks.unshift(lo);
   return ticks;
 }
 
-function niceTicksStep(span: number, count: number): number {
+/** The round step (1, 2 or 5 times a power of ten) that cuts `span` (> 0) into about `count`. */
+function niceStep(span: number, count: number): number {
   const raw = span / Math.max(1, count);
-  if (!(raw > 0)) return 1;
   const power = 10 ** Math.floor(Math.log10(raw));
-  return Math.round([1, 2, 5, 10].map((m) => m * power).find((s) => s >= raw) ?? 10 * power);
+  return [1, 2, 5, 10].map((m) => m * power).find((s) => s >= raw) ?? 10 * power;
 }
 
 /** The range a panel's left axis shows for its data. */

@@ -173,9 +173,22 @@ export class FitnessChart {
     legend.className = 'chart-legend';
     root.append(head, canvas, legend);
     const panel: Panel = { name, root, title, readout, canvas, legend };
-    canvas.addEventListener('pointermove', (e) => this.hover(panel, e.offsetX));
-    canvas.addEventListener('pointerleave', () => this.hover(panel, null));
+    this.listen(panel);
     return panel;
+  }
+
+  /** The cursor's readout follows the pointer over the panel's canvas. */
+  private listen(panel: Panel): void {
+    panel.canvas.addEventListener('pointermove', (e) => this.hover(panel, e.offsetX));
+    panel.canvas.addEventListener('pointerleave', () => this.hover(panel, null));
+  }
+
+  /** The canvases' size on the page (their pixels are the renderer's to set). */
+  private place(size: ChartSize): void {
+    for (const p of this.panels) {
+      p.canvas.style.width = `${size.width}px`;
+      p.canvas.style.height = `${size.height}px`;
+    }
   }
 
   private relabel(): void {
@@ -202,10 +215,7 @@ export class FitnessChart {
   }
 
   private async start(size: ChartSize): Promise<ChartBackend | null> {
-    for (const p of this.panels) {
-      p.canvas.style.width = `${size.width}px`;
-      p.canvas.style.height = `${size.height}px`;
-    }
+    this.place(size);
     const canvases = this.panels.map((p) => p.canvas);
     try {
       const offscreen = 'transferControlToOffscreen' in HTMLCanvasElement.prototype && typeof OffscreenCanvas !== 'undefined';
@@ -216,10 +226,9 @@ export class FitnessChart {
           // The worker could not start: draw on the page, on fresh canvases (these were handed over).
           for (const p of this.panels) {
             const fresh = p.canvas.cloneNode() as HTMLCanvasElement;
-            fresh.addEventListener('pointermove', (e) => this.hover(p, e.offsetX));
-            fresh.addEventListener('pointerleave', () => this.hover(p, null));
             p.canvas.replaceWith(fresh);
             p.canvas = fresh;
+            this.listen(p);
           }
         }
       }
@@ -236,10 +245,7 @@ export class FitnessChart {
     // Only a change of width matters: the height is the chart's own.
     if (size.width === this.width) return;
     this.width = size.width;
-    for (const p of this.panels) {
-      p.canvas.style.width = `${size.width}px`;
-      p.canvas.style.height = `${size.height}px`;
-    }
+    this.place(size);
     void this.ready.then((b) => b?.resize(size));
   }
 

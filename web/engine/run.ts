@@ -197,9 +197,9 @@ export class RunController {
     this.clear();
     this.generations = settings.generations;
     this.settings = { ...settings };
-    this.history = new RunHistory(settings.generations);
+    // Room for the whole run at once (a resumed run's earlier generations included).
+    this.history = from ? RunHistory.from(from.history, settings.generations) : new RunHistory(settings.generations);
     if (from) {
-      this.history = RunHistory.from(from.history, settings.generations);
       this.generation = from.start.generation - 1;
       this.resumedFrom = from.start.generation;
       this.bestCode = from.bestCode;
