@@ -5,6 +5,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { ROOT } from './kernel-node';
+import type { PaperRow } from '../../web/paper/paper';
 
 const CARGO = ['run', '--quiet', '--release', '--manifest-path', path.join(ROOT, 'wasm', 'Cargo.toml'), '--bin', 'sanwalk', '--'];
 
@@ -26,15 +27,8 @@ export function cliGallery(args: { step: number; pop: number; gens: number; seed
   return json.gallery as CliGalleryWalk[];
 }
 
-export interface CliPaperRow {
-  target: number;
-  step_length: number;
-  distance: number;
-  steps: number;
-  walked: boolean;
-  generations_to_walk: number | null;
-  code: string;
-}
+/** A row of `sanwalk paper --json`: the page's paper row has the same fields, and its genome. */
+export type CliPaperRow = Omit<PaperRow, 'genome'>;
 
 /** `sanwalk paper --json` rows for a budget (its timing field dropped). */
 export function cliPaper(args: { pop: number; gens: number; seed: number }): CliPaperRow[] {

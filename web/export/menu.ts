@@ -7,6 +7,7 @@ import { onLangChange, t, type MessageKey } from '../ui/i18n';
 import type { ExportWorkerApi } from './export-worker';
 import { historyCsv, type HistoryRow } from './formats';
 import { recordWalk, videoUnavailable, type RecordableView, type Recording } from './video';
+import { el } from '../ui/dom';
 
 export interface ExportHooks {
   /** The gait the view shows, or null before there is one. */
@@ -37,13 +38,6 @@ let worker: Comlink.Remote<ExportWorkerApi> | null = null;
 function exportWorker(): Comlink.Remote<ExportWorkerApi> {
   worker ??= Comlink.wrap<ExportWorkerApi>(new Worker(new URL('./export-worker.ts', import.meta.url), { type: 'module', name: 'sanwalk-export' }));
   return worker;
-}
-
-function el<K extends keyof HTMLElementTagNameMap>(tag: K, className: string, parent?: HTMLElement): HTMLElementTagNameMap[K] {
-  const e = document.createElement(tag);
-  e.className = className;
-  parent?.append(e);
-  return e;
 }
 
 /** Saves `data` as a file through a temporary blob: link (nothing leaves the page). */

@@ -8,6 +8,7 @@ import { GALLERY_MAX, type GalleryEntry } from './archive';
 import { LineupView } from './lineup-view';
 import { doneGallery, walkLink, type DoneGalleryItem, type RunOfGallery } from './links';
 import { openLineup, showWalks } from './lineup-show';
+import { el } from '../ui/dom';
 
 /** The lineup replays each walk for this long, at this frame rate (loops on its own length). */
 
@@ -30,13 +31,6 @@ export interface GalleryStatus {
   readonly walks: readonly { cadence: number; kneeRange: number; stepLength: number }[];
   readonly picked: number;
   readonly error: string;
-}
-
-function el<K extends keyof HTMLElementTagNameMap>(tag: K, className: string, parent?: HTMLElement): HTMLElementTagNameMap[K] {
-  const e = document.createElement(tag);
-  if (className) e.className = className;
-  parent?.append(e);
-  return e;
 }
 
 /** Copies text, falling back to a hidden text area where the Clipboard API is unavailable. */

@@ -6,7 +6,7 @@
 import * as THREE from 'three';
 import { Trace } from '../engine/kernel';
 import { TRACE_COLUMNS } from '../view/footprints';
-import { SHIN, THIGH, WALKER_COLOR, WALKER_FAR_COLOR as FAR_COLOR, disposeSprite, labelSprite, lightScene, makeRenderer, placeSegment, sampleTrace, type AnyCanvas } from '../view/scene';
+import { SHIN, THIGH, WALKER_COLOR, WALKER_FAR_COLOR as FAR_COLOR, disposeSprite, labelSprite, lightScene, makeRenderer, placeSegment, sampleTrace, type AnyCanvas, type Leg } from '../view/scene';
 
 const PICKED_COLOR = 0x1f6feb;
 const LEG_DEPTH = 0.09;
@@ -17,13 +17,6 @@ const TICK = 0.25;
 const LANE_HALF = 0.35;
 
 
-interface Leg {
-  thigh: THREE.Mesh;
-  shin: THREE.Mesh;
-  knee: THREE.Mesh;
-  foot: THREE.Mesh;
-  z: number;
-}
 
 /** One walker in its slot: body, ground marks, label, and its walk's frames. */
 interface Walker {

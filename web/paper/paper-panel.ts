@@ -7,7 +7,7 @@ import { LineupView } from '../gallery/lineup-view';
 import { onLangChange, t, type MessageKey } from '../ui/i18n';
 import { PAPER_STEP_LENGTHS, paperCsv, runPaper, type PaperBudget, type PaperRow } from './paper';
 import { openLineup, showWalks } from '../gallery/lineup-show';
-
+import { el } from '../ui/dom';
 
 export interface PaperHooks {
   controller: RunController;
@@ -26,13 +26,6 @@ export interface PaperStatus {
   readonly budget: PaperBudget | null;
   readonly rows: readonly Readonly<Omit<PaperRow, 'genome'>>[];
   readonly error: string;
-}
-
-function el<K extends keyof HTMLElementTagNameMap>(tag: K, className: string, parent?: HTMLElement): HTMLElementTagNameMap[K] {
-  const e = document.createElement(tag);
-  if (className) e.className = className;
-  parent?.append(e);
-  return e;
 }
 
 export class PaperPanel {
@@ -174,7 +167,6 @@ export class PaperPanel {
     const labels = rows.map((r) => `${r.target.toFixed(2)} m`);
     await showWalks(this.lineup, rows.map((r) => r.genome), labels, () => token === this.token);
   }
-
 
   private render(): void {
     for (const h of this.root.querySelectorAll<HTMLElement>('[data-key]')) h.textContent = t(h.dataset.key as MessageKey);

@@ -61,7 +61,8 @@ export function disposeSprite(sprite: THREE.Sprite): void {
   sprite.material.dispose();
 }
 
-interface Leg {
+/** One leg's meshes, placed each frame from the pose (also the gallery lineup's). */
+export interface Leg {
   thigh: THREE.Mesh;
   shin: THREE.Mesh;
   knee: THREE.Mesh;

@@ -13,6 +13,26 @@ fn tmp(name: &str) -> std::path::PathBuf {
 }
 
 /// The deterministic part of each generation line (the rate after `|` is a measurement).
+/// `sanwalk evolve` at 0.5 m, seed 2, for `pop` x `gens`: its `--out` JSON, and the file.
+fn evolve_best(name: &str, pop: &str, gens: &str) -> (serde_json::Value, std::path::PathBuf) {
+    let out = tmp(name);
+    let r = sanwalk(&[
+        "evolve",
+        "--step",
+        "0.5",
+        "--pop",
+        pop,
+        "--gens",
+        gens,
+        "--seed",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    (serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap(), out)
+}
+
 fn deterministic_lines(stdout: &[u8]) -> Vec<String> {
     String::from_utf8_lossy(stdout).lines().map(|l| l.split('|').next().unwrap().trim_end().to_string()).collect()
 }
@@ -39,26 +59,8 @@ fn evolve_is_the_same_on_one_thread_and_on_two() {
 
 #[test]
 fn replay_prints_metrics_and_writes_a_trace_at_60_frames_a_second() {
-    let out = tmp("best.json");
-    assert!(sanwalk(&[
-        "evolve",
-        "--step",
-        "0.5",
-        "--pop",
-        "40",
-        "--gens",
-        "3",
-        "--seed",
-        "2",
-        "--out",
-        out.to_str().unwrap()
-    ])
-    .status
-    .success());
-    let code = serde_json::from_str::<serde_json::Value>(&std::fs::read_to_string(&out).unwrap()).unwrap()["code"]
-        .as_str()
-        .unwrap()
-        .to_string();
+    let (best, out) = evolve_best("best.json", "40", "3");
+    let code = best["code"].as_str().unwrap().to_string();
     let trace = tmp("trace.csv");
     let r = sanwalk(&["replay", &code, "--seconds", "3", "--trace", trace.to_str().unwrap()]);
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
@@ -133,23 +135,7 @@ fn bench_names_the_machine_and_reports_rates() {
 
 #[test]
 fn evolve_from_a_genome_starts_with_it() {
-    let out = tmp("from.json");
-    assert!(sanwalk(&[
-        "evolve",
-        "--step",
-        "0.5",
-        "--pop",
-        "30",
-        "--gens",
-        "3",
-        "--seed",
-        "2",
-        "--out",
-        out.to_str().unwrap()
-    ])
-    .status
-    .success());
-    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let (v, _) = evolve_best("from.json", "30", "3");
     let (code, fitness) = (v["code"].as_str().unwrap(), v["metrics"]["fitness"].as_f64().unwrap());
     // Another seed's generation 0, with this genome as individual 0: its best is at least it.
     let r = sanwalk(&["evolve", "--step", "0.5", "--pop", "30", "--gens", "1", "--seed", "9", "--from", code]);
