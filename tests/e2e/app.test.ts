@@ -60,6 +60,12 @@ describe('sanwalk in Chromium', () => {
     const box = (await page.locator('.chart-fitness canvas').boundingBox())!;
     await page.mouse.move(box.x + box.width - 41, box.y + box.height / 2);
     await expect.poll(() => page.locator('.chart-fitness .chart-readout').textContent(), { timeout: 10_000 }).toMatch(/^Generation 5 · Best -?\d+\.\d{3} · Mean -?\d+\.\d{3} · Distinct walks \(archive\) \d+$/);
+    // And the keys, on the step-length panel: Home to generation 1, the target beside it.
+    await page.locator('.chart-step canvas').focus();
+    await page.keyboard.press('Home');
+    await expect.poll(() => page.locator('.chart-step .chart-readout').textContent(), { timeout: 10_000 }).toMatch(/^Generation 1 · Best step length -?\d+\.\d{3} · Target 0\.500$/);
+    await page.keyboard.press('ArrowRight');
+    await expect.poll(() => page.locator('.chart-step .chart-readout').textContent(), { timeout: 10_000 }).toMatch(/^Generation 2 · /);
     // The page draws on its next frame.
     await page.waitForFunction(() => document.querySelector('#p-status')?.textContent?.includes('5 of 5'), undefined, { timeout: 10_000 });
 

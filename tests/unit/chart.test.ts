@@ -207,7 +207,7 @@ describe('chart drawing', () => {
     expect(generationAt(W, H, 20, x)).toBe(12);
     fitness.calls.length = 0;
     step.calls.length = 0;
-    const r = chart.hover('fitness', x + 3);
+    const r = chart.cursor('fitness', { x: x + 3 });
     expect(r?.generation).toBe(12);
     expect(r?.values.map((v) => [v.label, v.value])).toEqual([
       ['best', 14],
@@ -215,8 +215,19 @@ describe('chart drawing', () => {
       ['diversity', 11],
     ]);
     for (const panel of [fitness, step]) expect(panel.calls.filter((c) => c.name === 'arc' && (c.args[2] as number) === 4).length).toBeGreaterThan(0);
-    expect(chart.hover('step', null)).toBeNull();
-    expect(chart.hover('step', x)?.values.map((v) => [v.label, v.value])).toEqual([
+    expect(chart.cursor('step', null)).toBeNull();
+    // The keys: from no cursor, right starts at the first generation and left at the last;
+    // moves stop at the ends.
+    const at = (move: Parameters<typeof chart.cursor>[1]): number | undefined => chart.cursor('fitness', move)?.generation;
+    expect(at({ by: 1 })).toBe(1);
+    expect(at({ by: -1 })).toBe(1);
+    expect(at({ by: 10 })).toBe(11);
+    expect(at({ by: 10 })).toBe(20);
+    expect(at({ to: 'first' })).toBe(1);
+    expect(at({ to: 'last' })).toBe(20);
+    expect(at(null)).toBeUndefined();
+    expect(at({ by: -1 })).toBe(20);
+    expect(chart.cursor('step', { x })?.values.map((v) => [v.label, v.value])).toEqual([
       ['bestStepLength', 0.45],
       ['target', 0.5],
     ]);

@@ -2,7 +2,7 @@
 // of milliseconds a time under software rendering) never blocks the page. Typed comlink API.
 import * as Comlink from 'comlink';
 import type { ChartLabels, ChartPoint, PanelName, Readout } from './draw';
-import { ChartRenderer, type ChartSize } from './renderer';
+import { ChartRenderer, type ChartSize, type CursorMove } from './renderer';
 
 let chart: ChartRenderer | null = null;
 
@@ -32,8 +32,8 @@ const api = {
   setLabels(labels: ChartLabels): void {
     need().setLabels(labels);
   },
-  hover(panel: PanelName, x: number | null): Readout | null {
-    return need().hover(panel, x);
+  cursor(panel: PanelName, move: CursorMove | null): Readout | null {
+    return need().cursor(panel, move);
   },
   status(): { count: number; points: number } {
     return need().status();

@@ -9,7 +9,7 @@ import { onLangChange, t } from '../ui/i18n';
 import { startCanvasWorker } from '../view/canvas-worker';
 import { PANELS, type ChartLabels, type ChartPoint, type PanelName, type Readout } from './draw';
 import type { ChartWorkerApi } from './chart-worker';
-import type { ChartSize } from './renderer';
+import type { ChartSize, CursorMove } from './renderer';
 
 export type { ChartPoint } from './draw';
 
@@ -19,7 +19,7 @@ interface ChartBackend {
   push(points: ChartPoint[]): unknown;
   resize(size: ChartSize): unknown;
   setLabels(labels: ChartLabels): unknown;
-  hover(panel: PanelName, x: number | null): Promise<Readout | null> | Readout | null;
+  cursor(panel: PanelName, move: CursorMove | null): Promise<Readout | null> | Readout | null;
   status(): Promise<{ count: number; points: number }> | { count: number; points: number };
   png(): Promise<Blob>;
   dispose(): void;
@@ -46,7 +46,7 @@ async function workerBackend(canvases: HTMLCanvasElement[], size: ChartSize): Pr
     push: (points) => api.push(points),
     resize: (s) => api.resize(s),
     setLabels: (l) => api.setLabels(l),
-    hover: (panel, x) => api.hover(panel, x),
+    cursor: (panel, move) => api.cursor(panel, move),
     status: () => api.status(),
     png: () => api.png(),
     dispose: () => {
@@ -68,7 +68,7 @@ async function pageBackend(canvases: HTMLCanvasElement[], size: ChartSize): Prom
     push: (points) => chart.push(points),
     resize: (s) => chart.resize(s),
     setLabels: (l) => chart.setLabels(l),
-    hover: (panel, x) => chart.hover(panel, x),
+    cursor: (panel, move) => chart.cursor(panel, move),
     status: () => chart.status(),
     png: () => {
       const canvas = chart.picture((w, h) => Object.assign(document.createElement('canvas'), { width: w, height: h })) as HTMLCanvasElement;
@@ -98,8 +98,8 @@ export class FitnessChart {
   private flushQueued = false;
   private width = 0;
   private readonly resizeObserver: ResizeObserver;
-  private hoverFrame = 0;
-  private hoverAt: { panel: Panel; x: number | null } | null = null;
+  private cursorFrame = 0;
+  private cursorAt: { panel: Panel; move: CursorMove | null } | null = null;
 
   constructor(private readonly container: HTMLElement) {
     this.panels = (['fitness', 'step'] as const).map((name) => this.makePanel(name));
@@ -152,7 +152,7 @@ export class FitnessChart {
 
   dispose(): void {
     this.resizeObserver.disconnect();
-    cancelAnimationFrame(this.hoverFrame);
+    cancelAnimationFrame(this.cursorFrame);
     void this.ready.then((b) => b?.dispose());
   }
 
@@ -165,6 +165,8 @@ export class FitnessChart {
     title.className = 'chart-title';
     const readout = document.createElement('p');
     readout.className = 'chart-readout';
+    // Read out as the arrow keys move the cursor.
+    readout.setAttribute('aria-live', 'polite');
     head.append(title, readout);
     const canvas = document.createElement('canvas');
     canvas.className = 'chart-canvas';
@@ -177,10 +179,29 @@ export class FitnessChart {
     return panel;
   }
 
-  /** The cursor's readout follows the pointer over the panel's canvas. */
+  /** The cursor follows the pointer over the panel's canvas (a tap, on a touch screen), or the
+   *  arrow keys once the canvas has focus: left and right by a generation, with Shift by ten,
+   *  Home and End to the ends, Escape away. */
   private listen(panel: Panel): void {
-    panel.canvas.addEventListener('pointermove', (e) => this.hover(panel, e.offsetX));
-    panel.canvas.addEventListener('pointerleave', () => this.hover(panel, null));
+    const c = panel.canvas;
+    c.tabIndex = 0;
+    c.addEventListener('pointermove', (e) => this.moveCursor(panel, { x: e.offsetX }));
+    c.addEventListener('pointerdown', (e) => this.moveCursor(panel, { x: e.offsetX }));
+    c.addEventListener('pointerleave', () => this.moveCursor(panel, null));
+    c.addEventListener('blur', () => this.moveCursor(panel, null));
+    c.addEventListener('keydown', (e) => {
+      const step = e.shiftKey ? 10 : 1;
+      const moves: Record<string, CursorMove | null> = {
+        ArrowLeft: { by: -step },
+        ArrowRight: { by: step },
+        Home: { to: 'first' },
+        End: { to: 'last' },
+        Escape: null,
+      };
+      if (!(e.key in moves)) return;
+      e.preventDefault();
+      this.moveCursor(panel, moves[e.key]!);
+    });
   }
 
   /** The canvases' size on the page (their pixels are the renderer's to set). */
@@ -249,16 +270,16 @@ export class FitnessChart {
     void this.ready.then((b) => b?.resize(size));
   }
 
-  /** Reads the values under the cursor, once a frame however often the pointer moves. */
-  private hover(panel: Panel, x: number | null): void {
-    this.hoverAt = { panel, x };
-    if (this.hoverFrame) return;
-    this.hoverFrame = requestAnimationFrame(() => {
-      this.hoverFrame = 0;
-      const at = this.hoverAt;
+  /** Moves the cursor and reads the values there, once a frame however often it is asked. */
+  private moveCursor(panel: Panel, move: CursorMove | null): void {
+    this.cursorAt = { panel, move };
+    if (this.cursorFrame) return;
+    this.cursorFrame = requestAnimationFrame(() => {
+      this.cursorFrame = 0;
+      const at = this.cursorAt;
       const b = this.backend;
       if (!at || !b) return;
-      void Promise.resolve(b.hover(at.panel.name, at.x)).then((r) => this.showReadout(at.panel, r));
+      void Promise.resolve(b.cursor(at.panel.name, at.move)).then((r) => this.showReadout(at.panel, r));
     });
   }
 

@@ -12,12 +12,16 @@ export interface ChartSize {
   pixelRatio: number;
 }
 
+/** Where the cursor goes: under a pointer at CSS x, some generations on, or to an end. */
+export type CursorMove = { x: number } | { by: number } | { to: 'first' | 'last' };
+
 /** A canvas for the exported picture: OffscreenCanvas in a worker, either kind on the page. */
 export type PictureCanvas = { width: number; height: number; getContext(kind: '2d'): Context2D | null };
 
 export class ChartRenderer {
   private readonly data = new ChartColumns();
-  private cursor = 0;
+  /** The generation the cursor is at (from 1), or 0 for none. */
+  private at = 0;
   private timer: ReturnType<typeof setTimeout> | null = null;
   private lastDraw = -Infinity;
   /** Panels drawn, for tests: how many times, and with how many points the last time. */
@@ -35,7 +39,7 @@ export class ChartRenderer {
   /** Forgets all points; `capacity` is the run's length, to make room once. */
   reset(target: number, capacity: number): void {
     this.data.reset(target, capacity);
-    this.cursor = 0;
+    this.at = 0;
     this.schedule();
   }
 
@@ -55,11 +59,19 @@ export class ChartRenderer {
     this.draw();
   }
 
-  /** The values at CSS x `x` of `panel` (null: the cursor left), drawn as a cursor on both. */
-  hover(panel: PanelName, x: number | null): Readout | null {
-    const g = x === null ? 0 : generationAt(this.size.width, this.size.height, this.data.length, x);
-    if (g !== this.cursor) {
-      this.cursor = g;
+  /** Moves the cursor (drawn on both panels) and returns the values there: to the generation
+   *  under CSS x `x` of `panel` (a pointer), by a number of generations or to the first or
+   *  last (keys), or away (null). */
+  cursor(panel: PanelName, move: CursorMove | null): Readout | null {
+    const n = this.data.length;
+    let g = 0;
+    if (move && n > 0) {
+      if ('x' in move) g = generationAt(this.size.width, this.size.height, n, move.x);
+      else if ('by' in move) g = Math.min(n, Math.max(1, (this.at || (move.by < 0 ? n + 1 : 0)) + move.by));
+      else g = move.to === 'first' ? 1 : n;
+    }
+    if (g !== this.at) {
+      this.at = g;
       this.draw();
     }
     return readoutAt(panel, this.data, g);
@@ -106,7 +118,7 @@ export class ChartRenderer {
     for (const [panel, { ctx }] of Object.entries(this.panels) as [PanelName, { ctx: Context2D }][]) {
       ctx.setTransform(pixelRatio, 0, 0, pixelRatio, 0, 0);
       ctx.clearRect(0, 0, width, height);
-      drawPanel(ctx, panel, width, height, this.data, this.labels, this.cursor);
+      drawPanel(ctx, panel, width, height, this.data, this.labels, this.at);
     }
     this.drawn = { count: this.drawn.count + 1, points: this.data.length };
   }
