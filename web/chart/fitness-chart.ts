@@ -120,7 +120,8 @@ export class FitnessChart {
    *  generations, so the chart makes room for them once. */
   reset(targetStep: number, capacity = 0): void {
     this.pending = [];
-    for (const p of this.panels) p.readout.textContent = '';
+    // A chart that could not start keeps saying why.
+    if (!this.failure) for (const p of this.panels) p.readout.textContent = '';
     void this.ready.then((b) => b?.reset(targetStep, capacity));
   }
 
