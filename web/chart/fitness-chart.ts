@@ -5,6 +5,7 @@
 // OffscreenCanvas, or on the page where the browser has no OffscreenCanvas. The page only
 // passes each generation's five numbers on.
 import * as Comlink from 'comlink';
+import { el } from '../ui/dom';
 import { onLangChange, t } from '../ui/i18n';
 import { startCanvasWorker } from '../view/canvas-worker';
 import { PANELS, type ChartLabels, type ChartPoint, type PanelName, type Readout } from './draw';
@@ -158,23 +159,15 @@ export class FitnessChart {
   }
 
   private makePanel(name: PanelName): Panel {
-    const root = document.createElement('div');
-    root.className = `chart-panel chart-${name}`;
-    const head = document.createElement('div');
-    head.className = 'chart-head';
-    const title = document.createElement('h3');
-    title.className = 'chart-title';
-    const readout = document.createElement('p');
-    readout.className = 'chart-readout';
+    const root = el('div', `chart-panel chart-${name}`);
+    const head = el('div', 'chart-head', root);
+    const title = el('h3', 'chart-title', head);
+    const readout = el('p', 'chart-readout', head);
     // Read out as the arrow keys move the cursor.
     readout.setAttribute('aria-live', 'polite');
-    head.append(title, readout);
-    const canvas = document.createElement('canvas');
-    canvas.className = 'chart-canvas';
+    const canvas = el('canvas', 'chart-canvas', root);
     canvas.setAttribute('role', 'img');
-    const legend = document.createElement('ul');
-    legend.className = 'chart-legend';
-    root.append(head, canvas, legend);
+    const legend = el('ul', 'chart-legend', root);
     const panel: Panel = { name, root, title, readout, canvas, legend };
     this.listen(panel);
     return panel;
@@ -221,10 +214,9 @@ export class FitnessChart {
       p.canvas.setAttribute('aria-label', `${words[spec.title]}: ${spec.series.map((s) => words[s.label]).join(', ')} / ${words.generation}`);
       p.legend.replaceChildren(
         ...spec.series.map((s) => {
-          const li = document.createElement('li');
-          const swatch = document.createElement('span');
-          swatch.className = `chart-swatch chart-swatch-${s.key}`;
-          li.append(swatch, words[s.label]);
+          const li = el('li', '');
+          el('span', `chart-swatch chart-swatch-${s.key}`, li);
+          li.append(words[s.label]);
           return li;
         }),
       );
