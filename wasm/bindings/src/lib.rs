@@ -104,15 +104,46 @@ pub fn trajectory(genome: &[u8], seconds: f64, fps: u32) -> Result<Vec<f64>, JsE
     Ok(frames.iter().flat_map(|f| f.to_array()).collect())
 }
 
-/// The counted steps of a walk: 4 f64s each, (time s, side 0 = left / 1 = right, x of the
-/// landed foot m, step length m). Footprints come from these, not from stance changes, which
-/// also include re-plants.
+/// The landings a viewer sees: 5 f64s each, (time s, side 0 = left / 1 = right, x of the
+/// landed foot m, forward distance from the stance foot m, kind: `landingName(kind)`, 0 is a
+/// step). Footprints come from these; replants (double-support chatter) are left out.
 #[wasm_bindgen]
 pub fn steps(genome: &[u8], target: f64, seconds: f64) -> Result<Vec<f64>, JsError> {
     let settings = check_target(target, seconds)?;
     let g = Genome::from_bytes(genome).map_err(|e| JsError::new(&e.to_string()))?;
     let (strikes, _) = eval::steps(&g, &settings);
-    Ok(strikes.iter().flat_map(|s| [s.time, s.side as u32 as f64, s.at[0], s.length]).collect())
+    Ok(strikes.iter().flat_map(|s| [s.time, s.side as u32 as f64, s.at[0], s.length, s.kind as u32 as f64]).collect())
+}
+
+/// The name of a landing kind ("step", "stumble", "scuff", "stutter", "replant").
+#[wasm_bindgen(js_name = landingName)]
+pub fn landing_name(kind: u32) -> String {
+    kernel::sim::Landing::from_code(kind).map_or("unknown", |k| k.name()).to_string()
+}
+
+/// The name of each of an outcome's `metricsLen()` numbers, in order (the CLI's JSON keys).
+#[wasm_bindgen(js_name = metricNames)]
+pub fn metric_names() -> Vec<String> {
+    kernel::METRIC_NAMES.iter().map(|s| s.to_string()).collect()
+}
+
+/// A walk's gait cycle over `seconds`: [points, stance share, band half-width (degrees),
+/// hip_l, knee_l, hip_r, knee_r, normal hip, normal knee] with `points` values each
+/// (degrees at 0, 100/points, ... % of the stride from heel strike), NaN for a leg without a
+/// stride. See kernel::gait::Cycle.
+#[wasm_bindgen(js_name = gaitCycle)]
+pub fn gait_cycle(genome: &[u8], target: f64, seconds: f64) -> Result<Vec<f64>, JsError> {
+    let settings = check_target(target, seconds)?;
+    let g = Genome::from_bytes(genome).map_err(|e| JsError::new(&e.to_string()))?;
+    Ok(eval::gait_cycle(&g, &settings).0.to_flat())
+}
+
+/// The gait cycle as CSV (the `replay --cycle` file): kernel::gait::Cycle::to_csv.
+#[wasm_bindgen(js_name = gaitCycleCsv)]
+pub fn gait_cycle_csv(genome: &[u8], target: f64, seconds: f64) -> Result<String, JsError> {
+    let settings = check_target(target, seconds)?;
+    let g = Genome::from_bytes(genome).map_err(|e| JsError::new(&e.to_string()))?;
+    Ok(eval::gait_cycle(&g, &settings).0.to_csv())
 }
 
 #[wasm_bindgen(js_name = encodeCode)]
@@ -241,7 +272,8 @@ impl GaitArchive {
 }
 
 /// Whether a genome walks at `target`: its 20 s replay is not excluded, takes at least 15
-/// steps, and its mean step length is within 10% of the target.
+/// steps, its mean step length is within 5% of the target, and it makes no faulty landing
+/// after the start (kernel::eval::Outcome::walks).
 #[wasm_bindgen]
 pub fn walks(genome: &[u8], target: f64) -> Result<bool, JsError> {
     check_target(target, 1.0)?;
@@ -250,7 +282,8 @@ pub fn walks(genome: &[u8], target: f64) -> Result<bool, JsError> {
 }
 
 /// The gait `sanwalk paper` reports for a final generation: among the `candidates` fittest,
-/// the fittest that walks in its 20 s replay, else the fittest of all.
+/// the fittest that walks in its 20 s replay and keeps walking for 120 s, else the fittest
+/// that walks, else the fittest of all (kernel::run::pick).
 #[wasm_bindgen(js_name = pickWalker)]
 pub fn pick_walker(population: &[u8], fitness: &[f64], target: f64, candidates: usize) -> Result<usize, JsError> {
     check_target(target, 1.0)?;

@@ -17,7 +17,7 @@ usage:
   sanwalk evolve --step M [--pop 1000] [--gens 100] [--seed S] [--threads N] [--out FILE]
                  [--from CODE|FILE]  (generation 0 with individual 0 replaced: evolve from here)
   sanwalk paper [--pop 1000] [--gens 100] [--seed S] [--threads N] [--json]
-  sanwalk replay FILE|CODE [--seconds 20] [--step M] [--trace FILE.csv]
+  sanwalk replay FILE|CODE [--seconds 20] [--step M] [--trace FILE.csv] [--cycle FILE.csv]
                  [--bvh FILE.bvh [--fps 30|60|120] [--cycles N]]
   sanwalk bench [--json] [--threads N]";
 
@@ -133,20 +133,22 @@ fn evaluate_all(population: &[Genome], settings: &Settings, threads: usize) -> V
     out.into_iter().map(|o| o.expect("every genome evaluated")).collect()
 }
 
+/// An outcome as JSON: every kernel metric under its kernel name (`METRIC_NAMES`), with the
+/// exclusion as `walked` and `excluded_reason` in place of its code.
 fn metrics_json(o: &Outcome) -> Value {
-    json!({
-        "fitness": o.fitness,
-        "distance": o.distance,
-        "steps": o.steps,
-        "step_length": o.step_length,
-        "walked": o.excluded == kernel::Exclusion::None,
-        "excluded_reason": if o.excluded == kernel::Exclusion::None { Value::Null } else { json!(o.excluded.name()) },
-        "time": o.time,
-        "cadence": o.cadence,
-        "knee_range": o.knee_range,
-        "clearance": o.clearance,
-        "speed": o.speed,
-    })
+    let mut m = serde_json::Map::new();
+    for (name, value) in kernel::METRIC_NAMES.iter().zip(o.to_array()) {
+        if *name == "excluded" {
+            m.insert("walked".into(), json!(o.excluded == kernel::Exclusion::None));
+            let reason = if o.excluded == kernel::Exclusion::None { Value::Null } else { json!(o.excluded.name()) };
+            m.insert("excluded_reason".into(), reason);
+        } else if value.fract() == 0.0 && kernel::eval::COUNT_METRICS.contains(name) {
+            m.insert((*name).into(), json!(value as u64));
+        } else {
+            m.insert((*name).into(), json!(value));
+        }
+    }
+    Value::Object(m)
 }
 
 /// One line per generation. Everything before the `|` is deterministic; the rate after it
@@ -248,10 +250,7 @@ fn paper_cmd(a: &Args) -> Result<(), String> {
     let mut rows = Vec::new();
     if !json_out {
         println!("The paper's experiment: population {pop}, {gens} generations, seed {seed}");
-        println!(
-            "{:>7} {:>12} {:>9} {:>6} {:>7} {:>11}  code",
-            "target", "step_length", "distance", "steps", "walked", "gens_to_walk"
-        );
+        println!("{PAPER_HEADER}");
     }
     for target in PAPER_STEPS {
         let started = Instant::now();
@@ -261,27 +260,22 @@ fn paper_cmd(a: &Args) -> Result<(), String> {
         let genome = &evolved.population[pick];
         let r = run::replay(genome, target);
         let walked = r.walks(target, REPLAY_MIN_STEPS);
-        let row = json!({
+        let stable = run::stable(genome, target);
+        let mut row = json!({
             "target": target,
-            "step_length": r.step_length,
-            "distance": r.distance,
-            "steps": r.steps,
             "walked": walked,
+            "stable_120s": stable,
             "generations_to_walk": first_walk,
             "code": genome.to_code(),
             "seconds": started.elapsed().as_secs_f64(),
+            "replay": metrics_json(&r),
         });
+        // The table's columns at the top level too, as earlier runs wrote them.
+        for key in ["step_length", "distance", "steps"] {
+            row[key] = row["replay"][key].clone();
+        }
         if !json_out {
-            println!(
-                "{:>7.2} {:>12.4} {:>9.3} {:>6} {:>7} {:>11}  {}",
-                target,
-                r.step_length,
-                r.distance,
-                r.steps,
-                if walked { "yes" } else { "no" },
-                first_walk.map_or("-".into(), |g| g.to_string()),
-                genome.to_code()
-            );
+            println!("{}", paper_line(target, &r, walked, stable, first_walk, genome));
         }
         rows.push(row);
     }
@@ -289,6 +283,30 @@ fn paper_cmd(a: &Args) -> Result<(), String> {
         println!("{}", serde_json::to_string_pretty(&Value::Array(rows)).unwrap());
     }
     Ok(())
+}
+
+const PAPER_HEADER: &str = "target  step_len  err%  steps  faults  knee_peak  knee_strike  cleared  cadence  human_rms  walks  120s  gens  code";
+
+/// One row of the paper table: the 20 s replay's measures (degrees, %, steps/min).
+fn paper_line(target: f64, r: &Outcome, walked: bool, stable: bool, first_walk: Option<u64>, g: &Genome) -> String {
+    let g_ = &r.gait;
+    format!(
+        "{:>6.2} {:>9.3} {:>5.1} {:>6} {:>7} {:>9.1}° {:>11.1}° {:>7.0}% {:>8.0} {:>9.1}° {:>6} {:>5} {:>5}  {}",
+        target,
+        r.step_length,
+        100.0 * (r.step_length - target) / target,
+        r.steps,
+        g_.late_faults,
+        g_.swing_knee_peak,
+        g_.knee_at_strike,
+        100.0 * g_.cleared_share,
+        r.cadence,
+        g_.human_rms,
+        if walked { "yes" } else { "no" },
+        if stable { "yes" } else { "no" },
+        first_walk.map_or("-".into(), |g| g.to_string()),
+        g.to_code()
+    )
 }
 
 /// A genome from a code, or from a JSON file with a `code` field (what `evolve --out` writes).
@@ -329,6 +347,10 @@ fn replay_cmd(a: &Args) -> Result<(), String> {
     } else {
         eval::evaluate(&genome, &settings)
     };
+    if let Some(path) = a.text("cycle") {
+        let (cycle, _) = eval::gait_cycle(&genome, &settings);
+        std::fs::write(path, cycle.to_csv()).map_err(|e| format!("cannot write {path}: {e}"))?;
+    }
     if let Some(path) = a.text("bvh") {
         let fps = a.number("fps", 60)?;
         let length = match a.text("cycles") {

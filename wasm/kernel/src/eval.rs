@@ -5,8 +5,9 @@
 
 use crate::body::Body;
 use crate::dynamics::{Pose, Side};
+use crate::gait::{Cycle, GaitTally, Measures};
 use crate::genome::Genome;
-use crate::sim::{Exclusion, Sim, Strike, DEFAULT_RATE_HZ};
+use crate::sim::{Exclusion, Landing, Sim, Strike, DEFAULT_RATE_HZ};
 
 /// What an evaluation needs besides the genome.
 #[derive(Clone, Debug)]
@@ -31,9 +32,10 @@ pub struct Outcome {
     pub fitness: f64,
     /// Forward travel of the hip (m).
     pub distance: f64,
-    /// Heel strikes that counted as steps.
+    /// Landings that were steps (`Landing::Step`).
     pub steps: u32,
     /// Mean step length over the steps after the first (m); 0 with fewer than two steps.
+    /// A step's length is the forward distance from the stance foot to the landing foot.
     pub step_length: f64,
     pub excluded: Exclusion,
     /// Simulated time before the end or the exclusion (s).
@@ -46,13 +48,51 @@ pub struct Outcome {
     pub clearance: f64,
     /// Mean forward speed of the hip (m/s).
     pub speed: f64,
+    /// The gait measures (`gait.rs`).
+    pub gait: Measures,
 }
 
 /// Number of f64s per outcome in flat arrays (the WASM boundary, the CLI's JSON).
-pub const METRICS_LEN: usize = 10;
+pub const METRICS_LEN: usize = 27;
+
+/// The name of each number of `Outcome::to_array`, in order: the CLI's JSON keys and the page's
+/// metric names (docs/interface.md). Angles in degrees, lengths in metres, shares in 0..1.
+pub const METRIC_NAMES: [&str; METRICS_LEN] = [
+    "fitness",
+    "distance",
+    "steps",
+    "step_length",
+    "excluded",
+    "time",
+    "cadence",
+    "knee_range",
+    "clearance",
+    "speed",
+    "swing_knee_peak",
+    "knee_at_strike",
+    "stance_knee",
+    "mid_swing_clearance",
+    "cleared_share",
+    "scuff_share",
+    "stumbles",
+    "scuffs",
+    "stutters",
+    "replants",
+    "late_faults",
+    "asymmetry",
+    "step_cv",
+    "stance_share",
+    "hip_rms",
+    "knee_rms",
+    "human_rms",
+];
+
+/// The metrics that are counts (whole numbers).
+pub const COUNT_METRICS: [&str; 6] = ["steps", "stumbles", "scuffs", "stutters", "replants", "late_faults"];
 
 impl Outcome {
     pub fn to_array(&self) -> [f64; METRICS_LEN] {
+        let g = &self.gait;
         [
             self.fitness,
             self.distance,
@@ -64,6 +104,23 @@ impl Outcome {
             self.knee_range,
             self.clearance,
             self.speed,
+            g.swing_knee_peak,
+            g.knee_at_strike,
+            g.stance_knee,
+            g.mid_swing_clearance,
+            g.cleared_share,
+            g.scuff_share,
+            g.stumbles as f64,
+            g.scuffs as f64,
+            g.stutters as f64,
+            g.replants as f64,
+            g.late_faults as f64,
+            g.asymmetry,
+            g.step_cv,
+            g.stance_share,
+            g.hip_rms,
+            g.knee_rms,
+            g.human_rms,
         ]
     }
 
@@ -72,6 +129,7 @@ impl Outcome {
         if m.len() != METRICS_LEN || m.iter().any(|x| !x.is_finite()) || m[2] < 0.0 {
             return None;
         }
+        let count = |x: f64| if x >= 0.0 { Some(x as u32) } else { None };
         Some(Outcome {
             fitness: m[0],
             distance: m[1],
@@ -83,15 +141,45 @@ impl Outcome {
             knee_range: m[7],
             clearance: m[8],
             speed: m[9],
+            gait: Measures {
+                swing_knee_peak: m[10],
+                knee_at_strike: m[11],
+                stance_knee: m[12],
+                mid_swing_clearance: m[13],
+                cleared_share: m[14],
+                scuff_share: m[15],
+                stumbles: count(m[16])?,
+                scuffs: count(m[17])?,
+                stutters: count(m[18])?,
+                replants: count(m[19])?,
+                late_faults: count(m[20])?,
+                asymmetry: m[21],
+                step_cv: m[22],
+                stance_share: m[23],
+                hip_rms: m[24],
+                knee_rms: m[25],
+                human_rms: m[26],
+                strides: 0,
+            },
         })
     }
 
-    /// Whether this walk, simulated for the replay time, counts as walking at `target`: not
-    /// excluded, at least `min_steps` steps, mean step length within 10% of the target.
+    /// Whether this walk, simulated for the replay time, walks honestly at `target`: not
+    /// excluded, at least `min_steps` steps, mean step length within `STEP_TOLERANCE` of the
+    /// target, and no faulty landing (stumble, scuff, stutter) after the start.
     pub fn walks(&self, target: f64, min_steps: u32) -> bool {
-        self.excluded == Exclusion::None && self.steps >= min_steps && (self.step_length - target).abs() <= 0.1 * target
+        self.excluded == Exclusion::None
+            && self.steps >= min_steps
+            && (self.step_length - target).abs() <= STEP_TOLERANCE * target
+            && self.gait.late_faults == 0
     }
 }
+
+/// How close to the target a walk's step length must be to walk at it (relative).
+pub const STEP_TOLERANCE: f64 = 0.05;
+
+/// How long a walk must keep walking to count as stable (s): a loop an animator can export.
+pub const STABLE_SECONDS: f64 = 120.0;
 
 /// Steps a 20 s replay must take to count as walking.
 pub const REPLAY_MIN_STEPS: u32 = 15;
@@ -100,30 +188,42 @@ pub const REPLAY_SECONDS: f64 = 20.0;
 
 /// The score. How the paper's terms combine is ours [model 6]; it is shaped so a GA can climb
 /// from random nets: first survive, then move forward, then step, then walk far enough, then
-/// match the step length. Every term is bounded, so the fitness is finite for every genome.
+/// match the step length, then walk as people do. Every term is bounded, so the fitness is
+/// finite for every genome. Only steps pay: the walking distance is the sum of the steps'
+/// lengths, and every faulty landing (stumble, scuff, stutter) after the start scales the
+/// step-length, walking and style terms down (docs/model.md, "Fitness").
 pub fn fitness(o: &Outcome, target: f64, seconds: f64) -> f64 {
     let alive = o.time / seconds;
     // Walking means covering, in the fixed time, 0.8 steps a second at the asked step length.
     let threshold = 0.8 * target * seconds;
     let progress = (o.distance / threshold).clamp(-1.0, 1.0);
     let stepping = (o.steps as f64 / seconds).min(1.0);
+    let g = &o.gait;
+    let honest = 1.0 / (1.0 + g.late_faults as f64);
     let matching = if o.steps >= 3 {
         let e = (o.step_length - target) / target;
-        libm::exp(-(e / 0.25) * (e / 0.25)) + 2.0 * libm::exp(-(e / 0.07) * (e / 0.07))
+        libm::exp(-(e / 0.25) * (e / 0.25)) + 2.0 * libm::exp(-(e / 0.05) * (e / 0.05))
     } else {
         0.0
     };
-    let walking = o.excluded == Exclusion::None && o.distance >= threshold;
+    let stepped = o.step_length * o.steps.saturating_sub(1) as f64;
+    let walking = o.excluded == Exclusion::None && stepped >= threshold;
     let weight = if walking { 1.0 } else { 0.25 };
-    // Human walking keeps to 90-130 steps a minute; left alone, the GA favours a quick
-    // shuffle (about 200 a minute), which looks nothing like a walk.
-    let natural = if walking {
-        let c = (o.cadence - NATURAL_CADENCE) / 40.0;
-        libm::exp(-c * c)
+    let style = if walking {
+        // Human walking keeps to 90-130 steps a minute; left alone, the GA favours a quick
+        // shuffle (about 200 a minute), which looks nothing like a walk.
+        let c = (o.cadence - NATURAL_CADENCE) / 25.0;
+        let natural = libm::exp(-c * c);
+        // The swing knee bends about 60° [model 6b]; reward it up to 55°.
+        let knee_lift = (g.swing_knee_peak / 55.0).clamp(0.0, 1.0);
+        // The foot lands on a nearly straight knee (about 5°).
+        let k = g.knee_at_strike / 12.0;
+        let landing = libm::exp(-k * k);
+        natural + 0.75 * knee_lift + 0.75 * landing + 0.5 * g.cleared_share
     } else {
         0.0
     };
-    alive + progress + 0.5 * stepping + alive * matching * weight + walking as u32 as f64 + natural
+    alive + progress + 0.5 * stepping + honest * (alive * matching * weight + walking as u32 as f64 + style)
 }
 
 /// The cadence the fitness prefers (steps per minute): a comfortable human walk.
@@ -138,6 +238,7 @@ struct Tally {
     knee_max: f64,
     clearance_sum: f64,
     swing_peak: f64,
+    gait: GaitTally,
 }
 
 impl Tally {
@@ -150,12 +251,13 @@ impl Tally {
             knee_max: f64::NEG_INFINITY,
             clearance_sum: 0.0,
             swing_peak: 0.0,
+            gait: GaitTally::new(),
         }
     }
 
     #[inline]
     fn record(&mut self, sim: &Sim, strike: Option<Strike>, track_knees: bool) {
-        if let Some(s) = strike {
+        if let Some(s) = strike.filter(|s| s.kind == Landing::Step) {
             if self.steps > 0 {
                 self.length_sum += s.length;
             }
@@ -172,6 +274,7 @@ impl Tally {
                 self.knee_max = self.knee_max.max(knee);
             }
         }
+        self.gait.record(sim, strike);
     }
 
     fn outcome(&self, sim: &Sim, settings: &Settings) -> Outcome {
@@ -188,6 +291,7 @@ impl Tally {
             knee_range: if self.knee_max >= self.knee_min { self.knee_max - self.knee_min } else { 0.0 },
             clearance: if self.steps > 0 { self.clearance_sum / self.steps as f64 } else { 0.0 },
             speed: if time > 0.0 { distance / time } else { 0.0 },
+            gait: self.gait.measures(),
         };
         o.fitness = fitness(&o, settings.target, settings.seconds);
         o
@@ -195,8 +299,12 @@ impl Tally {
 }
 
 /// Simulate `genome` for `settings.seconds` (or until excluded), calling `watch` after every
-/// step with the strike it made, if any.
-pub fn simulate(genome: &Genome, settings: &Settings, mut watch: impl FnMut(&Sim, Option<Strike>)) -> Outcome {
+/// step with the landing it made, if any.
+pub fn simulate(genome: &Genome, settings: &Settings, watch: impl FnMut(&Sim, Option<Strike>)) -> Outcome {
+    run_tally(genome, settings, watch).1
+}
+
+fn run_tally(genome: &Genome, settings: &Settings, mut watch: impl FnMut(&Sim, Option<Strike>)) -> (Tally, Outcome) {
     let mut sim = Sim::new(&settings.body, genome, settings.rate_hz);
     let mut tally = Tally::new(&sim);
     let total = (settings.seconds * settings.rate_hz as f64).round() as u64;
@@ -206,7 +314,15 @@ pub fn simulate(genome: &Genome, settings: &Settings, mut watch: impl FnMut(&Sim
         tally.record(&sim, strike, sim.step_index > settle);
         watch(&sim, strike);
     }
-    tally.outcome(&sim, settings)
+    let outcome = tally.outcome(&sim, settings);
+    (tally, outcome)
+}
+
+/// A walk's gait cycle (its hip and knee curves over the stride, and the normal reference),
+/// and its outcome.
+pub fn gait_cycle(genome: &Genome, settings: &Settings) -> (Cycle, Outcome) {
+    let (tally, outcome) = run_tally(genome, settings, |_, _| {});
+    (Cycle::of(&tally.gait), outcome)
 }
 
 /// Evaluate one genome.
@@ -277,9 +393,10 @@ pub fn trajectory(genome: &Genome, settings: &Settings, fps: u32) -> Result<(Vec
     Ok((frames, outcome))
 }
 
-/// The counted steps of a walk (heel strikes that were steps), and its outcome.
+/// The landings of a walk that a viewer sees: steps, and the faults (stumbles, scuffs,
+/// stutters); replants, the double-support chatter, are left out. And its outcome.
 pub fn steps(genome: &Genome, settings: &Settings) -> (Vec<Strike>, Outcome) {
     let mut strikes = Vec::new();
-    let outcome = simulate(genome, settings, |_, s| strikes.extend(s));
+    let outcome = simulate(genome, settings, |_, s| strikes.extend(s.filter(|s| s.kind != Landing::Replant)));
     (strikes, outcome)
 }

@@ -11,6 +11,7 @@ pub mod dynamics;
 pub mod eval;
 pub mod export;
 pub mod ga;
+pub mod gait;
 pub mod genome;
 pub mod network;
 pub mod rng;
@@ -18,6 +19,6 @@ pub mod run;
 pub mod sim;
 
 pub use body::Body;
-pub use eval::{evaluate, trajectory, Frame, Outcome, Settings, METRICS_LEN};
+pub use eval::{evaluate, trajectory, Frame, Outcome, Settings, METRICS_LEN, METRIC_NAMES};
 pub use genome::{DecodeError, Genome, GENOME_BYTES};
 pub use sim::{Exclusion, Sim};

@@ -3,9 +3,10 @@
 //! natively, Web Workers in the browser); results are placed by index, so it cannot matter.
 
 use crate::archive::Archive;
-use crate::eval::{evaluate, Outcome, Settings, REPLAY_MIN_STEPS, REPLAY_SECONDS};
+use crate::eval::{evaluate, Outcome, Settings, REPLAY_MIN_STEPS, REPLAY_SECONDS, STABLE_SECONDS};
 use crate::ga::{best_index, initial_population, next_generation, ranking, Operators};
 use crate::genome::Genome;
+use crate::sim::Exclusion;
 
 /// A generation's summary.
 #[derive(Clone, Debug)]
@@ -89,9 +90,15 @@ pub fn walks(genome: &Genome, target: f64) -> bool {
     replay(genome, target).walks(target, REPLAY_MIN_STEPS)
 }
 
+/// Whether a genome keeps walking for `STABLE_SECONDS` (not excluded, stepping to the end).
+pub fn stable(genome: &Genome, target: f64) -> bool {
+    let o = evaluate(genome, &Settings::new(target, STABLE_SECONDS));
+    o.excluded == Exclusion::None && o.steps as f64 >= REPLAY_MIN_STEPS as f64 * STABLE_SECONDS / REPLAY_SECONDS
+}
+
 /// The person picks the gait in the end [paper 5]; the command picks for them: among the
 /// `candidates` fittest of the final generation, the fittest one that walks in its 20 s
-/// replay, or the fittest of all when none does.
+/// replay and keeps walking for 120 s; else the fittest that walks; else the fittest of all.
 pub fn pick_walker(evolved: &Evolved, target: f64, candidates: usize) -> usize {
     let fitness: Vec<f64> = evolved.outcomes.iter().map(|o| o.fitness).collect();
     pick(&evolved.population, &fitness, target, candidates)
@@ -99,9 +106,12 @@ pub fn pick_walker(evolved: &Evolved, target: f64, candidates: usize) -> usize {
 
 /// `pick_walker` over a population and its fitness.
 pub fn pick(population: &[Genome], fitness: &[f64], target: f64, candidates: usize) -> usize {
-    ranking(fitness)
-        .into_iter()
-        .take(candidates)
-        .find(|&i| walks(&population[i], target))
+    let top: Vec<usize> = ranking(fitness).into_iter().take(candidates).collect();
+    let walking: Vec<usize> = top.iter().copied().filter(|&i| walks(&population[i], target)).collect();
+    walking
+        .iter()
+        .copied()
+        .find(|&i| stable(&population[i], target))
+        .or(walking.first().copied())
         .unwrap_or_else(|| best_index(fitness).unwrap_or(0))
 }

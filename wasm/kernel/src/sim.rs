@@ -109,16 +109,67 @@ fn target_angle(value: f64, range: [f64; 2]) -> f64 {
     range[0] + (range[1] - range[0]) * u
 }
 
-/// A heel strike that counted as a step.
+/// A landing less than this far ahead of the stance foot (m) is level with it or behind it:
+/// a viewer sees the swing foot catch the ground, not a footprint ahead.
+pub const STEP_MIN: f64 = 0.10;
+
+/// A foot that lands within this distance (m) of where it last stood has landed in place.
+pub const IN_PLACE: f64 = 0.01;
+
+/// What a landing of the swing foot was. Only a `Step` is a step; every other kind is
+/// counted in the outcome and never pays (docs/model.md, "Steps").
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Landing {
+    /// The swing foot, having cleared the ground, landed at least `STEP_MIN` ahead of the
+    /// stance foot, and it is the other foot than the last step's: a footprint ahead.
+    Step = 0,
+    /// The swing foot, having cleared the ground, touched it level with or behind the stance
+    /// foot: a toe catch, a stumble.
+    Stumble = 1,
+    /// The swing foot landed without having cleared the ground (a shuffle).
+    Scuff = 2,
+    /// The foot of the last step landed ahead again while the other foot had only re-planted:
+    /// the same foot twice, not a step.
+    Stutter = 3,
+    /// A foot landed again where it stood: the old stance foot, still driven into the ground,
+    /// touching down at once (the model's stand-in for double support [3.2]).
+    Replant = 4,
+}
+
+impl Landing {
+    pub const ALL: [Landing; 5] = [Landing::Step, Landing::Stumble, Landing::Scuff, Landing::Stutter, Landing::Replant];
+
+    /// Kinds that mean the walk went wrong (a replant is the normal double-support chatter).
+    pub fn is_fault(self) -> bool {
+        matches!(self, Landing::Stumble | Landing::Scuff | Landing::Stutter)
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Landing::Step => "step",
+            Landing::Stumble => "stumble",
+            Landing::Scuff => "scuff",
+            Landing::Stutter => "stutter",
+            Landing::Replant => "replant",
+        }
+    }
+
+    pub fn from_code(code: u32) -> Option<Landing> {
+        Landing::ALL.get(code as usize).copied()
+    }
+}
+
+/// A landing of the swing foot.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Strike {
     /// The foot that landed.
     pub side: Side,
     pub time: f64,
-    /// Forward distance from the other foot to the one that landed (negative if it landed
-    /// behind: a backward step).
+    /// Forward distance from the stance foot to the one that landed (negative if it landed
+    /// behind).
     pub length: f64,
     pub at: [f64; 2],
+    pub kind: Landing,
 }
 
 /// The walker, its network and controller, and the bookkeeping of one simulated walk.
@@ -148,6 +199,10 @@ pub struct Sim {
     /// The foot of the last counted step: steps alternate feet, so a foot that lands again
     /// after a stutter (its re-planted partner kept the body) is not a second step.
     pub last_step: Option<Side>,
+    /// Where each foot (by `Side`) last stood, to tell a landing in place.
+    pub stood: [[f64; 2]; 2],
+    /// Landings so far, by `Landing` kind.
+    pub landings: [u32; 5],
     /// Off for physics tests: no heel strikes, feet pass through the ground.
     pub ground: bool,
     /// Off for physics tests: no actuator or assist torques (the knee stop stays).
@@ -190,6 +245,8 @@ impl Sim {
             step_index: 0,
             swing_cleared: true,
             last_step: Some(Side::Left),
+            stood: [[0.0; 2], [f64::NAN; 2]],
+            landings: [0; 5],
             ground: true,
             actuated: true,
             excluded: Exclusion::None,
@@ -275,7 +332,8 @@ impl Sim {
         }
     }
 
-    /// Advance one fixed time step. Returns the heel strike that counted as a step, if any.
+    /// Advance one fixed time step. Returns the landing of the step, if any: a step if one
+    /// was made, else the most telling other landing (`Landing` order).
     pub fn step(&mut self) -> Option<Strike> {
         if self.excluded != Exclusion::None {
             return None;
@@ -311,9 +369,8 @@ impl Sim {
     /// height), the feet swap with a plastic impact, and the rest of the step runs on the new
     /// stance foot; the same can happen again within the rest of the step. Double support is
     /// not modelled [3.2]: a foot that lifts but is still driven into the ground lands again
-    /// at once, and such alternations converge on the velocities of double support. A landing
-    /// counts as a step only after the foot has cleared the ground, and only by the other foot
-    /// than the last step's.
+    /// at once (a replant), and such alternations converge on the velocities of double
+    /// support. Each landing is classified (`Landing`); only a step is a step.
     fn integrate(&mut self, mut force: [f64; 4]) -> Option<Strike> {
         const MAX_EVENTS: u32 = 8;
         let mut strike = None;
@@ -352,18 +409,36 @@ impl Sim {
             }
             let from = w.foot;
             w.heel_strike();
-            let landed = w.stance as usize;
-            match pins[landed] {
+            let landed = w.stance;
+            match pins[landed as usize] {
                 Some(pin) => w.foot = pin,
-                None => pins[landed] = Some(w.foot),
+                None => pins[landed as usize] = Some(w.foot),
             }
-            if self.swing_cleared && strike.is_none() && self.last_step != Some(w.stance) {
-                self.last_step = Some(w.stance);
+            let length = w.foot[0] - from[0];
+            let stood = self.stood[landed as usize];
+            let kind = if (w.foot[0] - stood[0]).abs() < IN_PLACE {
+                Landing::Replant
+            } else if !self.swing_cleared {
+                Landing::Scuff
+            } else if length < STEP_MIN {
+                Landing::Stumble
+            } else if self.last_step == Some(landed) {
+                Landing::Stutter
+            } else {
+                Landing::Step
+            };
+            self.stood[landed as usize] = w.foot;
+            self.landings[kind as usize] += 1;
+            if kind == Landing::Step {
+                self.last_step = Some(landed);
+            }
+            if strike.is_none_or(|s: Strike| (kind as u32) < s.kind as u32) {
                 strike = Some(Strike {
-                    side: w.stance,
+                    side: landed,
                     time: self.step_index as f64 * self.dt + (self.dt - remaining) + alpha * remaining,
-                    length: w.foot[0] - from[0],
+                    length,
                     at: w.foot,
+                    kind,
                 });
             }
             self.swing_cleared = false;
