@@ -17,6 +17,13 @@ export interface CliEvolve {
 
 /** The `code` of the genome `sanwalk evolve` returns for these settings. */
 export function cliEvolveCode(args: CliEvolve): string {
+  const json = cliEvolveJson(args);
+  if (typeof json.code !== 'string') throw new Error('sanwalk evolve wrote no "code" string');
+  return json.code;
+}
+
+/** Everything `sanwalk evolve --out` writes for these settings (code, metrics, gallery, replay, …). */
+export function cliEvolveJson(args: CliEvolve): Record<string, unknown> {
   const out = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'sanwalk-cli-')), 'evolve.json');
   const cli = [
     'run', '--quiet', '--release', '--manifest-path', path.join(ROOT, 'wasm', 'Cargo.toml'), '--bin', 'sanwalk', '--',
@@ -26,7 +33,5 @@ export function cliEvolveCode(args: CliEvolve): string {
   if (args.threads !== undefined) cli.push('--threads', String(args.threads));
   if (args.from !== undefined) cli.push('--from', args.from);
   execFileSync('cargo', cli, { cwd: ROOT, stdio: ['ignore', 'ignore', 'inherit'], timeout: 900_000 });
-  const json = JSON.parse(fs.readFileSync(out, 'utf8')) as { code?: unknown };
-  if (typeof json.code !== 'string') throw new Error(`sanwalk evolve wrote no "code" string to ${out}`);
-  return json.code;
+  return JSON.parse(fs.readFileSync(out, 'utf8')) as Record<string, unknown>;
 }

@@ -1,8 +1,11 @@
-// Checking of settings typed or given in the URL, and finding heel strikes in trajectories.
+// Checking of settings typed or given in the URL, and the footprints (the kernel's landings).
 import { describe, expect, it } from 'vitest';
 import { SPECS, defaultSettings, isSettingError, parseSetting, readQuery, toQuery } from '../../web/ui/settings';
-import { heelStrikes, TRACE_COLUMNS } from '../../web/view/footprints';
-import { Trace } from '../../web/engine/kernel';
+import fs from 'node:fs';
+import path from 'node:path';
+import { footprintCounts, footprintsOf, TRACE_COLUMNS } from '../../web/view/footprints';
+import { Landing, STEP_COLUMNS, Trace, metricsAt } from '../../web/engine/kernel';
+import { ROOT } from '../support/kernel-node';
 import { loadKernel } from '../support/kernel-node';
 
 describe('settings', () => {
@@ -42,25 +45,55 @@ describe('settings', () => {
   });
 });
 
-describe('heel strikes', () => {
-  it('finds each change of stance foot and the step length between the feet', () => {
-    const frames = new Float64Array(4 * TRACE_COLUMNS);
-    const set = (i: number, stance: number, footL: number, footR: number): void => {
-      frames[i * TRACE_COLUMNS + Trace.t] = i / 10;
-      frames[i * TRACE_COLUMNS + Trace.stance] = stance;
-      frames[i * TRACE_COLUMNS + Trace.footLX] = footL;
-      frames[i * TRACE_COLUMNS + Trace.footRX] = footR;
-    };
-    set(0, 0, 0, -0.1);
-    set(1, 0, 0, 0.2);
-    set(2, 1, 0, 0.5);
-    set(3, 1, 0.3, 0.5);
-    const strikes = heelStrikes(frames);
-    expect(strikes.length).toBe(2);
-    expect(strikes[0]).toEqual({ t: 0, side: 0, x: 0, stepLength: null });
-    expect(strikes[1]!.side).toBe(1);
-    expect(strikes[1]!.x).toBe(0.5);
-    expect(strikes[1]!.stepLength).toBeCloseTo(0.5, 12);
+/** Genome codes of the committed runs (docs/runs): gaits that walk, whatever they measure now. */
+function committedCodes(): string[] {
+  const dir = path.join(ROOT, 'docs', 'runs');
+  const text = fs.readdirSync(dir).filter((f) => f.endsWith('.json')).map((f) => fs.readFileSync(path.join(dir, f), 'utf8')).join('\n');
+  return [...new Set([...text.matchAll(/"code":\s*"([A-Za-z0-9_-]{40,})"/g)].map((m) => m[1]!))];
+}
+
+describe('footprints', () => {
+  it('are the rows of steps(): steps labelled, faults apart, replants never', () => {
+    const rows = [
+      [0.5, 1, 0.5, 0.5, Landing.step],
+      [0.9, 0, 0.1, -0.4, Landing.stumble],
+      [1.1, 0, 0.9, 0.4, Landing.step],
+      [1.5, 1, 0.95, 0.05, Landing.scuff],
+      [1.8, 1, 1.3, 0.4, Landing.stutter],
+      [2.0, 1, 1.3, 0, Landing.replant],
+    ];
+    const prints = footprintsOf(new Float64Array(rows.flat()));
+    expect(STEP_COLUMNS).toBe(5);
+    expect(prints.map((p) => p.step)).toEqual([true, false, true, false, false]);
+    expect(prints[0]).toMatchObject({ t: 0.5, side: 1, x: 0.5, length: 0.5, kind: Landing.step });
+    expect(prints[2]!.length).toBe(0.4);
+    expect(footprintCounts(prints)).toEqual({ steps: 2, faults: 3 });
+  });
+
+  it('on kernel walks: as many step footprints as the replay counts steps, and a mark for every fault', () => {
+    const k = loadKernel();
+    const codes = committedCodes().slice(0, 12);
+    expect(codes.length).toBeGreaterThan(3);
+    let stepped = 0;
+    for (const code of codes) {
+      const genome = k.decodeCode(code);
+      const steps = k.steps(genome, 0.5, 20);
+      expect(steps.length % STEP_COLUMNS).toBe(0);
+      const m = metricsAt(k.replay(genome, 0.5, 20), 0, k.metricsLen(), (c) => k.excludedReasonName(c));
+      const prints = footprintsOf(steps);
+      expect(footprintCounts(prints), code).toEqual({ steps: m.steps, faults: m.stumbles + m.scuffs + m.stutters });
+      // A step's label is its kernel step length; their mean is the replay's step length.
+      const lengths = prints.filter((p) => p.step).map((p) => p.length);
+      if (lengths.length > 0) {
+        stepped++;
+        // The replay's step length is the mean over the steps after the first (docs/interface.md).
+        const counted = lengths.length > 1 ? lengths.slice(1) : lengths;
+        expect(counted.reduce((a, b) => a + b, 0) / counted.length).toBeCloseTo(m.stepLength, 6);
+      }
+      for (let i = 1; i < prints.length; i++) expect(prints[i]!.t).toBeGreaterThanOrEqual(prints[i - 1]!.t);
+      expect(prints.every((p) => k.landingName(p.kind) !== 'replant')).toBe(true);
+    }
+    expect(stepped).toBeGreaterThan(0);
   });
 
   it('on a kernel trajectory, frames have traceColumns() columns and time runs at the frame rate', () => {
@@ -78,7 +111,6 @@ describe('heel strikes', () => {
       expect([0, 1]).toContain(frames[i * TRACE_COLUMNS + Trace.stance]);
       expect(frames[i * TRACE_COLUMNS + Trace.hipY]!).toBeGreaterThan(0);
     }
-    for (const s of heelStrikes(frames)) expect(Number.isFinite(s.x)).toBe(true);
   });
 });
 

@@ -7,6 +7,13 @@ import { exportJson, shareLink } from '../../web/store/saved-gaits';
 import { deadlineMs } from '../../web/engine/pool';
 import { SPECS, clampSetting, isSettingError, parseSetting } from '../../web/ui/settings';
 import type { SavedGait } from '../../web/store/db';
+import { loadKernel } from '../support/kernel-node';
+
+const k = loadKernel();
+/** A metrics array in the kernel's layout, filled by name (the rest 0). */
+function byName(values: Record<string, number>): number[] {
+  return k.metricNames().map((n) => values[n] ?? 0);
+}
 
 /** An IDBFactory whose open() fails the way private mode or a blocked profile does. */
 function failingFactory(how: 'throw' | 'error'): IDBFactory {
@@ -72,25 +79,31 @@ describe('export and share', () => {
     pop: 60,
     gens: 5,
     generation: 4,
-    metrics: [3.5, 15.5, 27, 0.49, 0, 10, 110, 0.9, 0.05, 1.2],
+    metrics: byName({ fitness: 3.5, distance: 15.5, steps: 27, step_length: 0.49, time: 10, cadence: 110, knee_range: 0.9, clearance: 0.05, speed: 1.2, swing_knee_peak: 52, human_rms: 11.5 }),
     excludedReason: '',
     kind: 'run',
     savedAt: 0,
   };
 
-  it('writes the fields `sanwalk evolve --out` writes, metrics by their names', () => {
-    const json = JSON.parse(exportJson(gait)) as Record<string, unknown>;
-    expect(json).toEqual({
-      code: 'AbC_-d',
-      target: 0.5,
-      seed: 3,
-      pop: 60,
-      gens: 5,
-      metrics: { fitness: 3.5, distance: 15.5, steps: 27, step_length: 0.49, walked: true, excluded_reason: null, time: 10, cadence: 110, knee_range: 0.9, clearance: 0.05, speed: 1.2 },
-    });
-    const excluded = JSON.parse(exportJson({ ...gait, metrics: [0, 0, 0, 0, 3, 1, 0, 0, 0, 0], excludedReason: 'unstable simulation' })) as { metrics: Record<string, unknown> };
+  it('writes the fields `sanwalk evolve --out` writes, metrics by the kernel\'s names in its order', () => {
+    const json = JSON.parse(exportJson(gait)) as { metrics: Record<string, unknown> } & Record<string, unknown>;
+    expect(Object.keys(json)).toEqual(['code', 'target', 'seed', 'pop', 'gens', 'metrics']);
+    expect(json).toMatchObject({ code: 'AbC_-d', target: 0.5, seed: 3, pop: 60, gens: 5 });
+    // Every kernel metric, `excluded` replaced at its place by `walked` and `excluded_reason`.
+    const keys = k.metricNames().flatMap((n) => (n === 'excluded' ? ['walked', 'excluded_reason'] : [n]));
+    expect(Object.keys(json.metrics)).toEqual(keys);
+    expect(json.metrics).toMatchObject({ fitness: 3.5, distance: 15.5, steps: 27, step_length: 0.49, walked: true, excluded_reason: null, time: 10, knee_range: 0.9, swing_knee_peak: 52, human_rms: 11.5, stumbles: 0 });
+    const excluded = JSON.parse(exportJson({ ...gait, metrics: byName({ excluded: 3, time: 1 }), excludedReason: 'unstable simulation' })) as { metrics: Record<string, unknown> };
     expect(excluded.metrics.walked).toBe(false);
     expect(excluded.metrics.excluded_reason).toBe('unstable simulation');
+    // With the replay, as `evolve --out` writes it.
+    const withReplay = JSON.parse(exportJson(gait, { metrics: byName({ steps: 40 }), reason: '' })) as { replay: Record<string, unknown> };
+    expect(Object.keys(withReplay.replay)).toEqual(keys);
+    expect(withReplay.replay.steps).toBe(40);
+  });
+
+  it('refuses metrics of another layout (a gait saved by an older version) instead of mislabelling them', () => {
+    expect(() => exportJson({ ...gait, metrics: [3.5, 15.5, 27, 0.49, 0, 10, 110, 0.9, 0.05, 1.2] })).toThrow(/10 numbers/);
   });
 
   it('links to the page itself with the code in the fragment and the run in the query', () => {

@@ -3,19 +3,86 @@
 // this file only initialises the wasm and gives its functions typed, paper-named wrappers.
 import init, * as raw from '../../wasm/pkg/sanwalk_wasm.js';
 
-/** Indices into one individual's metrics (`metricsLen()` f64s each). */
-export const Metric = {
-  fitness: 0,
-  distance: 1,
-  steps: 2,
-  stepLength: 3,
-  excluded: 4,
-  survived: 5,
-  cadence: 6,
-  kneeRange: 7,
-  clearance: 8,
-  speed: 9,
+/**
+ * The page's name for each of the kernel's metrics (`metricNames()`, the kernel's METRIC_NAMES).
+ * Names only: the positions come from the kernel at init (`setMetricNames`), so nothing in web/
+ * knows where a metric sits. Units as the kernel gives them: lengths in m, angles in degrees
+ * except `kneeRange` (radians), shares 0..1, counts whole numbers.
+ */
+export const METRIC_KERNEL_NAMES = {
+  fitness: 'fitness',
+  distance: 'distance',
+  steps: 'steps',
+  stepLength: 'step_length',
+  excluded: 'excluded',
+  survived: 'time',
+  cadence: 'cadence',
+  kneeRange: 'knee_range',
+  clearance: 'clearance',
+  speed: 'speed',
+  swingKneePeak: 'swing_knee_peak',
+  kneeAtStrike: 'knee_at_strike',
+  stanceKnee: 'stance_knee',
+  midSwingClearance: 'mid_swing_clearance',
+  clearedShare: 'cleared_share',
+  scuffShare: 'scuff_share',
+  stumbles: 'stumbles',
+  scuffs: 'scuffs',
+  stutters: 'stutters',
+  replants: 'replants',
+  lateFaults: 'late_faults',
+  asymmetry: 'asymmetry',
+  stepCv: 'step_cv',
+  stanceShare: 'stance_share',
+  hipRms: 'hip_rms',
+  kneeRms: 'knee_rms',
+  humanRms: 'human_rms',
 } as const;
+
+export type MetricKey = keyof typeof METRIC_KERNEL_NAMES;
+export const METRIC_KEYS = Object.keys(METRIC_KERNEL_NAMES) as MetricKey[];
+
+let metricTable: { names: readonly string[]; index: Record<MetricKey, number> } | null = null;
+
+/**
+ * Builds the metric index table from the kernel's names (in order). Called by `initKernel*`
+ * with the kernel's own `metricNames()`, and on the page's main thread (which has no kernel) by
+ * the worker pool with the names its workers report. Throws if the kernel lacks a metric the page
+ * knows, or if a different table was already set.
+ */
+export function setMetricNames(names: readonly string[]): void {
+  if (metricTable) {
+    const same = metricTable.names.length === names.length && metricTable.names.every((n, i) => n === names[i]);
+    if (!same) throw new Error(`the kernel's metric names changed: ${metricTable.names.join(',')} then ${names.join(',')}`);
+    return;
+  }
+  const index = {} as Record<MetricKey, number>;
+  for (const key of METRIC_KEYS) {
+    const at = names.indexOf(METRIC_KERNEL_NAMES[key]);
+    if (at < 0) throw new Error(`the kernel has no metric "${METRIC_KERNEL_NAMES[key]}" (it has ${names.join(', ')})`);
+    index[key] = at;
+  }
+  metricTable = { names: Object.freeze([...names]), index: Object.freeze(index) };
+}
+
+function table(): { names: readonly string[]; index: Record<MetricKey, number> } {
+  if (!metricTable) throw new Error('metric names are not known yet: initKernel()/initKernelSync() or WorkerPool.create() first');
+  return metricTable;
+}
+
+/** The kernel's metric names in order, as set at init. */
+export function metricNamesInOrder(): readonly string[] {
+  return table().names;
+}
+
+/** Indices into one individual's metrics (`metricsLen()` f64s each), read from the table the
+ *  kernel's `metricNames()` gave at init. */
+export const Metric: Readonly<Record<MetricKey, number>> = Object.freeze(
+  Object.defineProperties(
+    {},
+    Object.fromEntries(METRIC_KEYS.map((key) => [key, { enumerable: true, get: () => table().index[key] }])),
+  ) as Record<MetricKey, number>,
+);
 
 /** Columns of one trajectory frame (`traceColumns()` f64s each). */
 export const Trace = {
@@ -40,21 +107,38 @@ export const Trace = {
 /** Simulated seconds per evaluation in the GA loop (the paper's fixed time; interface.md). */
 export const EVALUATION_SECONDS = 10;
 
-/** One individual's metrics, by name. */
-export interface GaitMetrics {
-  fitness: number;
-  distance: number;
-  steps: number;
-  stepLength: number;
-  excluded: number;
-  excludedReason: string;
-  survived: number;
-  cadence: number;
-  kneeRange: number;
-  /** Swing-foot clearance (m) and mean speed (m/s): with cadence and knee range, what tells
-   *  two walks at one step length apart (the gallery shows them). */
-  clearance: number;
-  speed: number;
+/** Simulated seconds of the replay every page shows a walk's measures from: `sanwalk replay`'s
+ *  default (--seconds 20), the share link, the embed player, the gallery and the main view. */
+export const REPLAY_SECONDS = 20;
+
+/** One individual's metrics, by name (every metric of `METRIC_KERNEL_NAMES`), and the
+ *  exclusion reason's name ('' when not excluded). */
+export type GaitMetrics = Record<MetricKey, number> & { excludedReason: string };
+
+/** Kinds of landing in `steps()`' fifth column (kernel::sim::Landing). */
+export const Landing = { step: 0, stumble: 1, scuff: 2, stutter: 3, replant: 4 } as const;
+
+/** f64s per landing in `steps()`: time, side, x, step length, kind. */
+export const STEP_COLUMNS = 5;
+
+/** One landing of the swing foot as the kernel classified it. */
+export interface KernelLanding {
+  t: number;
+  side: 0 | 1;
+  /** x of the landed foot (m). */
+  x: number;
+  /** Forward distance from the stance foot (m); the step length for a step. */
+  length: number;
+  kind: number;
+}
+
+/** The rows of a `steps()` array. */
+export function landingsOf(steps: Float64Array): KernelLanding[] {
+  const out: KernelLanding[] = [];
+  for (let i = 0; i + STEP_COLUMNS <= steps.length; i += STEP_COLUMNS) {
+    out.push({ t: steps[i]!, side: steps[i + 1]! >= 0.5 ? 1 : 0, x: steps[i + 2]!, length: steps[i + 3]!, kind: steps[i + 4]! });
+  }
+  return out;
 }
 
 let ready = false;
@@ -67,6 +151,7 @@ function assertReady(): void {
 export async function initKernel(source: string | URL | WebAssembly.Module): Promise<void> {
   if (ready) return;
   await init({ module_or_path: source });
+  setMetricNames(raw.metricNames());
   ready = true;
 }
 
@@ -74,6 +159,7 @@ export async function initKernel(source: string | URL | WebAssembly.Module): Pro
 export function initKernelSync(bytes: BufferSource | WebAssembly.Module): void {
   if (ready) return;
   raw.initSync({ module: bytes });
+  setMetricNames(raw.metricNames());
   ready = true;
 }
 
@@ -85,6 +171,12 @@ export function genomeBytes(): number {
 export function metricsLen(): number {
   assertReady();
   return raw.metricsLen();
+}
+
+/** The kernel's metric names, in the order of `evaluate`'s metrics (METRIC_NAMES). */
+export function metricNames(): string[] {
+  assertReady();
+  return raw.metricNames();
 }
 
 export function traceColumns(): number {
@@ -128,6 +220,32 @@ export function trajectory(genome: Uint8Array, seconds: number, fps: number): Fl
   return raw.trajectory(genome, seconds, fps);
 }
 
+/** Landings of one walk, `STEP_COLUMNS` f64s each: steps and faults (stumble, scuff, stutter),
+ *  never replants (see `landingsOf`). */
+export function steps(genome: Uint8Array, target: number, seconds: number): Float64Array {
+  assertReady();
+  return raw.steps(genome, target, seconds);
+}
+
+/** "step", "stumble", "scuff", "stutter" or "replant". */
+export function landingName(kind: number): string {
+  assertReady();
+  return raw.landingName(kind);
+}
+
+/** The gait cycle (see `parseGaitCycle`): hip and knee angles over one stride, both legs, and
+ *  the normal reference. */
+export function gaitCycle(genome: Uint8Array, target: number, seconds: number): Float64Array {
+  assertReady();
+  return raw.gaitCycle(genome, target, seconds);
+}
+
+/** The gait cycle as CSV: byte-identical to `sanwalk replay CODE --cycle FILE.csv`. */
+export function gaitCycleCsv(genome: Uint8Array, target: number, seconds: number): string {
+  assertReady();
+  return raw.gaitCycleCsv(genome, target, seconds);
+}
+
 /** A genome's link text: base64url without padding of its codec bytes. */
 export function encodeCode(genome: Uint8Array): string {
   assertReady();
@@ -160,25 +278,16 @@ export function fitnessOf(metrics: Float64Array, stride: number): Float64Array {
 
 /** Named metrics of individual `index` in a metrics array. */
 export function metricsAt(metrics: Float64Array, index: number, stride: number, reasonName: (code: number) => string): GaitMetrics {
-  const at = (m: number): number => metrics[index * stride + m]!;
-  const excluded = at(Metric.excluded);
-  return {
-    fitness: at(Metric.fitness),
-    distance: at(Metric.distance),
-    steps: at(Metric.steps),
-    stepLength: at(Metric.stepLength),
-    excluded,
-    excludedReason: excluded === 0 ? '' : reasonName(excluded),
-    survived: at(Metric.survived),
-    cadence: at(Metric.cadence),
-    kneeRange: at(Metric.kneeRange),
-    clearance: at(Metric.clearance),
-    speed: at(Metric.speed),
-  };
+  const { index: at } = table();
+  const m = {} as GaitMetrics;
+  for (const key of METRIC_KEYS) m[key] = metrics[index * stride + at[key]]!;
+  m.excludedReason = m.excluded === 0 ? '' : reasonName(m.excluded);
+  return m;
 }
 
-/** Whether a genome walks at `target`: its 20 s replay is not excluded, takes at least 15 steps
- *  and its mean step length is within 10% of the target (the kernel decides, as natively). */
+/** Whether a genome walks at `target`: its 20 s replay is not excluded, takes at least 15 steps,
+ *  its step length is within 5% of the target and no landing after 2 s is a fault (the kernel
+ *  decides, as natively). */
 export function walks(genome: Uint8Array, target: number): boolean {
   assertReady();
   return raw.walks(genome, target);
@@ -226,4 +335,29 @@ export function gaitArchiveFromParts(target: number, seconds: number, genomes: U
 export function clipTrajectory(genome: Uint8Array, fps: number, seconds: number, cycles: number): Float64Array {
   assertReady();
   return raw.clipTrajectory(genome, fps, seconds, cycles);
+}
+
+/** One stride of a walk, in degrees, at `points` places 0, 100/points, … % from heel strike. */
+export interface GaitCycle {
+  points: number;
+  /** Share of the stride in stance (the reference is aligned to this toe-off). */
+  stanceShare: number;
+  /** Half-width of the normal band (degrees). */
+  bandHalfWidth: number;
+  /** Per leg, NaN where the leg has no stride. */
+  hipL: Float64Array;
+  kneeL: Float64Array;
+  hipR: Float64Array;
+  kneeR: Float64Array;
+  normalHip: Float64Array;
+  normalKnee: Float64Array;
+}
+
+/** Reads `gaitCycle()`' array: [points, stanceShare, bandHalfWidth, hipL…, kneeL…, hipR…,
+ *  kneeR…, normalHip…, normalKnee…]. */
+export function parseGaitCycle(a: Float64Array): GaitCycle {
+  const points = Math.max(0, Math.floor(a[0] ?? 0));
+  const part = (i: number): Float64Array => a.slice(3 + i * points, 3 + (i + 1) * points);
+  if (a.length < 3 + 6 * points) throw new Error(`a gait cycle of ${points} points needs ${3 + 6 * points} numbers, got ${a.length}`);
+  return { points, stanceShare: a[1]!, bandHalfWidth: a[2]!, hipL: part(0), kneeL: part(1), hipR: part(2), kneeR: part(3), normalHip: part(4), normalKnee: part(5) };
 }

@@ -5,7 +5,8 @@
 // needs no cross-origin-isolation headers.
 import * as Comlink from 'comlink';
 import type { GaKernel } from './ga';
-import type { WorkerApi } from './worker';
+import type { ShownWalk, WorkerApi } from './worker';
+import { setMetricNames } from './kernel';
 import { Lifeline } from './lifeline';
 
 interface PoolWorker {
@@ -50,6 +51,8 @@ export interface KernelSizes {
   genomeBytes: number;
   metricsLen: number;
   traceColumns: number;
+  /** The kernel's metric names in order: the page's metric table (kernel.ts) is built from them. */
+  metricNames: string[];
 }
 
 /** Chunks per worker in each generation, and the fewest genomes worth a message. */
@@ -103,6 +106,8 @@ export class WorkerPool implements GaKernel {
     try {
       const sizes = await Promise.all(pool.workers.map((w) => pool.call(w, () => w.api.init())));
       pool.sizes = sizes[0]!;
+      // The main thread has no kernel of its own: its metric table comes from the workers'.
+      setMetricNames(pool.sizes.metricNames);
     } catch (error) {
       pool.terminate();
       throw error;
@@ -258,6 +263,12 @@ export class WorkerPool implements GaKernel {
 
   trajectory(genome: Uint8Array, seconds: number, fps: number): Promise<Float64Array> {
     return this.robust(0, 2, (api) => api.trajectory(genome, seconds, fps));
+  }
+
+  /** One gait for the main view (worker.ts `walk`): frames, replay metrics, landings and gait
+   *  cycle from one replay of `seconds`, and its `trialSeconds` evaluation. */
+  walk(genome: Uint8Array, target: number, seconds: number, fps: number, trialSeconds: number): Promise<ShownWalk> {
+    return this.robust(0, 4, (api) => api.walk(genome, target, seconds, fps, trialSeconds));
   }
 
   encodeCode(genome: Uint8Array): Promise<string> {

@@ -22,9 +22,9 @@ function transferFloats(value: Float64Array): Float64Array {
 
 const api = {
   /** Loads the kernel; returns the sizes the page needs to slice populations. */
-  async init(): Promise<{ genomeBytes: number; metricsLen: number; traceColumns: number }> {
+  async init(): Promise<{ genomeBytes: number; metricsLen: number; traceColumns: number; metricNames: string[] }> {
     await whenReady();
-    return { genomeBytes: kernel.genomeBytes(), metricsLen: kernel.metricsLen(), traceColumns: kernel.traceColumns() };
+    return { genomeBytes: kernel.genomeBytes(), metricsLen: kernel.metricsLen(), traceColumns: kernel.traceColumns(), metricNames: [...kernel.metricNamesInOrder()] };
   },
 
   async initialPopulation(seed: number, pop: number): Promise<Uint8Array> {
@@ -54,6 +54,21 @@ const api = {
     return transferFloats(kernel.trajectory(genome, seconds, fps));
   },
 
+  /** Everything the main view shows of one gait, from one replay length: its frames, the
+   *  replay's metrics (`sanwalk replay`'s numbers at `seconds`), the kernel's landings (the
+   *  footprints) and its gait cycle; and the `trialSeconds` evaluation the GA ranks it by. */
+  async walk(genome: Uint8Array, target: number, seconds: number, fps: number, trialSeconds: number): Promise<ShownWalk> {
+    await whenReady();
+    const walk: ShownWalk = {
+      frames: kernel.trajectory(genome, seconds, fps),
+      replay: kernel.replay(genome, target, seconds),
+      trial: kernel.replay(genome, target, trialSeconds),
+      steps: kernel.steps(genome, target, seconds),
+      cycle: kernel.gaitCycle(genome, target, seconds),
+    };
+    return Comlink.transfer(walk, [walk.frames, walk.replay, walk.trial, walk.steps, walk.cycle].map((a) => a.buffer as ArrayBuffer));
+  },
+
   async encodeCode(genome: Uint8Array): Promise<string> {
     await whenReady();
     return kernel.encodeCode(genome);
@@ -69,6 +84,20 @@ const api = {
     return kernel.excludedReasonName(code);
   },
 };
+
+/** One gait as the main view shows it (`walk`). */
+export interface ShownWalk {
+  /** Trajectory frames, `traceColumns()` each. */
+  frames: Float64Array;
+  /** Metrics of the replay the view shows (`metricsLen()` f64s). */
+  replay: Float64Array;
+  /** Metrics of the GA's evaluation (the fitness the run ranks by). */
+  trial: Float64Array;
+  /** `steps()` of the same replay, 5 f64s per landing. */
+  steps: Float64Array;
+  /** `gaitCycle()` of the same replay. */
+  cycle: Float64Array;
+}
 
 export type WorkerApi = typeof api;
 

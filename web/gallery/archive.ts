@@ -2,7 +2,7 @@
 // starts, fed each evaluated generation, asked for its gallery at the end. The archive itself
 // is the kernel's (MAP-Elites over cadence and knee flexion range, docs/interface.md), so its
 // gallery is the one `sanwalk evolve --out` writes; this class only holds its handle.
-import { metricsAt, type GaitMetrics } from '../engine/kernel';
+import { Metric, REPLAY_SECONDS, metricsAt, setMetricNames, type GaitMetrics } from '../engine/kernel';
 import type { HelperKernel } from './helper';
 
 /** The most walks a gallery shows (the native `evolve --out` gallery has as many). */
@@ -13,7 +13,10 @@ export interface GalleryEntry {
   rank: number;
   genome: Uint8Array;
   code: string;
+  /** The archive's numbers: the GA's evaluation (10 s trial), what the archive ranks by. */
   metrics: GaitMetrics;
+  /** The walk's 20 s replay (`sanwalk replay CODE`): what the gallery card shows. */
+  replay: GaitMetrics;
 }
 
 export class RunArchive {
@@ -29,13 +32,15 @@ export class RunArchive {
   ) {}
 
   static async create(helper: HelperKernel, target: number, seconds: number): Promise<RunArchive> {
-    const [{ genomeBytes, metricsLen }, id] = await Promise.all([helper.sizes(), helper.archiveCreate(target, seconds)]);
+    const [{ genomeBytes, metricsLen, metricNames }, id] = await Promise.all([helper.sizes(), helper.archiveCreate(target, seconds)]);
+    setMetricNames(metricNames);
     return new RunArchive(helper, id, genomeBytes, metricsLen, target);
   }
 
   /** An archive saved with `parts()` (a saved run carries it so its gallery survives). */
   static async restore(helper: HelperKernel, target: number, seconds: number, parts: { genomes: Uint8Array; metrics: Float64Array }): Promise<RunArchive> {
-    const [{ genomeBytes, metricsLen }, id] = await Promise.all([helper.sizes(), helper.archiveRestore(target, seconds, parts.genomes, parts.metrics)]);
+    const [{ genomeBytes, metricsLen, metricNames }, id] = await Promise.all([helper.sizes(), helper.archiveRestore(target, seconds, parts.genomes, parts.metrics)]);
+    setMetricNames(metricNames);
     const archive = new RunArchive(helper, id, genomeBytes, metricsLen, target);
     archive.size_ = parts.genomes.length / genomeBytes;
     return archive;
@@ -56,12 +61,22 @@ export class RunArchive {
    *  flexion range, each at the target step length within 10% (the kernel's rule). */
   async gallery(max = GALLERY_MAX): Promise<GalleryEntry[]> {
     const parts = await this.helper.archiveGallery(this.id, max);
+    const genomes = parts.codes.map((_, i) => parts.genomes.slice(i * this.genomeBytes, (i + 1) * this.genomeBytes));
+    // Each card shows the walk's 20 s replay, the numbers its link and `sanwalk replay` show.
+    const replays = await Promise.all(genomes.map((g) => this.helper.replay(g.slice(), this.target, REPLAY_SECONDS)));
+    const reasons = new Map<number, string>();
+    for (const r of replays) {
+      const code = r[Metric.excluded]!;
+      if (code !== 0 && !reasons.has(code)) reasons.set(code, await this.helper.excludedReasonName(code));
+    }
+    const reason = (code: number): string => reasons.get(code) ?? '';
     return parts.codes.map((code, i) => ({
       rank: i,
-      genome: parts.genomes.slice(i * this.genomeBytes, (i + 1) * this.genomeBytes),
+      genome: genomes[i]!,
       code,
-      // Gallery walks are never excluded (the archive files only walks), so no reason names.
+      // Gallery walks are never excluded in their trial (the archive files only walks).
       metrics: metricsAt(parts.metrics, i, this.metricsLen, () => ''),
+      replay: metricsAt(replays[i]!, 0, this.metricsLen, reason),
     }));
   }
 

@@ -40,6 +40,7 @@ async function start(): Promise<HelperKernel> {
     replay: (g, t, s) => call(remote.replay(g, t, s)),
     trajectory: (g, s, fps) => call(remote.trajectory(g, s, fps)),
     encodeCode: (g) => call(remote.encodeCode(g)),
+    excludedReasonName: (c) => call(remote.excludedReasonName(c)),
   };
   await helper.sizes();
   return helper;

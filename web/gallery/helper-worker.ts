@@ -32,6 +32,7 @@ const api: Remote<HelperKernel> = {
     return Comlink.transfer(frames, [frames.buffer as ArrayBuffer]);
   },
   encodeCode: async (g) => (await ready()).encodeCode(g),
+  excludedReasonName: async (c) => (await ready()).excludedReasonName(c),
 };
 
 Comlink.expose(api);

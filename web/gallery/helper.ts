@@ -5,9 +5,11 @@
 // the archive lives apart from the GA's worker pool and survives a pool worker being replaced.
 import {
   encodeCode,
+  excludedReasonName,
   gaitArchiveFromParts,
   genomeBytes,
   metricsLen,
+  metricNamesInOrder,
   newGaitArchive,
   pickWalker,
   replay,
@@ -25,7 +27,7 @@ export interface GalleryParts {
 
 /** Everything the gallery and paper mode ask the kernel; async so a worker can stand behind it. */
 export interface HelperKernel {
-  sizes(): Promise<{ genomeBytes: number; metricsLen: number }>;
+  sizes(): Promise<{ genomeBytes: number; metricsLen: number; metricNames: string[] }>;
   /** A new archive for a run at `target` (evaluated for `seconds`); returns its handle. */
   archiveCreate(target: number, seconds: number): Promise<number>;
   /** An archive rebuilt from saved parts (`archiveParts`); returns its handle. */
@@ -40,6 +42,7 @@ export interface HelperKernel {
   replay(genome: Uint8Array, target: number, seconds: number): Promise<Float64Array>;
   trajectory(genome: Uint8Array, seconds: number, fps: number): Promise<Float64Array>;
   encodeCode(genome: Uint8Array): Promise<string>;
+  excludedReasonName(code: number): Promise<string>;
 }
 
 /** The helper over the kernel on this thread (it must be initialised first). */
@@ -57,7 +60,7 @@ export function localHelper(): HelperKernel {
     return id;
   };
   return {
-    sizes: async () => ({ genomeBytes: genomeBytes(), metricsLen: metricsLen() }),
+    sizes: async () => ({ genomeBytes: genomeBytes(), metricsLen: metricsLen(), metricNames: [...metricNamesInOrder()] }),
     archiveCreate: async (target, seconds) => keep(newGaitArchive(target, seconds)),
     archiveRestore: async (target, seconds, genomes, metrics) => keep(gaitArchiveFromParts(target, seconds, genomes, metrics)),
     archiveUpdate: async (id, genomes, metrics) => {
@@ -83,5 +86,6 @@ export function localHelper(): HelperKernel {
     replay: async (genome, target, seconds) => replay(genome, target, seconds),
     trajectory: async (genome, seconds, fps) => trajectory(genome, seconds, fps),
     encodeCode: async (genome) => encodeCode(genome),
+    excludedReasonName: async (code) => excludedReasonName(code),
   };
 }

@@ -18,7 +18,8 @@ export function walkLink(code: string, run: RunOfGallery | null, href = location
   return gaitUrl(appBase(href), code, settings).url;
 }
 
-/** A gallery walk's numbers in `sanwalk:done`: the share API's metrics and the gait features. */
+/** A gallery walk's numbers in `sanwalk:done`: the share API's metrics and the gait features,
+ *  all of its 20 s replay (as its link shows them), and fitness of the GA's 10 s trial. */
 export interface DoneGalleryMetrics extends ShareMetrics {
   fitness: number;
   cadence: number;
@@ -32,11 +33,11 @@ export interface DoneGalleryItem {
   metrics: DoneGalleryMetrics;
 }
 
-function doneMetrics(m: GaitMetrics): DoneGalleryMetrics {
-  return { distance: m.distance, steps: m.steps, stepLength: m.stepLength, fitness: m.fitness, cadence: m.cadence, kneeRange: m.kneeRange, clearance: m.clearance, speed: m.speed };
+function doneMetrics(m: GaitMetrics, trial: GaitMetrics): DoneGalleryMetrics {
+  return { distance: m.distance, steps: m.steps, stepLength: m.stepLength, fitness: trial.fitness, cadence: m.cadence, kneeRange: m.kneeRange, clearance: m.clearance, speed: m.speed };
 }
 
 /** The `gallery` field of `sanwalk:done`: `[{link, metrics}]`, fittest first. */
 export function doneGallery(entries: readonly GalleryEntry[], run: RunOfGallery | null, href?: string): DoneGalleryItem[] {
-  return entries.map((e) => ({ link: walkLink(e.code, run, href), metrics: doneMetrics(e.metrics) }));
+  return entries.map((e) => ({ link: walkLink(e.code, run, href), metrics: doneMetrics(e.replay, e.metrics) }));
 }

@@ -6,8 +6,10 @@ import type * as Kernel from '../engine/kernel';
 import { SPECS, isSettingError, parseSetting } from '../ui/settings';
 import { decodeLink, type LinkError, type RunKey } from './link';
 
+import { REPLAY_SECONDS } from '../engine/kernel';
+
 /** `sanwalk replay`'s default length (--seconds 20). */
-export const REPLAY_SECONDS = 20;
+export { REPLAY_SECONDS };
 
 type KernelApi = Pick<typeof Kernel, 'decodeCode' | 'replay' | 'metricsLen' | 'excludedReasonName' | 'metricsAt'>;
 

@@ -2,7 +2,7 @@
 // for the gait on show, the best of every finished run filed automatically, and the unfinished
 // run's checkpoint written after every generation (coalesced) so a reload resumes it. Without
 // IndexedDB (private mode, storage full) the panel says so and the rest of the app runs on.
-import { Metric } from '../engine/kernel';
+import { Metric, metricNamesInOrder } from '../engine/kernel';
 import type { GenerationEvent, RunCheckpoint, RunController, RunSettings } from '../engine/run';
 import { t, onLangChange, type MessageKey } from '../ui/i18n';
 import { appBase, gaitUrl } from '../share/link';
@@ -36,40 +36,48 @@ export interface SavedGaitsHooks {
   autostart: boolean;
   /** Kernel metrics and exclusion reason name of one genome (for a gait saved from a link). */
   evaluate(code: string, target: number): Promise<{ metrics: Float64Array; reason: string }>;
+  /** The same for its 20 s replay (what `evolve --out` writes as `replay`). */
+  replay(code: string, target: number): Promise<{ metrics: Float64Array; reason: string }>;
   reasonName(code: number): Promise<string>;
 }
 
-/** The JSON `sanwalk evolve --out` writes, with the fields a single gait has. */
-export function exportJson(gait: SavedGait): string {
-  const m = gait.metrics;
-  const at = (i: number): number | null => (Number.isFinite(m[i]) ? m[i]! : null);
-  const excluded = m[Metric.excluded] ?? 0;
-  return (
-    JSON.stringify(
-      {
-        code: gait.code,
-        target: gait.target,
-        seed: gait.seed,
-        pop: gait.pop,
-        gens: gait.gens,
-        metrics: {
-          fitness: at(Metric.fitness),
-          distance: at(Metric.distance),
-          steps: at(Metric.steps),
-          step_length: at(Metric.stepLength),
-          walked: excluded === 0,
-          excluded_reason: excluded === 0 ? null : gait.excludedReason,
-          time: at(Metric.survived),
-          cadence: at(Metric.cadence),
-          knee_range: at(Metric.kneeRange),
-          clearance: at(Metric.clearance),
-          speed: at(Metric.speed),
-        },
-      },
-      null,
-      2,
-    ) + '\n'
-  );
+/** A metrics value as the CLI's JSON has it: NaN and infinities are null (serde_json). */
+type JsonMetric = number | boolean | string | null;
+
+/**
+ * One gait's metrics as the CLI's metrics JSON has them (`metrics_json` in wasm/cli): every
+ * kernel metric name in the kernel's order, except that `excluded` is replaced, at its place,
+ * by `walked` (bool) and `excluded_reason` (string or null). Built from the kernel's
+ * `metricNames()`, so a metric the kernel adds appears here with no change. `null` when the
+ * array is not in the kernel's current layout (a gait saved by an older version).
+ */
+export function cliMetricsJson(m: ArrayLike<number>, excludedReason: string): Record<string, JsonMetric> | null {
+  const names = metricNamesInOrder();
+  if (m.length !== names.length) return null;
+  const out: Record<string, JsonMetric> = {};
+  names.forEach((name, i) => {
+    const v = m[i]!;
+    if (name === 'excluded') {
+      out.walked = v === 0;
+      out.excluded_reason = v === 0 ? null : excludedReason;
+    } else out[name] = Number.isFinite(v) ? v : null;
+  });
+  return out;
+}
+
+/** Whether a saved gait's metrics are in the kernel's current layout (older saves had fewer). */
+export function currentLayout(gait: Pick<SavedGait, 'metrics'>): boolean {
+  return gait.metrics.length === metricNamesInOrder().length;
+}
+
+/** The JSON `sanwalk evolve --out` writes, with the fields a single gait has: `metrics` are the
+ *  GA's evaluation (10 s trial) and `replay` the 20 s replay, when it is given. */
+export function exportJson(gait: SavedGait, replay?: { metrics: ArrayLike<number>; reason: string }): string {
+  const metrics = cliMetricsJson(gait.metrics, gait.excludedReason);
+  if (!metrics) throw new Error(`the saved metrics have ${gait.metrics.length} numbers; the kernel has ${metricNamesInOrder().length}`);
+  const out: Record<string, unknown> = { code: gait.code, target: gait.target, seed: gait.seed, pop: gait.pop, gens: gait.gens, metrics };
+  if (replay) out.replay = cliMetricsJson(replay.metrics, replay.reason);
+  return JSON.stringify(out, null, 2) + '\n';
 }
 
 /** The page's own address with the gait in the fragment (`#g=CODE`, web/share's form), and
@@ -179,7 +187,8 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
     li.dataset.code = gait.code;
     const name = el('span', 'saved-name', gait.name);
     name.title = gait.code;
-    const step = gait.metrics[Metric.stepLength];
+    // Older saves had another metrics layout: their numbers are re-measured on export.
+    const step = currentLayout(gait) ? gait.metrics[Metric.stepLength] : undefined;
     const meta = el(
       'span',
       'saved-meta',
@@ -249,8 +258,14 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
     }
   }
 
-  function download(gait: SavedGait): void {
-    const blob = new Blob([exportJson(gait)], { type: 'application/json' });
+  async function download(saved: SavedGait): Promise<void> {
+    let gait = saved;
+    if (!currentLayout(gait)) {
+      const { metrics, reason } = await hooks.evaluate(gait.code, gait.target);
+      gait = { ...gait, metrics: [...metrics], excludedReason: reason };
+    }
+    const replay = await hooks.replay(gait.code, gait.target);
+    const blob = new Blob([exportJson(gait, replay)], { type: 'application/json' });
     const url = URL.createObjectURL(blob);
     const a = el('a');
     a.href = url;

@@ -42,8 +42,8 @@ const api = {
   resize(width: number, height: number, pixelRatio: number): void {
     need().setSize(width, height, pixelRatio);
   },
-  show(frames: Float64Array, fps: number): void {
-    need().show(frames, fps);
+  show(frames: Float64Array, fps: number, steps: Float64Array): void {
+    need().show(frames, fps, steps);
   },
   replay(): void {
     need().replay();

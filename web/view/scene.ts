@@ -1,16 +1,19 @@
 // The walker's 3D scene and its playback clock, free of the DOM so it can render into an
 // OffscreenCanvas inside a worker (keeping WebGL work off the page's main thread) or, where
 // that is unavailable, into a canvas on the page. Planar model drawn in 3D: x forward, y up,
-// the two legs offset in depth. Footprints mark each heel strike with its step length.
+// the two legs offset in depth. Footprints are the kernel's landings: each step with its step
+// length, each fault (stumble, scuff, stutter) as a small red mark.
 import * as THREE from 'three';
 import { Trace } from '../engine/kernel';
-import { TRACE_COLUMNS, heelStrikes, type HeelStrike } from './footprints';
+import { TRACE_COLUMNS, footprintCounts, footprintsOf, type Footprint } from './footprints';
 
 /** The walker's colour; the e2e test looks for pixels of this hue on the canvas. */
 export const WALKER_COLOR = 0xff5a1f;
 /** The far leg's colour, a shade darker so the legs read apart side-on. */
 export const WALKER_FAR_COLOR = 0xe0450f;
 const FOOTPRINT_COLOR = 0x34435a;
+/** A faulty landing's mark (stumble, scuff, stutter): not a step, but not hidden either. */
+export const FAULT_COLOR = 0xd0342c;
 const BACKGROUND = 0xeef3f8;
 const LEG_DEPTH = 0.11;
 /** Segment lengths the meshes are cut to (the kernel's default body). */
@@ -28,6 +31,8 @@ export interface Playback {
   duration: number;
   stance: 'L' | 'R';
   playing: boolean;
+  /** The shown walk's footprints in all (the kernel's steps and faults), and how many are down. */
+  footprints: { steps: number; faults: number; shown: number };
 }
 
 function makeTextCanvas(width: number, height: number): AnyCanvas {
@@ -115,12 +120,11 @@ export class WalkerScene {
   private readonly footprints = new THREE.Group();
   private readonly footprintGeometry = new THREE.CircleGeometry(1, 20);
   private readonly footprintMaterial = new THREE.MeshBasicMaterial({ color: FOOTPRINT_COLOR, transparent: true, opacity: 0.55 });
+  private readonly faultMaterial = new THREE.MeshBasicMaterial({ color: FAULT_COLOR, transparent: true, opacity: 0.8 });
   private frames: Float64Array | null = null;
   private fps = 60;
-  private strikes: HeelStrike[] = [];
+  private strikes: Footprint[] = [];
   private shownStrikes = 0;
-  /** Where the last step-length label went, per foot, so shuffling steps do not pile labels up. */
-  private lastLabelX: [number, number] = [-Infinity, -Infinity];
   private time = 0;
   private hold = 0;
   private speed = 1;
@@ -192,11 +196,12 @@ export class WalkerScene {
     this.dirty = true;
   }
 
-  /** Shows a new gait from its trajectory frames, starting at its beginning. */
-  show(frames: Float64Array, fps: number): void {
+  /** Shows a new gait from its trajectory frames and the kernel's landings of the same replay
+   *  (`steps()`), starting at its beginning. */
+  show(frames: Float64Array, fps: number, steps: Float64Array): void {
     this.frames = frames;
     this.fps = fps;
-    this.strikes = heelStrikes(frames);
+    this.strikes = footprintsOf(steps);
     this.replay();
     this.playing = true;
   }
@@ -230,6 +235,7 @@ export class WalkerScene {
       duration: this.duration,
       stance: this.frames && this.sample(this.time, Trace.stance) >= 0.5 ? 'R' : 'L',
       playing: this.playing,
+      footprints: { ...footprintCounts(this.strikes), shown: this.shownStrikes },
     };
   }
 
@@ -291,19 +297,18 @@ export class WalkerScene {
       if (child instanceof THREE.Sprite) disposeSprite(child);
     }
     this.shownStrikes = 0;
-    this.lastLabelX = [-Infinity, -Infinity];
   }
 
-  private addFootprint(strike: HeelStrike): void {
+  private addFootprint(strike: Footprint): void {
     const z = strike.side === 0 ? LEG_DEPTH : -LEG_DEPTH;
-    const print = new THREE.Mesh(this.footprintGeometry, this.footprintMaterial);
+    const print = new THREE.Mesh(this.footprintGeometry, strike.step ? this.footprintMaterial : this.faultMaterial);
     print.rotation.x = -Math.PI / 2;
-    print.scale.set(0.09, 0.045, 1);
-    print.position.set(strike.x + 0.03, 0.003, z);
+    if (strike.step) print.scale.set(0.09, 0.045, 1);
+    else print.scale.set(0.035, 0.035, 1);
+    print.position.set(strike.x + (strike.step ? 0.03 : 0), strike.step ? 0.003 : 0.004, z);
     this.footprints.add(print);
-    if (strike.stepLength !== null && Math.abs(strike.x - this.lastLabelX[strike.side]) > 0.3) {
-      this.lastLabelX[strike.side] = strike.x;
-      const label = labelSprite(`${strike.stepLength.toFixed(2)} m`, '#23324a', 0.1);
+    if (strike.step) {
+      const label = labelSprite(`${strike.length.toFixed(2)} m`, '#23324a', 0.1);
       label.position.set(strike.x, 0.06, z + (strike.side === 0 ? 0.14 : -0.14));
       this.footprints.add(label);
     }

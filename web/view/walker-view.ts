@@ -12,7 +12,7 @@ const SPEEDS = [0.25, 0.5, 1, 2, 4] as const;
 /** The same calls whether the scene lives in a worker or on the page. */
 interface SceneBackend {
   resize(width: number, height: number, pixelRatio: number): Promise<void> | void;
-  show(frames: Float64Array, fps: number): Promise<void> | void;
+  show(frames: Float64Array, fps: number, steps: Float64Array): Promise<void> | void;
   replay(): Promise<void> | void;
   setPlaying(playing: boolean): Promise<void> | void;
   setSpeed(speed: number): Promise<void> | void;
@@ -25,7 +25,7 @@ async function workerBackend(canvas: HTMLCanvasElement, width: number, height: n
   const api = await startCanvasWorker<RenderWorkerApi>(worker, canvas, width, height, 'render');
   return {
     resize: (w, h, r) => api.resize(w, h, r),
-    show: (frames, fps) => api.show(Comlink.transfer(frames, [frames.buffer as ArrayBuffer]), fps),
+    show: (frames, fps, steps) => api.show(Comlink.transfer(frames, [frames.buffer as ArrayBuffer]), fps, steps),
     replay: () => api.replay(),
     setPlaying: (p) => api.setPlaying(p),
     setSpeed: (s) => api.setSpeed(s),
@@ -52,7 +52,7 @@ async function pageBackend(canvas: HTMLCanvasElement, width: number, height: num
   raf = requestAnimationFrame(loop);
   return {
     resize: (w, h, r) => scene.setSize(w, h, r),
-    show: (frames, fps) => scene.show(frames, fps),
+    show: (frames, fps, steps) => scene.show(frames, fps, steps),
     replay: () => scene.replay(),
     setPlaying: (p) => scene.setPlaying(p),
     setSpeed: (s) => scene.setSpeed(s),
@@ -145,12 +145,13 @@ export class WalkerView {
     return view;
   }
 
-  /** Shows a new gait from its trajectory frames, from its beginning. */
-  show(frames: Float64Array, fps: number, title: string): void {
+  /** Shows a new gait from its trajectory frames and the kernel's landings of the same replay
+   *  (its footprints), from its beginning. */
+  show(frames: Float64Array, fps: number, steps: Float64Array, title: string): void {
     this.title = title;
     this.playing = true;
     this.relabel();
-    void this.backend.show(frames, fps);
+    void this.backend.show(frames, fps, steps);
   }
 
   setPlaying(playing: boolean): void {
