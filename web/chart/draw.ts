@@ -405,3 +405,217 @@ export function drawPicture(ctx: Context2D, width: number, height: number, data:
     top += PICTURE_FOOT;
   }
 }
+
+// ---------------------------------------------------------------------------------------------
+// The gait-cycle chart: one walk's hip or knee angle over one stride (0-100% from heel strike),
+// left and right, over the normal adult band (reference ± half-width), from the kernel's
+// `gaitCycle()` (degrees). Same axes, fonts and tick rules as the run's charts.
+
+export type CycleJoint = 'hip' | 'knee';
+
+/** One joint of a gait cycle: `points` samples at 0, 100/points, … % of the stride. */
+export interface CycleData {
+  points: number;
+  bandHalfWidth: number;
+  left: ArrayLike<number>;
+  right: ArrayLike<number>;
+  normal: ArrayLike<number>;
+}
+
+/** The words on the gait-cycle chart, in the page's language. */
+export interface CycleLabels {
+  hip: string;
+  knee: string;
+  left: string;
+  right: string;
+  normal: string;
+  axisX: string;
+  axisY: string;
+  title: string;
+  caption: string;
+}
+
+export const CYCLE_COLORS = {
+  left: '#1f6feb',
+  right: '#e8590c',
+  normal: '#6b7a90',
+  band: '#d9e1ea',
+} as const;
+
+/** The plot area of a gait-cycle panel (CSS px). */
+export function cyclePlotArea(width: number, height: number): { left: number; top: number; right: number; bottom: number } {
+  return { left: 44, top: 8, right: width - 10, bottom: height - 34 };
+}
+
+/** The angle range a panel shows: the walk's curves and the band, rounded out to ticks. */
+export function cycleRange(d: CycleData): [number, number] {
+  let lo = Infinity;
+  let hi = -Infinity;
+  for (let i = 0; i < d.points; i++) {
+    for (const v of [d.left[i]!, d.right[i]!]) {
+      if (!Number.isFinite(v)) continue;
+      lo = Math.min(lo, v);
+      hi = Math.max(hi, v);
+    }
+    const n = d.normal[i]!;
+    if (Number.isFinite(n)) {
+      lo = Math.min(lo, n - d.bandHalfWidth);
+      hi = Math.max(hi, n + d.bandHalfWidth);
+    }
+  }
+  if (!Number.isFinite(lo) || !Number.isFinite(hi)) return [-10, 60];
+  if (hi - lo < 10) {
+    const mid = (hi + lo) / 2;
+    lo = mid - 5;
+    hi = mid + 5;
+  }
+  return [lo, hi];
+}
+
+/** Draws one joint's panel (ctx scaled to CSS pixels and cleared): the band, the reference,
+ *  the left and right curves (a leg with no stride, NaN, is left out), axes in degrees and % of
+ *  the stride. */
+export function drawCyclePanel(ctx: Context2D, width: number, height: number, d: CycleData, labels: CycleLabels): void {
+  const a = cyclePlotArea(width, height);
+  const [r0, r1] = cycleRange(d);
+  const yt = niceTicks(r0, r1, Math.max(2, Math.round((a.bottom - a.top) / 28)));
+  const step = yt.ticks.length > 1 ? yt.ticks[1]! - yt.ticks[0]! : 10;
+  const y0 = yt.ticks[0]! > r0 ? yt.ticks[0]! - step : yt.ticks[0]!;
+  const y1 = yt.ticks[yt.ticks.length - 1]! < r1 ? yt.ticks[yt.ticks.length - 1]! + step : yt.ticks[yt.ticks.length - 1]!;
+  if (y0 < yt.ticks[0]!) yt.ticks.unshift(y0);
+  if (y1 > yt.ticks[yt.ticks.length - 1]!) yt.ticks.push(y1);
+  // Sample i sits at i * 100 / points % of the stride.
+  const x = (i: number): number => a.left + (i / Math.max(1, d.points)) * (a.right - a.left);
+  const y = (v: number): number => a.bottom - ((v - y0) / Math.max(1e-9, y1 - y0)) * (a.bottom - a.top);
+
+  ctx.font = FONT;
+  ctx.lineWidth = 1;
+  ctx.setLineDash([]);
+  // Grid and numbers.
+  ctx.strokeStyle = COLORS.grid;
+  ctx.beginPath();
+  for (const v of yt.ticks) {
+    const py = Math.round(y(v)) + 0.5;
+    ctx.moveTo(a.left, py);
+    ctx.lineTo(a.right, py);
+  }
+  for (let p = 0; p <= 100; p += 20) {
+    const px = Math.round(a.left + (p / 100) * (a.right - a.left)) + 0.5;
+    ctx.moveTo(px, a.top);
+    ctx.lineTo(px, a.bottom + 4);
+  }
+  ctx.stroke();
+  ctx.fillStyle = COLORS.axis;
+  ctx.textAlign = 'right';
+  ctx.textBaseline = 'middle';
+  for (const v of yt.ticks) ctx.fillText(`${v.toFixed(yt.decimals)}°`, a.left - 5, y(v));
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'top';
+  for (let p = 0; p <= 100; p += 20) ctx.fillText(String(p), a.left + (p / 100) * (a.right - a.left), a.bottom + 6);
+  ctx.fillText(labels.axisX, (a.left + a.right) / 2, a.bottom + 20);
+  ctx.strokeStyle = COLORS.axis;
+  ctx.beginPath();
+  ctx.moveTo(a.left + 0.5, a.top);
+  ctx.lineTo(a.left + 0.5, a.bottom + 0.5);
+  ctx.lineTo(a.right, a.bottom + 0.5);
+  ctx.stroke();
+
+  ctx.save();
+  ctx.beginPath();
+  ctx.rect(a.left, a.top - 2, a.right - a.left, a.bottom - a.top + 4);
+  ctx.clip();
+  // The normal band, then its centre line.
+  ctx.fillStyle = CYCLE_COLORS.band;
+  ctx.beginPath();
+  let open = false;
+  for (let i = 0; i < d.points; i++) {
+    const n = d.normal[i]!;
+    if (!Number.isFinite(n)) continue;
+    if (!open) ctx.moveTo(x(i), y(n + d.bandHalfWidth));
+    else ctx.lineTo(x(i), y(n + d.bandHalfWidth));
+    open = true;
+  }
+  for (let i = d.points - 1; i >= 0; i--) {
+    const n = d.normal[i]!;
+    if (Number.isFinite(n)) ctx.lineTo(x(i), y(n - d.bandHalfWidth));
+  }
+  ctx.closePath();
+  if (open) ctx.fill();
+  const curve = (values: ArrayLike<number>, color: string, width: number, dash: number[]): void => {
+    ctx.strokeStyle = color;
+    ctx.lineWidth = width;
+    ctx.setLineDash(dash);
+    ctx.beginPath();
+    let down = false;
+    for (let i = 0; i < d.points; i++) {
+      const v = values[i]!;
+      if (!Number.isFinite(v)) {
+        down = false;
+        continue;
+      }
+      if (down) ctx.lineTo(x(i), y(v));
+      else ctx.moveTo(x(i), y(v));
+      down = true;
+    }
+    ctx.stroke();
+  };
+  curve(d.normal, CYCLE_COLORS.normal, 1.5, [5, 4]);
+  // The model's legs are mirror images, so the curves often coincide: the left is drawn wide
+  // and solid, the right narrower and dashed on top, so both show where they overlap.
+  curve(d.left, CYCLE_COLORS.left, 4, []);
+  curve(d.right, CYCLE_COLORS.right, 2, [7, 4]);
+  ctx.restore();
+  ctx.setLineDash([]);
+}
+
+const CYCLE_HEAD = 24;
+const CYCLE_FOOT = 22;
+
+/** Size (CSS px) of the exported gait-cycle picture of two panels of `width` x `height`. */
+export function cyclePictureSize(width: number, height: number): { width: number; height: number } {
+  return { width: 2 * width, height: CYCLE_HEAD * 2 + height + CYCLE_FOOT * 2 };
+}
+
+/** The PNG export: title, the hip and knee panels side by side with their names, the legend and
+ *  the caption, on white. */
+export function drawCyclePicture(ctx: Context2D, width: number, height: number, hip: CycleData, knee: CycleData, labels: CycleLabels): void {
+  const size = cyclePictureSize(width, height);
+  ctx.fillStyle = '#ffffff';
+  ctx.fillRect(0, 0, size.width, size.height);
+  ctx.fillStyle = COLORS.text;
+  ctx.font = '600 14px system-ui, -apple-system, "Segoe UI", sans-serif';
+  ctx.textAlign = 'left';
+  ctx.textBaseline = 'middle';
+  ctx.fillText(labels.title, 12, CYCLE_HEAD / 2);
+  ([['hip', hip], ['knee', knee]] as const).forEach(([joint, data], i) => {
+    ctx.fillStyle = COLORS.text;
+    ctx.font = '600 12px system-ui, -apple-system, "Segoe UI", sans-serif';
+    ctx.textAlign = 'left';
+    ctx.textBaseline = 'middle';
+    ctx.fillText(`${labels[joint]} (${labels.axisY})`, i * width + 44, CYCLE_HEAD + CYCLE_HEAD / 2);
+    ctx.save();
+    ctx.translate(i * width, CYCLE_HEAD * 2);
+    drawCyclePanel(ctx, width, height, data, labels);
+    ctx.restore();
+  });
+  let x = 44;
+  const ly = CYCLE_HEAD * 2 + height + CYCLE_FOOT / 2;
+  ctx.font = '12px system-ui, -apple-system, "Segoe UI", sans-serif';
+  ctx.textBaseline = 'middle';
+  for (const [label, color, dash] of [[labels.left, CYCLE_COLORS.left, []], [labels.right, CYCLE_COLORS.right, [7, 4]], [labels.normal, CYCLE_COLORS.normal, [5, 4]]] as const) {
+    ctx.strokeStyle = color;
+    ctx.lineWidth = 2.5;
+    ctx.setLineDash([...dash]);
+    ctx.beginPath();
+    ctx.moveTo(x, ly);
+    ctx.lineTo(x + 18, ly);
+    ctx.stroke();
+    ctx.setLineDash([]);
+    ctx.fillStyle = COLORS.text;
+    ctx.fillText(label, x + 24, ly);
+    x += 24 + ctx.measureText(label).width + 20;
+  }
+  ctx.fillStyle = COLORS.axis;
+  ctx.font = '11px system-ui, -apple-system, "Segoe UI", sans-serif';
+  ctx.fillText(labels.caption, 12, ly + CYCLE_FOOT);
+}

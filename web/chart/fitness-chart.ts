@@ -29,8 +29,8 @@ interface ChartBackend {
 function labels(): ChartLabels {
   return {
     generation: t('generation'),
-    fitnessTitle: t('fitness'),
-    stepTitle: `${t('bestStepLength')} (${t('metres')})`,
+    fitnessTitle: t('fitnessTrial'),
+    stepTitle: `${t('bestStepLength')} (${t('metres')}, ${t('trial10')})`,
     best: t('best'),
     mean: t('mean'),
     diversity: t('diversity'),

@@ -43,6 +43,18 @@ export type MetricKey = keyof typeof METRIC_KERNEL_NAMES;
 export const METRIC_KEYS = Object.keys(METRIC_KERNEL_NAMES) as MetricKey[];
 
 let metricTable: { names: readonly string[]; index: Record<MetricKey, number> } | null = null;
+let namesKnown: () => void = () => undefined;
+const namesReady = new Promise<void>((resolve) => (namesKnown = resolve));
+
+/** Whether the metric table is set (on the main thread: once the worker pool has started). */
+export function metricNamesKnown(): boolean {
+  return metricTable !== null;
+}
+
+/** Resolves once the metric table is set. */
+export function whenMetricNames(): Promise<void> {
+  return namesReady;
+}
 
 /**
  * Builds the metric index table from the kernel's names (in order). Called by `initKernel*`
@@ -63,6 +75,7 @@ export function setMetricNames(names: readonly string[]): void {
     index[key] = at;
   }
   metricTable = { names: Object.freeze([...names]), index: Object.freeze(index) };
+  namesKnown();
 }
 
 function table(): { names: readonly string[]; index: Record<MetricKey, number> } {

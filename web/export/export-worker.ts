@@ -39,6 +39,13 @@ const api = {
     return Comlink.transfer(bytes, [bytes]);
   },
 
+  /** The gait cycle as `sanwalk replay CODE --step TARGET --seconds S --cycle FILE.csv` writes it
+   *  (the kernel writes the text, so it is byte-identical). */
+  async cycleCsv(genome: Uint8Array, target: number, seconds: number): Promise<string> {
+    await whenReady();
+    return kernel.gaitCycleCsv(genome, target, seconds);
+  },
+
   async code(genome: Uint8Array): Promise<string> {
     await whenReady();
     return kernel.encodeCode(genome);

@@ -8,14 +8,19 @@ import type { ExportWorkerApi } from './export-worker';
 import { historyCsv, type HistoryRow } from './formats';
 import { recordWalk, videoUnavailable, type RecordableView, type Recording } from './video';
 import { el } from '../ui/dom';
+import { REPLAY_SECONDS } from '../engine/kernel';
 
 export interface ExportHooks {
-  /** The gait the view shows, or null before there is one. */
-  gait(): { genome: Uint8Array } | null;
+  /** The gait the view shows (and the step length it is measured at), or null before there is one. */
+  gait(): { genome: Uint8Array; target: number } | null;
   /** The run's fitness history, generations from 0. */
   history(): readonly HistoryRow[];
   /** Both chart panels with their titles and legends as one PNG (web/chart). */
   chartPng(): Promise<Blob>;
+  /** The gait-cycle chart of the gait shown as one PNG (web/chart/cycle-chart.ts). */
+  cyclePng(): Promise<Blob>;
+  /** Whether the gait-cycle chart has a walk on it. */
+  hasCycle(): boolean;
   /** The walker view, or null when WebGL could not start. */
   view(): RecordableView | null;
 }
@@ -23,14 +28,18 @@ export interface ExportHooks {
 export const FRAME_RATES = [30, 60, 120] as const;
 const SECONDS = { min: 0.1, max: 600, default: 10 };
 const CYCLES = { min: 1, max: 100, default: 2 };
+/** The gait cycle is measured over the replay the view shows (`sanwalk replay`'s 20 s). */
+const CYCLE_SECONDS = REPLAY_SECONDS;
 
-type Kind = 'bvh' | 'glb' | 'trace' | 'history' | 'chart' | 'video';
+type Kind = 'bvh' | 'glb' | 'trace' | 'cycleCsv' | 'history' | 'chart' | 'cyclePng' | 'video';
 const KINDS: { kind: Kind; label: MessageKey; hint: MessageKey }[] = [
   { kind: 'bvh', label: 'exportBvh', hint: 'exportBvhHint' },
   { kind: 'glb', label: 'exportGlb', hint: 'exportGlbHint' },
   { kind: 'trace', label: 'exportTrace', hint: 'exportTraceHint' },
+  { kind: 'cycleCsv', label: 'exportCycleCsv', hint: 'exportCycleCsvHint' },
   { kind: 'history', label: 'exportHistory', hint: 'exportHistoryHint' },
   { kind: 'chart', label: 'exportChart', hint: 'exportChartHint' },
+  { kind: 'cyclePng', label: 'exportCyclePng', hint: 'exportCyclePngHint' },
   { kind: 'video', label: 'exportVideo', hint: 'exportVideoHint' },
 ];
 
@@ -161,8 +170,11 @@ export function mountExportMenu(host: HTMLElement, hooks: ExportHooks): void {
       // Walk cycles are cut by the kernel (clipTrajectory), the same for BVH, glTF and CSV.
       glb: gait && len !== null,
       trace: gait && len !== null,
+      // The gait cycle is of the 20 s replay the view shows, whatever length is typed.
+      cycleCsv: gait,
       history,
       chart: history,
+      cyclePng: hooks.hasCycle(),
       video: gait && hooks.view() !== null,
     };
     for (const [kind, b] of byKind) b.disabled = busy || !needs[kind];
@@ -206,8 +218,22 @@ export function mountExportMenu(host: HTMLElement, hooks: ExportHooks): void {
       say('exportSaved', { name: 'sanwalk-chart.png' });
       return;
     }
+    if (kind === 'cyclePng') {
+      const name = gait ? `${await fileStem(gait.genome)}-cycle.png` : 'sanwalk-cycle.png';
+      download(await hooks.cyclePng(), name);
+      say('exportSaved', { name });
+      return;
+    }
     if (!gait) throw new Error(t('exportNoGait'));
     const genome = gait.genome.slice();
+    if (kind === 'cycleCsv') {
+      say('exportWorking');
+      const text = await exportWorker().cycleCsv(genome, gait.target, CYCLE_SECONDS);
+      const name = `${await fileStem(genome)}-cycle.csv`;
+      download(new Blob([text], { type: 'text/csv' }), name);
+      say('exportSaved', { name });
+      return;
+    }
     if (kind === 'video') {
       await video(genome);
       return;

@@ -9,6 +9,7 @@ import { LineupView } from './lineup-view';
 import { doneGallery, walkLink, type DoneGalleryItem, type RunOfGallery } from './links';
 import { openLineup, showWalks } from './lineup-show';
 import { el } from '../ui/dom';
+import { renderMeasures } from '../ui/measures';
 
 /** The lineup replays each walk for this long, at this frame rate (loops on its own length). */
 
@@ -199,23 +200,33 @@ export class GalleryPanel {
   }
 
   private card(entry: GalleryEntry, i: number): HTMLElement {
-    const m = entry.metrics;
+    // The card's numbers are the walk's 20 s replay (what its link and `sanwalk replay` show);
+    // only fitness is the GA's 10 s trial, the archive's ranking.
+    const m = entry.replay;
     const item = el('li', 'gallery-walk');
     item.classList.toggle('picked', i === this.picked);
     item.dataset.code = entry.code;
     el('h3', '', item).textContent = t('galleryWalk', { n: i + 1 });
+    el('p', 'gallery-basis', item).textContent = t('galleryReplay');
     const dl = el('dl', 'gallery-features', item);
-    const feature = (key: MessageKey, value: string): void => {
+    const feature = (key: MessageKey, value: string, id: string): void => {
       const row = el('div', '', dl);
+      row.dataset.measure = id;
       el('dt', '', row).textContent = t(key);
       el('dd', '', row).textContent = value;
     };
-    feature('cadence', `${m.cadence.toFixed(0)} ${t('perMinute')}`);
-    feature('stepLength', `${m.stepLength.toFixed(3)} m`);
-    feature('kneeRange', `${((m.kneeRange * 180) / Math.PI).toFixed(0)}°`);
-    feature('clearance', `${(m.clearance * 100).toFixed(1)} cm`);
-    feature('walkSpeed', `${m.speed.toFixed(2)} m/s`);
-    feature('fitness', m.fitness.toFixed(3));
+    feature('stepLength', `${m.stepLength.toFixed(3)} m`, 'step-length');
+    feature('steps', String(m.steps), 'steps');
+    feature('cadence', `${m.cadence.toFixed(0)} ${t('perMinute')}`, 'cadence');
+    feature('kneeRange', `${((m.kneeRange * 180) / Math.PI).toFixed(0)}°`, 'knee-range');
+    const measures = el('dl', 'gallery-features gallery-measures', item);
+    renderMeasures(measures, m);
+    if (m.excluded) feature('outcome', `${t('excluded')}: ${m.excludedReason}`, 'outcome');
+    const trial = el('dl', 'gallery-features', item);
+    const row = el('div', '', trial);
+    row.dataset.measure = 'fitness';
+    el('dt', '', row).textContent = t('fitnessTrial');
+    el('dd', '', row).textContent = entry.metrics.fitness.toFixed(3);
     const buttons = el('div', 'gallery-buttons', item);
     const large = el('button', 'gallery-large', buttons);
     large.type = 'button';

@@ -22,8 +22,8 @@ export interface ShareHost {
   settings(): Settings | null;
   /** Puts run settings from a link into the form (checked like typed input). */
   applySettings(text: Partial<Record<SettingName, string>>): void;
-  /** Stops any run and shows this gait walking, with its replay metrics. */
-  showShared(genome: Uint8Array, code: string, metrics: GaitMetrics): void;
+  /** Stops any run and shows this gait walking, with its replay metrics at step length `target`. */
+  showShared(genome: Uint8Array, code: string, metrics: GaitMetrics, target: number): void;
   /** Starts a run with the form's settings; `from` gives its generation 0. */
   evolve(from?: RunCheckpoint): void;
   message(text: string): void;
@@ -221,7 +221,7 @@ export function mountShare(host: ShareHost): Share {
     if (!fromPage && Object.keys(settings).length > 0) host.applySettings(settings);
     current = { genome: loaded.genome, code: loaded.code };
     lastEvent = null;
-    host.showShared(loaded.genome, loaded.code, loaded.metrics);
+    host.showShared(loaded.genome, loaded.code, loaded.metrics, loaded.target);
     const link = fullGaitLink(loaded.code);
     const metrics = shareMetrics(loaded.metrics);
     status = Object.freeze({ ...status, code: loaded.code, link, metrics: Object.freeze({ ...metrics }), error: '' });

@@ -2,7 +2,7 @@
 // for the gait on show, the best of every finished run filed automatically, and the unfinished
 // run's checkpoint written after every generation (coalesced) so a reload resumes it. Without
 // IndexedDB (private mode, storage full) the panel says so and the rest of the app runs on.
-import { Metric, metricNamesInOrder } from '../engine/kernel';
+import { Metric, metricNamesInOrder, metricNamesKnown, whenMetricNames } from '../engine/kernel';
 import type { GenerationEvent, RunCheckpoint, RunController, RunSettings } from '../engine/run';
 import { t, onLangChange, type MessageKey } from '../ui/i18n';
 import { appBase, gaitUrl } from '../share/link';
@@ -188,7 +188,8 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
     const name = el('span', 'saved-name', gait.name);
     name.title = gait.code;
     // Older saves had another metrics layout: their numbers are re-measured on export.
-    const step = currentLayout(gait) ? gait.metrics[Metric.stepLength] : undefined;
+    // Before the kernel has told the page its metric names (the pool is starting) it shows '–'.
+    const step = metricNamesKnown() && currentLayout(gait) ? gait.metrics[Metric.stepLength] : undefined;
     const meta = el(
       'span',
       'saved-meta',
@@ -323,6 +324,8 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
 
   onLangChange(translate);
   translate();
+  // The list's step lengths need the kernel's metric table, which comes with the worker pool.
+  void whenMetricNames().then(render);
 
   const { controller } = hooks;
   let last: { event: GenerationEvent; settings: RunSettings } | null = null;

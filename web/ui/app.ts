@@ -4,8 +4,12 @@
 import { FitnessChart } from '../chart/fitness-chart';
 import { RunController, type GenerationEvent, type RunSettings, type RunState, type RunStatus } from '../engine/run';
 import { WorkerError } from '../engine/pool';
-import { EVALUATION_SECONDS, Metric } from '../engine/kernel';
+import { EVALUATION_SECONDS, Metric, REPLAY_SECONDS, metricsAt } from '../engine/kernel';
+import { CycleChart, type CycleStatus } from '../chart/cycle-chart';
+import { renderMeasures } from './measures';
+import type { Playback } from '../view/scene';
 import { WalkerView } from '../view/walker-view';
+import { footprintCounts, footprintsOf } from '../view/footprints';
 import { mountExportMenu } from '../export/menu';
 import { mountManyWalks } from '../gallery/mount';
 import { mountSavedGaits, type ShownGait } from '../store/saved-gaits';
@@ -31,11 +35,26 @@ import {
 declare global {
   interface Window {
     readonly __sanwalk: RunStatus;
+    readonly __sanwalkShown: ShownStatus;
   }
 }
 
-/** The view replays the best gait from this many simulated seconds at this frame rate. */
-const VIEW_SECONDS = 20;
+/** What tests read on `window.__sanwalkShown`: the gait the view and the metrics show, its 20 s
+ *  replay's metrics (what `sanwalk replay CODE --step TARGET` prints), its 10 s trial's, the
+ *  kernel's landings of that replay, and the gait cycle on show. */
+export interface ShownStatus {
+  readonly code: string;
+  readonly target: number;
+  readonly replay: Readonly<GaitMetrics> | null;
+  readonly trial: Readonly<GaitMetrics> | null;
+  /** The kernel's landings of the replay: steps and faults (what the footprints are made of). */
+  readonly landings: { readonly steps: number; readonly faults: number };
+  readonly cycle: CycleStatus;
+}
+
+/** The view replays the shown gait for this many simulated seconds (the replay its measures,
+ *  footprints and gait cycle come from: `sanwalk replay`'s 20 s) at this frame rate. */
+const VIEW_SECONDS = REPLAY_SECONDS;
 const VIEW_FPS = 60;
 
 const FIELD_IDS: Record<SettingName, string> = {
@@ -81,7 +100,12 @@ export function startApp(): void {
   // For the e2e tests: stopping a worker mid-generation as a browser would, and how often the
   // chart (drawn in its worker) has drawn; nothing else.
   Object.defineProperty(window, '__sanwalkTest', {
-    value: Object.freeze({ killWorker: (i: number) => controller.killWorker(i), chartDrawn: () => chart.drawn() }),
+    value: Object.freeze({
+      killWorker: (i: number) => controller.killWorker(i),
+      chartDrawn: () => chart.drawn(),
+      /** The view's playback state, with the footprints it was given (the kernel's landings). */
+      viewPlayback: (): Promise<Playback | null> => (view ? view.playback() : Promise.resolve(null)),
+    }),
   });
 
   // Settings: defaults, then whatever the URL says (checked like typed input).
@@ -159,13 +183,17 @@ export function startApp(): void {
 
   // The view: without WebGL the rest of the page still works, with a message saying why.
   let view: WalkerView | null = null;
-  let pendingGait: { frames: Float64Array; title: string } | null = null;
-  /** The genome of the gait the view shows: what the Export menu exports. */
+  let pendingGait: { frames: Float64Array; steps: Float64Array; title: string } | null = null;
+  /** The genome of the gait the view shows (and the step length it is measured at): what the
+   *  Export menu exports. */
   let shownGenome: Uint8Array | null = null;
+  let shownTarget = defaults.stepLength;
+  /** The shown gait's numbers: its 20 s replay (every measure) and its 10 s trial (fitness). */
+  let shownWalk: { code: string; target: number; replay: GaitMetrics; trial: GaitMetrics; landings: { steps: number; faults: number } } | null = null;
   const viewSettled = WalkerView.create($('view')).then(
     (v) => {
       view = v;
-      if (pendingGait) v.show(pendingGait.frames, VIEW_FPS, pendingGait.title);
+      if (pendingGait) v.show(pendingGait.frames, VIEW_FPS, pendingGait.steps, pendingGait.title);
     },
     (error: unknown) => {
       messages.show(t('errorWebgl', { message: errorText(error) }));
@@ -173,10 +201,26 @@ export function startApp(): void {
     },
   );
   const chart = new FitnessChart($('chart'));
+  const cycleChart = new CycleChart($('cycle'));
+  Object.defineProperty(window, '__sanwalkShown', {
+    get: (): ShownStatus =>
+      Object.freeze({
+        code: shownWalk?.code ?? '',
+        target: shownWalk?.target ?? 0,
+        replay: shownWalk ? Object.freeze({ ...shownWalk.replay }) : null,
+        trial: shownWalk ? Object.freeze({ ...shownWalk.trial }) : null,
+        landings: Object.freeze({ ...(shownWalk?.landings ?? { steps: 0, faults: 0 }) }),
+        cycle: cycleChart.status(),
+      }),
+    configurable: false,
+    enumerable: true,
+  });
   mountExportMenu($('gait-tag').parentElement!, {
-    gait: () => (shownGenome ? { genome: shownGenome } : null),
+    gait: () => (shownGenome ? { genome: shownGenome, target: shownTarget } : null),
     history: () => controller.historyPoints(),
     chartPng: () => chart.png(),
+    cyclePng: () => cycleChart.png(),
+    hasCycle: () => cycleChart.hasCycle,
     view: () => view,
   });
 
@@ -233,19 +277,29 @@ export function startApp(): void {
     $('p-eta').textContent = lastEvent && state === 'running' ? t('timeLeft', { t: formatDuration(lastEvent.eta) }) : '';
   }
 
+  /** The walk the measures list was last filled for (it is rebuilt only when that changes). */
+  let measuresShown: GaitMetrics | null | undefined;
+
   function drawMetrics(): void {
-    // Without a run, a gait opened from a link shows its replay's numbers (web/share).
-    const m = lastEvent?.bestMetrics ?? sharedShown?.metrics;
+    // Every number but fitness is the shown gait's 20 s replay, the one its link, the embed
+    // player and `sanwalk replay` show; a gait opened from a link has it before its view does.
+    const m = shownWalk?.replay ?? sharedShown?.metrics ?? null;
     $('m-step').textContent = m ? `${formatNumber(m.stepLength, 3)} m` : '–';
     $('m-distance').textContent = m ? `${formatNumber(m.distance, 2)} m` : '–';
     $('m-steps').textContent = m ? String(m.steps) : '–';
     $('m-cadence').textContent = m ? `${formatNumber(m.cadence, 0)} ${t('perMinute')}` : '–';
-    $('m-fitness').textContent = m ? formatNumber(lastEvent ? lastEvent.best : m.fitness, 3) : '–';
+    // Fitness is the GA's 10 s trial of the same genome (what the run ranks by).
+    const fitness = shownWalk ? shownWalk.trial.fitness : lastEvent ? lastEvent.best : null;
+    $('m-fitness').textContent = fitness !== null && m ? formatNumber(fitness, 3) : '–';
     const outcome = $('m-outcome');
     outcome.textContent = m ? (m.excluded ? `${t('excluded')}: ${m.excludedReason}` : t('walking')) : '–';
     outcome.title = outcome.textContent;
+    if (m !== measuresShown) {
+      measuresShown = m;
+      renderMeasures($('gait-measures'), m);
+    }
     const code = $('m-code') as HTMLAnchorElement;
-    const shownCode = lastEvent?.bestCode ?? sharedShown?.code;
+    const shownCode = shownWalk?.code ?? lastEvent?.bestCode ?? sharedShown?.code;
     if (shownCode) {
       code.textContent = shownCode;
       code.href = gaitHref(shownCode, runSettings);
@@ -255,15 +309,35 @@ export function startApp(): void {
     }
   }
 
-  async function showGait(genome: Uint8Array, title: string): Promise<void> {
+  /** Forgets the shown walk's numbers (a new run, Reset, another gait coming). */
+  function clearShown(): void {
+    viewRequest++;
+    shownWalk = null;
+    cycleChart.show(null);
+  }
+
+  /** Shows a gait: one 20 s replay gives the view's frames, its footprints (the kernel's
+   *  landings), the gait cycle and every measure; the 10 s trial gives its fitness. */
+  async function showGait(genome: Uint8Array, title: string, target: number): Promise<void> {
     const request = ++viewRequest;
     const pool = await controller.ensurePool(runSettings?.workers ?? defaults.workers);
-    const frames = await pool.trajectory(genome.slice(), VIEW_SECONDS, VIEW_FPS);
+    const walk = await pool.walk(genome.slice(), target, VIEW_SECONDS, VIEW_FPS, EVALUATION_SECONDS);
+    const named = async (raw: Float64Array): Promise<GaitMetrics> => {
+      const code = raw[Metric.excluded]!;
+      const reason = code === 0 ? '' : await pool.excludedReasonName(code);
+      return metricsAt(raw, 0, raw.length, () => reason);
+    };
+    const [replay, trial, code] = await Promise.all([named(walk.replay), named(walk.trial), pool.encodeCode(genome.slice())]);
     // A newer best may have arrived while this one was simulated: show only the latest.
     if (request !== viewRequest) return;
     shownGenome = genome.slice();
-    if (view) view.show(frames, VIEW_FPS, title);
-    else pendingGait = { frames, title };
+    shownTarget = target;
+    const landings = footprintCounts(footprintsOf(walk.steps));
+    shownWalk = { code, target, replay, trial, landings };
+    cycleChart.show(walk.cycle);
+    updateMetrics();
+    if (view) view.show(walk.frames, VIEW_FPS, walk.steps, title);
+    else pendingGait = { frames: walk.frames, steps: walk.steps, title };
   }
 
   controller.listen({
@@ -291,7 +365,7 @@ export function startApp(): void {
         const s = runSettings;
         // The view shows only the latest request, so this is the gait it is about to show.
         shownGait = s && { code: event.bestCode, metrics: event.bestMetricsRaw, target: s.stepLength, seed: s.seed, pop: s.population, gens: s.generations, generation: event.generation };
-        showGait(event.bestGenome, t('fromGeneration', { g: shown })).catch((e: unknown) => messages.show(t('errorGeneric', { message: errorText(e) })));
+        showGait(event.bestGenome, t('fromGeneration', { g: shown }), s?.stepLength ?? defaults.stepLength).catch((e: unknown) => messages.show(t('errorGeneric', { message: errorText(e) })));
       }
     },
   });
@@ -311,6 +385,7 @@ export function startApp(): void {
     runSettings = settings;
     lastEvent = null;
     shownBest = -Infinity;
+    clearShown();
     chart.reset(settings.stepLength, settings.generations);
     updateMetrics();
     history.replaceState(null, '', `?${toQuery(settings)}${query.has('lang') ? `&lang=${lang()}` : ''}`);
@@ -328,6 +403,7 @@ export function startApp(): void {
     controller.reset();
     lastEvent = null;
     shownBest = -Infinity;
+    clearShown();
     chart.reset(runSettings?.stepLength ?? defaults.stepLength);
     updateMetrics();
     updateProgress();
@@ -337,6 +413,7 @@ export function startApp(): void {
     translateTree(document);
     validate();
     updateProgress();
+    measuresShown = undefined;
     updateMetrics();
   });
 
@@ -355,6 +432,13 @@ export function startApp(): void {
     },
   });
   mountExclusions($('progress-title').parentElement!, controller);
+  /** A genome's metrics for `seconds` at `target` (10: the GA's trial; 20: the replay). */
+  async function measure(code: string, target: number, seconds: number): Promise<{ metrics: Float64Array; reason: string }> {
+    const pool = await controller.ensurePool(runSettings?.workers ?? defaults.workers);
+    const metrics = await pool.evaluate(await pool.decodeCode(code), target, seconds);
+    const excluded = metrics[Metric.excluded] ?? 0;
+    return { metrics, reason: excluded === 0 ? '' : await pool.excludedReasonName(excluded) };
+  }
   void mountSavedGaits($('settings').parentElement!, $('gait-tag').parentElement!, {
     controller,
     notify: notice,
@@ -364,15 +448,12 @@ export function startApp(): void {
       const pool = await controller.ensurePool(runSettings?.workers ?? defaults.workers);
       const genome = await pool.decodeCode(code);
       shownBest = Infinity; // stays until a new run starts
-      shownGait = { code, metrics: null, target: runSettings?.stepLength ?? defaults.stepLength, seed: 0, pop: 0, gens: 0, generation: -1 };
-      await showGait(genome, title);
+      const target = runSettings?.stepLength ?? defaults.stepLength;
+      shownGait = { code, metrics: null, target, seed: 0, pop: 0, gens: 0, generation: -1 };
+      await showGait(genome, title, target);
     },
-    evaluate: async (code, target) => {
-      const pool = await controller.ensurePool(runSettings?.workers ?? defaults.workers);
-      const metrics = await pool.evaluate(await pool.decodeCode(code), target, EVALUATION_SECONDS);
-      const excluded = metrics[Metric.excluded] ?? 0;
-      return { metrics, reason: excluded === 0 ? '' : await pool.excludedReasonName(excluded) };
-    },
+    evaluate: (code, target) => measure(code, target, EVALUATION_SECONDS),
+    replay: (code, target) => measure(code, target, REPLAY_SECONDS),
     reasonName: async (code) => (await controller.ensurePool(runSettings?.workers ?? defaults.workers)).excludedReasonName(code),
     autostart: fromQuery.autostart,
     restore(c) {
@@ -398,7 +479,7 @@ export function startApp(): void {
           .then((pool) => pool.decodeCode(c.bestCode))
           .then((genome) => {
             shownGait = { code: c.bestCode, metrics: null, target: settings.stepLength, seed: settings.seed, pop: settings.population, gens: settings.generations, generation: g - 1 };
-            return showGait(genome, t('fromGeneration', { g }));
+            return showGait(genome, t('fromGeneration', { g }), settings.stepLength);
           })
           .catch((e: unknown) => messages.show(t('errorGeneric', { message: errorText(e) })));
       }
@@ -424,19 +505,20 @@ export function startApp(): void {
       for (const [name, value] of Object.entries(text) as [SettingName, string][]) input(FIELD_IDS[name]).value = value;
       runSettings = validate();
     },
-    showShared: (genome, code, metrics) => {
+    showShared: (genome, code, metrics, target) => {
       controller.reset();
       lastEvent = null;
+      clearShown();
       sharedShown = { code, metrics };
       shownBest = Infinity; // a shared gait stays until a new run starts
       chart.reset(runSettings?.stepLength ?? defaults.stepLength);
       const tag = $('gait-tag');
       tag.hidden = false;
       tag.textContent = t('sharedGait');
-      shownGait = { code, metrics: null, target: runSettings?.stepLength ?? defaults.stepLength, seed: 0, pop: 0, gens: 0, generation: -1 };
+      shownGait = { code, metrics: null, target, seed: 0, pop: 0, gens: 0, generation: -1 };
       updateMetrics();
       updateProgress();
-      showGait(genome, t('sharedGait')).catch((e: unknown) => messages.show(t('errorGeneric', { message: errorText(e) })));
+      showGait(genome, t('sharedGait'), target).catch((e: unknown) => messages.show(t('errorGeneric', { message: errorText(e) })));
     },
     evolve: (from) => evolve(from),
     message: (text) => messages.show(text),
@@ -450,7 +532,7 @@ export function startApp(): void {
     showLarge: async (genome, title, code, target) => {
       shownBest = Infinity; // stays until a new run starts
       shownGait = { code, metrics: null, target, seed: 0, pop: 0, gens: 0, generation: -1 };
-      await showGait(genome, title);
+      await showGait(genome, title, target);
     },
     message: (text) => messages.show(text),
   });
