@@ -31,13 +31,42 @@ fn to_bytes(population: &[Genome]) -> Vec<u8> {
 }
 
 fn check_target(target: f64, seconds: f64) -> Result<Settings, JsError> {
-    if !(0.05..=2.0).contains(&target) {
-        return Err(JsError::new(&format!("step length {target} m is outside 0.05-2 m")));
+    if let Some(message) = eval::check_target(target) {
+        return Err(JsError::new(&message));
     }
     if !(seconds > 0.0 && seconds <= 600.0) {
         return Err(JsError::new(&format!("simulated time {seconds} s is outside 0-600 s")));
     }
     Ok(Settings::new(target, seconds))
+}
+
+/// The step lengths a walk may be asked for, [min, max] m (one rule with the command).
+#[wasm_bindgen(js_name = targetRange)]
+pub fn target_range() -> Vec<f64> {
+    vec![eval::TARGET_MIN, eval::TARGET_MAX]
+}
+
+/// The paper's five step lengths (m), our reading.
+#[wasm_bindgen(js_name = paperSteps)]
+pub fn paper_steps() -> Vec<f64> {
+    eval::PAPER_STEPS.to_vec()
+}
+
+/// Simulated seconds of one evaluation during evolution, of the replay every shown number
+/// comes from, and of the stability check.
+#[wasm_bindgen(js_name = evaluationSeconds)]
+pub fn evaluation_seconds() -> f64 {
+    eval::EVALUATION_SECONDS
+}
+
+#[wasm_bindgen(js_name = replaySeconds)]
+pub fn replay_seconds() -> f64 {
+    eval::REPLAY_SECONDS
+}
+
+#[wasm_bindgen(js_name = stableSeconds)]
+pub fn stable_seconds() -> f64 {
+    eval::STABLE_SECONDS
 }
 
 #[wasm_bindgen(js_name = genomeBytes)]

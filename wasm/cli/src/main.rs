@@ -21,10 +21,7 @@ usage:
                  [--bvh FILE.bvh [--fps 30|60|120] [--cycles N]]
   sanwalk bench [--json] [--threads N]";
 
-/// The paper's five step lengths (m): the paper gives none, these are our reading.
-const PAPER_STEPS: [f64; 5] = [0.30, 0.40, 0.50, 0.60, 0.70];
-/// Evaluation time during evolution (s) [model 6].
-const EVAL_SECONDS: f64 = 10.0;
+use kernel::eval::{EVALUATION_SECONDS as EVAL_SECONDS, PAPER_STEPS, TARGET_MAX, TARGET_MIN};
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -211,7 +208,7 @@ fn evolve_cmd(a: &Args) -> Result<(), String> {
         return Err("evolve needs --step M (the step length to walk at, in metres)".into());
     }
     let spec = RunSpec {
-        target: a.in_range("step", 0.5, 0.05, 2.0)?,
+        target: a.in_range("step", 0.5, TARGET_MIN, TARGET_MAX)?,
         pop: a.in_range("pop", 1000, 2, 100_000)?,
         gens: a.in_range("gens", 100, 1, 100_000)?,
         seed: a.number("seed", 1)?,
@@ -329,7 +326,7 @@ fn load_genome(arg: &str) -> Result<Genome, String> {
 fn replay_cmd(a: &Args) -> Result<(), String> {
     let arg = a.words.first().ok_or("replay needs a genome: a code or a JSON file from evolve --out")?;
     let genome = load_genome(arg)?;
-    let mut settings = Settings::new(a.in_range("step", 0.5, 0.05, 2.0)?, REPLAY_SECONDS);
+    let mut settings = Settings::new(a.in_range("step", 0.5, TARGET_MIN, TARGET_MAX)?, REPLAY_SECONDS);
     settings.seconds = a.in_range("seconds", REPLAY_SECONDS, 0.1, 3600.0)?;
     let outcome = if let Some(path) = a.text("trace") {
         let (frames, outcome) = eval::trajectory(&genome, &settings, 60)?;

@@ -154,6 +154,7 @@ mod tests {
             knee_range: knee,
             clearance: 0.05,
             speed: 0.5,
+            gait: Default::default(),
         }
     }
 

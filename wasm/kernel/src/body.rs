@@ -42,6 +42,11 @@ pub struct Body {
     /// at a straight knee up to 1 at `knee_weak_angle` of flexion and beyond.
     pub knee_weak_floor: f64,
     pub knee_weak_angle: f64,
+    /// The swing knee's eq. 1 gains as a share of the leg's ks and kd. A person's knee swings
+    /// mostly passively (its muscles are quiet in mid-swing): flexed by the thigh's forward
+    /// swing, extended again as the thigh slows. Held at the hip's stiffness it swings as a
+    /// rigid bent pendulum instead (measured: docs/model.md, "Torques").
+    pub swing_knee_compliance: f64,
 }
 
 impl Default for Body {
@@ -57,6 +62,7 @@ impl Default for Body {
             knee_stop_damping: 30.0,
             knee_weak_floor: 0.3,
             knee_weak_angle: 0.35,
+            swing_knee_compliance: 0.15,
         }
     }
 }

@@ -175,6 +175,26 @@ impl Outcome {
     }
 }
 
+/// The step lengths a walk may be asked for (m), for the leg of 0.86 m: the same rule for the
+/// command, the page's form and the WASM boundary.
+pub const TARGET_MIN: f64 = 0.2;
+pub const TARGET_MAX: f64 = 0.9;
+
+/// The paper gives no step lengths; these five are our reading [model 7].
+pub const PAPER_STEPS: [f64; 5] = [0.30, 0.40, 0.50, 0.60, 0.70];
+
+/// Simulated time of one evaluation during evolution (s): the paper's fixed time [model 6].
+pub const EVALUATION_SECONDS: f64 = 10.0;
+
+/// Why a step length cannot be asked for, or None.
+pub fn check_target(target: f64) -> Option<String> {
+    if (TARGET_MIN..=TARGET_MAX).contains(&target) {
+        None
+    } else {
+        Some(format!("step length {target} m is outside {TARGET_MIN}-{TARGET_MAX} m"))
+    }
+}
+
 /// How close to the target a walk's step length must be to walk at it (relative).
 pub const STEP_TOLERANCE: f64 = 0.05;
 
@@ -190,15 +210,19 @@ pub const REPLAY_SECONDS: f64 = 20.0;
 /// from random nets: first survive, then move forward, then step, then walk far enough, then
 /// match the step length, then walk as people do. Every term is bounded, so the fitness is
 /// finite for every genome. Only steps pay: the walking distance is the sum of the steps'
-/// lengths, and every faulty landing (stumble, scuff, stutter) after the start scales the
-/// step-length, walking and style terms down (docs/model.md, "Fitness").
+/// lengths, every faulty landing (stumble, scuff, stutter) after the start divides the
+/// step-length, walking and style terms, and style pays only as far as the step length matches
+/// (docs/model.md, "Fitness", with the measurements behind each term).
 pub fn fitness(o: &Outcome, target: f64, seconds: f64) -> f64 {
     let alive = o.time / seconds;
     // Walking means covering, in the fixed time, 0.8 steps a second at the asked step length.
     let threshold = 0.8 * target * seconds;
     let progress = (o.distance / threshold).clamp(-1.0, 1.0);
-    let stepping = (o.steps as f64 / seconds).min(1.0);
     let g = &o.gait;
+    // A faulty landing is still a try at a step: half a step's credit here, and only here, is
+    // the slope a random net climbs on (with steps alone the GA stood still: measured).
+    let faults = (g.stumbles + g.scuffs + g.stutters) as f64;
+    let stepping = ((o.steps as f64 + 0.5 * faults) / seconds).min(1.0);
     let honest = 1.0 / (1.0 + g.late_faults as f64);
     let matching = if o.steps >= 3 {
         let e = (o.step_length - target) / target;
@@ -212,14 +236,13 @@ pub fn fitness(o: &Outcome, target: f64, seconds: f64) -> f64 {
     let style = if walking {
         // Human walking keeps to 90-130 steps a minute; left alone, the GA favours a quick
         // shuffle (about 200 a minute), which looks nothing like a walk.
-        let c = (o.cadence - NATURAL_CADENCE) / 25.0;
+        let c = (o.cadence - NATURAL_CADENCE) / 20.0;
         let natural = libm::exp(-c * c);
-        // The swing knee bends about 60° [model 6b]; reward it up to 55°.
+        // The swing knee bends about 60° [model 6b]: rewarded up to 55°.
         let knee_lift = (g.swing_knee_peak / 55.0).clamp(0.0, 1.0);
-        // The foot lands on a nearly straight knee (about 5°).
-        let k = g.knee_at_strike / 12.0;
-        let landing = libm::exp(-k * k);
-        natural + 0.75 * knee_lift + 0.75 * landing + 0.5 * g.cleared_share
+        // The foot lands on a nearly straight knee (about 5°): a slope all the way from 30°.
+        let landing = (1.0 - g.knee_at_strike / 30.0).clamp(0.0, 1.0);
+        (8.0 * natural + 4.0 * knee_lift + 8.0 * landing + 0.5 * g.cleared_share) * (matching / 3.0)
     } else {
         0.0
     };

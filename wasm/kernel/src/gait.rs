@@ -127,6 +127,9 @@ pub struct Measures {
     pub strides: u32,
 }
 
+/// One leg's mean gait-cycle curves: hip, knee (degrees at the cycle points), stance share.
+pub type LegCurve = ([f64; CYCLE_POINTS], [f64; CYCLE_POINTS], f64);
+
 /// One leg's running state.
 #[derive(Clone)]
 struct Leg {
@@ -405,7 +408,7 @@ impl GaitTally {
 
     /// The walk's mean gait-cycle curves, degrees, per leg (left, right): hip then knee at the
     /// cycle points, and the leg's stance share; None for a leg with no kept stride.
-    pub fn curves(&self) -> [Option<([f64; CYCLE_POINTS], [f64; CYCLE_POINTS], f64)>; 2] {
+    pub fn curves(&self) -> [Option<LegCurve>; 2] {
         let curve = |l: &Leg| {
             if l.strides == 0 {
                 return None;
@@ -428,7 +431,7 @@ impl GaitTally {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Cycle {
     /// Left, right: (hip, knee, stance share); None for a leg without a stride after the start.
-    pub legs: [Option<([f64; CYCLE_POINTS], [f64; CYCLE_POINTS], f64)>; 2],
+    pub legs: [Option<LegCurve>; 2],
     pub reference_hip: [f64; CYCLE_POINTS],
     pub reference_knee: [f64; CYCLE_POINTS],
     /// The stance share the reference is aligned to (the legs' mean, else the model's 0.5).

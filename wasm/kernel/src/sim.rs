@@ -183,6 +183,7 @@ pub struct Sim {
     knee_torque_max: f64,
     knee_stop: [f64; 2],
     knee_weak: [f64; 2],
+    swing_knee_compliance: f64,
     /// Gravity moment coefficients: swing leg about the hip (on the thigh and shin angles),
     /// swing shin about the knee, body above the stance knee.
     swing_hip_moment: [f64; 2],
@@ -234,6 +235,7 @@ impl Sim {
             knee_torque_max: body.knee_torque_max,
             knee_stop: [body.knee_stop_stiffness, body.knee_stop_damping],
             knee_weak: [body.knee_weak_floor, body.knee_weak_angle],
+            swing_knee_compliance: body.swing_knee_compliance,
             swing_hip_moment: [g * (t.mass * t.com * t.length + s.mass * t.length), g * s.mass * s.com * s.length],
             swing_knee_moment: g * s.mass * s.com * s.length,
             stance_knee_moment: g * (t.mass * (1.0 - t.com) * t.length + above_knee * t.length),
@@ -298,7 +300,9 @@ impl Sim {
         let mut hip_torque = ks * (hip_target - hip) - kd * hip_rate;
         // Weak straight knee: the straighter the knee, the less it can do.
         let weak = self.knee_weak[0] + (1.0 - self.knee_weak[0]) * (knee / self.knee_weak[1]).clamp(0.0, 1.0);
-        let mut knee_torque = (ks * (knee_target - knee) - kd * knee_rate) * weak;
+        // The swing knee is compliant: its gains are a share of the leg's (docs/model.md).
+        let compliance = if stance { 1.0 } else { self.swing_knee_compliance };
+        let mut knee_torque = compliance * (ks * (knee_target - knee) - kd * knee_rate) * weak;
         if stance {
             // When the body starts to fall, help the stance knee against the weight above it.
             if hip_falling {

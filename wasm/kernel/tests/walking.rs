@@ -203,3 +203,58 @@ fn a_hundred_thousand_wild_genomes_give_finite_results() {
     );
     eprintln!("exclusions over {n} wild genomes (none, hip, knee, unstable, sank): {counts:?}");
 }
+
+/// The committed runs' genome codes (docs/runs), evolved by `sanwalk paper`.
+fn committed_codes() -> Vec<(f64, Genome)> {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/runs");
+    let mut out = Vec::new();
+    for entry in std::fs::read_dir(&dir).expect("docs/runs") {
+        let text = std::fs::read_to_string(entry.unwrap().path()).unwrap();
+        let mut target = 0.5;
+        for line in text.lines() {
+            let line = line.trim();
+            if let Some(t) = line.strip_prefix("\"target\": ") {
+                target = t.trim_end_matches(',').parse().unwrap();
+            }
+            if let Some(c) = line.strip_prefix("\"code\": \"") {
+                out.push((target, Genome::from_code(c.trim_end_matches(['"', ','])).unwrap()));
+            }
+        }
+    }
+    out
+}
+
+/// A step is what a viewer counts [model 6]: over any 20 s replay the reported step length
+/// (the mean forward distance from the stance foot to the landing foot) agrees with hip travel
+/// divided by steps within 3%, over evolved, gallery, random and extreme gaits that step.
+#[test]
+fn the_step_length_is_hip_travel_per_step() {
+    let mut gaits: Vec<(f64, Genome)> = committed_codes();
+    gaits.push((0.5, walker().clone()));
+    gaits.extend(evolved().archive.gallery(8).iter().map(|e| (0.5, e.genome.clone())));
+    let evolved_count = gaits.len();
+    for i in 0..4000u64 {
+        let mut rng = SplitMix64::stream(99, 0, i);
+        gaits.push((0.5, if i % 2 == 0 { Genome::random(&mut rng) } else { Genome::extreme(&mut rng) }));
+    }
+    let (mut checked, mut worst) = (0, 0.0f64);
+    for (k, (target, g)) in gaits.iter().enumerate() {
+        let o = run::replay(g, *target);
+        if o.steps < REPLAY_MIN_STEPS || o.excluded != Exclusion::None {
+            assert!(k >= evolved_count, "evolved gait {k} does not walk: {o:?}");
+            continue;
+        }
+        let per_step = o.distance / o.steps as f64;
+        let gap = (per_step - o.step_length).abs() / o.step_length;
+        worst = worst.max(gap);
+        assert!(
+            gap <= 0.03,
+            "gait {k} ({}): hip travel / steps {per_step:.4} m, step length {:.4} m",
+            g.to_code(),
+            o.step_length
+        );
+        checked += 1;
+    }
+    assert!(checked > evolved_count, "random gaits that step are checked too: {checked}");
+    eprintln!("{checked} walks checked, largest gap {:.2}%", 100.0 * worst);
+}
