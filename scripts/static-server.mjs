@@ -27,11 +27,21 @@ export function serveStatic(root, { prefix = '/sub/dir/', port = 0 } = {}) {
   const base = path.resolve(root);
   const requests = [];
   const server = http.createServer((req, res) => {
-    const url = new URL(req.url ?? '/', 'http://localhost');
+    let url;
+    let rel = null;
+    try {
+      url = new URL(req.url ?? '/', 'http://localhost');
+      if (url.pathname.startsWith(prefix)) rel = decodeURIComponent(url.pathname.slice(prefix.length)) || 'index.html';
+    } catch {
+      // A malformed path (`/%E0%A4%A`, a bad URL): say so and keep serving.
+      requests.push({ path: req.url ?? '', status: 400 });
+      res.writeHead(400, { 'content-type': 'text/plain; charset=utf-8' });
+      res.end('bad request');
+      return;
+    }
     let status = 404;
     let file = null;
-    if (url.pathname.startsWith(prefix)) {
-      const rel = decodeURIComponent(url.pathname.slice(prefix.length)) || 'index.html';
+    if (rel !== null) {
       const candidate = path.resolve(base, rel);
       if (candidate.startsWith(base + path.sep) || candidate === base) {
         const target = fs.existsSync(candidate) && fs.statSync(candidate).isDirectory() ? path.join(candidate, 'index.html') : candidate;
@@ -52,6 +62,11 @@ export function serveStatic(root, { prefix = '/sub/dir/', port = 0 } = {}) {
       'cache-control': 'no-store',
     });
     fs.createReadStream(file).pipe(res);
+  });
+  // A client that sends garbage instead of HTTP gets 400 from Node; it must not end the server.
+  server.on('clientError', (_error, socket) => {
+    if (socket.writable) socket.end('HTTP/1.1 400 Bad Request\r\nConnection: close\r\n\r\n');
+    else socket.destroy();
   });
   return new Promise((resolve, reject) => {
     server.once('error', reject);
