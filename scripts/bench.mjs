@@ -12,6 +12,7 @@ import path from 'node:path';
 import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
+import { chromiumPath } from './browsers.mjs';
 import { serveStatic } from './static-server.mjs';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
@@ -69,7 +70,7 @@ const nodeStepsPerS = nodeSteps / nodeBest;
 const server = await serveStatic(path.join(root, 'dist'), { prefix: '/bench/' });
 const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'sanwalk-bench-'));
 const context = await chromium.launchPersistentContext(profile, {
-  executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+  executablePath: await chromiumPath(),
   headless: true,
   viewport: { width: 1280, height: 800 },
   args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
@@ -115,7 +116,10 @@ try {
       break;
     }
     if (state.error) throw new Error(`bench page: ${state.error}`);
-    if (state.status !== shown) log(`  ${(shown = state.status)}`);
+    if (state.status !== shown) {
+      shown = state.status;
+      log(`  ${shown}`);
+    }
     await bench.waitForTimeout(1000);
   }
 } finally {
@@ -166,7 +170,11 @@ const rows = [
   ['WASM kernel in Node, one core', `${f0(result.wasm_node_steps_per_s)} steps/s`, `${f2(result.wasm_node_native_ratio)}x native`],
   ['WASM kernel in Chromium, one worker', `${f0(result.wasm_steps_per_s)} steps/s`, `${f2(result.wasm_native_ratio)}x native (target 0.8)`],
   ...result.workers.map((w) => [`Chromium, ${w.workers} worker(s)`, `${f0(w.evals_per_s)} evals/s`, `speed-up ${f2(w.speedup)}, efficiency ${(100 * w.efficiency).toFixed(0)}%`]),
-  ['first walking gait at 0.5 m (median of 5 seeds)', `${f2(result.time_to_walk_s)} s`, `runs: ${result.time_to_walk_runs.map((r) => (r.seconds === null ? '-' : r.seconds.toFixed(1))).join(', ')} s (target 5 s)`],
+  [
+    'first walking gait at 0.5 m (median of 5 seeds)',
+    `${f2(result.time_to_walk_s)} s`,
+    `runs: ${result.time_to_walk_runs.map((r) => (r.seconds === null ? '-' : r.seconds.toFixed(1))).join(', ')} s (target 5 s)`,
+  ],
   ['paper run, one step length (1000 x 100)', `${f2(result.paper_one_step_s)} s`, `best walks: ${result.paper_one_step_walked ? 'yes' : 'no'} (target 30 s)`],
   ['kernel .wasm', `${kb(result.wasm_bytes)}, ${kb(result.wasm_gzip_bytes)} gzip`, 'target 100 KB gzip'],
   ['JavaScript (gzip)', `${kb(result.page_js_gzip_bytes)} page, ${kb(result.js_gzip_bytes)} with workers`, ''],

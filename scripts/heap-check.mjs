@@ -17,6 +17,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
+import { chromiumPath } from './browsers.mjs';
 import { serveStatic } from './static-server.mjs';
 import { heapSnapshot } from './heap-snapshot.mjs';
 
@@ -40,7 +41,7 @@ if (!fs.existsSync(path.join(ROOT, 'dist', 'index.html'))) {
 const server = await serveStatic(path.join(ROOT, 'dist'), { prefix: '/sub/dir/' });
 const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'sanwalk-heap-'));
 const context = await chromium.launchPersistentContext(profile, {
-  executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+  executablePath: await chromiumPath(),
   headless: true,
   viewport: { width: 1280, height: 800 },
   // JS_FLAGS (e.g. "--no-opt --no-maglev") is for telling the JIT's code from a leak.

@@ -1,20 +1,21 @@
 #!/usr/bin/env node
-// Installs whatever is missing for building, serving and testing sanwalk, then builds the wasm
+// Installs only what is missing for building, serving and testing sanwalk, then builds the wasm
 // kernel if wasm/pkg is missing or older than its sources. Idempotent: fast when all is there.
-// Uses Node built-ins only, because it runs before `npm install`.
+// Deterministic: npm packages come from package-lock.json by `npm ci` (never a lock rewrite),
+// cargo tools at pinned versions. Uses Node built-ins only, because it runs before `npm ci`.
 //
 //   node scripts/setup.mjs          what `npm start` / `npm run build` need
-//   node scripts/setup.mjs --test   also Chromium for the e2e tests
+//   node scripts/setup.mjs --test   also the browsers and the CJK font for the e2e tests
 import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { findChromium, findFirefox, missingBrowser } from './browsers.mjs';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const forTests = process.argv.includes('--test');
 const WASM_BINDGEN_VERSION = '0.2.130';
 const WASM_PACK_VERSION = '0.15.1';
-const CHROMIUM = '/usr/bin/chromium';
 
 // cargo installs into ~/.cargo/bin; a fresh shell may not have it on PATH yet.
 const cargoBin = path.join(process.env.CARGO_HOME ?? path.join(process.env.HOME ?? '/root', '.cargo'), 'bin');
@@ -27,8 +28,10 @@ function log(message) {
   console.log(`[setup] ${message}`);
 }
 
-/** Runs a command with inherited output (so long steps show their own progress). */
-function run(cmd, args, options = {}) {
+/** Runs a command with inherited output (so long steps show their own progress). `usually`:
+ *  how long the step usually takes, said before it starts (measured on a 2-core machine). */
+function run(cmd, args, options = {}, usually = '') {
+  if (usually) log(`${usually}`);
   log(`$ ${cmd} ${args.join(' ')}`);
   const t0 = Date.now();
   const result = spawnSync(cmd, args, { cwd: root, stdio: 'inherit', ...options });
@@ -78,8 +81,8 @@ function ensureNodeModules() {
     log('node_modules: up to date');
     return;
   }
-  log('node_modules: missing or stale, installing');
-  run('npm', ['install', '--no-audit', '--no-fund']);
+  // `npm ci` installs exactly package-lock.json and never rewrites it (`npm install` may).
+  run('npm', ['ci', '--no-audit', '--no-fund'], {}, 'node_modules: missing or older than package-lock.json; npm ci from the lock, usually ~30 s');
 }
 
 function ensureRustTarget() {
@@ -89,7 +92,7 @@ function ensureRustTarget() {
     log('rust target wasm32-unknown-unknown: installed');
     return;
   }
-  run('rustup', ['target', 'add', 'wasm32-unknown-unknown']);
+  run('rustup', ['target', 'add', 'wasm32-unknown-unknown'], {}, 'rust target wasm32-unknown-unknown: missing; adding it, usually ~20 s');
 }
 
 function ensureRustComponents() {
@@ -98,28 +101,71 @@ function ensureRustComponents() {
     ['clippy', ['clippy', '--version']],
   ]) {
     if (capture('cargo', probe) !== null) continue;
-    run('rustup', ['component', 'add', component]);
+    run('rustup', ['component', 'add', component], {}, `rust component ${component}: missing; adding it, usually ~10 s`);
   }
 }
 
-function ensureCargoTool(tool, version, installArgs) {
+function ensureCargoTool(tool, version, installArgs, usually) {
   const found = capture(tool, ['--version']);
-  if (found !== null && found.split(/\s+/).includes(version)) {
+  if (found?.split(/\s+/).includes(version)) {
     log(`${tool} ${version}: installed`);
     return;
   }
-  log(`${tool}: ${found ?? 'missing'}; installing ${version} (compiles from source, several minutes)`);
-  run('cargo', ['install', ...installArgs]);
+  run('cargo', ['install', ...installArgs], {}, `${tool}: ${found ?? 'missing'}; compiling ${installArgs[0]} ${version} from source, ${usually}`);
 }
 
-function ensureChromium() {
-  if (fs.existsSync(CHROMIUM)) {
-    log(`chromium: ${CHROMIUM}`);
+/** Debian packages can be installed here: root, with apt-get. */
+function canApt() {
+  return process.getuid?.() === 0 && capture('apt-get', ['--version']) !== null;
+}
+
+let aptUpdated = false;
+/** Installs Debian packages (once `apt-get update` has run in this set-up). */
+function aptInstall(packages, usually) {
+  const env = { ...process.env, DEBIAN_FRONTEND: 'noninteractive' };
+  if (!aptUpdated) run('apt-get', ['update'], { env }, 'apt-get update, usually ~5 s');
+  aptUpdated = true;
+  run('apt-get', ['install', '-y', '--no-install-recommends', ...packages], { env }, `installing ${packages.join(', ')} from Debian, ${usually}`);
+}
+
+async function ensureChromium() {
+  let found = await findChromium();
+  if (found.path) {
+    log(`chromium: ${found.path} (${found.from})`);
     return;
   }
-  log('chromium: missing, installing from Debian');
-  run('apt-get', ['update']);
-  run('apt-get', ['install', '-y', 'chromium'], { env: { ...process.env, DEBIAN_FRONTEND: 'noninteractive' } });
+  if (!canApt()) throw new Error(missingBrowser('Chromium', found.tried, 'Set CHROMIUM_PATH to a Chromium or Chrome binary (or run set-up as root on Debian to install it).'));
+  aptInstall(['chromium'], 'usually ~20 s');
+  found = await findChromium();
+  if (!found.path) throw new Error(missingBrowser('Chromium', found.tried, 'apt-get installed chromium but it is not where expected; set CHROMIUM_PATH.'));
+  log(`chromium: ${found.path}`);
+}
+
+function ensureFirefox() {
+  let found = findFirefox();
+  if (found.path) {
+    log(`firefox: ${found.path} (${found.from})`);
+    return;
+  }
+  if (!canApt()) throw new Error(missingBrowser('Firefox', found.tried, 'Set FIREFOX_PATH to a Firefox binary (or run set-up as root on Debian to install firefox-esr).'));
+  aptInstall(['firefox-esr'], 'usually ~20 s');
+  found = findFirefox();
+  if (!found.path) throw new Error(missingBrowser('Firefox', found.tried, 'apt-get installed firefox-esr but it is not where expected; set FIREFOX_PATH.'));
+  log(`firefox: ${found.path}`);
+}
+
+/** A font with Japanese glyphs, so Japanese pages and screenshots show text, not boxes. */
+function ensureCjkFont() {
+  const fonts = capture('fc-list', [':lang=ja', 'family']);
+  if (fonts) {
+    log(`CJK font: ${fonts.split('\n')[0]}`);
+    return;
+  }
+  if (!canApt()) {
+    log('CJK font: none found and not root, so not installed; the Japanese glyph test will fail until one is (Debian: fonts-noto-cjk)');
+    return;
+  }
+  aptInstall(['fonts-noto-cjk'], 'about 60 MB, usually ~15 s');
 }
 
 function ensureKernel() {
@@ -128,16 +174,19 @@ function ensureKernel() {
   if (!fs.existsSync(path.join(wasmDir, 'bindings', 'Cargo.toml'))) {
     throw new Error('wasm/bindings/Cargo.toml not found: the kernel crate is missing');
   }
-  const built = fs.existsSync(pkgDir)
-    ? Math.min(...['sanwalk_wasm.js', 'sanwalk_wasm_bg.wasm'].map((f) => mtime(path.join(pkgDir, f))))
-    : 0;
+  const built = fs.existsSync(pkgDir) ? Math.min(...['sanwalk_wasm.js', 'sanwalk_wasm_bg.wasm'].map((f) => mtime(path.join(pkgDir, f)))) : 0;
   const sources = newestUnder(wasmDir, new Set([pkgDir, path.join(wasmDir, 'target')]));
   if (built > 0 && built >= sources) {
     log('kernel wasm/pkg: up to date');
     return;
   }
   log(built === 0 ? 'kernel wasm/pkg: missing, building' : 'kernel wasm/pkg: older than wasm/ sources, rebuilding');
-  run('wasm-pack', ['build', 'wasm/bindings', '--target', 'web', '--mode', 'no-install', '--release', '--out-dir', '../pkg']);
+  run(
+    'wasm-pack',
+    ['build', 'wasm/bindings', '--target', 'web', '--mode', 'no-install', '--release', '--out-dir', '../pkg'],
+    {},
+    built === 0 ? 'first kernel build, usually ~1 min (later ones ~10 s)' : 'usually ~10-30 s',
+  );
 }
 
 try {
@@ -145,9 +194,14 @@ try {
   ensureRustTarget();
   if (forTests) ensureRustComponents();
   // wasm-bindgen-cli fails to install with --locked here, so it is installed without.
-  ensureCargoTool('wasm-bindgen', WASM_BINDGEN_VERSION, ['wasm-bindgen-cli', '--version', WASM_BINDGEN_VERSION]);
-  ensureCargoTool('wasm-pack', WASM_PACK_VERSION, ['wasm-pack', '--version', WASM_PACK_VERSION, '--locked']);
-  if (forTests) ensureChromium();
+  // On a fresh 2-core machine these two compiles took ~4.5 min together (`cargo install`).
+  ensureCargoTool('wasm-bindgen', WASM_BINDGEN_VERSION, ['wasm-bindgen-cli', '--version', WASM_BINDGEN_VERSION], 'usually ~3 min');
+  ensureCargoTool('wasm-pack', WASM_PACK_VERSION, ['wasm-pack', '--version', WASM_PACK_VERSION, '--locked'], 'usually ~2 min');
+  if (forTests) {
+    await ensureChromium();
+    ensureFirefox();
+    ensureCjkFont();
+  }
   ensureKernel();
   log(`ready in ${((Date.now() - started) / 1000).toFixed(1)} s`);
 } catch (error) {

@@ -3,6 +3,8 @@
 // `N passed, N failed` summed over all of them. Counts come from cargo's `test result:` lines
 // and vitest's JSON reports; a check without its own test count (fmt, clippy, tsc, the build)
 // counts as one test. Exits non-zero if anything failed.
+//
+//   node scripts/test.mjs [--only rust|lint|unit|e2e ...]   one or some parts (npm run test:rust, …)
 import { spawn } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -65,14 +67,7 @@ async function cargoTest() {
 async function vitest(name, config, jsonName) {
   const json = path.join(resultsDir, jsonName);
   fs.rmSync(json, { force: true });
-  const { code } = await run(path.join(npx, 'vitest'), [
-    'run',
-    '--config',
-    config,
-    '--reporter=default',
-    '--reporter=json',
-    `--outputFile.json=${json}`,
-  ]);
+  const { code } = await run(path.join(npx, 'vitest'), ['run', '--config', config, '--reporter=default', '--reporter=json', `--outputFile.json=${json}`]);
   let p = 0;
   let f = 0;
   try {
@@ -91,15 +86,32 @@ async function vitest(name, config, jsonName) {
   record(name, p, f);
 }
 
+const PARTS = ['rust', 'lint', 'unit', 'e2e'];
+const only = process.argv.flatMap((a, i, all) => (all[i - 1] === '--only' ? a.split(',') : []));
+for (const part of only) {
+  if (!PARTS.includes(part)) {
+    console.error(`unknown part "${part}" (parts: ${PARTS.join(', ')})`);
+    process.exit(2);
+  }
+}
+const want = (part) => only.length === 0 || only.includes(part);
+
 const started = Date.now();
-await check('cargo fmt --check', 'cargo', ['fmt', '--all', '--check', ...manifest]);
-await check('cargo clippy', 'cargo', ['clippy', '--workspace', '--all-targets', ...manifest, '--', '-D', 'warnings']);
-await cargoTest();
-await check('tsc --noEmit (strict)', path.join(npx, 'tsc'), ['--noEmit', '-p', 'tsconfig.json']);
-await vitest('vitest unit', 'vitest.config.ts', 'unit.json');
-const built = await check('vite build', path.join(npx, 'vite'), ['build', '--logLevel', 'warn']);
-if (built) await vitest('vitest e2e (Chromium)', 'vitest.e2e.config.ts', 'e2e.json');
-else record('vitest e2e (Chromium): not run, the build failed', 0, 1);
+if (want('rust')) {
+  await check('cargo fmt --check', 'cargo', ['fmt', '--all', '--check', ...manifest]);
+  await check('cargo clippy', 'cargo', ['clippy', '--workspace', '--all-targets', ...manifest, '--', '-D', 'warnings']);
+  await cargoTest();
+}
+if (want('lint')) {
+  await check('biome check (lint and format: web, tests, scripts)', path.join(npx, 'biome'), ['check', 'web', 'tests', 'scripts', '*.ts']);
+  await check('tsc --noEmit (strict)', path.join(npx, 'tsc'), ['--noEmit', '-p', 'tsconfig.json']);
+}
+if (want('unit')) await vitest('vitest unit', 'vitest.config.ts', 'unit.json');
+if (want('e2e')) {
+  const built = await check('vite build', path.join(npx, 'vite'), ['build', '--logLevel', 'warn']);
+  if (built) await vitest('vitest e2e (Chromium and Firefox)', 'vitest.e2e.config.ts', 'e2e.json');
+  else record('vitest e2e: not run, the build failed', 0, 1);
+}
 
 console.log('\n=== summary');
 for (const line of summary) console.log(line);
