@@ -51,7 +51,11 @@ describe('sanwalk in Chromium', () => {
     expect(s.history.map((h) => h.generation)).toEqual([0, 1, 2, 3, 4]);
     for (const h of s.history) expect(h.best).toBeGreaterThanOrEqual(h.mean);
     await expect(page.locator('#chart canvas.chart-canvas').count()).resolves.toBe(2);
-    await expect.poll(() => page.evaluate(() => (window as unknown as { __sanwalkTest: { chartDrawn(): Promise<{ points: number } | null> } }).__sanwalkTest.chartDrawn().then((d) => d?.points)), { timeout: 10_000 }).toBe(5);
+    await expect
+      .poll(() => page.evaluate(() => (window as unknown as { __sanwalkTest: { chartDrawn(): Promise<{ points: number } | null> } }).__sanwalkTest.chartDrawn().then((d) => d?.points)), {
+        timeout: 10_000,
+      })
+      .toBe(5);
     // On screen: the best fitness line's blue and the best step length's green.
     await page.locator('#chart').scrollIntoViewIfNeeded();
     await expect.poll(async () => countColourPixels(await page.locator('.chart-fitness canvas').screenshot(), '#1f6feb'), { timeout: 10_000 }).toBeGreaterThan(40);
@@ -59,7 +63,9 @@ describe('sanwalk in Chromium', () => {
     // The cursor reads out the generation under it.
     const box = (await page.locator('.chart-fitness canvas').boundingBox())!;
     await page.mouse.move(box.x + box.width - 41, box.y + box.height / 2);
-    await expect.poll(() => page.locator('.chart-fitness .chart-readout').textContent(), { timeout: 10_000 }).toMatch(/^Generation 5 · Best -?\d+\.\d{3} · Mean -?\d+\.\d{3} · Distinct walks \(archive\) \d+$/);
+    await expect
+      .poll(() => page.locator('.chart-fitness .chart-readout').textContent(), { timeout: 10_000 })
+      .toMatch(/^Generation 5 · Best -?\d+\.\d{3} · Mean -?\d+\.\d{3} · Distinct walks \(archive\) \d+$/);
     // And the keys, on the step-length panel: Home to generation 1, the target beside it.
     await page.locator('.chart-step canvas').focus();
     await page.keyboard.press('Home');

@@ -55,7 +55,17 @@ describe('the shown walk: one 20 s replay for numbers, footprints and gait cycle
     const s = await shown(page);
     expect(s.code).toBe(CODE);
     // Every replay metric is the CLI's (names differ: camelCase on the page).
-    expect(s.replay).toMatchObject({ steps: cli.steps, stepLength: cli.step_length, distance: cli.distance, swingKneePeak: cli.swing_knee_peak, kneeAtStrike: cli.knee_at_strike, humanRms: cli.human_rms, stumbles: cli.stumbles, scuffs: cli.scuffs, stutters: cli.stutters });
+    expect(s.replay).toMatchObject({
+      steps: cli.steps,
+      stepLength: cli.step_length,
+      distance: cli.distance,
+      swingKneePeak: cli.swing_knee_peak,
+      kneeAtStrike: cli.knee_at_strike,
+      humanRms: cli.human_rms,
+      stumbles: cli.stumbles,
+      scuffs: cli.scuffs,
+      stutters: cli.stutters,
+    });
     await expect(page.locator('#m-steps').textContent()).resolves.toBe(String(cli.steps));
     await expect(page.locator('#gait-measures [data-measure="human-rms"] dd').textContent()).resolves.toBe(`${cli.human_rms.toFixed(0)}°`);
     await expect(page.locator('#gait-measures [data-measure="swing-knee-peak"] dd').textContent()).resolves.toBe(`${cli.swing_knee_peak.toFixed(0)}°`);
@@ -65,10 +75,14 @@ describe('the shown walk: one 20 s replay for numbers, footprints and gait cycle
 
     // Footprints: the kernel's landings of this replay, given to the view.
     expect(s.landings).toEqual({ steps: cli.steps, faults: cli.stumbles + cli.scuffs + cli.stutters });
-    await page.waitForFunction(async () => {
-      const p = await (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<{ footprints: { steps: number } } | null> } }).__sanwalkTest.viewPlayback();
-      return p !== null && p.footprints.steps > 0;
-    }, undefined, { timeout: 30_000 });
+    await page.waitForFunction(
+      async () => {
+        const p = await (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<{ footprints: { steps: number } } | null> } }).__sanwalkTest.viewPlayback();
+        return p !== null && p.footprints.steps > 0;
+      },
+      undefined,
+      { timeout: 30_000 },
+    );
     const playback = await page.evaluate(() => (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<{ footprints: { steps: number; faults: number } }> } }).__sanwalkTest.viewPlayback());
     expect({ steps: playback.footprints.steps, faults: playback.footprints.faults }).toEqual(s.landings);
 
@@ -98,7 +112,7 @@ describe('the shown walk: one 20 s replay for numbers, footprints and gait cycle
     await page.close();
   });
 
-  it('a run\'s best: the page shows its 20 s replay (= sanwalk replay of the best code), fitness from the 10 s trial', async () => {
+  it("a run's best: the page shows its 20 s replay (= sanwalk replay of the best code), fitness from the 10 s trial", async () => {
     const page = await site.context.newPage();
     const problems = watchProblems(page);
     await page.goto(`${site.server.url}?step=0.5&pop=30&gens=3&seed=2&workers=2&autostart=1&lang=en`);

@@ -29,8 +29,26 @@ beforeAll(async () => {
   dir = fs.mkdtempSync(path.join(os.tmpdir(), 'sanwalk-e2e-export-'));
   execFileSync(
     'cargo',
-    ['run', '--quiet', '--release', '--manifest-path', path.join(ROOT, 'wasm', 'Cargo.toml'), '--bin', 'sanwalk', '--',
-      'replay', CODE, '--seconds', '7.5', '--trace', path.join(dir, 'cli.csv'), '--bvh', path.join(dir, 'cli.bvh'), '--fps', '30'],
+    [
+      'run',
+      '--quiet',
+      '--release',
+      '--manifest-path',
+      path.join(ROOT, 'wasm', 'Cargo.toml'),
+      '--bin',
+      'sanwalk',
+      '--',
+      'replay',
+      CODE,
+      '--seconds',
+      '7.5',
+      '--trace',
+      path.join(dir, 'cli.csv'),
+      '--bvh',
+      path.join(dir, 'cli.bvh'),
+      '--fps',
+      '30',
+    ],
     { cwd: ROOT, stdio: ['ignore', 'ignore', 'inherit'], timeout: 900_000 },
   );
 });

@@ -91,7 +91,12 @@ describe('gallery and paper mode in Chromium', () => {
     expect(lines.length).toBe(6);
     expect(lines[1]!.split(',').at(-1)).toBe(paper.rows[0]!.code);
     // The five walkers side by side (if the lineup could not start, the page says why).
-    const lineupShown = await page.waitForFunction(() => !document.querySelector<HTMLElement>('#paper-lineup')!.hidden, undefined, { timeout: 30_000 }).then(() => true, () => false);
+    const lineupShown = await page
+      .waitForFunction(() => !document.querySelector<HTMLElement>('#paper-lineup')!.hidden, undefined, { timeout: 30_000 })
+      .then(
+        () => true,
+        () => false,
+      );
     expect(lineupShown, await page.locator('#messages').innerText()).toBe(true);
     await page.locator('#paper-lineup').scrollIntoViewIfNeeded();
     await page.waitForTimeout(2500);

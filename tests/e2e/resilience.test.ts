@@ -139,7 +139,36 @@ describe('nothing lost, nothing crashes', () => {
     const json = JSON.parse(text) as Record<string, unknown>;
     expect(json).toMatchObject({ code: s.bestCode, target: 0.4, seed: 4, pop: 100, gens: 60 });
     // The CLI's metrics_json keys: every kernel metric in its order, `excluded` as walked + excluded_reason.
-    expect(Object.keys(json.metrics as object)).toEqual(['fitness', 'distance', 'steps', 'step_length', 'walked', 'excluded_reason', 'time', 'cadence', 'knee_range', 'clearance', 'speed', 'swing_knee_peak', 'knee_at_strike', 'stance_knee', 'mid_swing_clearance', 'cleared_share', 'scuff_share', 'stumbles', 'scuffs', 'stutters', 'replants', 'late_faults', 'asymmetry', 'step_cv', 'stance_share', 'hip_rms', 'knee_rms', 'human_rms']);
+    expect(Object.keys(json.metrics as object)).toEqual([
+      'fitness',
+      'distance',
+      'steps',
+      'step_length',
+      'walked',
+      'excluded_reason',
+      'time',
+      'cadence',
+      'knee_range',
+      'clearance',
+      'speed',
+      'swing_knee_peak',
+      'knee_at_strike',
+      'stance_knee',
+      'mid_swing_clearance',
+      'cleared_share',
+      'scuff_share',
+      'stumbles',
+      'scuffs',
+      'stutters',
+      'replants',
+      'late_faults',
+      'asymmetry',
+      'step_cv',
+      'stance_share',
+      'hip_rms',
+      'knee_rms',
+      'human_rms',
+    ]);
     expect(Object.keys(json.replay as object)).toEqual(Object.keys(json.metrics as object));
     expect(problems.pageErrors).toEqual([]);
     await page.close();

@@ -109,7 +109,10 @@ describe('share links and embedding in Chromium', () => {
     await page.evaluate((src) => (window as unknown as { embed(s: string): void }).embed(src), `${site.server.url}?embed=1&step=0.5&pop=40&gens=3&seed=1&workers=2`);
     const received = (): Promise<{ type: string; [k: string]: unknown }[]> => page.evaluate(() => (window as unknown as { received: never[] }).received);
     const waitFor = (type: string, count = 1): Promise<unknown> =>
-      page.waitForFunction(([t, n]) => (window as unknown as { received: { type: string }[] }).received.filter((m) => m.type === t).length >= (n as number), [type, count] as const, { timeout: 120_000, polling: 100 });
+      page.waitForFunction(([t, n]) => (window as unknown as { received: { type: string }[] }).received.filter((m) => m.type === t).length >= (n as number), [type, count] as const, {
+        timeout: 120_000,
+        polling: 100,
+      });
     await waitFor('sanwalk:ready');
     expect((await received())[0]).toEqual({ type: 'sanwalk:ready', version: 1 });
     const frame = page.frames().find((f) => f.url().startsWith(site.server.url))!;
@@ -121,7 +124,15 @@ describe('share links and embedding in Chromium', () => {
     // Messages of the wrong shape, or sent by anyone else, are ignored.
     await page.evaluate((o) => {
       const send = (window as unknown as { send(m: unknown, o: string): void }).send;
-      for (const m of ['sanwalk:start', { type: 'sanwalk:start', extra: 1 }, { type: 'sanwalk:load', link: 5 }, { type: 'sanwalk:load', link: '#g=x', html: '<img src=x onerror=alert(1)>' }, null, [1]]) send(m, o);
+      for (const m of [
+        'sanwalk:start',
+        { type: 'sanwalk:start', extra: 1 },
+        { type: 'sanwalk:load', link: 5 },
+        { type: 'sanwalk:load', link: '#g=x', html: '<img src=x onerror=alert(1)>' },
+        null,
+        [1],
+      ])
+        send(m, o);
     }, appOrigin);
     await page.waitForTimeout(1500);
     expect((await status(frame as unknown as Page)).state).toBe('ready');
@@ -136,7 +147,13 @@ describe('share links and embedding in Chromium', () => {
       expect(Object.keys(g).sort()).toEqual(['best', 'evaluationsPerSecond', 'generation', 'mean', 'type']);
       expect(g.best as number).toBeGreaterThanOrEqual(g.mean as number);
     }
-    const done = all.find((m) => m.type === 'sanwalk:done') as unknown as { generation: number; best: number; link: string; metrics: Record<string, number>; gallery: { link: string; metrics: Record<string, number> }[] };
+    const done = all.find((m) => m.type === 'sanwalk:done') as unknown as {
+      generation: number;
+      best: number;
+      link: string;
+      metrics: Record<string, number>;
+      gallery: { link: string; metrics: Record<string, number> }[];
+    };
     // The run's distinct walks travel with it (issue 8); a run this small may have none yet.
     expect(Array.isArray(done.gallery)).toBe(true);
     for (const walk of done.gallery) {

@@ -15,11 +15,12 @@ export interface CliReplay {
 
 /** What `sanwalk replay CODE` prints (one JSON object), default step length and seconds. */
 export function cliReplay(code: string): CliReplay {
-  const out = execFileSync(
-    'cargo',
-    ['run', '--quiet', '--release', '--manifest-path', path.join(ROOT, 'wasm', 'Cargo.toml'), '--bin', 'sanwalk', '--', 'replay', code],
-    { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'], timeout: 900_000 },
-  );
+  const out = execFileSync('cargo', ['run', '--quiet', '--release', '--manifest-path', path.join(ROOT, 'wasm', 'Cargo.toml'), '--bin', 'sanwalk', '--', 'replay', code], {
+    cwd: ROOT,
+    encoding: 'utf8',
+    stdio: ['ignore', 'pipe', 'inherit'],
+    timeout: 900_000,
+  });
   return JSON.parse(out.trim()) as CliReplay;
 }
 

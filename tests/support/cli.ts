@@ -26,9 +26,25 @@ export function cliEvolveCode(args: CliEvolve): string {
 export function cliEvolveJson(args: CliEvolve): Record<string, unknown> {
   const out = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'sanwalk-cli-')), 'evolve.json');
   const cli = [
-    'run', '--quiet', '--release', '--manifest-path', path.join(ROOT, 'wasm', 'Cargo.toml'), '--bin', 'sanwalk', '--',
-    'evolve', '--step', String(args.step), '--pop', String(args.pop), '--gens', String(args.gens), '--seed', String(args.seed),
-    '--out', out,
+    'run',
+    '--quiet',
+    '--release',
+    '--manifest-path',
+    path.join(ROOT, 'wasm', 'Cargo.toml'),
+    '--bin',
+    'sanwalk',
+    '--',
+    'evolve',
+    '--step',
+    String(args.step),
+    '--pop',
+    String(args.pop),
+    '--gens',
+    String(args.gens),
+    '--seed',
+    String(args.seed),
+    '--out',
+    out,
   ];
   if (args.threads !== undefined) cli.push('--threads', String(args.threads));
   if (args.from !== undefined) cli.push('--from', args.from);

@@ -56,7 +56,13 @@ describe('evaluate', () => {
 
 describe('chunkRanges (the pool split)', () => {
   it('covers every index once, contiguously, with sizes differing by at most one', () => {
-    for (const [count, parts] of [[1000, 2], [60, 2], [61, 4], [3, 8], [1, 1]] as const) {
+    for (const [count, parts] of [
+      [1000, 2],
+      [60, 2],
+      [61, 4],
+      [3, 8],
+      [1, 1],
+    ] as const) {
       const ranges = chunkRanges(count, parts);
       expect(ranges.length).toBe(Math.min(count, parts));
       let next = 0;

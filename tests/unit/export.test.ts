@@ -96,9 +96,7 @@ describe('BVH through three.js BVHLoader', () => {
     const frames = k.trajectory(genome, seconds, fps);
     const n = frames.length / COLS;
     const { skeleton, clip } = new BVHLoader().parse(text);
-    expect(skeleton.bones.map((b) => b.name)).toEqual(
-      expect.arrayContaining(['Hips', 'LeftUpLeg', 'LeftLeg', 'LeftFoot', 'RightUpLeg', 'RightLeg', 'RightFoot']),
-    );
+    expect(skeleton.bones.map((b) => b.name)).toEqual(expect.arrayContaining(['Hips', 'LeftUpLeg', 'LeftLeg', 'LeftFoot', 'RightUpLeg', 'RightLeg', 'RightFoot']));
     const track = (name: string): THREE.KeyframeTrack => {
       const found = clip.tracks.find((t) => t.name === name);
       if (!found) throw new Error(`no track ${name}`);

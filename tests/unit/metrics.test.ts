@@ -21,7 +21,7 @@ describe('metric table', () => {
     expect(new Set(METRIC_KEYS.map((key) => Metric[key])).size).toBe(names.length);
   });
 
-  it('names a replay by the kernel\'s order: each named metric is the number at its name', () => {
+  it("names a replay by the kernel's order: each named metric is the number at its name", () => {
     const genome = k.initialPopulation(7, 1);
     const raw = k.replay(genome, 0.5, 20);
     const m = metricsAt(raw, 0, k.metricsLen(), (c) => k.excludedReasonName(c));
@@ -49,7 +49,20 @@ describe('the page and the CLI write the same numbers', () => {
   it('saved-gait export = `sanwalk evolve --out`: same keys, same values, metrics and replay', () => {
     const trial = named(k.replay(genome, target, 10));
     const replay = named(k.replay(genome, target, 20));
-    const gait: SavedGait = { id: 1, name: 'x', code: native.code, target, seed: 2, pop: 40, gens: 3, generation: 2, metrics: [...trial.metrics], excludedReason: trial.reason, kind: 'run', savedAt: 0 };
+    const gait: SavedGait = {
+      id: 1,
+      name: 'x',
+      code: native.code,
+      target,
+      seed: 2,
+      pop: 40,
+      gens: 3,
+      generation: 2,
+      metrics: [...trial.metrics],
+      excludedReason: trial.reason,
+      kind: 'run',
+      savedAt: 0,
+    };
     const page = JSON.parse(exportJson(gait, replay)) as { code: string; metrics: Record<string, unknown>; replay: Record<string, unknown> };
     expect(page.code).toBe(native.code);
     // Same keys and values (JSON has no key order to compare: the CLI's serde_json sorts them).
@@ -58,7 +71,7 @@ describe('the page and the CLI write the same numbers', () => {
     expect(page.replay).toEqual(native.replay);
   });
 
-  it('the page\'s replay JSON = `sanwalk replay CODE`', () => {
+  it("the page's replay JSON = `sanwalk replay CODE`", () => {
     const replay = named(k.replay(genome, target, 20));
     const cli = cliReplayJson(native.code, target);
     delete cli.code;

@@ -35,6 +35,14 @@ describe('paper mode', () => {
     const lines = paperCsv(rows).trimEnd().split('\n');
     expect(lines[0]).toBe('target,step_length,distance,steps,walked,generations_to_walk,code');
     expect(lines.length).toBe(6);
-    expect(lines[3]!.split(',')).toEqual(['0.50', String(rows[2]!.step_length), String(rows[2]!.distance), String(rows[2]!.steps), rows[2]!.walked ? 'yes' : 'no', rows[2]!.generations_to_walk === null ? '' : String(rows[2]!.generations_to_walk), rows[2]!.code]);
+    expect(lines[3]!.split(',')).toEqual([
+      '0.50',
+      String(rows[2]!.step_length),
+      String(rows[2]!.distance),
+      String(rows[2]!.steps),
+      rows[2]!.walked ? 'yes' : 'no',
+      rows[2]!.generations_to_walk === null ? '' : String(rows[2]!.generations_to_walk),
+      rows[2]!.code,
+    ]);
   });
 });

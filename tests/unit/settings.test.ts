@@ -48,7 +48,11 @@ describe('settings', () => {
 /** Genome codes of the committed runs (docs/runs): gaits that walk, whatever they measure now. */
 function committedCodes(): string[] {
   const dir = path.join(ROOT, 'docs', 'runs');
-  const text = fs.readdirSync(dir).filter((f) => f.endsWith('.json')).map((f) => fs.readFileSync(path.join(dir, f), 'utf8')).join('\n');
+  const text = fs
+    .readdirSync(dir)
+    .filter((f) => f.endsWith('.json'))
+    .map((f) => fs.readFileSync(path.join(dir, f), 'utf8'))
+    .join('\n');
   return [...new Set([...text.matchAll(/"code":\s*"([A-Za-z0-9_-]{40,})"/g)].map((m) => m[1]!))];
 }
 

@@ -156,7 +156,7 @@ function badLinks(): Bad[] {
     for (let j = 1; j <= len; j++) s += [...alphabet][noise[r * 64 + j]! % [...alphabet].length];
     bad.push({ kind: 'random text', link: r % 2 ? s : `${BASE}#g=${s}` });
   }
-  bad.push({ kind: 'random text', link: `#g=<img src=x onerror=alert(1)>` }, { kind: 'random text', link: `${BASE}?step=0.5` , says: /no gait/ });
+  bad.push({ kind: 'random text', link: `#g=<img src=x onerror=alert(1)>` }, { kind: 'random text', link: `${BASE}?step=0.5`, says: /no gait/ });
   // Megabytes long.
   for (const n of [MAX_LINK_CHARS + 1, 1 << 20, 3 << 20]) bad.push({ kind: 'megabytes', link: `${BASE}#g=${'A'.repeat(n)}`, says: /characters long/ });
   bad.push({ kind: 'megabytes', link: `#g=${codes[0]}${'x'.repeat(2 << 20)}`, says: /characters long/ });
@@ -210,10 +210,22 @@ describe('message API', () => {
 
   it('ignores everything else', () => {
     const wrong: unknown[] = [
-      null, undefined, 'sanwalk:start', 42, ['sanwalk:start'], {}, { type: 'sanwalk:Start' }, { type: 'sanwalk:ready', version: 1 },
-      { type: 'sanwalk:load' }, { type: 'sanwalk:load', link: 7 }, { type: 'sanwalk:load', link: { toString: () => '#g=' } },
-      { type: 'sanwalk:start', extra: 1 }, { type: 'sanwalk:pause', link: '' }, { type: 'sanwalk:load', link: '#g=a', html: '<b>' },
-      Object.assign(Object.create({ inherited: 1 }) as object, { type: 'sanwalk:start' }), new Date(),
+      null,
+      undefined,
+      'sanwalk:start',
+      42,
+      ['sanwalk:start'],
+      {},
+      { type: 'sanwalk:Start' },
+      { type: 'sanwalk:ready', version: 1 },
+      { type: 'sanwalk:load' },
+      { type: 'sanwalk:load', link: 7 },
+      { type: 'sanwalk:load', link: { toString: () => '#g=' } },
+      { type: 'sanwalk:start', extra: 1 },
+      { type: 'sanwalk:pause', link: '' },
+      { type: 'sanwalk:load', link: '#g=a', html: '<b>' },
+      Object.assign(Object.create({ inherited: 1 }) as object, { type: 'sanwalk:start' }),
+      new Date(),
     ];
     for (const w of wrong) expect(parseInbound(w), JSON.stringify(w) ?? String(w)).toBeNull();
   });

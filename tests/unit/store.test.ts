@@ -85,14 +85,26 @@ describe('export and share', () => {
     savedAt: 0,
   };
 
-  it('writes the fields `sanwalk evolve --out` writes, metrics by the kernel\'s names in its order', () => {
+  it("writes the fields `sanwalk evolve --out` writes, metrics by the kernel's names in its order", () => {
     const json = JSON.parse(exportJson(gait)) as { metrics: Record<string, unknown> } & Record<string, unknown>;
     expect(Object.keys(json)).toEqual(['code', 'target', 'seed', 'pop', 'gens', 'metrics']);
     expect(json).toMatchObject({ code: 'AbC_-d', target: 0.5, seed: 3, pop: 60, gens: 5 });
     // Every kernel metric, `excluded` replaced at its place by `walked` and `excluded_reason`.
     const keys = k.metricNames().flatMap((n) => (n === 'excluded' ? ['walked', 'excluded_reason'] : [n]));
     expect(Object.keys(json.metrics)).toEqual(keys);
-    expect(json.metrics).toMatchObject({ fitness: 3.5, distance: 15.5, steps: 27, step_length: 0.49, walked: true, excluded_reason: null, time: 10, knee_range: 0.9, swing_knee_peak: 52, human_rms: 11.5, stumbles: 0 });
+    expect(json.metrics).toMatchObject({
+      fitness: 3.5,
+      distance: 15.5,
+      steps: 27,
+      step_length: 0.49,
+      walked: true,
+      excluded_reason: null,
+      time: 10,
+      knee_range: 0.9,
+      swing_knee_peak: 52,
+      human_rms: 11.5,
+      stumbles: 0,
+    });
     const excluded = JSON.parse(exportJson({ ...gait, metrics: byName({ excluded: 3, time: 1 }), excludedReason: 'unstable simulation' })) as { metrics: Record<string, unknown> };
     expect(excluded.metrics.walked).toBe(false);
     expect(excluded.metrics.excluded_reason).toBe('unstable simulation');

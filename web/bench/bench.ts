@@ -95,7 +95,7 @@ export async function runBench(): Promise<BrowserBench> {
     const evals = SET.size / r.seconds;
     const speedup = evals / (workers[0]?.evals_per_s ?? evals);
     workers.push({ workers: n, evals_per_s: evals, speedup, efficiency: speedup / n });
-    say(`${n} worker(s): ${evals.toFixed(0)} evals/s, speed-up ${speedup.toFixed(2)}, efficiency ${(100 * speedup / n).toFixed(0)}%`);
+    say(`${n} worker(s): ${evals.toFixed(0)} evals/s, speed-up ${speedup.toFixed(2)}, efficiency ${((100 * speedup) / n).toFixed(0)}%`);
   }
 
   const pool = await WorkerPool.create(cores);
@@ -107,7 +107,10 @@ export async function runBench(): Promise<BrowserBench> {
     runs.push({ seed, ...r });
     say(`first walk at 0.5 m, seed ${seed}: ${r.seconds === null ? 'none in 100 generations' : `${r.seconds.toFixed(2)} s (generation ${r.generation})`}`);
   }
-  const times = runs.map((r) => r.seconds).filter((s): s is number => s !== null).sort((a, b) => a - b);
+  const times = runs
+    .map((r) => r.seconds)
+    .filter((s): s is number => s !== null)
+    .sort((a, b) => a - b);
   const median = times.length === seeds.length ? times[Math.floor(times.length / 2)]! : null;
 
   setStatus('the paper’s full run for one step length (1000 x 100)', 0.55);

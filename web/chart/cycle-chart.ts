@@ -126,11 +126,13 @@ export class CycleChart {
       p.canvas.setAttribute('aria-label', `${w[p.joint]}: ${w.left}, ${w.right}, ${w.normal} / ${w.axisX}`);
     }
     this.legend.replaceChildren(
-      ...([
-        [w.left, CYCLE_COLORS.left],
-        [w.right, CYCLE_COLORS.right],
-        [w.normal, CYCLE_COLORS.band],
-      ] as const).map(([text, color]) => {
+      ...(
+        [
+          [w.left, CYCLE_COLORS.left],
+          [w.right, CYCLE_COLORS.right],
+          [w.normal, CYCLE_COLORS.band],
+        ] as const
+      ).map(([text, color]) => {
         const li = el('li', '');
         const swatch = el('span', 'chart-swatch', li);
         // A line for each leg; a thick bar for the shaded band.

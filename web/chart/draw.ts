@@ -587,7 +587,12 @@ export function drawCyclePicture(ctx: Context2D, width: number, height: number, 
   ctx.textAlign = 'left';
   ctx.textBaseline = 'middle';
   ctx.fillText(labels.title, 12, CYCLE_HEAD / 2);
-  ([['hip', hip], ['knee', knee]] as const).forEach(([joint, data], i) => {
+  (
+    [
+      ['hip', hip],
+      ['knee', knee],
+    ] as const
+  ).forEach(([joint, data], i) => {
     ctx.fillStyle = COLORS.text;
     ctx.font = '600 12px system-ui, -apple-system, "Segoe UI", sans-serif';
     ctx.textAlign = 'left';
@@ -602,7 +607,11 @@ export function drawCyclePicture(ctx: Context2D, width: number, height: number, 
   const ly = CYCLE_HEAD * 2 + height + CYCLE_FOOT / 2;
   ctx.font = '12px system-ui, -apple-system, "Segoe UI", sans-serif';
   ctx.textBaseline = 'middle';
-  for (const [label, color, dash] of [[labels.left, CYCLE_COLORS.left, []], [labels.right, CYCLE_COLORS.right, [7, 4]], [labels.normal, CYCLE_COLORS.normal, [5, 4]]] as const) {
+  for (const [label, color, dash] of [
+    [labels.left, CYCLE_COLORS.left, []],
+    [labels.right, CYCLE_COLORS.right, [7, 4]],
+    [labels.normal, CYCLE_COLORS.normal, [5, 4]],
+  ] as const) {
     ctx.strokeStyle = color;
     ctx.lineWidth = 2.5;
     ctx.setLineDash([...dash]);

@@ -235,7 +235,8 @@ export class FitnessChart {
       const offscreen = 'transferControlToOffscreen' in HTMLCanvasElement.prototype && typeof OffscreenCanvas !== 'undefined';
       if (offscreen) {
         try {
-          return (this.backend = await workerBackend(canvases, size));
+          this.backend = await workerBackend(canvases, size);
+          return this.backend;
         } catch {
           // The worker could not start: draw on the page, on fresh canvases (these were handed over).
           for (const p of this.panels) {
@@ -246,7 +247,11 @@ export class FitnessChart {
           }
         }
       }
-      return (this.backend = await pageBackend(this.panels.map((p) => p.canvas), size));
+      this.backend = await pageBackend(
+        this.panels.map((p) => p.canvas),
+        size,
+      );
+      return this.backend;
     } catch (error) {
       this.failure = error instanceof Error ? error.message : String(error);
       for (const p of this.panels) p.readout.textContent = this.failure;

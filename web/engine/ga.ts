@@ -58,7 +58,8 @@ export interface GaStart {
 export async function* evolve(kernel: GaKernel, settings: GaSettings, start?: GaStart): AsyncGenerator<GenerationResult, void, void> {
   const { genomeBytes, metricsLen } = kernel;
   let population = start ? start.population.slice() : await kernel.initialPopulation(settings.seed, settings.population);
-  if (population.length !== settings.population * genomeBytes) throw new RangeError(`a population of ${settings.population} needs ${settings.population * genomeBytes} bytes, got ${population.length}`);
+  if (population.length !== settings.population * genomeBytes)
+    throw new RangeError(`a population of ${settings.population} needs ${settings.population * genomeBytes} bytes, got ${population.length}`);
   for (let generation = start?.generation ?? 0; generation < settings.generations; generation++) {
     const metrics = await kernel.evaluate(population, settings.stepLength, settings.seconds);
     const fitness = fitnessOf(metrics, metricsLen);
@@ -78,10 +79,7 @@ export async function* evolve(kernel: GaKernel, settings: GaSettings, start?: Ga
     };
     // Breed before yielding so the next generation is ready when the caller asks for it;
     // the last generation is not bred (its best is the result).
-    const next =
-      generation + 1 < settings.generations
-        ? kernel.nextPopulation(settings.seed, generation, population, fitness)
-        : null;
+    const next = generation + 1 < settings.generations ? kernel.nextPopulation(settings.seed, generation, population, fitness) : null;
     if (next) {
       population = await next;
       result.next = population.slice();

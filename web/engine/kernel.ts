@@ -91,10 +91,7 @@ export function metricNamesInOrder(): readonly string[] {
 /** Indices into one individual's metrics (`metricsLen()` f64s each), read from the table the
  *  kernel's `metricNames()` gave at init. */
 export const Metric: Readonly<Record<MetricKey, number>> = Object.freeze(
-  Object.defineProperties(
-    {},
-    Object.fromEntries(METRIC_KEYS.map((key) => [key, { enumerable: true, get: () => table().index[key] }])),
-  ) as Record<MetricKey, number>,
+  Object.defineProperties({}, Object.fromEntries(METRIC_KEYS.map((key) => [key, { enumerable: true, get: () => table().index[key] }]))) as Record<MetricKey, number>,
 );
 
 /** Columns of one trajectory frame (`traceColumns()` f64s each). */

@@ -66,7 +66,10 @@ const api = {
       steps: kernel.steps(genome, target, seconds),
       cycle: kernel.gaitCycle(genome, target, seconds),
     };
-    return Comlink.transfer(walk, [walk.frames, walk.replay, walk.trial, walk.steps, walk.cycle].map((a) => a.buffer as ArrayBuffer));
+    return Comlink.transfer(
+      walk,
+      [walk.frames, walk.replay, walk.trial, walk.steps, walk.cycle].map((a) => a.buffer as ArrayBuffer),
+    );
   },
 
   async encodeCode(genome: Uint8Array): Promise<string> {

@@ -4,8 +4,22 @@
 
 /** The trace columns as `replay --trace` names them (the kernel's `Frame::COLUMNS`). */
 export const TRACE_HEADER = [
-  't', 'stance', 'hip_x', 'hip_y', 'knee_l_x', 'knee_l_y', 'foot_l_x', 'foot_l_y', 'knee_r_x', 'knee_r_y',
-  'foot_r_x', 'foot_r_y', 'hip_l', 'knee_l', 'hip_r', 'knee_r',
+  't',
+  'stance',
+  'hip_x',
+  'hip_y',
+  'knee_l_x',
+  'knee_l_y',
+  'foot_l_x',
+  'foot_l_y',
+  'knee_r_x',
+  'knee_r_y',
+  'foot_r_x',
+  'foot_r_y',
+  'hip_l',
+  'knee_l',
+  'hip_r',
+  'knee_r',
 ] as const;
 
 /** Frames per second of `replay --trace` (the command has no option for it). */

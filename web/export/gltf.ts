@@ -70,7 +70,10 @@ export function walkerScene(frames: Float64Array): { scene: THREE.Scene; clip: T
   pelvis.rotation.z = Math.PI / 2; // the capsule's axis is Y; the pelvis lies along X
   hips.add(pelvis);
 
-  for (const [side, x, material] of [['Left', HIP_HALF_WIDTH, near], ['Right', -HIP_HALF_WIDTH, far]] as const) {
+  for (const [side, x, material] of [
+    ['Left', HIP_HALF_WIDTH, near],
+    ['Right', -HIP_HALF_WIDTH, far],
+  ] as const) {
     const up = new THREE.Object3D();
     up.name = `${side}UpLeg`;
     up.position.set(x, 0, 0);

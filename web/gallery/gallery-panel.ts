@@ -5,7 +5,7 @@
 import type { RunController, RunState } from '../engine/run';
 import { onLangChange, t, type MessageKey } from '../ui/i18n';
 import { GALLERY_MAX, type GalleryEntry } from './archive';
-import { LineupView } from './lineup-view';
+import type { LineupView } from './lineup-view';
 import { doneGallery, walkLink, type DoneGalleryItem, type RunOfGallery } from './links';
 import { openLineup, showWalks } from './lineup-show';
 import { el } from '../ui/dom';
@@ -151,7 +151,12 @@ export class GalleryPanel {
     this.lineupBox.hidden = false;
     this.lineup ??= openLineup(this.lineupBox, (m) => this.hooks.message(m));
     const labels = entries.map((_, i) => String(i + 1));
-    await showWalks(this.lineup, entries.map((e) => e.genome), labels, () => request === this.request);
+    await showWalks(
+      this.lineup,
+      entries.map((e) => e.genome),
+      labels,
+      () => request === this.request,
+    );
   }
 
   private setState(state: GalleryState, error = ''): void {
@@ -196,7 +201,9 @@ export class GalleryPanel {
     this.statusLine.classList.toggle('field-error', this.state === 'error');
     this.list.replaceChildren();
     if (this.state !== 'shown') return;
-    this.entries.forEach((entry, i) => this.list.append(this.card(entry, i)));
+    this.entries.forEach((entry, i) => {
+      this.list.append(this.card(entry, i));
+    });
   }
 
   private card(entry: GalleryEntry, i: number): HTMLElement {
@@ -247,11 +254,13 @@ export class GalleryPanel {
       const exp = el('button', 'gallery-export', buttons);
       exp.type = 'button';
       exp.textContent = t('exportWalk');
-      exp.addEventListener('click', () =>
-        void this.viewLarge(i).then(() => {
-          const menu = document.getElementById('export-menu') as HTMLDetailsElement | null;
-          if (menu) menu.open = true;
-        }),
+      exp.addEventListener(
+        'click',
+        () =>
+          void this.viewLarge(i).then(() => {
+            const menu = document.getElementById('export-menu') as HTMLDetailsElement | null;
+            if (menu) menu.open = true;
+          }),
       );
     }
     return item;

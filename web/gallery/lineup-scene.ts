@@ -16,8 +16,6 @@ const TICK = 0.25;
 /** Ground marks show this far either side of a walker's hip. */
 const LANE_HALF = 0.35;
 
-
-
 /** One walker in its slot: body, ground marks, label, and its walk's frames. */
 interface Walker {
   group: THREE.Group;
@@ -87,7 +85,9 @@ export class LineupScene {
 
   /** Marks one walker (the one shown large), or none with -1. */
   pick(index: number): void {
-    this.walkers.forEach((w, i) => (w.ring.visible = i === index));
+    this.walkers.forEach((w, i) => {
+      w.ring.visible = i === index;
+    });
     this.dirty = true;
   }
 
@@ -113,7 +113,13 @@ export class LineupScene {
     pelvis.rotation.x = Math.PI / 2;
     group.add(pelvis);
     const leg = (z: number, material: THREE.Material): Leg => {
-      const l = { thigh: new THREE.Mesh(this.thighGeometry, material), shin: new THREE.Mesh(this.shinGeometry, material), knee: new THREE.Mesh(this.jointGeometry, this.joint), foot: new THREE.Mesh(this.jointGeometry, this.joint), z };
+      const l = {
+        thigh: new THREE.Mesh(this.thighGeometry, material),
+        shin: new THREE.Mesh(this.shinGeometry, material),
+        knee: new THREE.Mesh(this.jointGeometry, this.joint),
+        foot: new THREE.Mesh(this.jointGeometry, this.joint),
+        z,
+      };
       group.add(l.thigh, l.shin, l.knee, l.foot);
       return l;
     };

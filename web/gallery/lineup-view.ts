@@ -25,7 +25,13 @@ async function workerBackend(canvas: HTMLCanvasElement, width: number, height: n
   const api = await startCanvasWorker<LineupWorkerApi>(worker, canvas, width, height, 'lineup');
   return {
     resize: (w, h, r) => api.resize(w, h, r),
-    show: (walks) => api.show(Comlink.transfer(walks, walks.map((w) => w.frames.buffer as ArrayBuffer))),
+    show: (walks) =>
+      api.show(
+        Comlink.transfer(
+          walks,
+          walks.map((w) => w.frames.buffer as ArrayBuffer),
+        ),
+      ),
     pick: (i) => api.pick(i),
     setPlaying: (p) => api.setPlaying(p),
     setVisible: (v) => api.setVisible(v),

@@ -3,7 +3,7 @@
 // (the rows of `sanwalk paper`), the five walkers side by side, and the table as CSV.
 import type { RunController } from '../engine/run';
 import { helperKernel } from '../gallery/helper-client';
-import { LineupView } from '../gallery/lineup-view';
+import type { LineupView } from '../gallery/lineup-view';
 import { onLangChange, t, type MessageKey } from '../ui/i18n';
 import { PAPER_STEP_LENGTHS, paperCsv, runPaper, type PaperBudget, type PaperRow } from './paper';
 import { openLineup, showWalks } from '../gallery/lineup-show';
@@ -127,9 +127,7 @@ export class PaperPanel {
         progress: (p) => {
           const target = PAPER_STEP_LENGTHS[p.run]!.toFixed(2);
           const last = p.generation + 1 === p.generations;
-          this.progressText = last
-            ? t('paperPicking', { target })
-            : t('paperProgress', { target, i: p.run + 1, g: p.generation + 1, n: p.generations });
+          this.progressText = last ? t('paperPicking', { target }) : t('paperProgress', { target, i: p.run + 1, g: p.generation + 1, n: p.generations });
           this.bar.value = (p.run + (p.generation + 1) / p.generations) / p.runs;
           // One DOM update per frame however fast generations come.
           if (!drawQueued) {
@@ -165,7 +163,12 @@ export class PaperPanel {
     this.lineupBox.hidden = false;
     this.lineup ??= openLineup(this.lineupBox, (m) => this.hooks.message(m));
     const labels = rows.map((r) => `${r.target.toFixed(2)} m`);
-    await showWalks(this.lineup, rows.map((r) => r.genome), labels, () => token === this.token);
+    await showWalks(
+      this.lineup,
+      rows.map((r) => r.genome),
+      labels,
+      () => token === this.token,
+    );
   }
 
   private render(): void {
@@ -202,7 +205,14 @@ export class PaperPanel {
       const tr = el('tr', row ? 'filled' : 'pending', body);
       // The numbers of `sanwalk paper`'s table (generations counted from 0, as the kernel does).
       const cells = row
-        ? [`${target.toFixed(2)} m`, `${row.step_length.toFixed(3)} m`, `${row.distance.toFixed(2)} m`, String(row.steps), row.walked ? t('yes') : t('no'), row.generations_to_walk === null ? '–' : String(row.generations_to_walk)]
+        ? [
+            `${target.toFixed(2)} m`,
+            `${row.step_length.toFixed(3)} m`,
+            `${row.distance.toFixed(2)} m`,
+            String(row.steps),
+            row.walked ? t('yes') : t('no'),
+            row.generations_to_walk === null ? '–' : String(row.generations_to_walk),
+          ]
         : [`${target.toFixed(2)} m`, '–', '–', '–', '–', '–'];
       for (const c of cells) el('td', '', tr).textContent = c;
       const action = el('td', '', tr);
@@ -211,7 +221,9 @@ export class PaperPanel {
         b.type = 'button';
         b.textContent = t('viewLarge');
         b.addEventListener('click', () => {
-          void this.hooks.showLarge(row.genome, `${t('paperTitle')}: ${target.toFixed(2)} m`, row.code, row.target).then(() => document.getElementById('view')?.scrollIntoView({ behavior: 'smooth', block: 'center' }));
+          void this.hooks
+            .showLarge(row.genome, `${t('paperTitle')}: ${target.toFixed(2)} m`, row.code, row.target)
+            .then(() => document.getElementById('view')?.scrollIntoView({ behavior: 'smooth', block: 'center' }));
         });
       }
     });

@@ -69,11 +69,7 @@ export async function runPaper(
     const gb = ga.genomeBytes;
     const pick = await helper.pickWalker(last.population.slice(), fitnessOf(last.metrics, ga.metricsLen), target, PAPER_PICK_CANDIDATES);
     const genome = last.population.slice(pick * gb, (pick + 1) * gb);
-    const [replay, walked, code] = await Promise.all([
-      helper.replay(genome.slice(), target, PAPER_REPLAY_SECONDS),
-      helper.walks(genome.slice(), target),
-      helper.encodeCode(genome.slice()),
-    ]);
+    const [replay, walked, code] = await Promise.all([helper.replay(genome.slice(), target, PAPER_REPLAY_SECONDS), helper.walks(genome.slice(), target), helper.encodeCode(genome.slice())]);
     const row: PaperRow = {
       target,
       step_length: replay[Metric.stepLength]!,
@@ -94,6 +90,8 @@ export async function runPaper(
 /** The table as CSV, the columns of `sanwalk paper`'s table (full precision, so it can be diffed). */
 export function paperCsv(rows: readonly PaperRow[]): string {
   const header = 'target,step_length,distance,steps,walked,generations_to_walk,code';
-  const lines = rows.map((r) => [r.target.toFixed(2), String(r.step_length), String(r.distance), String(r.steps), r.walked ? 'yes' : 'no', r.generations_to_walk === null ? '' : String(r.generations_to_walk), r.code].join(','));
-  return [header, ...lines].join('\n') + '\n';
+  const lines = rows.map((r) =>
+    [r.target.toFixed(2), String(r.step_length), String(r.distance), String(r.steps), r.walked ? 'yes' : 'no', r.generations_to_walk === null ? '' : String(r.generations_to_walk), r.code].join(','),
+  );
+  return `${[header, ...lines].join('\n')}\n`;
 }

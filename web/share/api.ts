@@ -36,7 +36,7 @@ export function parseInbound(data: unknown): Inbound | null {
   if (proto !== Object.prototype && proto !== null) return null;
   const record = data as Record<string, unknown>;
   const type = record.type;
-  if (typeof type !== 'string' || !Object.prototype.hasOwnProperty.call(SHAPES, type)) return null;
+  if (typeof type !== 'string' || !Object.hasOwn(SHAPES, type)) return null;
   const keys = Object.keys(record).sort();
   const want = SHAPES[type as Inbound['type']];
   if (keys.length !== want.length || keys.some((k, i) => k !== want[i])) return null;

@@ -13,9 +13,7 @@ export { REPLAY_SECONDS };
 
 type KernelApi = Pick<typeof Kernel, 'decodeCode' | 'replay' | 'metricsLen' | 'excludedReasonName' | 'metricsAt'>;
 
-export type LoadedLink =
-  | { ok: true; code: string; genome: Uint8Array; settings: Partial<Record<RunKey, string>>; target: number; metrics: Kernel.GaitMetrics }
-  | { ok: false; error: LinkError };
+export type LoadedLink = { ok: true; code: string; genome: Uint8Array; settings: Partial<Record<RunKey, string>>; target: number; metrics: Kernel.GaitMetrics } | { ok: false; error: LinkError };
 
 /** The replay metrics of one genome, by name. */
 export function replayMetrics(k: KernelApi, genome: Uint8Array, target: number): Kernel.GaitMetrics {

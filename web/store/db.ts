@@ -186,10 +186,20 @@ export function isCheckpoint(value: unknown): value is StoredCheckpoint {
   const s = c.settings;
   const num = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v);
   return (
-    !!s && num(s.stepLength) && num(s.population) && num(s.generations) && num(s.seed) && num(s.workers) &&
-    !!c.start && num(c.start.generation) && c.start.population instanceof Uint8Array && typeof c.bestCode === 'string' &&
-    c.start.generation > 0 && c.start.generation < s.generations &&
-    Array.isArray(c.history) && c.history.length === c.start.generation &&
+    !!s &&
+    num(s.stepLength) &&
+    num(s.population) &&
+    num(s.generations) &&
+    num(s.seed) &&
+    num(s.workers) &&
+    !!c.start &&
+    num(c.start.generation) &&
+    c.start.population instanceof Uint8Array &&
+    typeof c.bestCode === 'string' &&
+    c.start.generation > 0 &&
+    c.start.generation < s.generations &&
+    Array.isArray(c.history) &&
+    c.history.length === c.start.generation &&
     c.history.every((h) => typeof h === 'object' && h !== null && num(h.generation) && Array.isArray(h.excluded))
   );
 }

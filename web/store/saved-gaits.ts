@@ -77,7 +77,7 @@ export function exportJson(gait: SavedGait, replay?: { metrics: ArrayLike<number
   if (!metrics) throw new Error(`the saved metrics have ${gait.metrics.length} numbers; the kernel has ${metricNamesInOrder().length}`);
   const out: Record<string, unknown> = { code: gait.code, target: gait.target, seed: gait.seed, pop: gait.pop, gens: gait.gens, metrics };
   if (replay) out.replay = cliMetricsJson(replay.metrics, replay.reason);
-  return JSON.stringify(out, null, 2) + '\n';
+  return `${JSON.stringify(out, null, 2)}\n`;
 }
 
 /** The page's own address with the gait in the fragment (`#g=CODE`, web/share's form), and

@@ -18,19 +18,7 @@ import { gaitHref, mountShare } from '../share/share';
 import type { GaitMetrics } from '../engine/kernel';
 import type { RunCheckpoint } from '../engine/run';
 import { detectLang, formatDuration, onLangChange, setLang, t, translateTree, lang, type Lang, type MessageKey } from './i18n';
-import {
-  SPECS,
-  STEP_PRESETS,
-  clampSetting,
-  defaultSettings,
-  isSettingError,
-  parseSetting,
-  readQuery,
-  toQuery,
-  type SettingError,
-  type SettingName,
-  type Settings,
-} from './settings';
+import { SPECS, STEP_PRESETS, clampSetting, defaultSettings, isSettingError, parseSetting, readQuery, toQuery, type SettingError, type SettingName, type Settings } from './settings';
 
 declare global {
   interface Window {
@@ -558,9 +546,7 @@ export function startApp(): void {
       // Start once the page has finished setting itself up (view, first paint), so the run's
       // first generations do not share the main thread with page start-up work.
       await viewSettled;
-      await new Promise<void>((resolve) =>
-        'requestIdleCallback' in window ? requestIdleCallback(() => resolve(), { timeout: 1000 }) : setTimeout(resolve, 100),
-      );
+      await new Promise<void>((resolve) => ('requestIdleCallback' in window ? requestIdleCallback(() => resolve(), { timeout: 1000 }) : setTimeout(resolve, 100)));
       evolve();
     }
   });

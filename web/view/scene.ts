@@ -161,10 +161,7 @@ export class WalkerScene {
     // Left leg nearer the camera (the camera looks from +z).
     this.legs = [makeLeg(LEG_DEPTH, near), makeLeg(-LEG_DEPTH, far)];
     this.scene.add(this.walker);
-    this.shadow = new THREE.Mesh(
-      new THREE.CircleGeometry(0.28, 24),
-      new THREE.MeshBasicMaterial({ color: 0x1d2633, transparent: true, opacity: 0.12, depthWrite: false }),
-    );
+    this.shadow = new THREE.Mesh(new THREE.CircleGeometry(0.28, 24), new THREE.MeshBasicMaterial({ color: 0x1d2633, transparent: true, opacity: 0.12, depthWrite: false }));
     this.shadow.rotation.x = -Math.PI / 2;
     this.shadow.position.y = 0.002;
     this.shadow.scale.set(1.2, 0.5, 1);

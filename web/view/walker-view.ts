@@ -95,9 +95,7 @@ export class WalkerView {
     const height = Math.max(1, container.clientHeight);
     let backend: SceneBackend;
     try {
-      backend = 'transferControlToOffscreen' in canvas && typeof OffscreenCanvas !== 'undefined'
-        ? await workerBackend(canvas, width, height)
-        : await pageBackend(canvas, width, height);
+      backend = 'transferControlToOffscreen' in canvas && typeof OffscreenCanvas !== 'undefined' ? await workerBackend(canvas, width, height) : await pageBackend(canvas, width, height);
     } catch (error) {
       canvas.remove();
       throw error;
