@@ -8,10 +8,7 @@ export default defineConfig({
     // One browser at a time: the machine has two cores and the GA uses both.
     fileParallelism: false,
     testTimeout: 300_000,
-    // Real browsers on a 2-core machine race with their own timers now and then (a kill landing
-    // after a run's last call, a name arriving a frame late); one retry absorbs that, and a
-    // real fault fails both attempts.
-    retry: 1,
+    // No retry: a test that fails once has found a race, and the race is fixed, not retried.
     hookTimeout: 600_000,
   },
 });

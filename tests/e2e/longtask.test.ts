@@ -19,9 +19,7 @@ interface Probe {
 }
 
 describe('main thread during a population-1000 run', () => {
-  // Timing on a shared two-core machine: a retry absorbs a burst of load from elsewhere, while a
-  // main thread that really blocks fails every attempt.
-  it('has no long task and keeps animating', { retry: 2 }, async () => {
+  it('has no long task and keeps animating', async () => {
     const page = await site.context.newPage();
     await page.addInitScript(() => {
       const probe: Probe = { longTasks: [], frames: [] };
