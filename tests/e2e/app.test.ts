@@ -2,7 +2,7 @@
 // in two workers, charts it (drawn by the chart's worker, read by the cursor), draws the walker,
 // and ends with the native CLI's genome.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { openSite, status, waitForState, watchProblems, type Site } from '../support/browser';
+import { openSite, status, waitForShown, waitForState, watchProblems, type Site } from '../support/browser';
 import { cliEvolveCode } from '../support/cli';
 import { countColourPixels, countWalkerPixels } from '../support/pixels';
 
@@ -84,11 +84,17 @@ describe('sanwalk in Chromium', () => {
     expect(s.bestCode).toBe(cliEvolveCode({ step: 0.5, pop: 60, gens: 5, seed: 3 }));
     await page.waitForFunction((code) => document.querySelector('#m-code')?.textContent === code, s.bestCode, { timeout: 10_000 });
 
-    // The best gait is drawn: walker-coloured pixels on the 3D canvas.
-    await page.waitForTimeout(1500);
-    const shot = await page.locator('canvas.walker-canvas').screenshot();
-    const { walker, total } = countWalkerPixels(shot);
-    expect(walker).toBeGreaterThan(total * 0.002);
+    // The best gait is drawn: walker-coloured pixels on the 3D canvas, once the page shows it.
+    await waitForShown(page, s.bestCode);
+    await expect
+      .poll(
+        async () => {
+          const { walker, total } = countWalkerPixels(await page.locator('canvas.walker-canvas').screenshot());
+          return walker / total;
+        },
+        { timeout: 20_000 },
+      )
+      .toBeGreaterThan(0.002);
 
     expect(problems).toEqual({ console: [], pageErrors: [], failedRequests: [] });
     await page.close();
@@ -108,7 +114,15 @@ describe('sanwalk in Chromium', () => {
     await page.locator('#b-resume').click();
     await page.waitForFunction((n) => (window as unknown as { __sanwalk: { history: unknown[] } }).__sanwalk.history.length > n, paused.history.length, { timeout: 120_000 });
     await page.locator('#b-reset').click();
-    await page.waitForTimeout(500);
+    // Reset stops after the generation in flight: wait for the run's own state, not a time.
+    await page.waitForFunction(
+      () => {
+        const s = (window as unknown as { __sanwalk: { state: string; history: unknown[] } }).__sanwalk;
+        return s.state === 'ready' && s.history.length === 0;
+      },
+      undefined,
+      { timeout: 60_000 },
+    );
     const reset = await status(page);
     expect(reset.state).toBe('ready');
     expect(reset.history).toEqual([]);

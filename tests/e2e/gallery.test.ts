@@ -52,10 +52,17 @@ describe('gallery and paper mode in Chromium', () => {
 
     // All walkers drawn in the one lineup view.
     await page.locator('#gallery-lineup').scrollIntoViewIfNeeded();
-    await page.waitForTimeout(2500);
-    const shot = await page.locator('#gallery-lineup canvas').screenshot();
-    const { walker, total } = countWalkerPixels(shot);
-    expect(walker).toBeGreaterThan(total * 0.004);
+    await page.waitForFunction(() => !(window as unknown as { __sanwalkGallery: GalleryStatus & { busy: boolean } }).__sanwalkGallery.busy, undefined, { timeout: 60_000 });
+    // The lineup renders in its worker: poll what is on screen until the walkers are there.
+    await expect
+      .poll(
+        async () => {
+          const { walker, total } = countWalkerPixels(await page.locator('#gallery-lineup canvas').screenshot());
+          return walker / total;
+        },
+        { timeout: 20_000 },
+      )
+      .toBeGreaterThan(0.004);
     if (process.env.SANWALK_SHOTS) fs.writeFileSync(`${process.env.SANWALK_SHOTS}/gallery.png`, await page.screenshot({ fullPage: true }));
 
     // Viewing the third walk large puts its code in the main view's place.
@@ -99,9 +106,15 @@ describe('gallery and paper mode in Chromium', () => {
       );
     expect(lineupShown, await page.locator('#messages').innerText()).toBe(true);
     await page.locator('#paper-lineup').scrollIntoViewIfNeeded();
-    await page.waitForTimeout(2500);
-    const { walker, total } = countWalkerPixels(await page.locator('#paper-lineup canvas').screenshot());
-    expect(walker).toBeGreaterThan(total * 0.004);
+    await expect
+      .poll(
+        async () => {
+          const { walker, total } = countWalkerPixels(await page.locator('#paper-lineup canvas').screenshot());
+          return walker / total;
+        },
+        { timeout: 20_000 },
+      )
+      .toBeGreaterThan(0.004);
     if (process.env.SANWALK_SHOTS) fs.writeFileSync(`${process.env.SANWALK_SHOTS}/paper.png`, await page.screenshot({ fullPage: true }));
     expect(problems).toEqual({ console: [], pageErrors: [], failedRequests: [] });
     await page.close();

@@ -4,7 +4,7 @@
 // arrays, closures, boxed numbers) has grown by anything like one per generation. Counts, not
 // bytes: V8's compiled code grows as the JIT warms up, which is not a leak, and `npm run heap`
 // reports the bytes over the issue's 500 generations.
-import type { CDPSession, Page } from 'playwright-core';
+import type { CDPSession } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { heapSnapshot, type HeapSummary } from '../../scripts/heap-snapshot.mjs';
 import { openSite, watchProblems, type Site } from '../support/browser';
@@ -38,12 +38,12 @@ async function until(cdp: CDPSession, test: string, timeout: number): Promise<vo
 }
 
 /** Pauses after generation `g` (counted from 1) and counts the heap. */
-async function countAt(page: Page, cdp: CDPSession, g: number): Promise<HeapSummary> {
+async function countAt(cdp: CDPSession, g: number): Promise<HeapSummary> {
   await until(cdp, `window.__sanwalk.generation + 1 >= ${g}`, 240_000);
   await run(cdp, "document.getElementById('b-pause').click()");
   await until(cdp, "window.__sanwalk.state === 'paused'", 60_000);
-  // The gallery loads when a run pauses: let it finish before counting.
-  await page.waitForTimeout(1000);
+  // The gallery loads when a run pauses: let it finish before counting (its own signal).
+  await until(cdp, '!window.__sanwalkGallery.busy', 60_000);
   return heapSnapshot(cdp);
 }
 
@@ -57,9 +57,9 @@ describe('memory over a run', () => {
     const cdp = await site.context.newCDPSession(page);
     await cdp.send('HeapProfiler.enable');
     await page.goto(`${site.server.url}?step=0.5&pop=30&gens=200&seed=2&workers=2&autostart=1&lang=en`);
-    const before = await countAt(page, cdp, 40);
+    const before = await countAt(cdp, 40);
     await run(cdp, "document.getElementById('b-resume').click()");
-    const after = await countAt(page, cdp, 140);
+    const after = await countAt(cdp, 140);
     const generations = Number(await run(cdp, 'window.__sanwalk.generation')) + 1 - 40;
     expect(generations).toBeGreaterThanOrEqual(100);
 

@@ -5,7 +5,7 @@
 // another origin.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { openSite, status, waitForState, watchProblems, type Site } from '../support/browser';
+import { openSite, status, waitForShared, waitForShown, waitForState, watchProblems, type Site } from '../support/browser';
 import { cliEvolveCode } from '../support/cli';
 
 let site: Site;
@@ -80,7 +80,9 @@ describe('nothing lost, nothing crashes', () => {
     const page = await site.context.newPage();
     const problems = watchProblems(page);
     await page.goto(`${site.server.url}?step=0.4&pop=100&gens=60&seed=4&workers=2&autostart=1`);
-    await historyAtLeast(page, 3);
+    // Reload once the page's own store says a checkpoint is on disk (not after some generations:
+    // the write of a checkpoint may still be under way then).
+    await page.waitForFunction(() => ((window as unknown as { __sanwalkStore?: { checkpoint: number } }).__sanwalkStore?.checkpoint ?? -1) >= 3, undefined, { timeout: 120_000, polling: 20 });
     await page.reload();
 
     // After the reload: the unfinished run is offered (nothing runs until asked).
@@ -241,17 +243,20 @@ describe('strict Content-Security-Policy, nothing from elsewhere', () => {
     const inline = await page.evaluate(() => [...document.scripts].filter((s) => !s.src).length);
     expect(inline).toBe(0);
     const s = await waitForState(page, ['done'], 240_000);
-    await page.waitForTimeout(1500);
+    // Everything a finished run does: its best shown (replay, footprints, gait cycle), its gallery.
+    await waitForShown(page, s.bestCode);
+    await page.waitForFunction(() => !(window as unknown as { __sanwalkGallery: { busy: boolean } }).__sanwalkGallery.busy, undefined, { timeout: 60_000 });
 
-    // A shared link of the result, then the embed page.
+    // A shared link of the result, then the embed page: each until the page shows the gait.
     await page.goto(`${site.server.url}#g=${s.bestCode}`);
-    await waitForState(page, ['ready'], 60_000);
-    await page.waitForTimeout(1500);
+    await waitForShared(page, s.bestCode);
+    await waitForShown(page, s.bestCode);
     await page.goto(`${site.server.url}?code=${s.bestCode}`);
-    await waitForState(page, ['ready'], 60_000);
-    await page.waitForTimeout(1500);
+    await waitForShared(page, s.bestCode);
+    await waitForShown(page, s.bestCode);
     await page.goto(`${site.server.url}?embed=1#g=${s.bestCode}`);
-    await page.waitForTimeout(3000);
+    await waitForShared(page, s.bestCode);
+    await expect(page.evaluate(() => (window as unknown as { __sanwalkShare: { embed: string } }).__sanwalkShare.embed)).resolves.toBe('player');
 
     expect(foreign).toEqual([]);
     expect(problems.console.filter((c) => /CSP|Content Security Policy|Refused to/.test(c))).toEqual([]);

@@ -86,3 +86,29 @@ export async function waitForState(page: Page, states: string[], timeout: number
   if (s.state === 'error' && !states.includes('error')) throw new Error(`page reported an error: ${s.error}`);
   return s;
 }
+
+/** Waits until the page shows `code` with its 20 s replay measured (`window.__sanwalkShown`). */
+export async function waitForShown(page: Page, code: string, timeout = 60_000): Promise<void> {
+  await page.waitForFunction(
+    (c) => {
+      const s = (window as unknown as { __sanwalkShown?: { code: string; replay: unknown } }).__sanwalkShown;
+      return s !== undefined && s.code === c && s.replay !== null;
+    },
+    code,
+    { timeout, polling: 50 },
+  );
+}
+
+/** Waits until a shared link's gait is open (`window.__sanwalkShare` has its code and numbers). */
+export async function waitForShared(page: Page, code: string, timeout = 60_000): Promise<void> {
+  await page.waitForFunction(
+    (c) => {
+      const s = (window as unknown as { __sanwalkShare?: { code: string; metrics: unknown; error: string } }).__sanwalkShare;
+      return s !== undefined && ((s.code === c && s.metrics !== null) || s.error !== '');
+    },
+    code,
+    { timeout, polling: 50 },
+  );
+  const error = await page.evaluate(() => (window as unknown as { __sanwalkShare: { error: string } }).__sanwalkShare.error);
+  if (error) throw new Error(`the page could not open the link: ${error}`);
+}

@@ -3,7 +3,7 @@
 // picks]. A walk can be viewed large (it becomes the main view's gait, so Save and Export act
 // on it), shared by link, or copied as a genome code. Filled when a run pauses or ends.
 import type { RunController, RunState } from '../engine/run';
-import { onLangChange, t, type MessageKey } from '../ui/i18n';
+import { onLangChange, reasonText, t, type MessageKey } from '../ui/i18n';
 import { GALLERY_MAX, type GalleryEntry } from './archive';
 import type { LineupView } from './lineup-view';
 import { doneGallery, walkLink, type DoneGalleryItem, type RunOfGallery } from './links';
@@ -32,6 +32,8 @@ export interface GalleryStatus {
   readonly walks: readonly { cadence: number; kneeRange: number; stepLength: number }[];
   readonly picked: number;
   readonly error: string;
+  /** A load (the archive's gallery and its lineup view) is under way: tests wait for it. */
+  readonly busy: boolean;
 }
 
 /** Copies text, falling back to a hidden text area where the Clipboard API is unavailable. */
@@ -57,6 +59,8 @@ export class GalleryPanel {
   private lineup: Promise<LineupView | null> | null = null;
   private entries: GalleryEntry[] = [];
   private state: GalleryState = 'empty';
+  /** Loads under way (status().busy). */
+  private loading = 0;
   private error = '';
   private picked = -1;
   private request = 0;
@@ -91,6 +95,7 @@ export class GalleryPanel {
       walks: Object.freeze(this.entries.map((e) => Object.freeze({ cadence: e.metrics.cadence, kneeRange: e.metrics.kneeRange, stepLength: e.metrics.stepLength }))),
       picked: this.picked,
       error: this.error,
+      busy: this.loading > 0,
     });
   }
 
@@ -121,6 +126,15 @@ export class GalleryPanel {
 
   /** Asks the run's archive for its gallery and shows it. */
   async load(): Promise<void> {
+    this.loading++;
+    try {
+      await this.loadOnce();
+    } finally {
+      this.loading--;
+    }
+  }
+
+  private async loadOnce(): Promise<void> {
     const request = ++this.request;
     const archive = this.hooks.controller.archive;
     if (!archive) {
@@ -228,7 +242,7 @@ export class GalleryPanel {
     feature('kneeRange', `${((m.kneeRange * 180) / Math.PI).toFixed(0)}°`, 'knee-range');
     const measures = el('dl', 'gallery-features gallery-measures', item);
     renderMeasures(measures, m);
-    if (m.excluded) feature('outcome', `${t('excluded')}: ${m.excludedReason}`, 'outcome');
+    if (m.excluded) feature('outcome', `${t('excluded')}: ${reasonText(m.excluded, m.excludedReason)}`, 'outcome');
     const trial = el('dl', 'gallery-features', item);
     const row = el('div', '', trial);
     row.dataset.measure = 'fitness';

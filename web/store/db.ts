@@ -1,13 +1,14 @@
 // The user's work in IndexedDB: saved gaits (those saved by hand and the best of every finished
 // run) and the checkpoint of the unfinished run. IndexedDB may be missing or refuse to open
-// (private mode, a blocked profile) or be full: every failure becomes a StoreError saying which,
+// (private mode, a blocked profile) or be full (the `idb` library wraps its requests in promises): every failure becomes a StoreError saying which,
 // so the page can say so and keep running without storage.
+import { type DBSchema, type IDBPDatabase, wrap } from 'idb';
 import type { RunCheckpoint } from '../engine/run';
 
 const DB_NAME = 'sanwalk';
 const DB_VERSION = 1;
-const GAITS = 'gaits';
-const RUN = 'run';
+const GAITS = 'gaits' as const;
+const RUN = 'run' as const;
 /** The one key of the RUN store: there is only ever one unfinished run. */
 const CURRENT = 'current';
 
@@ -67,93 +68,96 @@ function classify(error: unknown): StoreError {
   return new StoreError('failed', describe(error));
 }
 
-function request<T>(req: IDBRequest<T>): Promise<T> {
-  return new Promise((resolve, reject) => {
-    req.onsuccess = () => resolve(req.result);
-    req.onerror = () => reject(classify(req.error));
-  });
+/** The database's schema, for idb's typed transactions. */
+interface SanwalkDb extends DBSchema {
+  gaits: { key: number; value: SavedGait };
+  run: { key: string; value: unknown };
 }
 
+type Db = IDBPDatabase<SanwalkDb>;
+
 export class GaitStore {
-  private constructor(private readonly db: IDBDatabase) {
-    // Another tab upgrading the schema: let it, this tab's store stops working (writes fail
-    // with a message) rather than blocking that tab.
-    db.onversionchange = () => db.close();
-  }
+  private constructor(private readonly db: Db) {}
 
   /** Opens (creating if needed) the database; a StoreError of kind 'unavailable' if it cannot. */
-  static open(factory: IDBFactory | undefined = globalThis.indexedDB): Promise<GaitStore> {
-    return new Promise<GaitStore>((resolve, reject) => {
-      if (!factory) {
-        reject(new StoreError('unavailable', 'this browser offers no IndexedDB'));
-        return;
-      }
-      let req: IDBOpenDBRequest;
-      try {
-        req = factory.open(DB_NAME, DB_VERSION);
-      } catch (error) {
-        reject(new StoreError('unavailable', describe(error)));
-        return;
-      }
-      req.onupgradeneeded = () => {
-        const db = req.result;
-        if (!db.objectStoreNames.contains(GAITS)) db.createObjectStore(GAITS, { keyPath: 'id', autoIncrement: true });
-        if (!db.objectStoreNames.contains(RUN)) db.createObjectStore(RUN);
-      };
-      req.onsuccess = () => resolve(new GaitStore(req.result));
-      req.onerror = () => {
-        const e = classify(req.error);
-        reject(e.kind === 'full' ? e : new StoreError('unavailable', e.message));
-      };
-      req.onblocked = () => reject(new StoreError('unavailable', 'another tab holds an older version of the database open'));
+  static async open(factory: IDBFactory | undefined = globalThis.indexedDB): Promise<GaitStore> {
+    if (!factory) throw new StoreError('unavailable', 'this browser offers no IndexedDB');
+    let req: IDBOpenDBRequest;
+    try {
+      req = factory.open(DB_NAME, DB_VERSION);
+    } catch (error) {
+      throw new StoreError('unavailable', describe(error));
+    }
+    // idb's openDB() always opens the global indexedDB; wrapping the request keeps the factory
+    // a parameter (tests pass one that fails) with idb's promises for everything after.
+    const blocked = new Promise<never>((_, reject) => {
+      req.addEventListener('blocked', () => reject(new StoreError('unavailable', 'another tab holds an older version of the database open')));
     });
+    req.addEventListener('upgradeneeded', () => {
+      const db = req.result;
+      if (!db.objectStoreNames.contains(GAITS)) db.createObjectStore(GAITS, { keyPath: 'id', autoIncrement: true });
+      if (!db.objectStoreNames.contains(RUN)) db.createObjectStore(RUN);
+    });
+    let db: Db;
+    try {
+      db = (await Promise.race([wrap(req), blocked])) as unknown as Db;
+    } catch (error) {
+      const e = classify(error);
+      throw e.kind === 'full' ? e : new StoreError('unavailable', e.message);
+    }
+    // Another tab upgrading the schema: let it, this tab's store stops working (writes fail
+    // with a message) rather than blocking that tab.
+    db.addEventListener('versionchange', () => db.close());
+    return new GaitStore(db);
   }
 
-  /** One transaction over `store`; resolves when it commits (so a write is really on disk). */
-  private async tx<T>(store: string, mode: IDBTransactionMode, body: (s: IDBObjectStore) => IDBRequest<T>): Promise<T> {
-    let t: IDBTransaction;
+  /** Runs `body`, turning any failure into a StoreError. */
+  private async guard<T>(body: () => Promise<T>): Promise<T> {
     try {
-      t = this.db.transaction(store, mode);
+      return await body();
     } catch (error) {
       throw classify(error);
     }
-    const done = new Promise<void>((resolve, reject) => {
-      t.oncomplete = () => resolve();
-      t.onerror = () => reject(classify(t.error));
-      t.onabort = () => reject(classify(t.error ?? new DOMException('transaction aborted', 'AbortError')));
-    });
-    let result: Promise<T>;
-    try {
-      result = request(body(t.objectStore(store)));
-    } catch (error) {
-      throw classify(error);
-    }
-    // Either failure is the same failure: keep the other from being reported as unhandled.
-    result.catch(() => undefined);
-    await done;
-    return result;
   }
 
   /** Saved gaits, newest first. */
   async list(): Promise<SavedGait[]> {
-    const all = await this.tx(GAITS, 'readonly', (s) => s.getAll() as IDBRequest<SavedGait[]>);
+    const all = await this.guard(() => this.db.getAll(GAITS));
     return all.sort((a, b) => b.savedAt - a.savedAt || b.id - a.id);
   }
 
   async add(gait: NewGait): Promise<number> {
     // `id` is left out so the store assigns it.
-    const key = await this.tx(GAITS, 'readwrite', (s) => s.add({ ...gait, metrics: [...gait.metrics] }));
-    return Number(key);
+    return this.guard(async () => {
+      const tx = this.db.transaction(GAITS, 'readwrite');
+      const key = await tx.store.add({ ...gait, metrics: [...gait.metrics] } as SavedGait);
+      await tx.done;
+      return Number(key);
+    });
   }
 
+  /** Renames a saved gait: the read and the write in one transaction, so nothing can come
+   *  between them (another tab deleting or renaming it). */
   async rename(id: number, name: string): Promise<void> {
-    const gait = await this.tx(GAITS, 'readonly', (s) => s.get(id) as IDBRequest<SavedGait | undefined>);
-    if (!gait) throw new StoreError('failed', `no saved gait ${id}`);
-    await this.tx(GAITS, 'readwrite', (s) => s.put({ ...gait, name }));
+    await this.guard(async () => {
+      const tx = this.db.transaction(GAITS, 'readwrite');
+      const gait = await tx.store.get(id);
+      if (!gait) {
+        tx.abort();
+        await tx.done.catch(() => undefined);
+        throw new StoreError('failed', `no saved gait ${id}`);
+      }
+      await tx.store.put({ ...gait, name });
+      await tx.done;
+    });
   }
 
   async remove(id: number): Promise<void> {
-    await this.tx(GAITS, 'readwrite', (s) => s.delete(id));
+    await this.guard(async () => {
+      const tx = this.db.transaction(GAITS, 'readwrite');
+      await tx.store.delete(id);
+      await tx.done;
+    });
   }
 
   async saveCheckpoint(checkpoint: RunCheckpoint): Promise<void> {
@@ -165,17 +169,26 @@ export class GaitStore {
       savedAt: Date.now(),
     };
     if (checkpoint.archive) stored.archive = { genomes: checkpoint.archive.genomes.slice(), metrics: checkpoint.archive.metrics.slice() };
-    await this.tx(RUN, 'readwrite', (s) => s.put(stored, CURRENT));
+    // Resolves when the transaction commits (so the checkpoint is really stored).
+    await this.guard(async () => {
+      const tx = this.db.transaction(RUN, 'readwrite');
+      await tx.store.put(stored, CURRENT);
+      await tx.done;
+    });
   }
 
   /** The unfinished run, or null; a stored record that does not look like one counts as none. */
   async loadCheckpoint(): Promise<StoredCheckpoint | null> {
-    const c = await this.tx(RUN, 'readonly', (s) => s.get(CURRENT) as IDBRequest<unknown>);
+    const c = await this.guard(() => this.db.get(RUN, CURRENT));
     return isCheckpoint(c) ? c : null;
   }
 
   async clearCheckpoint(): Promise<void> {
-    await this.tx(RUN, 'readwrite', (s) => s.delete(CURRENT));
+    await this.guard(async () => {
+      const tx = this.db.transaction(RUN, 'readwrite');
+      await tx.store.delete(CURRENT);
+      await tx.done;
+    });
   }
 }
 
@@ -213,6 +226,9 @@ export class CheckpointWriter {
   private pending: RunCheckpoint | null = null;
   /** Bumped by clear(): a write that started before must not bring the checkpoint back. */
   private epoch = 0;
+  /** The generation the stored checkpoint resumes at (its `start.generation`), -1 if none:
+   *  what a reload would offer (the e2e tests wait on it, `window.__sanwalkStore`). */
+  stored = -1;
 
   constructor(
     private readonly store: GaitStore,
@@ -239,6 +255,7 @@ export class CheckpointWriter {
       try {
         await this.store.saveCheckpoint(next);
         if (epoch !== this.epoch) await this.store.clearCheckpoint();
+        else this.stored = next.start.generation;
       } catch (error) {
         this.onError(classify(error));
       }
@@ -250,9 +267,11 @@ export class CheckpointWriter {
   async clear(): Promise<void> {
     this.epoch++;
     this.pending = null;
+    this.stored = -1;
     await this.writing;
     try {
       await this.store.clearCheckpoint();
+      this.stored = -1;
     } catch (error) {
       this.onError(classify(error));
     }

@@ -389,6 +389,9 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
   }
   const opened = store;
   writer = new CheckpointWriter(opened, storageFailed);
+  const w = writer;
+  // For the e2e tests: the generation a reload would resume at (-1: nothing stored).
+  Object.defineProperty(window, '__sanwalkStore', { get: () => Object.freeze({ checkpoint: w.stored }), configurable: true, enumerable: true });
   try {
     await refresh();
     const saved = await opened.loadCheckpoint();
