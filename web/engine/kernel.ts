@@ -273,6 +273,14 @@ export function decodeCode(code: string): Uint8Array {
   }
 }
 
+/** The target step lengths (m) the kernel accepts, `[min, max]` (its `targetRange()`): the one
+ *  bound the kernel, the CLI and the page's form share. */
+export function targetRange(): [number, number] {
+  assertReady();
+  const r = raw.targetRange();
+  return [r[0]!, r[1]!];
+}
+
 export function excludedReasonName(code: number): string {
   assertReady();
   return raw.excludedReasonName(code);

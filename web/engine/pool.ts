@@ -53,6 +53,8 @@ export interface KernelSizes {
   traceColumns: number;
   /** The kernel's metric names in order: the page's metric table (kernel.ts) is built from them. */
   metricNames: string[];
+  /** The target step lengths the kernel accepts (its `targetRange()`): the form's bounds. */
+  targetRange: [number, number];
 }
 
 /** Chunks per worker in each generation, and the fewest genomes worth a message. */
@@ -121,6 +123,11 @@ export class WorkerPool implements GaKernel {
 
   get genomeBytes(): number {
     return this.kernelSizes().genomeBytes;
+  }
+
+  /** The kernel's `targetRange()`, `[min, max]` m. */
+  get targetRange(): [number, number] {
+    return this.kernelSizes().targetRange;
   }
 
   get metricsLen(): number {

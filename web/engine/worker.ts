@@ -22,9 +22,15 @@ function transferFloats(value: Float64Array): Float64Array {
 
 const api = {
   /** Loads the kernel; returns the sizes the page needs to slice populations. */
-  async init(): Promise<{ genomeBytes: number; metricsLen: number; traceColumns: number; metricNames: string[] }> {
+  async init(): Promise<{ genomeBytes: number; metricsLen: number; traceColumns: number; metricNames: string[]; targetRange: [number, number] }> {
     await whenReady();
-    return { genomeBytes: kernel.genomeBytes(), metricsLen: kernel.metricsLen(), traceColumns: kernel.traceColumns(), metricNames: [...kernel.metricNamesInOrder()] };
+    return {
+      genomeBytes: kernel.genomeBytes(),
+      metricsLen: kernel.metricsLen(),
+      traceColumns: kernel.traceColumns(),
+      metricNames: [...kernel.metricNamesInOrder()],
+      targetRange: kernel.targetRange(),
+    };
   },
 
   async initialPopulation(seed: number, pop: number): Promise<Uint8Array> {

@@ -11,7 +11,7 @@ import { REPLAY_SECONDS } from '../engine/kernel';
 /** `sanwalk replay`'s default length (--seconds 20). */
 export { REPLAY_SECONDS };
 
-type KernelApi = Pick<typeof Kernel, 'decodeCode' | 'replay' | 'metricsLen' | 'excludedReasonName' | 'metricsAt'>;
+type KernelApi = Pick<typeof Kernel, 'decodeCode' | 'replay' | 'metricsLen' | 'excludedReasonName' | 'metricsAt' | 'targetRange'>;
 
 export type LoadedLink = { ok: true; code: string; genome: Uint8Array; settings: Partial<Record<RunKey, string>>; target: number; metrics: Kernel.GaitMetrics } | { ok: false; error: LinkError };
 
@@ -24,7 +24,8 @@ export function replayMetrics(k: KernelApi, genome: Uint8Array, target: number):
 export function loadLink(k: KernelApi, text: unknown, target: number): LoadedLink {
   const link = decodeLink(text, k.decodeCode);
   if (!link.ok) return link;
-  const step = link.settings.step === undefined ? null : parseSetting(SPECS.stepLength, link.settings.step, 'step');
+  const [min, max] = k.targetRange();
+  const step = link.settings.step === undefined ? null : parseSetting({ ...SPECS.stepLength, min, max }, link.settings.step, 'step');
   const at = step !== null && !isSettingError(step) ? step : target;
   return { ...link, target: at, metrics: replayMetrics(k, link.genome, at) };
 }

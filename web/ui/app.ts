@@ -17,8 +17,22 @@ import { mountExclusions } from './exclusions';
 import { gaitHref, mountShare } from '../share/share';
 import type { GaitMetrics } from '../engine/kernel';
 import type { RunCheckpoint } from '../engine/run';
-import { detectLang, formatDuration, onLangChange, setLang, t, translateTree, lang, type Lang, type MessageKey } from './i18n';
-import { SPECS, STEP_PRESETS, clampSetting, defaultSettings, isSettingError, parseSetting, readQuery, toQuery, type SettingError, type SettingName, type Settings } from './settings';
+import { detectLang, formatDuration, onLangChange, reasonText, setLang, t, translateTree, lang, type Lang, type MessageKey } from './i18n';
+import {
+  SPECS,
+  STEP_PRESETS,
+  boundsKnown,
+  clampSetting,
+  defaultSettings,
+  isSettingError,
+  parseSetting,
+  readQuery,
+  setStepBounds,
+  toQuery,
+  type SettingError,
+  type SettingName,
+  type Settings,
+} from './settings';
 
 declare global {
   interface Window {
@@ -104,8 +118,8 @@ export function startApp(): void {
   for (const spec of Object.values(SPECS)) {
     let text = fromQuery.text[spec.name] ?? String(spec.name === 'stepLength' ? defaults.stepLength.toFixed(2) : defaults[spec.name]);
     // A number out of bounds in the link is clamped (with a notice); a non-number stays, and
-    // its field says why.
-    const clamped = fromQuery.text[spec.name] !== undefined ? clampSetting(spec, text) : null;
+    // its field says why. The step length's bounds come from the kernel (applyStepBounds).
+    const clamped = fromQuery.text[spec.name] !== undefined && boundsKnown(spec) ? clampSetting(spec, text) : null;
     if (clamped?.clamped) {
       clampNotices.push(t('settingClamped', { field: t(spec.label), value: text.trim(), min: spec.min, max: spec.max, used: clamped.text }));
       text = clamped.text;
@@ -128,6 +142,21 @@ export function startApp(): void {
       validate();
     });
     presets.append(b);
+  }
+  /** The kernel's `targetRange()` becomes the form's step bounds; a step from the link is
+   *  clamped to them like the other values, with a notice. */
+  function applyStepBounds(range: [number, number]): void {
+    const spec = SPECS.stepLength;
+    setStepBounds(range);
+    stepRange.min = spec.min.toFixed(2);
+    stepRange.max = spec.max.toFixed(2);
+    const text = fromQuery.text.stepLength;
+    const clamped = text === undefined ? null : clampSetting(spec, text);
+    if (text !== undefined && clamped?.clamped) {
+      messages.show(t('settingClamped', { field: t(spec.label), value: text.trim(), min: spec.min, max: spec.max, used: clamped.text }));
+      $('messages').lastElementChild?.classList.add('notice');
+      input(FIELD_IDS.stepLength).value = clamped.text;
+    }
   }
   stepRange.addEventListener('input', () => {
     input('f-step').value = Number(stepRange.value).toFixed(2);
@@ -280,7 +309,7 @@ export function startApp(): void {
     const fitness = shownWalk ? shownWalk.trial.fitness : lastEvent ? lastEvent.best : null;
     $('m-fitness').textContent = fitness !== null && m ? formatNumber(fitness, 3) : '–';
     const outcome = $('m-outcome');
-    outcome.textContent = m ? (m.excluded ? `${t('excluded')}: ${m.excludedReason}` : t('walking')) : '–';
+    outcome.textContent = m ? (m.excluded ? `${t('excluded')}: ${reasonText(m.excluded, m.excludedReason)}` : t('walking')) : '–';
     outcome.title = outcome.textContent;
     if (m !== measuresShown) {
       measuresShown = m;
@@ -525,12 +554,15 @@ export function startApp(): void {
     message: (text) => messages.show(text),
   });
 
-  const initial = validate();
+  let initial = validate();
   runSettings = initial;
   updateProgress();
   // Load the kernel at once so the default run is ready when Evolve is pressed.
   const warm = controller.ensurePool(initial?.workers ?? defaults.workers).then(
-    () => {
+    (pool) => {
+      applyStepBounds(pool.targetRange);
+      initial = validate();
+      runSettings = initial;
       updateButtons();
       updateProgress();
       return true;

@@ -1,9 +1,10 @@
 // Per generation, how many individuals were excluded and why (metrics[4], docs/interface.md):
 // codes 1 and 2 (hip or knee too low) are walkers that fell, 3 (unstable simulation) ones that
 // blew up numerically, 4 a foot that sank into the ground. The reasons' names are the kernel's
-// (excludedReasonName); the summary words are the page's, in both languages.
+// (excludedReasonName), shown translated by code (i18n.ts reasonText); the summary words are the
+// page's, in both languages.
 import type { RunController } from '../engine/run';
-import { onLangChange, t } from './i18n';
+import { onLangChange, reasonText, t } from './i18n';
 
 /** Exclusion codes by what happened to the walker. */
 const FELL = [1, 2];
@@ -40,7 +41,8 @@ export function mountExclusions(section: HTMLElement, controller: RunController)
       if (code === 0 || n === 0) return;
       const li = document.createElement('li');
       li.dataset.code = String(code);
-      li.textContent = `${names.get(code) ?? `#${code}`}: ${n}`;
+      const name = names.get(code);
+      li.textContent = `${name === undefined || name === `#${code}` ? `#${code}` : reasonText(code, name)}: ${n}`;
       items.push(li);
     });
     detail.replaceChildren(...items);

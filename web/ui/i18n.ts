@@ -1,5 +1,7 @@
 // UI strings in English and Japanese (the paper's language). The default follows
 // navigator.language; the choice can be switched at run time and is kept in the URL (?lang=).
+// A count's words follow Intl.PluralRules: `{n, plural, one {# walk} other {# walks}}` (the
+// ICU form, `#` the number; Japanese has only `other`).
 
 export type Lang = 'en' | 'ja';
 
@@ -24,7 +26,7 @@ const en = {
   loading: 'Loading the kernel…',
   paused: 'Paused',
   done: 'Done',
-  evalsPerSecond: '{n} evaluations/s',
+  evalsPerSecond: '{n, plural, one {# evaluation/s} other {# evaluations/s}}',
   timeLeft: '{t} left',
   best: 'Best',
   mean: 'Mean',
@@ -67,9 +69,9 @@ const en = {
   evolveFromHere: 'Evolve from here',
   shareCopied: 'Copied to the clipboard ({what}).',
   shareCopyByHand: 'Select the text above and copy it ({what}).',
-  shareTooLong: 'This page’s address is long: the link has {n} characters, more than {max}.',
+  shareTooLong: 'This page’s address is long: the link has {n, plural, one {# character} other {# characters}}, more than {max}.',
   openFullApp: 'Open in sanwalk ↗',
-  linkTooLong: 'This gait link cannot be opened: it is {n} characters long, and a sanwalk link has at most {max}.',
+  linkTooLong: 'This gait link cannot be opened: it is {n, plural, one {# character} other {# characters}} long, and a sanwalk link has at most {max}.',
   linkNoGait: 'This link has no gait in it: it needs #g= followed by a gait code.',
   linkBadCode: 'This gait link cannot be opened: {reason}.',
   linkDefaults: 'sanwalk opened with its default settings instead.',
@@ -137,7 +139,7 @@ const en = {
   galleryIntro: 'Walks of this run at the target step length that differ by more than 10% in cadence or knee flexion range, fittest first. Pick the one you like.',
   galleryEmpty: 'The gallery fills when the run ends (or is paused): walks at the target step length, all different.',
   galleryNone: 'No walk of this run reached the target step length yet: more generations or a larger population usually find some.',
-  galleryCount: '{n} distinct walks found; showing {shown}.',
+  galleryCount: '{n, plural, one {# distinct walk} other {# distinct walks}} found; showing {shown}.',
   galleryLoading: 'Preparing the gallery…',
   galleryUnavailable: 'The gallery could not be built: {message}',
   galleryViewUnavailable: 'The side-by-side view needs WebGL ({message}); the list still works.',
@@ -350,7 +352,7 @@ const ja: Record<MessageKey, string> = {
   galleryIntro: 'この実行で目標の歩幅を歩いた歩行のうち、ケイデンスか膝の屈曲範囲が 10% 以上異なるもの (適応度の高い順)。好きな歩き方を選んでください。',
   galleryEmpty: '実行が終わる (または一時停止する) とギャラリーに目標の歩幅の異なる歩行が並びます。',
   galleryNone: 'この実行ではまだ目標の歩幅に届いた歩行がありません。世代数か個体数を増やすと見つかることが多いです。',
-  galleryCount: '異なる歩行が {n} 個見つかりました。{shown} 個を表示しています。',
+  galleryCount: '異なる歩行が {n, plural, other {# 個}}見つかりました。{shown} 個を表示しています。',
   galleryLoading: 'ギャラリーを準備中…',
   galleryUnavailable: 'ギャラリーを作れませんでした: {message}',
   galleryViewUnavailable: '並べて表示するには WebGL が必要です ({message})。一覧は使えます。',
@@ -430,6 +432,18 @@ const ja: Record<MessageKey, string> = {
 
 const dictionaries: Record<Lang, Record<MessageKey, string>> = { en, ja };
 
+/** The kernel's exclusion reasons (`excludedReasonName(code)`, English) by code, in the
+ *  languages other than English; English shows the kernel's own name. */
+const REASONS: Record<Exclude<Lang, 'en'>, Record<number, string>> = {
+  ja: { 1: '腰が低すぎる', 2: '膝が低すぎる', 3: 'シミュレーションが不安定', 4: '足が地面に沈んだ' },
+};
+
+/** An exclusion reason in the current language: translated by its code, else the kernel's name. */
+export function reasonText(code: number, kernelName: string): string {
+  if (current === 'en') return kernelName;
+  return REASONS[current][code] ?? kernelName;
+}
+
 let current: Lang = 'en';
 const listeners = new Set<() => void>();
 
@@ -455,7 +469,65 @@ export function onLangChange(listener: () => void): void {
 
 /** The message in the current language, with `{name}` placeholders filled in. */
 export function t(key: MessageKey, values: Record<string, string | number> = {}): string {
-  return dictionaries[current][key].replace(/\{(\w+)\}/g, (_, name: string) => String(values[name] ?? `{${name}}`));
+  return format(dictionaries[current][key], values, current);
+}
+
+const pluralRules = new Map<Lang, Intl.PluralRules>();
+
+/** Fills `{name}` and `{name, plural, one {…} other {…}}` (`#` is the number, `=0 {…}` an exact
+ *  match) in one message. */
+export function format(message: string, values: Record<string, string | number>, language: Lang): string {
+  let out = '';
+  let i = 0;
+  while (i < message.length) {
+    const open = message.indexOf('{', i);
+    if (open < 0) break;
+    out += message.slice(i, open);
+    const close = matching(message, open);
+    const body = message.slice(open + 1, close);
+    const plural = /^\s*(\w+)\s*,\s*plural\s*,(.*)$/s.exec(body);
+    if (plural) {
+      out += pluralForm(plural[1]!, plural[2]!, values, language);
+    } else {
+      const name = body.trim();
+      out += name in values ? String(values[name]) : `{${name}}`;
+    }
+    i = close + 1;
+  }
+  return out + message.slice(i);
+}
+
+/** The index of the `}` that closes the `{` at `open`. */
+function matching(text: string, open: number): number {
+  let depth = 0;
+  for (let j = open; j < text.length; j++) {
+    if (text[j] === '{') depth++;
+    else if (text[j] === '}' && --depth === 0) return j;
+  }
+  throw new Error(`unbalanced braces in message: ${text}`);
+}
+
+function pluralForm(name: string, cases: string, values: Record<string, string | number>, language: Lang): string {
+  const raw = values[name];
+  const n = typeof raw === 'number' ? raw : Number(raw);
+  const forms = new Map<string, string>();
+  let i = 0;
+  while (i < cases.length) {
+    const open = cases.indexOf('{', i);
+    if (open < 0) break;
+    const selector = cases.slice(i, open).trim();
+    const close = matching(cases, open);
+    forms.set(selector, cases.slice(open + 1, close));
+    i = close + 1;
+  }
+  let rules = pluralRules.get(language);
+  if (!rules) {
+    rules = new Intl.PluralRules(language);
+    pluralRules.set(language, rules);
+  }
+  const form = forms.get(`=${n}`) ?? forms.get(Number.isFinite(n) ? rules.select(n) : 'other') ?? forms.get('other') ?? '';
+  const shown = raw === undefined ? `{${name}}` : String(raw);
+  return format(form, values, language).replaceAll('#', shown);
 }
 
 /** Fills every element carrying data-i18n="key" (text) or data-i18n-aria="key" (aria-label). */

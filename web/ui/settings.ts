@@ -19,7 +19,9 @@ export interface SettingSpec {
 export const STEP_PRESETS = [0.3, 0.4, 0.5, 0.6, 0.7] as const;
 
 export const SPECS: Record<SettingName, SettingSpec> = {
-  stepLength: { name: 'stepLength', query: 'step', label: 'stepLength', min: 0.2, max: 0.9, integer: false, step: 0.01 },
+  // The step length's bounds are the kernel's `targetRange()`, set by `setStepBounds` once a
+  // kernel is loaded (NaN until then: not checked, and Evolve waits for the kernel anyway).
+  stepLength: { name: 'stepLength', query: 'step', label: 'stepLength', min: Number.NaN, max: Number.NaN, integer: false, step: 0.01 },
   population: { name: 'population', query: 'pop', label: 'population', min: 10, max: 10000, integer: true, step: 1 },
   generations: { name: 'generations', query: 'gens', label: 'generations', min: 1, max: 10000, integer: true, step: 1 },
   seed: { name: 'seed', query: 'seed', label: 'seed', min: 0, max: 4294967295, integer: true, step: 1 },
@@ -32,6 +34,23 @@ export interface Settings {
   generations: number;
   seed: number;
   workers: number;
+}
+
+/** Sets the step length's bounds from the kernel's `targetRange()` (`[min, max]` m): one rule
+ *  for the kernel, the CLI and the form. */
+export function setStepBounds(range: ArrayLike<number>): void {
+  const min = range[0];
+  const max = range[1];
+  if (min === undefined || max === undefined || !Number.isFinite(min) || !Number.isFinite(max) || !(min < max)) {
+    throw new Error(`the kernel's target range is not a range: ${Array.from(range).join(', ')}`);
+  }
+  SPECS.stepLength.min = min;
+  SPECS.stepLength.max = max;
+}
+
+/** Whether a spec's bounds are known (the step length's come from the kernel). */
+export function boundsKnown(spec: SettingSpec): boolean {
+  return Number.isFinite(spec.min) && Number.isFinite(spec.max);
 }
 
 /** The paper's experiment size (population 1000, 100 generations) at the middle step length. */
@@ -58,7 +77,7 @@ export function parseSetting(spec: SettingSpec, text: string, fieldLabel: string
   const value = Number(trimmed);
   if (!Number.isFinite(value)) return { key: 'errorMustBeNumber', values: { field: fieldLabel } };
   if (spec.integer && !Number.isInteger(value)) return { key: 'errorInteger', values: { field: fieldLabel } };
-  if (value < spec.min || value > spec.max) return { key: 'errorRange', values: { field: fieldLabel, min: spec.min, max: spec.max } };
+  if (boundsKnown(spec) && (value < spec.min || value > spec.max)) return { key: 'errorRange', values: { field: fieldLabel, min: spec.min, max: spec.max } };
   return value;
 }
 
@@ -94,6 +113,7 @@ export function clampSetting(spec: SettingSpec, text: string): { value: number; 
   if (!/^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/.test(trimmed)) return null;
   const raw = Number(trimmed);
   if (Number.isNaN(raw)) return null;
+  if (!boundsKnown(spec)) return { value: raw, text: trimmed, clamped: false };
   let value = Math.min(spec.max, Math.max(spec.min, raw));
   if (spec.integer) value = Math.min(spec.max, Math.max(spec.min, Math.round(value)));
   const clamped = value !== raw;
