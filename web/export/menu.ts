@@ -85,6 +85,10 @@ export function mountExportMenu(host: HTMLElement, hooks: ExportHooks): void {
   const summary = el('summary', 'export-summary', menu);
   const panel = el('div', 'export-panel', menu);
   const forGait = el('p', 'export-for', panel);
+  /** Why video is off in this browser (no 3D view, no MediaRecorder or WebM), said up front. */
+  const videoNote = el('p', 'export-video-note', panel);
+  videoNote.id = 'export-video-note';
+  videoNote.hidden = true;
 
   const motion = el('fieldset', 'export-motion', panel);
   const motionLegend = el('legend', '', motion);
@@ -179,6 +183,10 @@ export function mountExportMenu(host: HTMLElement, hooks: ExportHooks): void {
     };
     for (const [kind, b] of byKind) b.disabled = busy || !needs[kind];
     forGait.textContent = gait ? t('exportForGait') : t('exportNoGait');
+    const view = hooks.view();
+    const why = gait ? (view === null ? t('exportNoView') : videoUnavailable(view.canvas)) : null;
+    videoNote.hidden = why === null;
+    videoNote.textContent = why === null ? '' : t('exportVideoUnavailable', { reason: why });
   }
 
   function relabel(): void {

@@ -52,6 +52,8 @@ export interface ShownStatus {
   /** The kernel's landings of the replay: steps and faults (what the footprints are made of). */
   readonly landings: { readonly steps: number; readonly faults: number };
   readonly cycle: CycleStatus;
+  /** The 3D view: starting, shown, or unavailable (no WebGL: a note says so in its place). */
+  readonly view: 'starting' | 'shown' | 'unavailable';
 }
 
 /** The view replays the shown gait for this many simulated seconds (the replay its measures,
@@ -207,13 +209,25 @@ export function startApp(): void {
   let shownTarget = defaults.stepLength;
   /** The shown gait's numbers: its 20 s replay (every measure) and its 10 s trial (fitness). */
   let shownWalk: { code: string; target: number; replay: GaitMetrics; trial: GaitMetrics; landings: { steps: number; faults: number } } | null = null;
+  /** Whether the 3D view started (tests read it as `__sanwalkShown.view`). */
+  let viewState: 'starting' | 'shown' | 'unavailable' = 'starting';
   const viewSettled = WalkerView.create($('view')).then(
     (v) => {
       view = v;
+      viewState = 'shown';
       if (pendingGait) v.show(pendingGait.frames, VIEW_FPS, pendingGait.steps, pendingGait.title);
     },
     (error: unknown) => {
+      viewState = 'unavailable';
       messages.show(t('errorWebgl', { message: errorText(error) }));
+      // In place of the view (the message above goes when a run starts; this stays).
+      const note = document.createElement('p');
+      note.id = 'view-note';
+      note.className = 'view-note';
+      note.setAttribute('role', 'status');
+      note.dataset.i18n = 'viewNoWebgl';
+      note.textContent = t('viewNoWebgl');
+      $('view').append(note);
       $('view').classList.add('view-unavailable');
     },
   );
@@ -228,6 +242,7 @@ export function startApp(): void {
         trial: shownWalk ? Object.freeze({ ...shownWalk.trial }) : null,
         landings: Object.freeze({ ...(shownWalk?.landings ?? { steps: 0, faults: 0 }) }),
         cycle: cycleChart.status(),
+        view: viewState,
       }),
     configurable: false,
     enumerable: true,
