@@ -35,5 +35,6 @@ export function nodeGaKernel(parts = 1): GaKernel {
     evaluate: async (genomes, target, seconds) => evaluateInChunks(genomes, target, seconds, parts),
     nextPopulation: async (seed, generation, genomes, fitness) => kernel.nextPopulation(seed, generation, genomes, fitness),
     bestIndex: async (fitness) => kernel.bestIndex(fitness),
+    pickWalker: async (genomes, fitness, target, candidates) => kernel.pickWalker(genomes, fitness, target, candidates),
   };
 }

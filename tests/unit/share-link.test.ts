@@ -142,7 +142,7 @@ function badLinks(): Bad[] {
   }
   // From another version: every other format byte.
   for (let v = 0; v < 256; v++) {
-    if (v === 1) continue;
+    if (v === genomes[5]![0]) continue;
     const other = genomes[5]!.slice();
     other[0] = v;
     bad.push({ kind: 'other version', link: wrap(Buffer.from(other).toString('base64url'), v), says: new RegExp(`another version of sanwalk \\(format ${v};`) });

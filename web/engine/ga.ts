@@ -14,7 +14,13 @@ export interface GaKernel {
   evaluate(genomes: Uint8Array, target: number, seconds: number): Promise<Float64Array>;
   nextPopulation(seed: number, generation: number, genomes: Uint8Array, fitness: Float64Array): Promise<Uint8Array>;
   bestIndex(fitness: Float64Array): Promise<number>;
+  /** The run's result after its last generation: among the `candidates` fittest, the fittest
+   *  that walks honestly in its 20 s replay and keeps walking 120 s (kernel `run::pick`). */
+  pickWalker(genomes: Uint8Array, fitness: Float64Array, target: number, candidates: number): Promise<number>;
 }
+
+/** How many of the last generation's fittest the run's result is picked from (as the CLI). */
+export const PICK_CANDIDATES = 20;
 
 export interface GaSettings {
   /** Target step length (m). */
@@ -63,7 +69,9 @@ export async function* evolve(kernel: GaKernel, settings: GaSettings, start?: Ga
   for (let generation = start?.generation ?? 0; generation < settings.generations; generation++) {
     const metrics = await kernel.evaluate(population, settings.stepLength, settings.seconds);
     const fitness = fitnessOf(metrics, metricsLen);
-    const best = await kernel.bestIndex(fitness.slice());
+    const last = generation + 1 === settings.generations;
+    // The last generation's result is the kernel's pick (a walk that stays up), as `sanwalk evolve`.
+    const best = last ? await kernel.pickWalker(population.slice(), fitness.slice(), settings.stepLength, PICK_CANDIDATES) : await kernel.bestIndex(fitness.slice());
     let sum = 0;
     for (const f of fitness) sum += f;
     const result: GenerationResult = {
@@ -79,7 +87,7 @@ export async function* evolve(kernel: GaKernel, settings: GaSettings, start?: Ga
     };
     // Breed before yielding so the next generation is ready when the caller asks for it;
     // the last generation is not bred (its best is the result).
-    const next = generation + 1 < settings.generations ? kernel.nextPopulation(settings.seed, generation, population, fitness) : null;
+    const next = last ? null : kernel.nextPopulation(settings.seed, generation, population, fitness);
     if (next) {
       population = await next;
       result.next = population.slice();

@@ -264,6 +264,10 @@ export class WorkerPool implements GaKernel {
     });
   }
 
+  pickWalker(genomes: Uint8Array, fitness: Float64Array, target: number, candidates: number): Promise<number> {
+    return this.robust(0, 1, (api) => api.pickWalker(genomes, fitness, target, candidates));
+  }
+
   bestIndex(fitness: Float64Array): Promise<number> {
     return this.robust(0, 1, (api) => api.bestIndex(fitness));
   }

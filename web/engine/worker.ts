@@ -54,6 +54,11 @@ const api = {
     return kernel.bestIndex(fitness);
   },
 
+  async pickWalker(genomes: Uint8Array, fitness: Float64Array, target: number, candidates: number): Promise<number> {
+    await whenReady();
+    return kernel.pickWalker(genomes, fitness, target, candidates);
+  },
+
   /** Frames of one genome's walk, for the view. */
   async trajectory(genome: Uint8Array, seconds: number, fps: number): Promise<Float64Array> {
     await whenReady();

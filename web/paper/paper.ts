@@ -3,14 +3,13 @@
 // first generation whose best genome walks, and at the end the kernel's pick of the final
 // generation replayed for 20 s. The loop orders kernel calls only, so its table is the CLI's.
 import { evolve, type GaKernel, type GenerationResult } from '../engine/ga';
-import { EVALUATION_SECONDS, Metric, fitnessOf } from '../engine/kernel';
+import { EVALUATION_SECONDS, Metric } from '../engine/kernel';
 import type { HelperKernel } from '../gallery/helper';
 
 /** The paper's five step lengths (m), as `sanwalk paper` runs them (the CLI's PAPER_STEPS). */
 export const PAPER_STEP_LENGTHS = [0.3, 0.4, 0.5, 0.6, 0.7] as const;
-/** The replay the table reports, and how many of the fittest the pick looks through (CLI). */
+/** The replay the table reports (the CLI's). */
 export const PAPER_REPLAY_SECONDS = 20;
-export const PAPER_PICK_CANDIDATES = 20;
 
 export interface PaperBudget {
   population: number;
@@ -67,7 +66,8 @@ export async function runPaper(
     }
     if (!last) throw new Error('the GA ran no generation');
     const gb = ga.genomeBytes;
-    const pick = await helper.pickWalker(last.population.slice(), fitnessOf(last.metrics, ga.metricsLen), target, PAPER_PICK_CANDIDATES);
+    // The GA's last generation already reports the kernel's pick as its best.
+    const pick = last.bestIndex;
     const genome = last.population.slice(pick * gb, (pick + 1) * gb);
     const [replay, walked, code] = await Promise.all([helper.replay(genome.slice(), target, PAPER_REPLAY_SECONDS), helper.walks(genome.slice(), target), helper.encodeCode(genome.slice())]);
     const row: PaperRow = {

@@ -278,17 +278,20 @@ impl GaitArchive {
         to_bytes(&self.inner.elites(k))
     }
 
-    /// The gallery: up to `max` distinct walks, fittest first, as genomes...
+    /// The gallery: up to `max` distinct walks, fittest first, each walking honestly at the
+    /// target in its 20 s replay and for 120 s (kernel::archive::Archive::gallery), as genomes...
     #[wasm_bindgen(js_name = galleryGenomes)]
-    pub fn gallery_genomes(&self, max: usize) -> Vec<u8> {
-        let g: Vec<Genome> = self.inner.gallery(max).iter().map(|e| e.genome.clone()).collect();
+    pub fn gallery_genomes(&mut self, max: usize) -> Vec<u8> {
+        let target = self.target;
+        let g: Vec<Genome> = self.inner.gallery(max, target).iter().map(|e| e.genome.clone()).collect();
         to_bytes(&g)
     }
 
     /// ...and their metrics, `metricsLen()` each.
     #[wasm_bindgen(js_name = galleryMetrics)]
-    pub fn gallery_metrics(&self, max: usize) -> Vec<f64> {
-        self.inner.gallery(max).iter().flat_map(|e| e.outcome.to_array()).collect()
+    pub fn gallery_metrics(&mut self, max: usize) -> Vec<f64> {
+        let target = self.target;
+        self.inner.gallery(max, target).iter().flat_map(|e| e.outcome.to_array()).collect()
     }
 
     pub fn genomes(&self) -> Vec<u8> {

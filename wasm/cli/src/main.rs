@@ -216,8 +216,17 @@ fn evolve_cmd(a: &Args) -> Result<(), String> {
         ops: operators(a)?,
         from: a.text("from").map(load_genome).transpose()?,
     };
-    let (evolved, first_walk) = run_one(&spec, true);
-    let best = &evolved.population[evolved.best];
+    let (mut evolved, first_walk) = run_one(&spec, true);
+    let best = evolved.population[evolved.best].clone();
+    // Each gallery walk with its 20 s replay: the numbers the page shows for it.
+    let gallery: Vec<Value> = evolved
+        .archive
+        .gallery(8, spec.target)
+        .iter()
+        .map(|e| {
+            json!({"code": e.genome.to_code(), "metrics": metrics_json(&e.outcome), "replay": metrics_json(&run::replay(&e.genome, spec.target))})
+        })
+        .collect();
     let out = json!({
         "code": best.to_code(),
         "target": spec.target,
@@ -226,8 +235,8 @@ fn evolve_cmd(a: &Args) -> Result<(), String> {
         "gens": spec.gens,
         "generations_to_walk": first_walk,
         "metrics": metrics_json(&evolved.outcomes[evolved.best]),
-        "gallery": evolved.archive.gallery(8).iter().map(|e| json!({"code": e.genome.to_code(), "metrics": metrics_json(&e.outcome)})).collect::<Vec<_>>(),
-        "replay": metrics_json(&run::replay(best, spec.target)),
+        "gallery": gallery,
+        "replay": metrics_json(&run::replay(&best, spec.target)),
     });
     let text = serde_json::to_string_pretty(&out).unwrap();
     match a.text("out") {
@@ -253,8 +262,7 @@ fn paper_cmd(a: &Args) -> Result<(), String> {
         let started = Instant::now();
         let (evolved, first_walk) =
             run_one(&RunSpec { target, pop, gens, seed, threads, ops: ops.clone(), from: None }, false);
-        let pick = run::pick_walker(&evolved, target, 20);
-        let genome = &evolved.population[pick];
+        let genome = &evolved.population[evolved.best];
         let r = run::replay(genome, target);
         let walked = r.walks(target, REPLAY_MIN_STEPS);
         let stable = run::stable(genome, target);

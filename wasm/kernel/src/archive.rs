@@ -20,7 +20,11 @@ pub const DISTINCT: f64 = 0.10;
 #[derive(Clone, Debug, PartialEq)]
 pub struct Entry {
     pub genome: Genome,
+    /// Its evaluation (the run's trial).
     pub outcome: Outcome,
+    /// Whether it walks honestly at the target in its 20 s replay and keeps walking for 120 s,
+    /// once checked (the check costs two replays, so it is made once, when the gallery asks).
+    pub honest: Option<bool>,
 }
 
 #[derive(Clone, Debug, Default)]
@@ -69,7 +73,7 @@ impl Archive {
             let cell = (bin(o.cadence), bin(o.knee_range));
             let better = self.cells.get(&cell).is_none_or(|e| o.fitness > e.outcome.fitness);
             if better {
-                self.cells.insert(cell, Entry { genome: g.clone(), outcome: *o });
+                self.cells.insert(cell, Entry { genome: g.clone(), outcome: *o, honest: None });
             }
         }
         while self.cells.len() > CAPACITY {
@@ -95,19 +99,29 @@ impl Archive {
         self.ranked().into_iter().take(k).map(|e| e.genome.clone()).collect()
     }
 
-    /// Up to `max` walks, fittest first, each differing from every one before it by more than
-    /// 10% in cadence or knee flexion range.
-    pub fn gallery(&self, max: usize) -> Vec<&Entry> {
-        let mut picked: Vec<&Entry> = Vec::new();
-        for e in self.ranked() {
+    /// The gallery [paper 5, figure 4]: up to `max` walks, fittest first, each walking honestly
+    /// at `target` in its 20 s replay and for 120 s (`run::walks`, `run::stable`), and each
+    /// differing from every one before it by more than 10% in cadence or knee flexion range.
+    pub fn gallery(&mut self, max: usize, target: f64) -> Vec<&Entry> {
+        let mut order: Vec<(i32, i32)> = self.cells.keys().copied().collect();
+        order.sort_by(|a, b| self.cells[b].outcome.fitness.total_cmp(&self.cells[a].outcome.fitness));
+        let mut picked: Vec<(i32, i32)> = Vec::new();
+        for key in order {
             if picked.len() == max {
                 break;
             }
-            if picked.iter().all(|p| differs(&p.outcome, &e.outcome)) {
-                picked.push(e);
+            if !picked.iter().all(|p| differs(&self.cells[p].outcome, &self.cells[&key].outcome)) {
+                continue;
+            }
+            let e = self.cells.get_mut(&key).expect("a key of the map");
+            let honest = *e
+                .honest
+                .get_or_insert_with(|| crate::run::walks(&e.genome, target) && crate::run::stable(&e.genome, target));
+            if honest {
+                picked.push(key);
             }
         }
-        picked
+        picked.iter().map(|k| &self.cells[k]).collect()
     }
 
     /// Genomes (codec bytes) and their metrics, entry by entry in cell order: what crosses the
@@ -131,7 +145,7 @@ impl Archive {
         for (b, m) in bytes.chunks(GENOME_BYTES).zip(metrics.chunks(METRICS_LEN)) {
             let genome = Genome::from_bytes(b).map_err(|e| format!("archive genome: {e}"))?;
             let outcome = Outcome::from_array(m).ok_or("archive metrics are damaged")?;
-            a.cells.insert((bin(outcome.cadence), bin(outcome.knee_range)), Entry { genome, outcome });
+            a.cells.insert((bin(outcome.cadence), bin(outcome.knee_range)), Entry { genome, outcome, honest: None });
         }
         Ok(a)
     }
@@ -171,12 +185,13 @@ mod tests {
         let mut a = Archive::new();
         a.update(&genomes, &outcomes, 0.5, 10.0);
         assert_eq!(a.len(), 3, "the fallen walk is not filed");
-        let gallery = a.gallery(6);
-        assert_eq!(gallery.len(), 3);
-        assert_eq!(gallery[0].genome, genomes[1]);
+        // Random genomes do not walk: the gallery keeps only honest, stable walks.
+        assert!(a.gallery(6, 0.5).is_empty());
+        assert_eq!(a.ranked()[0].genome, genomes[1]);
         let (b, m) = a.to_parts();
         let back = Archive::from_parts(&b, &m).unwrap();
-        assert_eq!(back.ranked(), a.ranked());
+        let key = |x: &Archive| x.ranked().iter().map(|e| (e.genome.clone(), e.outcome)).collect::<Vec<_>>();
+        assert_eq!(key(&back), key(&a));
         assert!(Archive::from_parts(&b[1..], &m).is_err());
     }
 }

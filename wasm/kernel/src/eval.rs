@@ -423,3 +423,76 @@ pub fn steps(genome: &Genome, settings: &Settings) -> (Vec<Strike>, Outcome) {
     let outcome = simulate(genome, settings, |_, s| strikes.extend(s.filter(|s| s.kind != Landing::Replant)));
     (strikes, outcome)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A walk at 0.5 m as a person would walk it: 15 steps in 10 s, no fault.
+    fn walk() -> Outcome {
+        Outcome {
+            fitness: 0.0,
+            distance: 7.5,
+            steps: 16,
+            step_length: 0.5,
+            excluded: Exclusion::None,
+            time: 10.0,
+            cadence: 110.0,
+            knee_range: 1.0,
+            clearance: 0.05,
+            speed: 0.75,
+            gait: Measures { swing_knee_peak: 60.0, knee_at_strike: 5.0, cleared_share: 1.0, ..Measures::default() },
+        }
+    }
+
+    fn score(o: Outcome) -> f64 {
+        fitness(&o, 0.5, 10.0)
+    }
+
+    #[test]
+    fn faults_never_pay() {
+        let clean = score(walk());
+        let one = score(Outcome { gait: Measures { stumbles: 1, late_faults: 1, ..walk().gait }, ..walk() });
+        let many = score(Outcome { gait: Measures { scuffs: 9, late_faults: 9, ..walk().gait }, ..walk() });
+        assert!(clean > one && one > many, "{clean} {one} {many}");
+    }
+
+    #[test]
+    fn only_steps_walk_hip_travel_alone_does_not() {
+        // The same hip travel with one step of it: a shuffle, not a walk.
+        let shuffle = Outcome { steps: 2, ..walk() };
+        assert!(score(walk()) - score(shuffle) > 2.0, "{} {}", score(walk()), score(shuffle));
+    }
+
+    #[test]
+    fn style_pays_only_at_the_asked_step_length() {
+        let stiff = Outcome { gait: Measures { swing_knee_peak: 10.0, knee_at_strike: 30.0, ..walk().gait }, ..walk() };
+        let at_target = score(walk()) - score(stiff);
+        let long = |o: Outcome| Outcome { step_length: 0.8, distance: 12.0, ..o };
+        let off_target = score(long(walk())) - score(long(stiff));
+        assert!(at_target > 5.0, "{at_target}");
+        assert!(off_target < 0.1 * at_target, "{off_target} against {at_target}");
+    }
+
+    #[test]
+    fn natural_cadence_is_preferred() {
+        let quick = Outcome { cadence: 200.0, ..walk() };
+        assert!(score(walk()) > score(quick) + 1.0);
+    }
+
+    #[test]
+    fn fitness_is_finite_and_bounded() {
+        let dead = Outcome {
+            time: 0.1,
+            distance: -100.0,
+            steps: 0,
+            step_length: 0.0,
+            excluded: Exclusion::HipTooLow,
+            ..walk()
+        };
+        for o in [walk(), dead] {
+            let f = score(o);
+            assert!(f.is_finite() && (-1.0..30.0).contains(&f), "{f}");
+        }
+    }
+}

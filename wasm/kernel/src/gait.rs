@@ -519,9 +519,10 @@ mod tests {
         assert!((hip[0] - 30.0).abs() < 1e-9);
         let (min_at, _) = hip.iter().enumerate().fold((0, f64::MAX), |a, (i, &h)| if h < a.1 { (i, h) } else { a });
         assert_eq!(min_at, 26, "hip extension peaks at 52%");
-        // Warped to a 50% stance, the knee peak moves with the swing: 0.6 + 0.4 (t - 0.5) / 0.5 = 0.72.
+        // Warped to a 50% stance, the knee peak moves with the swing: 0.6 + 0.4 (t - 0.5) / 0.5
+        // = 0.72 at t = 0.65, point 32.5.
         let (_, knee50) = reference(0.5);
         let peak = knee50.iter().enumerate().fold((0, 0.0), |a, (i, &k)| if k > a.1 { (i, k) } else { a });
-        assert_eq!(peak.0, 30, "{peak:?}");
+        assert!((32..=33).contains(&peak.0), "{peak:?}");
     }
 }

@@ -110,14 +110,15 @@ impl Genome {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Binary codec, version 1:
-//   byte 0            version (1)
+// Binary codec, version 2 (version 1 had the same layout, but its genomes walked the model
+// before the compliant swing knee: they are refused by name rather than replayed as another walk):
+//   byte 0            version (2)
 //   bytes 1..43       21 real genes, u16 little-endian each
 //   bytes 43..88      120 weights, 3 bits each (w + 2, in 0..=4), little-endian bit order
 //   bytes 88..90      CRC-16/CCITT-FALSE of bytes 0..88, big-endian
 // 90 bytes; as base64url without padding, 120 characters.
 
-pub const CODEC_VERSION: u8 = 1;
+pub const CODEC_VERSION: u8 = 2;
 const REALS_AT: usize = 1;
 const WEIGHTS_AT: usize = REALS_AT + 2 * REAL_COUNT;
 const CRC_AT: usize = WEIGHTS_AT + (FREE_WEIGHTS * 3).div_ceil(8);
@@ -195,7 +196,7 @@ pub fn crc16(bytes: &[u8]) -> u16 {
 }
 
 impl Genome {
-    /// The genome's bytes in codec version 1.
+    /// The genome's bytes in codec version `CODEC_VERSION`.
     pub fn to_bytes(&self) -> [u8; GENOME_BYTES] {
         let mut out = [0u8; GENOME_BYTES];
         self.write_bytes(&mut out);
@@ -407,7 +408,7 @@ mod tests {
             cases += 1;
             // Wrong version.
             let mut b = bytes;
-            b[0] = 2 + rng.below(254) as u8;
+            b[0] = CODEC_VERSION.wrapping_add(1 + rng.below(255) as u8);
             assert!(matches!(Genome::from_bytes(&b), Err(DecodeError::Version { .. })));
             cases += 1;
         }

@@ -19,13 +19,16 @@ pub struct Generation {
     pub archived: usize,
 }
 
-/// The final population and its outcomes.
+/// The final population and its outcomes; `best` is the run's result (`pick`).
 pub struct Evolved {
     pub population: Vec<Genome>,
     pub outcomes: Vec<Outcome>,
     pub best: usize,
     pub archive: Archive,
 }
+
+/// How many of the last generation's fittest the run's result is picked from.
+pub const PICK_CANDIDATES: usize = 20;
 
 /// How many archive walks join each new generation.
 pub fn immigrant_count(size: usize, ops: &Operators) -> usize {
@@ -64,12 +67,18 @@ pub fn evolve(
         let outcomes = evaluate_all(&population);
         assert_eq!(outcomes.len(), population.len());
         let fitness: Vec<f64> = outcomes.iter().map(|o| o.fitness).collect();
-        let best = best_index(&fitness).expect("a population is never empty");
+        let last = g + 1 == generations;
+        // The run's result is the kernel's pick: a walk that walks honestly and stays up.
+        let best = if last {
+            pick(&population, &fitness, settings.target, PICK_CANDIDATES)
+        } else {
+            best_index(&fitness).expect("a population is never empty")
+        };
         let mean_fitness = fitness.iter().sum::<f64>() / fitness.len() as f64;
         archive.update(&population, &outcomes, settings.target, settings.seconds);
         let archived = archive.len();
         report(&Generation { index: g, best, best_outcome: outcomes[best], mean_fitness, archived }, &population);
-        if g + 1 == generations {
+        if last {
             return Evolved { population, outcomes, best, archive };
         }
         let immigrants = archive.elites(immigrant_count(size, ops));
@@ -96,15 +105,9 @@ pub fn stable(genome: &Genome, target: f64) -> bool {
     o.excluded == Exclusion::None && o.steps as f64 >= REPLAY_MIN_STEPS as f64 * STABLE_SECONDS / REPLAY_SECONDS
 }
 
-/// The person picks the gait in the end [paper 5]; the command picks for them: among the
+/// The person picks the gait in the end [paper 5]; the run picks for them: among the
 /// `candidates` fittest of the final generation, the fittest one that walks in its 20 s
 /// replay and keeps walking for 120 s; else the fittest that walks; else the fittest of all.
-pub fn pick_walker(evolved: &Evolved, target: f64, candidates: usize) -> usize {
-    let fitness: Vec<f64> = evolved.outcomes.iter().map(|o| o.fitness).collect();
-    pick(&evolved.population, &fitness, target, candidates)
-}
-
-/// `pick_walker` over a population and its fitness.
 pub fn pick(population: &[Genome], fitness: &[f64], target: f64, candidates: usize) -> usize {
     let top: Vec<usize> = ranking(fitness).into_iter().take(candidates).collect();
     let walking: Vec<usize> = top.iter().copied().filter(|&i| walks(&population[i], target)).collect();

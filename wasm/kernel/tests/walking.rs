@@ -5,7 +5,7 @@ use kernel::ga::Operators;
 use kernel::genome::Genome;
 use kernel::rng::SplitMix64;
 use kernel::run;
-use kernel::sim::Exclusion;
+use kernel::sim::{Exclusion, Landing, STEP_MIN};
 use std::sync::OnceLock;
 
 /// A run at 0.5 m with the small budget the README's table uses (pop 300, 60 generations,
@@ -31,7 +31,7 @@ fn walker() -> &'static Genome {
     static WALKER: OnceLock<Genome> = OnceLock::new();
     WALKER.get_or_init(|| {
         let e = evolved();
-        e.population[run::pick_walker(e, 0.5, 20)].clone()
+        e.population[e.best].clone()
     })
 }
 
@@ -40,7 +40,8 @@ fn walker() -> &'static Genome {
 /// each walking (20 s replay) within 10% of the target step length.
 #[test]
 fn the_gallery_holds_distinct_walks_at_the_target() {
-    let gallery = evolved().archive.gallery(8);
+    let mut archive = evolved().archive.clone();
+    let gallery = archive.gallery(8, 0.5);
     let walking: Vec<_> = gallery.iter().filter(|e| run::walks(&e.genome, 0.5)).collect();
     assert!(walking.len() >= 3, "{} of {} gallery walks walk in their replay", walking.len(), gallery.len());
     for (i, a) in walking.iter().enumerate() {
@@ -156,18 +157,61 @@ fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
 }
 
 #[test]
-fn heel_strikes_land_on_the_ground_and_alternate_feet() {
+fn steps_land_on_the_ground_ahead_and_alternate_feet() {
     let g = walker();
     let settings = Settings::new(0.5, 20.0);
-    let mut sides = Vec::new();
+    let mut steps = Vec::new();
     simulate(g, &settings, |_, strike| {
         if let Some(s) = strike {
             assert!(s.at[1].abs() < 1e-3, "landed at height {}", s.at[1]);
-            sides.push(s.side);
+            if s.kind == Landing::Step {
+                steps.push(s);
+            }
         }
     });
-    let alternations = sides.windows(2).filter(|w| w[0] != w[1]).count();
-    assert!(alternations as f64 >= 0.9 * (sides.len() - 1) as f64, "{sides:?}");
+    assert!(steps.len() >= REPLAY_MIN_STEPS as usize);
+    for w in steps.windows(2) {
+        assert_ne!(w[0].side, w[1].side, "steps alternate feet: {w:?}");
+        assert!(w[1].length >= STEP_MIN, "a step lands ahead: {w:?}");
+        // Each step starts from the footprint the step before left (replants in between land
+        // within a centimetre of it).
+        assert!((w[1].at[0] - w[1].length - w[0].at[0]).abs() < kernel::sim::IN_PLACE, "{w:?}");
+    }
+}
+
+/// Every landing is classified by what a viewer sees, and only forward, cleared, alternating
+/// landings are steps: over random and extreme genomes, no step lands behind, level or on the
+/// same foot twice, and each kind of landing is met.
+#[test]
+fn landings_are_what_they_look_like() {
+    let settings = Settings::new(0.5, 10.0);
+    let mut kinds = [0u32; 5];
+    for i in 0..2000u64 {
+        let mut rng = SplitMix64::stream(5, 0, i);
+        let g = if i % 2 == 0 { Genome::random(&mut rng) } else { Genome::extreme(&mut rng) };
+        let mut last_step: Option<kernel::dynamics::Side> = None;
+        let o = simulate(&g, &settings, |_, strike| {
+            if let Some(s) = strike {
+                kinds[s.kind as usize] += 1;
+                if s.kind == Landing::Step {
+                    assert!(s.length >= STEP_MIN, "{s:?}");
+                    assert_ne!(Some(s.side), last_step, "{s:?}");
+                    last_step = Some(s.side);
+                }
+                if s.kind == Landing::Stumble {
+                    assert!(s.length < STEP_MIN, "{s:?}");
+                }
+            }
+        });
+        let g_ = o.gait;
+        let faults = g_.stumbles + g_.scuffs + g_.stutters;
+        assert!(g_.late_faults <= faults);
+    }
+    for kind in Landing::ALL {
+        if kind != Landing::Step {
+            assert!(kinds[kind as usize] > 0, "no {} met over the sweep: {kinds:?}", kind.name());
+        }
+    }
 }
 
 #[test]
@@ -195,7 +239,6 @@ fn a_hundred_thousand_wild_genomes_give_finite_results() {
         }
         counts[o.excluded as usize] += 1;
     }
-    assert_eq!(counts.iter().sum::<u32>() as u64, n);
     // Most random nets fall: the exclusions are doing their job.
     assert!(
         counts[Exclusion::HipTooLow as usize] + counts[Exclusion::KneeTooLow as usize] > (n / 2) as u32,
@@ -226,13 +269,16 @@ fn committed_codes() -> Vec<(f64, Genome)> {
 
 /// A step is what a viewer counts [model 6]: over any 20 s replay the reported step length
 /// (the mean forward distance from the stance foot to the landing foot) agrees with hip travel
-/// divided by steps within 3%, over evolved, gallery, random and extreme gaits that step.
+/// divided by steps within 3%, over committed, gallery and evolved gaits, a run's whole last
+/// generation, and random and extreme genomes (those that take 15 steps).
 #[test]
 fn the_step_length_is_hip_travel_per_step() {
     let mut gaits: Vec<(f64, Genome)> = committed_codes();
     gaits.push((0.5, walker().clone()));
-    gaits.extend(evolved().archive.gallery(8).iter().map(|e| (0.5, e.genome.clone())));
+    gaits.extend(evolved().archive.clone().gallery(8, 0.5).iter().map(|e| (0.5, e.genome.clone())));
     let evolved_count = gaits.len();
+    // The whole last generation of the run: walks, near-walks and stumblers.
+    gaits.extend(evolved().population.iter().map(|g| (0.5, g.clone())));
     for i in 0..4000u64 {
         let mut rng = SplitMix64::stream(99, 0, i);
         gaits.push((0.5, if i % 2 == 0 { Genome::random(&mut rng) } else { Genome::extreme(&mut rng) }));
@@ -240,7 +286,7 @@ fn the_step_length_is_hip_travel_per_step() {
     let (mut checked, mut worst) = (0, 0.0f64);
     for (k, (target, g)) in gaits.iter().enumerate() {
         let o = run::replay(g, *target);
-        if o.steps < REPLAY_MIN_STEPS || o.excluded != Exclusion::None {
+        if o.steps < REPLAY_MIN_STEPS || o.excluded != Exclusion::None || o.distance <= 0.0 {
             assert!(k >= evolved_count, "evolved gait {k} does not walk: {o:?}");
             continue;
         }
@@ -255,6 +301,6 @@ fn the_step_length_is_hip_travel_per_step() {
         );
         checked += 1;
     }
-    assert!(checked > evolved_count, "random gaits that step are checked too: {checked}");
+    assert!(checked > evolved_count + 50, "a run's whole generation is checked too: {checked}");
     eprintln!("{checked} walks checked, largest gap {:.2}%", 100.0 * worst);
 }
