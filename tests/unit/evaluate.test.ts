@@ -1,9 +1,9 @@
-// Splitting a generation across workers cannot change its metrics: evaluating the population in
-// chunks gives bit-identical numbers to evaluating it whole.
+// The kernel's evaluate in Node: its layout (metricNames()), its dependence on the target, that a
+// replay repeats it, and bestIndex. The pool's chunk ranges: pool.test.ts; the split itself, on real workers
+// through WorkerPool.evaluate, is tested in the browser (tests/e2e/pool.test.ts).
 import { describe, expect, it } from 'vitest';
-import { chunkRanges } from '../../web/engine/pool';
 import { fitnessOf, Metric } from '../../web/engine/kernel';
-import { evaluateInChunks, loadKernel } from '../support/kernel-node';
+import { loadKernel } from '../support/kernel-node';
 
 const k = loadKernel();
 
@@ -17,16 +17,19 @@ describe('evaluate', () => {
 
   it('returns metricsLen() finite numbers per genome', () => {
     const metrics = k.evaluate(population, 0.5, 10);
-    // The contract's 8 metrics come first; the kernel may append more.
-    expect(k.metricsLen()).toBeGreaterThanOrEqual(8);
+    // One number per named metric, each name once.
+    expect(k.metricsLen()).toBe(k.metricNames().length);
+    expect(new Set(k.metricNames()).size).toBe(k.metricNames().length);
     expect(metrics.length).toBe(pop * k.metricsLen());
     for (const m of metrics) expect(Number.isFinite(m)).toBe(true);
   });
 
-  it('gives bit-identical metrics whole and split in 2 chunks (and in 7)', () => {
+  it('gives each genome the metrics it gets alone: evaluating one slice equals that slice of the whole', () => {
     const whole = k.evaluate(population, 0.5, 10);
-    expect(bits(evaluateInChunks(population, 0.5, 10, 2))).toEqual(bits(whole));
-    expect(bits(evaluateInChunks(population, 0.5, 10, 7))).toEqual(bits(whole));
+    const gb = k.genomeBytes();
+    const stride = k.metricsLen();
+    const part = k.evaluate(population.slice(11 * gb, 19 * gb), 0.5, 10);
+    expect(bits(part)).toEqual(bits(whole.slice(11 * stride, 19 * stride)));
   });
 
   it('depends on the target step length (fitness changes, travel does not)', () => {
@@ -34,9 +37,8 @@ describe('evaluate', () => {
     const b = k.evaluate(population, 0.7, 10);
     const stride = k.metricsLen();
     for (let i = 0; i < pop; i++) expect(a[i * stride + Metric.distance]).toBe(b[i * stride + Metric.distance]);
-    // Only gaits that took steps have a step length to compare with the target.
-    const stepped = Array.from({ length: pop }, (_, i) => a[i * stride + Metric.steps]!).some((s) => s >= 2);
-    if (stepped) expect(bits(fitnessOf(a, stride))).not.toEqual(bits(fitnessOf(b, stride)));
+    // The target is an argument of the fitness: the same population scores differently.
+    expect(bits(fitnessOf(a, stride))).not.toEqual(bits(fitnessOf(b, stride)));
   });
 
   it('replay of one genome gives the numbers evaluate gave it', () => {
@@ -51,28 +53,5 @@ describe('evaluate', () => {
   it('bestIndex is the argmax with the lowest index on ties', () => {
     expect(k.bestIndex(new Float64Array([1, 5, 3, 5]))).toBe(1);
     expect(k.bestIndex(new Float64Array([-2, -1, -3]))).toBe(1);
-  });
-});
-
-describe('chunkRanges (the pool split)', () => {
-  it('covers every index once, contiguously, with sizes differing by at most one', () => {
-    for (const [count, parts] of [
-      [1000, 2],
-      [60, 2],
-      [61, 4],
-      [3, 8],
-      [1, 1],
-    ] as const) {
-      const ranges = chunkRanges(count, parts);
-      expect(ranges.length).toBe(Math.min(count, parts));
-      let next = 0;
-      for (const r of ranges) {
-        expect(r.start).toBe(next);
-        next += r.size;
-      }
-      expect(next).toBe(count);
-      const sizes = ranges.map((r) => r.size);
-      expect(Math.max(...sizes) - Math.min(...sizes)).toBeLessThanOrEqual(1);
-    }
   });
 });

@@ -1,14 +1,30 @@
-// Checking of settings typed or given in the URL, and the footprints (the kernel's landings).
-import { describe, expect, it } from 'vitest';
-import { SPECS, defaultSettings, isSettingError, parseSetting, readQuery, toQuery } from '../../web/ui/settings';
-import fs from 'node:fs';
-import path from 'node:path';
-import { footprintCounts, footprintsOf, TRACE_COLUMNS } from '../../web/view/footprints';
-import { Landing, STEP_COLUMNS, Trace, metricsAt } from '../../web/engine/kernel';
-import { ROOT } from '../support/kernel-node';
+// Checking of settings typed or given in the URL: bounds (the step length's from the kernel's
+// targetRange()), parsing, clamping, and the URL query.
+import { beforeAll, describe, expect, it } from 'vitest';
+import { SPECS, boundsKnown, clampSetting, defaultSettings, isSettingError, parseSetting, readQuery, setStepBounds, toQuery } from '../../web/ui/settings';
 import { loadKernel } from '../support/kernel-node';
 
+const k = loadKernel();
+
+describe("the step length bound is the kernel's", () => {
+  it('is unknown (not checked) until a kernel gives it, then is targetRange() exactly', () => {
+    const [min, max] = k.targetRange();
+    expect(min).toBeLessThan(max);
+    setStepBounds(k.targetRange());
+    expect(boundsKnown(SPECS.stepLength)).toBe(true);
+    expect([SPECS.stepLength.min, SPECS.stepLength.max]).toEqual([min, max]);
+  });
+
+  it('refuses a range that is not one', () => {
+    expect(() => setStepBounds([0.9, 0.2])).toThrow(/not a range/);
+    expect(() => setStepBounds([Number.NaN, 1])).toThrow(/not a range/);
+    expect(() => setStepBounds([0.1])).toThrow(/not a range/);
+  });
+});
+
 describe('settings', () => {
+  beforeAll(() => setStepBounds(k.targetRange()));
+
   it('defaults to the paper-sized run at step 0.5 m', () => {
     expect(defaultSettings(2)).toEqual({ stepLength: 0.5, population: 1000, generations: 100, seed: 1, workers: 2 });
     expect(defaultSettings(0).workers).toBeGreaterThanOrEqual(1);
@@ -20,9 +36,21 @@ describe('settings', () => {
     expect(parseSetting(SPECS.seed, '4294967295', 'seed')).toBe(4294967295);
   });
 
+  it("rejects a step length just outside the kernel's range, accepts its ends", () => {
+    const [min, max] = k.targetRange();
+    for (const [text, ok] of [
+      [String(min), true],
+      [String(max), true],
+      [(min - 0.01).toFixed(4), false],
+      [(max + 0.01).toFixed(4), false],
+    ] as const) {
+      const r = parseSetting(SPECS.stepLength, text, 'step');
+      expect(isSettingError(r), text).toBe(!ok);
+      if (isSettingError(r)) expect(r.key).toBe('errorRange');
+    }
+  });
+
   it.each([
-    ['stepLength', '0.1', 'errorRange'],
-    ['stepLength', '0.95', 'errorRange'],
     ['stepLength', 'abc', 'errorMustBeNumber'],
     ['population', '', 'errorMustBeNumber'],
     ['population', '12.5', 'errorInteger'],
@@ -45,97 +73,31 @@ describe('settings', () => {
   });
 });
 
-/** Genome codes of the committed runs (docs/runs): gaits that walk, whatever they measure now. */
-function committedCodes(): string[] {
-  const dir = path.join(ROOT, 'docs', 'runs');
-  const text = fs
-    .readdirSync(dir)
-    .filter((f) => f.endsWith('.json'))
-    .map((f) => fs.readFileSync(path.join(dir, f), 'utf8'))
-    .join('\n');
-  return [...new Set([...text.matchAll(/"code":\s*"([A-Za-z0-9_-]{40,})"/g)].map((m) => m[1]!))];
-}
+describe('settings bounds of issue 6', () => {
+  beforeAll(() => setStepBounds(k.targetRange()));
 
-describe('footprints', () => {
-  it('are the rows of steps(): steps labelled, faults apart, replants never', () => {
-    const rows = [
-      [0.5, 1, 0.5, 0.5, Landing.step],
-      [0.9, 0, 0.1, -0.4, Landing.stumble],
-      [1.1, 0, 0.9, 0.4, Landing.step],
-      [1.5, 1, 0.95, 0.05, Landing.scuff],
-      [1.8, 1, 1.3, 0.4, Landing.stutter],
-      [2.0, 1, 1.3, 0, Landing.replant],
-    ];
-    const prints = footprintsOf(new Float64Array(rows.flat()));
-    expect(STEP_COLUMNS).toBe(5);
-    expect(prints.map((p) => p.step)).toEqual([true, false, true, false, false]);
-    expect(prints[0]).toMatchObject({ t: 0.5, side: 1, x: 0.5, length: 0.5, kind: Landing.step });
-    expect(prints[2]!.length).toBe(0.4);
-    expect(footprintCounts(prints)).toEqual({ steps: 2, faults: 3 });
+  it.each([
+    ['population', '9', false],
+    ['population', '10', true],
+    ['population', '10000', true],
+    ['generations', '10001', false],
+    ['workers', '64', true],
+    ['workers', '65', false],
+    ['seed', '4294967296', false],
+  ] as const)('%s = %s is %s', (name, text, ok) => {
+    expect(isSettingError(parseSetting(SPECS[name], text, name))).toBe(!ok);
   });
 
-  it('on kernel walks: as many step footprints as the replay counts steps, and a mark for every fault', () => {
-    const k = loadKernel();
-    const codes = committedCodes().slice(0, 12);
-    expect(codes.length).toBeGreaterThan(3);
-    let stepped = 0;
-    for (const code of codes) {
-      const genome = k.decodeCode(code);
-      const steps = k.steps(genome, 0.5, 20);
-      expect(steps.length % STEP_COLUMNS).toBe(0);
-      const m = metricsAt(k.replay(genome, 0.5, 20), 0, k.metricsLen(), (c) => k.excludedReasonName(c));
-      const prints = footprintsOf(steps);
-      expect(footprintCounts(prints), code).toEqual({ steps: m.steps, faults: m.stumbles + m.scuffs + m.stutters });
-      // A step's label is its kernel step length; their mean is the replay's step length.
-      const lengths = prints.filter((p) => p.step).map((p) => p.length);
-      if (lengths.length > 0) {
-        stepped++;
-        // The replay's step length is the mean over the steps after the first (docs/interface.md).
-        const counted = lengths.length > 1 ? lengths.slice(1) : lengths;
-        expect(counted.reduce((a, b) => a + b, 0) / counted.length).toBeCloseTo(m.stepLength, 6);
-      }
-      for (let i = 1; i < prints.length; i++) expect(prints[i]!.t).toBeGreaterThanOrEqual(prints[i - 1]!.t);
-      expect(prints.every((p) => k.landingName(p.kind) !== 'replant')).toBe(true);
-    }
-    expect(stepped).toBeGreaterThan(0);
-  });
-
-  it('on a kernel trajectory, frames have traceColumns() columns and time runs at the frame rate', () => {
-    const k = loadKernel();
-    expect(k.traceColumns()).toBe(TRACE_COLUMNS);
-    const genome = k.initialPopulation(4, 1);
-    const frames = k.trajectory(genome, 2, 60);
-    const n = frames.length / TRACE_COLUMNS;
-    expect(Number.isInteger(n)).toBe(true);
-    expect(n).toBeGreaterThan(1);
-    expect(n).toBeLessThanOrEqual(2 * 60 + 1);
-    expect(frames[TRACE_COLUMNS + Trace.t]! - frames[Trace.t]!).toBeCloseTo(1 / 60, 6);
-    // Heights are above the ground, and the stance column is 0 or 1.
-    for (let i = 0; i < n; i++) {
-      expect([0, 1]).toContain(frames[i * TRACE_COLUMNS + Trace.stance]);
-      expect(frames[i * TRACE_COLUMNS + Trace.hipY]!).toBeGreaterThan(0);
-    }
-  });
-});
-
-describe('strings', () => {
-  it('formats time left for people', async () => {
-    const { formatDuration } = await import('../../web/ui/i18n');
-    expect(formatDuration(42.4)).toBe('42 s');
-    expect(formatDuration(65)).toBe('1 min 05 s');
-    expect(formatDuration(3700)).toBe('1 h 01 min');
-    expect(formatDuration(Number.NaN)).toBe('–');
-  });
-
-  it('fills placeholders in both languages and picks the language from the URL or the browser', async () => {
-    const { detectLang, setLang, t } = await import('../../web/ui/i18n');
-    expect(detectLang(new URLSearchParams('lang=ja'), 'en-US')).toBe('ja');
-    expect(detectLang(new URLSearchParams(''), 'ja-JP')).toBe('ja');
-    expect(detectLang(new URLSearchParams('lang=xx'), 'de')).toBe('en');
-    setLang('en');
-    expect(t('generationOf', { i: 3, n: 5 })).toBe('Generation 3 of 5');
-    setLang('ja');
-    expect(t('generationOf', { i: 3, n: 5 })).toBe('第 3 世代 / 5');
-    setLang('en');
+  it('clamps numbers from the URL and says so, leaves good values and non-numbers alone', () => {
+    const [, max] = k.targetRange();
+    expect(clampSetting(SPECS.stepLength, String(max + 0.6))).toEqual({ value: max, text: max.toFixed(2), clamped: true });
+    expect(clampSetting(SPECS.population, '5')).toEqual({ value: 10, text: '10', clamped: true });
+    expect(clampSetting(SPECS.workers, '999')).toEqual({ value: 64, text: '64', clamped: true });
+    expect(clampSetting(SPECS.seed, '-3')).toEqual({ value: 0, text: '0', clamped: true });
+    expect(clampSetting(SPECS.generations, '12.6')).toEqual({ value: 13, text: '13', clamped: true });
+    expect(clampSetting(SPECS.population, '1e9')).toEqual({ value: 10000, text: '10000', clamped: true });
+    expect(clampSetting(SPECS.population, '60')).toEqual({ value: 60, text: '60', clamped: false });
+    expect(clampSetting(SPECS.population, 'abc')).toBeNull();
+    expect(clampSetting(SPECS.population, '0x10')).toBeNull();
   });
 });

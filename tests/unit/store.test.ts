@@ -1,11 +1,12 @@
-// Issue 6 in Node: storage that cannot open (private mode) is a clear StoreError, not a crash;
-// stored checkpoints are checked before a resume trusts them; exports carry `sanwalk evolve
-// --out`'s fields; a worker's deadline grows with its chunk; URL values are clamped.
+// The store in Node, on an in-memory IndexedDB (fake-indexeddb): storage that cannot open
+// (private mode) is a clear StoreError, not a crash; gaits are added, listed, renamed in one
+// transaction and removed; checkpoints are checked before a resume trusts them, and the writer
+// reports what is on disk; exports carry `sanwalk evolve --out`'s fields.
+import 'fake-indexeddb/auto';
+import { IDBFactory as FakeIDBFactory } from 'fake-indexeddb';
 import { describe, expect, it } from 'vitest';
-import { GaitStore, StoreError, isCheckpoint } from '../../web/store/db';
+import { CheckpointWriter, GaitStore, StoreError, isCheckpoint, type NewGait } from '../../web/store/db';
 import { exportJson, shareLink } from '../../web/store/saved-gaits';
-import { deadlineMs } from '../../web/engine/pool';
-import { SPECS, clampSetting, isSettingError, parseSetting } from '../../web/ui/settings';
 import type { SavedGait } from '../../web/store/db';
 import { loadKernel } from '../support/kernel-node';
 
@@ -15,28 +16,121 @@ function byName(values: Record<string, number>): number[] {
   return k.metricNames().map((n) => values[n] ?? 0);
 }
 
-/** An IDBFactory whose open() fails the way private mode or a blocked profile does. */
-function failingFactory(how: 'throw' | 'error'): IDBFactory {
-  return {
-    open() {
-      if (how === 'throw') throw new Error('The operation is insecure.');
-      const req = { result: undefined, error: Object.assign(new Error('denied'), { name: 'UnknownError' }) } as unknown as IDBOpenDBRequest;
-      setTimeout(() => req.onerror?.(new Event('error')), 0);
-      return req;
-    },
-  } as unknown as IDBFactory;
+/** An IDBFactory whose open() fails the way private mode or a blocked profile does: by
+ *  throwing, or by a request that ends in an error (here a newer database: VersionError). */
+async function failingFactory(how: 'throw' | 'error'): Promise<IDBFactory> {
+  if (how === 'throw') {
+    return {
+      open() {
+        throw new DOMException('The operation is insecure.', 'SecurityError');
+      },
+    } as unknown as IDBFactory;
+  }
+  const factory = new FakeIDBFactory();
+  await new Promise<void>((resolve, reject) => {
+    const req = factory.open('sanwalk', 99);
+    req.onsuccess = () => {
+      req.result.close();
+      resolve();
+    };
+    req.onerror = () => reject(req.error);
+  });
+  return factory;
 }
+
+const gait = (name: string, savedAt: number): NewGait => ({
+  name,
+  code: 'AbC_-d',
+  target: 0.5,
+  seed: 3,
+  pop: 60,
+  gens: 5,
+  generation: 4,
+  metrics: [1, 2, 3],
+  excludedReason: '',
+  kind: 'saved',
+  savedAt,
+});
+
+describe('saved gaits in IndexedDB (idb)', () => {
+  it('adds, lists newest first, renames and removes', async () => {
+    const store = await GaitStore.open(new FakeIDBFactory());
+    const a = await store.add(gait('first', 1));
+    const b = await store.add(gait('second', 2));
+    expect((await store.list()).map((g) => g.name)).toEqual(['second', 'first']);
+    await store.rename(a, 'renamed');
+    const listed = await store.list();
+    expect(listed.map((g) => [g.id, g.name])).toEqual([
+      [b, 'second'],
+      [a, 'renamed'],
+    ]);
+    // The rest of the record is kept as it was.
+    expect(listed[1]).toMatchObject({ code: 'AbC_-d', metrics: [1, 2, 3], savedAt: 1 });
+    await store.remove(b);
+    expect((await store.list()).map((g) => g.id)).toEqual([a]);
+  });
+
+  it('renaming a gait that is gone fails as a StoreError and writes nothing', async () => {
+    const store = await GaitStore.open(new FakeIDBFactory());
+    const a = await store.add(gait('kept', 1));
+    const error = await store.rename(a + 100, 'x').catch((e: unknown) => e);
+    expect(error).toBeInstanceOf(StoreError);
+    expect((error as StoreError).message).toMatch(/no saved gait/);
+    expect((await store.list()).map((g) => g.name)).toEqual(['kept']);
+  });
+
+  it('renames in one transaction: a delete queued behind it cannot come between its read and its write', async () => {
+    const store = await GaitStore.open(new FakeIDBFactory());
+    const a = await store.add(gait('one', 1));
+    // Both start at once; IndexedDB runs overlapping readwrite transactions one after the other.
+    await Promise.all([store.rename(a, 'renamed'), store.remove(a)]);
+    // With the read and the write in two transactions, the delete could run between them and
+    // the rename's write would bring the gait back.
+    expect(await store.list()).toEqual([]);
+  });
+});
+
+describe('checkpoint writer', () => {
+  const checkpoint = (generation: number) => ({
+    settings: { stepLength: 0.5, population: 2, generations: 10, seed: 1, workers: 2 },
+    start: { generation, population: new Uint8Array(8) },
+    history: Array.from({ length: generation }, (_, g) => ({ generation: g, best: 1, mean: 0, stepLength: 0.5, distance: 1, excluded: [2], archived: 0 })),
+    bestCode: 'x',
+  });
+
+  it('stores the latest checkpoint, says which, and forgets it on clear', async () => {
+    const store = await GaitStore.open(new FakeIDBFactory());
+    const writer = new CheckpointWriter(store, (e) => {
+      throw e;
+    });
+    expect(writer.stored).toBe(-1);
+    writer.write(checkpoint(2));
+    writer.write(checkpoint(3));
+    writer.write(checkpoint(4));
+    await writer.flush();
+    expect(writer.stored).toBe(4);
+    expect((await store.loadCheckpoint())?.start.generation).toBe(4);
+    await writer.clear();
+    expect(writer.stored).toBe(-1);
+    expect(await store.loadCheckpoint()).toBeNull();
+    // A write with a ticket from before the clear is dropped.
+    const old = writer.ticket() - 1;
+    writer.write(checkpoint(5), old);
+    await writer.flush();
+    expect(await store.loadCheckpoint()).toBeNull();
+  });
+});
 
 describe('storage unavailable', () => {
   it.each(['throw', 'error'] as const)('open() that fails by %s gives a StoreError "unavailable"', async (how) => {
-    const error = await GaitStore.open(failingFactory(how)).catch((e: unknown) => e);
+    const error = await GaitStore.open(await failingFactory(how)).catch((e: unknown) => e);
     expect(error).toBeInstanceOf(StoreError);
     expect((error as StoreError).kind).toBe('unavailable');
     expect((error as StoreError).message.length).toBeGreaterThan(0);
   });
 
   it('no IndexedDB at all is "unavailable" too', async () => {
-    const error = await GaitStore.open(undefined).catch((e: unknown) => e);
+    const error = await GaitStore.open(null).catch((e: unknown) => e);
     expect((error as StoreError).kind).toBe('unavailable');
   });
 });
@@ -121,43 +215,5 @@ describe('export and share', () => {
   it('links to the page itself with the code in the fragment and the run in the query', () => {
     expect(shareLink(gait, 'https://example.org/sub/dir/index.html?pop=1#x')).toBe('https://example.org/sub/dir/index.html?step=0.5&pop=60&gens=5&seed=3#g=AbC_-d');
     expect(shareLink({ ...gait, pop: 0 }, 'https://example.org/sub/dir/')).toBe('https://example.org/sub/dir/?step=0.5#g=AbC_-d');
-  });
-});
-
-describe('worker deadline', () => {
-  it('is at least the floor and grows with the chunk and the measured time per genome', () => {
-    expect(deadlineMs(1, 1)).toBeGreaterThanOrEqual(60_000);
-    expect(deadlineMs(1000, 10)).toBeGreaterThan(deadlineMs(100, 10));
-    expect(deadlineMs(1000, 10)).toBeGreaterThanOrEqual(1000 * 10 * 20);
-    // Before anything was measured the guess is generous: 5000 genomes get over half an hour.
-    expect(deadlineMs(5000, null)).toBeGreaterThan(30 * 60_000);
-  });
-});
-
-describe('settings bounds of issue 6', () => {
-  it.each([
-    ['population', '9', false],
-    ['population', '10', true],
-    ['population', '10000', true],
-    ['generations', '10001', false],
-    ['workers', '64', true],
-    ['workers', '65', false],
-    ['seed', '4294967296', false],
-    ['stepLength', '0.20', true],
-    ['stepLength', '0.91', false],
-  ] as const)('%s = %s is %s', (name, text, ok) => {
-    expect(isSettingError(parseSetting(SPECS[name], text, name))).toBe(!ok);
-  });
-
-  it('clamps numbers from the URL and says so, leaves good values and non-numbers alone', () => {
-    expect(clampSetting(SPECS.stepLength, '1.5')).toEqual({ value: 0.9, text: '0.90', clamped: true });
-    expect(clampSetting(SPECS.population, '5')).toEqual({ value: 10, text: '10', clamped: true });
-    expect(clampSetting(SPECS.workers, '999')).toEqual({ value: 64, text: '64', clamped: true });
-    expect(clampSetting(SPECS.seed, '-3')).toEqual({ value: 0, text: '0', clamped: true });
-    expect(clampSetting(SPECS.generations, '12.6')).toEqual({ value: 13, text: '13', clamped: true });
-    expect(clampSetting(SPECS.population, '1e9')).toEqual({ value: 10000, text: '10000', clamped: true });
-    expect(clampSetting(SPECS.population, '60')).toEqual({ value: 60, text: '60', clamped: false });
-    expect(clampSetting(SPECS.population, 'abc')).toBeNull();
-    expect(clampSetting(SPECS.population, '0x10')).toBeNull();
   });
 });

@@ -80,7 +80,7 @@ export class GaitStore {
   private constructor(private readonly db: Db) {}
 
   /** Opens (creating if needed) the database; a StoreError of kind 'unavailable' if it cannot. */
-  static async open(factory: IDBFactory | undefined = globalThis.indexedDB): Promise<GaitStore> {
+  static async open(factory: IDBFactory | null | undefined = globalThis.indexedDB): Promise<GaitStore> {
     if (!factory) throw new StoreError('unavailable', 'this browser offers no IndexedDB');
     let req: IDBOpenDBRequest;
     try {

@@ -109,6 +109,14 @@ export function startApp(): void {
       chartDrawn: () => chart.drawn(),
       /** The view's playback state, with the footprints it was given (the kernel's landings). */
       viewPlayback: (): Promise<Playback | null> => (view ? view.playback() : Promise.resolve(null)),
+      /** Generation 0 of `seed` evaluated by the page's worker pool (`WorkerPool.evaluate`, split
+       *  across its workers): the metrics, and how many genomes each worker evaluated for it. */
+      poolEvaluate: async (seed: number, pop: number, target: number, seconds: number): Promise<{ metrics: number[]; perWorker: number[] }> => {
+        const pool = await controller.ensurePool(runSettings?.workers ?? defaults.workers);
+        const before = [...pool.evaluationsPerWorker];
+        const metrics = await pool.evaluate(await pool.initialPopulation(seed, pop), target, seconds);
+        return { metrics: Array.from(metrics), perWorker: pool.evaluationsPerWorker.map((n, i) => n - (before[i] ?? 0)) };
+      },
     }),
   });
 

@@ -435,6 +435,11 @@ const ja: Record<MessageKey, string> = {
 
 const dictionaries: Record<Lang, Record<MessageKey, string>> = { en, ja };
 
+/** Every message's key (the tests check both languages have the same placeholders). */
+export function messageKeys(): MessageKey[] {
+  return Object.keys(en) as MessageKey[];
+}
+
 /** The kernel's exclusion reasons (`excludedReasonName(code)`, English) by code, in the
  *  languages other than English; English shows the kernel's own name. */
 const REASONS: Record<Exclude<Lang, 'en'>, Record<number, string>> = {

@@ -1,0 +1,86 @@
+// The page's strings: durations, placeholders in both languages, counts by Intl.PluralRules, and
+// the kernel's exclusion reasons translated by code.
+import { describe, expect, it } from 'vitest';
+import { format, reasonText, setLang, t } from '../../web/ui/i18n';
+import { loadKernel } from '../support/kernel-node';
+
+describe('strings', () => {
+  it('formats time left for people', async () => {
+    const { formatDuration } = await import('../../web/ui/i18n');
+    expect(formatDuration(42.4)).toBe('42 s');
+    expect(formatDuration(65)).toBe('1 min 05 s');
+    expect(formatDuration(3700)).toBe('1 h 01 min');
+    expect(formatDuration(Number.NaN)).toBe('–');
+  });
+
+  it('fills placeholders in both languages and picks the language from the URL or the browser', async () => {
+    const { detectLang, setLang, t } = await import('../../web/ui/i18n');
+    expect(detectLang(new URLSearchParams('lang=ja'), 'en-US')).toBe('ja');
+    expect(detectLang(new URLSearchParams(''), 'ja-JP')).toBe('ja');
+    expect(detectLang(new URLSearchParams('lang=xx'), 'de')).toBe('en');
+    setLang('en');
+    expect(t('generationOf', { i: 3, n: 5 })).toBe('Generation 3 of 5');
+    setLang('ja');
+    expect(t('generationOf', { i: 3, n: 5 })).toBe('第 3 世代 / 5');
+    setLang('en');
+  });
+});
+
+describe('plurals', () => {
+  it('picks the English form by Intl.PluralRules, with # the number', () => {
+    setLang('en');
+    expect(t('galleryCount', { n: 1, shown: 1 })).toBe('1 distinct walk found; showing 1.');
+    expect(t('galleryCount', { n: 5, shown: 5 })).toBe('5 distinct walks found; showing 5.');
+    expect(t('galleryCount', { n: 0, shown: 0 })).toBe('0 distinct walks found; showing 0.');
+    expect(t('evalsPerSecond', { n: 1 })).toBe('1 evaluation/s');
+    expect(t('evalsPerSecond', { n: '1,250' })).toBe('1,250 evaluations/s');
+  });
+
+  it('Japanese has one form', () => {
+    setLang('ja');
+    expect(t('galleryCount', { n: 1, shown: 1 })).toBe('異なる歩行が 1 個見つかりました。1 個を表示しています。');
+    expect(t('galleryCount', { n: 7, shown: 7 })).toBe('異なる歩行が 7 個見つかりました。7 個を表示しています。');
+    setLang('en');
+  });
+
+  it('takes exact matches, nested placeholders and leaves unknown names visible', () => {
+    const m = '{n, plural, =0 {no walks} one {# walk of {max}} other {# walks of {max}}}';
+    expect(format(m, { n: 0, max: 8 }, 'en')).toBe('no walks');
+    expect(format(m, { n: 1, max: 8 }, 'en')).toBe('1 walk of 8');
+    expect(format(m, { n: 3, max: 8 }, 'en')).toBe('3 walks of 8');
+    expect(format('{a} and {b}', { a: 1 }, 'en')).toBe('1 and {b}');
+  });
+
+  it('every message of both languages formats without an error, and the two have the same placeholders', async () => {
+    const { messageKeys } = await import('../../web/ui/i18n');
+    const names = (text: string): string[] => [...text.matchAll(/\{(\w+)(?=[,}])/g)].map((m) => m[1]!).sort();
+    for (const key of messageKeys()) {
+      setLang('en');
+      const en = t(key, {});
+      setLang('ja');
+      const ja = t(key, {});
+      expect(names(en), key).toEqual(names(ja));
+    }
+    setLang('en');
+  });
+});
+
+describe('exclusion reasons', () => {
+  const k = loadKernel();
+
+  it("English shows the kernel's own name; Japanese a translation by code for every code the kernel names", () => {
+    setLang('en');
+    for (let code = 1; code <= 4; code++) expect(reasonText(code, k.excludedReasonName(code))).toBe(k.excludedReasonName(code));
+    setLang('ja');
+    for (let code = 1; code <= 4; code++) {
+      const name = k.excludedReasonName(code);
+      expect(name).not.toBe('unknown');
+      const ja = reasonText(code, name);
+      expect(ja, `code ${code}`).not.toBe(name);
+      expect(ja).toMatch(/[\u3040-\u30ff\u4e00-\u9fff]/);
+    }
+    // A code the page does not know keeps the kernel's name rather than showing nothing.
+    expect(reasonText(99, 'something new')).toBe('something new');
+    setLang('en');
+  });
+});
