@@ -82,7 +82,7 @@ function ensureNodeModules() {
     return;
   }
   // `npm ci` installs exactly package-lock.json and never rewrites it (`npm install` may).
-  run('npm', ['ci', '--no-audit', '--no-fund'], {}, 'node_modules: missing or older than package-lock.json; npm ci from the lock, usually ~30 s');
+  run('npm', ['ci', '--no-audit', '--no-fund'], {}, 'node_modules: missing or older than package-lock.json; npm ci from the lock, usually ~15 s');
 }
 
 function ensureRustTarget() {
