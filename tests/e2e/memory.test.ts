@@ -1,5 +1,5 @@
 // Nothing a run does per generation stays behind on the page (issue 6, point 5, as a test): the
-// page's heap is counted, object by object, at generation 40 and at generation 140 of one run,
+// page's heap is counted, object by object, at generation 140 and at generation 240 of one run (the gallery full at both),
 // and no kind of object that a generation makes (promises and their reactions, plain objects,
 // arrays, closures, boxed numbers) has grown by anything like one per generation. Counts, not
 // bytes: V8's compiled code grows as the JIT warms up, which is not a leak, and `npm run heap`
@@ -51,16 +51,22 @@ async function countAt(cdp: CDPSession, g: number): Promise<HeapSummary> {
 const KINDS = ['object:Promise', 'native:system / PromiseReaction', 'object:Object', 'object:Array', 'number:heap number', 'closure:', 'object:system / Context'];
 
 describe('memory over a run', () => {
-  it('keeps no objects per generation: counts at generation 140 are those at generation 40', async () => {
+  it('keeps no objects per generation: counts at generation 240 are those at generation 140', async () => {
     const page = await site.context.newPage();
     const problems = watchProblems(page);
     const cdp = await site.context.newCDPSession(page);
     await cdp.send('HeapProfiler.enable');
-    await page.goto(`${site.server.url}?step=0.5&pop=30&gens=200&seed=2&workers=2&autostart=1&lang=en`);
-    const before = await countAt(cdp, 40);
+    await page.goto(`${site.server.url}?step=0.5&pop=30&gens=300&seed=2&workers=2&autostart=1&lang=en`);
+    const before = await countAt(cdp, 140);
+    const galleryBefore = Number(await run(cdp, 'window.__sanwalkGallery.codes.length'));
     await run(cdp, "document.getElementById('b-resume').click()");
-    const after = await countAt(cdp, 140);
-    const generations = Number(await run(cdp, 'window.__sanwalk.generation')) + 1 - 40;
+    const after = await countAt(cdp, 240);
+    const galleryAfter = Number(await run(cdp, 'window.__sanwalkGallery.codes.length'));
+    // The gallery (up to 8 walks, loaded at each pause, each with its cards, buttons and metrics)
+    // is bounded, not per generation; the counts compare only with as many walks at both. Both
+    // points are late enough in this run for the archive to have filled the gallery.
+    expect(galleryAfter, `gallery walks at the two counts: ${galleryBefore} then ${galleryAfter}`).toBe(galleryBefore);
+    const generations = Number(await run(cdp, 'window.__sanwalk.generation')) + 1 - 140;
     expect(generations).toBeGreaterThanOrEqual(100);
 
     const count = (s: HeapSummary, prefix: string): number => {
