@@ -22,6 +22,8 @@ interface GalleryStatus {
   archived: number;
   codes: string[];
   picked: number;
+  error: string;
+  busy: boolean;
 }
 
 interface PaperStatus {
@@ -31,18 +33,21 @@ interface PaperStatus {
 }
 
 describe('gallery and paper mode in Chromium', () => {
-  it('shows the native gallery of ?step=0.5&pop=100&gens=30&seed=1 side by side, and views one large', async () => {
+  it('shows the native gallery of ?step=0.5&pop=300&gens=60&seed=1 side by side, and views one large', async () => {
     const page = await site.context.newPage();
     const problems = watchProblems(page);
-    await page.goto(`${site.server.url}?step=0.5&pop=100&gens=30&seed=1&workers=2&autostart=1`);
+    await page.goto(`${site.server.url}?step=0.5&pop=300&gens=60&seed=1&workers=2&autostart=1`);
     const s = await waitForState(page, ['done'], 240_000);
     // The diversity curve: one archive size per generation, never falling (cells only improve).
     const archived = (s.history as unknown as { archived: number }[]).map((h) => h.archived);
-    expect(archived.length).toBe(30);
+    expect(archived.length).toBe(60);
     for (let i = 1; i < archived.length; i++) expect(archived[i]).toBeGreaterThanOrEqual(archived[i - 1]!);
-    await page.waitForFunction(() => (window as unknown as { __sanwalkGallery: GalleryStatus }).__sanwalkGallery.state === 'shown', undefined, { timeout: 60_000 });
+    // Until the gallery has loaded (shown, or none/error, which fail at once with the reason).
+    await page.waitForFunction(() => ['shown', 'none', 'error'].includes((window as unknown as { __sanwalkGallery: GalleryStatus }).__sanwalkGallery.state), undefined, { timeout: 60_000 });
+    const loaded = await page.evaluate(() => (window as unknown as { __sanwalkGallery: GalleryStatus }).__sanwalkGallery);
+    expect(loaded.state, `gallery ${loaded.state} ${loaded.error}: the archive of this run holds ${loaded.archived} walks`).toBe('shown');
     const gallery = await page.evaluate(() => JSON.parse(JSON.stringify((window as unknown as { __sanwalkGallery: GalleryStatus }).__sanwalkGallery)) as GalleryStatus);
-    const native = cliGallery({ step: 0.5, pop: 100, gens: 30, seed: 1 });
+    const native = cliGallery({ step: 0.5, pop: 300, gens: 60, seed: 1 });
     expect(native.length).toBeGreaterThanOrEqual(6);
     expect(gallery.codes).toEqual(native.map((w) => w.code));
     expect(gallery.archived).toBe(archived.at(-1));
@@ -52,7 +57,7 @@ describe('gallery and paper mode in Chromium', () => {
 
     // All walkers drawn in the one lineup view.
     await page.locator('#gallery-lineup').scrollIntoViewIfNeeded();
-    await page.waitForFunction(() => !(window as unknown as { __sanwalkGallery: GalleryStatus & { busy: boolean } }).__sanwalkGallery.busy, undefined, { timeout: 60_000 });
+    await page.waitForFunction(() => !(window as unknown as { __sanwalkGallery: GalleryStatus }).__sanwalkGallery.busy, undefined, { timeout: 60_000 });
     // The lineup renders in its worker: poll what is on screen until the walkers are there.
     await expect
       .poll(
@@ -69,7 +74,8 @@ describe('gallery and paper mode in Chromium', () => {
     await page.locator('#gallery-list .gallery-walk').nth(2).locator('.gallery-large').click();
     await page.waitForFunction(() => (window as unknown as { __sanwalkGallery: GalleryStatus }).__sanwalkGallery.picked === 2, undefined, { timeout: 30_000 });
     await expect(page.locator('#gallery-list .gallery-walk').nth(2).getAttribute('class')).resolves.toMatch(/picked/);
-    await expect(page.locator('#view .view-hud').textContent()).resolves.toMatch(/3/);
+    // The view shows it once its replay is simulated (the HUD follows within a moment).
+    await expect.poll(() => page.locator('#view .view-hud').textContent(), { timeout: 30_000 }).toMatch(/walk 3/i);
     expect(problems).toEqual({ console: [], pageErrors: [], failedRequests: [] });
     await page.close();
   });

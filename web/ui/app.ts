@@ -396,8 +396,11 @@ export function startApp(): void {
       chart.push({ generation: shown, best: event.best, mean: event.mean, stepLength: event.bestMetrics.stepLength, archived: event.archived });
       updateProgress();
       updateMetrics();
-      // The view follows the best gait so far: switch only when a better one appears.
-      if (event.best > shownBest) {
+      // The view follows the best gait so far: switch only when a better one appears, and at
+      // the end to the run's result (the kernel's pick: a walk that stays up, maybe not the
+      // fittest), unless the person chose a gallery walk meanwhile.
+      const result = event.checkpoint === null && shownBest !== Infinity && event.bestCode !== shownGait?.code;
+      if (event.best > shownBest || result) {
         shownBest = event.best;
         const tag = $('gait-tag');
         tag.hidden = false;
