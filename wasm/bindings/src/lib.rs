@@ -337,3 +337,149 @@ pub fn clip_trajectory(genome: &[u8], fps: u32, seconds: f64, cycles: u32) -> Re
     let frames = kernel::export::clip(&g, &settings, fps, length).map_err(|e| JsError::new(&e))?;
     Ok(frames.iter().flat_map(|f| f.to_array()).collect())
 }
+
+/// One run of the GA, a generation at a time (kernel::run::Evolution): the page's run and
+/// paper mode use it as `sanwalk evolve` and `sanwalk paper` do. The page evaluates
+/// `population()` over its workers and hands the metrics to `advance`.
+#[wasm_bindgen(js_name = Evolution)]
+pub struct EvolutionRun {
+    inner: kernel::run::Evolution,
+}
+
+fn run_config(
+    seed: u32,
+    pop: u32,
+    generations: u32,
+    target: f64,
+    seconds: f64,
+    archive_share: f64,
+) -> Result<kernel::run::Config, JsError> {
+    let settings = check_target(target, seconds)?;
+    if pop == 0 || generations == 0 {
+        return Err(JsError::new("a run needs at least one genome and one generation"));
+    }
+    if !(0.0..=0.5).contains(&archive_share) {
+        return Err(JsError::new(&format!("archive share {archive_share} is outside 0-0.5")));
+    }
+    Ok(kernel::run::Config {
+        seed: seed as u64,
+        size: pop as usize,
+        generations: generations as u64,
+        settings,
+        ops: Operators { archive_share, ..Operators::default() },
+        from: None,
+    })
+}
+
+#[wasm_bindgen(js_class = Evolution)]
+impl EvolutionRun {
+    /// Generation 0 of a run; `from` (a genome's bytes, or empty) replaces individual 0
+    /// ("evolve from here").
+    #[wasm_bindgen(constructor)]
+    pub fn new(
+        seed: u32,
+        pop: u32,
+        generations: u32,
+        target: f64,
+        seconds: f64,
+        archive_share: f64,
+        from: &[u8],
+    ) -> Result<EvolutionRun, JsError> {
+        let mut config = run_config(seed, pop, generations, target, seconds, archive_share)?;
+        if !from.is_empty() {
+            config.from = Some(Genome::from_bytes(from).map_err(|e| JsError::new(&e.to_string()))?);
+        }
+        Ok(EvolutionRun { inner: kernel::run::Evolution::new(config) })
+    }
+
+    /// A run saved before evaluating `generation`: its population and its archive's parts.
+    #[allow(clippy::too_many_arguments)]
+    pub fn resume(
+        seed: u32,
+        pop: u32,
+        generations: u32,
+        target: f64,
+        seconds: f64,
+        archive_share: f64,
+        generation: u32,
+        population: &[u8],
+        archive_genomes: &[u8],
+        archive_metrics: &[f64],
+    ) -> Result<EvolutionRun, JsError> {
+        let config = run_config(seed, pop, generations, target, seconds, archive_share)?;
+        let archive = Archive::from_parts(archive_genomes, archive_metrics).map_err(|e| JsError::new(&e))?;
+        let inner = kernel::run::Evolution::resume(config, generation as u64, genomes(population)?, archive)
+            .map_err(|e| JsError::new(&e))?;
+        Ok(EvolutionRun { inner })
+    }
+
+    /// The generation `population()` is (0-based).
+    pub fn generation(&self) -> u32 {
+        self.inner.generation() as u32
+    }
+
+    /// What to evaluate next.
+    pub fn population(&self) -> Vec<u8> {
+        to_bytes(self.inner.population())
+    }
+
+    #[wasm_bindgen(js_name = isDone)]
+    pub fn is_done(&self) -> bool {
+        self.inner.is_done()
+    }
+
+    /// Take the metrics of `population()` (`metricsLen()` each, in order): returns the
+    /// generation's summary [generation, best index, best fitness, mean fitness, archived];
+    /// in the last generation the best is the run's result (the kernel's pick).
+    pub fn advance(&mut self, metrics: &[f64]) -> Result<Vec<f64>, JsError> {
+        let outcomes = outcomes(metrics, self.inner.population().len())?;
+        let g = self.inner.advance(outcomes).map_err(|e| JsError::new(&e))?;
+        Ok(vec![g.index as f64, g.best as f64, g.best_outcome.fitness, g.mean_fitness, g.archived as f64])
+    }
+
+    /// The genome at `index` of the generation `advance` last took.
+    #[wasm_bindgen(js_name = evaluatedGenome)]
+    pub fn evaluated_genome(&self, index: usize) -> Result<Vec<u8>, JsError> {
+        let g = self.inner.evaluated().get(index).ok_or_else(|| JsError::new(&format!("no genome {index}")))?;
+        Ok(g.to_bytes().to_vec())
+    }
+
+    /// The run's archive as parts (genomes, then `archiveMetrics`), for a saved run.
+    #[wasm_bindgen(js_name = archiveGenomes)]
+    pub fn archive_genomes(&self) -> Vec<u8> {
+        self.inner.archive().to_parts().0
+    }
+
+    #[wasm_bindgen(js_name = archiveMetrics)]
+    pub fn archive_metrics(&self) -> Vec<f64> {
+        self.inner.archive().to_parts().1
+    }
+
+    /// The gallery: up to `max` distinct honest, stable walks (kernel::archive::Archive::gallery).
+    #[wasm_bindgen(js_name = galleryGenomes)]
+    pub fn gallery_genomes(&mut self, max: usize) -> Vec<u8> {
+        let target = self.inner.config().settings.target;
+        let g: Vec<Genome> = self.inner.archive_mut().gallery(max, target).iter().map(|e| e.genome.clone()).collect();
+        to_bytes(&g)
+    }
+}
+
+/// One outcome's metrics (`metricsLen()` f64s) as the command's metrics JSON
+/// (kernel::eval::metrics_json): what a saved gait's export writes.
+#[wasm_bindgen(js_name = metricsJson)]
+pub fn metrics_json(metrics: &[f64]) -> Result<String, JsError> {
+    let o = Outcome::from_array(metrics).ok_or_else(|| JsError::new("metrics are not an outcome"))?;
+    Ok(eval::metrics_json(&o))
+}
+
+/// The trajectory CSV of `clipTrajectory`'s frames (kernel::export::trajectory_csv): the
+/// same bytes as `sanwalk replay --trace` for the same frames.
+#[wasm_bindgen(js_name = trajectoryCsv)]
+pub fn trajectory_csv(genome: &[u8], fps: u32, seconds: f64, cycles: u32) -> Result<String, JsError> {
+    let g = Genome::from_bytes(genome).map_err(|e| JsError::new(&e.to_string()))?;
+    let settings = Settings::new(0.5, seconds.max(0.1));
+    let length =
+        if cycles > 0 { kernel::export::Length::Cycles(cycles) } else { kernel::export::Length::Seconds(seconds) };
+    let frames = kernel::export::clip(&g, &settings, fps, length).map_err(|e| JsError::new(&e))?;
+    Ok(kernel::export::trajectory_csv(&frames))
+}

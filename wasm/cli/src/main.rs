@@ -130,22 +130,9 @@ fn evaluate_all(population: &[Genome], settings: &Settings, threads: usize) -> V
     out.into_iter().map(|o| o.expect("every genome evaluated")).collect()
 }
 
-/// An outcome as JSON: every kernel metric under its kernel name (`METRIC_NAMES`), with the
-/// exclusion as `walked` and `excluded_reason` in place of its code.
+/// An outcome as JSON: the kernel's `metrics_json`, so the page's saved gaits say the same.
 fn metrics_json(o: &Outcome) -> Value {
-    let mut m = serde_json::Map::new();
-    for (name, value) in kernel::METRIC_NAMES.iter().zip(o.to_array()) {
-        if *name == "excluded" {
-            m.insert("walked".into(), json!(o.excluded == kernel::Exclusion::None));
-            let reason = if o.excluded == kernel::Exclusion::None { Value::Null } else { json!(o.excluded.name()) };
-            m.insert("excluded_reason".into(), reason);
-        } else if value.fract() == 0.0 && kernel::eval::COUNT_METRICS.contains(name) {
-            m.insert((*name).into(), json!(value as u64));
-        } else {
-            m.insert((*name).into(), json!(value));
-        }
-    }
-    Value::Object(m)
+    serde_json::from_str(&eval::metrics_json(o)).expect("the kernel writes JSON")
 }
 
 /// One line per generation. Everything before the `|` is deterministic; the rate after it
@@ -338,16 +325,8 @@ fn replay_cmd(a: &Args) -> Result<(), String> {
     settings.seconds = a.in_range("seconds", REPLAY_SECONDS, 0.1, 3600.0)?;
     let outcome = if let Some(path) = a.text("trace") {
         let (frames, outcome) = eval::trajectory(&genome, &settings, 60)?;
-        let mut csv = kernel::Frame::COLUMNS.join(",") + "\n";
-        for f in &frames {
-            let v = f.to_array();
-            csv.push_str(&format!("{:.6},{}", v[0], f.stance.letter()));
-            for x in &v[2..] {
-                csv.push_str(&format!(",{x:.6}"));
-            }
-            csv.push('\n');
-        }
-        std::fs::write(path, csv).map_err(|e| format!("cannot write {path}: {e}"))?;
+        std::fs::write(path, kernel::export::trajectory_csv(&frames))
+            .map_err(|e| format!("cannot write {path}: {e}"))?;
         outcome
     } else {
         eval::evaluate(&genome, &settings)

@@ -87,6 +87,30 @@ pub const METRIC_NAMES: [&str; METRICS_LEN] = [
     "human_rms",
 ];
 
+/// An outcome as a JSON object: every metric under its `METRIC_NAMES` name, in order, with the
+/// exclusion as `walked` (bool) and `excluded_reason` (its name, or null) in place of its code,
+/// and counts as whole numbers. The command's JSON and the page's saved gaits write this.
+pub fn metrics_json(o: &Outcome) -> String {
+    let mut out = String::from("{");
+    for (i, (name, value)) in METRIC_NAMES.iter().zip(o.to_array()).enumerate() {
+        if i > 0 {
+            out.push(',');
+        }
+        if *name == "excluded" {
+            let reason =
+                if o.excluded == Exclusion::None { "null".to_string() } else { format!("\"{}\"", o.excluded.name()) };
+            out.push_str(&format!("\"walked\":{},\"excluded_reason\":{reason}", o.excluded == Exclusion::None));
+        } else if COUNT_METRICS.contains(name) {
+            out.push_str(&format!("\"{name}\":{}", value as u64));
+        } else {
+            // Rust prints the shortest text that reads back as the same f64 (finite always).
+            out.push_str(&format!("\"{name}\":{value:?}"));
+        }
+    }
+    out.push('}');
+    out
+}
+
 /// The metrics that are counts (whole numbers).
 pub const COUNT_METRICS: [&str; 6] = ["steps", "stumbles", "scuffs", "stutters", "replants", "late_faults"];
 

@@ -115,6 +115,22 @@ pub fn bvh(genome: &Genome, settings: &Settings, fps: u32, length: Length) -> Re
     Ok(out)
 }
 
+/// The trajectory CSV (`replay --trace`, the page's "trajectory CSV"): a header of
+/// `Frame::COLUMNS`, then a row per frame: time and positions in seconds and metres, angles in
+/// radians, 6 decimals; stance as L or R.
+pub fn trajectory_csv(frames: &[Frame]) -> String {
+    let mut csv = Frame::COLUMNS.join(",") + "\n";
+    for f in frames {
+        let v = f.to_array();
+        let _ = write!(csv, "{:.6},{}", v[0], f.stance.letter());
+        for x in &v[2..] {
+            let _ = write!(csv, ",{x:.6}");
+        }
+        csv.push('\n');
+    }
+    csv
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -48,43 +48,161 @@ pub struct Config {
     pub from: Option<Genome>,
 }
 
-/// Run the GA. `evaluate_all` must return one outcome per genome, in order (evaluated with
-/// `config.settings`); `report` sees each generation with its population.
+/// One run of the GA, a generation at a time: the one GA loop of the command (`evolve`,
+/// `paper`) and the page (its run and paper mode). The caller evaluates `population()` however
+/// it likes (threads, Web Workers) and hands the outcomes, in order, to `advance`, which files
+/// them in the archive, picks the generation's best and breeds the next generation.
+#[derive(Clone, Debug)]
+pub struct Evolution {
+    config: Config,
+    generation: u64,
+    population: Vec<Genome>,
+    /// The generation `advance` last took, and its outcomes (what a report shows).
+    evaluated: Vec<Genome>,
+    outcomes: Vec<Outcome>,
+    best: usize,
+    archive: Archive,
+    done: bool,
+}
+
+impl Evolution {
+    /// Generation 0: random genomes from the seed, individual 0 replaced by `config.from`.
+    pub fn new(config: Config) -> Evolution {
+        let mut population = initial_population(config.seed, config.size);
+        if let Some(g) = &config.from {
+            population[0] = g.clone();
+        }
+        Evolution::resume(config, 0, population, Archive::new()).expect("a fresh run is whole")
+    }
+
+    /// A run saved before evaluating `generation`: its population and archive.
+    pub fn resume(
+        config: Config,
+        generation: u64,
+        population: Vec<Genome>,
+        archive: Archive,
+    ) -> Result<Evolution, String> {
+        if config.size == 0 || config.generations == 0 {
+            return Err("a run needs at least one genome and one generation".into());
+        }
+        if population.len() != config.size {
+            return Err(format!("a run of {} genomes cannot resume from {}", config.size, population.len()));
+        }
+        if generation >= config.generations {
+            return Err(format!("generation {generation} is past the run's {}", config.generations));
+        }
+        Ok(Evolution {
+            config,
+            generation,
+            population,
+            evaluated: Vec::new(),
+            outcomes: Vec::new(),
+            best: 0,
+            archive,
+            done: false,
+        })
+    }
+
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
+    /// The generation `population()` is (0-based).
+    pub fn generation(&self) -> u64 {
+        self.generation
+    }
+
+    /// What to evaluate next (after the last generation: the last one, evaluated).
+    pub fn population(&self) -> &[Genome] {
+        &self.population
+    }
+
+    pub fn archive(&self) -> &Archive {
+        &self.archive
+    }
+
+    pub fn archive_mut(&mut self) -> &mut Archive {
+        &mut self.archive
+    }
+
+    pub fn is_done(&self) -> bool {
+        self.done
+    }
+
+    /// Take the outcomes of `population()`, in order: file them in the archive, pick the
+    /// generation's best (in the last generation, the run's result: `pick`), and breed the
+    /// next generation (with the archive's immigrants, if the operators ask for them).
+    pub fn advance(&mut self, outcomes: Vec<Outcome>) -> Result<Generation, String> {
+        if self.done {
+            return Err("the run is over".into());
+        }
+        if outcomes.len() != self.population.len() {
+            return Err(format!("{} outcomes for {} genomes", outcomes.len(), self.population.len()));
+        }
+        let Config { seed, size, generations, ref settings, ref ops, .. } = self.config;
+        let fitness: Vec<f64> = outcomes.iter().map(|o| o.fitness).collect();
+        let last = self.generation + 1 == generations;
+        // The run's result is the kernel's pick: a walk that walks honestly and stays up.
+        let best = if last {
+            pick(&self.population, &fitness, settings.target, PICK_CANDIDATES)
+        } else {
+            best_index(&fitness).expect("a population is never empty")
+        };
+        let mean_fitness = fitness.iter().sum::<f64>() / fitness.len() as f64;
+        self.archive.update(&self.population, &outcomes, settings.target, settings.seconds);
+        let report = Generation {
+            index: self.generation,
+            best,
+            best_outcome: outcomes[best],
+            mean_fitness,
+            archived: self.archive.len(),
+        };
+        let next = if last {
+            None
+        } else {
+            let immigrants = self.archive.elites(immigrant_count(size, ops));
+            Some(next_generation(seed, self.generation, &self.population, &fitness, ops, &immigrants))
+        };
+        self.best = best;
+        self.outcomes = outcomes;
+        match next {
+            Some(next) => {
+                self.evaluated = std::mem::replace(&mut self.population, next);
+                self.generation += 1;
+            }
+            None => {
+                self.evaluated = self.population.clone();
+                self.done = true;
+            }
+        }
+        Ok(report)
+    }
+
+    /// The generation `advance` last took (what its report is of).
+    pub fn evaluated(&self) -> &[Genome] {
+        &self.evaluated
+    }
+
+    /// The finished run.
+    pub fn finish(self) -> Evolved {
+        Evolved { population: self.evaluated, outcomes: self.outcomes, best: self.best, archive: self.archive }
+    }
+}
+
+/// Run the GA to the end. `evaluate_all` must return one outcome per genome, in order
+/// (evaluated with `config.settings`); `report` sees each generation with its population.
 pub fn evolve(
     config: &Config,
     mut evaluate_all: impl FnMut(&[Genome]) -> Vec<Outcome>,
     mut report: impl FnMut(&Generation, &[Genome]),
 ) -> Evolved {
-    let Config { seed, size, generations, ref settings, ref ops, ref from } = *config;
-    assert!(size > 0 && generations > 0);
-    let mut population = initial_population(seed, size);
-    if let Some(g) = from {
-        population[0] = g.clone();
+    let mut run = Evolution::new(config.clone());
+    while !run.is_done() {
+        let outcomes = evaluate_all(run.population());
+        let g = run.advance(outcomes).expect("one outcome per genome");
+        report(&g, run.evaluated());
     }
-    let mut archive = Archive::new();
-    let mut g = 0;
-    loop {
-        let outcomes = evaluate_all(&population);
-        assert_eq!(outcomes.len(), population.len());
-        let fitness: Vec<f64> = outcomes.iter().map(|o| o.fitness).collect();
-        let last = g + 1 == generations;
-        // The run's result is the kernel's pick: a walk that walks honestly and stays up.
-        let best = if last {
-            pick(&population, &fitness, settings.target, PICK_CANDIDATES)
-        } else {
-            best_index(&fitness).expect("a population is never empty")
-        };
-        let mean_fitness = fitness.iter().sum::<f64>() / fitness.len() as f64;
-        archive.update(&population, &outcomes, settings.target, settings.seconds);
-        let archived = archive.len();
-        report(&Generation { index: g, best, best_outcome: outcomes[best], mean_fitness, archived }, &population);
-        if last {
-            return Evolved { population, outcomes, best, archive };
-        }
-        let immigrants = archive.elites(immigrant_count(size, ops));
-        population = next_generation(seed, g, &population, &fitness, ops, &immigrants);
-        g += 1;
-    }
+    run.finish()
 }
 
 /// The 20 s replay of a genome at a target.
@@ -117,4 +235,65 @@ pub fn pick(population: &[Genome], fitness: &[f64], target: f64, candidates: usi
         .find(|&i| stable(&population[i], target))
         .or(walking.first().copied())
         .unwrap_or_else(|| best_index(fitness).unwrap_or(0))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn config() -> Config {
+        Config {
+            seed: 3,
+            size: 24,
+            generations: 5,
+            settings: Settings::new(0.5, 2.0),
+            ops: Operators { archive_share: 0.1, ..Operators::default() },
+            from: None,
+        }
+    }
+
+    fn evaluate_all(population: &[Genome]) -> Vec<Outcome> {
+        let s = config().settings;
+        population.iter().map(|g| evaluate(g, &s)).collect()
+    }
+
+    #[test]
+    fn a_resumed_run_ends_where_the_whole_run_ends() {
+        let whole = evolve(&config(), evaluate_all, |_, _| {});
+        let mut first = Evolution::new(config());
+        for _ in 0..2 {
+            let outcomes = evaluate_all(first.population());
+            first.advance(outcomes).unwrap();
+        }
+        let (bytes, metrics) = first.archive().to_parts();
+        let archive = Archive::from_parts(&bytes, &metrics).unwrap();
+        let mut resumed =
+            Evolution::resume(config(), first.generation(), first.population().to_vec(), archive).unwrap();
+        assert_eq!(resumed.generation(), 2);
+        while !resumed.is_done() {
+            let outcomes = evaluate_all(resumed.population());
+            resumed.advance(outcomes).unwrap();
+        }
+        let end = resumed.finish();
+        assert_eq!(end.population, whole.population);
+        assert_eq!(end.best, whole.best);
+        assert_eq!(
+            end.outcomes.iter().map(|o| o.fitness.to_bits()).collect::<Vec<_>>(),
+            whole.outcomes.iter().map(|o| o.fitness.to_bits()).collect::<Vec<_>>()
+        );
+    }
+
+    #[test]
+    fn advance_checks_what_it_is_given() {
+        let mut run = Evolution::new(config());
+        assert!(run.advance(Vec::new()).is_err(), "no outcomes for 24 genomes");
+        for _ in 0..5 {
+            let outcomes = evaluate_all(run.population());
+            run.advance(outcomes).unwrap();
+        }
+        assert!(run.is_done());
+        assert!(run.advance(evaluate_all(run.population())).is_err(), "a finished run takes no more");
+        assert!(Evolution::resume(config(), 5, initial_population(3, 24), Archive::new()).is_err());
+        assert!(Evolution::resume(config(), 0, initial_population(3, 23), Archive::new()).is_err());
+    }
 }
