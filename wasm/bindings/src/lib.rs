@@ -483,3 +483,32 @@ pub fn trajectory_csv(genome: &[u8], fps: u32, seconds: f64, cycles: u32) -> Res
     let frames = kernel::export::clip(&g, &settings, fps, length).map_err(|e| JsError::new(&e))?;
     Ok(kernel::export::trajectory_csv(&frames))
 }
+
+/// The body the view draws, from the kernel's model: [thigh length, shin length, hip joints'
+/// half distance (the skeleton's, the planar model has none), visual toe] in metres, then the
+/// pelvis-with-upper-body mass, thigh and shin masses in kg.
+#[wasm_bindgen(js_name = bodyDimensions)]
+pub fn body_dimensions() -> Vec<f64> {
+    let b = kernel::Body::default();
+    vec![
+        b.thigh.length,
+        b.shin.length,
+        kernel::export::HIP_HALF_WIDTH,
+        kernel::export::TOE,
+        b.pelvis_mass,
+        b.thigh.mass,
+        b.shin.mass,
+    ]
+}
+
+/// The names of a trajectory frame's `traceColumns()` numbers, in order (kernel::Frame::COLUMNS).
+#[wasm_bindgen(js_name = traceColumnNames)]
+pub fn trace_column_names() -> Vec<String> {
+    kernel::Frame::COLUMNS.iter().map(|s| s.to_string()).collect()
+}
+
+/// How many exclusion codes there are (0 is "none"); `excludedReasonName(code)` names each.
+#[wasm_bindgen(js_name = exclusionCount)]
+pub fn exclusion_count() -> u32 {
+    Exclusion::ALL.len() as u32
+}
