@@ -15,6 +15,7 @@ const USAGE: &str = "sanwalk: evolve human walking gaits (Ueda, Lee & Yachida)
 
 usage:
   sanwalk evolve --step M [--pop 1000] [--gens 100] [--seed S] [--threads N] [--out FILE]
+                 [--cadence STEPS_PER_MIN (70-160)] [--knee-lift DEGREES (20-80)]
                  [--from CODE|FILE]  (generation 0 with individual 0 replaced: evolve from here)
   sanwalk paper [--pop 1000] [--gens 100] [--seed S] [--threads N] [--json]
   sanwalk replay FILE|CODE [--seconds 20] [--step M] [--trace FILE.csv] [--cycle FILE.csv]
@@ -153,6 +154,23 @@ struct RunSpec {
     threads: usize,
     ops: Operators,
     from: Option<Genome>,
+    style: kernel::eval::Style,
+}
+
+/// `--cadence N` and `--knee-lift DEG`: the style targets beside the step length.
+fn style(a: &Args) -> Result<kernel::eval::Style, String> {
+    let optional = |name: &str| -> Result<Option<f64>, String> {
+        if a.has(name) {
+            Ok(Some(a.number(name, 0.0)?))
+        } else {
+            Ok(None)
+        }
+    };
+    let s = kernel::eval::Style { cadence: optional("cadence")?, knee_lift: optional("knee-lift")? };
+    match s.check() {
+        Some(e) => Err(e),
+        None => Ok(s),
+    }
 }
 
 fn operators(a: &Args) -> Result<Operators, String> {
@@ -162,7 +180,8 @@ fn operators(a: &Args) -> Result<Operators, String> {
 /// Evolve at one step length, printing generation lines when `verbose`; also finds the first
 /// generation whose best walks in its 20 s replay.
 fn run_one(spec: &RunSpec, verbose: bool) -> (run::Evolved, Option<u64>) {
-    let settings = Settings::new(spec.target, EVAL_SECONDS);
+    let mut settings = Settings::new(spec.target, EVAL_SECONDS);
+    settings.style = spec.style;
     let mut first_walk = None;
     let mut clock = Instant::now();
     let config = run::Config {
@@ -202,6 +221,7 @@ fn evolve_cmd(a: &Args) -> Result<(), String> {
         threads: a.threads()?,
         ops: operators(a)?,
         from: a.text("from").map(load_genome).transpose()?,
+        style: style(a)?,
     };
     let (mut evolved, first_walk) = run_one(&spec, true);
     let best = evolved.population[evolved.best].clone();
@@ -217,6 +237,8 @@ fn evolve_cmd(a: &Args) -> Result<(), String> {
     let out = json!({
         "code": best.to_code(),
         "target": spec.target,
+        "cadence": spec.style.cadence,
+        "knee_lift": spec.style.knee_lift,
         "seed": spec.seed,
         "pop": spec.pop,
         "gens": spec.gens,
@@ -247,8 +269,10 @@ fn paper_cmd(a: &Args) -> Result<(), String> {
     }
     for target in PAPER_STEPS {
         let started = Instant::now();
-        let (evolved, first_walk) =
-            run_one(&RunSpec { target, pop, gens, seed, threads, ops: ops.clone(), from: None }, false);
+        let (evolved, first_walk) = run_one(
+            &RunSpec { target, pop, gens, seed, threads, ops: ops.clone(), from: None, style: style(a)? },
+            false,
+        );
         let genome = &evolved.population[evolved.best];
         let r = run::replay(genome, target);
         let walked = r.walks(target, REPLAY_MIN_STEPS);

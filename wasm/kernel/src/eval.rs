@@ -18,11 +18,50 @@ pub struct Settings {
     pub seconds: f64,
     pub rate_hz: u32,
     pub body: Body,
+    /// Style targets (cadence, knee lift); the default asks for a natural walk.
+    pub style: Style,
 }
 
 impl Settings {
     pub fn new(target: f64, seconds: f64) -> Settings {
-        Settings { target, seconds, rate_hz: DEFAULT_RATE_HZ, body: Body::default() }
+        Settings { target, seconds, rate_hz: DEFAULT_RATE_HZ, body: Body::default(), style: Style::default() }
+    }
+}
+
+/// Optional style targets beside the step length, as an animator asks for them.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Style {
+    /// Steps per minute; None: a natural cadence (`NATURAL_CADENCE`).
+    pub cadence: Option<f64>,
+    /// Swing knee peak (degrees); None: as much as people bend it (rewarded up to 55°).
+    pub knee_lift: Option<f64>,
+}
+
+/// The cadences (steps per minute) and knee lifts (degrees) that can be asked for.
+pub const CADENCE_RANGE: [f64; 2] = [70.0, 160.0];
+pub const KNEE_LIFT_RANGE: [f64; 2] = [20.0, 80.0];
+
+impl Style {
+    /// Why these style targets cannot be asked for, or None.
+    pub fn check(&self) -> Option<String> {
+        let out = |x: Option<f64>, [lo, hi]: [f64; 2]| x.is_some_and(|x| !(lo..=hi).contains(&x));
+        if out(self.cadence, CADENCE_RANGE) {
+            return Some(format!(
+                "cadence {} steps/min is outside {}-{}",
+                self.cadence.unwrap(),
+                CADENCE_RANGE[0],
+                CADENCE_RANGE[1]
+            ));
+        }
+        if out(self.knee_lift, KNEE_LIFT_RANGE) {
+            return Some(format!(
+                "knee lift {}° is outside {}-{}°",
+                self.knee_lift.unwrap(),
+                KNEE_LIFT_RANGE[0],
+                KNEE_LIFT_RANGE[1]
+            ));
+        }
+        None
     }
 }
 
@@ -238,6 +277,12 @@ pub const REPLAY_SECONDS: f64 = 20.0;
 /// step-length, walking and style terms, and style pays only as far as the step length matches
 /// (docs/model.md, "Fitness", with the measurements behind each term).
 pub fn fitness(o: &Outcome, target: f64, seconds: f64) -> f64 {
+    styled_fitness(o, target, seconds, &Style::default())
+}
+
+/// `fitness` with style targets: an asked cadence replaces the natural one (and is held to
+/// within about 10%), an asked knee lift replaces "as much as people".
+pub fn styled_fitness(o: &Outcome, target: f64, seconds: f64, asked: &Style) -> f64 {
     let alive = o.time / seconds;
     // Walking means covering, in the fixed time, 0.8 steps a second at the asked step length.
     let threshold = 0.8 * target * seconds;
@@ -260,10 +305,19 @@ pub fn fitness(o: &Outcome, target: f64, seconds: f64) -> f64 {
     let style = if walking {
         // Human walking keeps to 90-130 steps a minute; left alone, the GA favours a quick
         // shuffle (about 200 a minute), which looks nothing like a walk.
-        let c = (o.cadence - NATURAL_CADENCE) / 20.0;
+        let c = match asked.cadence {
+            Some(cadence) => (o.cadence - cadence) / (0.1 * cadence),
+            None => (o.cadence - NATURAL_CADENCE) / 20.0,
+        };
         let natural = libm::exp(-c * c);
-        // The swing knee bends about 60° [model 6b]: rewarded up to 55°.
-        let knee_lift = (g.swing_knee_peak / 55.0).clamp(0.0, 1.0);
+        // The swing knee bends about 60° [model 6b]: rewarded up to 55°, or near the asked lift.
+        let knee_lift = match asked.knee_lift {
+            Some(lift) => {
+                let k = (g.swing_knee_peak - lift) / 10.0;
+                libm::exp(-k * k)
+            }
+            None => (g.swing_knee_peak / 55.0).clamp(0.0, 1.0),
+        };
         // The foot lands on a nearly straight knee (about 5°): a slope all the way from 30°.
         let landing = (1.0 - g.knee_at_strike / 30.0).clamp(0.0, 1.0);
         (8.0 * natural + 4.0 * knee_lift + 8.0 * landing + 0.5 * g.cleared_share) * (matching / 3.0)
@@ -340,7 +394,7 @@ impl Tally {
             speed: if time > 0.0 { distance / time } else { 0.0 },
             gait: self.gait.measures(),
         };
-        o.fitness = fitness(&o, settings.target, settings.seconds);
+        o.fitness = styled_fitness(&o, settings.target, settings.seconds, &settings.style);
         o
     }
 }
