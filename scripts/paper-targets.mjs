@@ -52,7 +52,12 @@ const targets = [
   ['step within 5% of the target, 15+ steps in 20 s, no stumble after 2 s, feet alternate', `${count(honest)} of ${n}`, count(honest) >= 14, 'at least 14 of 15'],
   ['median swing knee peak', `${median(smallRows.map((r) => r.replay.swing_knee_peak)).toFixed(1)}°`, median(smallRows.map((r) => r.replay.swing_knee_peak)) >= 50, '≥ 50°'],
   ['median knee at heel strike', `${median(smallRows.map((r) => r.replay.knee_at_strike)).toFixed(1)}°`, median(smallRows.map((r) => r.replay.knee_at_strike)) <= 10, '≤ 10°'],
-  ['strides whose swing foot clears 1 cm at mid-swing (all 15 walks)', `${(100 * clearedStrides(smallRows)).toFixed(1)}% (walks under 90%: ${n - count(cleared)})`, clearedStrides(smallRows) >= 0.9, 'at least 90%'],
+  [
+    'strides whose swing foot clears 1 cm at mid-swing (all 15 walks)',
+    `${(100 * clearedStrides(smallRows)).toFixed(1)}% (walks under 90%: ${n - count(cleared)})`,
+    clearedStrides(smallRows) >= 0.9,
+    'at least 90%',
+  ],
   ['cadence 90-130 steps/min', `${count(natural)} of ${n}`, count(natural) >= 12, 'at least 12 of 15'],
   ['keeps walking for 120 s', `${count(stable)} of ${n}`, count(stable) >= 13, 'at least 13 of 15'],
 ];

@@ -103,7 +103,7 @@ if (want('rust')) {
   await cargoTest();
 }
 if (want('lint')) {
-  await check('biome check (lint and format: web, tests, scripts)', path.join(npx, 'biome'), ['check', '--error-on-warnings', 'web', 'tests', 'scripts', '*.ts']);
+  await check('biome check (lint and format: web, tests, scripts)', path.join(npx, 'biome'), ['check', '--error-on-warnings', '.']);
   await check('tsc --noEmit (strict)', path.join(npx, 'tsc'), ['--noEmit', '-p', 'tsconfig.json']);
 }
 if (want('unit')) await vitest('vitest unit', 'vitest.config.ts', 'unit.json');
