@@ -8,6 +8,34 @@ use kernel::genome::{Genome, GENOME_BYTES};
 use kernel::{Exclusion, METRICS_LEN};
 use wasm_bindgen::prelude::*;
 
+/// The message of the last kernel panic: a panic ends in a trap ("RuntimeError: unreachable"),
+/// so the hook keeps its text for `lastPanic()` and the page can say what went wrong.
+static LAST_PANIC: std::sync::Mutex<String> = std::sync::Mutex::new(String::new());
+
+#[wasm_bindgen]
+extern "C" {
+    #[wasm_bindgen(js_namespace = console)]
+    fn error(message: &str);
+}
+
+/// Installed when the module starts: panics are recorded and logged, not lost in the trap.
+#[wasm_bindgen(start)]
+pub fn start() {
+    std::panic::set_hook(Box::new(|info| {
+        let message = format!("the sanwalk kernel failed: {info}");
+        error(&message);
+        if let Ok(mut last) = LAST_PANIC.lock() {
+            *last = message;
+        }
+    }));
+}
+
+/// The last kernel panic's message ("" if none): read it after a call trapped.
+#[wasm_bindgen(js_name = lastPanic)]
+pub fn last_panic() -> String {
+    LAST_PANIC.lock().map(|m| m.clone()).unwrap_or_default()
+}
+
 fn genomes(bytes: &[u8]) -> Result<Vec<Genome>, JsError> {
     if !bytes.len().is_multiple_of(GENOME_BYTES) {
         return Err(JsError::new(&format!(
