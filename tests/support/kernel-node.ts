@@ -3,7 +3,8 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import * as kernel from '../../web/engine/kernel';
-import type { GaKernel } from '../../web/engine/ga';
+import { facade, type KernelApi, type RunStart } from '../../web/engine/facade';
+import { EvolutionRun, type Evaluator, type GaSettings, type GenerationResult } from '../../web/engine/ga';
 import { chunkRanges } from '../../web/engine/pool';
 
 export const ROOT = path.resolve(import.meta.dirname, '..', '..');
@@ -26,15 +27,28 @@ export function evaluateInChunks(genomes: Uint8Array, target: number, seconds: n
   return out;
 }
 
-export function nodeGaKernel(parts = 1): GaKernel {
+/** The pool's part over the kernel in Node: each evaluation in `parts` chunks, joined by index. */
+export function nodeGaKernel(parts = 1): Evaluator {
   loadKernel();
   return {
     genomeBytes: kernel.genomeBytes(),
     metricsLen: kernel.metricsLen(),
-    initialPopulation: async (seed, pop) => kernel.initialPopulation(seed, pop),
     evaluate: async (genomes, target, seconds) => evaluateInChunks(genomes, target, seconds, parts),
-    nextPopulation: async (seed, generation, genomes, fitness) => kernel.nextPopulation(seed, generation, genomes, fitness),
-    bestIndex: async (fitness) => kernel.bestIndex(fitness),
-    pickWalker: async (genomes, fitness, target, candidates) => kernel.pickWalker(genomes, fitness, target, candidates),
   };
+}
+
+/** The service instance's part: the kernel facade on this thread (what the workers expose). */
+export function nodeService(): KernelApi {
+  loadKernel();
+  return facade;
+}
+
+/** The page's run (the kernel's `Evolution` in the service, evaluated in `parts` chunks), in Node. */
+export async function* evolveInNode(parts: number, settings: GaSettings, start?: RunStart): AsyncGenerator<GenerationResult, void, void> {
+  const run = await EvolutionRun.start(nodeService(), settings, start);
+  try {
+    yield* run.generations(nodeGaKernel(parts));
+  } finally {
+    run.free();
+  }
 }

@@ -4,6 +4,8 @@
 import { describe, expect, it } from 'vitest';
 import { fitnessOf, Metric } from '../../web/engine/kernel';
 import { loadKernel } from '../support/kernel-node';
+// The kernel's own breeding and argmax, straight from the bindings (the page never calls them).
+import * as raw from '../../wasm/pkg/sanwalk_wasm.js';
 
 const k = loadKernel();
 
@@ -45,13 +47,13 @@ describe('evaluate', () => {
     const metrics = k.evaluate(population, 0.5, 10);
     const stride = k.metricsLen();
     const gb = k.genomeBytes();
-    const i = k.bestIndex(fitnessOf(metrics, stride));
+    const i = raw.bestIndex(fitnessOf(metrics, stride));
     const one = k.replay(population.slice(i * gb, (i + 1) * gb), 0.5, 10);
     expect(bits(one)).toEqual(bits(metrics.slice(i * stride, (i + 1) * stride)));
   });
 
   it('bestIndex is the argmax with the lowest index on ties', () => {
-    expect(k.bestIndex(new Float64Array([1, 5, 3, 5]))).toBe(1);
-    expect(k.bestIndex(new Float64Array([-2, -1, -3]))).toBe(1);
+    expect(raw.bestIndex(new Float64Array([1, 5, 3, 5]))).toBe(1);
+    expect(raw.bestIndex(new Float64Array([-2, -1, -3]))).toBe(1);
   });
 });

@@ -14,6 +14,8 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { exportGlb, segmentLengths } from '../../web/export/gltf';
 import { fixed6, historyCsv, traceCsv, TRACE_FPS } from '../../web/export/formats';
 import { loadKernel, ROOT } from '../support/kernel-node';
+// The kernel's own breeding and argmax, straight from the bindings (the page never calls them).
+import * as raw from '../../wasm/pkg/sanwalk_wasm.js';
 
 const k = loadKernel();
 const { Trace } = k;
@@ -54,9 +56,9 @@ function stoppingGenome(): Uint8Array {
   let pop = k.initialPopulation(7, 60);
   for (let g = 0; g < 4; g++) {
     const fitness = k.fitnessOf(k.evaluate(pop, 0.5, 10), k.metricsLen());
-    if (g < 3) pop = k.nextPopulation(7, g, pop, fitness);
+    if (g < 3) pop = raw.nextPopulation(7, g, pop, fitness);
     else {
-      const best = k.bestIndex(fitness);
+      const best = raw.bestIndex(fitness);
       return pop.slice(best * gb, (best + 1) * gb);
     }
   }

@@ -1,14 +1,14 @@
-// The GA loop written in TypeScript over the kernel (the one the browser runs) ends with the
-// same genome as the native `sanwalk evolve`.
+// The page's run (the kernel's Evolution, each generation evaluated in chunks as the worker pool
+// splits it) ends with the same genome as the native `sanwalk evolve`.
 import { describe, expect, it } from 'vitest';
-import { evolve, type GenerationResult } from '../../web/engine/ga';
+import type { GenerationResult } from '../../web/engine/ga';
 import { EVALUATION_SECONDS, encodeCode } from '../../web/engine/kernel';
 import { cliEvolveCode } from '../support/cli';
-import { nodeGaKernel } from '../support/kernel-node';
+import { evolveInNode } from '../support/kernel-node';
 
 async function runTs(parts: number, step: number, pop: number, gens: number, seed: number): Promise<GenerationResult[]> {
   const results: GenerationResult[] = [];
-  for await (const r of evolve(nodeGaKernel(parts), { stepLength: step, population: pop, generations: gens, seed, seconds: EVALUATION_SECONDS })) {
+  for await (const r of evolveInNode(parts, { target: step, population: pop, generations: gens, seed, seconds: EVALUATION_SECONDS })) {
     results.push(r);
   }
   return results;

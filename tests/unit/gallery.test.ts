@@ -1,23 +1,25 @@
 // The gallery of one run: distinct walks at the target step length, the same as the native
 // `sanwalk evolve --out` gallery, and the archive only watches (the run's result is unchanged).
+// The archive lives in the run's kernel Evolution; the gallery reads it there.
 import { describe, expect, it } from 'vitest';
-import { evolve } from '../../web/engine/ga';
-import { EVALUATION_SECONDS, encodeCode } from '../../web/engine/kernel';
-import { RunArchive, type GalleryEntry } from '../../web/gallery/archive';
-import { localHelper } from '../../web/gallery/helper';
+import type { ArchiveParts } from '../../web/engine/facade';
+import { EvolutionRun } from '../../web/engine/ga';
+import { EVALUATION_SECONDS, encodeCode, initialPopulation } from '../../web/engine/kernel';
+import { galleryOf, type GalleryEntry } from '../../web/gallery/archive';
 import { cliEvolveCode } from '../support/cli';
 import { cliGallery } from '../support/gallery-cli';
-import { nodeGaKernel } from '../support/kernel-node';
+import { nodeGaKernel, nodeService } from '../support/kernel-node';
 
 // The small budget of the README's table, which finds several distinct honest walks at 0.5 m
 // (the gallery keeps only walks that step within 5% in their 20 s replay and walk 120 s).
 const RUN = { step: 0.5, pop: 300, gens: 60, seed: 1 } as const;
+const SETTINGS = { target: RUN.step, population: RUN.pop, generations: RUN.gens, seed: RUN.seed, seconds: EVALUATION_SECONDS };
 
 interface ArchivedRun {
   gallery: GalleryEntry[];
   sizes: number[];
   best: string;
-  parts: Awaited<ReturnType<RunArchive['parts']>>;
+  parts: ArchiveParts;
 }
 
 let shared: Promise<ArchivedRun> | null = null;
@@ -29,16 +31,16 @@ function theRun(): Promise<ArchivedRun> {
 
 async function runWithArchive(parts: number): Promise<ArchivedRun> {
   const ga = nodeGaKernel(parts);
-  const archive = await RunArchive.create(localHelper(), RUN.step, EVALUATION_SECONDS);
+  const run = await EvolutionRun.start(nodeService(), SETTINGS);
   const sizes: number[] = [];
   let best = '';
-  for await (const r of evolve(ga, { stepLength: RUN.step, population: RUN.pop, generations: RUN.gens, seed: RUN.seed, seconds: EVALUATION_SECONDS })) {
-    sizes.push(await archive.update(r.population, r.metrics));
+  for await (const r of run.generations(ga)) {
+    sizes.push(r.archived);
     best = encodeCode(r.bestGenome);
   }
-  const gallery = await archive.gallery(8);
-  const saved = await archive.parts();
-  archive.free();
+  const gallery = await galleryOf(run, nodeService(), 8);
+  const saved = await run.archive();
+  run.free();
   return { gallery, sizes, best, parts: saved };
 }
 
@@ -81,9 +83,10 @@ describe('gallery', () => {
 
   it('comes back whole from its saved parts', async () => {
     const { gallery, parts } = await theRun();
-    const restored = await RunArchive.restore(localHelper(), RUN.step, EVALUATION_SECONDS, parts);
-    expect(restored.size).toBeGreaterThanOrEqual(gallery.length);
-    expect((await restored.gallery(8)).map((g) => g.code)).toEqual(gallery.map((g) => g.code));
+    // A saved run carries its archive: a run resumed from it has the same gallery.
+    const restored = await EvolutionRun.start(nodeService(), SETTINGS, { generation: 0, population: initialPopulation(RUN.seed, RUN.pop), archive: parts });
+    expect(restored.archived).toBeGreaterThanOrEqual(gallery.length);
+    expect((await galleryOf(restored, nodeService(), 8)).map((g) => g.code)).toEqual(gallery.map((g) => g.code));
     restored.free();
   });
 });

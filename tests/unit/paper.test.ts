@@ -1,10 +1,9 @@
 // Paper mode's experiment in TypeScript (what the page runs, over the kernel in Node here)
 // gives the table of the native `sanwalk paper --json` for the same budget.
 import { describe, expect, it } from 'vitest';
-import { localHelper } from '../../web/gallery/helper';
 import { PAPER_STEP_LENGTHS, paperCsv, runPaper, type PaperRow } from '../../web/paper/paper';
 import { cliPaper } from '../support/gallery-cli';
-import { nodeGaKernel } from '../support/kernel-node';
+import { nodeGaKernel, nodeService } from '../support/kernel-node';
 
 function withoutGenome(rows: PaperRow[]): Omit<PaperRow, 'genome'>[] {
   return rows.map(({ genome: _genome, ...row }) => row);
@@ -13,7 +12,7 @@ function withoutGenome(rows: PaperRow[]): Omit<PaperRow, 'genome'>[] {
 describe('paper mode', () => {
   it('matches sanwalk paper --pop 100 --gens 30 --seed 1 row for row (two of them walk)', async () => {
     const progress: string[] = [];
-    const rows = await runPaper(nodeGaKernel(2), localHelper(), { population: 100, generations: 30, seed: 1 }, { progress: (p) => progress.push(`${p.run}:${p.generation}`) });
+    const rows = await runPaper(nodeGaKernel(2), nodeService(), { population: 100, generations: 30, seed: 1 }, { progress: (p) => progress.push(`${p.run}:${p.generation}`) });
     expect(rows.map((r) => r.target)).toEqual([...PAPER_STEP_LENGTHS]);
     expect(progress.length).toBe(5 * 30);
     const native = cliPaper({ pop: 100, gens: 30, seed: 1 });
@@ -23,15 +22,15 @@ describe('paper mode', () => {
   });
 
   it('matches the CLI at a tiny budget too (pop 30, gens 3), and stops when cancelled', async () => {
-    const rows = await runPaper(nodeGaKernel(1), localHelper(), { population: 30, generations: 3, seed: 1 });
+    const rows = await runPaper(nodeGaKernel(1), nodeService(), { population: 30, generations: 3, seed: 1 });
     expect(withoutGenome(rows)).toEqual(cliPaper({ pop: 30, gens: 3, seed: 1 }));
     let seen = 0;
-    const part = await runPaper(nodeGaKernel(1), localHelper(), { population: 30, generations: 3, seed: 1 }, { progress: () => seen++, cancelled: () => seen >= 4 });
+    const part = await runPaper(nodeGaKernel(1), nodeService(), { population: 30, generations: 3, seed: 1 }, { progress: () => seen++, cancelled: () => seen >= 4 });
     expect(part.length).toBe(1);
   });
 
   it('writes the table as CSV with a header and one line per step length', async () => {
-    const rows = await runPaper(nodeGaKernel(1), localHelper(), { population: 20, generations: 2, seed: 4 });
+    const rows = await runPaper(nodeGaKernel(1), nodeService(), { population: 20, generations: 2, seed: 4 });
     const lines = paperCsv(rows).trimEnd().split('\n');
     expect(lines[0]).toBe('target,step_length,distance,steps,walked,generations_to_walk,code');
     expect(lines.length).toBe(6);

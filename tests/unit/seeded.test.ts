@@ -1,21 +1,20 @@
 // "Evolve from here" in the browser (generation 0 with individual 0 replaced by the shared
 // genome) is the same run as `sanwalk evolve --from CODE`.
 import { describe, expect, it } from 'vitest';
-import { evolve } from '../../web/engine/ga';
 import { EVALUATION_SECONDS, decodeCode, encodeCode, evaluate, genomeBytes, initialPopulation } from '../../web/engine/kernel';
 import { seededPopulation } from '../../web/share/seeded';
 import { cliEvolveCode } from '../support/cli';
-import { loadKernel, nodeGaKernel } from '../support/kernel-node';
+import { loadKernel, evolveInNode } from '../support/kernel-node';
 
 describe('evolve from here', () => {
   it('matches the native evolve --from for the same settings', async () => {
     loadKernel();
     const from = cliEvolveCode({ step: 0.5, pop: 30, gens: 3, seed: 2 });
-    const settings = { stepLength: 0.5, population: 30, generations: 3, seed: 7, seconds: EVALUATION_SECONDS };
+    const settings = { target: 0.5, population: 30, generations: 3, seed: 7, seconds: EVALUATION_SECONDS };
     const population = seededPopulation(initialPopulation(settings.seed, settings.population), decodeCode(from), genomeBytes());
     let last = '';
     let first = -Infinity;
-    for await (const r of evolve(nodeGaKernel(2), settings, { generation: 0, population })) {
+    for await (const r of evolveInNode(2, settings, { generation: 0, population })) {
       if (r.generation === 0) first = r.best;
       last = encodeCode(r.bestGenome);
     }

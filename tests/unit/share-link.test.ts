@@ -2,14 +2,13 @@
 // a thousand bad links each give a message and never throw; the share URL stays short; the
 // message API takes only its documented shapes; "evolve from here" seeds generation 0.
 import { beforeAll, describe, expect, it } from 'vitest';
-import { loadKernel, nodeGaKernel } from '../support/kernel-node';
+import { loadKernel, evolveInNode } from '../support/kernel-node';
 import { cliEvolveCode } from '../support/cli';
 import { cliReplay } from '../support/cli-replay';
 import { MAX_LINK_CHARS, MAX_SHARE_URL, decodeLink, embedSnippet, gaitUrl, readLink } from '../../web/share/link';
 import { loadLink } from '../../web/share/load';
 import { parseInbound } from '../../web/share/api';
 import { seededPopulation } from '../../web/share/seeded';
-import { evolve } from '../../web/engine/ga';
 import { t } from '../../web/ui/i18n';
 
 const k = loadKernel();
@@ -248,7 +247,7 @@ describe('evolve from here', () => {
       const population = seededPopulation(k.initialPopulation(2, 30), genome, gb);
       const best: number[] = [];
       let last: Uint8Array | null = null;
-      for await (const g of evolve(nodeGaKernel(), { stepLength: 0.5, population: 30, generations: 3, seed: 2, seconds: 10 }, { generation: 0, population })) {
+      for await (const g of evolveInNode(1, { target: 0.5, population: 30, generations: 3, seed: 2, seconds: 10 }, { generation: 0, population })) {
         best.push(g.best);
         last = g.bestGenome;
       }
@@ -261,7 +260,7 @@ describe('evolve from here', () => {
     expect(a.best[0]).toBeGreaterThanOrEqual(own);
     // Seeding changes the run: the unseeded run of the same settings differs.
     const plain: number[] = [];
-    for await (const g of evolve(nodeGaKernel(), { stepLength: 0.5, population: 30, generations: 3, seed: 2, seconds: 10 })) plain.push(g.best);
+    for await (const g of evolveInNode(1, { target: 0.5, population: 30, generations: 3, seed: 2, seconds: 10 })) plain.push(g.best);
     expect(plain).not.toEqual(a.best);
   });
 });

@@ -3,9 +3,11 @@
 // time to the first walking gait at 0.5 m, and the paper's full run for one step length.
 // Every run goes through the app's own worker pool and GA loop, so it measures what users get.
 import wasmUrl from '../../wasm/pkg/sanwalk_wasm_bg.wasm?url';
-import { evolve } from '../engine/ga';
+import { facade } from '../engine/facade';
+import { EvolutionRun, type GaSettings, type GenerationResult } from '../engine/ga';
 import { EVALUATION_SECONDS, Metric, initKernel, walks } from '../engine/kernel';
 import { WorkerPool } from '../engine/pool';
+import { errorMessage } from '../lib/errors';
 
 /** The fixed genome set, the same as `sanwalk bench`: generation 0 of seed 1, 2000 genomes. */
 const SET = { seed: 1, size: 2000, target: 0.5 };
@@ -59,10 +61,21 @@ async function timeSet(pool: WorkerPool, tries: number): Promise<{ seconds: numb
   return { seconds: best, steps };
 }
 
+/** A run as the page drives it: the kernel's Evolution (here on this page's own kernel, as the
+ *  service instance would hold it), its generations evaluated on `pool`. */
+async function* evolve(pool: WorkerPool, settings: GaSettings): AsyncGenerator<GenerationResult, void, void> {
+  const run = await EvolutionRun.start(facade, settings);
+  try {
+    yield* run.generations(pool);
+  } finally {
+    run.free();
+  }
+}
+
 /** Seconds until the first generation whose best walks, or null within `generations`. */
 async function timeToWalk(pool: WorkerPool, seed: number, generations: number): Promise<{ seconds: number | null; generation: number | null }> {
   const t0 = performance.now();
-  for await (const g of evolve(pool, { stepLength: 0.5, population: 1000, generations, seed, seconds: EVALUATION_SECONDS })) {
+  for await (const g of evolve(pool, { target: 0.5, population: 1000, generations, seed, seconds: EVALUATION_SECONDS })) {
     if (g.bestMetrics[Metric.distance]! > 0 && walks(g.bestGenome, 0.5)) {
       return { seconds: (performance.now() - t0) / 1000, generation: g.generation };
     }
@@ -117,7 +130,7 @@ export async function runBench(): Promise<BrowserBench> {
   const t0 = performance.now();
   let last = null as null | { bestGenome: Uint8Array; generation: number };
   const paper = QUICK ? { population: 60, generations: 3 } : { population: 1000, generations: 100 };
-  for await (const g of evolve(pool, { stepLength: 0.5, ...paper, seed: 1, seconds: EVALUATION_SECONDS })) {
+  for await (const g of evolve(pool, { target: 0.5, ...paper, seed: 1, seconds: EVALUATION_SECONDS })) {
     last = g;
     setStatus(`the paper’s full run: generation ${g.generation + 1} of ${paper.generations}`, 0.55 + (0.45 * (g.generation + 1)) / paper.generations);
   }
@@ -151,7 +164,7 @@ async function start(): Promise<void> {
   try {
     window.__benchResult = await runBench();
   } catch (error) {
-    const message = error instanceof Error ? error.message : String(error);
+    const message = errorMessage(error);
     window.__benchError = message;
     setStatus(`failed: ${message}`, 0);
   } finally {

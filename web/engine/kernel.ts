@@ -2,6 +2,7 @@
 // Everything that must match the native CLI (simulation, fitness, breeding, codec) runs in Rust;
 // this file only initialises the wasm and gives its functions typed, paper-named wrappers.
 import init, * as raw from '../../wasm/pkg/sanwalk_wasm.js';
+import { asError } from '../lib/errors';
 
 /**
  * The page's name for each of the kernel's metrics (`metricNames()`, the kernel's METRIC_NAMES).
@@ -206,18 +207,6 @@ export function evaluate(genomes: Uint8Array, target: number, seconds: number): 
   return raw.evaluate(genomes, target, seconds);
 }
 
-/** Breeds generation + 1 from a generation and its fitness (one f64 per individual). */
-export function nextPopulation(seed: number, generation: number, genomes: Uint8Array, fitness: Float64Array): Uint8Array {
-  assertReady();
-  return raw.nextPopulation(seed, generation, genomes, fitness);
-}
-
-/** Argmax of fitness, lowest index on ties. */
-export function bestIndex(fitness: Float64Array): number {
-  assertReady();
-  return raw.bestIndex(fitness);
-}
-
 /** Metrics of one genome (the `replay` command's numbers). */
 export function replay(genome: Uint8Array, target: number, seconds: number): Float64Array {
   assertReady();
@@ -269,7 +258,7 @@ export function decodeCode(code: string): Uint8Array {
     return raw.decodeCode(code);
   } catch (error) {
     // wasm-bindgen may throw a plain string (JsValue); callers always get an Error.
-    throw error instanceof Error ? error : new Error(String(error));
+    throw asError(error);
   }
 }
 
@@ -286,7 +275,7 @@ export function excludedReasonName(code: number): string {
   return raw.excludedReasonName(code);
 }
 
-/** The fitness column (metric 0) of a metrics array: what bestIndex and nextPopulation take. */
+/** The fitness column (metric 0) of a metrics array. */
 export function fitnessOf(metrics: Float64Array, stride: number): Float64Array {
   const count = Math.floor(metrics.length / stride);
   const fitness = new Float64Array(count);
@@ -321,30 +310,44 @@ export function bvh(genome: Uint8Array, fps: number, seconds: number, cycles: nu
   try {
     return raw.bvh(genome, fps, seconds, cycles);
   } catch (error) {
-    throw error instanceof Error ? error : new Error(String(error));
+    throw asError(error);
   }
 }
 
-/** The gait `sanwalk paper` reports for a final generation: among the `candidates` fittest, the
- *  fittest that walks in its 20 s replay, else the fittest of all (kernel::run::pick). */
-export function pickWalker(genomes: Uint8Array, fitness: Float64Array, target: number, candidates: number): number {
-  assertReady();
-  return raw.pickWalker(genomes, fitness, target, candidates);
+/** One run of the GA, a generation at a time (the kernel's `run::Evolution`, the loop of
+ *  `sanwalk evolve` and `sanwalk paper`): archive, picks and breeding all inside. */
+export type Evolution = raw.Evolution;
+
+/** What a run is: the CLI's `evolve` options. `archiveShare` 0 is plain elitism (its default). */
+export interface EvolutionConfig {
+  seed: number;
+  population: number;
+  generations: number;
+  target: number;
+  seconds: number;
+  archiveShare: number;
 }
 
-/** The kernel's archive of distinct walks (MAP-Elites over cadence and knee range). */
-export type GaitArchive = raw.GaitArchive;
-
-/** A new, empty archive for a run at `target` evaluated for `seconds`. */
-export function newGaitArchive(target: number, seconds: number): GaitArchive {
+/** Generation 0 of a run; `from` (a genome, or empty) replaces individual 0. */
+export function newEvolution(c: EvolutionConfig, from: Uint8Array = new Uint8Array(0)): Evolution {
   assertReady();
-  return new raw.GaitArchive(target, seconds);
+  return new raw.Evolution(c.seed, c.population, c.generations, c.target, c.seconds, c.archiveShare, from);
 }
 
-/** An archive rebuilt from what `genomes()` and `metrics()` gave. */
-export function gaitArchiveFromParts(target: number, seconds: number, genomes: Uint8Array, metrics: Float64Array): GaitArchive {
+/** A run saved before evaluating `generation`: its population and its archive's parts. */
+export function resumeEvolution(c: EvolutionConfig, generation: number, population: Uint8Array, archiveGenomes: Uint8Array, archiveMetrics: Float64Array): Evolution {
   assertReady();
-  return raw.GaitArchive.fromParts(target, seconds, genomes, metrics);
+  return raw.Evolution.resume(c.seed, c.population, c.generations, c.target, c.seconds, c.archiveShare, generation, population, archiveGenomes, archiveMetrics);
+}
+
+/** The message of the kernel's last panic ('' if none): what a trapped call really failed on. */
+export function lastPanic(): string {
+  if (!ready) return '';
+  try {
+    return raw.lastPanic();
+  } catch {
+    return '';
+  }
 }
 
 /** The frames an export covers: `cycles` > 0 gives the loopable walk cycles the BVH exports

@@ -4,14 +4,17 @@
 // Buffers are transferred (Comlink.transfer), never shared: no shared memory, so the site
 // needs no cross-origin-isolation headers.
 import * as Comlink from 'comlink';
-import type { GaKernel } from './ga';
-import type { ShownWalk, WorkerApi } from './worker';
+import { errorMessage, isWorkerFault, WORKER_FAULT } from '../lib/errors';
+import type { Evaluator } from './ga';
+import type { KernelApi, KernelSizes, ShownWalk } from './facade';
 import { setMetricNames } from './kernel';
 import { Lifeline } from './lifeline';
 
+export type { KernelSizes } from './facade';
+
 interface PoolWorker {
   worker: Worker;
-  api: Comlink.Remote<WorkerApi>;
+  api: Comlink.Remote<KernelApi>;
   /** Fails the worker's calls in flight, and every later one, once it is dead (script error,
    *  wasm trap outside a call, crash, killed). */
   lifeline: Lifeline;
@@ -31,7 +34,8 @@ export interface WorkerFault {
 }
 
 /** Attempts per piece of work before the run fails: a fault that repeats on a fresh worker is
- *  not the browser killing a worker but something the kernel does with this input. */
+ *  not the browser killing a worker but something the kernel does with this input. Only faults
+ *  are retried (death, timeout, trap); a kernel error says no to the input, once. */
 const MAX_ATTEMPTS = 4;
 /** Deadline floor (ms): start-up, a busy machine, a tab in the background. */
 const DEADLINE_FLOOR_MS = 60_000;
@@ -47,22 +51,12 @@ export function deadlineMs(genomes: number, msPerGenome: number | null): number 
   return Math.max(DEADLINE_FLOOR_MS, per * Math.max(1, genomes) * DEADLINE_FACTOR + DEADLINE_FLOOR_MS);
 }
 
-export interface KernelSizes {
-  genomeBytes: number;
-  metricsLen: number;
-  traceColumns: number;
-  /** The kernel's metric names in order: the page's metric table (kernel.ts) is built from them. */
-  metricNames: string[];
-  /** The target step lengths the kernel accepts (its `targetRange()`): the form's bounds. */
-  targetRange: [number, number];
-}
-
 /** Chunks per worker in each generation, and the fewest genomes worth a message. */
 const CHUNKS_PER_WORKER = 4;
 const MIN_CHUNK = 8;
 
 export class WorkerError extends Error {
-  override name = 'WorkerError';
+  override name = WORKER_FAULT;
 }
 
 /** Contiguous chunks of `count` individuals for `parts` workers, sizes differing by at most one. */
@@ -83,7 +77,7 @@ export function defaultWorkerCount(): number {
   return Math.max(1, Math.min(16, cores || 2));
 }
 
-export class WorkerPool implements GaKernel {
+export class WorkerPool implements Evaluator {
   private readonly workers: PoolWorker[];
   /** Individuals evaluated by each worker (index = worker). */
   readonly evaluationsPerWorker: number[];
@@ -164,18 +158,18 @@ export class WorkerPool implements GaKernel {
   }
 
   /**
-   * Work for worker `index`, done again on a fresh worker if that one throws, hangs past the
-   * deadline or dies. `work` is called once per attempt, so it must build its own (transferred)
+   * Work for worker `index`, done again on a fresh worker if that one dies, hangs past the
+   * deadline or traps; a kernel error (the input's fault) is thrown at once. `work` is called once per attempt, so it must build its own (transferred)
    * inputs. The kernel is deterministic, so a redone piece gives the same numbers.
    */
-  private async robust<T>(index: number, genomes: number, work: (api: Comlink.Remote<WorkerApi>) => Promise<T>): Promise<T> {
+  private async robust<T>(index: number, genomes: number, work: (api: Comlink.Remote<KernelApi>) => Promise<T>): Promise<T> {
     for (let attempt = 1; ; attempt++) {
       const worker = this.workers[index]!;
       try {
         return await this.call(worker, () => work(worker.api), deadlineMs(genomes, this.msPerGenome));
       } catch (error) {
-        if (this.terminated || attempt >= MAX_ATTEMPTS) throw error;
-        await this.replace(index, worker, error instanceof Error ? error.message : String(error));
+        if (this.terminated || attempt >= MAX_ATTEMPTS || !isWorkerFault(error)) throw error;
+        await this.replace(index, worker, errorMessage(error));
       }
     }
   }
@@ -252,26 +246,6 @@ export class WorkerPool implements GaKernel {
     return metrics;
   }
 
-  nextPopulation(seed: number, generation: number, genomes: Uint8Array, fitness: Float64Array): Promise<Uint8Array> {
-    // Snapshots now, copied again per attempt (the transfer empties what it sends).
-    const genomesNow = genomes.slice();
-    const fitnessNow = fitness.slice();
-    // Breeding costs far less than evaluating one genome: the deadline floor is plenty.
-    return this.robust(0, 1, (api) => {
-      const g = genomesNow.slice();
-      const f = fitnessNow.slice();
-      return api.nextPopulation(seed, generation, Comlink.transfer(g, [g.buffer]), Comlink.transfer(f, [f.buffer]));
-    });
-  }
-
-  pickWalker(genomes: Uint8Array, fitness: Float64Array, target: number, candidates: number): Promise<number> {
-    return this.robust(0, 1, (api) => api.pickWalker(genomes, fitness, target, candidates));
-  }
-
-  bestIndex(fitness: Float64Array): Promise<number> {
-    return this.robust(0, 1, (api) => api.bestIndex(fitness));
-  }
-
   trajectory(genome: Uint8Array, seconds: number, fps: number): Promise<Float64Array> {
     return this.robust(0, 2, (api) => api.trajectory(genome, seconds, fps));
   }
@@ -305,10 +279,10 @@ export class WorkerPool implements GaKernel {
 }
 
 function PoolWorker(index: number): PoolWorker {
-  const worker = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module', name: `sanwalk-kernel-${index}` });
+  const worker = startKernelWorker(`sanwalk-kernel-${index}`);
   const w: PoolWorker = {
     worker,
-    api: Comlink.wrap<WorkerApi>(worker),
+    api: Comlink.wrap<KernelApi>(worker),
     lifeline: new Lifeline(),
     kill(reason) {
       w.lifeline.fail(new WorkerError(reason));
@@ -322,4 +296,9 @@ function PoolWorker(index: number): PoolWorker {
   });
   worker.addEventListener('messageerror', () => w.kill(`kernel worker ${index}: a message could not be decoded`));
   return w;
+}
+
+/** One kernel worker (worker.ts): a pool worker or the service instance. */
+export function startKernelWorker(name: string): Worker {
+  return new Worker(new URL('./worker.ts', import.meta.url), { type: 'module', name });
 }

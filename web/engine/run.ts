@@ -1,12 +1,13 @@
 // The run controller: drives the GA loop over the worker pool with Evolve / Pause / Resume /
 // Reset and reports each generation (best, mean, the best gait's metrics, evaluations per
 // second, time left). Pausing happens between generations: a generation in flight finishes.
-import { evolve, type GaSettings, type GaStart, type GenerationResult } from './ga';
+import { asError, isWorkerFault } from '../lib/errors';
+import type { ArchiveParts } from './facade';
+import { EvolutionRun, type GaStart, type GenerationResult } from './ga';
 import { EVALUATION_SECONDS, Metric, metricsAt, type GaitMetrics } from './kernel';
 import { WorkerPool, type WorkerFault } from './pool';
+import { service } from './service';
 import { EXCLUSION_CODES, RunHistory, type HistoryPoint } from './history';
-import { RunArchive } from '../gallery/archive';
-import { helperKernel } from '../gallery/helper-client';
 
 export type { HistoryPoint } from './history';
 
@@ -28,8 +29,8 @@ export interface RunCheckpoint {
   readonly history: readonly HistoryPoint[];
   /** Code of the best genome of the last completed generation. */
   bestCode: string;
-  /** The gait archive's parts (RunArchive.parts()) so a resumed run keeps the native gallery. */
-  archive?: { genomes: Uint8Array; metrics: Float64Array };
+  /** The run's archive parts (EvolutionRun.archive()) so a resumed run keeps its gallery. */
+  archive?: ArchiveParts;
 }
 
 export interface GenerationEvent {
@@ -90,11 +91,8 @@ export class RunController {
   private generation = -1;
   private generations = 0;
   private errorMessage = '';
-  /** The run's archive of distinct walks (the gallery), or null before a run or if it failed. */
-  archive: RunArchive | null = null;
-  /** Why the archive is missing, if it failed (the run itself goes on without it). */
-  archiveError = '';
-  private archived = 0;
+  /** The run in the kernel service (its archive is the gallery's), or null before a run. */
+  evolution: EvolutionRun | null = null;
   private readonly listeners = new Set<RunListener>();
   /** Time spent running (not paused), for evaluations per second and the time left. */
   private activeMs = 0;
@@ -213,26 +211,25 @@ export class RunController {
     }
     if (id !== this.runId) return;
     pool.evaluationsPerWorker.fill(0);
-    // The archive only watches the run (breeding stays plain elitism), so the run's result is
-    // the native one whether or not the archive could start.
-    this.archive?.free();
-    this.archive = null;
-    const archive = await this.startArchive(settings.stepLength, from?.archive);
-    if (id !== this.runId) {
-      archive?.free();
+    this.evolution?.free();
+    this.evolution = null;
+    let evolution: EvolutionRun;
+    try {
+      const ga = { target: settings.stepLength, population: settings.population, generations: settings.generations, seed: settings.seed, seconds: EVALUATION_SECONDS };
+      const start = from ? { ...from.start, archive: from.archive } : undefined;
+      evolution = await EvolutionRun.start(await service(), ga, start);
+    } catch (error) {
+      if (id === this.runId) this.fail(error);
       return;
     }
-    this.archive = archive;
-    const ga: GaSettings = {
-      stepLength: settings.stepLength,
-      population: settings.population,
-      generations: settings.generations,
-      seed: settings.seed,
-      seconds: EVALUATION_SECONDS,
-    };
+    if (id !== this.runId) {
+      evolution.free();
+      return;
+    }
+    this.evolution = evolution;
     this.activeSince = performance.now();
     this.setState('running');
-    const run = evolve(pool, ga, from?.start);
+    const run = evolution.generations(pool);
     try {
       for (;;) {
         const next = await run.next();
@@ -241,15 +238,6 @@ export class RunController {
           return;
         }
         if (next.done) break;
-        if (this.archive) {
-          const filed = this.archive;
-          this.archived = await filed.update(next.value.population, next.value.metrics).catch((error: unknown) => {
-            this.archiveError = error instanceof Error ? error.message : String(error);
-            if (this.archive === filed) this.archive = null;
-            return this.archived;
-          });
-          if (id !== this.runId) return;
-        }
         await this.report(pool, next.value, settings, id);
         if (id !== this.runId) return;
         if (this.pauseRequested) {
@@ -266,10 +254,13 @@ export class RunController {
       this.setState('done');
     } catch (error) {
       if (id !== this.runId) return;
-      // A worker that failed may be dead: the next run starts a fresh pool.
-      this.pool?.terminate();
-      this.pool = null;
-      this.poolPromise = null;
+      // A worker that failed may be dead: the next run starts a fresh pool. A kernel error (the
+      // input's fault) leaves the pool as it is.
+      if (isWorkerFault(error)) {
+        this.pool?.terminate();
+        this.pool = null;
+        this.poolPromise = null;
+      }
       this.fail(error);
     }
   }
@@ -310,8 +301,6 @@ export class RunController {
     this.activeMs = 0;
     this.evaluationsDone = 0;
     this.resumedFrom = -1;
-    this.archived = 0;
-    this.archiveError = '';
     this.pool?.evaluationsPerWorker.fill(0);
   }
 
@@ -348,7 +337,7 @@ export class RunController {
       stepLength: bestMetrics.stepLength,
       distance: bestMetrics.distance,
       excluded: excludedCounts,
-      archived: this.archived,
+      archived: result.archived,
     });
     const event: GenerationEvent = {
       generation: result.generation,
@@ -362,28 +351,14 @@ export class RunController {
       evaluationsPerSecond: elapsed > 0 ? this.evaluationsDone / elapsed : 0,
       eta,
       excluded: excludedCounts,
-      archived: this.archived,
+      archived: result.archived,
       checkpoint: result.next ? checkpointOf(settings, { generation: result.generation + 1, population: result.next }, this.history, bestCode) : null,
     };
     for (const l of this.listeners) l.generation?.(event);
   }
 
-  /** The gallery's archive for a new run, or a saved run's restored; null (with the reason in
-   *  `archiveError`) if its worker cannot start. */
-  private async startArchive(target: number, saved?: { genomes: Uint8Array; metrics: Float64Array }): Promise<RunArchive | null> {
-    try {
-      const helper = await helperKernel();
-      const archive = saved ? await RunArchive.restore(helper, target, EVALUATION_SECONDS, saved) : await RunArchive.create(helper, target, EVALUATION_SECONDS);
-      this.archived = archive.size;
-      return archive;
-    } catch (error) {
-      this.archiveError = error instanceof Error ? error.message : String(error);
-      return null;
-    }
-  }
-
   private fail(error: unknown): void {
-    const err = error instanceof Error ? error : new Error(String(error));
+    const err = asError(error);
     this.errorMessage = err.message;
     this._state = 'error';
     for (const l of this.listeners) l.state?.('error', err);

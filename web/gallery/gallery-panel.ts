@@ -4,12 +4,14 @@
 // on it), shared by link, or copied as a genome code. Filled when a run pauses or ends.
 import type { RunController, RunState } from '../engine/run';
 import { onLangChange, reasonText, t, type MessageKey } from '../ui/i18n';
-import { GALLERY_MAX, type GalleryEntry } from './archive';
+import { service } from '../engine/service';
+import { GALLERY_MAX, galleryOf, type GalleryEntry } from './archive';
 import type { LineupView } from './lineup-view';
 import { doneGallery, walkLink, type DoneGalleryItem, type RunOfGallery } from './links';
 import { openLineup, showWalks } from './lineup-show';
 import { el } from '../ui/dom';
 import { renderMeasures } from '../ui/measures';
+import { errorMessage } from '../lib/errors';
 
 /** The lineup replays each walk for this long, at this frame rate (loops on its own length). */
 
@@ -90,7 +92,7 @@ export class GalleryPanel {
   status(): GalleryStatus {
     return Object.freeze({
       state: this.state,
-      archived: this.hooks.controller.archive?.size ?? 0,
+      archived: this.hooks.controller.evolution?.archived ?? 0,
       codes: Object.freeze(this.entries.map((e) => e.code)),
       walks: Object.freeze(this.entries.map((e) => Object.freeze({ cadence: e.metrics.cadence, kneeRange: e.metrics.kneeRange, stepLength: e.metrics.stepLength }))),
       picked: this.picked,
@@ -136,15 +138,14 @@ export class GalleryPanel {
 
   private async loadOnce(): Promise<void> {
     const request = ++this.request;
-    const archive = this.hooks.controller.archive;
-    if (!archive) {
-      const why = this.hooks.controller.archiveError;
-      this.setState(why ? 'error' : 'empty', why);
+    const run = this.hooks.controller.evolution;
+    if (!run) {
+      this.setState('empty');
       return;
     }
     this.setState('loading');
     try {
-      const entries = await archive.gallery(GALLERY_MAX);
+      const entries = await galleryOf(run, await service(), GALLERY_MAX);
       if (request !== this.request) return;
       this.entries = entries;
       this.entriesRun = this.hooks.run();
@@ -157,7 +158,7 @@ export class GalleryPanel {
       this.setState('shown');
       await this.showLineup(entries, request);
     } catch (error) {
-      if (request === this.request) this.setState('error', error instanceof Error ? error.message : String(error));
+      if (request === this.request) this.setState('error', errorMessage(error));
     }
   }
 
@@ -203,7 +204,7 @@ export class GalleryPanel {
   private render(): void {
     for (const h of this.root.querySelectorAll<HTMLElement>('[data-key]')) h.textContent = t(h.dataset.key as MessageKey);
     this.intro.textContent = t('galleryIntro');
-    const archived = this.hooks.controller.archive?.size ?? 0;
+    const archived = this.hooks.controller.evolution?.archived ?? 0;
     const line: Record<GalleryState, string> = {
       empty: t('galleryEmpty'),
       loading: t('galleryLoading'),

@@ -1,9 +1,10 @@
 // Walks side by side in a lineup, as the gallery and the paper mode both show them: the view
 // opens once per box (or gives a message and hides the box if it cannot draw), and each walk's
-// frames come from the helper worker's kernel.
+// frames come from the kernel's service instance.
 import { t } from '../ui/i18n';
-import { helperKernel } from './helper-client';
+import { service } from '../engine/service';
 import { LineupView } from './lineup-view';
+import { errorMessage } from '../lib/errors';
 
 const LINEUP_SECONDS = 20;
 const LINEUP_FPS = 30;
@@ -12,7 +13,7 @@ const LINEUP_FPS = 30;
 export function openLineup(box: HTMLElement, message: (text: string) => void): Promise<LineupView | null> {
   box.hidden = false;
   return LineupView.create(box).catch((error: unknown) => {
-    message(t('galleryViewUnavailable', { message: error instanceof Error ? error.message : String(error) }));
+    message(t('galleryViewUnavailable', { message: errorMessage(error) }));
     box.hidden = true;
     return null;
   });
@@ -20,7 +21,7 @@ export function openLineup(box: HTMLElement, message: (text: string) => void): P
 
 /** Shows `genomes` with their labels, unless `current()` says a newer request took over. */
 export async function showWalks(view: Promise<LineupView | null>, genomes: Uint8Array[], labels: string[], current: () => boolean): Promise<void> {
-  const helper = await helperKernel();
+  const helper = await service();
   const frames = await Promise.all(genomes.map((g) => helper.trajectory(g.slice(), LINEUP_SECONDS, LINEUP_FPS)));
   const lineup = await view;
   if (!lineup || !current()) return;

@@ -3,7 +3,7 @@ import type { RunController } from '../engine/run';
 import type { PaperBudget } from '../paper/paper';
 import { mountPaper } from '../paper/paper-panel';
 import { mountGallery } from './gallery-panel';
-import { helperKernel } from './helper-client';
+import { service } from '../engine/service';
 import type { RunOfGallery } from './links';
 
 export interface ManyWalksHooks {
@@ -27,9 +27,9 @@ export function mountManyWalks(stage: HTMLElement, hooks: ManyWalksHooks): void 
     showLarge: (genome, title, code) => hooks.showLarge(genome, title, code, hooks.run()?.stepLength ?? hooks.budget()?.stepLength ?? 0.5),
     message: hooks.message,
   });
-  // Start the helper worker (the run's archive) while the page is idle, not as a run starts,
+  // Start the kernel's service instance (the runs, the archive) while the page is idle, not as a run starts,
   // when its start-up would share the main thread with the run's first generations.
-  const warm = (): void => void helperKernel().catch(() => undefined);
+  const warm = (): void => void service().catch(() => undefined);
   if ('requestIdleCallback' in window) requestIdleCallback(warm, { timeout: 2000 });
   else setTimeout(warm, 500);
   mountPaper(paperHost, {

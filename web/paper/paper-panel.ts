@@ -2,12 +2,13 @@
 // the budget in the settings form) over the GA's worker pool, shows progress, then the table
 // (the rows of `sanwalk paper`), the five walkers side by side, and the table as CSV.
 import type { RunController } from '../engine/run';
-import { helperKernel } from '../gallery/helper-client';
+import { service } from '../engine/service';
 import type { LineupView } from '../gallery/lineup-view';
 import { onLangChange, t, type MessageKey } from '../ui/i18n';
 import { PAPER_STEP_LENGTHS, paperCsv, runPaper, type PaperBudget, type PaperRow } from './paper';
 import { openLineup, showWalks } from '../gallery/lineup-show';
 import { el } from '../ui/dom';
+import { errorMessage } from '../lib/errors';
 
 export interface PaperHooks {
   controller: RunController;
@@ -119,7 +120,7 @@ export class PaperPanel {
     this.progressText = t('paperProgress', { target: PAPER_STEP_LENGTHS[0].toFixed(2), i: 1, g: 0, n: budget.generations });
     this.render();
     try {
-      const [pool, helper] = await Promise.all([this.hooks.controller.ensurePool(budget.workers), helperKernel()]);
+      const [pool, helper] = await Promise.all([this.hooks.controller.ensurePool(budget.workers), service()]);
       const cancelled = (): boolean => token !== this.token;
       let drawQueued = false;
       const rows = await runPaper(pool, helper, this.budget, {
@@ -154,7 +155,7 @@ export class PaperPanel {
     } catch (error) {
       if (token !== this.token) return;
       this.state = 'error';
-      this.error = error instanceof Error ? error.message : String(error);
+      this.error = errorMessage(error);
       this.render();
     }
   }

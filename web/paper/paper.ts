@@ -2,9 +2,12 @@
 // (population, generations, seed), exactly as `sanwalk paper` runs it: the same GA loop, the
 // first generation whose best genome walks, and at the end the kernel's pick of the final
 // generation replayed for 20 s. The loop orders kernel calls only, so its table is the CLI's.
-import { evolve, type GaKernel, type GenerationResult } from '../engine/ga';
+import type { KernelApi } from '../engine/facade';
+import { EvolutionRun, type Evaluator, type GenerationResult } from '../engine/ga';
 import { EVALUATION_SECONDS, Metric } from '../engine/kernel';
-import type { HelperKernel } from '../gallery/helper';
+
+/** The service calls paper mode makes beyond the run itself. */
+export type PaperService = Pick<KernelApi, 'runStart' | 'runAdvance' | 'runGallery' | 'runArchive' | 'runFree' | 'walks' | 'replay' | 'encodeCode'>;
 
 /** The paper's five step lengths (m), as `sanwalk paper` runs them (the CLI's PAPER_STEPS). */
 export const PAPER_STEP_LENGTHS = [0.3, 0.4, 0.5, 0.6, 0.7] as const;
@@ -44,31 +47,34 @@ export interface PaperProgress {
 /** Runs the experiment; `progress` hears each generation, `row` each finished step length. A
  *  `cancelled()` that turns true stops it between generations (it then returns what it has). */
 export async function runPaper(
-  ga: GaKernel,
-  helper: HelperKernel,
+  pool: Evaluator,
+  helper: PaperService,
   budget: PaperBudget,
   hooks: { progress?(p: PaperProgress): void; row?(row: PaperRow, index: number): void; cancelled?(): boolean } = {},
 ): Promise<PaperRow[]> {
   const rows: PaperRow[] = [];
-  for (const [run, target] of PAPER_STEP_LENGTHS.entries()) {
+  for (const [index, target] of PAPER_STEP_LENGTHS.entries()) {
     let firstWalk: number | null = null;
     let last: GenerationResult | null = null;
-    const loop = evolve(ga, { stepLength: target, population: budget.population, generations: budget.generations, seed: budget.seed, seconds: EVALUATION_SECONDS });
-    for await (const result of loop) {
-      // As the CLI: a generation counts once its best went forward and walks in a 20 s replay.
-      if (firstWalk === null && result.bestMetrics[Metric.distance]! > 0 && (await helper.walks(result.bestGenome.slice(), target))) firstWalk = result.generation;
-      last = result;
-      hooks.progress?.({ run, generation: result.generation, runs: PAPER_STEP_LENGTHS.length, generations: budget.generations });
-      if (hooks.cancelled?.()) {
-        await loop.return();
-        return rows;
+    const run = await EvolutionRun.start(helper, { target, population: budget.population, generations: budget.generations, seed: budget.seed, seconds: EVALUATION_SECONDS });
+    const loop = run.generations(pool);
+    try {
+      for await (const result of loop) {
+        // As the CLI: a generation counts once its best went forward and walks in a 20 s replay.
+        if (firstWalk === null && result.bestMetrics[Metric.distance]! > 0 && (await helper.walks(result.bestGenome.slice(), target))) firstWalk = result.generation;
+        last = result;
+        hooks.progress?.({ run: index, generation: result.generation, runs: PAPER_STEP_LENGTHS.length, generations: budget.generations });
+        if (hooks.cancelled?.()) {
+          await loop.return();
+          return rows;
+        }
       }
+    } finally {
+      run.free();
     }
     if (!last) throw new Error('the GA ran no generation');
-    const gb = ga.genomeBytes;
-    // The GA's last generation already reports the kernel's pick as its best.
-    const pick = last.bestIndex;
-    const genome = last.population.slice(pick * gb, (pick + 1) * gb);
+    // The run's last generation reports the kernel's pick as its best.
+    const genome = last.bestGenome;
     const [replay, walked, code] = await Promise.all([helper.replay(genome.slice(), target, PAPER_REPLAY_SECONDS), helper.walks(genome.slice(), target), helper.encodeCode(genome.slice())]);
     const row: PaperRow = {
       target,
@@ -81,7 +87,7 @@ export async function runPaper(
       genome,
     };
     rows.push(row);
-    hooks.row?.(row, run);
+    hooks.row?.(row, index);
     if (hooks.cancelled?.()) return rows;
   }
   return rows;

@@ -403,10 +403,10 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
 
 /** The checkpoint with the gallery's archive, when there is one, so the gallery resumes too. */
 async function withArchive(controller: RunController, checkpoint: RunCheckpoint): Promise<RunCheckpoint> {
-  const archive = controller.archive;
-  if (!archive) return checkpoint;
+  const run = controller.evolution;
+  if (!run) return checkpoint;
   try {
-    return { ...checkpoint, archive: await archive.parts() };
+    return { ...checkpoint, archive: await run.archive() };
   } catch {
     return checkpoint;
   }

@@ -490,6 +490,19 @@ impl EvolutionRun {
         let g: Vec<Genome> = self.inner.archive_mut().gallery(max, target).iter().map(|e| e.genome.clone()).collect();
         to_bytes(&g)
     }
+
+    /// ...and their metrics (their evaluations, as filed), `metricsLen()` each.
+    #[wasm_bindgen(js_name = galleryMetrics)]
+    pub fn gallery_metrics(&mut self, max: usize) -> Vec<f64> {
+        let target = self.inner.config().settings.target;
+        self.inner.archive_mut().gallery(max, target).iter().flat_map(|e| e.outcome.to_array()).collect()
+    }
+
+    /// Distinct walks in the run's archive.
+    #[wasm_bindgen(js_name = archiveSize)]
+    pub fn archive_size(&self) -> usize {
+        self.inner.archive().len()
+    }
 }
 
 /// One outcome's metrics (`metricsLen()` f64s) as the command's metrics JSON

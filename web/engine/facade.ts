@@ -1,0 +1,203 @@
+// The kernel facade: every call the page makes into a kernel instance, in one object. The
+// kernel worker (worker.ts) exposes exactly this with comlink, started as the N pool workers
+// (they evaluate chunks of a generation) and one service instance (the runs' `Evolution`s,
+// replays, exports, links, the gallery); the unit tests call the same object in Node. Results
+// are marked for transfer (comlink's `transfer`), so they move between threads without a copy.
+import * as Comlink from 'comlink';
+import * as kernel from './kernel';
+
+/** What the page needs to know of the kernel once it has started. */
+export interface KernelSizes {
+  genomeBytes: number;
+  metricsLen: number;
+  traceColumns: number;
+  /** The kernel's metric names in order: the page's metric table (kernel.ts) is built from them. */
+  metricNames: string[];
+  /** The target step lengths the kernel accepts (its `targetRange()`): the form's bounds. */
+  targetRange: [number, number];
+}
+
+/** One gait as the main view shows it (`walk`). */
+export interface ShownWalk {
+  /** Trajectory frames, `traceColumns()` each. */
+  frames: Float64Array;
+  /** Metrics of the replay the view shows (`metricsLen()` f64s). */
+  replay: Float64Array;
+  /** Metrics of the GA's evaluation (the fitness the run ranks by). */
+  trial: Float64Array;
+  /** `steps()` of the same replay, 5 f64s per landing. */
+  steps: Float64Array;
+  /** `gaitCycle()` of the same replay. */
+  cycle: Float64Array;
+}
+
+/** Where a saved run resumes: the generation to evaluate next, its population and the archive's
+ *  parts (empty for a run seeded by "evolve from here"). */
+export interface RunStart {
+  generation: number;
+  population: Uint8Array;
+  archive?: ArchiveParts;
+}
+
+export interface ArchiveParts {
+  genomes: Uint8Array;
+  metrics: Float64Array;
+}
+
+/** The generation a run asks to have evaluated next. */
+export interface RunStep {
+  generation: number;
+  population: Uint8Array;
+}
+
+/** What `Evolution.advance` said of one evaluated generation. */
+export interface RunAdvance {
+  generation: number;
+  /** The generation's best (in the last generation, the kernel's pick: the run's result). */
+  bestIndex: number;
+  best: number;
+  mean: number;
+  /** Distinct walks in the run's archive so far. */
+  archived: number;
+  bestGenome: Uint8Array;
+  /** The next generation to evaluate, or null after the last. */
+  next: RunStep | null;
+}
+
+/** A gallery as it crosses a worker boundary: genomes, their metrics and codes, fittest first. */
+export interface GalleryParts {
+  genomes: Uint8Array;
+  metrics: Float64Array;
+  codes: string[];
+}
+
+function bytes(value: Uint8Array): Uint8Array {
+  return Comlink.transfer(value, [value.buffer as ArrayBuffer]);
+}
+
+function floats(value: Float64Array): Float64Array {
+  return Comlink.transfer(value, [value.buffer as ArrayBuffer]);
+}
+
+/** Runs held by this instance, by handle (only the service instance holds any). */
+const runs = new Map<number, kernel.Evolution>();
+let nextRun = 1;
+
+function run(id: number): kernel.Evolution {
+  const r = runs.get(id);
+  if (!r) throw new Error(`no run ${id} (it was freed, or its worker restarted)`);
+  return r;
+}
+
+function step(r: kernel.Evolution): RunStep | null {
+  return r.isDone() ? null : { generation: r.generation(), population: r.population() };
+}
+
+/** Every call into one kernel instance (which must be initialised first: worker.ts does it). */
+export const facade = {
+  /** The sizes and names the page slices populations and reads metrics by. */
+  async init(): Promise<KernelSizes> {
+    return {
+      genomeBytes: kernel.genomeBytes(),
+      metricsLen: kernel.metricsLen(),
+      traceColumns: kernel.traceColumns(),
+      metricNames: [...kernel.metricNamesInOrder()],
+      targetRange: kernel.targetRange(),
+    };
+  },
+
+  async initialPopulation(seed: number, pop: number): Promise<Uint8Array> {
+    return bytes(kernel.initialPopulation(seed, pop));
+  },
+
+  /** Metrics of a contiguous chunk of a population (what the pool workers do). */
+  async evaluate(genomes: Uint8Array, target: number, seconds: number): Promise<Float64Array> {
+    return floats(kernel.evaluate(genomes, target, seconds));
+  },
+
+  /** A new run (or a saved one resumed); returns its handle and the generation to evaluate. */
+  async runStart(config: kernel.EvolutionConfig, start?: RunStart): Promise<{ id: number; archived: number } & RunStep> {
+    const r = start
+      ? kernel.resumeEvolution(config, start.generation, start.population, start.archive?.genomes ?? new Uint8Array(0), start.archive?.metrics ?? new Float64Array(0))
+      : kernel.newEvolution(config);
+    const id = nextRun++;
+    runs.set(id, r);
+    return { id, archived: r.archiveSize(), generation: r.generation(), population: bytes(r.population()) };
+  },
+
+  /** Hands a run the metrics of the generation it asked for; the kernel files the archive, picks
+   *  the best and breeds the next generation. */
+  async runAdvance(id: number, metrics: Float64Array): Promise<RunAdvance> {
+    const r = run(id);
+    const [generation, bestIndex, best, mean, archived] = r.advance(metrics) as unknown as number[];
+    const next = step(r);
+    if (next) bytes(next.population);
+    return { generation: generation!, bestIndex: bestIndex!, best: best!, mean: mean!, archived: archived!, bestGenome: bytes(r.evaluatedGenome(bestIndex!)), next };
+  },
+
+  /** Up to `max` distinct honest, stable walks of the run's archive, fittest first. */
+  async runGallery(id: number, max: number): Promise<GalleryParts> {
+    const r = run(id);
+    const genomes = r.galleryGenomes(max);
+    const gb = kernel.genomeBytes();
+    const codes: string[] = [];
+    for (let i = 0; i < genomes.length / gb; i++) codes.push(kernel.encodeCode(genomes.slice(i * gb, (i + 1) * gb)));
+    return { genomes, metrics: r.galleryMetrics(max), codes };
+  },
+
+  /** The run's archive as parts (what a saved run carries). */
+  async runArchive(id: number): Promise<ArchiveParts> {
+    const r = run(id);
+    return { genomes: r.archiveGenomes(), metrics: r.archiveMetrics() };
+  },
+
+  async runFree(id: number): Promise<void> {
+    runs.get(id)?.free();
+    runs.delete(id);
+  },
+
+  /** Whether a genome walks at `target` in its 20 s replay (the kernel's rule). */
+  async walks(genome: Uint8Array, target: number): Promise<boolean> {
+    return kernel.walks(genome, target);
+  },
+
+  async replay(genome: Uint8Array, target: number, seconds: number): Promise<Float64Array> {
+    return floats(kernel.replay(genome, target, seconds));
+  },
+
+  /** Frames of one genome's walk. */
+  async trajectory(genome: Uint8Array, seconds: number, fps: number): Promise<Float64Array> {
+    return floats(kernel.trajectory(genome, seconds, fps));
+  },
+
+  /** Everything the main view shows of one gait, from one replay length: its frames, the
+   *  replay's metrics (`sanwalk replay`'s numbers at `seconds`), the kernel's landings (the
+   *  footprints) and its gait cycle; and the `trialSeconds` evaluation the GA ranks it by. */
+  async walk(genome: Uint8Array, target: number, seconds: number, fps: number, trialSeconds: number): Promise<ShownWalk> {
+    const walk: ShownWalk = {
+      frames: kernel.trajectory(genome, seconds, fps),
+      replay: kernel.replay(genome, target, seconds),
+      trial: kernel.replay(genome, target, trialSeconds),
+      steps: kernel.steps(genome, target, seconds),
+      cycle: kernel.gaitCycle(genome, target, seconds),
+    };
+    return Comlink.transfer(
+      walk,
+      [walk.frames, walk.replay, walk.trial, walk.steps, walk.cycle].map((a) => a.buffer as ArrayBuffer),
+    );
+  },
+
+  async encodeCode(genome: Uint8Array): Promise<string> {
+    return kernel.encodeCode(genome);
+  },
+
+  async decodeCode(code: string): Promise<Uint8Array> {
+    return bytes(kernel.decodeCode(code));
+  },
+
+  async excludedReasonName(code: number): Promise<string> {
+    return kernel.excludedReasonName(code);
+  },
+};
+
+export type KernelApi = typeof facade;
