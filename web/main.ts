@@ -2,6 +2,7 @@
 // instead of leaving it blank.
 import './ui/style.css';
 import { startApp } from './ui/app';
+import { errorMessage } from './lib/errors';
 
 try {
   startApp();
@@ -9,7 +10,7 @@ try {
   const box = document.getElementById('messages') ?? document.body;
   const message = document.createElement('div');
   message.className = 'message';
-  message.textContent = `sanwalk could not start: ${error instanceof Error ? error.message : String(error)}`;
+  message.textContent = `sanwalk could not start: ${errorMessage(error)}`;
   box.append(message);
   throw error;
 }

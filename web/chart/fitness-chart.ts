@@ -11,6 +11,7 @@ import { startCanvasWorker } from '../view/canvas-worker';
 import { PANELS, type ChartLabels, type ChartPoint, type PanelName, type Readout } from './draw';
 import type { ChartWorkerApi } from './chart-worker';
 import type { ChartSize, CursorMove } from './renderer';
+import { errorMessage } from '../lib/errors';
 
 export type { ChartPoint } from './draw';
 
@@ -253,7 +254,7 @@ export class FitnessChart {
       );
       return this.backend;
     } catch (error) {
-      this.failure = error instanceof Error ? error.message : String(error);
+      this.failure = errorMessage(error);
       for (const p of this.panels) p.readout.textContent = this.failure;
       return null;
     }

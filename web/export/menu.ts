@@ -9,6 +9,7 @@ import { historyCsv, type HistoryRow } from './formats';
 import { recordWalk, videoUnavailable, type RecordableView, type Recording } from './video';
 import { el } from '../ui/dom';
 import { REPLAY_SECONDS } from '../engine/kernel';
+import { errorMessage } from '../lib/errors';
 
 export interface ExportHooks {
   /** The gait the view shows (and the step length it is measured at), or null before there is one. */
@@ -60,10 +61,6 @@ function download(data: Blob, name: string): void {
   a.click();
   a.remove();
   window.setTimeout(() => URL.revokeObjectURL(url), 60_000);
-}
-
-function errorText(error: unknown): string {
-  return error instanceof Error ? error.message : String(error);
 }
 
 /** Length as typed: a number of seconds or of walk cycles, checked against the kernel's bounds. */
@@ -301,7 +298,7 @@ export function mountExportMenu(host: HTMLElement, hooks: ExportHooks): void {
     busy = true;
     refresh();
     run(b.dataset.export as Kind)
-      .catch((error: unknown) => say('exportFailed', { message: errorText(error) }, true))
+      .catch((error: unknown) => say('exportFailed', { message: errorMessage(error) }, true))
       .finally(() => {
         busy = false;
         refresh();

@@ -4,6 +4,7 @@
 // wrong, so a damaged link leaves the app open with its defaults. Decoding itself is the
 // kernel's (`decodeCode`), handed in, so this file runs in a worker, on the page and in Node.
 import type { MessageKey } from '../ui/i18n';
+import { errorMessage } from '../lib/errors';
 
 /** The whole share URL must paste into a chat message. */
 export const MAX_SHARE_URL = 300;
@@ -71,7 +72,7 @@ export function decodeLink(text: unknown, decodeCode: (code: string) => Uint8Arr
     return { ok: true, code: read.code, genome, settings: read.settings };
   } catch (error) {
     // The kernel's message says what is wrong (length, character, checksum, version).
-    const reason = error instanceof Error ? error.message : String(error);
+    const reason = errorMessage(error);
     return { ok: false, error: { key: 'linkBadCode', values: { reason } } };
   }
 }

@@ -14,6 +14,7 @@ import type { LoadedLink } from './load';
 import type { ShareWorkerApi } from './share-worker';
 import './share.css';
 import { galleryForDone } from '../gallery/gallery-panel';
+import { errorMessage } from '../lib/errors';
 
 /** What the app gives this module: its controller and a few small hooks. */
 export interface ShareHost {
@@ -196,7 +197,7 @@ export function mountShare(host: ShareHost): Share {
       const population = await api.seededPopulation(s.seed, s.population, current.genome.slice());
       host.evolve({ settings: { ...s }, start: { generation: 0, population }, history: [], bestCode: '' });
     } catch (error) {
-      host.message(t('errorGeneric', { message: error instanceof Error ? error.message : String(error) }));
+      host.message(t('errorGeneric', { message: errorMessage(error) }));
     }
   }
 
@@ -207,7 +208,7 @@ export function mountShare(host: ShareHost): Share {
       const api = await shareWorker();
       loaded = await api.load(text, host.settings()?.stepLength ?? 0.5);
     } catch (error) {
-      loaded = { ok: false, error: { key: 'errorGeneric', values: { message: error instanceof Error ? error.message : String(error) } } };
+      loaded = { ok: false, error: { key: 'errorGeneric', values: { message: errorMessage(error) } } };
     }
     if (!loaded.ok) {
       const message = linkMessage(loaded.error);
@@ -254,7 +255,7 @@ export function mountShare(host: ShareHost): Share {
       const gallery = await galleryForDone();
       post({ type: 'sanwalk:done', generation: event.generation, best: event.best, link: fullGaitLink(event.bestCode), metrics, gallery });
     } catch (error) {
-      post({ type: 'sanwalk:error', message: error instanceof Error ? error.message : String(error) });
+      post({ type: 'sanwalk:error', message: errorMessage(error) });
     }
   }
 

@@ -33,6 +33,7 @@ import {
   type SettingName,
   type Settings,
 } from './settings';
+import { errorMessage } from '../lib/errors';
 
 declare global {
   interface Window {
@@ -97,7 +98,7 @@ export function startApp(): void {
     if (/ResizeObserver loop/.test(e.message)) return;
     messages.show(t('errorGeneric', { message: e.message || String(e.error) }));
   });
-  window.addEventListener('unhandledrejection', (e) => messages.show(t('errorGeneric', { message: errorText(e.reason) })));
+  window.addEventListener('unhandledrejection', (e) => messages.show(t('errorGeneric', { message: errorMessage(e.reason) })));
 
   const controller = new RunController();
   Object.defineProperty(window, '__sanwalk', { get: () => controller.status(), configurable: false, enumerable: true });
@@ -227,7 +228,7 @@ export function startApp(): void {
     },
     (error: unknown) => {
       viewState = 'unavailable';
-      messages.show(t('errorWebgl', { message: errorText(error) }));
+      messages.show(t('errorWebgl', { message: errorMessage(error) }));
       // In place of the view (the message above goes when a run starts; this stays).
       const note = document.createElement('p');
       note.id = 'view-note';
@@ -408,7 +409,7 @@ export function startApp(): void {
         const s = runSettings;
         // The view shows only the latest request, so this is the gait it is about to show.
         shownGait = s && { code: event.bestCode, metrics: event.bestMetricsRaw, target: s.stepLength, seed: s.seed, pop: s.population, gens: s.generations, generation: event.generation };
-        showGait(event.bestGenome, t('fromGeneration', { g: shown }), s?.stepLength ?? defaults.stepLength).catch((e: unknown) => messages.show(t('errorGeneric', { message: errorText(e) })));
+        showGait(event.bestGenome, t('fromGeneration', { g: shown }), s?.stepLength ?? defaults.stepLength).catch((e: unknown) => messages.show(t('errorGeneric', { message: errorMessage(e) })));
       }
     },
   });
@@ -524,7 +525,7 @@ export function startApp(): void {
             shownGait = { code: c.bestCode, metrics: null, target: settings.stepLength, seed: settings.seed, pop: settings.population, gens: settings.generations, generation: g - 1 };
             return showGait(genome, t('fromGeneration', { g }), settings.stepLength);
           })
-          .catch((e: unknown) => messages.show(t('errorGeneric', { message: errorText(e) })));
+          .catch((e: unknown) => messages.show(t('errorGeneric', { message: errorMessage(e) })));
       }
     },
   });
@@ -561,7 +562,7 @@ export function startApp(): void {
       shownGait = { code, metrics: null, target, seed: 0, pop: 0, gens: 0, generation: -1 };
       updateMetrics();
       updateProgress();
-      showGait(genome, t('sharedGait'), target).catch((e: unknown) => messages.show(t('errorGeneric', { message: errorText(e) })));
+      showGait(genome, t('sharedGait'), target).catch((e: unknown) => messages.show(t('errorGeneric', { message: errorMessage(e) })));
     },
     evolve: (from) => evolve(from),
     message: (text) => messages.show(text),
@@ -608,11 +609,6 @@ export function startApp(): void {
       evolve();
     }
   });
-}
-
-function errorText(error: unknown): string {
-  if (error instanceof Error) return error.message;
-  return String(error);
 }
 
 /** The visible message area: errors stay until dismissed or a new run starts. */
