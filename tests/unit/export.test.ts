@@ -12,13 +12,14 @@ import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import * as validator from 'gltf-validator';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { exportGlb, segmentLengths } from '../../web/export/gltf';
-import { fixed6, historyCsv, traceCsv, TRACE_FPS } from '../../web/export/formats';
+import { historyCsv, TRACE_FPS } from '../../web/export/formats';
 import { loadKernel, ROOT } from '../support/kernel-node';
 // The kernel's own breeding and argmax, straight from the bindings (the page never calls them).
 import * as raw from '../../wasm/pkg/sanwalk_wasm.js';
 
 const k = loadKernel();
-const { Trace } = k;
+const Trace = k.kernelFacts().layout.at;
+const LAYOUT = k.kernelFacts().layout;
 const COLS = k.traceColumns();
 const DEG = 180 / Math.PI;
 
@@ -108,7 +109,7 @@ describe('BVH through three.js BVHLoader', () => {
     expect(hips.times.length).toBe(n);
     expect(hips.times[n - 1]).toBeCloseTo((n - 1) / fps, 5);
     // Offsets are the body's real segment lengths, in centimetres.
-    const { thigh, shin } = segmentLengths(frames);
+    const { thigh, shin } = segmentLengths(frames, LAYOUT);
     const bone = (name: string): THREE.Bone => skeleton.bones.find((b) => b.name === name)!;
     expect(bone('LeftLeg').position.y).toBeCloseTo(-thigh * 100, 2);
     expect(bone('LeftFoot').position.y).toBeCloseTo(-shin * 100, 2);
@@ -206,7 +207,7 @@ describe('the page and the command write the same bytes', () => {
   it('a gait that stops early (BVH and CSV end at the exclusion): byte-identical too', () => {
     expect(k.replay(stopping, 0.5, 12)[k.Metric.excluded]).not.toBe(0);
     expect(Buffer.from(k.bvh(stopping, 60, 12, 0), 'utf8').equals(fs.readFileSync(path.join(dir, 'stop.bvh')))).toBe(true);
-    expect(traceCsv(k.trajectory(stopping, 12, TRACE_FPS), COLS)).toBe(fs.readFileSync(path.join(dir, 'stop.csv'), 'utf8'));
+    expect(k.trajectoryCsv(stopping, TRACE_FPS, 12, 0)).toBe(fs.readFileSync(path.join(dir, 'stop.csv'), 'utf8'));
   });
 
   it('BVH over seconds (30 fps, 7.5 s): byte-identical to `replay --bvh`', () => {
@@ -225,20 +226,14 @@ describe('the page and the command write the same bytes', () => {
 
   it('trajectory CSV: byte-identical to `replay --trace`', () => {
     const cliText = fs.readFileSync(path.join(dir, 'trace.csv'), 'utf8');
-    const page = traceCsv(k.trajectory(genome, 7.5, TRACE_FPS), COLS);
+    const page = k.trajectoryCsv(genome, TRACE_FPS, 7.5, 0);
     expect(page.split('\n')[0]).toBe('t,stance,hip_x,hip_y,knee_l_x,knee_l_y,foot_l_x,foot_l_y,knee_r_x,knee_r_y,foot_r_x,foot_r_y,hip_l,knee_l,hip_r,knee_r');
     expect(page.split('\n')[1]).toMatch(/^0\.000000,[LR],/);
     expect(page).toBe(cliText);
   });
 });
 
-describe('number formatting as Rust writes it', () => {
-  it('rounds exact ties half to even and keeps negative zero, like format!("{:.6}")', () => {
-    // Rust: 0.007812, 0.023438, -0.007812, -0.000000, 0.000000 (checked with rustc).
-    expect([0.0078125, 0.0234375, -0.0078125, -0, 1.5e-7].map(fixed6)).toEqual(['0.007812', '0.023438', '-0.007812', '-0.000000', '0.000000']);
-    expect([1.25, -2.5, 0.1234565, 12.3456789].map(fixed6)).toEqual(['1.250000', '-2.500000', '0.123456', '12.345679']);
-  });
-
+describe('the fitness history CSV', () => {
   it('writes the history with generations from 0', () => {
     const csv = historyCsv([
       { generation: 0, best: 1.5, mean: 0.25, stepLength: 0.42, distance: 3 },
@@ -253,7 +248,7 @@ describe('glTF binary (.glb)', () => {
   let frames: Float64Array;
   beforeAll(async () => {
     frames = k.trajectory(genome, 5, 30);
-    glb = await exportGlb(frames);
+    glb = await exportGlb(frames, LAYOUT);
   });
 
   it('has no errors in the Khronos glTF validator', async () => {

@@ -3,8 +3,8 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { footprintCounts, footprintsOf, TRACE_COLUMNS } from '../../web/view/footprints';
-import { Landing, STEP_COLUMNS, Trace, metricsAt } from '../../web/engine/kernel';
+import { footprintCounts, footprintsOf } from '../../web/view/footprints';
+import { Landing, STEP_COLUMNS, metricsAt } from '../../web/engine/kernel';
 import { ROOT, loadKernel } from '../support/kernel-node';
 
 /** Genome codes of the committed runs (docs/runs): gaits that walk, whatever they measure now. */
@@ -64,6 +64,7 @@ describe('footprints', () => {
 
   it('on a kernel trajectory, frames have traceColumns() columns and time runs at the frame rate', () => {
     const k = loadKernel();
+    const { columns: TRACE_COLUMNS, at: Trace } = k.kernelFacts().layout;
     expect(k.traceColumns()).toBe(TRACE_COLUMNS);
     const genome = k.initialPopulation(4, 1);
     const frames = k.trajectory(genome, 2, 60);

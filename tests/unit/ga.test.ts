@@ -2,13 +2,14 @@
 // splits it) ends with the same genome as the native `sanwalk evolve`.
 import { describe, expect, it } from 'vitest';
 import type { GenerationResult } from '../../web/engine/ga';
-import { EVALUATION_SECONDS, encodeCode } from '../../web/engine/kernel';
+import { kernelFacts, encodeCode } from '../../web/engine/kernel';
 import { cliEvolveCode } from '../support/cli';
-import { evolveInNode } from '../support/kernel-node';
+import { evolveInNode, loadKernel } from '../support/kernel-node';
 
 async function runTs(parts: number, step: number, pop: number, gens: number, seed: number): Promise<GenerationResult[]> {
+  loadKernel();
   const results: GenerationResult[] = [];
-  for await (const r of evolveInNode(parts, { target: step, population: pop, generations: gens, seed, seconds: EVALUATION_SECONDS })) {
+  for await (const r of evolveInNode(parts, { target: step, population: pop, generations: gens, seed, seconds: kernelFacts().evaluationSeconds })) {
     results.push(r);
   }
   return results;

@@ -4,7 +4,7 @@
 import { describe, expect, it } from 'vitest';
 import type { ArchiveParts } from '../../web/engine/facade';
 import { EvolutionRun } from '../../web/engine/ga';
-import { EVALUATION_SECONDS, encodeCode, initialPopulation } from '../../web/engine/kernel';
+import { kernelFacts, encodeCode, initialPopulation } from '../../web/engine/kernel';
 import { galleryOf, type GalleryEntry } from '../../web/gallery/archive';
 import { cliEvolveCode } from '../support/cli';
 import { cliGallery } from '../support/gallery-cli';
@@ -13,7 +13,7 @@ import { nodeGaKernel, nodeService } from '../support/kernel-node';
 // The small budget of the README's table, which finds several distinct honest walks at 0.5 m
 // (the gallery keeps only walks that step within 5% in their 20 s replay and walk 120 s).
 const RUN = { step: 0.5, pop: 300, gens: 60, seed: 1 } as const;
-const SETTINGS = { target: RUN.step, population: RUN.pop, generations: RUN.gens, seed: RUN.seed, seconds: EVALUATION_SECONDS };
+const settings = () => ({ target: RUN.step, population: RUN.pop, generations: RUN.gens, seed: RUN.seed, seconds: kernelFacts().evaluationSeconds });
 
 interface ArchivedRun {
   gallery: GalleryEntry[];
@@ -31,7 +31,7 @@ function theRun(): Promise<ArchivedRun> {
 
 async function runWithArchive(parts: number): Promise<ArchivedRun> {
   const ga = nodeGaKernel(parts);
-  const run = await EvolutionRun.start(nodeService(), SETTINGS);
+  const run = await EvolutionRun.start(nodeService(), settings());
   const sizes: number[] = [];
   let best = '';
   for await (const r of run.generations(ga)) {
@@ -84,7 +84,7 @@ describe('gallery', () => {
   it('comes back whole from its saved parts', async () => {
     const { gallery, parts } = await theRun();
     // A saved run carries its archive: a run resumed from it has the same gallery.
-    const restored = await EvolutionRun.start(nodeService(), SETTINGS, { generation: 0, population: initialPopulation(RUN.seed, RUN.pop), archive: parts });
+    const restored = await EvolutionRun.start(nodeService(), settings(), { generation: 0, population: initialPopulation(RUN.seed, RUN.pop), archive: parts });
     expect(restored.archived).toBeGreaterThanOrEqual(gallery.length);
     expect((await galleryOf(restored, nodeService(), 8)).map((g) => g.code)).toEqual(gallery.map((g) => g.code));
     restored.free();

@@ -70,17 +70,17 @@ describe('exclusion reasons', () => {
 
   it("English shows the kernel's own name; Japanese a translation by code for every code the kernel names", () => {
     setLang('en');
-    for (let code = 1; code <= 4; code++) expect(reasonText(code, k.excludedReasonName(code))).toBe(k.excludedReasonName(code));
+    for (let code = 1; code <= 4; code++) expect(reasonText(k.excludedReasonName(code))).toBe(k.excludedReasonName(code));
     setLang('ja');
     for (let code = 1; code <= 4; code++) {
       const name = k.excludedReasonName(code);
       expect(name).not.toBe('unknown');
-      const ja = reasonText(code, name);
+      const ja = reasonText(name);
       expect(ja, `code ${code}`).not.toBe(name);
       expect(ja).toMatch(/[\u3040-\u30ff\u4e00-\u9fff]/);
     }
     // A code the page does not know keeps the kernel's name rather than showing nothing.
-    expect(reasonText(99, 'something new')).toBe('something new');
+    expect(reasonText('something new')).toBe('something new');
     setLang('en');
   });
 });

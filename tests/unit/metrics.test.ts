@@ -2,7 +2,7 @@
 // and what the page writes for a gait is what the native CLI writes for it.
 import { describe, expect, it } from 'vitest';
 import { METRIC_KERNEL_NAMES, METRIC_KEYS, Metric, metricsAt, parseGaitCycle, type GaitMetrics } from '../../web/engine/kernel';
-import { cliMetricsJson, exportJson } from '../../web/store/saved-gaits';
+import { exportJson } from '../../web/store/saved-gaits';
 import { measureRows } from '../../web/ui/measures';
 import type { SavedGait } from '../../web/store/db';
 import { loadKernel } from '../support/kernel-node';
@@ -46,7 +46,7 @@ describe('the page and the CLI write the same numbers', () => {
   const genome = k.decodeCode(native.code);
   const named = (raw: Float64Array): { metrics: Float64Array; reason: string } => ({ metrics: raw, reason: raw[Metric.excluded] === 0 ? '' : k.excludedReasonName(raw[Metric.excluded]!) });
 
-  it('saved-gait export = `sanwalk evolve --out`: same keys, same values, metrics and replay', () => {
+  it('saved-gait export = `sanwalk evolve --out`: same keys, same values, metrics and replay', async () => {
     const trial = named(k.replay(genome, target, 10));
     const replay = named(k.replay(genome, target, 20));
     const gait: SavedGait = {
@@ -63,7 +63,7 @@ describe('the page and the CLI write the same numbers', () => {
       kind: 'run',
       savedAt: 0,
     };
-    const page = JSON.parse(exportJson(gait, replay)) as { code: string; metrics: Record<string, unknown>; replay: Record<string, unknown> };
+    const page = JSON.parse(await exportJson(gait, k.metricsJson, replay)) as { code: string; metrics: Record<string, unknown>; replay: Record<string, unknown> };
     expect(page.code).toBe(native.code);
     // Same keys and values (JSON has no key order to compare: the CLI's serde_json sorts them).
     expect(Object.keys(page.metrics).sort()).toEqual(Object.keys(native.metrics).sort());
@@ -76,7 +76,7 @@ describe('the page and the CLI write the same numbers', () => {
     const cli = cliReplayJson(native.code, target);
     delete cli.code;
     delete cli.seconds;
-    expect(cliMetricsJson(replay.metrics, replay.reason)).toEqual(cli);
+    expect(JSON.parse(k.metricsJson(replay.metrics))).toEqual(cli);
   });
 
   it('gaitCycleCsv = `sanwalk replay CODE --cycle`, byte for byte, and gaitCycle() parses to its columns', () => {

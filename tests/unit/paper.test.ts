@@ -1,7 +1,7 @@
 // Paper mode's experiment in TypeScript (what the page runs, over the kernel in Node here)
 // gives the table of the native `sanwalk paper --json` for the same budget.
 import { describe, expect, it } from 'vitest';
-import { PAPER_STEP_LENGTHS, paperCsv, runPaper, type PaperRow } from '../../web/paper/paper';
+import { paperCsv, paperSteps, runPaper, type PaperRow } from '../../web/paper/paper';
 import { cliPaper } from '../support/gallery-cli';
 import { nodeGaKernel, nodeService } from '../support/kernel-node';
 
@@ -13,7 +13,7 @@ describe('paper mode', () => {
   it('matches sanwalk paper --pop 100 --gens 30 --seed 1 row for row (two of them walk)', async () => {
     const progress: string[] = [];
     const rows = await runPaper(nodeGaKernel(2), nodeService(), { population: 100, generations: 30, seed: 1 }, { progress: (p) => progress.push(`${p.run}:${p.generation}`) });
-    expect(rows.map((r) => r.target)).toEqual([...PAPER_STEP_LENGTHS]);
+    expect(rows.map((r) => r.target)).toEqual([...paperSteps()]);
     expect(progress.length).toBe(5 * 30);
     const native = cliPaper({ pop: 100, gens: 30, seed: 1 });
     expect(withoutGenome(rows)).toEqual(native);

@@ -1,7 +1,7 @@
 // "Evolve from here" in the browser (generation 0 with individual 0 replaced by the shared
 // genome) is the same run as `sanwalk evolve --from CODE`.
 import { describe, expect, it } from 'vitest';
-import { EVALUATION_SECONDS, decodeCode, encodeCode, evaluate, genomeBytes, initialPopulation } from '../../web/engine/kernel';
+import { kernelFacts, decodeCode, encodeCode, evaluate, genomeBytes, initialPopulation } from '../../web/engine/kernel';
 import { seededPopulation } from '../../web/share/seeded';
 import { cliEvolveCode } from '../support/cli';
 import { loadKernel, evolveInNode } from '../support/kernel-node';
@@ -10,7 +10,7 @@ describe('evolve from here', () => {
   it('matches the native evolve --from for the same settings', async () => {
     loadKernel();
     const from = cliEvolveCode({ step: 0.5, pop: 30, gens: 3, seed: 2 });
-    const settings = { target: 0.5, population: 30, generations: 3, seed: 7, seconds: EVALUATION_SECONDS };
+    const settings = { target: 0.5, population: 30, generations: 3, seed: 7, seconds: kernelFacts().evaluationSeconds };
     const population = seededPopulation(initialPopulation(settings.seed, settings.population), decodeCode(from), genomeBytes());
     let last = '';
     let first = -Infinity;
@@ -20,7 +20,7 @@ describe('evolve from here', () => {
     }
     expect(last).toBe(cliEvolveCode({ step: 0.5, pop: 30, gens: 3, seed: 7, from }));
     // And it really started from the shared gait: generation 0's best is at least as fit.
-    const shared = evaluate(decodeCode(from), 0.5, EVALUATION_SECONDS)[0]!;
+    const shared = evaluate(decodeCode(from), 0.5, kernelFacts().evaluationSeconds)[0]!;
     expect(first).toBeGreaterThanOrEqual(shared);
   });
 });

@@ -179,8 +179,8 @@ describe('export and share', () => {
     savedAt: 0,
   };
 
-  it("writes the fields `sanwalk evolve --out` writes, metrics by the kernel's names in its order", () => {
-    const json = JSON.parse(exportJson(gait)) as { metrics: Record<string, unknown> } & Record<string, unknown>;
+  it("writes the fields `sanwalk evolve --out` writes, metrics by the kernel's names in its order", async () => {
+    const json = JSON.parse(await exportJson(gait, k.metricsJson)) as { metrics: Record<string, unknown> } & Record<string, unknown>;
     expect(Object.keys(json)).toEqual(['code', 'target', 'seed', 'pop', 'gens', 'metrics']);
     expect(json).toMatchObject({ code: 'AbC_-d', target: 0.5, seed: 3, pop: 60, gens: 5 });
     // Every kernel metric, `excluded` replaced at its place by `walked` and `excluded_reason`.
@@ -199,17 +199,17 @@ describe('export and share', () => {
       human_rms: 11.5,
       stumbles: 0,
     });
-    const excluded = JSON.parse(exportJson({ ...gait, metrics: byName({ excluded: 3, time: 1 }), excludedReason: 'unstable simulation' })) as { metrics: Record<string, unknown> };
+    const excluded = JSON.parse(await exportJson({ ...gait, metrics: byName({ excluded: 3, time: 1 }), excludedReason: 'unstable simulation' }, k.metricsJson)) as { metrics: Record<string, unknown> };
     expect(excluded.metrics.walked).toBe(false);
     expect(excluded.metrics.excluded_reason).toBe('unstable simulation');
     // With the replay, as `evolve --out` writes it.
-    const withReplay = JSON.parse(exportJson(gait, { metrics: byName({ steps: 40 }), reason: '' })) as { replay: Record<string, unknown> };
+    const withReplay = JSON.parse(await exportJson(gait, k.metricsJson, { metrics: byName({ steps: 40 }) })) as { replay: Record<string, unknown> };
     expect(Object.keys(withReplay.replay)).toEqual(keys);
     expect(withReplay.replay.steps).toBe(40);
   });
 
-  it('refuses metrics of another layout (a gait saved by an older version) instead of mislabelling them', () => {
-    expect(() => exportJson({ ...gait, metrics: [3.5, 15.5, 27, 0.49, 0, 10, 110, 0.9, 0.05, 1.2] })).toThrow(/10 numbers/);
+  it('refuses metrics of another layout (a gait saved by an older version) instead of mislabelling them', async () => {
+    await expect(exportJson({ ...gait, metrics: [3.5, 15.5, 27, 0.49, 0, 10, 110, 0.9, 0.05, 1.2] }, k.metricsJson)).rejects.toThrow(/10 numbers/);
   });
 
   it('links to the page itself with the code in the fragment and the run in the query', () => {

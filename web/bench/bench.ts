@@ -5,7 +5,7 @@
 import wasmUrl from '../../wasm/pkg/sanwalk_wasm_bg.wasm?url';
 import { facade } from '../engine/facade';
 import { EvolutionRun, type GaSettings, type GenerationResult } from '../engine/ga';
-import { EVALUATION_SECONDS, Metric, initKernel, walks } from '../engine/kernel';
+import { Metric, initKernel, kernelFacts, walks } from '../engine/kernel';
 import { WorkerPool } from '../engine/pool';
 import { errorMessage } from '../lib/errors';
 
@@ -45,12 +45,12 @@ async function timeSet(pool: WorkerPool, tries: number): Promise<{ seconds: numb
   const population = await pool.initialPopulation(SET.seed, SET.size);
   // One untimed pass first: the engine compiles the kernel's hot code to its optimising tier
   // while it runs, and the figure is for the code users run after the first seconds.
-  await pool.evaluate(population.slice(), SET.target, EVALUATION_SECONDS);
+  await pool.evaluate(population.slice(), SET.target, kernelFacts().evaluationSeconds);
   let best = Infinity;
   let steps = 0;
   for (let i = 0; i < (QUICK ? 1 : tries); i++) {
     const t0 = performance.now();
-    const metrics = await pool.evaluate(population.slice(), SET.target, EVALUATION_SECONDS);
+    const metrics = await pool.evaluate(population.slice(), SET.target, kernelFacts().evaluationSeconds);
     const seconds = (performance.now() - t0) / 1000;
     if (seconds < best) {
       best = seconds;
@@ -75,7 +75,7 @@ async function* evolve(pool: WorkerPool, settings: GaSettings): AsyncGenerator<G
 /** Seconds until the first generation whose best walks, or null within `generations`. */
 async function timeToWalk(pool: WorkerPool, seed: number, generations: number): Promise<{ seconds: number | null; generation: number | null }> {
   const t0 = performance.now();
-  for await (const g of evolve(pool, { target: 0.5, population: 1000, generations, seed, seconds: EVALUATION_SECONDS })) {
+  for await (const g of evolve(pool, { target: 0.5, population: 1000, generations, seed, seconds: kernelFacts().evaluationSeconds })) {
     if (g.bestMetrics[Metric.distance]! > 0 && walks(g.bestGenome, 0.5)) {
       return { seconds: (performance.now() - t0) / 1000, generation: g.generation };
     }
@@ -130,7 +130,7 @@ export async function runBench(): Promise<BrowserBench> {
   const t0 = performance.now();
   let last = null as null | { bestGenome: Uint8Array; generation: number };
   const paper = QUICK ? { population: 60, generations: 3 } : { population: 1000, generations: 100 };
-  for await (const g of evolve(pool, { target: 0.5, ...paper, seed: 1, seconds: EVALUATION_SECONDS })) {
+  for await (const g of evolve(pool, { target: 0.5, ...paper, seed: 1, seconds: kernelFacts().evaluationSeconds })) {
     last = g;
     setStatus(`the paper’s full run: generation ${g.generation + 1} of ${paper.generations}`, 0.55 + (0.45 * (g.generation + 1)) / paper.generations);
   }

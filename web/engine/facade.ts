@@ -4,6 +4,8 @@
 // replays, exports, links, the gallery); the unit tests call the same object in Node. Results
 // are marked for transfer (comlink's `transfer`), so they move between threads without a copy.
 import * as Comlink from 'comlink';
+import { loadLink, replayMetrics, type LoadedLink } from '../share/load';
+import { seededPopulation } from '../share/seeded';
 import * as kernel from './kernel';
 
 /** What the page needs to know of the kernel once it has started. */
@@ -15,6 +17,8 @@ export interface KernelSizes {
   metricNames: string[];
   /** The target step lengths the kernel accepts (its `targetRange()`): the form's bounds. */
   targetRange: [number, number];
+  /** Paper step lengths, seconds, exclusion reasons, the frame layout and body (kernel.ts). */
+  facts: kernel.KernelFacts;
 }
 
 /** One gait as the main view shows it (`walk`). */
@@ -103,6 +107,7 @@ export const facade = {
       traceColumns: kernel.traceColumns(),
       metricNames: [...kernel.metricNamesInOrder()],
       targetRange: kernel.targetRange(),
+      facts: kernel.kernelFacts(),
     };
   },
 
@@ -197,6 +202,55 @@ export const facade = {
 
   async excludedReasonName(code: number): Promise<string> {
     return kernel.excludedReasonName(code);
+  },
+
+  /** One outcome's metrics as the command's metrics JSON (the kernel writes it). */
+  async metricsJson(metrics: Float64Array): Promise<string> {
+    return kernel.metricsJson(metrics);
+  },
+
+  // Links (share/): decoding a link and replaying its gait, and "evolve from here".
+
+  /** Decodes a link and replays its gait at the link's step length (else `target`). */
+  async loadLink(text: string, target: number): Promise<LoadedLink> {
+    return loadLink(kernel, text, target);
+  },
+
+  /** The replay metrics of one genome, by name (`sanwalk replay`'s numbers). */
+  async replayMetrics(genome: Uint8Array, target: number): Promise<kernel.GaitMetrics> {
+    return replayMetrics(kernel, genome, target);
+  },
+
+  /** Generation 0 of a run seeded with `genome` (share/seeded.ts). */
+  async seededPopulation(seed: number, pop: number, genome: Uint8Array): Promise<Uint8Array> {
+    return bytes(seededPopulation(kernel.initialPopulation(seed, pop), genome, kernel.genomeBytes()));
+  },
+
+  // Exports (export/): every file is the kernel's, but for the .glb built with three.js here.
+
+  /** The kernel's BVH: byte-identical to `sanwalk replay CODE --bvh`. */
+  async bvh(genome: Uint8Array, fps: number, seconds: number, cycles: number): Promise<string> {
+    return kernel.bvh(genome, fps, seconds, cycles);
+  },
+
+  /** The trajectory CSV, byte-identical to `sanwalk replay CODE --seconds S --trace FILE.csv`
+   *  (`cycles` > 0: the BVH's loopable walk cycles instead). */
+  async trajectoryCsv(genome: Uint8Array, fps: number, seconds: number, cycles: number): Promise<string> {
+    return kernel.trajectoryCsv(genome, fps, seconds, cycles);
+  },
+
+  /** The gait cycle as `sanwalk replay CODE --step TARGET --seconds S --cycle FILE.csv` writes it. */
+  async gaitCycleCsv(genome: Uint8Array, target: number, seconds: number): Promise<string> {
+    return kernel.gaitCycleCsv(genome, target, seconds);
+  },
+
+  /** The walker's meshes and its walk over `seconds` at `fps` (or `cycles` walk cycles), as glTF
+   *  binary. three.js is loaded with the first glTF export only. */
+  async glb(genome: Uint8Array, fps: number, seconds: number, cycles: number): Promise<ArrayBuffer> {
+    const { exportGlb } = await import('../export/gltf');
+    const frames = cycles > 0 ? kernel.clipTrajectory(genome, fps, seconds, cycles) : kernel.trajectory(genome, seconds, fps);
+    const glb = await exportGlb(frames, kernel.kernelFacts().layout);
+    return Comlink.transfer(glb, [glb]);
   },
 };
 

@@ -95,32 +95,97 @@ export const Metric: Readonly<Record<MetricKey, number>> = Object.freeze(
   Object.defineProperties({}, Object.fromEntries(METRIC_KEYS.map((key) => [key, { enumerable: true, get: () => table().index[key] }]))) as Record<MetricKey, number>,
 );
 
-/** Columns of one trajectory frame (`traceColumns()` f64s each). */
-export const Trace = {
-  t: 0,
-  stance: 1,
-  hipX: 2,
-  hipY: 3,
-  kneeLX: 4,
-  kneeLY: 5,
-  footLX: 6,
-  footLY: 7,
-  kneeRX: 8,
-  kneeRY: 9,
-  footRX: 10,
-  footRY: 11,
-  hipL: 12,
-  kneeL: 13,
-  hipR: 14,
-  kneeR: 15,
+/** The page's name for each column of a trajectory frame (the kernel's `Frame::COLUMNS`, from
+ *  `traceColumnNames()`). Names only: positions come from the kernel (`frameLayout`). */
+export const TRACE_KERNEL_NAMES = {
+  t: 't',
+  stance: 'stance',
+  hipX: 'hip_x',
+  hipY: 'hip_y',
+  kneeLX: 'knee_l_x',
+  kneeLY: 'knee_l_y',
+  footLX: 'foot_l_x',
+  footLY: 'foot_l_y',
+  kneeRX: 'knee_r_x',
+  kneeRY: 'knee_r_y',
+  footRX: 'foot_r_x',
+  footRY: 'foot_r_y',
+  hipL: 'hip_l',
+  kneeL: 'knee_l',
+  hipR: 'hip_r',
+  kneeR: 'knee_r',
 } as const;
 
-/** Simulated seconds per evaluation in the GA loop (the paper's fixed time; interface.md). */
-export const EVALUATION_SECONDS = 10;
+export type TraceKey = keyof typeof TRACE_KERNEL_NAMES;
 
-/** Simulated seconds of the replay every page shows a walk's measures from: `sanwalk replay`'s
- *  default (--seconds 20), the share link, the embed player, the gallery and the main view. */
-export const REPLAY_SECONDS = 20;
+/** What a scene needs to draw the kernel's frames: where each column sits, how many there are,
+ *  and the body's segment lengths (m). Plain data, so it crosses to a render worker. */
+export interface FrameLayout {
+  columns: number;
+  at: Record<TraceKey, number>;
+  thigh: number;
+  shin: number;
+  /** Half the hip joints' distance and the visual toe (the BVH's, kernel::export). */
+  hipHalfWidth: number;
+  toe: number;
+}
+
+/** Facts only the kernel knows, read once from its bindings and carried to threads without one
+ *  (the page's main thread gets them from its workers). */
+export interface KernelFacts {
+  /** The paper's step lengths (m), as `sanwalk paper` runs them. */
+  paperSteps: number[];
+  /** Simulated seconds of an evaluation in the GA, of the replay every shown number comes from
+   *  (`sanwalk replay`'s default), and of the stability check. */
+  evaluationSeconds: number;
+  replaySeconds: number;
+  stableSeconds: number;
+  /** The kernel's exclusion reasons by code (0: none). */
+  exclusionReasons: string[];
+  layout: FrameLayout;
+}
+
+function layoutOf(names: readonly string[], body: ArrayLike<number>): FrameLayout {
+  const at = {} as Record<TraceKey, number>;
+  for (const key of Object.keys(TRACE_KERNEL_NAMES) as TraceKey[]) {
+    const i = names.indexOf(TRACE_KERNEL_NAMES[key]);
+    if (i < 0) throw new Error(`the kernel's frames have no column "${TRACE_KERNEL_NAMES[key]}" (they have ${names.join(', ')})`);
+    at[key] = i;
+  }
+  return { columns: names.length, at, thigh: body[0]!, shin: body[1]!, hipHalfWidth: body[2]!, toe: body[3]! };
+}
+
+let facts: KernelFacts | null = null;
+
+/** Sets the kernel's facts on a thread without a kernel (what its workers reported). */
+export function setKernelFacts(f: KernelFacts): void {
+  facts ??= f;
+}
+
+/** The kernel's facts: on a thread with a kernel once it is initialised, elsewhere once a worker
+ *  reported them (the pool or the service started). */
+export function kernelFacts(): KernelFacts {
+  if (!facts) throw new Error('the kernel facts are not known yet: initKernel()/initKernelSync() or WorkerPool.create() first');
+  return facts;
+}
+
+/** Whether the kernel's facts are known on this thread. */
+export function kernelFactsKnown(): boolean {
+  return facts !== null;
+}
+
+function readFacts(): KernelFacts {
+  const reasons: string[] = [];
+  for (let c = 0; c < raw.exclusionCount(); c++) reasons.push(raw.excludedReasonName(c));
+  return {
+    paperSteps: Array.from(raw.paperSteps()),
+    evaluationSeconds: raw.evaluationSeconds(),
+    replaySeconds: raw.replaySeconds(),
+    stableSeconds: raw.stableSeconds(),
+    exclusionReasons: reasons,
+    layout: layoutOf(raw.traceColumnNames(), raw.bodyDimensions()),
+  };
+}
 
 /** One individual's metrics, by name (every metric of `METRIC_KERNEL_NAMES`), and the
  *  exclusion reason's name ('' when not excluded). */
@@ -163,6 +228,7 @@ export async function initKernel(source: string | URL | WebAssembly.Module): Pro
   if (ready) return;
   await init({ module_or_path: source });
   setMetricNames(raw.metricNames());
+  facts = readFacts();
   ready = true;
 }
 
@@ -171,6 +237,7 @@ export function initKernelSync(bytes: BufferSource | WebAssembly.Module): void {
   if (ready) return;
   raw.initSync({ module: bytes });
   setMetricNames(raw.metricNames());
+  facts = readFacts();
   ready = true;
 }
 
@@ -290,6 +357,19 @@ export function metricsAt(metrics: Float64Array, index: number, stride: number, 
   for (const key of METRIC_KEYS) m[key] = metrics[index * stride + at[key]]!;
   m.excludedReason = m.excluded === 0 ? '' : reasonName(m.excluded);
   return m;
+}
+
+/** One outcome's metrics as the command's metrics JSON (the kernel writes it). */
+export function metricsJson(metrics: Float64Array): string {
+  assertReady();
+  return raw.metricsJson(metrics);
+}
+
+/** The trajectory CSV (`sanwalk replay --trace`'s bytes): `cycles` > 0 the loopable walk cycles,
+ *  else `seconds` from the start, at `fps`. */
+export function trajectoryCsv(genome: Uint8Array, fps: number, seconds: number, cycles: number): string {
+  assertReady();
+  return raw.trajectoryCsv(genome, fps, seconds, cycles);
 }
 
 /** Whether a genome walks at `target`: its 20 s replay is not excluded, takes at least 15 steps,

@@ -6,8 +6,8 @@
 import * as Comlink from 'comlink';
 import { errorMessage, isWorkerFault, WORKER_FAULT } from '../lib/errors';
 import type { Evaluator } from './ga';
-import type { KernelApi, KernelSizes, ShownWalk } from './facade';
-import { setMetricNames } from './kernel';
+import type { KernelApi, KernelSizes } from './facade';
+import { setKernelFacts, setMetricNames } from './kernel';
 import { Lifeline } from './lifeline';
 
 export type { KernelSizes } from './facade';
@@ -104,6 +104,7 @@ export class WorkerPool implements Evaluator {
       pool.sizes = sizes[0]!;
       // The main thread has no kernel of its own: its metric table comes from the workers'.
       setMetricNames(pool.sizes.metricNames);
+      setKernelFacts(pool.sizes.facts);
     } catch (error) {
       pool.terminate();
       throw error;
@@ -244,29 +245,6 @@ export class WorkerPool implements Evaluator {
     });
     await Promise.all(jobs);
     return metrics;
-  }
-
-  trajectory(genome: Uint8Array, seconds: number, fps: number): Promise<Float64Array> {
-    return this.robust(0, 2, (api) => api.trajectory(genome, seconds, fps));
-  }
-
-  /** One gait for the main view (worker.ts `walk`): frames, replay metrics, landings and gait
-   *  cycle from one replay of `seconds`, and its `trialSeconds` evaluation. */
-  walk(genome: Uint8Array, target: number, seconds: number, fps: number, trialSeconds: number): Promise<ShownWalk> {
-    return this.robust(0, 4, (api) => api.walk(genome, target, seconds, fps, trialSeconds));
-  }
-
-  encodeCode(genome: Uint8Array): Promise<string> {
-    return this.robust(0, 1, (api) => api.encodeCode(genome));
-  }
-
-  /** Not retried: a code that does not decode fails the same way on any worker. */
-  decodeCode(code: string): Promise<Uint8Array> {
-    return this.call(this.workers[0]!, () => this.workers[0]!.api.decodeCode(code));
-  }
-
-  excludedReasonName(code: number): Promise<string> {
-    return this.robust(0, 1, (api) => api.excludedReasonName(code));
   }
 
   terminate(): void {

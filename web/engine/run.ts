@@ -4,7 +4,7 @@
 import { asError, isWorkerFault } from '../lib/errors';
 import type { ArchiveParts } from './facade';
 import { EvolutionRun, type GaStart, type GenerationResult } from './ga';
-import { EVALUATION_SECONDS, Metric, metricsAt, type GaitMetrics } from './kernel';
+import { Metric, kernelFacts, metricsAt, type GaitMetrics } from './kernel';
 import { WorkerPool, type WorkerFault } from './pool';
 import { service } from './service';
 import { EXCLUSION_CODES, RunHistory, type HistoryPoint } from './history';
@@ -215,7 +215,7 @@ export class RunController {
     this.evolution = null;
     let evolution: EvolutionRun;
     try {
-      const ga = { target: settings.stepLength, population: settings.population, generations: settings.generations, seed: settings.seed, seconds: EVALUATION_SECONDS };
+      const ga = { target: settings.stepLength, population: settings.population, generations: settings.generations, seed: settings.seed, seconds: kernelFacts().evaluationSeconds };
       const start = from ? { ...from.start, archive: from.archive } : undefined;
       evolution = await EvolutionRun.start(await service(), ga, start);
     } catch (error) {
@@ -307,9 +307,9 @@ export class RunController {
   private async report(pool: WorkerPool, result: GenerationResult, settings: RunSettings, id: number): Promise<void> {
     const stride = pool.metricsLen;
     const excluded = result.bestMetrics[Metric.excluded]!;
-    const reason = excluded === 0 ? '' : await pool.excludedReasonName(excluded);
+    const reason = excluded === 0 ? '' : (kernelFacts().exclusionReasons[excluded] ?? '');
     const bestMetrics = metricsAt(result.bestMetrics, 0, stride, () => reason);
-    const bestCode = await pool.encodeCode(result.bestGenome.slice());
+    const bestCode = await (await service()).encodeCode(result.bestGenome.slice());
     const excludedCounts = new Array<number>(EXCLUSION_CODES).fill(0);
     let codes = 1;
     for (let i = Metric.excluded; i < result.metrics.length; i += stride) {

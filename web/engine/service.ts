@@ -6,7 +6,7 @@
 import * as Comlink from 'comlink';
 import { WorkerError, startKernelWorker } from './pool';
 import { facade, type KernelApi } from './facade';
-import { setMetricNames } from './kernel';
+import { setKernelFacts, setMetricNames } from './kernel';
 import { Lifeline } from './lifeline';
 
 let shared: Promise<KernelApi> | null = null;
@@ -30,7 +30,9 @@ async function start(): Promise<KernelApi> {
     Object.keys(facade).map((name) => [name, (...args: unknown[]) => lifeline.guard((remote[name as keyof KernelApi] as (...a: unknown[]) => Promise<unknown>)(...args))]),
   ) as KernelApi;
   try {
-    setMetricNames((await client.init()).metricNames);
+    const sizes = await client.init();
+    setMetricNames(sizes.metricNames);
+    setKernelFacts(sizes.facts);
   } catch (error) {
     shared = null;
     worker.terminate();

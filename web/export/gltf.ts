@@ -6,26 +6,7 @@
 // but for float32 storage: no maths of the walk is redone here.
 import * as THREE from 'three';
 import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
-import { TRACE_HEADER } from './formats';
-
-const COLUMNS = TRACE_HEADER.length;
-const col = (name: (typeof TRACE_HEADER)[number]): number => TRACE_HEADER.indexOf(name);
-const C = {
-  t: col('t'),
-  hipX: col('hip_x'),
-  hipY: col('hip_y'),
-  kneeLX: col('knee_l_x'),
-  kneeLY: col('knee_l_y'),
-  footLX: col('foot_l_x'),
-  footLY: col('foot_l_y'),
-  hipL: col('hip_l'),
-  kneeL: col('knee_l'),
-  hipR: col('hip_r'),
-  kneeR: col('knee_r'),
-};
-
-/** Half the distance between the hip joints (m), as in the kernel's BVH: the planar model has none. */
-export const HIP_HALF_WIDTH = 0.09;
+import type { FrameLayout } from '../engine/kernel';
 /** The view's walker colours (web/view/scene.ts), so the export looks like the page. */
 const NEAR_COLOR = 0xff5a1f;
 const FAR_COLOR = 0xe0450f;
@@ -34,8 +15,9 @@ const JOINT_COLOR = 0x2b3442;
 export const JOINT_NAMES = ['Hips', 'LeftUpLeg', 'LeftLeg', 'LeftFoot', 'RightUpLeg', 'RightLeg', 'RightFoot'] as const;
 
 /** Segment lengths (m) measured on the first frame: the body's segments are rigid. */
-export function segmentLengths(frames: Float64Array): { thigh: number; shin: number } {
-  if (frames.length < COLUMNS) throw new Error('the walk has no frames');
+export function segmentLengths(frames: Float64Array, layout: FrameLayout): { thigh: number; shin: number } {
+  const C = layout.at;
+  if (frames.length < layout.columns) throw new Error('the walk has no frames');
   const hx = frames[C.hipX]!;
   const hy = frames[C.hipY]!;
   const kx = frames[C.kneeLX]!;
@@ -53,8 +35,9 @@ function aboutX(angle: number, out: number[]): void {
 }
 
 /** The walker's node tree with its meshes, and the clip that walks it. */
-export function walkerScene(frames: Float64Array): { scene: THREE.Scene; clip: THREE.AnimationClip } {
-  const { thigh, shin } = segmentLengths(frames);
+export function walkerScene(frames: Float64Array, layout: FrameLayout): { scene: THREE.Scene; clip: THREE.AnimationClip } {
+  const { thigh, shin } = segmentLengths(frames, layout);
+  const { columns: COLUMNS, at: C, hipHalfWidth: HIP_HALF_WIDTH } = layout;
   const n = Math.floor(frames.length / COLUMNS);
   const near = new THREE.MeshStandardMaterial({ name: 'walker-left', color: NEAR_COLOR, roughness: 0.8, metalness: 0 });
   const far = new THREE.MeshStandardMaterial({ name: 'walker-right', color: FAR_COLOR, roughness: 0.8, metalness: 0 });
@@ -126,9 +109,10 @@ export function walkerScene(frames: Float64Array): { scene: THREE.Scene; clip: T
   return { scene, clip };
 }
 
-/** The .glb bytes of the walker walking `frames` (trajectory frames, 16 columns each). */
-export async function exportGlb(frames: Float64Array): Promise<ArrayBuffer> {
-  const { scene, clip } = walkerScene(frames);
+/** The .glb bytes of the walker walking `frames` (the kernel's trajectory frames, in `layout`;
+ *  the hip joints' half distance is the kernel BVH's, the planar model has none). */
+export async function exportGlb(frames: Float64Array, layout: FrameLayout): Promise<ArrayBuffer> {
+  const { scene, clip } = walkerScene(frames, layout);
   const result = await new GLTFExporter().parseAsync(scene, { binary: true, animations: [clip] });
   if (!(result instanceof ArrayBuffer)) throw new Error('the glTF exporter returned JSON instead of binary');
   return result;

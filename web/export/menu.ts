@@ -2,13 +2,12 @@
 // CODE --bvh`), glTF binary, the trajectory and fitness-history CSVs, the chart as PNG and the
 // view as WebM video. Simulation and file building run in a worker of their own (started on
 // the first export), so the page stays responsive and the GA's workers are not disturbed.
-import * as Comlink from 'comlink';
 import { onLangChange, t, type MessageKey } from '../ui/i18n';
-import type { ExportWorkerApi } from './export-worker';
-import { historyCsv, type HistoryRow } from './formats';
+import { service } from '../engine/service';
+import { historyCsv, TRACE_FPS, type HistoryRow } from './formats';
 import { recordWalk, videoUnavailable, type RecordableView, type Recording } from './video';
 import { el } from '../ui/dom';
-import { REPLAY_SECONDS } from '../engine/kernel';
+import { kernelFacts } from '../engine/kernel';
 import { errorMessage } from '../lib/errors';
 
 export interface ExportHooks {
@@ -29,8 +28,6 @@ export interface ExportHooks {
 export const FRAME_RATES = [30, 60, 120] as const;
 const SECONDS = { min: 0.1, max: 600, default: 10 };
 const CYCLES = { min: 1, max: 100, default: 2 };
-/** The gait cycle is measured over the replay the view shows (`sanwalk replay`'s 20 s). */
-const CYCLE_SECONDS = REPLAY_SECONDS;
 
 type Kind = 'bvh' | 'glb' | 'trace' | 'cycleCsv' | 'history' | 'chart' | 'cyclePng' | 'video';
 const KINDS: { kind: Kind; label: MessageKey; hint: MessageKey }[] = [
@@ -43,12 +40,6 @@ const KINDS: { kind: Kind; label: MessageKey; hint: MessageKey }[] = [
   { kind: 'cyclePng', label: 'exportCyclePng', hint: 'exportCyclePngHint' },
   { kind: 'video', label: 'exportVideo', hint: 'exportVideoHint' },
 ];
-
-let worker: Comlink.Remote<ExportWorkerApi> | null = null;
-function exportWorker(): Comlink.Remote<ExportWorkerApi> {
-  worker ??= Comlink.wrap<ExportWorkerApi>(new Worker(new URL('./export-worker.ts', import.meta.url), { type: 'module', name: 'sanwalk-export' }));
-  return worker;
-}
 
 /** Saves `data` as a file through a temporary blob: link (nothing leaves the page). */
 function download(data: Blob, name: string): void {
@@ -206,7 +197,7 @@ export function mountExportMenu(host: HTMLElement, hooks: ExportHooks): void {
 
   async function fileStem(genome: Uint8Array): Promise<string> {
     // The genome code is base64url: safe in file names. Its start is enough to tell gaits apart.
-    return `sanwalk-${(await exportWorker().code(genome.slice())).slice(0, 10)}`;
+    return `sanwalk-${(await (await service()).encodeCode(genome.slice())).slice(0, 10)}`;
   }
 
   async function run(kind: Kind): Promise<void> {
@@ -233,7 +224,8 @@ export function mountExportMenu(host: HTMLElement, hooks: ExportHooks): void {
     const genome = gait.genome.slice();
     if (kind === 'cycleCsv') {
       say('exportWorking');
-      const text = await exportWorker().cycleCsv(genome, gait.target, CYCLE_SECONDS);
+      // The gait cycle is measured over the replay the view shows (`sanwalk replay`'s default).
+      const text = await (await service()).gaitCycleCsv(genome, gait.target, kernelFacts().replaySeconds);
       const name = `${await fileStem(genome)}-cycle.csv`;
       download(new Blob([text], { type: 'text/csv' }), name);
       say('exportSaved', { name });
@@ -250,17 +242,17 @@ export function mountExportMenu(host: HTMLElement, hooks: ExportHooks): void {
     const seconds = len.unit === 'seconds' ? len.value : SECONDS.default;
     const cycles = len.unit === 'cycles' ? len.value : 0;
     if (kind === 'bvh') {
-      const text = await exportWorker().bvh(genome, rate, seconds, cycles);
+      const text = await (await service()).bvh(genome, rate, seconds, cycles);
       const name = `${stem}-${rate}fps-${tag}.bvh`;
       download(new Blob([text], { type: 'application/octet-stream' }), name);
       say('exportSaved', { name });
     } else if (kind === 'glb') {
-      const bytes = await exportWorker().glb(genome, rate, seconds, cycles);
+      const bytes = await (await service()).glb(genome, rate, seconds, cycles);
       const name = `${stem}-${rate}fps-${tag}.glb`;
       download(new Blob([bytes], { type: 'model/gltf-binary' }), name);
       say('exportSaved', { name });
     } else if (kind === 'trace') {
-      const text = await exportWorker().traceCsv(genome, seconds, cycles);
+      const text = await (await service()).trajectoryCsv(genome, TRACE_FPS, seconds, cycles);
       const name = `${stem}-trace-${tag}.csv`;
       download(new Blob([text], { type: 'text/csv' }), name);
       say('exportSaved', { name });

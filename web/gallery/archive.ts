@@ -3,7 +3,7 @@
 // docs/interface.md), so the gallery is the one `sanwalk evolve --out` writes.
 import type { KernelApi } from '../engine/facade';
 import type { EvolutionRun } from '../engine/ga';
-import { Metric, REPLAY_SECONDS, metricsAt, type GaitMetrics } from '../engine/kernel';
+import { Metric, kernelFacts, metricsAt, type GaitMetrics } from '../engine/kernel';
 
 /** The most walks a gallery shows (the native `evolve --out` gallery has as many). */
 export const GALLERY_MAX = 8;
@@ -32,7 +32,7 @@ export async function galleryOf(run: EvolutionRun, helper: GalleryService, max =
   const genomeBytes = parts.codes.length > 0 ? parts.genomes.length / parts.codes.length : 0;
   const genomes = parts.codes.map((_, i) => parts.genomes.slice(i * genomeBytes, (i + 1) * genomeBytes));
   // Each card shows the walk's 20 s replay, the numbers its link and `sanwalk replay` show.
-  const replays = await Promise.all(genomes.map((g) => helper.replay(g.slice(), target, REPLAY_SECONDS)));
+  const replays = await Promise.all(genomes.map((g) => helper.replay(g.slice(), target, kernelFacts().replaySeconds)));
   const reasons = new Map<number, string>();
   for (const r of replays) {
     const code = r[Metric.excluded]!;

@@ -243,7 +243,7 @@ export class GalleryPanel {
     feature('kneeRange', `${((m.kneeRange * 180) / Math.PI).toFixed(0)}°`, 'knee-range');
     const measures = el('dl', 'gallery-features gallery-measures', item);
     renderMeasures(measures, m);
-    if (m.excluded) feature('outcome', `${t('excluded')}: ${reasonText(m.excluded, m.excludedReason)}`, 'outcome');
+    if (m.excluded) feature('outcome', `${t('excluded')}: ${reasonText(m.excludedReason)}`, 'outcome');
     const trial = el('dl', 'gallery-features', item);
     const row = el('div', '', trial);
     row.dataset.measure = 'fitness';

@@ -4,9 +4,8 @@
 // to each other and can be compared stride for stride. Free of the DOM like view/scene.ts, so
 // it renders into an OffscreenCanvas in a worker (lineup-worker.ts) or on the page.
 import * as THREE from 'three';
-import { Trace } from '../engine/kernel';
-import { TRACE_COLUMNS } from '../view/footprints';
-import { SHIN, THIGH, WALKER_COLOR, WALKER_FAR_COLOR as FAR_COLOR, disposeSprite, labelSprite, lightScene, makeRenderer, placeSegment, sampleTrace, type AnyCanvas, type Leg } from '../view/scene';
+import type { FrameLayout } from '../engine/kernel';
+import { WALKER_COLOR, WALKER_FAR_COLOR as FAR_COLOR, disposeSprite, labelSprite, lightScene, makeRenderer, placeSegment, sampleTrace, setFrameLayout, type AnyCanvas, type Leg } from '../view/scene';
 
 const PICKED_COLOR = 0x1f6feb;
 const LEG_DEPTH = 0.09;
@@ -38,8 +37,10 @@ export class LineupScene {
   private readonly joint = new THREE.MeshLambertMaterial({ color: 0x2b3442 });
   private readonly ringMaterial = new THREE.MeshBasicMaterial({ color: PICKED_COLOR });
   private readonly tickMaterial = new THREE.LineBasicMaterial({ color: 0x5b6b80 });
-  private readonly thighGeometry = new THREE.CapsuleGeometry(0.055, THIGH - 0.1, 4, 10);
-  private readonly shinGeometry = new THREE.CapsuleGeometry(0.044, SHIN - 0.08, 4, 10);
+  /** The kernel's frame layout and the legs cut to its body (set by the first `show`). */
+  private layout: FrameLayout | null = null;
+  private thighGeometry: THREE.CapsuleGeometry | null = null;
+  private shinGeometry: THREE.CapsuleGeometry | null = null;
   private readonly jointGeometry = new THREE.SphereGeometry(0.05, 12, 8);
   private readonly pelvisGeometry = new THREE.CapsuleGeometry(0.07, LEG_DEPTH * 2, 4, 10);
   private walkers: Walker[] = [];
@@ -76,7 +77,13 @@ export class LineupScene {
   }
 
   /** Shows these walks, left to right, each labelled (e.g. "1" or "0.30 m"). */
-  show(walks: { frames: Float64Array; fps: number; label: string }[]): void {
+  show(walks: { frames: Float64Array; fps: number; label: string }[], layout: FrameLayout): void {
+    if (!this.layout) {
+      setFrameLayout(layout);
+      this.layout = layout;
+      this.thighGeometry = new THREE.CapsuleGeometry(0.055, layout.thigh - 0.1, 4, 10);
+      this.shinGeometry = new THREE.CapsuleGeometry(0.044, layout.shin - 0.08, 4, 10);
+    }
     for (const w of this.walkers) this.removeWalker(w);
     this.walkers = walks.map((walk, i) => this.addWalker(walk, i, walks.length));
     this.time = 0;
@@ -114,8 +121,8 @@ export class LineupScene {
     group.add(pelvis);
     const leg = (z: number, material: THREE.Material): Leg => {
       const l = {
-        thigh: new THREE.Mesh(this.thighGeometry, material),
-        shin: new THREE.Mesh(this.shinGeometry, material),
+        thigh: new THREE.Mesh(this.thighGeometry!, material),
+        shin: new THREE.Mesh(this.shinGeometry!, material),
         knee: new THREE.Mesh(this.jointGeometry, this.joint),
         foot: new THREE.Mesh(this.jointGeometry, this.joint),
         z,
@@ -140,8 +147,9 @@ export class LineupScene {
     label.position.set(0, 1.22, 0);
     group.add(label);
     this.scene.add(group);
-    const n = Math.floor(walk.frames.length / TRACE_COLUMNS);
-    const duration = n > 0 ? walk.frames[(n - 1) * TRACE_COLUMNS + Trace.t]! : 0;
+    const { columns, at } = this.layout!;
+    const n = Math.floor(walk.frames.length / columns);
+    const duration = n > 0 ? walk.frames[(n - 1) * columns + at.t]! : 0;
     return { group, pelvis, legs, ticks, ring, label, frames: walk.frames, fps: walk.fps, duration };
   }
 
@@ -162,6 +170,7 @@ export class LineupScene {
   }
 
   private pose(w: Walker): void {
+    const Trace = this.layout!.at;
     const hipX = this.sample(w, Trace.hipX);
     const hipY = this.sample(w, Trace.hipY);
     // Everything relative to the hip: the walker stays in its slot, the ground moves under it.

@@ -2,11 +2,11 @@
 // opens once per box (or gives a message and hides the box if it cannot draw), and each walk's
 // frames come from the kernel's service instance.
 import { t } from '../ui/i18n';
+import { kernelFacts } from '../engine/kernel';
 import { service } from '../engine/service';
 import { LineupView } from './lineup-view';
 import { errorMessage } from '../lib/errors';
 
-const LINEUP_SECONDS = 20;
 const LINEUP_FPS = 30;
 
 /** The lineup for `box`, opened once; null (with a message) where it cannot draw. */
@@ -22,7 +22,7 @@ export function openLineup(box: HTMLElement, message: (text: string) => void): P
 /** Shows `genomes` with their labels, unless `current()` says a newer request took over. */
 export async function showWalks(view: Promise<LineupView | null>, genomes: Uint8Array[], labels: string[], current: () => boolean): Promise<void> {
   const helper = await service();
-  const frames = await Promise.all(genomes.map((g) => helper.trajectory(g.slice(), LINEUP_SECONDS, LINEUP_FPS)));
+  const frames = await Promise.all(genomes.map((g) => helper.trajectory(g.slice(), kernelFacts().replaySeconds, LINEUP_FPS)));
   const lineup = await view;
   if (!lineup || !current()) return;
   lineup.show(frames.map((f, i) => ({ frames: f, fps: LINEUP_FPS, label: labels[i]! })));

@@ -4,6 +4,7 @@
 import * as Comlink from 'comlink';
 import type { LineupWorkerApi } from './lineup-worker';
 import { startCanvasWorker } from '../view/canvas-worker';
+import { kernelFacts, type FrameLayout } from '../engine/kernel';
 
 export interface LineupWalk {
   frames: Float64Array;
@@ -13,7 +14,7 @@ export interface LineupWalk {
 
 interface Backend {
   resize(width: number, height: number, pixelRatio: number): unknown;
-  show(walks: LineupWalk[]): unknown;
+  show(walks: LineupWalk[], layout: FrameLayout): unknown;
   pick(index: number): unknown;
   setPlaying(playing: boolean): unknown;
   setVisible(on: boolean): unknown;
@@ -25,12 +26,13 @@ async function workerBackend(canvas: HTMLCanvasElement, width: number, height: n
   const api = await startCanvasWorker<LineupWorkerApi>(worker, canvas, width, height, 'lineup');
   return {
     resize: (w, h, r) => api.resize(w, h, r),
-    show: (walks) =>
+    show: (walks, layout) =>
       api.show(
         Comlink.transfer(
           walks,
           walks.map((w) => w.frames.buffer as ArrayBuffer),
         ),
+        layout,
       ),
     pick: (i) => api.pick(i),
     setPlaying: (p) => api.setPlaying(p),
@@ -57,7 +59,7 @@ async function pageBackend(canvas: HTMLCanvasElement, width: number, height: num
   raf = requestAnimationFrame(loop);
   return {
     resize: (w, h, r) => scene.setSize(w, h, r),
-    show: (walks) => scene.show(walks),
+    show: (walks, layout) => scene.show(walks, layout),
     pick: (i) => scene.pick(i),
     setPlaying: (p) => scene.setPlaying(p),
     setVisible: (v) => (visible = v),
@@ -103,7 +105,8 @@ export class LineupView {
 
   /** Shows these walks side by side, left to right (their frames are handed over). */
   show(walks: LineupWalk[]): void {
-    void this.backend.show(walks);
+    // The kernel's frame layout and body (the page has it from its kernel workers by now).
+    void this.backend.show(walks, kernelFacts().layout);
   }
 
   pick(index: number): void {

@@ -2,6 +2,7 @@
 // its WebGL work stays off the page's main thread, like view/render-worker.ts for the main view.
 import * as Comlink from 'comlink';
 import { LineupScene } from './lineup-scene';
+import type { FrameLayout } from '../engine/kernel';
 
 type FrameCallback = (time: number) => void;
 const scope = self as unknown as { requestAnimationFrame?: (cb: FrameCallback) => number };
@@ -44,8 +45,8 @@ const api = {
   resize(width: number, height: number, pixelRatio: number): void {
     need().setSize(width, height, pixelRatio);
   },
-  show(walks: { frames: Float64Array; fps: number; label: string }[]): void {
-    need().show(walks);
+  show(walks: { frames: Float64Array; fps: number; label: string }[], layout: FrameLayout): void {
+    need().show(walks, layout);
   },
   pick(index: number): void {
     need().pick(index);

@@ -5,7 +5,8 @@ import type { RunController } from '../engine/run';
 import { service } from '../engine/service';
 import type { LineupView } from '../gallery/lineup-view';
 import { onLangChange, t, type MessageKey } from '../ui/i18n';
-import { PAPER_STEP_LENGTHS, paperCsv, runPaper, type PaperBudget, type PaperRow } from './paper';
+import { kernelFactsKnown } from '../engine/kernel';
+import { paperCsv, paperSteps, runPaper, type PaperBudget, type PaperRow } from './paper';
 import { openLineup, showWalks } from '../gallery/lineup-show';
 import { el } from '../ui/dom';
 import { errorMessage } from '../lib/errors';
@@ -117,7 +118,7 @@ export class PaperPanel {
     this.lineupBox.hidden = true;
     if (this.csvUrl) URL.revokeObjectURL(this.csvUrl);
     this.csvUrl = '';
-    this.progressText = t('paperProgress', { target: PAPER_STEP_LENGTHS[0].toFixed(2), i: 1, g: 0, n: budget.generations });
+    this.progressText = t('paperProgress', { target: (paperSteps()[0] ?? 0).toFixed(2), i: 1, g: 0, n: budget.generations });
     this.render();
     try {
       const [pool, helper] = await Promise.all([this.hooks.controller.ensurePool(budget.workers), service()]);
@@ -126,7 +127,7 @@ export class PaperPanel {
       const rows = await runPaper(pool, helper, this.budget, {
         cancelled,
         progress: (p) => {
-          const target = PAPER_STEP_LENGTHS[p.run]!.toFixed(2);
+          const target = paperSteps()[p.run]!.toFixed(2);
           const last = p.generation + 1 === p.generations;
           this.progressText = last ? t('paperPicking', { target }) : t('paperProgress', { target, i: p.run + 1, g: p.generation + 1, n: p.generations });
           this.bar.value = (p.run + (p.generation + 1) / p.generations) / p.runs;
@@ -201,7 +202,8 @@ export class PaperPanel {
     for (const c of cols) el('th', '', hr).textContent = t(c);
     el('th', '', hr);
     const body = el('tbody', '');
-    PAPER_STEP_LENGTHS.forEach((target, i) => {
+    // The kernel's step lengths; before a worker has reported them, the rows run so far.
+    (kernelFactsKnown() ? paperSteps() : this.rows.map((r) => r.target)).forEach((target, i) => {
       const row = this.rows[i];
       const tr = el('tr', row ? 'filled' : 'pending', body);
       // The numbers of `sanwalk paper`'s table (generations counted from 0, as the kernel does).

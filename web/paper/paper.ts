@@ -4,15 +4,15 @@
 // generation replayed for 20 s. The loop orders kernel calls only, so its table is the CLI's.
 import type { KernelApi } from '../engine/facade';
 import { EvolutionRun, type Evaluator, type GenerationResult } from '../engine/ga';
-import { EVALUATION_SECONDS, Metric } from '../engine/kernel';
+import { Metric, kernelFacts } from '../engine/kernel';
 
 /** The service calls paper mode makes beyond the run itself. */
 export type PaperService = Pick<KernelApi, 'runStart' | 'runAdvance' | 'runGallery' | 'runArchive' | 'runFree' | 'walks' | 'replay' | 'encodeCode'>;
 
-/** The paper's five step lengths (m), as `sanwalk paper` runs them (the CLI's PAPER_STEPS). */
-export const PAPER_STEP_LENGTHS = [0.3, 0.4, 0.5, 0.6, 0.7] as const;
-/** The replay the table reports (the CLI's). */
-export const PAPER_REPLAY_SECONDS = 20;
+/** The paper's step lengths (m), as `sanwalk paper` runs them (the kernel's PAPER_STEPS). */
+export function paperSteps(): readonly number[] {
+  return kernelFacts().paperSteps;
+}
 
 export interface PaperBudget {
   population: number;
@@ -53,17 +53,19 @@ export async function runPaper(
   hooks: { progress?(p: PaperProgress): void; row?(row: PaperRow, index: number): void; cancelled?(): boolean } = {},
 ): Promise<PaperRow[]> {
   const rows: PaperRow[] = [];
-  for (const [index, target] of PAPER_STEP_LENGTHS.entries()) {
+  const { evaluationSeconds, replaySeconds } = kernelFacts();
+  const steps = paperSteps();
+  for (const [index, target] of steps.entries()) {
     let firstWalk: number | null = null;
     let last: GenerationResult | null = null;
-    const run = await EvolutionRun.start(helper, { target, population: budget.population, generations: budget.generations, seed: budget.seed, seconds: EVALUATION_SECONDS });
+    const run = await EvolutionRun.start(helper, { target, population: budget.population, generations: budget.generations, seed: budget.seed, seconds: evaluationSeconds });
     const loop = run.generations(pool);
     try {
       for await (const result of loop) {
         // As the CLI: a generation counts once its best went forward and walks in a 20 s replay.
         if (firstWalk === null && result.bestMetrics[Metric.distance]! > 0 && (await helper.walks(result.bestGenome.slice(), target))) firstWalk = result.generation;
         last = result;
-        hooks.progress?.({ run: index, generation: result.generation, runs: PAPER_STEP_LENGTHS.length, generations: budget.generations });
+        hooks.progress?.({ run: index, generation: result.generation, runs: steps.length, generations: budget.generations });
         if (hooks.cancelled?.()) {
           await loop.return();
           return rows;
@@ -75,7 +77,7 @@ export async function runPaper(
     if (!last) throw new Error('the GA ran no generation');
     // The run's last generation reports the kernel's pick as its best.
     const genome = last.bestGenome;
-    const [replay, walked, code] = await Promise.all([helper.replay(genome.slice(), target, PAPER_REPLAY_SECONDS), helper.walks(genome.slice(), target), helper.encodeCode(genome.slice())]);
+    const [replay, walked, code] = await Promise.all([helper.replay(genome.slice(), target, replaySeconds), helper.walks(genome.slice(), target), helper.encodeCode(genome.slice())]);
     const row: PaperRow = {
       target,
       step_length: replay[Metric.stepLength]!,

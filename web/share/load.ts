@@ -6,18 +6,13 @@ import type * as Kernel from '../engine/kernel';
 import { SPECS, isSettingError, parseSetting } from '../ui/settings';
 import { decodeLink, type LinkError, type RunKey } from './link';
 
-import { REPLAY_SECONDS } from '../engine/kernel';
-
-/** `sanwalk replay`'s default length (--seconds 20). */
-export { REPLAY_SECONDS };
-
-type KernelApi = Pick<typeof Kernel, 'decodeCode' | 'replay' | 'metricsLen' | 'excludedReasonName' | 'metricsAt' | 'targetRange'>;
+type KernelApi = Pick<typeof Kernel, 'decodeCode' | 'replay' | 'metricsLen' | 'excludedReasonName' | 'metricsAt' | 'targetRange' | 'kernelFacts'>;
 
 export type LoadedLink = { ok: true; code: string; genome: Uint8Array; settings: Partial<Record<RunKey, string>>; target: number; metrics: Kernel.GaitMetrics } | { ok: false; error: LinkError };
 
 /** The replay metrics of one genome, by name. */
 export function replayMetrics(k: KernelApi, genome: Uint8Array, target: number): Kernel.GaitMetrics {
-  return k.metricsAt(k.replay(genome, target, REPLAY_SECONDS), 0, k.metricsLen(), (c) => k.excludedReasonName(c));
+  return k.metricsAt(k.replay(genome, target, k.kernelFacts().replaySeconds), 0, k.metricsLen(), (c) => k.excludedReasonName(c));
 }
 
 /** Decodes a link and replays its gait; never throws for any text. */

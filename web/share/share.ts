@@ -3,7 +3,6 @@
 // `?embed=1` page, and the message API to the page around an <iframe> (api.ts, README.md).
 // Everything from a link or a message is data: it is decoded by the kernel and shown with
 // textContent, never run or inserted as HTML.
-import * as Comlink from 'comlink';
 import type { GaitMetrics } from '../engine/kernel';
 import type { GenerationEvent, RunCheckpoint, RunController } from '../engine/run';
 import { t, type MessageKey } from '../ui/i18n';
@@ -11,7 +10,7 @@ import type { SettingName, Settings } from '../ui/settings';
 import { API_VERSION, parseInbound, type Outbound, type ShareMetrics } from './api';
 import { MAX_SHARE_URL, appBase, embedSnippet, gaitUrl, runUrl, type LinkError, type RunKey } from './link';
 import type { LoadedLink } from './load';
-import type { ShareWorkerApi } from './share-worker';
+import { service } from '../engine/service';
 import './share.css';
 import { galleryForDone } from '../gallery/gallery-panel';
 import { errorMessage } from '../lib/errors';
@@ -83,24 +82,6 @@ export function mountShare(host: ShareHost): Share {
 
   let status: ShareStatus = Object.freeze({ code: '', link: '', metrics: null, error: '', embed });
   Object.defineProperty(window, '__sanwalkShare', { get: () => status, configurable: false, enumerable: true });
-
-  let worker: Promise<Comlink.Remote<ShareWorkerApi>> | null = null;
-  function shareWorker(): Promise<Comlink.Remote<ShareWorkerApi>> {
-    worker ??= (async () => {
-      const w = new Worker(new URL('./share-worker.ts', import.meta.url), { type: 'module', name: 'sanwalk-share' });
-      const failed = new Promise<never>((_, reject) =>
-        w.addEventListener('error', (e) => {
-          e.preventDefault();
-          reject(new Error(`the share worker failed: ${e.message || 'could not load it or its wasm'}`));
-        }),
-      );
-      failed.catch(() => undefined);
-      const api = Comlink.wrap<ShareWorkerApi>(w);
-      await Promise.race([api.init(), failed]);
-      return api;
-    })();
-    return worker;
-  }
 
   function post(message: Outbound): void {
     // The parent may be on any origin (a course page); what is posted is public anyway.
@@ -193,8 +174,7 @@ export function mountShare(host: ShareHost): Share {
     const s = host.settings();
     if (!current || !s) return;
     try {
-      const api = await shareWorker();
-      const population = await api.seededPopulation(s.seed, s.population, current.genome.slice());
+      const population = await (await service()).seededPopulation(s.seed, s.population, current.genome.slice());
       host.evolve({ settings: { ...s }, start: { generation: 0, population }, history: [], bestCode: '' });
     } catch (error) {
       host.message(t('errorGeneric', { message: errorMessage(error) }));
@@ -205,8 +185,7 @@ export function mountShare(host: ShareHost): Share {
   async function open(text: string, fromPage: boolean): Promise<void> {
     let loaded: LoadedLink;
     try {
-      const api = await shareWorker();
-      loaded = await api.load(text, host.settings()?.stepLength ?? 0.5);
+      loaded = await (await service()).loadLink(text, host.settings()?.stepLength ?? 0.5);
     } catch (error) {
       loaded = { ok: false, error: { key: 'errorGeneric', values: { message: errorMessage(error) } } };
     }
@@ -249,8 +228,7 @@ export function mountShare(host: ShareHost): Share {
     if (!framed) return;
     const target = host.controller.runSettings?.stepLength ?? host.settings()?.stepLength ?? 0.5;
     try {
-      const api = await shareWorker();
-      const metrics = shareMetrics(await api.replay(event.bestGenome.slice(), target));
+      const metrics = shareMetrics(await (await service()).replayMetrics(event.bestGenome.slice(), target));
       // The run's distinct walks (issue 8), as links with their metrics.
       const gallery = await galleryForDone();
       post({ type: 'sanwalk:done', generation: event.generation, best: event.best, link: fullGaitLink(event.bestCode), metrics, gallery });

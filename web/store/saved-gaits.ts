@@ -7,6 +7,7 @@ import type { GenerationEvent, RunCheckpoint, RunController, RunSettings } from 
 import { t, onLangChange, type MessageKey } from '../ui/i18n';
 import { appBase, gaitUrl } from '../share/link';
 import { CheckpointWriter, GaitStore, StoreError, type NewGait, type SavedGait, type StoredCheckpoint } from './db';
+import { service } from '../engine/service';
 
 /** The gait the view shows, as the page knows it. */
 export interface ShownGait {
@@ -41,42 +42,19 @@ export interface SavedGaitsHooks {
   reasonName(code: number): Promise<string>;
 }
 
-/** A metrics value as the CLI's JSON has it: NaN and infinities are null (serde_json). */
-type JsonMetric = number | boolean | string | null;
-
-/**
- * One gait's metrics as the CLI's metrics JSON has them (`metrics_json` in wasm/cli): every
- * kernel metric name in the kernel's order, except that `excluded` is replaced, at its place,
- * by `walked` (bool) and `excluded_reason` (string or null). Built from the kernel's
- * `metricNames()`, so a metric the kernel adds appears here with no change. `null` when the
- * array is not in the kernel's current layout (a gait saved by an older version).
- */
-export function cliMetricsJson(m: ArrayLike<number>, excludedReason: string): Record<string, JsonMetric> | null {
-  const names = metricNamesInOrder();
-  if (m.length !== names.length) return null;
-  const out: Record<string, JsonMetric> = {};
-  names.forEach((name, i) => {
-    const v = m[i]!;
-    if (name === 'excluded') {
-      out.walked = v === 0;
-      out.excluded_reason = v === 0 ? null : excludedReason;
-    } else out[name] = Number.isFinite(v) ? v : null;
-  });
-  return out;
-}
-
 /** Whether a saved gait's metrics are in the kernel's current layout (older saves had fewer). */
 export function currentLayout(gait: Pick<SavedGait, 'metrics'>): boolean {
   return gait.metrics.length === metricNamesInOrder().length;
 }
 
 /** The JSON `sanwalk evolve --out` writes, with the fields a single gait has: `metrics` are the
- *  GA's evaluation (10 s trial) and `replay` the 20 s replay, when it is given. */
-export function exportJson(gait: SavedGait, replay?: { metrics: ArrayLike<number>; reason: string }): string {
-  const metrics = cliMetricsJson(gait.metrics, gait.excludedReason);
-  if (!metrics) throw new Error(`the saved metrics have ${gait.metrics.length} numbers; the kernel has ${metricNamesInOrder().length}`);
+ *  GA's evaluation (10 s trial) and `replay` the 20 s replay, when it is given. Each metrics
+ *  object is the kernel's own metrics JSON (`metricsJson`), so its keys and values are the CLI's. */
+export async function exportJson(gait: SavedGait, metricsJson: (metrics: Float64Array) => string | Promise<string>, replay?: { metrics: ArrayLike<number> }): Promise<string> {
+  if (!currentLayout(gait)) throw new Error(`the saved metrics have ${gait.metrics.length} numbers; the kernel has ${metricNamesInOrder().length}`);
+  const metrics = JSON.parse(await metricsJson(Float64Array.from(gait.metrics))) as unknown;
   const out: Record<string, unknown> = { code: gait.code, target: gait.target, seed: gait.seed, pop: gait.pop, gens: gait.gens, metrics };
-  if (replay) out.replay = cliMetricsJson(replay.metrics, replay.reason);
+  if (replay) out.replay = JSON.parse(await metricsJson(Float64Array.from(replay.metrics))) as unknown;
   return `${JSON.stringify(out, null, 2)}\n`;
 }
 
@@ -260,13 +238,15 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
   }
 
   async function download(saved: SavedGait): Promise<void> {
+    // The kernel first: its metric names say whether the saved layout is current.
+    const kernel = await service();
     let gait = saved;
     if (!currentLayout(gait)) {
       const { metrics, reason } = await hooks.evaluate(gait.code, gait.target);
       gait = { ...gait, metrics: [...metrics], excludedReason: reason };
     }
     const replay = await hooks.replay(gait.code, gait.target);
-    const blob = new Blob([exportJson(gait, replay)], { type: 'application/json' });
+    const blob = new Blob([await exportJson(gait, (m) => kernel.metricsJson(m), replay)], { type: 'application/json' });
     const url = URL.createObjectURL(blob);
     const a = el('a');
     a.href = url;
@@ -395,10 +375,26 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
   try {
     await refresh();
     const saved = await opened.loadCheckpoint();
+    // Resuming needs the kernel's workers: offer it once they have started (or failed to).
+    if (saved && !hooks.autostart) await kernelSettled(hooks.controller);
     if (saved && !hooks.autostart) offerResume(saved);
   } catch (error) {
     storageFailed(error);
   }
+}
+
+/** Resolves once the controller's kernel workers are no longer starting. */
+function kernelSettled(controller: RunController): Promise<void> {
+  if (controller.state !== 'loading') return Promise.resolve();
+  return new Promise((resolve) => {
+    const stop = controller.listen({
+      state(state) {
+        if (state === 'loading') return;
+        stop();
+        resolve();
+      },
+    });
+  });
 }
 
 /** The checkpoint with the gallery's archive, when there is one, so the gallery resumes too. */

@@ -4,7 +4,7 @@
 import { FitnessChart } from '../chart/fitness-chart';
 import { RunController, type GenerationEvent, type RunSettings, type RunState, type RunStatus } from '../engine/run';
 import { WorkerError } from '../engine/pool';
-import { EVALUATION_SECONDS, Metric, REPLAY_SECONDS, metricsAt } from '../engine/kernel';
+import { Metric, kernelFacts, metricsAt } from '../engine/kernel';
 import { CycleChart, type CycleStatus } from '../chart/cycle-chart';
 import { renderMeasures } from './measures';
 import type { Playback } from '../view/scene';
@@ -18,22 +18,9 @@ import { gaitHref, mountShare } from '../share/share';
 import type { GaitMetrics } from '../engine/kernel';
 import type { RunCheckpoint } from '../engine/run';
 import { detectLang, formatDuration, onLangChange, reasonText, setLang, t, translateTree, lang, type Lang, type MessageKey } from './i18n';
-import {
-  SPECS,
-  STEP_PRESETS,
-  boundsKnown,
-  clampSetting,
-  defaultSettings,
-  isSettingError,
-  parseSetting,
-  readQuery,
-  setStepBounds,
-  toQuery,
-  type SettingError,
-  type SettingName,
-  type Settings,
-} from './settings';
+import { SPECS, boundsKnown, clampSetting, defaultSettings, isSettingError, parseSetting, readQuery, setStepBounds, toQuery, type SettingError, type SettingName, type Settings } from './settings';
 import { errorMessage } from '../lib/errors';
+import { service } from '../engine/service';
 
 declare global {
   interface Window {
@@ -57,9 +44,8 @@ export interface ShownStatus {
   readonly view: 'starting' | 'shown' | 'unavailable';
 }
 
-/** The view replays the shown gait for this many simulated seconds (the replay its measures,
- *  footprints and gait cycle come from: `sanwalk replay`'s 20 s) at this frame rate. */
-const VIEW_SECONDS = REPLAY_SECONDS;
+/** The view replays the shown gait at this frame rate, for the kernel's replay seconds (the
+ *  replay its measures, footprints and gait cycle come from: `sanwalk replay`'s default). */
 const VIEW_FPS = 60;
 
 const FIELD_IDS: Record<SettingName, string> = {
@@ -142,17 +128,21 @@ export function startApp(): void {
   const stepRange = input('f-step-range');
   const stepOut = $('step-out');
   const presets = $('presets');
-  for (const p of STEP_PRESETS) {
-    const b = document.createElement('button');
-    b.type = 'button';
-    b.className = 'preset';
-    b.textContent = p.toFixed(2);
-    b.dataset.step = String(p);
-    b.addEventListener('click', () => {
-      input('f-step').value = p.toFixed(2);
-      validate();
-    });
-    presets.append(b);
+  /** The paper's step lengths as preset buttons (the kernel's, once a worker reported them). */
+  function showPresets(steps: readonly number[]): void {
+    presets.replaceChildren();
+    for (const p of steps) {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.className = 'preset';
+      b.textContent = p.toFixed(2);
+      b.dataset.step = String(p);
+      b.addEventListener('click', () => {
+        input('f-step').value = p.toFixed(2);
+        validate();
+      });
+      presets.append(b);
+    }
   }
   /** The kernel's `targetRange()` becomes the form's step bounds; a step from the link is
    *  clamped to them like the other values, with a notice. */
@@ -333,7 +323,7 @@ export function startApp(): void {
     const fitness = shownWalk ? shownWalk.trial.fitness : lastEvent ? lastEvent.best : null;
     $('m-fitness').textContent = fitness !== null && m ? formatNumber(fitness, 3) : '–';
     const outcome = $('m-outcome');
-    outcome.textContent = m ? (m.excluded ? `${t('excluded')}: ${reasonText(m.excluded, m.excludedReason)}` : t('walking')) : '–';
+    outcome.textContent = m ? (m.excluded ? `${t('excluded')}: ${reasonText(m.excludedReason)}` : t('walking')) : '–';
     outcome.title = outcome.textContent;
     if (m !== measuresShown) {
       measuresShown = m;
@@ -361,14 +351,11 @@ export function startApp(): void {
    *  landings), the gait cycle and every measure; the 10 s trial gives its fitness. */
   async function showGait(genome: Uint8Array, title: string, target: number): Promise<void> {
     const request = ++viewRequest;
-    const pool = await controller.ensurePool(runSettings?.workers ?? defaults.workers);
-    const walk = await pool.walk(genome.slice(), target, VIEW_SECONDS, VIEW_FPS, EVALUATION_SECONDS);
-    const named = async (raw: Float64Array): Promise<GaitMetrics> => {
-      const code = raw[Metric.excluded]!;
-      const reason = code === 0 ? '' : await pool.excludedReasonName(code);
-      return metricsAt(raw, 0, raw.length, () => reason);
-    };
-    const [replay, trial, code] = await Promise.all([named(walk.replay), named(walk.trial), pool.encodeCode(genome.slice())]);
+    // The kernel's service instance, not a pool worker: the view never queues behind a generation.
+    const kernel = await service();
+    const walk = await kernel.walk(genome.slice(), target, kernelFacts().replaySeconds, VIEW_FPS, kernelFacts().evaluationSeconds);
+    const named = (raw: Float64Array): GaitMetrics => metricsAt(raw, 0, raw.length, (c) => kernelFacts().exclusionReasons[c] ?? '');
+    const [replay, trial, code] = [named(walk.replay), named(walk.trial), await kernel.encodeCode(genome.slice())];
     // A newer best may have arrived while this one was simulated: show only the latest.
     if (request !== viewRequest) return;
     shownGenome = genome.slice();
@@ -478,10 +465,10 @@ export function startApp(): void {
   mountExclusions($('progress-title').parentElement!, controller);
   /** A genome's metrics for `seconds` at `target` (10: the GA's trial; 20: the replay). */
   async function measure(code: string, target: number, seconds: number): Promise<{ metrics: Float64Array; reason: string }> {
-    const pool = await controller.ensurePool(runSettings?.workers ?? defaults.workers);
-    const metrics = await pool.evaluate(await pool.decodeCode(code), target, seconds);
+    const kernel = await service();
+    const metrics = await kernel.replay(await kernel.decodeCode(code), target, seconds);
     const excluded = metrics[Metric.excluded] ?? 0;
-    return { metrics, reason: excluded === 0 ? '' : await pool.excludedReasonName(excluded) };
+    return { metrics, reason: excluded === 0 ? '' : (kernelFacts().exclusionReasons[excluded] ?? '') };
   }
   void mountSavedGaits($('settings').parentElement!, $('gait-tag').parentElement!, {
     controller,
@@ -489,16 +476,15 @@ export function startApp(): void {
     messageArea: $('messages'),
     shown: () => shownGait,
     show: async (code, title) => {
-      const pool = await controller.ensurePool(runSettings?.workers ?? defaults.workers);
-      const genome = await pool.decodeCode(code);
+      const genome = await (await service()).decodeCode(code);
       shownBest = Infinity; // stays until a new run starts
       const target = runSettings?.stepLength ?? defaults.stepLength;
       shownGait = { code, metrics: null, target, seed: 0, pop: 0, gens: 0, generation: -1 };
       await showGait(genome, title, target);
     },
-    evaluate: (code, target) => measure(code, target, EVALUATION_SECONDS),
-    replay: (code, target) => measure(code, target, REPLAY_SECONDS),
-    reasonName: async (code) => (await controller.ensurePool(runSettings?.workers ?? defaults.workers)).excludedReasonName(code),
+    evaluate: (code, target) => measure(code, target, kernelFacts().evaluationSeconds),
+    replay: (code, target) => measure(code, target, kernelFacts().replaySeconds),
+    reasonName: async (code) => (await service()).excludedReasonName(code),
     autostart: fromQuery.autostart,
     restore(c) {
       // The user may have started something meanwhile: that wins.
@@ -518,9 +504,8 @@ export function startApp(): void {
       updateProgress();
       if (c.bestCode) {
         const g = c.start.generation;
-        void controller
-          .ensurePool(settings.workers)
-          .then((pool) => pool.decodeCode(c.bestCode))
+        void service()
+          .then((kernel) => kernel.decodeCode(c.bestCode))
           .then((genome) => {
             shownGait = { code: c.bestCode, metrics: null, target: settings.stepLength, seed: settings.seed, pop: settings.population, gens: settings.generations, generation: g - 1 };
             return showGait(genome, t('fromGeneration', { g }), settings.stepLength);
@@ -588,6 +573,8 @@ export function startApp(): void {
   const warm = controller.ensurePool(initial?.workers ?? defaults.workers).then(
     (pool) => {
       applyStepBounds(pool.targetRange);
+      showPresets(kernelFacts().paperSteps);
+      void viewSettled.then(() => view?.setLayout(kernelFacts().layout));
       initial = validate();
       runSettings = initial;
       updateButtons();

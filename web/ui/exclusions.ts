@@ -1,15 +1,16 @@
-// Per generation, how many individuals were excluded and why (metrics[4], docs/interface.md):
-// codes 1 and 2 (hip or knee too low) are walkers that fell, 3 (unstable simulation) ones that
-// blew up numerically, 4 a foot that sank into the ground. The reasons' names are the kernel's
-// (excludedReasonName), shown translated by code (i18n.ts reasonText); the summary words are the
-// page's, in both languages.
+// Per generation, how many individuals were excluded and why (the `excluded` metric, by code):
+// "hip too low" and "knee too low" are walkers that fell, "unstable simulation" ones that blew
+// up numerically, "foot sank into the ground" a foot that sank. The reasons are the kernel's
+// (its names by code, kernelFacts().exclusionReasons), shown translated by name (i18n.ts
+// reasonText); the summary words are the page's, in both languages.
 import type { RunController } from '../engine/run';
+import { kernelFacts } from '../engine/kernel';
 import { onLangChange, reasonText, t } from './i18n';
 
-/** Exclusion codes by what happened to the walker. */
-const FELL = [1, 2];
-const BLEW_UP = [3];
-const SANK = [4];
+/** The kernel's reasons by what happened to the walker. */
+const FELL = ['hip too low', 'knee too low'];
+const BLEW_UP = ['unstable simulation'];
+const SANK = ['foot sank into the ground'];
 
 export function mountExclusions(section: HTMLElement, controller: RunController): void {
   const line = document.createElement('p');
@@ -19,13 +20,11 @@ export function mountExclusions(section: HTMLElement, controller: RunController)
   detail.id = 'p-excluded-detail';
   detail.className = 'excluded-detail';
   section.append(line, detail);
-  /** The kernel's names, asked for once per code. */
-  const names = new Map<number, string>();
   let counts: number[] | null = null;
   let generation = -1;
   let frame = 0;
 
-  const sum = (codes: number[]): number => codes.reduce((a, c) => a + (counts?.[c] ?? 0), 0);
+  const sum = (reasons: string[]): number => kernelFacts().exclusionReasons.reduce((a, name, c) => a + (reasons.includes(name) ? (counts?.[c] ?? 0) : 0), 0);
 
   function draw(): void {
     frame = 0;
@@ -41,8 +40,9 @@ export function mountExclusions(section: HTMLElement, controller: RunController)
       if (code === 0 || n === 0) return;
       const li = document.createElement('li');
       li.dataset.code = String(code);
-      const name = names.get(code);
-      li.textContent = `${name === undefined || name === `#${code}` ? `#${code}` : reasonText(code, name)}: ${n}`;
+      // The kernel's reason names, known on this thread since its workers started.
+      const name = kernelFacts().exclusionReasons[code];
+      li.textContent = `${name === undefined ? `#${code}` : reasonText(name)}: ${n}`;
       items.push(li);
     });
     detail.replaceChildren(...items);
@@ -52,25 +52,10 @@ export function mountExclusions(section: HTMLElement, controller: RunController)
     if (!frame) frame = requestAnimationFrame(draw);
   }
 
-  async function name(code: number): Promise<void> {
-    if (names.has(code)) return;
-    names.set(code, `#${code}`);
-    try {
-      const pool = await controller.ensurePool(controller.runSettings?.workers ?? 1);
-      names.set(code, await pool.excludedReasonName(code));
-    } catch {
-      // Keep "#code": the count is still right.
-    }
-    schedule();
-  }
-
   controller.listen({
     generation(event) {
       counts = event.excluded;
       generation = event.generation;
-      counts.forEach((n, code) => {
-        if (code > 0 && n > 0) void name(code);
-      });
       schedule();
     },
     state(state) {

@@ -442,14 +442,16 @@ export function messageKeys(): MessageKey[] {
 
 /** The kernel's exclusion reasons (`excludedReasonName(code)`, English) by code, in the
  *  languages other than English; English shows the kernel's own name. */
-const REASONS: Record<Exclude<Lang, 'en'>, Record<number, string>> = {
-  ja: { 1: '腰が低すぎる', 2: '膝が低すぎる', 3: 'シミュレーションが不安定', 4: '足が地面に沈んだ' },
+/** The kernel's exclusion reasons (`excludedReasonName`, its own words) translated, keyed by
+ *  those words; a reason the kernel adds shows in its own words until it is translated here. */
+const REASONS: Record<Exclude<Lang, 'en'>, Record<string, string>> = {
+  ja: { 'hip too low': '腰が低すぎる', 'knee too low': '膝が低すぎる', 'unstable simulation': 'シミュレーションが不安定', 'foot sank into the ground': '足が地面に沈んだ' },
 };
 
-/** An exclusion reason in the current language: translated by its code, else the kernel's name. */
-export function reasonText(code: number, kernelName: string): string {
+/** An exclusion reason (the kernel's name) in the current language. */
+export function reasonText(kernelName: string): string {
   if (current === 'en') return kernelName;
-  return REASONS[current][code] ?? kernelName;
+  return REASONS[current][kernelName] ?? kernelName;
 }
 
 let current: Lang = 'en';

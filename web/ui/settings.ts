@@ -15,9 +15,6 @@ export interface SettingSpec {
   step: number;
 }
 
-/** The paper's five step lengths (model.md §7 reading), m. */
-export const STEP_PRESETS = [0.3, 0.4, 0.5, 0.6, 0.7] as const;
-
 export const SPECS: Record<SettingName, SettingSpec> = {
   // The step length's bounds are the kernel's `targetRange()`, set by `setStepBounds` once a
   // kernel is loaded (NaN until then: not checked, and Evolve waits for the kernel anyway).

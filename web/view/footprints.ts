@@ -3,9 +3,6 @@
 // the view shows is what the metrics count. Nothing here recounts steps from the trajectory.
 import { Landing, landingsOf, type KernelLanding } from '../engine/kernel';
 
-/** f64s per trajectory frame (interface.md; traceColumns()). */
-export const TRACE_COLUMNS = 16;
-
 /** One landing to mark on the ground. */
 export interface Footprint extends KernelLanding {
   /** A step (labelled with its length) or a fault (a small mark, no label). */

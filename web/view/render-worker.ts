@@ -1,6 +1,7 @@
 // A module worker that owns the 3D scene and draws it into an OffscreenCanvas, so WebGL work
 // (slow under software rendering) never blocks the page's main thread. Typed comlink API.
 import * as Comlink from 'comlink';
+import type { FrameLayout } from '../engine/kernel';
 import { WalkerScene, type Playback } from './scene';
 
 type FrameCallback = (time: number) => void;
@@ -42,8 +43,11 @@ const api = {
   resize(width: number, height: number, pixelRatio: number): void {
     need().setSize(width, height, pixelRatio);
   },
-  show(frames: Float64Array, fps: number, steps: Float64Array): void {
-    need().show(frames, fps, steps);
+  setLayout(layout: FrameLayout): void {
+    need().setLayout(layout);
+  },
+  show(frames: Float64Array, fps: number, steps: Float64Array, layout: FrameLayout): void {
+    need().show(frames, fps, steps, layout);
   },
   replay(): void {
     need().replay();

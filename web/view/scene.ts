@@ -4,8 +4,8 @@
 // the two legs offset in depth. Footprints are the kernel's landings: each step with its step
 // length, each fault (stumble, scuff, stutter) as a small red mark.
 import * as THREE from 'three';
-import { Trace } from '../engine/kernel';
-import { TRACE_COLUMNS, footprintCounts, footprintsOf, type Footprint } from './footprints';
+import type { FrameLayout } from '../engine/kernel';
+import { footprintCounts, footprintsOf, type Footprint } from './footprints';
 
 /** The walker's colour; the e2e test looks for pixels of this hue on the canvas. */
 export const WALKER_COLOR = 0xff5a1f;
@@ -16,9 +16,24 @@ const FOOTPRINT_COLOR = 0x34435a;
 export const FAULT_COLOR = 0xd0342c;
 const BACKGROUND = 0xeef3f8;
 const LEG_DEPTH = 0.11;
-/** Segment lengths the meshes are cut to (the kernel's default body). */
-export const THIGH = 0.43;
-export const SHIN = 0.43;
+
+let frameLayout: FrameLayout | null = null;
+
+/** The kernel's frame columns and body (kernel.ts `FrameLayout`): given by the page, which has
+ *  it from its kernel workers, before the first walker is drawn (a render worker has no kernel). */
+export function setFrameLayout(layout: FrameLayout): void {
+  frameLayout = layout;
+}
+
+/** The layout set, or null before the page gave it. */
+export function currentLayout(): FrameLayout | null {
+  return frameLayout;
+}
+
+function layout(): FrameLayout {
+  if (!frameLayout) throw new Error('the frame layout is not known yet (setFrameLayout first)');
+  return frameLayout;
+}
 /** Pause at the end of a walk before it loops, so the last footprints can be read. */
 const LOOP_HOLD_S = 1.5;
 
@@ -77,13 +92,14 @@ export interface Leg {
 
 /** Column c of trajectory frames (at fps) at time s, interpolated between frames. */
 export function sampleTrace(frames: Float64Array, fps: number, s: number, c: number): number {
-  const n = Math.floor(frames.length / TRACE_COLUMNS);
+  const columns = layout().columns;
+  const n = Math.floor(frames.length / columns);
   if (n === 0) return 0;
   const f = Math.min(Math.max(s * fps, 0), n - 1);
   const i = Math.floor(f);
   const j = Math.min(i + 1, n - 1);
-  const a = frames[i * TRACE_COLUMNS + c]!;
-  return a + (frames[j * TRACE_COLUMNS + c]! - a) * (f - i);
+  const a = frames[i * columns + c]!;
+  return a + (frames[j * columns + c]! - a) * (f - i);
 }
 
 /** Lays a thigh or shin mesh (modelled along y) from joint a to joint b in the x-y plane. */
@@ -115,7 +131,8 @@ export class WalkerScene {
   private readonly camera = new THREE.PerspectiveCamera(32, 16 / 9, 0.05, 200);
   private readonly walker = new THREE.Group();
   private readonly pelvis: THREE.Mesh;
-  private readonly legs: [Leg, Leg];
+  private legs: Leg[] = [];
+  private readonly materials: { near: THREE.Material; far: THREE.Material; joint: THREE.Material };
   private readonly shadow: THREE.Mesh;
   private readonly footprints = new THREE.Group();
   private readonly footprintGeometry = new THREE.CircleGeometry(1, 20);
@@ -150,16 +167,9 @@ export class WalkerScene {
     this.pelvis = new THREE.Mesh(new THREE.CapsuleGeometry(0.075, LEG_DEPTH * 2, 4, 12), near);
     this.pelvis.rotation.x = Math.PI / 2;
     this.walker.add(this.pelvis);
-    const makeLeg = (z: number, material: THREE.Material): Leg => {
-      const thigh = new THREE.Mesh(new THREE.CapsuleGeometry(0.058, THIGH - 0.1, 4, 12), material);
-      const shin = new THREE.Mesh(new THREE.CapsuleGeometry(0.046, SHIN - 0.08, 4, 12), material);
-      const knee = new THREE.Mesh(new THREE.SphereGeometry(0.052, 16, 10), joint);
-      const foot = new THREE.Mesh(new THREE.SphereGeometry(0.048, 16, 10), joint);
-      this.walker.add(thigh, shin, knee, foot);
-      return { thigh, shin, knee, foot, z };
-    };
-    // Left leg nearer the camera (the camera looks from +z).
-    this.legs = [makeLeg(LEG_DEPTH, near), makeLeg(-LEG_DEPTH, far)];
+    this.materials = { near, far, joint };
+    // The legs are cut to the kernel's body once the page gives its layout (setLayout).
+    this.walker.visible = false;
     this.scene.add(this.walker);
     this.shadow = new THREE.Mesh(new THREE.CircleGeometry(0.28, 24), new THREE.MeshBasicMaterial({ color: 0x1d2633, transparent: true, opacity: 0.12, depthWrite: false }));
     this.shadow.rotation.x = -Math.PI / 2;
@@ -193,9 +203,30 @@ export class WalkerScene {
     this.dirty = true;
   }
 
+  /** The kernel's frame layout and body: the walker's legs are cut to it (once). */
+  setLayout(l: FrameLayout): void {
+    setFrameLayout(l);
+    if (this.legs.length > 0) return;
+    const { near, far, joint } = this.materials;
+    const makeLeg = (z: number, material: THREE.Material): Leg => {
+      const thigh = new THREE.Mesh(new THREE.CapsuleGeometry(0.058, l.thigh - 0.1, 4, 12), material);
+      const shin = new THREE.Mesh(new THREE.CapsuleGeometry(0.046, l.shin - 0.08, 4, 12), material);
+      const knee = new THREE.Mesh(new THREE.SphereGeometry(0.052, 16, 10), joint);
+      const foot = new THREE.Mesh(new THREE.SphereGeometry(0.048, 16, 10), joint);
+      this.walker.add(thigh, shin, knee, foot);
+      return { thigh, shin, knee, foot, z };
+    };
+    // Left leg nearer the camera (the camera looks from +z).
+    this.legs = [makeLeg(LEG_DEPTH, near), makeLeg(-LEG_DEPTH, far)];
+    this.walker.visible = true;
+    this.pose();
+    this.dirty = true;
+  }
+
   /** Shows a new gait from its trajectory frames and the kernel's landings of the same replay
    *  (`steps()`), starting at its beginning. */
-  show(frames: Float64Array, fps: number, steps: Float64Array): void {
+  show(frames: Float64Array, fps: number, steps: Float64Array, l: FrameLayout): void {
+    this.setLayout(l);
     this.frames = frames;
     this.fps = fps;
     this.strikes = footprintsOf(steps);
@@ -207,7 +238,7 @@ export class WalkerScene {
     this.time = 0;
     this.hold = 0;
     this.clearFootprints();
-    this.cameraX = this.frames ? this.frames[Trace.hipX]! : 0;
+    this.cameraX = this.frames ? this.frames[layout().at.hipX]! : 0;
     this.dirty = true;
   }
 
@@ -221,8 +252,9 @@ export class WalkerScene {
 
   get duration(): number {
     if (!this.frames) return 0;
-    const n = Math.floor(this.frames.length / TRACE_COLUMNS);
-    return n > 0 ? this.frames[(n - 1) * TRACE_COLUMNS + Trace.t]! : 0;
+    const { columns, at } = layout();
+    const n = Math.floor(this.frames.length / columns);
+    return n > 0 ? this.frames[(n - 1) * columns + at.t]! : 0;
   }
 
   playback(): Playback {
@@ -230,7 +262,7 @@ export class WalkerScene {
       hasGait: this.frames !== null,
       time: this.time,
       duration: this.duration,
-      stance: this.frames && this.sample(this.time, Trace.stance) >= 0.5 ? 'R' : 'L',
+      stance: this.frames && this.sample(this.time, layout().at.stance) >= 0.5 ? 'R' : 'L',
       playing: this.playing,
       footprints: { ...footprintCounts(this.strikes), shown: this.shownStrikes },
     };
@@ -322,10 +354,12 @@ export class WalkerScene {
 
   /** Poses the body at the current time of the shown walk, or standing when there is none. */
   private pose(): void {
+    if (!frameLayout || this.legs.length === 0) return;
+    const { at: Trace, thigh, shin } = frameLayout;
     const frames = this.frames;
     const get = frames ? (c: number): number => this.sample(this.time, c) : null;
     const hipX = get ? get(Trace.hipX) : 0;
-    const hipY = get ? get(Trace.hipY) : THIGH + SHIN;
+    const hipY = get ? get(Trace.hipY) : thigh + shin;
     this.pelvis.position.set(hipX, hipY, 0);
     const cols: [number, number, number, number][] = [
       [Trace.kneeLX, Trace.kneeLY, Trace.footLX, Trace.footLY],
@@ -333,7 +367,7 @@ export class WalkerScene {
     ];
     this.legs.forEach((leg, side) => {
       const [kx, ky, fx, fy] = cols[side]!;
-      const knee = get ? [get(kx), get(ky)] : [hipX + (side === 0 ? 0.02 : -0.02), SHIN];
+      const knee = get ? [get(kx), get(ky)] : [hipX + (side === 0 ? 0.02 : -0.02), shin];
       const foot = get ? [get(fx), get(fy)] : [hipX + (side === 0 ? 0.03 : -0.03), 0];
       this.placeSegment(leg.thigh, hipX, hipY, knee[0]!, knee[1]!, leg.z);
       this.placeSegment(leg.shin, knee[0]!, knee[1]!, foot[0]!, foot[1]!, leg.z);

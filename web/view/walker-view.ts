@@ -4,6 +4,7 @@
 import * as Comlink from 'comlink';
 import { onLangChange, t } from '../ui/i18n';
 import type { RenderWorkerApi } from './render-worker';
+import { kernelFacts, type FrameLayout } from '../engine/kernel';
 import type { Playback } from './scene';
 import { startCanvasWorker } from './canvas-worker';
 
@@ -12,7 +13,8 @@ const SPEEDS = [0.25, 0.5, 1, 2, 4] as const;
 /** The same calls whether the scene lives in a worker or on the page. */
 interface SceneBackend {
   resize(width: number, height: number, pixelRatio: number): Promise<void> | void;
-  show(frames: Float64Array, fps: number, steps: Float64Array): Promise<void> | void;
+  setLayout(layout: FrameLayout): Promise<void> | void;
+  show(frames: Float64Array, fps: number, steps: Float64Array, layout: FrameLayout): Promise<void> | void;
   replay(): Promise<void> | void;
   setPlaying(playing: boolean): Promise<void> | void;
   setSpeed(speed: number): Promise<void> | void;
@@ -25,7 +27,8 @@ async function workerBackend(canvas: HTMLCanvasElement, width: number, height: n
   const api = await startCanvasWorker<RenderWorkerApi>(worker, canvas, width, height, 'render');
   return {
     resize: (w, h, r) => api.resize(w, h, r),
-    show: (frames, fps, steps) => api.show(Comlink.transfer(frames, [frames.buffer as ArrayBuffer]), fps, steps),
+    setLayout: (layout) => api.setLayout(layout),
+    show: (frames, fps, steps, layout) => api.show(Comlink.transfer(frames, [frames.buffer as ArrayBuffer]), fps, steps, layout),
     replay: () => api.replay(),
     setPlaying: (p) => api.setPlaying(p),
     setSpeed: (s) => api.setSpeed(s),
@@ -52,7 +55,8 @@ async function pageBackend(canvas: HTMLCanvasElement, width: number, height: num
   raf = requestAnimationFrame(loop);
   return {
     resize: (w, h, r) => scene.setSize(w, h, r),
-    show: (frames, fps, steps) => scene.show(frames, fps, steps),
+    setLayout: (layout) => scene.setLayout(layout),
+    show: (frames, fps, steps, layout) => scene.show(frames, fps, steps, layout),
     replay: () => scene.replay(),
     setPlaying: (p) => scene.setPlaying(p),
     setSpeed: (s) => scene.setSpeed(s),
@@ -149,7 +153,12 @@ export class WalkerView {
     this.title = title;
     this.playing = true;
     this.relabel();
-    void this.backend.show(frames, fps, steps);
+    void this.backend.show(frames, fps, steps, kernelFacts().layout);
+  }
+
+  /** The kernel's frame layout and body: the standing walker is drawn once it is given. */
+  setLayout(layout: FrameLayout): void {
+    void this.backend.setLayout(layout);
   }
 
   setPlaying(playing: boolean): void {
