@@ -105,6 +105,10 @@ if (want('rust')) {
 if (want('lint')) {
   await check('biome check (lint and format: web, tests, scripts)', path.join(npx, 'biome'), ['check', '--error-on-warnings', '.']);
   await check('tsc --noEmit (strict)', path.join(npx, 'tsc'), ['--noEmit', '-p', 'tsconfig.json']);
+  // No import cycle among web/'s modules, and no copied block over web/ and wasm/ (duplication
+  // above .jscpd.json's threshold fails; the kernel's logic lives once, in Rust).
+  await check('madge --circular (web/)', path.join(npx, 'madge'), ['--circular', '--extensions', 'ts', '--ts-config', 'tsconfig.json', 'web/']);
+  await check('jscpd (copy-paste: web/, wasm/)', path.join(npx, 'jscpd'), ['--config', '.jscpd.json', 'web', 'wasm']);
 }
 if (want('unit')) await vitest('vitest unit', 'vitest.config.ts', 'unit.json');
 if (want('e2e')) {
