@@ -1,12 +1,12 @@
 // The page's strings: durations, placeholders in both languages, counts by Intl.PluralRules, and
 // the kernel's exclusion reasons translated by code.
 import { describe, expect, it } from 'vitest';
-import { format, reasonText, setLang, t } from '../../web/ui/i18n';
+import { format, reasonText, setLang, t } from '../../web/lib/i18n';
 import { loadKernel } from '../support/kernel-node';
 
 describe('strings', () => {
   it('formats time left for people', async () => {
-    const { formatDuration } = await import('../../web/ui/i18n');
+    const { formatDuration } = await import('../../web/lib/i18n');
     expect(formatDuration(42.4)).toBe('42 s');
     expect(formatDuration(65)).toBe('1 min 05 s');
     expect(formatDuration(3700)).toBe('1 h 01 min');
@@ -14,7 +14,7 @@ describe('strings', () => {
   });
 
   it('fills placeholders in both languages and picks the language from the URL or the browser', async () => {
-    const { detectLang, setLang, t } = await import('../../web/ui/i18n');
+    const { detectLang, setLang, t } = await import('../../web/lib/i18n');
     expect(detectLang(new URLSearchParams('lang=ja'), 'en-US')).toBe('ja');
     expect(detectLang(new URLSearchParams(''), 'ja-JP')).toBe('ja');
     expect(detectLang(new URLSearchParams('lang=xx'), 'de')).toBe('en');
@@ -52,7 +52,7 @@ describe('plurals', () => {
   });
 
   it('every message of both languages formats without an error, and the two have the same placeholders', async () => {
-    const { messageKeys } = await import('../../web/ui/i18n');
+    const { messageKeys } = await import('../../web/lib/i18n');
     const names = (text: string): string[] => [...text.matchAll(/\{(\w+)(?=[,}])/g)].map((m) => m[1]!).sort();
     for (const key of messageKeys()) {
       setLang('en');

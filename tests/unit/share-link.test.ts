@@ -9,7 +9,7 @@ import { MAX_LINK_CHARS, MAX_SHARE_URL, decodeLink, embedSnippet, gaitUrl, readL
 import { loadLink } from '../../web/share/load';
 import { parseInbound } from '../../web/share/api';
 import { seededPopulation } from '../../web/share/seeded';
-import { t } from '../../web/ui/i18n';
+import { t } from '../../web/lib/i18n';
 
 const k = loadKernel();
 const BASE = 'http://127.0.0.1:41234/sub/dir/';

@@ -4,8 +4,8 @@
 // the metrics show; it changes only when the shown walk does, so the page draws it itself (two
 // small canvases, once per walk: a fraction of a millisecond, no worker needed).
 import { parseGaitCycle, type GaitCycle } from '../engine/kernel';
-import { el } from '../ui/dom';
-import { onLangChange, t } from '../ui/i18n';
+import { el } from '../lib/dom';
+import { onLangChange, t } from '../lib/i18n';
 import { CYCLE_COLORS, cyclePictureSize, drawCyclePanel, drawCyclePicture, type CycleData, type CycleJoint, type CycleLabels } from './draw';
 
 function labels(): CycleLabels {

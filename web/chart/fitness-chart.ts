@@ -5,8 +5,8 @@
 // OffscreenCanvas, or on the page where the browser has no OffscreenCanvas. The page only
 // passes each generation's five numbers on.
 import * as Comlink from 'comlink';
-import { el } from '../ui/dom';
-import { onLangChange, t } from '../ui/i18n';
+import { el } from '../lib/dom';
+import { onLangChange, t } from '../lib/i18n';
 import { startCanvasWorker } from '../view/canvas-worker';
 import { PANELS, type ChartLabels, type ChartPoint, type PanelName, type Readout } from './draw';
 import type { ChartWorkerApi } from './chart-worker';

@@ -2,11 +2,11 @@
 // CODE --bvh`), glTF binary, the trajectory and fitness-history CSVs, the chart as PNG and the
 // view as WebM video. Simulation and file building run in a worker of their own (started on
 // the first export), so the page stays responsive and the GA's workers are not disturbed.
-import { onLangChange, t, type MessageKey } from '../ui/i18n';
+import { onLangChange, t, type MessageKey } from '../lib/i18n';
 import { service } from '../engine/service';
 import { historyCsv, TRACE_FPS, type HistoryRow } from './formats';
 import { recordWalk, videoUnavailable, type RecordableView, type Recording } from './video';
-import { el } from '../ui/dom';
+import { el } from '../lib/dom';
 import { kernelFacts } from '../engine/kernel';
 import { errorMessage } from '../lib/errors';
 

@@ -3,15 +3,16 @@
 // picks]. A walk can be viewed large (it becomes the main view's gait, so Save and Export act
 // on it), shared by link, or copied as a genome code. Filled when a run pauses or ends.
 import type { RunController, RunState } from '../engine/run';
-import { onLangChange, reasonText, t, type MessageKey } from '../ui/i18n';
+import { onLangChange, reasonText, t, type MessageKey } from '../lib/i18n';
 import { service } from '../engine/service';
 import { GALLERY_MAX, galleryOf, type GalleryEntry } from './archive';
 import type { LineupView } from './lineup-view';
 import { doneGallery, walkLink, type DoneGalleryItem, type RunOfGallery } from './links';
 import { openLineup, showWalks } from './lineup-show';
-import { el } from '../ui/dom';
+import { el } from '../lib/dom';
 import { renderMeasures } from '../ui/measures';
 import { errorMessage } from '../lib/errors';
+import { copyText } from '../lib/clipboard';
 
 /** The lineup replays each walk for this long, at this frame rate (loops on its own length). */
 
@@ -36,21 +37,6 @@ export interface GalleryStatus {
   readonly error: string;
   /** A load (the archive's gallery and its lineup view) is under way: tests wait for it. */
   readonly busy: boolean;
-}
-
-/** Copies text, falling back to a hidden text area where the Clipboard API is unavailable. */
-export async function copyText(text: string): Promise<boolean> {
-  try {
-    await navigator.clipboard.writeText(text);
-    return true;
-  } catch {
-    const area = el('textarea', 'copy-buffer', document.body);
-    area.value = text;
-    area.select();
-    const ok = document.execCommand('copy');
-    area.remove();
-    return ok;
-  }
 }
 
 export class GalleryPanel {

@@ -1,7 +1,7 @@
 // Walks side by side in a lineup, as the gallery and the paper mode both show them: the view
 // opens once per box (or gives a message and hides the box if it cannot draw), and each walk's
 // frames come from the kernel's service instance.
-import { t } from '../ui/i18n';
+import { t } from '../lib/i18n';
 import { kernelFacts } from '../engine/kernel';
 import { service } from '../engine/service';
 import { LineupView } from './lineup-view';

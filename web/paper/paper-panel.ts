@@ -4,11 +4,11 @@
 import type { RunController } from '../engine/run';
 import { service } from '../engine/service';
 import type { LineupView } from '../gallery/lineup-view';
-import { onLangChange, t, type MessageKey } from '../ui/i18n';
+import { onLangChange, t, type MessageKey } from '../lib/i18n';
 import { kernelFactsKnown } from '../engine/kernel';
 import { paperCsv, paperSteps, runPaper, type PaperBudget, type PaperRow } from './paper';
 import { openLineup, showWalks } from '../gallery/lineup-show';
-import { el } from '../ui/dom';
+import { el } from '../lib/dom';
 import { errorMessage } from '../lib/errors';
 
 export interface PaperHooks {

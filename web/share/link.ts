@@ -3,7 +3,7 @@
 // settings. Reading a link never throws: every bad link becomes a LinkError saying what is
 // wrong, so a damaged link leaves the app open with its defaults. Decoding itself is the
 // kernel's (`decodeCode`), handed in, so this file runs in a worker, on the page and in Node.
-import type { MessageKey } from '../ui/i18n';
+import type { MessageKey } from '../lib/i18n';
 import { errorMessage } from '../lib/errors';
 
 /** The whole share URL must paste into a chat message. */

@@ -5,7 +5,7 @@
 // textContent, never run or inserted as HTML.
 import type { GaitMetrics } from '../engine/kernel';
 import type { GenerationEvent, RunCheckpoint, RunController } from '../engine/run';
-import { t, type MessageKey } from '../ui/i18n';
+import { t, type MessageKey } from '../lib/i18n';
 import type { SettingName, Settings } from '../ui/settings';
 import { API_VERSION, parseInbound, type Outbound, type ShareMetrics } from './api';
 import { MAX_SHARE_URL, appBase, embedSnippet, gaitUrl, runUrl, type LinkError, type RunKey } from './link';
@@ -14,6 +14,8 @@ import { service } from '../engine/service';
 import './share.css';
 import { galleryForDone } from '../gallery/gallery-panel';
 import { errorMessage } from '../lib/errors';
+import { writeClipboard } from '../lib/clipboard';
+import { el } from '../lib/dom';
 
 /** What the app gives this module: its controller and a few small hooks. */
 export interface ShareHost {
@@ -139,14 +141,8 @@ export function mountShare(host: ShareHost): Share {
     out.value = text;
     out.hidden = false;
     out.select();
-    let copied = false;
-    try {
-      // A browser may leave the permission question open for ever: give up after a second.
-      await Promise.race([navigator.clipboard.writeText(text), new Promise((_, reject) => setTimeout(() => reject(new Error('no answer')), 1000))]);
-      copied = true;
-    } catch {
-      // No clipboard permission (or not focused): the text is selected in the box to copy.
-    }
+    // Without clipboard permission (or focus) the text is selected in the box to copy.
+    const copied = await writeClipboard(text);
     note.textContent = t(copied ? 'shareCopied' : 'shareCopyByHand', { what: t(what) });
   }
 
@@ -273,12 +269,6 @@ export function mountShare(host: ShareHost): Share {
       post({ type: 'sanwalk:ready', version: API_VERSION });
     },
   };
-}
-
-function el(tag: string, className: string): HTMLElement {
-  const e = document.createElement(tag);
-  e.className = className;
-  return e;
 }
 
 function button(key: MessageKey, id: string): HTMLButtonElement {

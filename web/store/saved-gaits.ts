@@ -4,10 +4,12 @@
 // IndexedDB (private mode, storage full) the panel says so and the rest of the app runs on.
 import { Metric, metricNamesInOrder, metricNamesKnown, whenMetricNames } from '../engine/kernel';
 import type { GenerationEvent, RunCheckpoint, RunController, RunSettings } from '../engine/run';
-import { t, onLangChange, type MessageKey } from '../ui/i18n';
+import { t, onLangChange, type MessageKey } from '../lib/i18n';
 import { appBase, gaitUrl } from '../share/link';
 import { CheckpointWriter, GaitStore, StoreError, type NewGait, type SavedGait, type StoredCheckpoint } from './db';
 import { service } from '../engine/service';
+import { writeClipboard } from '../lib/clipboard';
+import { el } from '../lib/dom';
 
 /** The gait the view shows, as the page knows it. */
 export interface ShownGait {
@@ -69,13 +71,6 @@ function storeMessage(error: unknown): string {
   const e = error instanceof StoreError ? error : new StoreError('failed', String(error));
   const key: MessageKey = e.kind === 'full' ? 'storeFull' : e.kind === 'unavailable' ? 'storeUnavailable' : 'storeFailed';
   return t(key, { message: e.message });
-}
-
-function el<K extends keyof HTMLElementTagNameMap>(tag: K, className = '', text = ''): HTMLElementTagNameMap[K] {
-  const e = document.createElement(tag);
-  if (className) e.className = className;
-  if (text) e.textContent = text;
-  return e;
 }
 
 export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElement, hooks: SavedGaitsHooks): Promise<void> {
@@ -228,13 +223,8 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
 
   async function share(gait: SavedGait): Promise<void> {
     const link = shareLink(gait, location.href);
-    try {
-      await navigator.clipboard.writeText(link);
-      hooks.notify(t('savedLinkCopied', { link }));
-    } catch {
-      // No clipboard permission (or an old browser): the link itself, to copy by hand.
-      hooks.notify(t('savedLinkManual', { link }));
-    }
+    // Without clipboard permission (or in an old browser): the link itself, to copy by hand.
+    hooks.notify(t((await writeClipboard(link)) ? 'savedLinkCopied' : 'savedLinkManual', { link }));
   }
 
   async function download(saved: SavedGait): Promise<void> {

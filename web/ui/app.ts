@@ -17,7 +17,7 @@ import { mountExclusions } from './exclusions';
 import { gaitHref, mountShare } from '../share/share';
 import type { GaitMetrics } from '../engine/kernel';
 import type { RunCheckpoint } from '../engine/run';
-import { detectLang, formatDuration, onLangChange, reasonText, setLang, t, translateTree, lang, type Lang, type MessageKey } from './i18n';
+import { detectLang, formatDuration, onLangChange, reasonText, setLang, t, translateTree, lang, type Lang, type MessageKey } from '../lib/i18n';
 import { SPECS, boundsKnown, clampSetting, defaultSettings, isSettingError, parseSetting, readQuery, setStepBounds, toQuery, type SettingError, type SettingName, type Settings } from './settings';
 import { errorMessage } from '../lib/errors';
 import { service } from '../engine/service';

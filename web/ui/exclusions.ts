@@ -5,7 +5,7 @@
 // reasonText); the summary words are the page's, in both languages.
 import type { RunController } from '../engine/run';
 import { kernelFacts } from '../engine/kernel';
-import { onLangChange, reasonText, t } from './i18n';
+import { onLangChange, reasonText, t } from '../lib/i18n';
 
 /** The kernel's reasons by what happened to the walker. */
 const FELL = ['hip too low', 'knee too low'];

@@ -2,7 +2,7 @@
 // and embed players): the kernel's numbers (docs/interface.md), in plain words with units, as a
 // compact definition list. One list of rows, so every place shows the same measures alike.
 import { METRIC_KEYS, type GaitMetrics } from '../engine/kernel';
-import { t, type MessageKey } from './i18n';
+import { t, type MessageKey } from '../lib/i18n';
 
 /** One row: its label, the value as text, and a hint (what people do, what it means). */
 export interface MeasureRow {

@@ -1,6 +1,6 @@
 // Run settings: their bounds, defaults, and checking of what a person typed or put in the URL
 // (?step=&pop=&gens=&seed=&workers=&autostart=1). Pure functions, so they are unit-tested.
-import type { MessageKey } from './i18n';
+import type { MessageKey } from '../lib/i18n';
 
 export type SettingName = 'stepLength' | 'population' | 'generations' | 'seed' | 'workers';
 

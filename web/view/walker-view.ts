@@ -2,7 +2,7 @@
 // replay) and a line of text over it. The scene itself renders in a worker through an
 // OffscreenCanvas when the browser can, and on the page otherwise.
 import * as Comlink from 'comlink';
-import { onLangChange, t } from '../ui/i18n';
+import { onLangChange, t } from '../lib/i18n';
 import type { RenderWorkerApi } from './render-worker';
 import { kernelFacts, type FrameLayout } from '../engine/kernel';
 import type { Playback } from './scene';

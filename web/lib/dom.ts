@@ -1,0 +1,13 @@
+// The one DOM helper the page's panels share (export menu, gallery, paper mode, chart, share,
+// saved gaits).
+
+/** A new `tag` element with `className`, appended to `parent` if one is given, or with `text`
+ *  as its content if a string is given. */
+export function el<K extends keyof HTMLElementTagNameMap>(tag: K, className = '', parentOrText?: HTMLElement | string): HTMLElementTagNameMap[K] {
+  const e = document.createElement(tag);
+  if (className) e.className = className;
+  if (typeof parentOrText === 'string') {
+    if (parentOrText) e.textContent = parentOrText;
+  } else parentOrText?.append(e);
+  return e;
+}
