@@ -7,6 +7,7 @@
 //   node scripts/setup.mjs          what `npm start` / `npm run build` need
 //   node scripts/setup.mjs --test   also the browsers and the CJK font for the e2e tests
 import { spawnSync } from 'node:child_process';
+import { createHash } from 'node:crypto';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -74,15 +75,25 @@ function newestUnder(dir, skip) {
 }
 
 function ensureNodeModules() {
-  // npm writes node_modules/.package-lock.json on every install; older than our manifests = stale.
-  const marker = path.join(root, 'node_modules', '.package-lock.json');
-  const manifests = Math.max(mtime(path.join(root, 'package.json')), mtime(path.join(root, 'package-lock.json')));
-  if (mtime(marker) >= manifests && fs.existsSync(path.join(root, 'node_modules', 'vite'))) {
-    log('node_modules: up to date');
+  // node_modules is what `npm ci` made of this very lock: its hash is kept beside it. A change to
+  // package.json alone (a script) does not reinstall; a dependency changed there without the lock
+  // makes `npm ci` stop with npm's own message, which is what should happen.
+  const lock = path.join(root, 'package-lock.json');
+  const stamp = path.join(root, 'node_modules', '.sanwalk-lock-sha256');
+  const hash = createHash('sha256').update(fs.readFileSync(lock)).digest('hex');
+  let installed = '';
+  try {
+    installed = fs.readFileSync(stamp, 'utf8').trim();
+  } catch {
+    // no stamp: not installed by this set-up (or not at all)
+  }
+  if (installed === hash && fs.existsSync(path.join(root, 'node_modules', 'vite'))) {
+    log('node_modules: up to date with package-lock.json');
     return;
   }
   // `npm ci` installs exactly package-lock.json and never rewrites it (`npm install` may).
-  run('npm', ['ci', '--no-audit', '--no-fund'], {}, 'node_modules: missing or older than package-lock.json; npm ci from the lock, usually ~15 s');
+  run('npm', ['ci', '--no-audit', '--no-fund'], {}, 'node_modules: missing or not from this package-lock.json; npm ci from the lock, usually ~15 s');
+  fs.writeFileSync(stamp, `${hash}\n`);
 }
 
 function ensureRustTarget() {
