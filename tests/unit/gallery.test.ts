@@ -2,7 +2,7 @@
 // `sanwalk evolve --out` gallery, and the archive only watches (the run's result is unchanged).
 import { describe, expect, it } from 'vitest';
 import { evolve } from '../../web/engine/ga';
-import { EVALUATION_SECONDS, encodeCode } from '../../web/engine/kernel';
+import { EVALUATION_SECONDS, encodeCode, type GaitMetrics, type MetricKey } from '../../web/engine/kernel';
 import { RunArchive, type GalleryEntry } from '../../web/gallery/archive';
 import { localHelper } from '../../web/gallery/helper';
 import { cliEvolveCode } from '../support/cli';
@@ -42,15 +42,20 @@ async function runWithArchive(parts: number): Promise<ArchivedRun> {
   return { gallery, sizes, best, parts: saved };
 }
 
-/** Relative difference as the kernel's archive measures it (against the smaller value). */
-function differs(a: number, b: number): boolean {
-  return Math.abs(a - b) > 0.1 * Math.min(a, b);
+/** RMS distance (degrees) of two walks' curves at every 10% of the stride. */
+function apart(a: GaitMetrics, b: GaitMetrics, joint: 'hipCycle' | 'kneeCycle'): number {
+  let sum = 0;
+  for (let p = 0; p < 100; p += 10) {
+    const key = `${joint}${p}` as MetricKey;
+    sum += (a[key] - b[key]) ** 2;
+  }
+  return Math.sqrt(sum / 10);
 }
 
 describe('gallery', () => {
-  it('holds at least 3 walks that differ by > 10% in cadence or knee range, each within 10% of the target', async () => {
+  it('holds at least 4 walks whose patterns differ (knee curves 8° RMS apart or hip curves 6°), each near the target', async () => {
     const { gallery, sizes } = await theRun();
-    expect(gallery.length).toBeGreaterThanOrEqual(3);
+    expect(gallery.length).toBeGreaterThanOrEqual(4);
     for (const walk of gallery) {
       expect(Math.abs(walk.metrics.stepLength - RUN.step)).toBeLessThanOrEqual(0.1 * RUN.step);
       expect(walk.metrics.excluded).toBe(0);
@@ -60,7 +65,7 @@ describe('gallery', () => {
       for (let j = i + 1; j < gallery.length; j++) {
         const a = gallery[i]!.metrics;
         const b = gallery[j]!.metrics;
-        expect(differs(a.cadence, b.cadence) || differs(a.kneeRange, b.kneeRange), `walks ${i} and ${j}`).toBe(true);
+        expect(apart(a, b, 'kneeCycle') >= 8 || apart(a, b, 'hipCycle') >= 6, `walks ${i} and ${j}`).toBe(true);
       }
     }
     // Fittest first, and the diversity curve never falls below zero nor past the archive's 64 cells.

@@ -37,6 +37,28 @@ export const METRIC_KERNEL_NAMES = {
   hipRms: 'hip_rms',
   kneeRms: 'knee_rms',
   humanRms: 'human_rms',
+  // The walk's pattern (the gallery's "different"): hip and knee at every 10% of the stride.
+  strides: 'strides',
+  hipCycle0: 'hip_cycle_0',
+  hipCycle10: 'hip_cycle_10',
+  hipCycle20: 'hip_cycle_20',
+  hipCycle30: 'hip_cycle_30',
+  hipCycle40: 'hip_cycle_40',
+  hipCycle50: 'hip_cycle_50',
+  hipCycle60: 'hip_cycle_60',
+  hipCycle70: 'hip_cycle_70',
+  hipCycle80: 'hip_cycle_80',
+  hipCycle90: 'hip_cycle_90',
+  kneeCycle0: 'knee_cycle_0',
+  kneeCycle10: 'knee_cycle_10',
+  kneeCycle20: 'knee_cycle_20',
+  kneeCycle30: 'knee_cycle_30',
+  kneeCycle40: 'knee_cycle_40',
+  kneeCycle50: 'knee_cycle_50',
+  kneeCycle60: 'knee_cycle_60',
+  kneeCycle70: 'knee_cycle_70',
+  kneeCycle80: 'knee_cycle_80',
+  kneeCycle90: 'knee_cycle_90',
 } as const;
 
 export type MetricKey = keyof typeof METRIC_KERNEL_NAMES;

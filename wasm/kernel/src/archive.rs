@@ -1,21 +1,29 @@
 //! Many walks for one step length [paper 5, figure 4]: an archive in the manner of
 //! MAP-Elites. Every evaluated genome that walks (not excluded, far enough) at a step length
-//! within 10% of the target is filed in a cell by its cadence and its knee flexion range
-//! (bins 10% wide on a log scale), and each cell keeps its fittest. The gallery is the
-//! fittest walks that differ from each other by more than 10% in cadence or knee range.
+//! within 10% of the target is filed in a cell by its movement pattern (its swing knee peak in
+//! 8° bins, its hip swing in 6° bins) and its cadence (bins 10% wide on a log scale), and each
+//! cell keeps its fittest. The gallery is the fittest honest, stable walks whose patterns
+//! differ from each other: knee curves at least 8° RMS apart over the stride, or hip curves at
+//! least 6° (`gait::pattern_distance`).
 //!
 //! Filing is in index order and cells are kept in a BTreeMap, so the archive is a pure
 //! function of the run: the same natively and in the browser.
 
 use crate::eval::{Outcome, METRICS_LEN};
+use crate::gait::pattern_distance;
 use crate::genome::{Genome, GENOME_BYTES};
 use crate::sim::Exclusion;
 use std::collections::BTreeMap;
 
 /// Most cells kept; past it the least fit cell goes.
 pub const CAPACITY: usize = 64;
-/// Relative width of a cell and the difference that makes two walks distinct.
+/// Relative width of a cadence cell, and how close the step length must be to be filed.
 pub const DISTINCT: f64 = 0.10;
+
+/// Two walks differ in pattern when their knee curves are this far apart (degrees RMS)...
+pub const KNEE_APART: f64 = 8.0;
+/// ...or their hip curves this far.
+pub const HIP_APART: f64 = 6.0;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Entry {
@@ -29,7 +37,7 @@ pub struct Entry {
 
 #[derive(Clone, Debug, Default)]
 pub struct Archive {
-    cells: BTreeMap<(i32, i32), Entry>,
+    cells: BTreeMap<Cell, Entry>,
 }
 
 /// Whether an evaluated walk belongs in the archive for `target`.
@@ -39,17 +47,27 @@ pub fn qualifies(o: &Outcome, target: f64, seconds: f64) -> bool {
         && o.distance >= 0.8 * target * seconds
         && (o.step_length - target).abs() <= DISTINCT * target
         && o.cadence > 0.0
-        && o.knee_range > 0.0
+        && o.gait.strides > 0
 }
 
 fn bin(x: f64) -> i32 {
     (libm::log(x) / libm::log1p(DISTINCT)).floor() as i32
 }
 
-fn differs(a: &Outcome, b: &Outcome) -> bool {
-    let rel = |x: f64, y: f64| (x - y).abs() > DISTINCT * x.min(y);
-    rel(a.cadence, b.cadence) || rel(a.knee_range, b.knee_range)
+/// Whether two walks move differently (the gallery's "different").
+pub fn differs(a: &Outcome, b: &Outcome) -> bool {
+    let (hip, knee) = pattern_distance(&a.gait, &b.gait);
+    knee >= KNEE_APART || hip >= HIP_APART
 }
+
+/// The archive cell of a walk: cadence, swing knee peak, hip swing.
+fn cell(o: &Outcome) -> Cell {
+    let hip = &o.gait.hip_cycle;
+    let swing = hip.iter().fold(f64::MIN, |a, &b| a.max(b)) - hip.iter().fold(f64::MAX, |a, &b| a.min(b));
+    (bin(o.cadence), (o.gait.swing_knee_peak / KNEE_APART).floor() as i32, (swing / HIP_APART).floor() as i32)
+}
+
+type Cell = (i32, i32, i32);
 
 impl Archive {
     pub fn new() -> Archive {
@@ -70,7 +88,7 @@ impl Archive {
             if !qualifies(o, target, seconds) {
                 continue;
             }
-            let cell = (bin(o.cadence), bin(o.knee_range));
+            let cell = cell(o);
             let better = self.cells.get(&cell).is_none_or(|e| o.fitness > e.outcome.fitness);
             if better {
                 self.cells.insert(cell, Entry { genome: g.clone(), outcome: *o, honest: None });
@@ -101,11 +119,11 @@ impl Archive {
 
     /// The gallery [paper 5, figure 4]: up to `max` walks, fittest first, each walking honestly
     /// at `target` in its 20 s replay and for 120 s (`run::walks`, `run::stable`), and each
-    /// differing from every one before it by more than 10% in cadence or knee flexion range.
+    /// moving differently from every one before it (`differs`).
     pub fn gallery(&mut self, max: usize, target: f64) -> Vec<&Entry> {
-        let mut order: Vec<(i32, i32)> = self.cells.keys().copied().collect();
+        let mut order: Vec<Cell> = self.cells.keys().copied().collect();
         order.sort_by(|a, b| self.cells[b].outcome.fitness.total_cmp(&self.cells[a].outcome.fitness));
-        let mut picked: Vec<(i32, i32)> = Vec::new();
+        let mut picked: Vec<Cell> = Vec::new();
         for key in order {
             if picked.len() == max {
                 break;
@@ -145,7 +163,7 @@ impl Archive {
         for (b, m) in bytes.chunks(GENOME_BYTES).zip(metrics.chunks(METRICS_LEN)) {
             let genome = Genome::from_bytes(b).map_err(|e| format!("archive genome: {e}"))?;
             let outcome = Outcome::from_array(m).ok_or("archive metrics are damaged")?;
-            a.cells.insert((bin(outcome.cadence), bin(outcome.knee_range)), Entry { genome, outcome, honest: None });
+            a.cells.insert(cell(&outcome), Entry { genome, outcome, honest: None });
         }
         Ok(a)
     }
@@ -156,7 +174,14 @@ mod tests {
     use super::*;
     use crate::rng::SplitMix64;
 
-    fn walk(fitness: f64, cadence: f64, knee: f64) -> Outcome {
+    /// A walk with a knee peak of `knee` degrees and a hip curve swinging `hip` degrees.
+    fn walk(fitness: f64, cadence: f64, knee: f64, hip: f64) -> Outcome {
+        let mut gait = crate::gait::Measures { swing_knee_peak: knee, strides: 8, ..Default::default() };
+        for i in 0..crate::gait::PATTERN_POINTS {
+            let phase = i as f64 / crate::gait::PATTERN_POINTS as f64;
+            gait.hip_cycle[i] = 0.5 * hip * libm::cos(2.0 * core::f64::consts::PI * phase);
+            gait.knee_cycle[i] = if phase > 0.5 { knee } else { 10.0 };
+        }
         Outcome {
             fitness,
             distance: 5.0,
@@ -165,10 +190,10 @@ mod tests {
             excluded: Exclusion::None,
             time: 10.0,
             cadence,
-            knee_range: knee,
+            knee_range: knee.to_radians(),
             clearance: 0.05,
             speed: 0.5,
-            gait: Default::default(),
+            gait,
         }
     }
 
@@ -176,12 +201,17 @@ mod tests {
     fn cells_keep_their_fittest_and_the_gallery_is_distinct() {
         let genomes: Vec<Genome> = (0..5).map(|i| Genome::random(&mut SplitMix64::new(i))).collect();
         let outcomes = [
-            walk(5.0, 100.0, 1.0),
-            walk(6.0, 101.0, 1.01), // same cell as the first, fitter
-            walk(4.0, 140.0, 1.0),  // another cadence
-            walk(3.0, 100.0, 0.5),  // another knee range
-            Outcome { excluded: Exclusion::HipTooLow, ..walk(9.0, 70.0, 0.3) },
+            walk(5.0, 100.0, 50.0, 40.0),
+            walk(6.0, 101.0, 51.0, 41.0), // same cell as the first, fitter
+            walk(4.0, 140.0, 50.0, 40.0), // another cadence
+            walk(3.0, 100.0, 30.0, 40.0), // another knee pattern
+            Outcome { excluded: Exclusion::HipTooLow, ..walk(9.0, 70.0, 50.0, 40.0) },
         ];
+        // Patterns: the knee walks are 20° apart over half the stride (14° RMS), the same walk
+        // at another cadence does not move differently.
+        assert!(differs(&outcomes[0], &outcomes[3]));
+        assert!(!differs(&outcomes[0], &outcomes[2]));
+        assert!(differs(&outcomes[0], &walk(5.0, 100.0, 50.0, 60.0)), "hip swings 20° apart: 7° RMS");
         let mut a = Archive::new();
         a.update(&genomes, &outcomes, 0.5, 10.0);
         assert_eq!(a.len(), 3, "the fallen walk is not filed");

@@ -5,7 +5,7 @@
 
 use crate::body::Body;
 use crate::dynamics::{Pose, Side};
-use crate::gait::{Cycle, GaitTally, Measures};
+use crate::gait::{Cycle, GaitTally, Measures, PATTERN_POINTS};
 use crate::genome::Genome;
 use crate::sim::{Exclusion, Landing, Sim, Strike, DEFAULT_RATE_HZ};
 
@@ -92,7 +92,7 @@ pub struct Outcome {
 }
 
 /// Number of f64s per outcome in flat arrays (the WASM boundary, the CLI's JSON).
-pub const METRICS_LEN: usize = 27;
+pub const METRICS_LEN: usize = 28 + 2 * PATTERN_POINTS;
 
 /// The name of each number of `Outcome::to_array`, in order: the CLI's JSON keys and the page's
 /// metric names (docs/interface.md). Angles in degrees, lengths in metres, shares in 0..1.
@@ -124,6 +124,27 @@ pub const METRIC_NAMES: [&str; METRICS_LEN] = [
     "hip_rms",
     "knee_rms",
     "human_rms",
+    "strides",
+    "hip_cycle_0",
+    "hip_cycle_10",
+    "hip_cycle_20",
+    "hip_cycle_30",
+    "hip_cycle_40",
+    "hip_cycle_50",
+    "hip_cycle_60",
+    "hip_cycle_70",
+    "hip_cycle_80",
+    "hip_cycle_90",
+    "knee_cycle_0",
+    "knee_cycle_10",
+    "knee_cycle_20",
+    "knee_cycle_30",
+    "knee_cycle_40",
+    "knee_cycle_50",
+    "knee_cycle_60",
+    "knee_cycle_70",
+    "knee_cycle_80",
+    "knee_cycle_90",
 ];
 
 /// An outcome as a JSON object: every metric under its `METRIC_NAMES` name, in order, with the
@@ -151,12 +172,13 @@ pub fn metrics_json(o: &Outcome) -> String {
 }
 
 /// The metrics that are counts (whole numbers).
-pub const COUNT_METRICS: [&str; 6] = ["steps", "stumbles", "scuffs", "stutters", "replants", "late_faults"];
+pub const COUNT_METRICS: [&str; 7] = ["steps", "stumbles", "scuffs", "stutters", "replants", "late_faults", "strides"];
 
 impl Outcome {
     pub fn to_array(&self) -> [f64; METRICS_LEN] {
         let g = &self.gait;
-        [
+        let mut out = [0.0; METRICS_LEN];
+        let head = [
             self.fitness,
             self.distance,
             self.steps as f64,
@@ -184,7 +206,12 @@ impl Outcome {
             g.hip_rms,
             g.knee_rms,
             g.human_rms,
-        ]
+            g.strides as f64,
+        ];
+        out[..head.len()].copy_from_slice(&head);
+        out[head.len()..head.len() + PATTERN_POINTS].copy_from_slice(&g.hip_cycle);
+        out[head.len() + PATTERN_POINTS..].copy_from_slice(&g.knee_cycle);
+        out
     }
 
     /// The inverse of `to_array`; None if the numbers cannot be an outcome.
@@ -222,7 +249,9 @@ impl Outcome {
                 hip_rms: m[24],
                 knee_rms: m[25],
                 human_rms: m[26],
-                strides: 0,
+                strides: count(m[27])?,
+                hip_cycle: m[28..28 + PATTERN_POINTS].try_into().ok()?,
+                knee_cycle: m[28 + PATTERN_POINTS..].try_into().ok()?,
             },
         })
     }

@@ -123,8 +123,23 @@ pub struct Measures {
     pub knee_rms: f64,
     /// The human-likeness distance: sqrt((hip_rms² + knee_rms²) / 2), degrees; 0 is normal.
     pub human_rms: f64,
-    /// Strides that went into the curves.
+    /// Strides (of either leg) that went into the curves.
     pub strides: u32,
+    /// The walk's pattern: its mean hip and knee curves (both legs) at 0, 10, ..., 90% of the
+    /// stride (degrees); two walks differ in pattern by the RMS distance of these.
+    pub hip_cycle: [f64; PATTERN_POINTS],
+    pub knee_cycle: [f64; PATTERN_POINTS],
+}
+
+/// Points of a walk's pattern (`Measures::hip_cycle`, `knee_cycle`): every 10% of the stride.
+pub const PATTERN_POINTS: usize = 10;
+
+/// RMS distance (degrees) of two walks' hip curves, and of their knee curves, over the stride.
+pub fn pattern_distance(a: &Measures, b: &Measures) -> (f64, f64) {
+    let rms = |x: &[f64; PATTERN_POINTS], y: &[f64; PATTERN_POINTS]| {
+        libm::sqrt(x.iter().zip(y).map(|(p, q)| (p - q) * (p - q)).sum::<f64>() / PATTERN_POINTS as f64)
+    };
+    (rms(&a.hip_cycle, &b.hip_cycle), rms(&a.knee_cycle, &b.knee_cycle))
 }
 
 /// One leg's mean gait-cycle curves: hip, knee (degrees at the cycle points), stance share.
@@ -403,7 +418,23 @@ impl GaitTally {
             knee_rms,
             human_rms: libm::sqrt((hip_rms * hip_rms + knee_rms * knee_rms) / 2.0),
             strides,
+            hip_cycle: self.pattern(|l| &l.hip_sum),
+            knee_cycle: self.pattern(|l| &l.knee_sum),
         }
+    }
+
+    /// The legs' mean curve at every 10% of the stride (0 without a stride).
+    fn pattern(&self, sums: impl Fn(&Leg) -> &[f64; CYCLE_POINTS]) -> [f64; PATTERN_POINTS] {
+        let mut out = [0.0; PATTERN_POINTS];
+        let strides: u32 = self.legs.iter().map(|l| l.strides).sum();
+        if strides == 0 {
+            return out;
+        }
+        let step = CYCLE_POINTS / PATTERN_POINTS;
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = self.legs.iter().map(|l| sums(l)[i * step]).sum::<f64>() / strides as f64;
+        }
+        out
     }
 
     /// The walk's mean gait-cycle curves, degrees, per leg (left, right): hip then knee at the
