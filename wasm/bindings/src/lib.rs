@@ -465,6 +465,14 @@ impl EvolutionRun {
         Ok(vec![g.index as f64, g.best as f64, g.best_outcome.fitness, g.mean_fitness, g.archived as f64])
     }
 
+    /// "Breed from these": 1-4 favourite genomes (bytes, one after another) become the parents
+    /// of the generation the next `advance` breeds (kernel::run::Evolution::pick). Record them
+    /// with the generation they were picked at (`generation()`): `sanwalk evolve --picks
+    /// K:CODE,...` replays the same run.
+    pub fn pick(&mut self, favourites: &[u8]) -> Result<(), JsError> {
+        self.inner.pick(genomes(favourites)?).map_err(|e| JsError::new(&e))
+    }
+
     /// The genome at `index` of the generation `advance` last took.
     #[wasm_bindgen(js_name = evaluatedGenome)]
     pub fn evaluated_genome(&self, index: usize) -> Result<Vec<u8>, JsError> {

@@ -16,6 +16,7 @@ const USAGE: &str = "sanwalk: evolve human walking gaits (Ueda, Lee & Yachida)
 usage:
   sanwalk evolve --step M [--pop 1000] [--gens 100] [--seed S] [--threads N] [--out FILE]
                  [--cadence STEPS_PER_MIN (70-160)] [--knee-lift DEGREES (20-80)]
+                 [--picks K:CODE,CODE;K2:CODE]  (favourites at generation K breed generation K+1)
                  [--from CODE|FILE]  (generation 0 with individual 0 replaced: evolve from here)
   sanwalk paper [--pop 1000] [--gens 100] [--seed S] [--threads N] [--json]
   sanwalk replay FILE|CODE [--seconds 20] [--step M] [--trace FILE.csv] [--cycle FILE.csv]
@@ -155,6 +156,7 @@ struct RunSpec {
     ops: Operators,
     from: Option<Genome>,
     style: kernel::eval::Style,
+    picks: Vec<(u64, Vec<Genome>)>,
 }
 
 /// `--cadence N` and `--knee-lift DEG`: the style targets beside the step length.
@@ -179,7 +181,7 @@ fn operators(a: &Args) -> Result<Operators, String> {
 
 /// Evolve at one step length, printing generation lines when `verbose`; also finds the first
 /// generation whose best walks in its 20 s replay.
-fn run_one(spec: &RunSpec, verbose: bool) -> (run::Evolved, Option<u64>) {
+fn run_one(spec: &RunSpec, verbose: bool) -> Result<(run::Evolved, Option<u64>), String> {
     let mut settings = Settings::new(spec.target, EVAL_SECONDS);
     settings.style = spec.style;
     let mut first_walk = None;
@@ -192,21 +194,44 @@ fn run_one(spec: &RunSpec, verbose: bool) -> (run::Evolved, Option<u64>) {
         ops: spec.ops.clone(),
         from: spec.from.clone(),
     };
-    let evolved = run::evolve(
-        &config,
-        |pop| evaluate_all(pop, &settings, spec.threads),
-        |g, pop| {
-            let rate = spec.pop as f64 / clock.elapsed().as_secs_f64();
-            if first_walk.is_none() && g.best_outcome.distance > 0.0 && run::walks(&pop[g.best], spec.target) {
-                first_walk = Some(g.index);
-            }
-            if verbose {
-                println!("{}", generation_line(g, rate));
-            }
-            clock = Instant::now();
-        },
-    );
-    (evolved, first_walk)
+    let mut run = run::Evolution::new(config);
+    while !run.is_done() {
+        // Picks at generation K are the parents of generation K + 1 (the page's "Breed from these").
+        if let Some((_, favourites)) = spec.picks.iter().find(|(k, _)| *k == run.generation()) {
+            run.pick(favourites.clone())?;
+        }
+        let outcomes = evaluate_all(run.population(), &settings, spec.threads);
+        let g = run.advance(outcomes)?;
+        let rate = spec.pop as f64 / clock.elapsed().as_secs_f64();
+        if first_walk.is_none() && g.best_outcome.distance > 0.0 && run::walks(&run.evaluated()[g.best], spec.target) {
+            first_walk = Some(g.index);
+        }
+        if verbose {
+            println!("{}", generation_line(&g, rate));
+        }
+        clock = Instant::now();
+    }
+    Ok((run.finish(), first_walk))
+}
+
+/// `--picks "K:CODE,CODE;K2:CODE"`: at generation K the favourites (1-4 genome codes) become the
+/// parents of generation K + 1.
+fn picks(a: &Args) -> Result<Vec<(u64, Vec<Genome>)>, String> {
+    let Some(text) = a.text("picks") else {
+        return if a.has("picks") { Err("--picks needs a value, e.g. 12:CODE,CODE".into()) } else { Ok(Vec::new()) };
+    };
+    text.split(';')
+        .filter(|group| !group.trim().is_empty())
+        .map(|group| {
+            let (k, codes) = group.split_once(':').ok_or(format!("--picks: '{group}' is not GENERATION:CODE,CODE"))?;
+            let k: u64 = k.trim().parse().map_err(|_| format!("--picks: '{k}' is not a generation"))?;
+            let genomes = codes
+                .split(',')
+                .map(|c| Genome::from_code(c.trim()).map_err(|e| format!("--picks: {e}")))
+                .collect::<Result<Vec<_>, _>>()?;
+            Ok((k, genomes))
+        })
+        .collect()
 }
 
 fn evolve_cmd(a: &Args) -> Result<(), String> {
@@ -222,8 +247,9 @@ fn evolve_cmd(a: &Args) -> Result<(), String> {
         ops: operators(a)?,
         from: a.text("from").map(load_genome).transpose()?,
         style: style(a)?,
+        picks: picks(a)?,
     };
-    let (mut evolved, first_walk) = run_one(&spec, true);
+    let (mut evolved, first_walk) = run_one(&spec, true)?;
     let best = evolved.population[evolved.best].clone();
     // Each gallery walk with its 20 s replay: the numbers the page shows for it.
     let gallery: Vec<Value> = evolved
@@ -270,9 +296,19 @@ fn paper_cmd(a: &Args) -> Result<(), String> {
     for target in PAPER_STEPS {
         let started = Instant::now();
         let (evolved, first_walk) = run_one(
-            &RunSpec { target, pop, gens, seed, threads, ops: ops.clone(), from: None, style: style(a)? },
+            &RunSpec {
+                target,
+                pop,
+                gens,
+                seed,
+                threads,
+                ops: ops.clone(),
+                from: None,
+                style: style(a)?,
+                picks: Vec::new(),
+            },
             false,
-        );
+        )?;
         let genome = &evolved.population[evolved.best];
         let r = run::replay(genome, target);
         let walked = r.walks(target, REPLAY_MIN_STEPS);

@@ -146,3 +146,37 @@ fn evolve_from_a_genome_starts_with_it() {
     let bad = sanwalk(&["evolve", "--step", "0.5", "--from", "nonsense"]);
     assert_eq!(bad.status.code(), Some(2));
 }
+
+/// "Breed from these": favourites picked at a generation are part of the run. The same picks
+/// give the same run on 1 and 2 threads; the generations up to the pick are the plain run's,
+/// the ones bred from it are not.
+#[test]
+fn picks_are_part_of_the_run() {
+    let run = |picks: Option<&str>, threads: &str| {
+        let out = tmp(&format!("picks-{}-{threads}.json", picks.is_some()));
+        let mut args =
+            vec!["evolve", "--step", "0.5", "--pop", "40", "--gens", "6", "--seed", "2", "--threads", threads];
+        let out_path = out.to_str().unwrap().to_string();
+        args.extend(["--out", &out_path]);
+        if let Some(p) = picks {
+            args.extend(["--picks", p]);
+        }
+        let r = sanwalk(&args);
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+        (deterministic_lines(&r.stdout).into_iter().filter(|l| l.starts_with("generation")).collect::<Vec<_>>(), json)
+    };
+    let (plain_lines, plain) = run(None, "2");
+    let code = plain["code"].as_str().unwrap();
+    // The plain run's result, picked twice (two parents that are one walk).
+    let picks = format!("2:{code},{code}");
+    let (one, one_json) = run(Some(&picks), "1");
+    let (two, two_json) = run(Some(&picks), "2");
+    assert_eq!(one, two);
+    assert_eq!(one_json["code"], two_json["code"]);
+    assert_eq!(one[..3], plain_lines[..3], "generations 0-2 are evaluated before the pick breeds");
+    assert_ne!(one[3..], plain_lines[3..], "generation 3 on descends from the picks");
+    let bad = sanwalk(&["evolve", "--step", "0.5", "--picks", "2:not-a-code"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--picks"));
+}

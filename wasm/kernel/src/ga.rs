@@ -116,6 +116,39 @@ pub fn next_generation(
     next
 }
 
+/// Breed generation `generation + 1` from the person's favourites [paper 5: "a person looks and
+/// uses the walk they like"]: the picks pass unchanged (as elites), and every other child is a
+/// uniform crossover of two picks drawn at random, mutated. Child i draws only from the stream
+/// (seed, generation + 1, i), as in `next_generation`.
+pub fn next_generation_from_picks(
+    seed: u64,
+    generation: u64,
+    size: usize,
+    picks: &[Genome],
+    ops: &Operators,
+) -> Vec<Genome> {
+    assert!(!picks.is_empty() && picks.len() <= size);
+    let mut next: Vec<Genome> = picks.to_vec();
+    for child in picks.len()..size {
+        let mut rng = SplitMix64::stream(seed, generation + 1, child as u64);
+        let mut g = picks[rng.below(picks.len() as u32) as usize].clone();
+        let b = &picks[rng.below(picks.len() as u32) as usize];
+        for i in 0..REAL_COUNT {
+            if rng.chance(0.5) {
+                g.reals[i] = b.reals[i];
+            }
+        }
+        for i in 0..FREE_WEIGHTS {
+            if rng.chance(0.5) {
+                g.weights[i] = b.weights[i];
+            }
+        }
+        mutate(&mut g, &mut rng, ops);
+        next.push(g);
+    }
+    next
+}
+
 fn tournament(rng: &mut SplitMix64, fitness: &[f64], size: u32) -> usize {
     let mut best = rng.below(fitness.len() as u32) as usize;
     for _ in 1..size {

@@ -4,7 +4,7 @@
 
 use crate::archive::Archive;
 use crate::eval::{evaluate, Outcome, Settings, REPLAY_MIN_STEPS, REPLAY_SECONDS, STABLE_SECONDS};
-use crate::ga::{best_index, initial_population, next_generation, ranking, Operators};
+use crate::ga::{best_index, initial_population, next_generation, next_generation_from_picks, ranking, Operators};
 use crate::genome::Genome;
 use crate::sim::Exclusion;
 
@@ -63,7 +63,12 @@ pub struct Evolution {
     best: usize,
     archive: Archive,
     done: bool,
+    /// The person's favourites for the next breeding, if they picked (`pick`).
+    picks: Vec<Genome>,
 }
+
+/// How many favourites a person may pick at once.
+pub const MAX_PICKS: usize = 4;
 
 impl Evolution {
     /// Generation 0: random genomes from the seed, individual 0 replaced by `config.from`.
@@ -100,6 +105,7 @@ impl Evolution {
             best: 0,
             archive,
             done: false,
+            picks: Vec::new(),
         })
     }
 
@@ -159,6 +165,8 @@ impl Evolution {
         };
         let next = if last {
             None
+        } else if !self.picks.is_empty() {
+            Some(next_generation_from_picks(seed, self.generation, size, &std::mem::take(&mut self.picks), ops))
         } else {
             let immigrants = self.archive.elites(immigrant_count(size, ops));
             Some(next_generation(seed, self.generation, &self.population, &fitness, ops, &immigrants))
@@ -176,6 +184,23 @@ impl Evolution {
             }
         }
         Ok(report)
+    }
+
+    /// The person marks 1-4 favourites: the next generation `advance` breeds has them as its
+    /// parents (and keeps them as elites); the run goes on from there. Part of the run: the
+    /// same picks at the same generation give the same run (`sanwalk evolve --picks`).
+    pub fn pick(&mut self, favourites: Vec<Genome>) -> Result<(), String> {
+        if favourites.is_empty() || favourites.len() > MAX_PICKS {
+            return Err(format!("pick 1 to {MAX_PICKS} walks, not {}", favourites.len()));
+        }
+        if favourites.len() > self.config.size {
+            return Err("more picks than the population holds".into());
+        }
+        if self.done || self.generation + 1 >= self.config.generations {
+            return Err("the run has no generation left to breed from picks".into());
+        }
+        self.picks = favourites;
+        Ok(())
     }
 
     /// The generation `advance` last took (what its report is of).
@@ -281,6 +306,32 @@ mod tests {
             end.outcomes.iter().map(|o| o.fitness.to_bits()).collect::<Vec<_>>(),
             whole.outcomes.iter().map(|o| o.fitness.to_bits()).collect::<Vec<_>>()
         );
+    }
+
+    #[test]
+    fn picks_breed_the_next_generation_and_are_part_of_the_run() {
+        let run_with = |picks: bool| {
+            let mut run = Evolution::new(config());
+            while !run.is_done() {
+                let outcomes = evaluate_all(run.population());
+                run.advance(outcomes).unwrap();
+                if picks && run.generation() == 2 {
+                    let favourites = vec![run.evaluated()[3].clone(), run.evaluated()[7].clone()];
+                    run.pick(favourites.clone()).unwrap();
+                    let outcomes = evaluate_all(run.population());
+                    run.advance(outcomes).unwrap();
+                    // The favourites lead the bred generation unchanged; the rest descend from them.
+                    assert_eq!(run.population()[..2].to_vec(), favourites);
+                }
+            }
+            run.finish()
+        };
+        let (plain, picked, again) = (run_with(false), run_with(true), run_with(true));
+        assert_ne!(plain.population, picked.population, "picks change the run");
+        assert_eq!(picked.population, again.population, "the same picks give the same run");
+        let mut run = Evolution::new(config());
+        assert!(run.pick(Vec::new()).is_err());
+        assert!(run.pick(vec![run.population()[0].clone(); 5]).is_err());
     }
 
     #[test]
