@@ -548,3 +548,12 @@ pub fn trace_column_names() -> Vec<String> {
 pub fn exclusion_count() -> u32 {
     Exclusion::ALL.len() as u32
 }
+
+/// A stick-figure strip of one stride of the walk (the paper's figure 4), as SVG text
+/// (kernel::export::strip_svg): `figures` poses over one walk cycle, side by side.
+#[wasm_bindgen(js_name = stripSvg)]
+pub fn strip_svg(genome: &[u8], target: f64, figures: usize, title: &str) -> Result<String, JsError> {
+    let settings = check_target(target, eval::REPLAY_SECONDS)?;
+    let g = Genome::from_bytes(genome).map_err(|e| JsError::new(&e.to_string()))?;
+    kernel::export::strip_svg(&g, &settings, figures, title).map_err(|e| JsError::new(&e))
+}

@@ -18,8 +18,8 @@ usage:
                  [--cadence STEPS_PER_MIN (70-160)] [--knee-lift DEGREES (20-80)]
                  [--picks K:CODE,CODE;K2:CODE]  (favourites at generation K breed generation K+1)
                  [--from CODE|FILE]  (generation 0 with individual 0 replaced: evolve from here)
-  sanwalk paper [--pop 1000] [--gens 100] [--seed S] [--threads N] [--json]
-  sanwalk replay FILE|CODE [--seconds 20] [--step M] [--trace FILE.csv] [--cycle FILE.csv]
+  sanwalk paper [--pop 1000] [--gens 100] [--seed S] [--threads N] [--json] [--figures DIR]
+  sanwalk replay FILE|CODE [--seconds 20] [--step M] [--trace FILE.csv] [--cycle FILE.csv] [--strip FILE.svg]
                  [--bvh FILE.bvh [--fps 30|60|120] [--cycles N]]
   sanwalk bench [--json] [--threads N]";
 
@@ -295,7 +295,7 @@ fn paper_cmd(a: &Args) -> Result<(), String> {
     }
     for target in PAPER_STEPS {
         let started = Instant::now();
-        let (evolved, first_walk) = run_one(
+        let (mut evolved, first_walk) = run_one(
             &RunSpec {
                 target,
                 pop,
@@ -309,6 +309,9 @@ fn paper_cmd(a: &Args) -> Result<(), String> {
             },
             false,
         )?;
+        if let Some(dir) = a.text("figures") {
+            paper_figure(dir, target, &mut evolved)?;
+        }
         let genome = &evolved.population[evolved.best];
         let r = run::replay(genome, target);
         let walked = r.walks(target, REPLAY_MIN_STEPS);
@@ -335,6 +338,50 @@ fn paper_cmd(a: &Args) -> Result<(), String> {
         println!("{}", serde_json::to_string_pretty(&Value::Array(rows)).unwrap());
     }
     Ok(())
+}
+
+/// The paper's figure 4 for one step length: the two gallery walks that move most differently,
+/// as stick-figure strips of one stride, in `DIR/paper-figure-<target>.svg`.
+fn paper_figure(dir: &str, target: f64, evolved: &mut run::Evolved) -> Result<(), String> {
+    let gallery: Vec<(Genome, Outcome)> =
+        evolved.archive.gallery(8, target).iter().map(|e| (e.genome.clone(), e.outcome)).collect();
+    let mut pair = None;
+    let mut widest = -1.0;
+    for i in 0..gallery.len() {
+        for j in i + 1..gallery.len() {
+            let (hip, knee) = kernel::gait::pattern_distance(&gallery[i].1.gait, &gallery[j].1.gait);
+            if hip.hypot(knee) > widest {
+                widest = hip.hypot(knee);
+                pair = Some((i, j));
+            }
+        }
+    }
+    let chosen: Vec<usize> = match pair {
+        Some((i, j)) => vec![i, j],
+        None if !gallery.is_empty() => vec![0],
+        None => return Err(format!("no honest walk at {target} m to draw")),
+    };
+    let settings = Settings::new(target, REPLAY_SECONDS);
+    let titles: Vec<String> = chosen
+        .iter()
+        .enumerate()
+        .map(|(n, &k)| {
+            let r = run::replay(&gallery[k].0, target);
+            format!(
+                "pattern {}: step {:.2} m, {:.0} steps/min, swing knee {:.0}°, knee at strike {:.0}°",
+                n + 1,
+                r.step_length,
+                r.cadence,
+                r.gait.swing_knee_peak,
+                r.gait.knee_at_strike
+            )
+        })
+        .collect();
+    let strips: Vec<(&Genome, &str)> = chosen.iter().zip(&titles).map(|(&k, t)| (&gallery[k].0, t.as_str())).collect();
+    let svg = kernel::export::figure_svg(&strips, &settings, 9)?;
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {dir}: {e}"))?;
+    let path = format!("{dir}/paper-figure-{target:.2}.svg");
+    std::fs::write(&path, svg).map_err(|e| format!("cannot write {path}: {e}"))
 }
 
 const PAPER_HEADER: &str = "target  step_len  err%  steps  faults  knee_peak  knee_strike  cleared  cadence  human_rms  walks  120s  gens  code";
@@ -391,6 +438,11 @@ fn replay_cmd(a: &Args) -> Result<(), String> {
     } else {
         eval::evaluate(&genome, &settings)
     };
+    if let Some(path) = a.text("strip") {
+        let title = format!("{} · one stride", &genome.to_code()[..12]);
+        let svg = kernel::export::strip_svg(&genome, &settings, 9, &title)?;
+        std::fs::write(path, svg).map_err(|e| format!("cannot write {path}: {e}"))?;
+    }
     if let Some(path) = a.text("cycle") {
         let (cycle, _) = eval::gait_cycle(&genome, &settings);
         std::fs::write(path, cycle.to_csv()).map_err(|e| format!("cannot write {path}: {e}"))?;

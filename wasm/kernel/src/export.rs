@@ -9,9 +9,10 @@
 //! [3.1], so the root's rotation is zero. The model's feet are points; the foot bones carry
 //! a short visual toe so tools do not get zero-length bones.
 
-use crate::eval::{trajectory, Frame, Settings};
+use crate::dynamics::Side;
+use crate::eval::{steps, trajectory, Frame, Settings};
 use crate::genome::Genome;
-use crate::sim::Exclusion;
+use crate::sim::{Exclusion, Landing};
 use std::fmt::Write;
 
 /// Centimetres per metre.
@@ -51,11 +52,13 @@ pub fn clip(genome: &Genome, settings: &Settings, fps: u32, length: Length) -> R
             // Enough time for settling plus the cycles at a slow cadence.
             s.seconds = 2.0 + 3.0 * n as f64 + 4.0;
             let (frames, outcome) = trajectory(genome, &s, fps)?;
-            // Left heel strikes: frames where the stance turns to left.
-            let strikes: Vec<usize> = (1..frames.len())
-                .filter(|&i| {
-                    frames[i].time >= 2.0 && frames[i].stance != frames[i - 1].stance && frames[i].stance as u32 == 0
-                })
+            // Left heel strikes: the kernel's left steps (not stance changes, which include
+            // replants), each at the first frame at or after it.
+            let (landings, _) = steps(genome, &s);
+            let strikes: Vec<usize> = landings
+                .iter()
+                .filter(|l| l.kind == Landing::Step && l.side == Side::Left && l.time >= 2.0)
+                .filter_map(|l| frames.iter().position(|f| f.time >= l.time - 1e-9))
                 .collect();
             if strikes.len() < n as usize + 1 {
                 let why = if outcome.excluded != Exclusion::None {
@@ -115,6 +118,98 @@ pub fn bvh(genome: &Genome, settings: &Settings, fps: u32, length: Length) -> Re
     Ok(out)
 }
 
+/// A stick-figure strip of one stride, as the paper's figure 4 draws its walking patterns: the
+/// walker (side view, walking right) at `figures` moments evenly spaced over one walk cycle
+/// (left heel strike to left heel strike, after 2 s), side by side as in a filmstrip (each
+/// figure about its own hip, so the poses do not overlap), as SVG. Left leg blue, right leg orange; the pelvis and the upper body the model carries as a
+/// short upright torso (it is a point mass held upright: drawn, not simulated in shape).
+pub fn strip_svg(genome: &Genome, settings: &Settings, figures: usize, title: &str) -> Result<String, String> {
+    figure_svg(&[(genome, title)], settings, figures)
+}
+
+/// Several strips one above the other (the paper's figure 4: two patterns at one step length).
+pub fn figure_svg(strips: &[(&Genome, &str)], settings: &Settings, figures: usize) -> Result<String, String> {
+    let mut parts = Vec::new();
+    for (g, title) in strips {
+        parts.push(strip_parts(g, settings, figures, title)?);
+    }
+    let width = parts.iter().map(|p| p.0).fold(0.0, f64::max);
+    let height: f64 = parts.iter().map(|p| p.1).sum();
+    let mut svg = format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width:.0}\" height=\"{height:.0}\" viewBox=\"0 0 {width:.1} {height:.1}\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n"
+    );
+    let mut y = 0.0;
+    for (_, h, body) in parts {
+        let _ = writeln!(svg, "<g transform=\"translate(0 {y:.1})\">\n{body}</g>");
+        y += h;
+    }
+    svg.push_str("</svg>\n");
+    Ok(svg)
+}
+
+fn strip_parts(
+    genome: &Genome,
+    settings: &Settings,
+    figures: usize,
+    title: &str,
+) -> Result<(f64, f64, String), String> {
+    let frames = clip(genome, settings, 60, Length::Cycles(1))?;
+    let figures = figures.clamp(2, 24);
+    let picked: Vec<&Frame> = (0..figures).map(|i| &frames[i * (frames.len() - 1) / (figures - 1)]).collect();
+    const SCALE: f64 = 200.0; // pixels per metre
+    const PAD: f64 = 24.0;
+    /// Distance between neighbouring figures' hips (m).
+    const SPACING: f64 = 0.62;
+    let (body_top, ground) = (1.4, 0.0);
+    let width = ((figures - 1) as f64 * SPACING + 1.0) * SCALE + 2.0 * PAD;
+    let height = (body_top - ground) * SCALE + 2.0 * PAD + 18.0;
+    let mut svg = String::new();
+    let _ = write!(
+        svg,
+        "<text x=\"{PAD}\" y=\"{:.1}\" font-size=\"14\" fill=\"#222\">{}</text>\n\
+         <line x1=\"0\" y1=\"{:.1}\" x2=\"{width:.1}\" y2=\"{:.1}\" stroke=\"#999\" stroke-width=\"1.5\"/>\n",
+        PAD,
+        xml_escape(title),
+        PAD + 18.0 + body_top * SCALE,
+        PAD + 18.0 + body_top * SCALE
+    );
+    for (i, f) in picked.iter().enumerate() {
+        let p = &f.pose;
+        // This figure's place in the strip: its hip at i spacings from the first.
+        let hip_at = PAD + 0.5 * SCALE + i as f64 * SPACING * SCALE;
+        let px = |x: f64| hip_at + (x - p.hip[0]) * SCALE;
+        let py = |y: f64| PAD + 18.0 + (body_top - y) * SCALE;
+        let _ = writeln!(svg, "<g stroke-linecap=\"round\" stroke-linejoin=\"round\" fill=\"none\">");
+        // Torso (the upper body the pelvis carries, upright) and the pelvis.
+        let _ = writeln!(
+            svg,
+            "<line x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"#444\" stroke-width=\"5\"/>",
+            px(p.hip[0]),
+            py(p.hip[1]),
+            px(p.hip[0]),
+            py(p.hip[1] + 0.36)
+        );
+        for (side, colour) in [(1usize, "#e8823a"), (0usize, "#2f6fd0")] {
+            let _ = writeln!(
+                svg,
+                "<polyline points=\"{:.1},{:.1} {:.1},{:.1} {:.1},{:.1}\" stroke=\"{colour}\" stroke-width=\"4\"/>",
+                px(p.hip[0]),
+                py(p.hip[1]),
+                px(p.knee[side][0]),
+                py(p.knee[side][1]),
+                px(p.foot[side][0]),
+                py(p.foot[side][1])
+            );
+        }
+        let _ = writeln!(svg, "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"5\" fill=\"#444\"/>\n<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"9\" fill=\"#444\"/>\n</g>", px(p.hip[0]), py(p.hip[1]), px(p.hip[0]), py(p.hip[1] + 0.45));
+    }
+    Ok((width, height, svg))
+}
+
+fn xml_escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
 /// The trajectory CSV (`replay --trace`, the page's "trajectory CSV"): a header of
 /// `Frame::COLUMNS`, then a row per frame: time and positions in seconds and metres, angles in
 /// radians, 6 decimals; stance as L or R.
@@ -133,6 +228,31 @@ pub fn trajectory_csv(frames: &[Frame]) -> String {
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn a_strip_draws_each_pose_of_one_stride() {
+        let g = crate::genome::Genome::from_code(&walking_code()).unwrap();
+        let settings = Settings::new(0.5, 20.0);
+        let svg = strip_svg(&g, &settings, 9, "a <walk> & more").unwrap();
+        assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+        // Nine figures, each with two legs and a torso; the title escaped.
+        assert_eq!(svg.matches("<polyline").count(), 18);
+        assert_eq!(svg.matches("stroke=\"#2f6fd0\"").count(), 9, "left legs");
+        assert!(svg.contains("a &lt;walk&gt; &amp; more"));
+        assert_eq!(svg, strip_svg(&g, &settings, 9, "a <walk> & more").unwrap(), "the same bytes every time");
+        let two = figure_svg(&[(&g, "1"), (&g, "2")], &settings, 5).unwrap();
+        assert_eq!(two.matches("<polyline").count(), 20);
+    }
+
+    /// The committed 0.5 m walk of the paper run (docs/runs).
+    fn walking_code() -> String {
+        let text =
+            std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/runs/paper-small-seed1.json"))
+                .unwrap();
+        let at = text.find("\"target\": 0.5").unwrap();
+        let from = text[..at].rfind("\"code\": \"").unwrap() + 9;
+        text[from..from + crate::genome::CODE_CHARS].to_string()
+    }
     use super::*;
     use crate::rng::SplitMix64;
 
