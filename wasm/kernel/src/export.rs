@@ -53,12 +53,13 @@ pub fn clip(genome: &Genome, settings: &Settings, fps: u32, length: Length) -> R
             s.seconds = 2.0 + 3.0 * n as f64 + 4.0;
             let (frames, outcome) = trajectory(genome, &s, fps)?;
             // Left heel strikes: the kernel's left steps (not stance changes, which include
-            // replants), each at the first frame at or after it.
+            // replants), each at the first frame at or after it on the left foot (a replant
+            // may hand the stance back to the right foot for a frame).
             let (landings, _) = steps(genome, &s);
             let strikes: Vec<usize> = landings
                 .iter()
                 .filter(|l| l.kind == Landing::Step && l.side == Side::Left && l.time >= 2.0)
-                .filter_map(|l| frames.iter().position(|f| f.time >= l.time - 1e-9))
+                .filter_map(|l| frames.iter().position(|f| f.time >= l.time - 1e-9 && f.stance == Side::Left))
                 .collect();
             if strikes.len() < n as usize + 1 {
                 let why = if outcome.excluded != Exclusion::None {
