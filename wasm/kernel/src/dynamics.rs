@@ -275,11 +275,17 @@ impl Walker {
 
     /// Hip, knees and feet, indexed by side (0 left, 1 right).
     pub fn pose(&self) -> Pose {
-        let e = |q: f64| {
-            let (s, c) = libm::sincos(q);
-            [s, -c]
-        };
-        let (e0, e1, e2, e3) = (e(self.q[0]), e(self.q[1]), e(self.q[2]), e(self.q[3]));
+        let (mut sin, mut cos) = ([0.0; 4], [0.0; 4]);
+        for i in 0..4 {
+            (sin[i], cos[i]) = libm::sincos(self.q[i]);
+        }
+        self.pose_from(&sin, &cos)
+    }
+
+    /// `pose` from the sines and cosines of the chain's angles, already computed.
+    pub fn pose_from(&self, sin: &[f64; 4], cos: &[f64; 4]) -> Pose {
+        let e = |i: usize| [sin[i], -cos[i]];
+        let (e0, e1, e2, e3) = (e(0), e(1), e(2), e(3));
         let stance_foot = self.foot;
         let stance_knee = [stance_foot[0] - self.shin * e0[0], stance_foot[1] - self.shin * e0[1]];
         let hip = [stance_knee[0] - self.thigh * e1[0], stance_knee[1] - self.thigh * e1[1]];

@@ -283,7 +283,7 @@ impl GaitTally {
         }
         // The swing foot's travel, and its height as it passes the stance foot. Feet are
         // followed by side: the stance foot flips back and forth while a foot replants.
-        let pose = w.pose();
+        let pose = sim.pose();
         for i in 0..2 {
             let (x, y) = (pose.foot[i][0], pose.foot[i][1]);
             let was = self.foot_x[i];

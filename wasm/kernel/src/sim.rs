@@ -268,6 +268,11 @@ impl Sim {
         }
     }
 
+    /// Where the joints and feet are now (from the step's cached sines and cosines).
+    pub fn pose(&self) -> crate::dynamics::Pose {
+        self.walker.pose_from(&self.sin, &self.cos)
+    }
+
     pub fn time(&self) -> f64 {
         self.step_index as f64 * self.dt
     }
