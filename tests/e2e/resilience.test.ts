@@ -5,8 +5,9 @@
 // another origin.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { openSite, status, waitForShared, waitForShown, waitForState, watchProblems, type Site } from '../support/browser';
+import { openSite, waitForShared, waitForShown, waitForState, watchProblems, type Site } from '../support/browser';
 import { cliEvolveCode } from '../support/cli';
+import { loadKernel } from '../support/kernel-node';
 
 let site: Site;
 
@@ -85,9 +86,12 @@ describe('nothing lost, nothing crashes', () => {
     await page.waitForFunction(() => ((window as unknown as { __sanwalkStore?: { checkpoint: number } }).__sanwalkStore?.checkpoint ?? -1) >= 3, undefined, { timeout: 120_000, polling: 20 });
     await page.reload();
 
-    // After the reload: the unfinished run is offered (nothing runs until asked).
+    // After the reload: the unfinished run is offered (nothing runs until asked). The offer comes
+    // from IndexedDB and the kernel loads in the workers, in either order: wait for both.
     await page.waitForSelector('#b-resume-saved', { timeout: 60_000 });
-    expect((await status(page)).state).toBe('ready');
+    const offered = await waitForState(page, ['ready'], 60_000);
+    expect(offered.history).toEqual([]);
+    expect(offered.generation).toBe(-1);
     await page.locator('#b-resume-saved').click();
     const s = await waitForState(page, ['done'], 240_000);
     const resumedFrom = (s as unknown as { resumedFrom: number }).resumedFrom;
@@ -141,36 +145,11 @@ describe('nothing lost, nothing crashes', () => {
     const json = JSON.parse(text) as Record<string, unknown>;
     expect(json).toMatchObject({ code: s.bestCode, target: 0.4, seed: 4, pop: 100, gens: 60 });
     // The CLI's metrics_json keys: every kernel metric in its order, `excluded` as walked + excluded_reason.
-    expect(Object.keys(json.metrics as object)).toEqual([
-      'fitness',
-      'distance',
-      'steps',
-      'step_length',
-      'walked',
-      'excluded_reason',
-      'time',
-      'cadence',
-      'knee_range',
-      'clearance',
-      'speed',
-      'swing_knee_peak',
-      'knee_at_strike',
-      'stance_knee',
-      'mid_swing_clearance',
-      'cleared_share',
-      'scuff_share',
-      'stumbles',
-      'scuffs',
-      'stutters',
-      'replants',
-      'late_faults',
-      'asymmetry',
-      'step_cv',
-      'stance_share',
-      'hip_rms',
-      'knee_rms',
-      'human_rms',
-    ]);
+    expect(Object.keys(json.metrics as object)).toEqual(
+      loadKernel()
+        .metricNames()
+        .flatMap((n) => (n === 'excluded' ? ['walked', 'excluded_reason'] : [n])),
+    );
     expect(Object.keys(json.replay as object)).toEqual(Object.keys(json.metrics as object));
     expect(problems.pageErrors).toEqual([]);
     await page.close();
