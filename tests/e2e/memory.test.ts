@@ -1,6 +1,6 @@
 // Nothing a run does per generation stays behind on the page (issue 6, point 5, as a test): the
-// page's heap is counted, object by object, at generation 140 and at generation 240 of one run (the gallery full at both),
-// and no kind of object that a generation makes (promises and their reactions, plain objects,
+// page's heap is counted, object by object, at two pauses 100 generations apart of one run
+// (with the gallery the same size at both), and no kind of object that a generation makes (promises and their reactions, plain objects,
 // arrays, closures, boxed numbers) has grown by anything like one per generation. Counts, not
 // bytes: V8's compiled code grows as the JIT warms up, which is not a leak, and `npm run heap`
 // reports the bytes over the issue's 500 generations.
@@ -51,22 +51,36 @@ async function countAt(cdp: CDPSession, g: number): Promise<HeapSummary> {
 const KINDS = ['object:Promise', 'native:system / PromiseReaction', 'object:Object', 'object:Array', 'number:heap number', 'closure:', 'object:system / Context'];
 
 describe('memory over a run', () => {
-  it('keeps no objects per generation: counts at generation 240 are those at generation 140', async () => {
+  it('keeps no objects per generation: two counts 100 generations apart, with the gallery the same size at both', async () => {
     const page = await site.context.newPage();
     const problems = watchProblems(page);
     const cdp = await site.context.newCDPSession(page);
     await cdp.send('HeapProfiler.enable');
-    await page.goto(`${site.server.url}?step=0.5&pop=30&gens=300&seed=2&workers=2&autostart=1&lang=en`);
-    const before = await countAt(cdp, 140);
-    const galleryBefore = Number(await run(cdp, 'window.__sanwalkGallery.codes.length'));
-    await run(cdp, "document.getElementById('b-resume').click()");
-    const after = await countAt(cdp, 240);
-    const galleryAfter = Number(await run(cdp, 'window.__sanwalkGallery.codes.length'));
-    // The gallery (up to 8 walks, loaded at each pause, each with its cards, buttons and metrics)
-    // is bounded, not per generation; the counts compare only with as many walks at both. Both
-    // points are late enough in this run for the archive to have filled the gallery.
-    expect(galleryAfter, `gallery walks at the two counts: ${galleryBefore} then ${galleryAfter}`).toBe(galleryBefore);
-    const generations = Number(await run(cdp, 'window.__sanwalk.generation')) + 1 - 140;
+    await page.goto(`${site.server.url}?step=0.5&pop=30&gens=1000&seed=2&workers=2&autostart=1&lang=en`);
+    // The gallery (up to 8 walks, loaded at each pause, each with its card, buttons and metrics)
+    // is bounded, not per generation, so two counts compare only with as many walks at both.
+    // The archive only grows, so the gallery settles: count every 100 generations until two
+    // counts in a row have the same gallery.
+    const galleryNow = async (): Promise<number> => Number(await run(cdp, 'window.__sanwalkGallery.codes.length'));
+    let before = await countAt(cdp, 100);
+    let beforeAt = 100;
+    let galleryBefore = await galleryNow();
+    let after: HeapSummary | null = null;
+    const sizes = [galleryBefore];
+    for (let g = 200; g <= 900 && !after; g += 100) {
+      await run(cdp, "document.getElementById('b-resume').click()");
+      const summary = await countAt(cdp, g);
+      const gallery = await galleryNow();
+      sizes.push(gallery);
+      if (gallery === galleryBefore) after = summary;
+      else {
+        before = summary;
+        beforeAt = g;
+        galleryBefore = gallery;
+      }
+    }
+    if (!after) throw new Error(`the gallery never held the same number of walks at two counts in a row (${sizes.join(', ')})`);
+    const generations = Number(await run(cdp, 'window.__sanwalk.generation')) + 1 - beforeAt;
     expect(generations).toBeGreaterThanOrEqual(100);
 
     const count = (s: HeapSummary, prefix: string): number => {
