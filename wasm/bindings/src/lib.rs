@@ -465,6 +465,14 @@ impl EvolutionRun {
         Ok(vec![g.index as f64, g.best as f64, g.best_outcome.fitness, g.mean_fitness, g.archived as f64])
     }
 
+    /// "Breed from these": 1-4 favourite genomes (bytes, one after another) become the parents
+    /// of the generation the next `advance` breeds (kernel::run::Evolution::pick). Record them
+    /// with the generation they were picked at (`generation()`): `sanwalk evolve --picks
+    /// K:CODE,...` replays the same run.
+    pub fn pick(&mut self, favourites: &[u8]) -> Result<(), JsError> {
+        self.inner.pick(genomes(favourites)?).map_err(|e| JsError::new(&e))
+    }
+
     /// The genome at `index` of the generation `advance` last took.
     #[wasm_bindgen(js_name = evaluatedGenome)]
     pub fn evaluated_genome(&self, index: usize) -> Result<Vec<u8>, JsError> {
@@ -552,4 +560,13 @@ pub fn trace_column_names() -> Vec<String> {
 #[wasm_bindgen(js_name = exclusionCount)]
 pub fn exclusion_count() -> u32 {
     Exclusion::ALL.len() as u32
+}
+
+/// A stick-figure strip of one stride of the walk (the paper's figure 4), as SVG text
+/// (kernel::export::strip_svg): `figures` poses over one walk cycle, side by side.
+#[wasm_bindgen(js_name = stripSvg)]
+pub fn strip_svg(genome: &[u8], target: f64, figures: usize, title: &str) -> Result<String, JsError> {
+    let settings = check_target(target, eval::REPLAY_SECONDS)?;
+    let g = Genome::from_bytes(genome).map_err(|e| JsError::new(&e.to_string()))?;
+    kernel::export::strip_svg(&g, &settings, figures, title).map_err(|e| JsError::new(&e))
 }
