@@ -224,10 +224,7 @@ pub fn excluded_reason_name(code: u32) -> String {
 /// otherwise `seconds` from the start (see kernel::export for the conventions).
 #[wasm_bindgen]
 pub fn bvh(genome: &[u8], fps: u32, seconds: f64, cycles: u32) -> Result<String, JsError> {
-    let g = Genome::from_bytes(genome).map_err(|e| JsError::new(&e.to_string()))?;
-    let settings = Settings::new(0.5, seconds.max(0.1));
-    let length =
-        if cycles > 0 { kernel::export::Length::Cycles(cycles) } else { kernel::export::Length::Seconds(seconds) };
+    let (g, settings, length) = export_of(genome, seconds, cycles)?;
     kernel::export::bvh(&g, &settings, fps, length).map_err(|e| JsError::new(&e))
 }
 
@@ -358,12 +355,19 @@ pub fn pick_walker(population: &[u8], fitness: &[f64], target: f64, candidates: 
 /// cycles the BVH exports (from a left heel strike after 2 s), else `seconds` from the start.
 #[wasm_bindgen(js_name = clipTrajectory)]
 pub fn clip_trajectory(genome: &[u8], fps: u32, seconds: f64, cycles: u32) -> Result<Vec<f64>, JsError> {
+    let (g, settings, length) = export_of(genome, seconds, cycles)?;
+    let frames = kernel::export::clip(&g, &settings, fps, length).map_err(|e| JsError::new(&e))?;
+    Ok(frames.iter().flat_map(|f| f.to_array()).collect())
+}
+
+/// An export's genome, settings and length: `cycles` > 0 walk cycles, else `seconds` from the
+/// start (kernel::export::Length).
+fn export_of(genome: &[u8], seconds: f64, cycles: u32) -> Result<(Genome, Settings, kernel::export::Length), JsError> {
     let g = Genome::from_bytes(genome).map_err(|e| JsError::new(&e.to_string()))?;
     let settings = Settings::new(0.5, seconds.max(0.1));
     let length =
         if cycles > 0 { kernel::export::Length::Cycles(cycles) } else { kernel::export::Length::Seconds(seconds) };
-    let frames = kernel::export::clip(&g, &settings, fps, length).map_err(|e| JsError::new(&e))?;
-    Ok(frames.iter().flat_map(|f| f.to_array()).collect())
+    Ok((g, settings, length))
 }
 
 /// One run of the GA, a generation at a time (kernel::run::Evolution): the page's run and
@@ -525,10 +529,7 @@ pub fn metrics_json(metrics: &[f64]) -> Result<String, JsError> {
 /// same bytes as `sanwalk replay --trace` for the same frames.
 #[wasm_bindgen(js_name = trajectoryCsv)]
 pub fn trajectory_csv(genome: &[u8], fps: u32, seconds: f64, cycles: u32) -> Result<String, JsError> {
-    let g = Genome::from_bytes(genome).map_err(|e| JsError::new(&e.to_string()))?;
-    let settings = Settings::new(0.5, seconds.max(0.1));
-    let length =
-        if cycles > 0 { kernel::export::Length::Cycles(cycles) } else { kernel::export::Length::Seconds(seconds) };
+    let (g, settings, length) = export_of(genome, seconds, cycles)?;
     let frames = kernel::export::clip(&g, &settings, fps, length).map_err(|e| JsError::new(&e))?;
     Ok(kernel::export::trajectory_csv(&frames))
 }

@@ -95,16 +95,7 @@ pub fn next_generation(
         let mut g = population[a].clone();
         if rng.chance(ops.crossover) {
             let b = &population[tournament(&mut rng, fitness, ops.tournament)];
-            for i in 0..REAL_COUNT {
-                if rng.chance(0.5) {
-                    g.reals[i] = b.reals[i];
-                }
-            }
-            for i in 0..FREE_WEIGHTS {
-                if rng.chance(0.5) {
-                    g.weights[i] = b.weights[i];
-                }
-            }
+            uniform_crossover(&mut g, b, &mut rng);
         }
         mutate(&mut g, &mut rng, ops);
         next.push(g);
@@ -133,20 +124,25 @@ pub fn next_generation_from_picks(
         let mut rng = SplitMix64::stream(seed, generation + 1, child as u64);
         let mut g = picks[rng.below(picks.len() as u32) as usize].clone();
         let b = &picks[rng.below(picks.len() as u32) as usize];
-        for i in 0..REAL_COUNT {
-            if rng.chance(0.5) {
-                g.reals[i] = b.reals[i];
-            }
-        }
-        for i in 0..FREE_WEIGHTS {
-            if rng.chance(0.5) {
-                g.weights[i] = b.weights[i];
-            }
-        }
+        uniform_crossover(&mut g, b, &mut rng);
         mutate(&mut g, &mut rng, ops);
         next.push(g);
     }
     next
+}
+
+/// Uniform crossover: each gene of `g` becomes `b`'s with probability 1/2 (reals, then weights).
+fn uniform_crossover(g: &mut Genome, b: &Genome, rng: &mut SplitMix64) {
+    for i in 0..REAL_COUNT {
+        if rng.chance(0.5) {
+            g.reals[i] = b.reals[i];
+        }
+    }
+    for i in 0..FREE_WEIGHTS {
+        if rng.chance(0.5) {
+            g.weights[i] = b.weights[i];
+        }
+    }
 }
 
 fn tournament(rng: &mut SplitMix64, fitness: &[f64], size: u32) -> usize {
