@@ -1,7 +1,6 @@
 // The Export menu in real Chromium: the BVH and trajectory CSV downloaded from the page are the
 // command's bytes; the .glb built by the browser (its real FileReader) passes Khronos's glTF
 // validator; the fitness history, chart PNG and WebM video of a small run download.
-import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -12,6 +11,7 @@ import * as validator from 'gltf-validator';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openSite, status, waitForState, watchProblems, type Site } from '../support/browser';
 import { ROOT } from '../support/kernel-node';
+import { sanwalk } from '../support/cli';
 import { countColourPixels } from '../support/pixels';
 
 type ValidatorReport = { issues: { numErrors: number; messages: { code: string; severity: number }[] } };
@@ -27,30 +27,7 @@ let dir: string;
 beforeAll(async () => {
   site = await openSite();
   dir = fs.mkdtempSync(path.join(os.tmpdir(), 'sanwalk-e2e-export-'));
-  execFileSync(
-    'cargo',
-    [
-      'run',
-      '--quiet',
-      '--release',
-      '--manifest-path',
-      path.join(ROOT, 'wasm', 'Cargo.toml'),
-      '--bin',
-      'sanwalk',
-      '--',
-      'replay',
-      CODE,
-      '--seconds',
-      '7.5',
-      '--trace',
-      path.join(dir, 'cli.csv'),
-      '--bvh',
-      path.join(dir, 'cli.bvh'),
-      '--fps',
-      '30',
-    ],
-    { cwd: ROOT, stdio: ['ignore', 'ignore', 'inherit'], timeout: 900_000 },
-  );
+  sanwalk(['replay', CODE, '--seconds', '7.5', '--trace', path.join(dir, 'cli.csv'), '--bvh', path.join(dir, 'cli.bvh'), '--fps', '30']);
 });
 
 afterAll(async () => {

@@ -5,13 +5,11 @@
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { execFileSync } from 'node:child_process';
 import type { Page } from 'puppeteer-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { cliEvolveCode } from '../support/cli';
+import { cliEvolveCode, sanwalk } from '../support/cli';
 import { cliReplay } from '../support/cli-replay';
 import { keepSavedFiles, openFirefox, waitForRunState, watchPageErrors, type FirefoxSite } from '../support/firefox';
-import { ROOT } from '../support/kernel-node';
 
 const RUN = { step: 0.5, pop: 40, gens: 3, seed: 3 };
 let site: FirefoxSite;
@@ -115,30 +113,7 @@ describe('sanwalk in Firefox', () => {
 
   it('exports the shown gait as BVH and trajectory CSV, byte-identical to the command', async () => {
     const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'sanwalk-ff-export-'));
-    execFileSync(
-      'cargo',
-      [
-        'run',
-        '--quiet',
-        '--release',
-        '--manifest-path',
-        path.join(ROOT, 'wasm', 'Cargo.toml'),
-        '--bin',
-        'sanwalk',
-        '--',
-        'replay',
-        bestCode,
-        '--seconds',
-        '4',
-        '--trace',
-        path.join(dir, 'cli.csv'),
-        '--bvh',
-        path.join(dir, 'cli.bvh'),
-        '--fps',
-        '30',
-      ],
-      { cwd: ROOT, stdio: ['ignore', 'ignore', 'inherit'], timeout: 900_000 },
-    );
+    sanwalk(['replay', bestCode, '--seconds', '4', '--trace', path.join(dir, 'cli.csv'), '--bvh', path.join(dir, 'cli.bvh'), '--fps', '30']);
     const page = await site.browser.newPage();
     const seen = watchPageErrors(page);
     await keepSavedFiles(page);

@@ -3,6 +3,7 @@ import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
+import { SANWALK } from './cli';
 import { ROOT } from './kernel-node';
 
 export interface CliReplay {
@@ -24,7 +25,7 @@ export function cliReplay(code: string): CliReplay {
   return JSON.parse(out.trim()) as CliReplay;
 }
 
-const CARGO = ['run', '--quiet', '--release', '--manifest-path', path.join(ROOT, 'wasm', 'Cargo.toml'), '--bin', 'sanwalk', '--'];
+const CARGO = SANWALK;
 
 /** Everything `sanwalk replay CODE --step STEP` prints (the metrics JSON with code and seconds). */
 export function cliReplayJson(code: string, step = 0.5): Record<string, unknown> {

@@ -5,6 +5,14 @@ import os from 'node:os';
 import path from 'node:path';
 import { ROOT } from './kernel-node';
 
+/** `cargo run` of the native command: the reference every page-equals-CLI test compares with. */
+export const SANWALK = ['run', '--quiet', '--release', '--manifest-path', path.join(ROOT, 'wasm', 'Cargo.toml'), '--bin', 'sanwalk', '--'];
+
+/** Runs `sanwalk ARGS` (building it if needed) and returns what it prints. */
+export function sanwalk(args: string[]): string {
+  return execFileSync('cargo', [...SANWALK, ...args], { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'], timeout: 900_000, maxBuffer: 1 << 26 });
+}
+
 export interface CliEvolve {
   step: number;
   pop: number;

@@ -4,10 +4,11 @@ import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
+import { SANWALK } from './cli';
 import { ROOT } from './kernel-node';
 import type { PaperRow } from '../../web/paper/paper';
 
-const CARGO = ['run', '--quiet', '--release', '--manifest-path', path.join(ROOT, 'wasm', 'Cargo.toml'), '--bin', 'sanwalk', '--'];
+const CARGO = SANWALK;
 
 export interface CliGalleryWalk {
   code: string;
