@@ -66,7 +66,8 @@ describe('the shown walk: one 20 s replay for numbers, footprints and gait cycle
       scuffs: cli.scuffs,
       stutters: cli.stutters,
     });
-    await expect(page.locator('#m-steps').textContent()).resolves.toBe(String(cli.steps));
+    // The panel draws the shown walk on the next animation frame (one draw fills all of it).
+    await expect.poll(() => page.locator('#m-steps').textContent(), { timeout: 10_000 }).toBe(String(cli.steps));
     await expect(page.locator('#gait-measures [data-measure="human-rms"] dd').textContent()).resolves.toBe(`${cli.human_rms.toFixed(0)}°`);
     await expect(page.locator('#gait-measures [data-measure="swing-knee-peak"] dd').textContent()).resolves.toBe(`${cli.swing_knee_peak.toFixed(0)}°`);
     await expect(page.locator('#gait-measures [data-measure="faults"] dd').textContent()).resolves.toBe(`${cli.stumbles} · ${cli.scuffs} · ${cli.stutters}`);
@@ -125,10 +126,12 @@ describe('the shown walk: one 20 s replay for numbers, footprints and gait cycle
     expect(walk.replay).toMatchObject({ steps: cli.steps, stepLength: cli.step_length, distance: cli.distance, humanRms: cli.human_rms });
     // The trial is the run's own evaluation of the genome: the run's best fitness.
     expect(walk.trial!.fitness).toBe(best);
-    await expect(page.locator('#m-steps').textContent()).resolves.toBe(String(cli.steps));
-    await expect(page.locator('#m-step').textContent()).resolves.toBe(`${cli.step_length.toFixed(3)} m`);
-    await expect(page.locator('#m-fitness').textContent()).resolves.toBe(best.toFixed(3));
-    await expect(page.locator('#m-code').textContent()).resolves.toBe(walk.code);
+    // The panel draws the shown walk on the next animation frame: wait for that frame's text.
+    const text = (id: string) => expect.poll(() => page.locator(id).textContent(), { timeout: 10_000 });
+    await text('#m-steps').toBe(String(cli.steps));
+    await text('#m-step').toBe(`${cli.step_length.toFixed(3)} m`);
+    await text('#m-fitness').toBe(best.toFixed(3));
+    await text('#m-code').toBe(walk.code);
     expect(walk.landings.steps).toBe(cli.steps);
     expect(problems.pageErrors).toEqual([]);
     await page.close();
