@@ -158,6 +158,16 @@ export function valueRange(panel: PanelName, lo: number, hi: number): [number, n
 
 /** Where a panel's plot sits in its canvas (CSS pixels): the same on both panels, so a
  *  generation sits at the same x in each (the right margin holds the distinct-walks axis). */
+/** The left and bottom axis lines of a plot area. */
+function drawAxes(ctx: Context2D, a: { left: number; top: number; right: number; bottom: number }): void {
+  ctx.strokeStyle = COLORS.axis;
+  ctx.beginPath();
+  ctx.moveTo(a.left + 0.5, a.top);
+  ctx.lineTo(a.left + 0.5, a.bottom + 0.5);
+  ctx.lineTo(a.right, a.bottom + 0.5);
+  ctx.stroke();
+}
+
 export function plotArea(width: number, height: number): { left: number; top: number; right: number; bottom: number } {
   return { left: 52, top: 10, right: width - 40, bottom: height - 36 };
 }
@@ -266,12 +276,7 @@ export function drawPanel(ctx: Context2D, panel: PanelName, width: number, heigh
     for (const v of wt) ctx.fillText(String(v), a.right + 6, yRight(v));
   }
 
-  ctx.strokeStyle = COLORS.axis;
-  ctx.beginPath();
-  ctx.moveTo(a.left + 0.5, a.top);
-  ctx.lineTo(a.left + 0.5, a.bottom + 0.5);
-  ctx.lineTo(a.right, a.bottom + 0.5);
-  ctx.stroke();
+  drawAxes(ctx, a);
 
   // The series, clipped to the plot.
   ctx.save();
@@ -513,12 +518,7 @@ export function drawCyclePanel(ctx: Context2D, width: number, height: number, d:
   ctx.textBaseline = 'top';
   for (let p = 0; p <= 100; p += 20) ctx.fillText(String(p), a.left + (p / 100) * (a.right - a.left), a.bottom + 6);
   ctx.fillText(labels.axisX, (a.left + a.right) / 2, a.bottom + 20);
-  ctx.strokeStyle = COLORS.axis;
-  ctx.beginPath();
-  ctx.moveTo(a.left + 0.5, a.top);
-  ctx.lineTo(a.left + 0.5, a.bottom + 0.5);
-  ctx.lineTo(a.right, a.bottom + 0.5);
-  ctx.stroke();
+  drawAxes(ctx, a);
 
   ctx.save();
   ctx.beginPath();

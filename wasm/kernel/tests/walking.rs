@@ -187,10 +187,12 @@ fn landings_are_what_they_look_like() {
         let mut rng = SplitMix64::stream(5, 0, i);
         let g = if i % 2 == 0 { Genome::random(&mut rng) } else { Genome::extreme(&mut rng) };
         let mut last_step: Option<kernel::dynamics::Side> = None;
+        let mut seen_steps = 0;
         let o = simulate(&g, &settings, |_, strike| {
             if let Some(s) = strike {
                 kinds[s.kind as usize] += 1;
                 if s.kind == Landing::Step {
+                    seen_steps += 1;
                     assert!(s.length >= STEP_MIN, "{s:?}");
                     assert_ne!(Some(s.side), last_step, "{s:?}");
                     last_step = Some(s.side);
@@ -200,9 +202,8 @@ fn landings_are_what_they_look_like() {
                 }
             }
         });
-        let g_ = o.gait;
-        let faults = g_.stumbles + g_.scuffs + g_.stutters;
-        assert!(g_.late_faults <= faults);
+        // The landings a watcher sees are the outcome's: one step per step counted.
+        assert_eq!(seen_steps, o.steps, "genome {i}");
     }
     for kind in Landing::ALL {
         if kind != Landing::Step {
