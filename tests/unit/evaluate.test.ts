@@ -1,11 +1,10 @@
-// The kernel's evaluate in Node: its layout (metricNames()), its dependence on the target, that a
-// replay repeats it, and bestIndex. The pool's chunk ranges: pool.test.ts; the split itself, on real workers
+// The kernel's evaluate in Node: its layout (metricNames()), its dependence on the target, and
+// that a replay repeats it (the argmax and breeding are the kernel's `Evolution`, tested by cargo
+// and in ga.test.ts). The pool's chunk ranges: pool.test.ts; the split itself, on real workers
 // through WorkerPool.evaluate, is tested in the browser (tests/e2e/pool.test.ts).
 import { describe, expect, it } from 'vitest';
 import { fitnessOf, Metric } from '../../web/engine/kernel';
 import { loadKernel } from '../support/kernel-node';
-// The kernel's own breeding and argmax, straight from the bindings (the page never calls them).
-import * as raw from '../../wasm/pkg/sanwalk_wasm.js';
 
 const k = loadKernel();
 
@@ -47,13 +46,10 @@ describe('evaluate', () => {
     const metrics = k.evaluate(population, 0.5, 10);
     const stride = k.metricsLen();
     const gb = k.genomeBytes();
-    const i = raw.bestIndex(fitnessOf(metrics, stride));
+    // The fittest, the genome whose replay matters most (any index would do).
+    const fitness = fitnessOf(metrics, stride);
+    const i = fitness.reduce((b, f, j) => (f > fitness[b]! ? j : b), 0);
     const one = k.replay(population.slice(i * gb, (i + 1) * gb), 0.5, 10);
     expect(bits(one)).toEqual(bits(metrics.slice(i * stride, (i + 1) * stride)));
-  });
-
-  it('bestIndex is the argmax with the lowest index on ties', () => {
-    expect(raw.bestIndex(new Float64Array([1, 5, 3, 5]))).toBe(1);
-    expect(raw.bestIndex(new Float64Array([-2, -1, -3]))).toBe(1);
   });
 });

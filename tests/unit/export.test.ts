@@ -14,8 +14,6 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { exportGlb, segmentLengths } from '../../web/export/gltf';
 import { historyCsv, TRACE_FPS } from '../../web/export/formats';
 import { loadKernel, ROOT } from '../support/kernel-node';
-// The kernel's own breeding and argmax, straight from the bindings (the page never calls them).
-import * as raw from '../../wasm/pkg/sanwalk_wasm.js';
 
 const k = loadKernel();
 const Trace = k.kernelFacts().layout.at;
@@ -51,19 +49,20 @@ function walkingGenome(): Uint8Array {
   return k.decodeCode(walk.code);
 }
 
-/** A gait that stops early (excluded): the best of a tiny GA run, so its last frame is off the grid. */
+/** A gait that stops early (excluded): the fittest of generation 3 of a tiny run (the kernel's
+ *  `Evolution`, plain elitism), so its last frame is off the grid. */
 function stoppingGenome(): Uint8Array {
   const gb = k.genomeBytes();
-  let pop = k.initialPopulation(7, 60);
-  for (let g = 0; g < 4; g++) {
+  const run = k.newEvolution({ seed: 7, population: 60, generations: 4, target: 0.5, seconds: 10, archiveShare: 0 });
+  try {
+    for (let g = 0; g < 3; g++) run.advance(k.evaluate(run.population(), 0.5, 10));
+    const pop = run.population();
     const fitness = k.fitnessOf(k.evaluate(pop, 0.5, 10), k.metricsLen());
-    if (g < 3) pop = raw.nextPopulation(7, g, pop, fitness);
-    else {
-      const best = raw.bestIndex(fitness);
-      return pop.slice(best * gb, (best + 1) * gb);
-    }
+    const best = fitness.reduce((b, f, i) => (f > fitness[b]! ? i : b), 0);
+    return pop.slice(best * gb, (best + 1) * gb);
+  } finally {
+    run.free();
   }
-  throw new Error('unreachable');
 }
 
 function frameAt(frames: Float64Array, i: number, c: number): number {

@@ -129,21 +129,6 @@ pub fn evaluate(population: &[u8], target: f64, seconds: f64) -> Result<Vec<f64>
     Ok(out)
 }
 
-#[wasm_bindgen(js_name = nextPopulation)]
-pub fn next_population(seed: u32, generation: u32, population: &[u8], fitness: &[f64]) -> Result<Vec<u8>, JsError> {
-    let population = genomes(population)?;
-    if population.len() != fitness.len() {
-        return Err(JsError::new(&format!("{} genomes but {} fitness values", population.len(), fitness.len())));
-    }
-    let next = ga::next_generation(seed as u64, generation as u64, &population, fitness, &Operators::default(), &[]);
-    Ok(to_bytes(&next))
-}
-
-#[wasm_bindgen(js_name = bestIndex)]
-pub fn best_index(fitness: &[f64]) -> i32 {
-    ga::best_index(fitness).map_or(-1, |i| i as i32)
-}
-
 /// Metrics of one genome over `seconds` (the `replay` command's numbers).
 #[wasm_bindgen]
 pub fn replay(genome: &[u8], target: f64, seconds: f64) -> Result<Vec<f64>, JsError> {
@@ -228,31 +213,6 @@ pub fn bvh(genome: &[u8], fps: u32, seconds: f64, cycles: u32) -> Result<String,
     kernel::export::bvh(&g, &settings, fps, length).map_err(|e| JsError::new(&e))
 }
 
-/// `nextPopulation` with the archive's walks taking the places of the last children.
-#[wasm_bindgen(js_name = nextPopulationWith)]
-pub fn next_population_with(
-    seed: u32,
-    generation: u32,
-    population: &[u8],
-    fitness: &[f64],
-    immigrants: &[u8],
-) -> Result<Vec<u8>, JsError> {
-    let population = genomes(population)?;
-    if population.len() != fitness.len() {
-        return Err(JsError::new(&format!("{} genomes but {} fitness values", population.len(), fitness.len())));
-    }
-    let immigrants = genomes(immigrants)?;
-    let next =
-        ga::next_generation(seed as u64, generation as u64, &population, fitness, &Operators::default(), &immigrants);
-    Ok(to_bytes(&next))
-}
-
-/// How many archive walks join each new generation of `pop` with the default operators.
-#[wasm_bindgen(js_name = immigrantCount)]
-pub fn immigrant_count(pop: u32) -> usize {
-    kernel::run::immigrant_count(pop as usize, &Operators::default())
-}
-
 fn outcomes(metrics: &[f64], count: usize) -> Result<Vec<Outcome>, JsError> {
     if metrics.len() != count * METRICS_LEN {
         return Err(JsError::new(&format!("{count} genomes but {} metric values", metrics.len())));
@@ -263,71 +223,6 @@ fn outcomes(metrics: &[f64], count: usize) -> Result<Vec<Outcome>, JsError> {
         .collect()
 }
 
-/// The run's archive of distinct walks (MAP-Elites over cadence and knee range), kept in the
-/// kernel so the browser's archive is the native one.
-#[wasm_bindgen]
-pub struct GaitArchive {
-    inner: Archive,
-    target: f64,
-    seconds: f64,
-}
-
-#[wasm_bindgen]
-impl GaitArchive {
-    #[wasm_bindgen(constructor)]
-    pub fn new(target: f64, seconds: f64) -> GaitArchive {
-        GaitArchive { inner: Archive::new(), target, seconds }
-    }
-
-    /// Rebuild a saved archive from `genomes()` and `metrics()`.
-    #[wasm_bindgen(js_name = fromParts)]
-    pub fn from_parts(target: f64, seconds: f64, genomes: &[u8], metrics: &[f64]) -> Result<GaitArchive, JsError> {
-        let inner = Archive::from_parts(genomes, metrics).map_err(|e| JsError::new(&e))?;
-        Ok(GaitArchive { inner, target, seconds })
-    }
-
-    /// File a generation (its genomes and the metrics `evaluate` gave them).
-    pub fn update(&mut self, population: &[u8], metrics: &[f64]) -> Result<(), JsError> {
-        let population = genomes(population)?;
-        let outcomes = outcomes(metrics, population.len())?;
-        self.inner.update(&population, &outcomes, self.target, self.seconds);
-        Ok(())
-    }
-
-    pub fn size(&self) -> usize {
-        self.inner.len()
-    }
-
-    /// The fittest `k` archived genomes (for `nextPopulationWith`).
-    pub fn elites(&self, k: usize) -> Vec<u8> {
-        to_bytes(&self.inner.elites(k))
-    }
-
-    /// The gallery: up to `max` distinct walks, fittest first, each walking honestly at the
-    /// target in its 20 s replay and for 120 s (kernel::archive::Archive::gallery), as genomes...
-    #[wasm_bindgen(js_name = galleryGenomes)]
-    pub fn gallery_genomes(&mut self, max: usize) -> Vec<u8> {
-        let target = self.target;
-        let g: Vec<Genome> = self.inner.gallery(max, target).iter().map(|e| e.genome.clone()).collect();
-        to_bytes(&g)
-    }
-
-    /// ...and their metrics, `metricsLen()` each.
-    #[wasm_bindgen(js_name = galleryMetrics)]
-    pub fn gallery_metrics(&mut self, max: usize) -> Vec<f64> {
-        let target = self.target;
-        self.inner.gallery(max, target).iter().flat_map(|e| e.outcome.to_array()).collect()
-    }
-
-    pub fn genomes(&self) -> Vec<u8> {
-        self.inner.to_parts().0
-    }
-
-    pub fn metrics(&self) -> Vec<f64> {
-        self.inner.to_parts().1
-    }
-}
-
 /// Whether a genome walks at `target`: its 20 s replay is not excluded, takes at least 15
 /// steps, its mean step length is within 5% of the target, and it makes no faulty landing
 /// after the start (kernel::eval::Outcome::walks).
@@ -336,19 +231,6 @@ pub fn walks(genome: &[u8], target: f64) -> Result<bool, JsError> {
     check_target(target, 1.0)?;
     let g = Genome::from_bytes(genome).map_err(|e| JsError::new(&e.to_string()))?;
     Ok(kernel::run::walks(&g, target))
-}
-
-/// The gait `sanwalk paper` reports for a final generation: among the `candidates` fittest,
-/// the fittest that walks in its 20 s replay and keeps walking for 120 s, else the fittest
-/// that walks, else the fittest of all (kernel::run::pick).
-#[wasm_bindgen(js_name = pickWalker)]
-pub fn pick_walker(population: &[u8], fitness: &[f64], target: f64, candidates: usize) -> Result<usize, JsError> {
-    check_target(target, 1.0)?;
-    let population = genomes(population)?;
-    if population.len() != fitness.len() || population.is_empty() {
-        return Err(JsError::new("pickWalker needs as many fitness values as genomes, and at least one"));
-    }
-    Ok(kernel::run::pick(&population, fitness, target, candidates))
 }
 
 /// The frames an export covers, `traceColumns()` each: with `cycles` > 0 the loopable walk
