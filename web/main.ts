@@ -1,7 +1,7 @@
 // sanwalk's page entry: styles, then the app. If start-up itself fails, say so on the page
 // instead of leaving it blank.
-import './ui/style.css';
-import { startApp } from './ui/app';
+import './app/style.css';
+import { startApp } from './app/app';
 import { errorMessage } from './lib/errors';
 
 try {

@@ -181,7 +181,7 @@ describe('nothing lost, nothing crashes', () => {
     await expect(page.locator('#f-pop').inputValue()).resolves.toBe('10');
     await expect(page.locator('#f-workers').inputValue()).resolves.toBe('1');
     await expect(page.locator('#b-evolve').isEnabled()).resolves.toBe(true);
-    await expect(page.locator('#e-stepLength').isVisible()).resolves.toBe(false);
+    await expect(page.locator('#e-target').isVisible()).resolves.toBe(false);
     const notices = await page.locator('#messages .message').allTextContents();
     expect(notices.some((n) => /1\.5.*0\.2.*0\.9.*0\.90/.test(n))).toBe(true);
     expect(notices.some((n) => /Population 5 .*10.*10000/.test(n))).toBe(true);

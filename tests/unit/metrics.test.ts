@@ -3,7 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import { METRIC_KERNEL_NAMES, METRIC_KEYS, Metric, metricsAt, parseGaitCycle, type GaitMetrics } from '../../web/engine/kernel';
 import { exportJson } from '../../web/store/saved-gaits';
-import { measureRows } from '../../web/ui/measures';
+import { measureRows } from '../../web/view/measures';
 import type { SavedGait } from '../../web/store/db';
 import { loadKernel } from '../support/kernel-node';
 import { cliEvolveJson } from '../support/cli';

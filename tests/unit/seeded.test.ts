@@ -2,7 +2,7 @@
 // genome) is the same run as `sanwalk evolve --from CODE`.
 import { describe, expect, it } from 'vitest';
 import { kernelFacts, decodeCode, encodeCode, evaluate, genomeBytes, initialPopulation } from '../../web/engine/kernel';
-import { seededPopulation } from '../../web/share/seeded';
+import { seededPopulation } from '../../web/engine/seeded';
 import { cliEvolveCode } from '../support/cli';
 import { loadKernel, evolveInNode } from '../support/kernel-node';
 

@@ -1,7 +1,7 @@
 // Checking of settings typed or given in the URL: bounds (the step length's from the kernel's
 // targetRange()), parsing, clamping, and the URL query.
 import { beforeAll, describe, expect, it } from 'vitest';
-import { SPECS, boundsKnown, clampSetting, defaultSettings, isSettingError, parseSetting, readQuery, setStepBounds, toQuery } from '../../web/ui/settings';
+import { SPECS, boundsKnown, clampSetting, defaultSettings, isSettingError, parseSetting, readQuery, setTargetBounds, toQuery } from '../../web/engine/settings';
 import { loadKernel } from '../support/kernel-node';
 
 const k = loadKernel();
@@ -10,28 +10,28 @@ describe("the step length bound is the kernel's", () => {
   it('is unknown (not checked) until a kernel gives it, then is targetRange() exactly', () => {
     const [min, max] = k.targetRange();
     expect(min).toBeLessThan(max);
-    setStepBounds(k.targetRange());
-    expect(boundsKnown(SPECS.stepLength)).toBe(true);
-    expect([SPECS.stepLength.min, SPECS.stepLength.max]).toEqual([min, max]);
+    setTargetBounds(k.targetRange());
+    expect(boundsKnown(SPECS.target)).toBe(true);
+    expect([SPECS.target.min, SPECS.target.max]).toEqual([min, max]);
   });
 
   it('refuses a range that is not one', () => {
-    expect(() => setStepBounds([0.9, 0.2])).toThrow(/not a range/);
-    expect(() => setStepBounds([Number.NaN, 1])).toThrow(/not a range/);
-    expect(() => setStepBounds([0.1])).toThrow(/not a range/);
+    expect(() => setTargetBounds([0.9, 0.2])).toThrow(/not a range/);
+    expect(() => setTargetBounds([Number.NaN, 1])).toThrow(/not a range/);
+    expect(() => setTargetBounds([0.1])).toThrow(/not a range/);
   });
 });
 
 describe('settings', () => {
-  beforeAll(() => setStepBounds(k.targetRange()));
+  beforeAll(() => setTargetBounds(k.targetRange()));
 
   it('defaults to the paper-sized run at step 0.5 m', () => {
-    expect(defaultSettings(2)).toEqual({ stepLength: 0.5, population: 1000, generations: 100, seed: 1, workers: 2 });
+    expect(defaultSettings(2)).toEqual({ target: 0.5, population: 1000, generations: 100, seed: 1, workers: 2 });
     expect(defaultSettings(0).workers).toBeGreaterThanOrEqual(1);
   });
 
   it('accepts values in range', () => {
-    expect(parseSetting(SPECS.stepLength, '0.45', 'step')).toBe(0.45);
+    expect(parseSetting(SPECS.target, '0.45', 'step')).toBe(0.45);
     expect(parseSetting(SPECS.population, ' 60 ', 'pop')).toBe(60);
     expect(parseSetting(SPECS.seed, '4294967295', 'seed')).toBe(4294967295);
   });
@@ -44,14 +44,14 @@ describe('settings', () => {
       [(min - 0.01).toFixed(4), false],
       [(max + 0.01).toFixed(4), false],
     ] as const) {
-      const r = parseSetting(SPECS.stepLength, text, 'step');
+      const r = parseSetting(SPECS.target, text, 'step');
       expect(isSettingError(r), text).toBe(!ok);
       if (isSettingError(r)) expect(r.key).toBe('errorRange');
     }
   });
 
   it.each([
-    ['stepLength', 'abc', 'errorMustBeNumber'],
+    ['target', 'abc', 'errorMustBeNumber'],
     ['population', '', 'errorMustBeNumber'],
     ['population', '12.5', 'errorInteger'],
     ['population', '0x10', 'errorMustBeNumber'],
@@ -66,15 +66,15 @@ describe('settings', () => {
 
   it('reads the URL query keys step, pop, gens, seed, workers and autostart', () => {
     const q = readQuery(new URLSearchParams('?pop=60&gens=5&seed=3&autostart=1&workers=2&step=0.4'));
-    expect(q.text).toEqual({ population: '60', generations: '5', seed: '3', workers: '2', stepLength: '0.4' });
+    expect(q.text).toEqual({ population: '60', generations: '5', seed: '3', workers: '2', target: '0.4' });
     expect(q.autostart).toBe(true);
     expect(readQuery(new URLSearchParams('')).autostart).toBe(false);
-    expect(toQuery({ stepLength: 0.5, population: 60, generations: 5, seed: 3, workers: 2 })).toBe('step=0.5&pop=60&gens=5&seed=3&workers=2');
+    expect(toQuery({ target: 0.5, population: 60, generations: 5, seed: 3, workers: 2 })).toBe('step=0.5&pop=60&gens=5&seed=3&workers=2');
   });
 });
 
 describe('settings bounds of issue 6', () => {
-  beforeAll(() => setStepBounds(k.targetRange()));
+  beforeAll(() => setTargetBounds(k.targetRange()));
 
   it.each([
     ['population', '9', false],
@@ -90,7 +90,7 @@ describe('settings bounds of issue 6', () => {
 
   it('clamps numbers from the URL and says so, leaves good values and non-numbers alone', () => {
     const [, max] = k.targetRange();
-    expect(clampSetting(SPECS.stepLength, String(max + 0.6))).toEqual({ value: max, text: max.toFixed(2), clamped: true });
+    expect(clampSetting(SPECS.target, String(max + 0.6))).toEqual({ value: max, text: max.toFixed(2), clamped: true });
     expect(clampSetting(SPECS.population, '5')).toEqual({ value: 10, text: '10', clamped: true });
     expect(clampSetting(SPECS.workers, '999')).toEqual({ value: 64, text: '64', clamped: true });
     expect(clampSetting(SPECS.seed, '-3')).toEqual({ value: 0, text: '0', clamped: true });

@@ -5,10 +5,10 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { loadKernel, evolveInNode } from '../support/kernel-node';
 import { cliEvolveCode } from '../support/cli';
 import { cliReplay } from '../support/cli-replay';
-import { MAX_LINK_CHARS, MAX_SHARE_URL, decodeLink, embedSnippet, gaitUrl, readLink } from '../../web/share/link';
-import { loadLink } from '../../web/share/load';
+import { MAX_LINK_CHARS, MAX_SHARE_URL, decodeLink, embedSnippet, gaitUrl, readLink } from '../../web/engine/link';
+import { loadLink } from '../../web/engine/load-link';
 import { parseInbound } from '../../web/share/api';
-import { seededPopulation } from '../../web/share/seeded';
+import { seededPopulation } from '../../web/engine/seeded';
 import { t } from '../../web/lib/i18n';
 
 const k = loadKernel();

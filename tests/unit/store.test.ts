@@ -5,7 +5,7 @@
 import 'fake-indexeddb/auto';
 import { IDBFactory as FakeIDBFactory } from 'fake-indexeddb';
 import { describe, expect, it } from 'vitest';
-import { CheckpointWriter, GaitStore, StoreError, isCheckpoint, type NewGait } from '../../web/store/db';
+import { CheckpointWriter, GaitStore, StoreError, isCheckpoint, upgradeCheckpoint, type NewGait } from '../../web/store/db';
 import { exportJson, shareLink } from '../../web/store/saved-gaits';
 import type { SavedGait } from '../../web/store/db';
 import { loadKernel } from '../support/kernel-node';
@@ -92,7 +92,7 @@ describe('saved gaits in IndexedDB (idb)', () => {
 
 describe('checkpoint writer', () => {
   const checkpoint = (generation: number) => ({
-    settings: { stepLength: 0.5, population: 2, generations: 10, seed: 1, workers: 2 },
+    settings: { target: 0.5, population: 2, generations: 10, seed: 1, workers: 2 },
     start: { generation, population: new Uint8Array(8) },
     history: Array.from({ length: generation }, (_, g) => ({ generation: g, best: 1, mean: 0, stepLength: 0.5, distance: 1, excluded: [2], archived: 0 })),
     bestCode: 'x',
@@ -137,7 +137,7 @@ describe('storage unavailable', () => {
 
 describe('stored checkpoints', () => {
   const good = {
-    settings: { stepLength: 0.5, population: 2, generations: 5, seed: 1, workers: 2 },
+    settings: { target: 0.5, population: 2, generations: 5, seed: 1, workers: 2 },
     start: { generation: 2, population: new Uint8Array(8) },
     history: [
       { generation: 0, best: 1, mean: 0.5, stepLength: 0.3, distance: 1, excluded: [2] },
@@ -160,6 +160,61 @@ describe('stored checkpoints', () => {
     ['a non-finite setting', { ...good, settings: { ...good.settings, seed: Number.NaN } }],
   ])('rejects %s', (_, value) => {
     expect(isCheckpoint(value)).toBe(false);
+  });
+});
+
+describe('checkpoints stored by an older page', () => {
+  // Before the settings were one type, the asked step length was stored as `settings.stepLength`.
+  const { target, ...sizes } = { target: 0.5, population: 2, generations: 5, seed: 1, workers: 2 };
+  const old = {
+    settings: { stepLength: target, ...sizes },
+    start: { generation: 2, population: new Uint8Array(8) },
+    history: [
+      { generation: 0, best: 1, mean: 0.5, stepLength: 0.3, distance: 1, excluded: [2] },
+      { generation: 1, best: 1, mean: 0.5, stepLength: 0.3, distance: 1, excluded: [1, 1] },
+    ],
+    bestCode: 'AQ',
+    savedAt: 0,
+  };
+
+  /** Puts `value` in the run store as an older page did, past GaitStore (raw IndexedDB). */
+  function putRaw(factory: IDBFactory, value: unknown): Promise<void> {
+    return new Promise((resolve, reject) => {
+      const req = factory.open('sanwalk', 1);
+      req.onerror = () => reject(req.error);
+      req.onsuccess = () => {
+        const db = req.result;
+        const tx = db.transaction('run', 'readwrite');
+        tx.objectStore('run').put(value, 'current');
+        tx.oncomplete = () => {
+          db.close();
+          resolve();
+        };
+        tx.onerror = () => reject(tx.error);
+      };
+    });
+  }
+
+  it('are not checkpoints in their old shape, and are once upgraded', () => {
+    expect(isCheckpoint(old)).toBe(false);
+    expect(isCheckpoint(upgradeCheckpoint(old))).toBe(true);
+  });
+
+  it('are read with the asked step length as settings.target, the rest unchanged', async () => {
+    const factory = new FakeIDBFactory();
+    const store = await GaitStore.open(factory);
+    await putRaw(factory, old);
+    const loaded = await store.loadCheckpoint();
+    expect(loaded?.settings).toEqual({ target: 0.5, population: 2, generations: 5, seed: 1, workers: 2 });
+    // The history's stepLength is the achieved one, and stays.
+    expect(loaded?.history).toEqual(old.history);
+    expect(loaded?.start.generation).toBe(2);
+  });
+
+  it("leaves a checkpoint in today's shape as it is", () => {
+    const today = { ...old, settings: { target, ...sizes } };
+    expect(upgradeCheckpoint(today)).toBe(today);
+    expect(upgradeCheckpoint(null)).toBeNull();
   });
 });
 

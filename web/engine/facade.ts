@@ -4,8 +4,8 @@
 // replays, exports, links, the gallery); the unit tests call the same object in Node. Results
 // are marked for transfer (comlink's `transfer`), so they move between threads without a copy.
 import * as Comlink from 'comlink';
-import { loadLink, replayMetrics, type LoadedLink } from '../share/load';
-import { seededPopulation } from '../share/seeded';
+import { loadLink, replayMetrics, type LoadedLink } from './load-link';
+import { seededPopulation } from './seeded';
 import * as kernel from './kernel';
 
 /** What the page needs to know of the kernel once it has started. */
@@ -247,7 +247,7 @@ export const facade = {
   /** The walker's meshes and its walk over `seconds` at `fps` (or `cycles` walk cycles), as glTF
    *  binary. three.js is loaded with the first glTF export only. */
   async glb(genome: Uint8Array, fps: number, seconds: number, cycles: number): Promise<ArrayBuffer> {
-    const { exportGlb } = await import('../export/gltf');
+    const { exportGlb } = await import('./gltf');
     const frames = cycles > 0 ? kernel.clipTrajectory(genome, fps, seconds, cycles) : kernel.trajectory(genome, seconds, fps);
     const glb = await exportGlb(frames, kernel.kernelFacts().layout);
     return Comlink.transfer(glb, [glb]);

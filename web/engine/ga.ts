@@ -4,6 +4,7 @@
 // `Evaluator` (the worker pool in the browser, the kernel in Node for the tests) and hands the
 // metrics back, so the page ends on the command's genome.
 import type { ArchiveParts, GalleryParts, KernelApi, RunStart } from './facade';
+import type { Settings } from './settings';
 
 /** What evaluates a generation: the worker pool, or the kernel itself in the unit tests. */
 export interface Evaluator {
@@ -17,15 +18,9 @@ export interface Evaluator {
 /** The service calls a run needs (facade.ts). */
 export type RunService = Pick<KernelApi, 'runStart' | 'runAdvance' | 'runGallery' | 'runArchive' | 'runFree'>;
 
-export interface GaSettings {
-  /** The asked step length (m). */
-  target: number;
-  population: number;
-  generations: number;
-  seed: number;
-  /** Simulated seconds per evaluation. */
-  seconds: number;
-}
+/** What the GA needs of a run's settings (the asked step length `target`, the sizes, the seed),
+ *  and the simulated seconds per evaluation. */
+export type GaSettings = Pick<Settings, 'target' | 'population' | 'generations' | 'seed'> & { seconds: number };
 
 /** What one evaluated generation reports. */
 export interface GenerationResult {

@@ -8,22 +8,17 @@ import { Metric, kernelFacts, metricsAt, type GaitMetrics } from './kernel';
 import { WorkerPool, type WorkerFault } from './pool';
 import { service } from './service';
 import { EXCLUSION_CODES, RunHistory, type HistoryPoint } from './history';
+import type { Settings } from './settings';
 
 export type { HistoryPoint } from './history';
 
 export type RunState = 'loading' | 'ready' | 'running' | 'paused' | 'done' | 'error';
 
-export interface RunSettings {
-  stepLength: number;
-  population: number;
-  generations: number;
-  seed: number;
-  workers: number;
-}
+export type { Settings } from './settings';
 
 /** An unfinished run as saved: resuming evaluates `start` and continues to the same result. */
 export interface RunCheckpoint {
-  settings: RunSettings;
+  settings: Settings;
   start: GaStart;
   /** Generations 0 .. start.generation-1. */
   readonly history: readonly HistoryPoint[];
@@ -100,14 +95,14 @@ export class RunController {
   private evaluationsDone = 0;
   private workerFaults = 0;
   private resumedFrom = -1;
-  private settings: RunSettings | null = null;
+  private settings: Settings | null = null;
 
   get state(): RunState {
     return this._state;
   }
 
   /** Settings of the run in progress or last run (null before any). */
-  get runSettings(): RunSettings | null {
+  get runSettings(): Settings | null {
     return this.settings ? { ...this.settings } : null;
   }
 
@@ -189,7 +184,7 @@ export class RunController {
    * Starts a new run with these settings (stopping any run in progress), or continues a saved
    * one from its checkpoint (a reloaded page): same generations, same result.
    */
-  async evolve(settings: RunSettings, from?: RunCheckpoint): Promise<void> {
+  async evolve(settings: Settings, from?: RunCheckpoint): Promise<void> {
     const id = ++this.runId;
     this.releasePause();
     this.clear();
@@ -215,7 +210,7 @@ export class RunController {
     this.evolution = null;
     let evolution: EvolutionRun;
     try {
-      const ga = { target: settings.stepLength, population: settings.population, generations: settings.generations, seed: settings.seed, seconds: kernelFacts().evaluationSeconds };
+      const ga = { target: settings.target, population: settings.population, generations: settings.generations, seed: settings.seed, seconds: kernelFacts().evaluationSeconds };
       const start = from ? { ...from.start, archive: from.archive } : undefined;
       evolution = await EvolutionRun.start(await service(), ga, start);
     } catch (error) {
@@ -304,7 +299,7 @@ export class RunController {
     this.pool?.evaluationsPerWorker.fill(0);
   }
 
-  private async report(pool: WorkerPool, result: GenerationResult, settings: RunSettings, id: number): Promise<void> {
+  private async report(pool: WorkerPool, result: GenerationResult, settings: Settings, id: number): Promise<void> {
     const stride = pool.metricsLen;
     const excluded = result.bestMetrics[Metric.excluded]!;
     const reason = excluded === 0 ? '' : (kernelFacts().exclusionReasons[excluded] ?? '');
@@ -374,7 +369,7 @@ export class RunController {
  *  the history up to its own generation however far the run has gone since. It keeps no points
  *  of its own: the page holds on to the last generation's event, and a history copied into it
  *  would be the run's whole history again, growing with the run. */
-function checkpointOf(settings: RunSettings, start: GaStart, history: RunHistory, bestCode: string): RunCheckpoint {
+function checkpointOf(settings: Settings, start: GaStart, history: RunHistory, bestCode: string): RunCheckpoint {
   const generations = start.generation;
   return {
     settings: { ...settings },

@@ -6,11 +6,11 @@ import type { RunController, RunState } from '../engine/run';
 import { onLangChange, reasonText, t, type MessageKey } from '../lib/i18n';
 import { service } from '../engine/service';
 import { GALLERY_MAX, galleryOf, type GalleryEntry } from './archive';
-import type { LineupView } from './lineup-view';
+import type { LineupView } from '../view/lineup-view';
 import { doneGallery, walkLink, type DoneGalleryItem, type RunOfGallery } from './links';
-import { openLineup, showWalks } from './lineup-show';
+import { openLineup, showWalks } from '../view/lineup-show';
 import { el } from '../lib/dom';
-import { renderMeasures } from '../ui/measures';
+import { renderMeasures } from '../view/measures';
 import { errorMessage } from '../lib/errors';
 import { copyText } from '../lib/clipboard';
 
@@ -223,7 +223,7 @@ export class GalleryPanel {
       el('dt', '', row).textContent = t(key);
       el('dd', '', row).textContent = value;
     };
-    feature('stepLength', `${m.stepLength.toFixed(3)} m`, 'step-length');
+    feature('stepLengthShown', `${m.stepLength.toFixed(3)} m`, 'step-length');
     feature('steps', String(m.steps), 'steps');
     feature('cadence', `${m.cadence.toFixed(0)} ${t('perMinute')}`, 'cadence');
     feature('kneeRange', `${((m.kneeRange * 180) / Math.PI).toFixed(0)}°`, 'knee-range');
@@ -268,22 +268,12 @@ export class GalleryPanel {
   }
 }
 
-let mounted: GalleryPanel | null = null;
-
-/** Builds the gallery card into `host` and publishes `window.__sanwalkGallery`. */
+/** Builds the gallery card into `host` and publishes `window.__sanwalkGallery`. The app hands
+ *  its `doneGallery()` to share for `sanwalk:done`. */
 export function mountGallery(host: HTMLElement, hooks: GalleryHooks): GalleryPanel {
   host.classList.add('card', 'gallery-card');
   host.id ||= 'gallery';
   const panel = new GalleryPanel(host, hooks);
-  mounted = panel;
   Object.defineProperty(window, '__sanwalkGallery', { get: () => panel.status(), configurable: true, enumerable: true });
   return panel;
-}
-
-/**
- * The `gallery` field for the `sanwalk:done` message: `[{link, metrics}]` of the finished run,
- * fittest first. Call it on the 'done' state: it waits for the gallery that state starts loading.
- */
-export function galleryForDone(): Promise<DoneGalleryItem[]> {
-  return mounted ? mounted.doneGallery() : Promise.resolve([]);
 }

@@ -1,26 +1,26 @@
 // Links to gallery walks, and the gallery in the shape the `sanwalk:done` message carries.
 // Share URLs are built by web/share (settings in the query, the genome in `#g=`).
 import type { GaitMetrics } from '../engine/kernel';
-import type { ShareMetrics } from '../share/api';
-import { appBase, gaitUrl } from '../share/link';
+import type { Settings } from '../engine/settings';
+import { appBase, gaitUrl } from '../engine/link';
 import type { GalleryEntry } from './archive';
 
-export interface RunOfGallery {
-  stepLength: number;
-  population: number;
-  generations: number;
-  seed: number;
-}
+/** The settings of the run a gallery belongs to that its links carry. */
+export type RunOfGallery = Pick<Settings, 'target' | 'population' | 'generations' | 'seed'>;
 
 /** The share URL of one walk of a run (this page's address as the base). */
 export function walkLink(code: string, run: RunOfGallery | null, href = location.href): string {
-  const settings = run ? { step: run.stepLength.toFixed(2), pop: run.population, gens: run.generations, seed: run.seed } : null;
+  const settings = run ? { step: run.target.toFixed(2), pop: run.population, gens: run.generations, seed: run.seed } : null;
   return gaitUrl(appBase(href), code, settings).url;
 }
 
 /** A gallery walk's numbers in `sanwalk:done`: the share API's metrics and the gait features,
  *  all of its 20 s replay (as its link shows them), and fitness of the GA's 10 s trial. */
-export interface DoneGalleryMetrics extends ShareMetrics {
+export interface DoneGalleryMetrics {
+  /** The share API's three (web/share/api.ts `ShareMetrics`; the app checks they match). */
+  distance: number;
+  steps: number;
+  stepLength: number;
   fitness: number;
   cadence: number;
   kneeRange: number;

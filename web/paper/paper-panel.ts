@@ -3,11 +3,11 @@
 // (the rows of `sanwalk paper`), the five walkers side by side, and the table as CSV.
 import type { RunController } from '../engine/run';
 import { service } from '../engine/service';
-import type { LineupView } from '../gallery/lineup-view';
+import type { LineupView } from '../view/lineup-view';
 import { onLangChange, t, type MessageKey } from '../lib/i18n';
 import { kernelFactsKnown } from '../engine/kernel';
 import { paperCsv, paperSteps, runPaper, type PaperBudget, type PaperRow } from './paper';
-import { openLineup, showWalks } from '../gallery/lineup-show';
+import { openLineup, showWalks } from '../view/lineup-show';
 import { el } from '../lib/dom';
 import { errorMessage } from '../lib/errors';
 

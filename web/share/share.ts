@@ -6,13 +6,12 @@
 import type { GaitMetrics } from '../engine/kernel';
 import type { GenerationEvent, RunCheckpoint, RunController } from '../engine/run';
 import { t, type MessageKey } from '../lib/i18n';
-import type { SettingName, Settings } from '../ui/settings';
+import type { SettingName, Settings } from '../engine/settings';
 import { API_VERSION, parseInbound, type Outbound, type ShareMetrics } from './api';
-import { MAX_SHARE_URL, appBase, embedSnippet, gaitUrl, runUrl, type LinkError, type RunKey } from './link';
-import type { LoadedLink } from './load';
+import { MAX_SHARE_URL, appBase, embedSnippet, gaitUrl, runUrl, type LinkError, type RunKey } from '../engine/link';
+import type { LoadedLink } from '../engine/load-link';
 import { service } from '../engine/service';
 import './share.css';
-import { galleryForDone } from '../gallery/gallery-panel';
 import { errorMessage } from '../lib/errors';
 import { writeClipboard } from '../lib/clipboard';
 import { el } from '../lib/dom';
@@ -29,6 +28,10 @@ export interface ShareHost {
   /** Starts a run with the form's settings; `from` gives its generation 0. */
   evolve(from?: RunCheckpoint): void;
   message(text: string): void;
+  /** The finished run's distinct walks for `sanwalk:done` (`[{link, metrics}]`, fittest first),
+   *  from the gallery card: the app passes it in, so share never reaches into the gallery. It is
+   *  called on the 'done' state and waits for the gallery that state starts loading. */
+  doneGallery(): Promise<{ link: string; metrics: ShareMetrics }[]>;
   /** The card the share buttons go into. */
   card: HTMLElement;
 }
@@ -48,14 +51,14 @@ declare global {
   }
 }
 
-const KEY_TO_SETTING: Record<RunKey, SettingName> = { step: 'stepLength', pop: 'population', gens: 'generations', seed: 'seed' };
+const KEY_TO_SETTING: Record<RunKey, SettingName> = { step: 'target', pop: 'population', gens: 'generations', seed: 'seed' };
 
 export function shareMetrics(m: GaitMetrics): ShareMetrics {
   return { distance: m.distance, steps: m.steps, stepLength: m.stepLength };
 }
 
 function runKeys(s: Settings | null): Partial<Record<RunKey, number>> | null {
-  return s && { step: s.stepLength, pop: s.population, gens: s.generations, seed: s.seed };
+  return s && { step: s.target, pop: s.population, gens: s.generations, seed: s.seed };
 }
 
 /** The relative link of a gait for the page's own genome-code anchor. */
@@ -181,7 +184,7 @@ export function mountShare(host: ShareHost): Share {
   async function open(text: string, fromPage: boolean): Promise<void> {
     let loaded: LoadedLink;
     try {
-      loaded = await (await service()).loadLink(text, host.settings()?.stepLength ?? 0.5);
+      loaded = await (await service()).loadLink(text, host.settings()?.target ?? 0.5);
     } catch (error) {
       loaded = { ok: false, error: { key: 'errorGeneric', values: { message: errorMessage(error) } } };
     }
@@ -222,11 +225,11 @@ export function mountShare(host: ShareHost): Share {
 
   async function postDone(event: GenerationEvent): Promise<void> {
     if (!framed) return;
-    const target = host.controller.runSettings?.stepLength ?? host.settings()?.stepLength ?? 0.5;
+    const target = host.controller.runSettings?.target ?? host.settings()?.target ?? 0.5;
     try {
       const metrics = shareMetrics(await (await service()).replayMetrics(event.bestGenome.slice(), target));
       // The run's distinct walks (issue 8), as links with their metrics.
-      const gallery = await galleryForDone();
+      const gallery = await host.doneGallery();
       post({ type: 'sanwalk:done', generation: event.generation, best: event.best, link: fullGaitLink(event.bestCode), metrics, gallery });
     } catch (error) {
       post({ type: 'sanwalk:error', message: errorMessage(error) });

@@ -177,9 +177,10 @@ export class GaitStore {
     });
   }
 
-  /** The unfinished run, or null; a stored record that does not look like one counts as none. */
+  /** The unfinished run, or null; a stored record that does not look like one counts as none.
+   *  One stored by an older page is read in today's shape (`upgradeCheckpoint`). */
   async loadCheckpoint(): Promise<StoredCheckpoint | null> {
-    const c = await this.guard(() => this.db.get(RUN, CURRENT));
+    const c = upgradeCheckpoint(await this.guard(() => this.db.get(RUN, CURRENT)));
     return isCheckpoint(c) ? c : null;
   }
 
@@ -192,6 +193,21 @@ export class GaitStore {
   }
 }
 
+/**
+ * A stored checkpoint in today's shape. Pages before the settings were one type stored the asked
+ * step length as `settings.stepLength`; it is `settings.target` now (`stepLength` is only ever an
+ * achieved value), so an unfinished run saved by such a page still resumes. Migrated on read, not
+ * in a schema upgrade: the record is rewritten by the run's next checkpoint anyway. Anything else
+ * is returned as it is, for `isCheckpoint` to judge.
+ */
+export function upgradeCheckpoint(value: unknown): unknown {
+  if (typeof value !== 'object' || value === null) return value;
+  const settings = (value as { settings?: unknown }).settings;
+  if (typeof settings !== 'object' || settings === null || 'target' in settings || !('stepLength' in settings)) return value;
+  const { stepLength, ...rest } = settings as Record<string, unknown>;
+  return { ...value, settings: { ...rest, target: stepLength } };
+}
+
 /** Checks a stored checkpoint's shape: it may come from an older version of the app. */
 export function isCheckpoint(value: unknown): value is StoredCheckpoint {
   if (typeof value !== 'object' || value === null) return false;
@@ -200,7 +216,7 @@ export function isCheckpoint(value: unknown): value is StoredCheckpoint {
   const num = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v);
   return (
     !!s &&
-    num(s.stepLength) &&
+    num(s.target) &&
     num(s.population) &&
     num(s.generations) &&
     num(s.seed) &&

@@ -3,9 +3,10 @@
 // run's checkpoint written after every generation (coalesced) so a reload resumes it. Without
 // IndexedDB (private mode, storage full) the panel says so and the rest of the app runs on.
 import { Metric, metricNamesInOrder, metricNamesKnown, whenMetricNames } from '../engine/kernel';
-import type { GenerationEvent, RunCheckpoint, RunController, RunSettings } from '../engine/run';
+import type { GenerationEvent, RunCheckpoint, RunController } from '../engine/run';
+import type { Settings } from '../engine/settings';
 import { t, onLangChange, type MessageKey } from '../lib/i18n';
-import { appBase, gaitUrl } from '../share/link';
+import { appBase, gaitUrl } from '../engine/link';
 import { CheckpointWriter, GaitStore, StoreError, type NewGait, type SavedGait, type StoredCheckpoint } from './db';
 import { service } from '../engine/service';
 import { writeClipboard } from '../lib/clipboard';
@@ -121,7 +122,7 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
   function offerResume(saved: StoredCheckpoint): void {
     const box = el('div', 'message resume-offer');
     box.id = 'resume-offer';
-    const text = el('span', '', t('runRestored', { g: saved.start.generation, n: saved.settings.generations, pop: saved.settings.population, target: saved.settings.stepLength.toFixed(2) }));
+    const text = el('span', '', t('runRestored', { g: saved.start.generation, n: saved.settings.generations, pop: saved.settings.population, target: saved.settings.target.toFixed(2) }));
     const resume = el('button', 'primary', t('resumeRun'));
     resume.type = 'button';
     resume.id = 'b-resume-saved';
@@ -298,7 +299,7 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
   void whenMetricNames().then(render);
 
   const { controller } = hooks;
-  let last: { event: GenerationEvent; settings: RunSettings } | null = null;
+  let last: { event: GenerationEvent; settings: Settings } | null = null;
 
   controller.listen({
     state(state) {
@@ -318,9 +319,9 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
         void writer?.clear();
         const excluded = event.bestMetricsRaw[Metric.excluded] ?? 0;
         void add({
-          name: t('savedNameRun', { target: settings.stepLength.toFixed(2), seed: settings.seed, pop: settings.population, gens: settings.generations }),
+          name: t('savedNameRun', { target: settings.target.toFixed(2), seed: settings.seed, pop: settings.population, gens: settings.generations }),
           code: event.bestCode,
-          target: settings.stepLength,
+          target: settings.target,
           seed: settings.seed,
           pop: settings.population,
           gens: settings.generations,

@@ -3,7 +3,7 @@
 // It draws only while on screen, so a gallery below the fold costs the GA nothing.
 import * as Comlink from 'comlink';
 import type { LineupWorkerApi } from './lineup-worker';
-import { startCanvasWorker } from '../view/canvas-worker';
+import { startCanvasWorker } from './canvas-worker';
 import { kernelFacts, type FrameLayout } from '../engine/kernel';
 
 export interface LineupWalk {

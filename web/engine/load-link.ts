@@ -2,8 +2,8 @@
 // `sanwalk replay CODE` does (its default --seconds 20, at the link's step length, else
 // `target`). Takes the kernel as an argument so the share worker and the unit tests run the
 // same code.
-import type * as Kernel from '../engine/kernel';
-import { SPECS, isSettingError, parseSetting } from '../ui/settings';
+import type * as Kernel from './kernel';
+import { SPECS, isSettingError, parseSetting } from './settings';
 import { decodeLink, type LinkError, type RunKey } from './link';
 
 type KernelApi = Pick<typeof Kernel, 'decodeCode' | 'replay' | 'metricsLen' | 'excludedReasonName' | 'metricsAt' | 'targetRange' | 'kernelFacts'>;
@@ -20,7 +20,7 @@ export function loadLink(k: KernelApi, text: unknown, target: number): LoadedLin
   const link = decodeLink(text, k.decodeCode);
   if (!link.ok) return link;
   const [min, max] = k.targetRange();
-  const step = link.settings.step === undefined ? null : parseSetting({ ...SPECS.stepLength, min, max }, link.settings.step, 'step');
+  const step = link.settings.step === undefined ? null : parseSetting({ ...SPECS.target, min, max }, link.settings.step, 'step');
   const at = step !== null && !isSettingError(step) ? step : target;
   return { ...link, target: at, metrics: replayMetrics(k, link.genome, at) };
 }

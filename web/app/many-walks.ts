@@ -1,30 +1,32 @@
-// Mounts the gallery and paper mode cards under the main view and chart: the one call app.ts makes.
+// Mounts the gallery and paper mode cards under the main view and chart (two capabilities side
+// by side, neither mounting the other): the one call app.ts makes.
 import type { RunController } from '../engine/run';
 import type { PaperBudget } from '../paper/paper';
 import { mountPaper } from '../paper/paper-panel';
-import { mountGallery } from './gallery-panel';
+import { mountGallery, type GalleryPanel } from '../gallery/gallery-panel';
 import { service } from '../engine/service';
-import type { RunOfGallery } from './links';
+import type { RunOfGallery } from '../gallery/links';
 
 export interface ManyWalksHooks {
   controller: RunController;
   /** The settings of the run on show (for share links), or null. */
   run(): RunOfGallery | null;
   /** The settings form checked (null if invalid): paper mode's budget and worker count. */
-  budget(): (PaperBudget & { workers: number; stepLength: number }) | null;
+  budget(): (PaperBudget & { workers: number; target: number }) | null;
   /** Shows a genome in the main view (it becomes the gait Save and Export act on). */
   showLarge(genome: Uint8Array, title: string, code: string, target: number): Promise<void>;
   message(text: string): void;
 }
 
-export function mountManyWalks(stage: HTMLElement, hooks: ManyWalksHooks): void {
+/** Returns the gallery card (share reads the finished run's walks from it, through the app). */
+export function mountManyWalks(stage: HTMLElement, hooks: ManyWalksHooks): GalleryPanel {
   const galleryHost = document.createElement('article');
   const paperHost = document.createElement('article');
   stage.append(galleryHost, paperHost);
-  mountGallery(galleryHost, {
+  const gallery = mountGallery(galleryHost, {
     controller: hooks.controller,
     run: hooks.run,
-    showLarge: (genome, title, code) => hooks.showLarge(genome, title, code, hooks.run()?.stepLength ?? hooks.budget()?.stepLength ?? 0.5),
+    showLarge: (genome, title, code) => hooks.showLarge(genome, title, code, hooks.run()?.target ?? hooks.budget()?.target ?? 0.5),
     message: hooks.message,
   });
   // Start the kernel's service instance (the runs, the archive) while the page is idle, not as a run starts,
@@ -38,4 +40,5 @@ export function mountManyWalks(stage: HTMLElement, hooks: ManyWalksHooks): void 
     showLarge: hooks.showLarge,
     message: hooks.message,
   });
+  return gallery;
 }

@@ -2,23 +2,37 @@
 // view of the best gait and the live chart. Also publishes the read-only `window.__sanwalk`
 // status that the e2e tests read.
 import { FitnessChart } from '../chart/fitness-chart';
-import { RunController, type GenerationEvent, type RunSettings, type RunState, type RunStatus } from '../engine/run';
+import { RunController, type GenerationEvent, type RunState, type RunStatus } from '../engine/run';
 import { WorkerError } from '../engine/pool';
 import { Metric, kernelFacts, metricsAt } from '../engine/kernel';
 import { CycleChart, type CycleStatus } from '../chart/cycle-chart';
-import { renderMeasures } from './measures';
+import { renderMeasures } from '../view/measures';
 import type { Playback } from '../view/scene';
 import { WalkerView } from '../view/walker-view';
 import { footprintCounts, footprintsOf } from '../view/footprints';
 import { mountExportMenu } from '../export/menu';
-import { mountManyWalks } from '../gallery/mount';
+import { mountManyWalks } from './many-walks';
+import type { GalleryPanel } from '../gallery/gallery-panel';
 import { mountSavedGaits, type ShownGait } from '../store/saved-gaits';
 import { mountExclusions } from './exclusions';
 import { gaitHref, mountShare } from '../share/share';
 import type { GaitMetrics } from '../engine/kernel';
 import type { RunCheckpoint } from '../engine/run';
 import { detectLang, formatDuration, onLangChange, reasonText, setLang, t, translateTree, lang, type Lang, type MessageKey } from '../lib/i18n';
-import { SPECS, boundsKnown, clampSetting, defaultSettings, isSettingError, parseSetting, readQuery, setStepBounds, toQuery, type SettingError, type SettingName, type Settings } from './settings';
+import {
+  SPECS,
+  boundsKnown,
+  clampSetting,
+  defaultSettings,
+  isSettingError,
+  parseSetting,
+  readQuery,
+  setTargetBounds,
+  toQuery,
+  type SettingError,
+  type SettingName,
+  type Settings,
+} from '../engine/settings';
 import { errorMessage } from '../lib/errors';
 import { service } from '../engine/service';
 
@@ -49,7 +63,7 @@ export interface ShownStatus {
 const VIEW_FPS = 60;
 
 const FIELD_IDS: Record<SettingName, string> = {
-  stepLength: 'f-step',
+  target: 'f-step',
   population: 'f-pop',
   generations: 'f-gens',
   seed: 'f-seed',
@@ -113,7 +127,7 @@ export function startApp(): void {
   const fieldErrors: Partial<Record<SettingName, SettingError>> = {};
   const clampNotices: string[] = [];
   for (const spec of Object.values(SPECS)) {
-    let text = fromQuery.text[spec.name] ?? String(spec.name === 'stepLength' ? defaults.stepLength.toFixed(2) : defaults[spec.name]);
+    let text = fromQuery.text[spec.name] ?? String(spec.name === 'target' ? defaults.target.toFixed(2) : defaults[spec.name]);
     // A number out of bounds in the link is clamped (with a notice); a non-number stays, and
     // its field says why. The step length's bounds come from the kernel (applyStepBounds).
     const clamped = fromQuery.text[spec.name] !== undefined && boundsKnown(spec) ? clampSetting(spec, text) : null;
@@ -147,16 +161,16 @@ export function startApp(): void {
   /** The kernel's `targetRange()` becomes the form's step bounds; a step from the link is
    *  clamped to them like the other values, with a notice. */
   function applyStepBounds(range: [number, number]): void {
-    const spec = SPECS.stepLength;
-    setStepBounds(range);
+    const spec = SPECS.target;
+    setTargetBounds(range);
     stepRange.min = spec.min.toFixed(2);
     stepRange.max = spec.max.toFixed(2);
-    const text = fromQuery.text.stepLength;
+    const text = fromQuery.text.target;
     const clamped = text === undefined ? null : clampSetting(spec, text);
     if (text !== undefined && clamped?.clamped) {
       messages.show(t('settingClamped', { field: t(spec.label), value: text.trim(), min: spec.min, max: spec.max, used: clamped.text }));
       $('messages').lastElementChild?.classList.add('notice');
-      input(FIELD_IDS.stepLength).value = clamped.text;
+      input(FIELD_IDS.target).value = clamped.text;
     }
   }
   stepRange.addEventListener('input', () => {
@@ -183,7 +197,7 @@ export function startApp(): void {
         values[spec.name] = parsed;
       }
     }
-    const step = values.stepLength;
+    const step = values.target;
     if (step !== undefined) {
       stepRange.value = String(step);
       stepOut.textContent = `${step.toFixed(2)} m`;
@@ -205,7 +219,7 @@ export function startApp(): void {
   /** The genome of the gait the view shows (and the step length it is measured at): what the
    *  Export menu exports. */
   let shownGenome: Uint8Array | null = null;
-  let shownTarget = defaults.stepLength;
+  let shownTarget = defaults.target;
   /** The shown gait's numbers: its 20 s replay (every measure) and its 10 s trial (fitness). */
   let shownWalk: { code: string; target: number; replay: GaitMetrics; trial: GaitMetrics; landings: { steps: number; faults: number } } | null = null;
   /** Whether the 3D view started (tests read it as `__sanwalkShown.view`). */
@@ -395,8 +409,8 @@ export function startApp(): void {
         tag.textContent = t('fromGeneration', { g: shown });
         const s = runSettings;
         // The view shows only the latest request, so this is the gait it is about to show.
-        shownGait = s && { code: event.bestCode, metrics: event.bestMetricsRaw, target: s.stepLength, seed: s.seed, pop: s.population, gens: s.generations, generation: event.generation };
-        showGait(event.bestGenome, t('fromGeneration', { g: shown }), s?.stepLength ?? defaults.stepLength).catch((e: unknown) => messages.show(t('errorGeneric', { message: errorMessage(e) })));
+        shownGait = s && { code: event.bestCode, metrics: event.bestMetricsRaw, target: s.target, seed: s.seed, pop: s.population, gens: s.generations, generation: event.generation };
+        showGait(event.bestGenome, t('fromGeneration', { g: shown }), s?.target ?? defaults.target).catch((e: unknown) => messages.show(t('errorGeneric', { message: errorMessage(e) })));
       }
     },
   });
@@ -417,11 +431,10 @@ export function startApp(): void {
     lastEvent = null;
     shownBest = -Infinity;
     clearShown();
-    chart.reset(settings.stepLength, settings.generations);
+    chart.reset(settings.target, settings.generations);
     updateMetrics();
     history.replaceState(null, '', `?${toQuery(settings)}${query.has('lang') ? `&lang=${lang()}` : ''}`);
-    const run: RunSettings = { ...settings };
-    void controller.evolve(run, from).then(updateProgress);
+    void controller.evolve({ ...settings }, from).then(updateProgress);
   }
 
   $('settings').addEventListener('submit', (e) => {
@@ -435,7 +448,7 @@ export function startApp(): void {
     lastEvent = null;
     shownBest = -Infinity;
     clearShown();
-    chart.reset(runSettings?.stepLength ?? defaults.stepLength);
+    chart.reset(runSettings?.target ?? defaults.target);
     updateMetrics();
     updateProgress();
   });
@@ -478,7 +491,7 @@ export function startApp(): void {
     show: async (code, title) => {
       const genome = await (await service()).decodeCode(code);
       shownBest = Infinity; // stays until a new run starts
-      const target = runSettings?.stepLength ?? defaults.stepLength;
+      const target = runSettings?.target ?? defaults.target;
       shownGait = { code, metrics: null, target, seed: 0, pop: 0, gens: 0, generation: -1 };
       await showGait(genome, title, target);
     },
@@ -491,14 +504,14 @@ export function startApp(): void {
       if (controller.state === 'running' || controller.currentGeneration >= 0) return;
       for (const spec of Object.values(SPECS)) {
         const v = c.settings[spec.name];
-        input(FIELD_IDS[spec.name]).value = spec.name === 'stepLength' ? v.toFixed(2) : String(v);
+        input(FIELD_IDS[spec.name]).value = spec.name === 'target' ? v.toFixed(2) : String(v);
       }
       const settings = validate();
       if (!settings) return;
       runSettings = settings;
       lastEvent = null;
       shownBest = -Infinity;
-      chart.reset(settings.stepLength, settings.generations);
+      chart.reset(settings.target, settings.generations);
       for (const h of c.history) chart.push({ generation: h.generation + 1, best: h.best, mean: h.mean, stepLength: h.stepLength, archived: h.archived });
       void controller.evolve({ ...settings }, c).then(updateProgress);
       updateProgress();
@@ -507,8 +520,8 @@ export function startApp(): void {
         void service()
           .then((kernel) => kernel.decodeCode(c.bestCode))
           .then((genome) => {
-            shownGait = { code: c.bestCode, metrics: null, target: settings.stepLength, seed: settings.seed, pop: settings.population, gens: settings.generations, generation: g - 1 };
-            return showGait(genome, t('fromGeneration', { g }), settings.stepLength);
+            shownGait = { code: c.bestCode, metrics: null, target: settings.target, seed: settings.seed, pop: settings.population, gens: settings.generations, generation: g - 1 };
+            return showGait(genome, t('fromGeneration', { g }), settings.target);
           })
           .catch((e: unknown) => messages.show(t('errorGeneric', { message: errorMessage(e) })));
       }
@@ -516,6 +529,8 @@ export function startApp(): void {
   });
 
   // Issue 4: share links, embedding and the message API (web/share/share.ts).
+  /** The gallery card (mounted below): share reads the finished run's walks from it. */
+  let gallery: GalleryPanel | null = null;
   let sharedShown: { code: string; metrics: GaitMetrics } | null = null;
   const share = mountShare({
     controller,
@@ -540,7 +555,7 @@ export function startApp(): void {
       clearShown();
       sharedShown = { code, metrics };
       shownBest = Infinity; // a shared gait stays until a new run starts
-      chart.reset(runSettings?.stepLength ?? defaults.stepLength);
+      chart.reset(runSettings?.target ?? defaults.target);
       const tag = $('gait-tag');
       tag.hidden = false;
       tag.textContent = t('sharedGait');
@@ -551,10 +566,11 @@ export function startApp(): void {
     },
     evolve: (from) => evolve(from),
     message: (text) => messages.show(text),
+    doneGallery: () => gallery?.doneGallery() ?? Promise.resolve([]),
   });
 
   // The gallery of distinct walks and paper mode, below the chart (web/gallery, web/paper).
-  mountManyWalks($('chart').closest<HTMLElement>('.stage')!, {
+  gallery = mountManyWalks($('chart').closest<HTMLElement>('.stage')!, {
     controller,
     run: () => runSettings,
     budget: () => validate(),

@@ -1,8 +1,8 @@
-// Run settings: their bounds, defaults, and checking of what a person typed or put in the URL
+// A run's settings (the one settings type of the page, the run and the store): their bounds, defaults, and checking of what a person typed or put in the URL
 // (?step=&pop=&gens=&seed=&workers=&autostart=1). Pure functions, so they are unit-tested.
 import type { MessageKey } from '../lib/i18n';
 
-export type SettingName = 'stepLength' | 'population' | 'generations' | 'seed' | 'workers';
+export type SettingName = 'target' | 'population' | 'generations' | 'seed' | 'workers';
 
 export interface SettingSpec {
   name: SettingName;
@@ -16,9 +16,10 @@ export interface SettingSpec {
 }
 
 export const SPECS: Record<SettingName, SettingSpec> = {
-  // The step length's bounds are the kernel's `targetRange()`, set by `setStepBounds` once a
-  // kernel is loaded (NaN until then: not checked, and Evolve waits for the kernel anyway).
-  stepLength: { name: 'stepLength', query: 'step', label: 'stepLength', min: Number.NaN, max: Number.NaN, integer: false, step: 0.01 },
+  // The target step length's bounds are the kernel's `targetRange()`, set by `setTargetBounds`
+  // once a kernel is loaded (NaN until then: not checked, and Evolve waits for the kernel anyway).
+  // Its URL key stays `step`, so every link made so far keeps working.
+  target: { name: 'target', query: 'step', label: 'targetStepLength', min: Number.NaN, max: Number.NaN, integer: false, step: 0.01 },
   population: { name: 'population', query: 'pop', label: 'population', min: 10, max: 10000, integer: true, step: 1 },
   generations: { name: 'generations', query: 'gens', label: 'generations', min: 1, max: 10000, integer: true, step: 1 },
   seed: { name: 'seed', query: 'seed', label: 'seed', min: 0, max: 4294967295, integer: true, step: 1 },
@@ -26,23 +27,24 @@ export const SPECS: Record<SettingName, SettingSpec> = {
 };
 
 export interface Settings {
-  stepLength: number;
+  /** The asked step length (m); the achieved one is a walk's `stepLength` metric. */
+  target: number;
   population: number;
   generations: number;
   seed: number;
   workers: number;
 }
 
-/** Sets the step length's bounds from the kernel's `targetRange()` (`[min, max]` m): one rule
- *  for the kernel, the CLI and the form. */
-export function setStepBounds(range: ArrayLike<number>): void {
+/** Sets the target step length's bounds from the kernel's `targetRange()` (`[min, max]` m): one
+ *  rule for the kernel, the CLI and the form. */
+export function setTargetBounds(range: ArrayLike<number>): void {
   const min = range[0];
   const max = range[1];
   if (min === undefined || max === undefined || !Number.isFinite(min) || !Number.isFinite(max) || !(min < max)) {
     throw new Error(`the kernel's target range is not a range: ${Array.from(range).join(', ')}`);
   }
-  SPECS.stepLength.min = min;
-  SPECS.stepLength.max = max;
+  SPECS.target.min = min;
+  SPECS.target.max = max;
 }
 
 /** Whether a spec's bounds are known (the step length's come from the kernel). */
@@ -53,7 +55,7 @@ export function boundsKnown(spec: SettingSpec): boolean {
 /** The paper's experiment size (population 1000, 100 generations) at the middle step length. */
 export function defaultSettings(cores: number): Settings {
   return {
-    stepLength: 0.5,
+    target: 0.5,
     population: 1000,
     generations: 100,
     seed: 1,

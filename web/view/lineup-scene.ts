@@ -5,7 +5,7 @@
 // it renders into an OffscreenCanvas in a worker (lineup-worker.ts) or on the page.
 import * as THREE from 'three';
 import type { FrameLayout } from '../engine/kernel';
-import { WALKER_COLOR, WALKER_FAR_COLOR as FAR_COLOR, disposeSprite, labelSprite, lightScene, makeRenderer, placeSegment, sampleTrace, setFrameLayout, type AnyCanvas, type Leg } from '../view/scene';
+import { WALKER_COLOR, WALKER_FAR_COLOR as FAR_COLOR, disposeSprite, labelSprite, lightScene, makeRenderer, placeSegment, sampleTrace, setFrameLayout, type AnyCanvas, type Leg } from './scene';
 
 const PICKED_COLOR = 0x1f6feb;
 const LEG_DEPTH = 0.09;
