@@ -13,7 +13,7 @@ import { ROOT } from '../support/kernel-node';
  *  `bench` the bench page's. The table is docs/web.md's drawing; a new folder must be added to
  *  both. */
 const CAPABILITY = ['view', 'engine', 'lib'];
-export const ALLOWED: Record<string, readonly string[]> = {
+const ALLOWED: Record<string, readonly string[]> = {
   lib: [],
   engine: ['lib'],
   view: ['engine', 'lib'],
@@ -38,14 +38,14 @@ function partOf(rel: string): string {
 const IMPORT = /\b(?:from\s*|import\s*\(?\s*|new\s+URL\(\s*)['"](\.{1,2}\/[^'"]+)['"]/g;
 
 /** The relative imports of a source text (comments dropped, so prose may name any folder). */
-export function importsOf(text: string): string[] {
+function importsOf(text: string): string[] {
   const code = text.replace(/\/\*[\s\S]*?\*\//g, '').replace(/(^|[^:'"`])\/\/.*$/gm, '$1');
   return [...code.matchAll(IMPORT)].map((m) => m[1]!.split('?')[0]!);
 }
 
 /** Every import that breaks the table, as "file -> import (why)"; `files` maps a path relative
  *  to web/ to its text. */
-export function violations(files: Record<string, string>): string[] {
+function violations(files: Record<string, string>): string[] {
   const found: string[] = [];
   for (const [file, text] of Object.entries(files)) {
     const from = partOf(file);
