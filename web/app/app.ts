@@ -1,4 +1,4 @@
-// Wires the page: settings form (from the URL too), run buttons, progress, messages, the 3D
+// Wires the page: the settings form (settings-form.ts), run buttons, progress, messages, the 3D
 // view of the best gait and the live chart. Also publishes the read-only `window.__sanwalk`
 // status that the e2e tests read.
 import { FitnessChart } from '../chart/fitness-chart';
@@ -19,20 +19,9 @@ import { gaitHref, mountShare } from '../share/share';
 import type { GaitMetrics } from '../engine/kernel';
 import type { RunCheckpoint } from '../engine/run';
 import { detectLang, formatDuration, onLangChange, reasonText, setLang, t, translateTree, lang, type Lang, type MessageKey } from '../lib/i18n';
-import {
-  SPECS,
-  boundsKnown,
-  clampSetting,
-  defaultSettings,
-  isSettingError,
-  parseSetting,
-  readQuery,
-  setTargetBounds,
-  toQuery,
-  type SettingError,
-  type SettingName,
-  type Settings,
-} from '../engine/settings';
+import { defaultSettings, readQuery, toQuery, type Settings } from '../engine/settings';
+import { SettingsForm } from './settings-form';
+import { byId as $ } from '../lib/dom';
 import { errorMessage } from '../lib/errors';
 import { service } from '../engine/service';
 
@@ -61,24 +50,6 @@ export interface ShownStatus {
 /** The view replays the shown gait at this frame rate, for the kernel's replay seconds (the
  *  replay its measures, footprints and gait cycle come from: `sanwalk replay`'s default). */
 const VIEW_FPS = 60;
-
-const FIELD_IDS: Record<SettingName, string> = {
-  target: 'f-step',
-  population: 'f-pop',
-  generations: 'f-gens',
-  seed: 'f-seed',
-  workers: 'f-workers',
-};
-
-function $(id: string): HTMLElement {
-  const el = document.getElementById(id);
-  if (!el) throw new Error(`page is missing #${id}`);
-  return el;
-}
-
-function input(id: string): HTMLInputElement {
-  return $(id) as HTMLInputElement;
-}
 
 function formatNumber(value: number, digits: number): string {
   return Number.isFinite(value) ? value.toFixed(digits) : '–';
@@ -124,94 +95,13 @@ export function startApp(): void {
   // Settings: defaults, then whatever the URL says (checked like typed input).
   const defaults = defaultSettings(navigator.hardwareConcurrency);
   const fromQuery = readQuery(query);
-  const fieldErrors: Partial<Record<SettingName, SettingError>> = {};
-  const clampNotices: string[] = [];
-  for (const spec of Object.values(SPECS)) {
-    let text = fromQuery.text[spec.name] ?? String(spec.name === 'target' ? defaults.target.toFixed(2) : defaults[spec.name]);
-    // A number out of bounds in the link is clamped (with a notice); a non-number stays, and
-    // its field says why. The step length's bounds come from the kernel (applyStepBounds).
-    const clamped = fromQuery.text[spec.name] !== undefined && boundsKnown(spec) ? clampSetting(spec, text) : null;
-    if (clamped?.clamped) {
-      clampNotices.push(t('settingClamped', { field: t(spec.label), value: text.trim(), min: spec.min, max: spec.max, used: clamped.text }));
-      text = clamped.text;
-    }
-    input(FIELD_IDS[spec.name]).value = text;
-  }
-  for (const text of clampNotices) messages.show(text);
-  for (const el of $('messages').children) el.classList.add('notice');
-  const stepRange = input('f-step-range');
-  const stepOut = $('step-out');
-  const presets = $('presets');
-  /** The paper's step lengths as preset buttons (the kernel's, once a worker reported them). */
-  function showPresets(steps: readonly number[]): void {
-    presets.replaceChildren();
-    for (const p of steps) {
-      const b = document.createElement('button');
-      b.type = 'button';
-      b.className = 'preset';
-      b.textContent = p.toFixed(2);
-      b.dataset.step = String(p);
-      b.addEventListener('click', () => {
-        input('f-step').value = p.toFixed(2);
-        validate();
-      });
-      presets.append(b);
-    }
-  }
-  /** The kernel's `targetRange()` becomes the form's step bounds; a step from the link is
-   *  clamped to them like the other values, with a notice. */
-  function applyStepBounds(range: [number, number]): void {
-    const spec = SPECS.target;
-    setTargetBounds(range);
-    stepRange.min = spec.min.toFixed(2);
-    stepRange.max = spec.max.toFixed(2);
-    const text = fromQuery.text.target;
-    const clamped = text === undefined ? null : clampSetting(spec, text);
-    if (text !== undefined && clamped?.clamped) {
-      messages.show(t('settingClamped', { field: t(spec.label), value: text.trim(), min: spec.min, max: spec.max, used: clamped.text }));
-      $('messages').lastElementChild?.classList.add('notice');
-      input(FIELD_IDS.target).value = clamped.text;
-    }
-  }
-  stepRange.addEventListener('input', () => {
-    input('f-step').value = Number(stepRange.value).toFixed(2);
-    validate();
-  });
-
-  /** Reads and checks every field, showing inline messages; the settings if all are valid. */
-  function validate(): Settings | null {
-    const values: Partial<Settings> = {};
-    for (const spec of Object.values(SPECS)) {
-      const el = input(FIELD_IDS[spec.name]);
-      const parsed = parseSetting(spec, el.value, t(spec.label));
-      const err = $(`e-${spec.name}`);
-      if (isSettingError(parsed)) {
-        fieldErrors[spec.name] = parsed;
-        err.textContent = t(parsed.key, parsed.values);
-        err.hidden = false;
-        el.setAttribute('aria-invalid', 'true');
-      } else {
-        delete fieldErrors[spec.name];
-        err.hidden = true;
-        el.removeAttribute('aria-invalid');
-        values[spec.name] = parsed;
-      }
-    }
-    const step = values.target;
-    if (step !== undefined) {
-      stepRange.value = String(step);
-      stepOut.textContent = `${step.toFixed(2)} m`;
-    }
-    for (const b of presets.querySelectorAll<HTMLButtonElement>('button')) b.classList.toggle('active', step !== undefined && Math.abs(Number(b.dataset.step) - step) < 1e-9);
-    const invalid = Object.keys(fieldErrors).length > 0;
-    const formError = $('form-error');
-    formError.hidden = !invalid;
-    formError.textContent = invalid ? t('errorFixInputs') : '';
-    updateButtons();
-    return invalid ? null : (values as Settings);
-  }
-
-  for (const spec of Object.values(SPECS)) input(FIELD_IDS[spec.name]).addEventListener('input', () => validate());
+  /** A message that is news, not an error: same box, calmer colours. */
+  const notice = (text: string): void => {
+    messages.show(text);
+    $('messages').lastElementChild?.classList.add('notice');
+  };
+  const form = new SettingsForm(fromQuery, defaults, notice, () => updateButtons());
+  const validate = (): Settings | null => form.validate();
 
   // The view: without WebGL the rest of the page still works, with a message saying why.
   let view: WalkerView | null = null;
@@ -296,8 +186,7 @@ export function startApp(): void {
 
   function updateButtons(): void {
     const state = controller.state;
-    const invalid = Object.keys(fieldErrors).length > 0;
-    ($('b-evolve') as HTMLButtonElement).disabled = invalid || state === 'loading';
+    ($('b-evolve') as HTMLButtonElement).disabled = form.invalid || state === 'loading';
     ($('b-pause') as HTMLButtonElement).disabled = state !== 'running';
     ($('b-resume') as HTMLButtonElement).disabled = state !== 'paused';
     document.body.dataset.state = state;
@@ -422,10 +311,7 @@ export function startApp(): void {
     sharedShown = null;
     messages.clear();
     // Said once more at the run the link asked for, then done with.
-    for (const text of clampNotices.splice(0)) {
-      messages.show(text);
-      $('messages').lastElementChild?.classList.add('notice');
-    }
+    for (const text of form.takeClampNotices()) notice(text);
     workerNoticeShown = false;
     runSettings = settings;
     lastEvent = null;
@@ -464,11 +350,6 @@ export function startApp(): void {
   // Issue 6: worker faults are said once per run; exclusions per generation; saved gaits and
   // the unfinished run in IndexedDB (offered after a reload; resuming continues it).
   let workerNoticeShown = false;
-  /** A message that is news, not an error: same box, calmer colours. */
-  const notice = (text: string): void => {
-    messages.show(text);
-    $('messages').lastElementChild?.classList.add('notice');
-  };
   controller.listen({
     fault() {
       if (!workerNoticeShown) notice(t('workerRedone'));
@@ -502,11 +383,7 @@ export function startApp(): void {
     restore(c) {
       // The user may have started something meanwhile: that wins.
       if (controller.state === 'running' || controller.currentGeneration >= 0) return;
-      for (const spec of Object.values(SPECS)) {
-        const v = c.settings[spec.name];
-        input(FIELD_IDS[spec.name]).value = spec.name === 'target' ? v.toFixed(2) : String(v);
-      }
-      const settings = validate();
+      const settings = form.fill(c.settings);
       if (!settings) return;
       runSettings = settings;
       lastEvent = null;
@@ -535,19 +412,10 @@ export function startApp(): void {
   const share = mountShare({
     controller,
     card: $('gait-tag').parentElement!.parentElement!,
-    settings: () => {
-      // Read without touching the form (called on every generation).
-      const values: Partial<Settings> = {};
-      for (const spec of Object.values(SPECS)) {
-        const parsed = parseSetting(spec, input(FIELD_IDS[spec.name]).value, '');
-        if (isSettingError(parsed)) return null;
-        values[spec.name] = parsed;
-      }
-      return values as Settings;
-    },
+    // Read without touching the form (called on every generation).
+    settings: () => form.read(),
     applySettings: (text) => {
-      for (const [name, value] of Object.entries(text) as [SettingName, string][]) input(FIELD_IDS[name]).value = value;
-      runSettings = validate();
+      runSettings = form.apply(text);
     },
     showShared: (genome, code, metrics, target) => {
       controller.reset();
@@ -588,8 +456,8 @@ export function startApp(): void {
   // Load the kernel at once so the default run is ready when Evolve is pressed.
   const warm = controller.ensurePool(initial?.workers ?? defaults.workers).then(
     (pool) => {
-      applyStepBounds(pool.targetRange);
-      showPresets(kernelFacts().paperSteps);
+      form.applyTargetBounds(pool.targetRange);
+      form.showPresets(kernelFacts().paperSteps);
       void viewSettled.then(() => view?.setLayout(kernelFacts().layout));
       initial = validate();
       runSettings = initial;

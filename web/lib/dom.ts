@@ -11,3 +11,10 @@ export function el<K extends keyof HTMLElementTagNameMap>(tag: K, className = ''
   } else parentOrText?.append(e);
   return e;
 }
+
+/** The page's element `#id`; a page without it is a broken build, said as such. */
+export function byId(id: string): HTMLElement {
+  const e = document.getElementById(id);
+  if (!e) throw new Error(`page is missing #${id}`);
+  return e;
+}
