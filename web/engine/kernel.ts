@@ -290,10 +290,23 @@ export function initialPopulation(seed: number, pop: number): Uint8Array {
   return raw.initialPopulation(seed, pop);
 }
 
-/** Metrics of each genome, `metricsLen()` f64s each, in population order. */
-export function evaluate(genomes: Uint8Array, target: number, seconds: number): Float64Array {
+/** The style targets beside the step length (`sanwalk evolve --cadence --knee-lift`): null
+ *  where not asked. */
+export interface Style {
+  /** Steps per minute. */
+  cadence: number | null;
+  /** Swing knee peak, degrees. */
+  kneeLift: number | null;
+}
+
+/** No style asked: the fitness's own natural cadence and knee lift. */
+export const NO_STYLE: Style = { cadence: null, kneeLift: null };
+
+/** Metrics of each genome, `metricsLen()` f64s each, in population order; the fitness with
+ *  the style targets (none by default). */
+export function evaluate(genomes: Uint8Array, target: number, seconds: number, style: Style = NO_STYLE): Float64Array {
   assertReady();
-  return raw.evaluate(genomes, target, seconds);
+  return raw.evaluate(genomes, target, seconds, style.cadence ?? Number.NaN, style.kneeLift ?? Number.NaN);
 }
 
 /** Metrics of one genome (the `replay` command's numbers). */
@@ -428,18 +441,35 @@ export interface EvolutionConfig {
   target: number;
   seconds: number;
   archiveShare: number;
+  /** The style targets (none when absent). */
+  style?: Style;
 }
+
+const asked = (x: number | null | undefined): number => x ?? Number.NaN;
 
 /** Generation 0 of a run; `from` (a genome, or empty) replaces individual 0. */
 export function newEvolution(c: EvolutionConfig, from: Uint8Array = new Uint8Array(0)): Evolution {
   assertReady();
-  return new raw.Evolution(c.seed, c.population, c.generations, c.target, c.seconds, c.archiveShare, from);
+  return new raw.Evolution(c.seed, c.population, c.generations, c.target, c.seconds, asked(c.style?.cadence), asked(c.style?.kneeLift), c.archiveShare, from);
 }
 
 /** A run saved before evaluating `generation`: its population and its archive's parts. */
 export function resumeEvolution(c: EvolutionConfig, generation: number, population: Uint8Array, archiveGenomes: Uint8Array, archiveMetrics: Float64Array): Evolution {
   assertReady();
-  return raw.Evolution.resume(c.seed, c.population, c.generations, c.target, c.seconds, c.archiveShare, generation, population, archiveGenomes, archiveMetrics);
+  return raw.Evolution.resume(
+    c.seed,
+    c.population,
+    c.generations,
+    c.target,
+    c.seconds,
+    asked(c.style?.cadence),
+    asked(c.style?.kneeLift),
+    c.archiveShare,
+    generation,
+    population,
+    archiveGenomes,
+    archiveMetrics,
+  );
 }
 
 /** The message of the kernel's last panic ('' if none): what a trapped call really failed on. */

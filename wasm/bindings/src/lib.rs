@@ -58,6 +58,23 @@ fn to_bytes(population: &[Genome]) -> Vec<u8> {
     out
 }
 
+/// The style targets from the page: NaN is "not asked".
+fn style(cadence: f64, knee_lift: f64) -> Result<eval::Style, JsError> {
+    let asked = |x: f64| if x.is_nan() { None } else { Some(x) };
+    let s = eval::Style { cadence: asked(cadence), knee_lift: asked(knee_lift) };
+    match s.check() {
+        Some(message) => Err(JsError::new(&message)),
+        None => Ok(s),
+    }
+}
+
+/// Settings at a target with the style targets (NaN: not asked).
+fn styled(target: f64, seconds: f64, cadence: f64, knee_lift: f64) -> Result<Settings, JsError> {
+    let mut settings = check_target(target, seconds)?;
+    settings.style = style(cadence, knee_lift)?;
+    Ok(settings)
+}
+
 fn check_target(target: f64, seconds: f64) -> Result<Settings, JsError> {
     if let Some(message) = eval::check_target(target) {
         return Err(JsError::new(&message));
@@ -117,10 +134,18 @@ pub fn initial_population(seed: u32, pop: u32) -> Vec<u8> {
     to_bytes(&ga::initial_population(seed as u64, pop as usize))
 }
 
-/// Metrics of each genome, `metricsLen()` f64s each.
+/// Metrics of each genome, `metricsLen()` f64s each, its fitness with the style targets
+/// `cadence` (steps/min) and `knee_lift` (degrees), NaN where not asked (`sanwalk evolve
+/// --cadence --knee-lift`).
 #[wasm_bindgen]
-pub fn evaluate(population: &[u8], target: f64, seconds: f64) -> Result<Vec<f64>, JsError> {
-    let settings = check_target(target, seconds)?;
+pub fn evaluate(
+    population: &[u8],
+    target: f64,
+    seconds: f64,
+    cadence: f64,
+    knee_lift: f64,
+) -> Result<Vec<f64>, JsError> {
+    let settings = styled(target, seconds, cadence, knee_lift)?;
     let population = genomes(population)?;
     let mut out = Vec::with_capacity(population.len() * METRICS_LEN);
     for g in &population {
@@ -260,15 +285,18 @@ pub struct EvolutionRun {
     inner: kernel::run::Evolution,
 }
 
+#[allow(clippy::too_many_arguments)]
 fn run_config(
     seed: u32,
     pop: u32,
     generations: u32,
     target: f64,
     seconds: f64,
+    cadence: f64,
+    knee_lift: f64,
     archive_share: f64,
 ) -> Result<kernel::run::Config, JsError> {
-    let settings = check_target(target, seconds)?;
+    let settings = styled(target, seconds, cadence, knee_lift)?;
     if pop == 0 || generations == 0 {
         return Err(JsError::new("a run needs at least one genome and one generation"));
     }
@@ -288,18 +316,21 @@ fn run_config(
 #[wasm_bindgen(js_class = Evolution)]
 impl EvolutionRun {
     /// Generation 0 of a run; `from` (a genome's bytes, or empty) replaces individual 0
-    /// ("evolve from here").
+    /// ("evolve from here"). `cadence` and `knee_lift` are the style targets, NaN where not asked.
     #[wasm_bindgen(constructor)]
+    #[allow(clippy::too_many_arguments)]
     pub fn new(
         seed: u32,
         pop: u32,
         generations: u32,
         target: f64,
         seconds: f64,
+        cadence: f64,
+        knee_lift: f64,
         archive_share: f64,
         from: &[u8],
     ) -> Result<EvolutionRun, JsError> {
-        let mut config = run_config(seed, pop, generations, target, seconds, archive_share)?;
+        let mut config = run_config(seed, pop, generations, target, seconds, cadence, knee_lift, archive_share)?;
         if !from.is_empty() {
             config.from = Some(Genome::from_bytes(from).map_err(|e| JsError::new(&e.to_string()))?);
         }
@@ -314,13 +345,15 @@ impl EvolutionRun {
         generations: u32,
         target: f64,
         seconds: f64,
+        cadence: f64,
+        knee_lift: f64,
         archive_share: f64,
         generation: u32,
         population: &[u8],
         archive_genomes: &[u8],
         archive_metrics: &[f64],
     ) -> Result<EvolutionRun, JsError> {
-        let config = run_config(seed, pop, generations, target, seconds, archive_share)?;
+        let config = run_config(seed, pop, generations, target, seconds, cadence, knee_lift, archive_share)?;
         let archive = Archive::from_parts(archive_genomes, archive_metrics).map_err(|e| JsError::new(&e))?;
         let inner = kernel::run::Evolution::resume(config, generation as u64, genomes(population)?, archive)
             .map_err(|e| JsError::new(&e))?;
@@ -390,6 +423,26 @@ impl EvolutionRun {
     pub fn gallery_metrics(&mut self, max: usize) -> Vec<f64> {
         let target = self.inner.config().settings.target;
         self.inner.archive_mut().gallery(max, target).iter().flat_map(|e| e.outcome.to_array()).collect()
+    }
+
+    /// The paper's figure 4 from the gallery of `max` walks: which two move most differently,
+    /// as indices into the gallery's order (one index if it holds one walk, none if empty).
+    #[wasm_bindgen(js_name = figurePair)]
+    pub fn figure_pair(&mut self, max: usize) -> Vec<u32> {
+        let target = self.inner.config().settings.target;
+        let gallery = self.inner.archive_mut().gallery(max, target);
+        let outcomes: Vec<&eval::Outcome> = gallery.iter().map(|e| &e.outcome).collect();
+        kernel::archive::most_different(&outcomes).into_iter().map(|i| i as u32).collect()
+    }
+
+    /// ...and the figure as SVG: the two walks' stick-figure strips of one stride, titled with
+    /// their 20 s replays' measures (the same file as `sanwalk paper --figures DIR` writes).
+    #[wasm_bindgen(js_name = figureSvg)]
+    pub fn figure_svg(&mut self, max: usize) -> Result<String, JsError> {
+        let target = self.inner.config().settings.target;
+        let gallery: Vec<(Genome, eval::Outcome)> =
+            self.inner.archive_mut().gallery(max, target).iter().map(|e| (e.genome.clone(), e.outcome)).collect();
+        kernel::export::paper_figure(&gallery, target).map_err(|e| JsError::new(&e))
     }
 
     /// Distinct walks in the run's archive.

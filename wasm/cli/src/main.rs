@@ -345,40 +345,7 @@ fn paper_cmd(a: &Args) -> Result<(), String> {
 fn paper_figure(dir: &str, target: f64, evolved: &mut run::Evolved) -> Result<(), String> {
     let gallery: Vec<(Genome, Outcome)> =
         evolved.archive.gallery(8, target).iter().map(|e| (e.genome.clone(), e.outcome)).collect();
-    let mut pair = None;
-    let mut widest = -1.0;
-    for i in 0..gallery.len() {
-        for j in i + 1..gallery.len() {
-            let (hip, knee) = kernel::gait::pattern_distance(&gallery[i].1.gait, &gallery[j].1.gait);
-            if hip.hypot(knee) > widest {
-                widest = hip.hypot(knee);
-                pair = Some((i, j));
-            }
-        }
-    }
-    let chosen: Vec<usize> = match pair {
-        Some((i, j)) => vec![i, j],
-        None if !gallery.is_empty() => vec![0],
-        None => return Err(format!("no honest walk at {target} m to draw")),
-    };
-    let settings = Settings::new(target, REPLAY_SECONDS);
-    let titles: Vec<String> = chosen
-        .iter()
-        .enumerate()
-        .map(|(n, &k)| {
-            let r = run::replay(&gallery[k].0, target);
-            format!(
-                "pattern {}: step {:.2} m, {:.0} steps/min, swing knee {:.0}°, knee at strike {:.0}°",
-                n + 1,
-                r.step_length,
-                r.cadence,
-                r.gait.swing_knee_peak,
-                r.gait.knee_at_strike
-            )
-        })
-        .collect();
-    let strips: Vec<(&Genome, &str)> = chosen.iter().zip(&titles).map(|(&k, t)| (&gallery[k].0, t.as_str())).collect();
-    let svg = kernel::export::figure_svg(&strips, &settings, 9)?;
+    let svg = kernel::export::paper_figure(&gallery, target)?;
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {dir}: {e}"))?;
     let path = format!("{dir}/paper-figure-{target:.2}.svg");
     std::fs::write(&path, svg).map_err(|e| format!("cannot write {path}: {e}"))

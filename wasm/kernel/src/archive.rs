@@ -60,6 +60,26 @@ pub fn differs(a: &Outcome, b: &Outcome) -> bool {
     knee >= KNEE_APART || hip >= HIP_APART
 }
 
+/// The paper's figure 4: of these walks, the two that move most differently (their hip and knee
+/// curves farthest apart, combined), in order; one walk alone, or none.
+pub fn most_different(walks: &[&Outcome]) -> Vec<usize> {
+    let mut pair = None;
+    let mut widest = -1.0;
+    for i in 0..walks.len() {
+        for j in i + 1..walks.len() {
+            let (hip, knee) = pattern_distance(&walks[i].gait, &walks[j].gait);
+            if hip.hypot(knee) > widest {
+                widest = hip.hypot(knee);
+                pair = Some((i, j));
+            }
+        }
+    }
+    match pair {
+        Some((i, j)) => vec![i, j],
+        None => (0..walks.len()).collect(),
+    }
+}
+
 /// The archive cell of a walk: cadence, swing knee peak, hip swing.
 fn cell(o: &Outcome) -> Cell {
     let hip = &o.gait.hip_cycle;

@@ -334,11 +334,18 @@ pub fn styled_fitness(o: &Outcome, target: f64, seconds: f64, asked: &Style) -> 
     let style = if walking {
         // Human walking keeps to 90-130 steps a minute; left alone, the GA favours a quick
         // shuffle (about 200 a minute), which looks nothing like a walk.
-        let c = match asked.cadence {
-            Some(cadence) => (o.cadence - cadence) / (0.1 * cadence),
-            None => (o.cadence - NATURAL_CADENCE) / 20.0,
+        let natural = match asked.cadence {
+            // An asked cadence is met within 10%; the wide shoulder is the slope a walk at twice
+            // the tempo climbs on (with the narrow term alone 1 seed in 3 met 100/min: measured).
+            Some(cadence) => {
+                let c = (o.cadence - cadence) / (0.08 * cadence);
+                1.5 * (0.75 * libm::exp(-c * c) + 0.25 * libm::exp(-(c / 4.0) * (c / 4.0)))
+            }
+            None => {
+                let c = (o.cadence - NATURAL_CADENCE) / 20.0;
+                libm::exp(-c * c)
+            }
         };
-        let natural = libm::exp(-c * c);
         // The swing knee bends about 60° [model 6b]: rewarded up to 55°, or near the asked lift.
         let knee_lift = match asked.knee_lift {
             Some(lift) => {

@@ -10,7 +10,7 @@
 //! a short visual toe so tools do not get zero-length bones.
 
 use crate::dynamics::Side;
-use crate::eval::{steps, trajectory, Frame, Settings};
+use crate::eval::{steps, trajectory, Frame, Settings, REPLAY_SECONDS};
 use crate::genome::Genome;
 use crate::sim::{Exclusion, Landing};
 use std::fmt::Write;
@@ -126,6 +126,35 @@ pub fn bvh(genome: &Genome, settings: &Settings, fps: u32, length: Length) -> Re
 /// short upright torso (it is a point mass held upright: drawn, not simulated in shape).
 pub fn strip_svg(genome: &Genome, settings: &Settings, figures: usize, title: &str) -> Result<String, String> {
     figure_svg(&[(genome, title)], settings, figures)
+}
+
+/// The paper's figure 4 for one step length: of the gallery's walks, the two that move most
+/// differently (`archive::most_different`), each as a stick-figure strip of one stride titled
+/// with its 20 s replay's measures. The command's `paper --figures` and the page's paper mode.
+pub fn paper_figure(gallery: &[(Genome, crate::eval::Outcome)], target: f64) -> Result<String, String> {
+    let outcomes: Vec<&crate::eval::Outcome> = gallery.iter().map(|(_, o)| o).collect();
+    let chosen = crate::archive::most_different(&outcomes);
+    if chosen.is_empty() {
+        return Err(format!("no honest walk at {target} m to draw"));
+    }
+    let settings = Settings::new(target, REPLAY_SECONDS);
+    let titles: Vec<String> = chosen
+        .iter()
+        .enumerate()
+        .map(|(n, &k)| {
+            let r = crate::run::replay(&gallery[k].0, target);
+            format!(
+                "pattern {}: step {:.2} m, {:.0} steps/min, swing knee {:.0}°, knee at strike {:.0}°",
+                n + 1,
+                r.step_length,
+                r.cadence,
+                r.gait.swing_knee_peak,
+                r.gait.knee_at_strike
+            )
+        })
+        .collect();
+    let strips: Vec<(&Genome, &str)> = chosen.iter().zip(&titles).map(|(&k, t)| (&gallery[k].0, t.as_str())).collect();
+    figure_svg(&strips, &settings, 9)
 }
 
 /// Several strips one above the other (the paper's figure 4: two patterns at one step length).

@@ -30,6 +30,9 @@ pub struct Evolved {
 /// How many of the last generation's fittest the run's result is picked from.
 pub const PICK_CANDIDATES: usize = 20;
 
+/// How many of the gallery's walks join the last generation (the one the result is picked from).
+pub const LAST_GALLERY: usize = 8;
+
 /// How many archive walks join each new generation.
 pub fn immigrant_count(size: usize, ops: &Operators) -> usize {
     (size as f64 * ops.archive_share) as usize
@@ -168,7 +171,20 @@ impl Evolution {
         } else if !self.picks.is_empty() {
             Some(next_generation_from_picks(seed, self.generation, size, &std::mem::take(&mut self.picks), ops))
         } else {
-            let immigrants = self.archive.elites(immigrant_count(size, ops));
+            let mut immigrants = self.archive.elites(immigrant_count(size, ops));
+            if self.generation + 2 == generations {
+                // The last generation, which the run's result is picked from, keeps the honest,
+                // stable walks found on the way (the gallery): elitism alone loses them to
+                // fitter walks that turn out not to walk honestly in the replay.
+                let kept: Vec<Genome> = self
+                    .archive
+                    .gallery(LAST_GALLERY, settings.target)
+                    .iter()
+                    .map(|e| e.genome.clone())
+                    .filter(|g| !immigrants.contains(g))
+                    .collect();
+                immigrants.extend(kept);
+            }
             Some(next_generation(seed, self.generation, &self.population, &fitness, ops, &immigrants))
         };
         self.best = best;
