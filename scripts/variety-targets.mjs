@@ -30,9 +30,7 @@ const styles = [
   ['cadence', 130],
   ['knee-lift', 40],
   ['knee-lift', 60],
-].flatMap(([style, asked]) =>
-  [1, 2, 3].map((seed) => ({ kind: style, asked, step: 0.6, seed, args: ['--step', '0.6', ...budget, '--seed', String(seed), `--${style}`, String(asked)] })),
-);
+].flatMap(([style, asked]) => [1, 2, 3].map((seed) => ({ kind: style, asked, step: 0.6, seed, args: ['--step', '0.6', ...budget, '--seed', String(seed), `--${style}`, String(asked)] })));
 
 /** What a run's JSON is reduced to: its gallery's walks, or the result's replay. */
 const summarise = (run, json) => {
