@@ -21,7 +21,7 @@ usage:
   sanwalk paper [--pop 1000] [--gens 100] [--seed S] [--threads N] [--json] [--figures DIR]
   sanwalk replay FILE|CODE [--seconds 20] [--step M] [--trace FILE.csv] [--cycle FILE.csv] [--strip FILE.svg]
                  [--bvh FILE.bvh [--fps 30|60|120] [--cycles N]]
-  sanwalk bench [--json] [--threads N]";
+  sanwalk bench [--json] [--threads N] [--set gen0|walking|FILE]";
 
 use kernel::eval::{EVALUATION_SECONDS as EVAL_SECONDS, PAPER_STEPS, TARGET_MAX, TARGET_MIN};
 
@@ -443,11 +443,52 @@ fn machine() -> String {
     format!("{cpu}, {cores} cores, {} {}", std::env::consts::OS, std::env::consts::ARCH)
 }
 
+/// The bench's walking set (issue 16): genomes from late generations that walk the whole trial,
+/// one code a line; made by `scripts/walking-set.mjs`, which says how in the file's header.
+const WALKING_SET: &str = include_str!("../../../web/bench/walking-set.txt");
+
+/// Genome codes one a line; blank lines and lines starting with `#` are comments.
+fn genome_set(text: &str, name: &str) -> Result<Vec<Genome>, String> {
+    let genomes = text
+        .lines()
+        .map(str::trim)
+        .enumerate()
+        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'))
+        .map(|(i, l)| Genome::from_code(l).map_err(|e| format!("{name} line {}: {e}", i + 1)))
+        .collect::<Result<Vec<_>, _>>()?;
+    if genomes.is_empty() {
+        return Err(format!("{name} holds no genome codes"));
+    }
+    Ok(genomes)
+}
+
+/// `--set`: generation 0 of seed 1 (2000 random genomes, most fall early and exit early; the
+/// default), the walking set, or a file of codes.
+fn bench_set(a: &Args) -> Result<(String, Vec<Genome>), String> {
+    match a.text("set") {
+        None if a.has("set") => Err("--set needs gen0, walking or a file of genome codes".into()),
+        None | Some("gen0") => Ok((
+            "generation 0 of seed 1: 2000 random genomes, 10 s each at 0.5 m".into(),
+            kernel::ga::initial_population(1, 2000),
+        )),
+        Some("walking") => {
+            let set = genome_set(WALKING_SET, "the walking set")?;
+            Ok((
+                format!("the walking set: {} genomes from late generations that walk, 10 s each at 0.5 m", set.len()),
+                set,
+            ))
+        }
+        Some(path) => {
+            let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {path}: {e}"))?;
+            let set = genome_set(&text, path)?;
+            Ok((format!("{path}: {} genomes, 10 s each at 0.5 m", set.len()), set))
+        }
+    }
+}
+
 fn bench_cmd(a: &Args) -> Result<(), String> {
-    // The fixed genome set: generation 0 of seed 1, 2000 random genomes, evaluated at 0.5 m
-    // for 10 s each, as the start of every run is. Most fall early and exit early.
     let settings = Settings::new(0.5, EVAL_SECONDS);
-    let population = kernel::ga::initial_population(1, 2000);
+    let (set_name, population) = bench_set(a)?;
     let all = a.threads()?;
     let mut runs = Vec::new();
     for threads in if all > 1 { vec![1, all] } else { vec![1] } {
@@ -475,7 +516,8 @@ fn bench_cmd(a: &Args) -> Result<(), String> {
     let report = json!({
         "machine": machine(),
         "integrator": format!("RK4 at {DEFAULT_RATE_HZ} Hz"),
-        "genome_set": "generation 0 of seed 1: 2000 random genomes, 10 s each at 0.5 m",
+        "genome_set": set_name,
+        "genomes": population.len(),
         "runs": runs,
     });
     if a.has("json") {

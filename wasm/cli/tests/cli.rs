@@ -133,6 +133,38 @@ fn bench_names_the_machine_and_reports_rates() {
     assert!(v["runs"][0]["steps_per_s"].as_f64().unwrap() > 0.0);
 }
 
+/// The walking set in the repo, as `sanwalk bench --set walking` embeds it.
+const WALKING_SET: &str = include_str!("../../../web/bench/walking-set.txt");
+
+#[test]
+fn bench_on_the_walking_set_evaluates_every_genome_and_each_walks_the_whole_trial() {
+    let codes = WALKING_SET.lines().filter(|l| !l.trim().is_empty() && !l.starts_with('#')).count();
+    assert!(codes >= 500, "{codes} genomes in the walking set");
+    let r = sanwalk(&["bench", "--json", "--threads", "1", "--set", "walking"]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&r.stdout).unwrap();
+    assert_eq!(v["genomes"].as_u64().unwrap() as usize, codes);
+    assert!(v["genome_set"].as_str().unwrap().starts_with("the walking set"));
+    // The set's claim (its header): every genome runs the full 10 s trial, 2400 steps.
+    assert_eq!(v["runs"][0]["mean_simulated_s"].as_f64().unwrap(), 10.0);
+}
+
+#[test]
+fn bench_reads_a_set_from_a_file_and_names_a_bad_line() {
+    let first = WALKING_SET.lines().find(|l| !l.starts_with('#')).unwrap();
+    let file = tmp("set.txt");
+    std::fs::write(&file, format!("# two genomes\n{first}\n\n{first}\n")).unwrap();
+    let r = sanwalk(&["bench", "--json", "--threads", "1", "--set", file.to_str().unwrap()]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&r.stdout).unwrap();
+    assert_eq!(v["genomes"], 2);
+    std::fs::write(&file, format!("{first}\nnot-a-code\n")).unwrap();
+    let bad = sanwalk(&["bench", "--set", file.to_str().unwrap()]);
+    assert!(!bad.status.success());
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(err.contains("line 2"), "{err}");
+}
+
 #[test]
 fn evolve_from_a_genome_starts_with_it() {
     let (v, _) = evolve_best("from.json", "30", "3");
