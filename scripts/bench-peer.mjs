@@ -12,72 +12,23 @@
 // the point: it is the engine a researcher would pick instead for the same body.
 import os from 'node:os';
 import { genomeSets, log, nativeBench, run, timeWasm, wasmKernel } from './bench-sets.mjs';
-import { GAINS, bipedXml, walkingTargets } from './peer-biped.mjs';
+import { GAINS, TIMESTEP, loadMujoco, mujocoRig } from './peer-biped.mjs';
 
 const asJson = process.argv.includes('--json');
 const roundsArg = process.argv.indexOf('--rounds');
 const ROUNDS = roundsArg > 0 ? Number(process.argv[roundsArg + 1]) : 3;
-const TIMESTEP = 1 / 240;
-/** Per MuJoCo timing: 10 trials of 10 s from the initial pose (24,000 steps). */
-const TRIALS = 10;
-const TRIAL_STEPS = 2400;
 
-let loadMujoco;
-try {
-  loadMujoco = (await import('mujoco-js')).default;
-} catch (error) {
-  console.error(
-    `bench:peer: mujoco-js cannot be loaded (${error?.message ?? error}).\nIt is an optional dev dependency: \`npm ci\` installs it from package-lock.json, or \`npm install --no-save mujoco-js@0.0.7\`.`,
-  );
+const mujoco = await loadMujoco();
+if (mujoco.error) {
+  console.error(`bench:peer: ${mujoco.error}`);
   process.exit(2);
 }
-
 run('cargo', ['build', '--release', '--manifest-path', 'wasm/Cargo.toml', '--bin', 'sanwalk']);
-const mujoco = await loadMujoco();
-const version = mujoco.mj_version();
-
-/** A MuJoCo model and data for one integrator: `time()` runs TRIALS trials from the initial
- *  pose under the PD sinusoid and counts steps/s; `gait()` (untimed) says how it moved. The
- *  timed loop reads nothing back from MuJoCo, so only its step and the four controls count. */
-function mujocoRig(integrator) {
-  mujoco.FS.writeFile(`/biped-${integrator}.xml`, bipedXml(integrator, TIMESTEP));
-  const model = mujoco.MjModel.loadFromXML(`/biped-${integrator}.xml`);
-  const data = new mujoco.MjData(model);
-  const trial = (each) => {
-    mujoco.mj_resetData(model, data);
-    const ctrl = data.ctrl;
-    for (let i = 0; i < TRIAL_STEPS; i++) {
-      walkingTargets(i * TIMESTEP, ctrl);
-      mujoco.mj_step(model, data);
-      each?.();
-    }
-  };
-  return {
-    time() {
-      const t0 = performance.now();
-      for (let k = 0; k < TRIALS; k++) trial();
-      return { steps_per_s: (TRIALS * TRIAL_STEPS) / ((performance.now() - t0) / 1000) };
-    },
-    gait() {
-      let contacts = 0;
-      let single = 0;
-      trial(() => {
-        contacts += data.ncon;
-        if (data.ncon === 1) single++;
-      });
-      return { mean_contacts: contacts / TRIAL_STEPS, single_support_share: single / TRIAL_STEPS, distance_per_10s_trial_m: data.qpos[0] };
-    },
-    free() {
-      data.delete();
-      model.delete();
-    },
-  };
-}
 
 const pkg = await wasmKernel();
 const { walking } = genomeSets(pkg);
-const rk4 = mujocoRig('RK4');
-const implicitfast = mujocoRig('implicitfast');
+const rk4 = mujocoRig(mujoco, 'RK4');
+const implicitfast = mujocoRig(mujoco, 'implicitfast');
 pkg.evaluate(walking, 0.5, 10); // untimed warm-up of the WASM kernel
 rk4.time(); // and of MuJoCo's
 const best = {};
@@ -101,7 +52,7 @@ const cpu = os.cpus()[0]?.model ?? 'unknown CPU';
 const result = {
   machine: `${cpu.trim()}, ${os.cpus().length} cores, ${os.platform()} ${os.arch()}, Node ${process.versions.node}`,
   date: new Date().toISOString().slice(0, 10),
-  mujoco: `mujoco-js (MuJoCo ${Math.floor(version / 100)}.${Math.floor(version / 10) % 10}.${version % 10} WASM)`,
+  mujoco: mujoco.name,
   timestep_s: TIMESTEP,
   rounds: ROUNDS,
   sanwalk_steps_per_s: best.native.steps_per_s,

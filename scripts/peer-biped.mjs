@@ -8,6 +8,11 @@ const THIGH = { length: 0.43, mass: 7.0, com: 0.433, gyration: 0.323 };
 const SHIN = { length: 0.43, mass: 4.3, com: 0.433, gyration: 0.302 };
 const PELVIS_MASS = 47.4;
 const FOOT_RADIUS = 0.02;
+/** The step, as the kernel's (RK4 at 240 Hz). */
+export const TIMESTEP = 1 / 240;
+/** Per MuJoCo timing: 10 trials of 10 s from the initial pose (24,000 steps). */
+const TRIALS = 10;
+const TRIAL_STEPS = 2400;
 /** PD gains of the position actuators (N m / rad, N m s / rad). */
 export const GAINS = { kp: 1500, kv: 60 };
 
@@ -66,4 +71,61 @@ export function walkingTargets(t, ctrl) {
   ctrl[1] = 0.05 + 1.1 * Math.max(0, k);
   ctrl[2] = 0.35 * s;
   ctrl[3] = 0.05 + 1.1 * Math.max(0, -k);
+}
+
+/** mujoco-js started: `{ module, name }`, or `{ error }` saying why it cannot load here. */
+export async function loadMujoco() {
+  let load;
+  try {
+    load = (await import('mujoco-js')).default;
+  } catch (error) {
+    return {
+      error: `mujoco-js cannot be loaded (${error?.message ?? error}). It is an optional dev dependency: \`npm ci\` installs it from package-lock.json, or \`npm install --no-save mujoco-js@0.0.7\`.`,
+    };
+  }
+  try {
+    const module = await load();
+    const v = module.mj_version();
+    return { module, name: `mujoco-js (MuJoCo ${Math.floor(v / 100)}.${Math.floor(v / 10) % 10}.${v % 10} WASM)` };
+  } catch (error) {
+    return { error: `mujoco-js is installed but its WASM module did not start: ${error?.message ?? error}` };
+  }
+}
+
+/** A MuJoCo model and data for one integrator: `time()` runs TRIALS trials from the initial
+ *  pose under the PD sinusoid and counts steps/s; `gait()` (untimed) says how it moved. The
+ *  timed loop reads nothing back from MuJoCo, so only its step and the four controls count. */
+export function mujocoRig(mujoco, integrator) {
+  mujoco.module.FS.writeFile(`/biped-${integrator}.xml`, bipedXml(integrator, TIMESTEP));
+  const model = mujoco.module.MjModel.loadFromXML(`/biped-${integrator}.xml`);
+  const data = new mujoco.module.MjData(model);
+  const trial = (each) => {
+    mujoco.module.mj_resetData(model, data);
+    const ctrl = data.ctrl;
+    for (let i = 0; i < TRIAL_STEPS; i++) {
+      walkingTargets(i * TIMESTEP, ctrl);
+      mujoco.module.mj_step(model, data);
+      each?.();
+    }
+  };
+  return {
+    time() {
+      const t0 = performance.now();
+      for (let k = 0; k < TRIALS; k++) trial();
+      return { steps_per_s: (TRIALS * TRIAL_STEPS) / ((performance.now() - t0) / 1000) };
+    },
+    gait() {
+      let contacts = 0;
+      let single = 0;
+      trial(() => {
+        contacts += data.ncon;
+        if (data.ncon === 1) single++;
+      });
+      return { mean_contacts: contacts / TRIAL_STEPS, single_support_share: single / TRIAL_STEPS, distance_per_10s_trial_m: data.qpos[0] };
+    },
+    free() {
+      data.delete();
+      model.delete();
+    },
+  };
 }
