@@ -4,17 +4,19 @@
 // implicitfast, beside sanwalk's kernel on the walking set (natively on one thread, and as WASM
 // in Node), measured in turns in one run so that load on the machine falls on all of them alike.
 // Prints sanwalk's steps/s as a ratio of MuJoCo's; with --json ends with one JSON object.
-// A benchmark, not a test. Not part of `npm test`; `--rounds N` (default 3) turns, best of each.
+// A benchmark, not a test. Not part of `npm test`; `--rounds N` (default 3) turns, best of each;
+// `--write` puts the table into BENCHMARKS.md between its peer markers.
 //
 // The two do not do the same work per step: sanwalk's kernel is a 4-degree-of-freedom
 // model with the stance foot pinned and impacts as events; MuJoCo's biped has 6 degrees of
 // freedom (pelvis x, z; hips; knees) and soft foot contacts solved each step. That difference is
 // the point: it is the engine a researcher would pick instead for the same body.
 import os from 'node:os';
-import { genomeSets, log, nativeBench, run, timeWasm, wasmKernel } from './bench-sets.mjs';
+import { genomeSets, log, nativeBench, run, timeWasm, wasmKernel, writeBenchmarks } from './bench-sets.mjs';
 import { GAINS, TIMESTEP, loadMujoco, mujocoRig } from './peer-biped.mjs';
 
 const asJson = process.argv.includes('--json');
+const write = process.argv.includes('--write');
 const roundsArg = process.argv.indexOf('--rounds');
 const ROUNDS = roundsArg > 0 ? Number(process.argv[roundsArg + 1]) : 3;
 
@@ -86,5 +88,6 @@ const lines = [
       `MuJoCo's biped under its PD sinusoid, ${name}: ${g.mean_contacts.toFixed(2)} foot contacts a step on average, single support ${(100 * g.single_support_share).toFixed(0)}% of steps, ${g.distance_per_10s_trial_m.toFixed(2)} m forward in a 10 s trial.`,
   ),
 ];
+if (write) writeBenchmarks('peer', 'Beside MuJoCo (`npm run bench:peer`)', lines.join('\n'));
 if (asJson) console.log(JSON.stringify(result, null, 2));
 else console.log(`\n${lines.join('\n')}\n`);

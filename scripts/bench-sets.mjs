@@ -73,3 +73,16 @@ export function bestWasm(pkg, population, tries) {
 export function nativeBench(set, threads) {
   return JSON.parse(run(sanwalkBin, ['bench', '--json', '--set', set, ...(threads ? ['--threads', String(threads)] : [])]));
 }
+
+/** Puts `table` into BENCHMARKS.md between `<!-- NAME:start -->` and `<!-- NAME:end -->`, or
+ *  under a new `## heading` after the title when the markers are not there yet. */
+export function writeBenchmarks(name, heading, table) {
+  const file = path.join(root, 'BENCHMARKS.md');
+  const block = `<!-- ${name}:start -->\n${table}\n<!-- ${name}:end -->`;
+  let text = fs.existsSync(file) ? fs.readFileSync(file, 'utf8') : '# Benchmarks\n';
+  const marked = new RegExp(`<!-- ${name}:start -->[\\s\\S]*<!-- ${name}:end -->`);
+  if (marked.test(text)) text = text.replace(marked, () => block);
+  else text = text.replace(/^(# .*\n)/, (title) => `${title}\n## ${heading}\n\n${block}\n`);
+  fs.writeFileSync(file, text);
+  log(`wrote the ${name} table into BENCHMARKS.md`);
+}

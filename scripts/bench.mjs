@@ -1,33 +1,27 @@
 #!/usr/bin/env node
 // `npm run bench`: builds what it needs, then measures on this machine, in one run: the kernel
-// natively and as WASM (in Node and in headless Chromium) on the same fixed genome set, worker
-// scaling in Chromium, time to the first walking gait, the paper's full run for one step
-// length, sizes and time to the first rendered frame. Prints a table (or, with --json, one JSON
-// object) and writes the table into BENCHMARKS.md between its bench markers.
+// natively and as WASM (in Node and in headless Chromium) on the same two genome sets
+// (generation 0 of seed 1, and the walking set of scripts/walking-set.mjs: genomes that walk the
+// whole trial), worker scaling in Chromium on both, time to the first walking gait, the paper's
+// full run for one step length and its first honest walk, sizes, time to the first rendered
+// frame, and (when mujoco-js is installed) MuJoCo's WASM build on the same biped at 1/240 s RK4.
+// Prints a table with issue 16's targets, met or not (or, with --json, ends with one JSON
+// object). `--write` puts the table into BENCHMARKS.md between its bench markers; without it
+// the tree is left as it was. `--quick` checks the plumbing in a minute (never written).
 // A benchmark, not a test: it asserts nothing, it reports figures and the machine.
-import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import zlib from 'node:zlib';
-import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
+import { RATE_HZ, bestWasm, genomeSets, log, nativeBench, root, run, wasmFile, wasmKernel, writeBenchmarks } from './bench-sets.mjs';
 import { chromiumPath } from './browsers.mjs';
+import { loadMujoco, mujocoRig } from './peer-biped.mjs';
 import { serveStatic } from './static-server.mjs';
 
-const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const asJson = process.argv.includes('--json');
-// --quick: check the plumbing in a minute; its figures are not written to BENCHMARKS.md.
 const quick = process.argv.includes('--quick');
-const log = (m) => process.stderr.write(`[bench] ${m}\n`);
-const RATE_HZ = 240;
-
-function run(cmd, args) {
-  log(`$ ${cmd} ${args.join(' ')}`);
-  const r = spawnSync(cmd, args, { cwd: root, encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'], maxBuffer: 1 << 26 });
-  if (r.status !== 0) throw new Error(`${cmd} ${args.join(' ')} exited with ${r.status}`);
-  return r.stdout;
-}
+const write = process.argv.includes('--write');
 
 function machine() {
   const cpu = (fs.readFileSync('/proc/cpuinfo', 'utf8').match(/model name\s*:\s*(.*)/) ?? [])[1] ?? os.cpus()[0]?.model ?? 'unknown CPU';
@@ -39,32 +33,33 @@ run('node', ['scripts/setup.mjs', '--test']);
 run(path.join(root, 'node_modules', '.bin', 'vite'), ['build', '--logLevel', 'warn']);
 run('cargo', ['build', '--release', '--manifest-path', 'wasm/Cargo.toml', '--bin', 'sanwalk']);
 
-// 2. Native: `sanwalk bench` on the fixed set (one thread and all).
+// 2. Native: `sanwalk bench` on both sets (one thread and all).
 log('native kernel');
-const native = JSON.parse(run(path.join(root, 'wasm', 'target', 'release', 'sanwalk'), ['bench', '--json']));
+const native = nativeBench('gen0');
 const native1 = native.runs.find((r) => r.threads === 1);
+const walkingNative = nativeBench('walking');
+const walkingNative1 = walkingNative.runs.find((r) => r.threads === 1);
 
-// 3. WASM in Node, the same set.
+// 3. WASM in Node, the same sets.
 log('WASM kernel in Node');
-const pkg = await import(path.join(root, 'wasm', 'pkg', 'sanwalk_wasm.js'));
-const wasmFile = path.join(root, 'wasm', 'pkg', 'sanwalk_wasm_bg.wasm');
-pkg.initSync({ module: fs.readFileSync(wasmFile) });
-const population = pkg.initialPopulation(1, 2000);
-const stride = pkg.metricsLen();
-pkg.evaluate(population, 0.5, 10); // untimed warm-up, as in the browser
-let nodeBest = Infinity;
-let nodeSteps = 0;
-for (let i = 0; i < 3; i++) {
-  const t0 = performance.now();
-  const m = pkg.evaluate(population, 0.5, 10);
-  const s = (performance.now() - t0) / 1000;
-  if (s < nodeBest) {
-    nodeBest = s;
-    nodeSteps = 0;
-    for (let k = 0; k < 2000; k++) nodeSteps += Math.round(m[k * stride + 5] * RATE_HZ);
-  }
+const pkg = await wasmKernel();
+const sets = genomeSets(pkg);
+const nodeGen0 = bestWasm(pkg, sets.gen0, 3);
+const nodeWalking = bestWasm(pkg, sets.walking, quick ? 1 : 3);
+const nodeStepsPerS = nodeGen0.steps_per_s;
+
+// 3b. MuJoCo's WASM build on the same biped at 1/240 s RK4, if it is installed (an optional dev
+// dependency; `npm run bench:peer` has both integrators side by side and more rounds).
+const mujoco = await loadMujoco();
+let mujocoRk4 = null;
+if (mujoco.error) log(`MuJoCo: not measured: ${mujoco.error}`);
+else {
+  log(`${mujoco.name}: the biped at 1/240 s RK4`);
+  const rig = mujocoRig(mujoco, 'RK4');
+  rig.time();
+  mujocoRk4 = Math.max(...Array.from({ length: quick ? 1 : 3 }, () => rig.time().steps_per_s));
+  rig.free();
 }
-const nodeStepsPerS = nodeSteps / nodeBest;
 
 // 4. Chromium: the bench page (workers, time to walk, paper run) and the app's first frame.
 const server = await serveStatic(path.join(root, 'dist'), { prefix: '/bench/' });
@@ -138,6 +133,16 @@ const jsGzip = jsFiles.reduce((sum, f) => sum + gz(fs.readFileSync(path.join(ass
 const pageJs = jsFiles.filter((f) => f.startsWith('main') || f.startsWith('index'));
 const pageJsGzip = pageJs.reduce((sum, f) => sum + gz(fs.readFileSync(path.join(assets, f))), 0);
 
+const twoWorkers = browser.walking_workers.find((w) => w.workers === 2);
+/** Issue 16's targets: the figure, the target and whether it is met, on this run. */
+const targets = {
+  walking_native_steps_per_s: { value: walkingNative1.steps_per_s, target: 5e6, met: walkingNative1.steps_per_s >= 5e6 },
+  walking_wasm_native_ratio: { value: browser.walking_wasm_steps_per_s / walkingNative1.steps_per_s, target: 0.9 },
+  walking_two_workers_speedup: { value: twoWorkers?.speedup ?? null, target: 1.9 },
+  paper_one_step_s: { value: browser.paper_one_step_s, target: 10, at_most: true },
+  mujoco_rk4_ratio: { value: mujocoRk4 === null ? null : walkingNative1.steps_per_s / mujocoRk4, target: 80 },
+  wasm_gzip_kib: { value: null, target: 60, at_most: true },
+};
 const result = {
   machine: machine(),
   date: new Date().toISOString().slice(0, 10),
@@ -150,50 +155,92 @@ const result = {
   wasm_native_ratio: browser.wasm_steps_per_s / native1.steps_per_s,
   wasm_node_native_ratio: nodeStepsPerS / native1.steps_per_s,
   workers: browser.workers,
+  walking_genomes: walkingNative.genomes,
+  walking_mean_simulated_s: walkingNative1.mean_simulated_s,
+  walking_native_steps_per_s: walkingNative1.steps_per_s,
+  walking_native_evals_per_s: walkingNative1.evals_per_s,
+  walking_native_all_cores: walkingNative.runs.at(-1),
+  walking_wasm_node_steps_per_s: nodeWalking.steps_per_s,
+  walking_wasm_node_evals_per_s: nodeWalking.evals_per_s,
+  walking_wasm_steps_per_s: browser.walking_wasm_steps_per_s,
+  walking_wasm_evals_per_s: browser.walking_wasm_evals_per_s,
+  walking_wasm_native_ratio: browser.walking_wasm_steps_per_s / walkingNative1.steps_per_s,
+  walking_wasm_node_native_ratio: nodeWalking.steps_per_s / walkingNative1.steps_per_s,
+  walking_workers: browser.walking_workers.map((w) => ({ workers: w.workers, evals_per_s: w.evals_per_s, steps_per_s: w.steps_per_s, speedup: w.speedup })),
   time_to_walk_s: browser.time_to_walk_s,
   time_to_walk_runs: browser.time_to_walk_runs,
   paper_one_step_s: browser.paper_one_step_s,
   paper_one_step_walked: browser.paper_one_step_walked,
+  paper_first_walk_s: browser.paper_first_walk_s,
+  paper_first_walk_generation: browser.paper_first_walk_generation,
+  mujoco: mujoco.name ?? null,
+  mujoco_rk4_steps_per_s: mujocoRk4,
   wasm_bytes: wasmRaw,
   wasm_gzip_bytes: wasmGzip,
   js_gzip_bytes: jsGzip,
   page_js_gzip_bytes: pageJsGzip,
   ...firstFrame,
   integrator: native.integrator,
+  targets,
 };
+targets.wasm_gzip_kib.value = wasmGzip / 1024;
+for (const t of Object.values(targets)) t.met = t.value === null ? null : t.at_most ? t.value <= t.target : t.value >= t.target;
 
 const f0 = (x) => (x === null || x === undefined ? '-' : Math.round(x).toLocaleString('en'));
 const f2 = (x) => (x === null || x === undefined ? '-' : x.toFixed(2));
 const kb = (x) => `${(x / 1024).toFixed(1)} KiB`;
+/** "target X: met" beside a figure. */
+const aim = (name, text) => `target ${text}: **${targets[name].met === null ? 'not measured' : targets[name].met ? 'met' : 'not met'}**`;
+const rates = (r) => `${f0(r.steps_per_s)} steps/s, ${f0(r.evals_per_s)} evals/s`;
 const rows = [
-  ['native kernel, one core', `${f0(result.native_steps_per_s)} steps/s, ${f0(result.native_evals_per_s)} evals/s`, ''],
-  ['WASM kernel in Node, one core', `${f0(result.wasm_node_steps_per_s)} steps/s`, `${f2(result.wasm_node_native_ratio)}x native`],
-  ['WASM kernel in Chromium, one worker', `${f0(result.wasm_steps_per_s)} steps/s`, `${f2(result.wasm_native_ratio)}x native (target 0.8)`],
-  ...result.workers.map((w) => [`Chromium, ${w.workers} worker(s)`, `${f0(w.evals_per_s)} evals/s`, `speed-up ${f2(w.speedup)}, efficiency ${(100 * w.efficiency).toFixed(0)}%`]),
+  ['native kernel, one core, generation 0', rates({ steps_per_s: result.native_steps_per_s, evals_per_s: result.native_evals_per_s }), ''],
+  ['native kernel, one core, walking set', rates(walkingNative1), aim('walking_native_steps_per_s', '5 M steps/s')],
+  [`native kernel, ${result.walking_native_all_cores.threads} threads, walking set`, rates(result.walking_native_all_cores), ''],
+  ['WASM kernel in Node, one core, generation 0', `${f0(result.wasm_node_steps_per_s)} steps/s`, `${f2(result.wasm_node_native_ratio)}x native`],
+  ['WASM kernel in Node, one core, walking set', rates(nodeWalking), `${f2(result.walking_wasm_node_native_ratio)}x native`],
+  ['WASM kernel in Chromium, one worker, generation 0', `${f0(result.wasm_steps_per_s)} steps/s`, `${f2(result.wasm_native_ratio)}x native`],
+  [
+    'WASM kernel in Chromium, one worker, walking set',
+    rates({ steps_per_s: result.walking_wasm_steps_per_s, evals_per_s: result.walking_wasm_evals_per_s }),
+    `${f2(result.walking_wasm_native_ratio)}x native (${aim('walking_wasm_native_ratio', '0.9x')})`,
+  ],
+  ...result.workers.map((w) => [`Chromium, ${w.workers} worker(s), generation 0`, `${f0(w.evals_per_s)} evals/s`, `speed-up ${f2(w.speedup)}, efficiency ${(100 * w.efficiency).toFixed(0)}%`]),
+  ...browser.walking_workers.map((w) => [
+    `Chromium, ${w.workers} worker(s), walking set`,
+    `${f0(w.evals_per_s)} evals/s`,
+    `speed-up ${f2(w.speedup)}, efficiency ${(100 * w.efficiency).toFixed(0)}%${w.workers === 2 ? ` (${aim('walking_two_workers_speedup', '1.9')})` : ''}`,
+  ]),
   [
     'first walking gait at 0.5 m (median of 5 seeds)',
     `${f2(result.time_to_walk_s)} s`,
     `runs: ${result.time_to_walk_runs.map((r) => (r.seconds === null ? '-' : r.seconds.toFixed(1))).join(', ')} s (target 5 s)`,
   ],
-  ['paper run, one step length (1000 x 100)', `${f2(result.paper_one_step_s)} s`, `best walks: ${result.paper_one_step_walked ? 'yes' : 'no'} (target 30 s)`],
-  ['kernel .wasm', `${kb(result.wasm_bytes)}, ${kb(result.wasm_gzip_bytes)} gzip`, 'target 100 KB gzip'],
+  ['paper run, one step length (1000 x 100), all cores', `${f2(result.paper_one_step_s)} s`, `best walks: ${result.paper_one_step_walked ? 'yes' : 'no'} (${aim('paper_one_step_s', '10 s')})`],
+  [
+    'paper run: its first honest walk (20 s replay walks)',
+    result.paper_first_walk_s === null ? 'none' : `${f2(result.paper_first_walk_s)} s`,
+    result.paper_first_walk_generation === null ? '' : `generation ${result.paper_first_walk_generation}`,
+  ],
+  [
+    `${result.mujoco ?? 'MuJoCo WASM'} in Node, 1/240 s RK4, same biped`,
+    mujocoRk4 === null ? 'not installed' : `${f0(mujocoRk4)} steps/s`,
+    `native walking set is ${f2(targets.mujoco_rk4_ratio.value)}x it (${aim('mujoco_rk4_ratio', '80x')}); \`npm run bench:peer\` for more`,
+  ],
+  ['kernel .wasm', `${kb(result.wasm_bytes)}, ${kb(result.wasm_gzip_bytes)} gzip`, aim('wasm_gzip_kib', '60 KiB gzip')],
   ['JavaScript (gzip)', `${kb(result.page_js_gzip_bytes)} page, ${kb(result.js_gzip_bytes)} with workers`, ''],
   ['first contentful paint / first 3D view frame', `${f0(result.first_contentful_paint_ms)} ms / ${f0(result.first_view_frame_ms)} ms`, 'headless Chromium, software WebGL'],
 ];
 const table = [
-  `Measured ${result.date} on ${result.machine}; ${result.browser.match(/Chrom\S+/)?.[0] ?? result.browser}. Physics: ${result.integrator} (one step = 1/${RATE_HZ} s simulated). Fixed genome set: generation 0 of seed 1, 2000 genomes, 10 s each at 0.5 m. Command: \`npm run bench\`.`,
+  `Measured ${result.date} on ${result.machine}; ${result.browser.match(/Chrom\S+/)?.[0] ?? result.browser}. Physics: ${result.integrator} (one step = 1/${RATE_HZ} s simulated). Genome sets, 10 s each at 0.5 m: generation 0 of seed 1 (2000 random genomes, mean ${f2(native1.mean_simulated_s)} s simulated) and the walking set (${result.walking_genomes} genomes from generations 40-59 of seeded runs, \`web/bench/walking-set.txt\`, mean ${f2(result.walking_mean_simulated_s)} s simulated). Command: \`npm run bench${quick ? ' -- --quick' : ''}\`.`,
   '',
   '| measure | figure | note |',
   '| --- | --- | --- |',
   ...rows.map((r) => `| ${r.join(' | ')} |`),
 ].join('\n');
 
-const file = path.join(root, 'BENCHMARKS.md');
-const block = `<!-- bench:start -->\n${table}\n<!-- bench:end -->`;
-let text = fs.existsSync(file) ? fs.readFileSync(file, 'utf8') : '# Benchmarks\n';
-if (text.includes('<!-- bench:start -->')) text = text.replace(/<!-- bench:start -->[\s\S]*<!-- bench:end -->/, block);
-else text = text.replace(/^(# .*\n)/, `$1\n## Speed (\`npm run bench\`)\n\n${block}\n`);
-if (!quick) fs.writeFileSync(file, text);
+if (write && !quick) {
+  writeBenchmarks('bench', 'Speed (`npm run bench`)', table);
+} else if (write) log('--quick figures are not written to BENCHMARKS.md');
 
 if (asJson) console.log(JSON.stringify(result, null, 2));
 else console.log(`\n${table}\n`);
