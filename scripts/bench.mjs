@@ -184,13 +184,14 @@ const result = {
   targets,
 };
 targets.wasm_gzip_kib.value = wasmGzip / 1024;
-for (const t of Object.values(targets)) t.met = t.value === null ? null : t.at_most ? t.value <= t.target : t.value >= t.target;
+// A --quick run's figures are not figures (one try, a tiny paper run): no verdicts.
+for (const t of Object.values(targets)) t.met = t.value === null || quick ? null : t.at_most ? t.value <= t.target : t.value >= t.target;
 
 const f0 = (x) => (x === null || x === undefined ? '-' : Math.round(x).toLocaleString('en'));
 const f2 = (x) => (x === null || x === undefined ? '-' : x.toFixed(2));
 const kb = (x) => `${(x / 1024).toFixed(1)} KiB`;
 /** "target X: met" beside a figure. */
-const aim = (name, text) => `target ${text}: **${targets[name].met === null ? 'not measured' : targets[name].met ? 'met' : 'not met'}**`;
+const aim = (name, text) => `target ${text}: **${quick ? 'not judged (--quick)' : targets[name].met === null ? 'not measured' : targets[name].met ? 'met' : 'not met'}**`;
 const rates = (r) => `${f0(r.steps_per_s)} steps/s, ${f0(r.evals_per_s)} evals/s`;
 const rows = [
   ['native kernel, one core, generation 0', rates({ steps_per_s: result.native_steps_per_s, evals_per_s: result.native_evals_per_s }), ''],
