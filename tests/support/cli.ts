@@ -21,6 +21,11 @@ export interface CliEvolve {
   threads?: number;
   /** A genome code to start from (`--from`). */
   from?: string;
+  /** The style targets (`--cadence`, `--knee-lift`). */
+  cadence?: number;
+  kneeLift?: number;
+  /** Favourites at generations, `K:CODE,CODE;K2:CODE` (`--picks`). */
+  picks?: string;
 }
 
 /** The `code` of the genome `sanwalk evolve` returns for these settings. */
@@ -56,6 +61,9 @@ export function cliEvolveJson(args: CliEvolve): Record<string, unknown> {
   ];
   if (args.threads !== undefined) cli.push('--threads', String(args.threads));
   if (args.from !== undefined) cli.push('--from', args.from);
+  if (args.cadence !== undefined) cli.push('--cadence', String(args.cadence));
+  if (args.kneeLift !== undefined) cli.push('--knee-lift', String(args.kneeLift));
+  if (args.picks !== undefined) cli.push('--picks', args.picks);
   execFileSync('cargo', cli, { cwd: ROOT, stdio: ['ignore', 'ignore', 'inherit'], timeout: 900_000 });
   return JSON.parse(fs.readFileSync(out, 'utf8')) as Record<string, unknown>;
 }

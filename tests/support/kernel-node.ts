@@ -6,6 +6,7 @@ import * as kernel from '../../web/engine/kernel';
 import { facade, type KernelApi, type RunStart } from '../../web/engine/facade';
 import { EvolutionRun, type Evaluator, type GaSettings, type GenerationResult } from '../../web/engine/ga';
 import { chunkRanges } from '../../web/engine/pool';
+import type { RunPick } from '../../web/engine/picks';
 
 export const ROOT = path.resolve(import.meta.dirname, '..', '..');
 export const WASM = path.join(ROOT, 'wasm', 'pkg', 'sanwalk_wasm_bg.wasm');
@@ -16,13 +17,13 @@ export function loadKernel(): typeof kernel {
 }
 
 /** Evaluates a population in `parts` contiguous chunks and joins the metrics by index. */
-export function evaluateInChunks(genomes: Uint8Array, target: number, seconds: number, parts: number): Float64Array {
+export function evaluateInChunks(genomes: Uint8Array, target: number, seconds: number, parts: number, style?: kernel.Style): Float64Array {
   const gb = kernel.genomeBytes();
   const ml = kernel.metricsLen();
   const count = genomes.length / gb;
   const out = new Float64Array(count * ml);
   for (const { start, size } of chunkRanges(count, parts)) {
-    out.set(kernel.evaluate(genomes.slice(start * gb, (start + size) * gb), target, seconds), start * ml);
+    out.set(kernel.evaluate(genomes.slice(start * gb, (start + size) * gb), target, seconds, style), start * ml);
   }
   return out;
 }
@@ -33,7 +34,7 @@ export function nodeGaKernel(parts = 1): Evaluator {
   return {
     genomeBytes: kernel.genomeBytes(),
     metricsLen: kernel.metricsLen(),
-    evaluate: async (genomes, target, seconds) => evaluateInChunks(genomes, target, seconds, parts),
+    evaluate: async (genomes, target, seconds, style) => evaluateInChunks(genomes, target, seconds, parts, style),
   };
 }
 
@@ -44,8 +45,8 @@ export function nodeService(): KernelApi {
 }
 
 /** The page's run (the kernel's `Evolution` in the service, evaluated in `parts` chunks), in Node. */
-export async function* evolveInNode(parts: number, settings: GaSettings, start?: RunStart): AsyncGenerator<GenerationResult, void, void> {
-  const run = await EvolutionRun.start(nodeService(), settings, start);
+export async function* evolveInNode(parts: number, settings: GaSettings, start?: RunStart, picks: readonly RunPick[] = []): AsyncGenerator<GenerationResult, void, void> {
+  const run = await EvolutionRun.start(nodeService(), settings, start, picks);
   try {
     yield* run.generations(nodeGaKernel(parts));
   } finally {

@@ -3,8 +3,10 @@
 import { describe, expect, it } from 'vitest';
 import type { GenerationResult } from '../../web/engine/ga';
 import { kernelFacts, encodeCode } from '../../web/engine/kernel';
-import { cliEvolveCode } from '../support/cli';
-import { evolveInNode, loadKernel } from '../support/kernel-node';
+import { EvolutionRun } from '../../web/engine/ga';
+import { isPicksError, parsePicks, picksText } from '../../web/engine/picks';
+import { cliEvolveCode, cliEvolveJson } from '../support/cli';
+import { evolveInNode, loadKernel, nodeGaKernel, nodeService } from '../support/kernel-node';
 
 async function runTs(parts: number, step: number, pop: number, gens: number, seed: number): Promise<GenerationResult[]> {
   loadKernel();
@@ -36,5 +38,81 @@ describe('GA loop', () => {
     expect(results.length).toBe(3);
     const code = encodeCode(results.at(-1)!.bestGenome);
     expect(code).toBe(cliEvolveCode({ step: 0.5, pop: 40, gens: 3, seed: 3 }));
+  });
+
+  it('matches the CLI with style targets: --step 0.6 --cadence 110 --knee-lift 60', async () => {
+    loadKernel();
+    const settings = { target: 0.6, cadence: 110, kneeLift: 60, population: 30, generations: 3, seed: 2, seconds: kernelFacts().evaluationSeconds };
+    const results: GenerationResult[] = [];
+    for await (const r of evolveInNode(2, settings)) results.push(r);
+    const json = cliEvolveJson({ step: 0.6, pop: 30, gens: 3, seed: 2, cadence: 110, kneeLift: 60 });
+    expect(encodeCode(results.at(-1)!.bestGenome)).toBe(json.code);
+    expect(results.at(-1)!.best).toBe((json.metrics as { fitness: number }).fitness);
+  });
+
+  it('matches the CLI with picks: favourites at generation K breed generation K + 1 (--picks)', async () => {
+    loadKernel();
+    const favourites = [cliEvolveCode({ step: 0.5, pop: 20, gens: 2, seed: 7 }), cliEvolveCode({ step: 0.5, pop: 20, gens: 2, seed: 8 })];
+    const picks = [{ generation: 1, codes: favourites }];
+    const settings = { target: 0.5, population: 30, generations: 4, seed: 3, seconds: kernelFacts().evaluationSeconds };
+    const results: GenerationResult[] = [];
+    for await (const r of evolveInNode(2, settings, undefined, picks)) results.push(r);
+    const json = cliEvolveJson({ step: 0.5, pop: 30, gens: 4, seed: 3, picks: picksText(picks) });
+    expect(encodeCode(results.at(-1)!.bestGenome)).toBe(json.code);
+    expect(results.at(-1)!.best).toBe((json.metrics as { fitness: number }).fitness);
+    // Without the picks the run is another one from generation 2 on.
+    const plain: GenerationResult[] = [];
+    for await (const r of evolveInNode(2, settings)) plain.push(r);
+    expect(plain[1]!.best).toBe(results[1]!.best);
+    expect(plain.slice(2).map((r) => r.mean)).not.toEqual(results.slice(2).map((r) => r.mean));
+  });
+
+  it('records a pick at the generation it breeds from, and refuses one at the last', async () => {
+    loadKernel();
+    const code = cliEvolveCode({ step: 0.5, pop: 20, gens: 2, seed: 7 });
+    const run = await EvolutionRun.start(nodeService(), { target: 0.5, population: 20, generations: 3, seed: 1, seconds: kernelFacts().evaluationSeconds });
+    try {
+      expect(run.pickGeneration).toBe(0);
+      expect(() => run.pick([])).toThrow(/1 to 4/);
+      expect(run.pick([code])).toEqual({ generation: 0, codes: [code] });
+      const loop = run.generations(nodeGaKernel(1));
+      await loop.next();
+      // Paused after generation 0: the next pick breeds from generation 1, the last takes none.
+      expect(run.pickGeneration).toBe(1);
+      run.pick([code, code]);
+      expect(run.picks).toEqual([
+        { generation: 0, codes: [code] },
+        { generation: 1, codes: [code, code] },
+      ]);
+      await loop.next();
+      expect(run.pickGeneration).toBeNull();
+      expect(() => run.pick([code])).toThrow(/no generation left/);
+      await loop.return();
+    } finally {
+      run.free();
+    }
+  });
+});
+
+describe('picks text', () => {
+  it('reads and writes `K:CODE,CODE;K2:CODE` as --picks does, and says what is wrong', () => {
+    const picks = [
+      { generation: 3, codes: ['AQ', 'Ag'] },
+      { generation: 7, codes: ['Aw'] },
+    ];
+    expect(picksText(picks)).toBe('3:AQ,Ag;7:Aw');
+    expect(parsePicks('3:AQ,Ag;7:Aw;')).toEqual(picks);
+    expect(parsePicks('')).toEqual([]);
+    const key = (text: string): string => {
+      const r = parsePicks(text);
+      return isPicksError(r) ? r.key : 'ok';
+    };
+    expect(key('3AQ')).toBe('picksBadGroup');
+    expect(key('x:AQ')).toBe('picksBadGeneration');
+    expect(key('-1:AQ')).toBe('picksBadGeneration');
+    expect(key('3:')).toBe('picksBadCodes');
+    expect(key('3:A,B,C,D,E')).toBe('picksBadCodes');
+    expect(key('3:A<b>')).toBe('picksBadCodes');
+    expect(key('5:AQ;3:AQ')).toBe('picksOrder');
   });
 });

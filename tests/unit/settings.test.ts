@@ -1,7 +1,7 @@
 // Checking of settings typed or given in the URL: bounds (the step length's from the kernel's
 // targetRange()), parsing, clamping, and the URL query.
 import { beforeAll, describe, expect, it } from 'vitest';
-import { SPECS, boundsKnown, clampSetting, defaultSettings, isSettingError, parseSetting, readQuery, setTargetBounds, toQuery } from '../../web/engine/settings';
+import { SPECS, boundsKnown, clampSetting, defaultSettings, isSettingError, parseSetting, readQuery, setStyleBounds, setTargetBounds, toQuery } from '../../web/engine/settings';
 import { loadKernel } from '../support/kernel-node';
 
 const k = loadKernel();
@@ -26,7 +26,7 @@ describe('settings', () => {
   beforeAll(() => setTargetBounds(k.targetRange()));
 
   it('defaults to the paper-sized run at step 0.5 m', () => {
-    expect(defaultSettings(2)).toEqual({ target: 0.5, population: 1000, generations: 100, seed: 1, workers: 2 });
+    expect(defaultSettings(2)).toEqual({ target: 0.5, cadence: null, kneeLift: null, population: 1000, generations: 100, seed: 1, workers: 2 });
     expect(defaultSettings(0).workers).toBeGreaterThanOrEqual(1);
   });
 
@@ -69,7 +69,31 @@ describe('settings', () => {
     expect(q.text).toEqual({ population: '60', generations: '5', seed: '3', workers: '2', target: '0.4' });
     expect(q.autostart).toBe(true);
     expect(readQuery(new URLSearchParams('')).autostart).toBe(false);
-    expect(toQuery({ target: 0.5, population: 60, generations: 5, seed: 3, workers: 2 })).toBe('step=0.5&pop=60&gens=5&seed=3&workers=2');
+    expect(toQuery({ target: 0.5, cadence: null, kneeLift: null, population: 60, generations: 5, seed: 3, workers: 2 })).toBe('step=0.5&pop=60&gens=5&seed=3&workers=2');
+    expect(toQuery({ target: 0.5, cadence: 110, kneeLift: 60, population: 60, generations: 5, seed: 3, workers: 2 })).toBe('step=0.5&cadence=110&knee=60&pop=60&gens=5&seed=3&workers=2');
+    expect(readQuery(new URLSearchParams('?cadence=110&knee=55')).text).toEqual({ cadence: '110', kneeLift: '55' });
+  });
+
+  it('takes the style targets as optional, within the kernel ranges (styleRanges())', () => {
+    const [c0, c1, k0, k1] = k.styleRanges();
+    setStyleBounds([c0, c1, k0, k1]);
+    expect([SPECS.cadence.min, SPECS.cadence.max, SPECS.kneeLift.min, SPECS.kneeLift.max]).toEqual([c0, c1, k0, k1]);
+    // Empty is "not asked": the walk's natural cadence.
+    expect(parseSetting(SPECS.cadence, '  ', 'cadence')).toBeNull();
+    expect(parseSetting(SPECS.cadence, String(c0), 'cadence')).toBe(c0);
+    expect(parseSetting(SPECS.kneeLift, String(k1), 'knee')).toBe(k1);
+    for (const [spec, text] of [
+      [SPECS.cadence, String(c1 + 1)],
+      [SPECS.cadence, String(c0 - 1)],
+      [SPECS.kneeLift, String(k1 + 0.5)],
+    ] as const) {
+      const r = parseSetting(spec, text, 'x');
+      expect(isSettingError(r) && r.key).toBe('errorRange');
+    }
+    expect(isSettingError(parseSetting(SPECS.cadence, 'fast', 'x'))).toBe(true);
+    // The step length is not optional.
+    expect(isSettingError(parseSetting(SPECS.target, '', 'step'))).toBe(true);
+    expect(() => setStyleBounds([1, 2])).toThrow(/two ranges/);
   });
 });
 

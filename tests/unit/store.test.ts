@@ -92,7 +92,7 @@ describe('saved gaits in IndexedDB (idb)', () => {
 
 describe('checkpoint writer', () => {
   const checkpoint = (generation: number) => ({
-    settings: { target: 0.5, population: 2, generations: 10, seed: 1, workers: 2 },
+    settings: { target: 0.5, cadence: null, kneeLift: null, population: 2, generations: 10, seed: 1, workers: 2 },
     start: { generation, population: new Uint8Array(8) },
     history: Array.from({ length: generation }, (_, g) => ({ generation: g, best: 1, mean: 0, stepLength: 0.5, distance: 1, excluded: [2], archived: 0 })),
     bestCode: 'x',
@@ -137,7 +137,7 @@ describe('storage unavailable', () => {
 
 describe('stored checkpoints', () => {
   const good = {
-    settings: { target: 0.5, population: 2, generations: 5, seed: 1, workers: 2 },
+    settings: { target: 0.5, cadence: null, kneeLift: 50, population: 2, generations: 5, seed: 1, workers: 2 },
     start: { generation: 2, population: new Uint8Array(8) },
     history: [
       { generation: 0, best: 1, mean: 0.5, stepLength: 0.3, distance: 1, excluded: [2] },
@@ -205,15 +205,23 @@ describe('checkpoints stored by an older page', () => {
     const store = await GaitStore.open(factory);
     await putRaw(factory, old);
     const loaded = await store.loadCheckpoint();
-    expect(loaded?.settings).toEqual({ target: 0.5, population: 2, generations: 5, seed: 1, workers: 2 });
+    // Before the style targets there were none asked, and no picks.
+    expect(loaded?.settings).toEqual({ target: 0.5, cadence: null, kneeLift: null, population: 2, generations: 5, seed: 1, workers: 2 });
+    expect(loaded?.picks).toEqual([]);
     // The history's stepLength is the achieved one, and stays.
     expect(loaded?.history).toEqual(old.history);
     expect(loaded?.start.generation).toBe(2);
   });
 
   it("leaves a checkpoint in today's shape as it is", () => {
-    const today = { ...old, settings: { target, ...sizes } };
+    const today = { ...old, settings: { target, cadence: 100, kneeLift: null, ...sizes }, picks: [{ generation: 1, codes: ['AQ'] }] };
     expect(upgradeCheckpoint(today)).toBe(today);
+    expect(isCheckpoint(today)).toBe(true);
+    // One saved with the step length as target but before the style targets still resumes.
+    const beforeStyle = { ...old, settings: { target, ...sizes } };
+    expect(isCheckpoint(upgradeCheckpoint(beforeStyle))).toBe(true);
+    expect((upgradeCheckpoint(beforeStyle) as typeof today).settings.cadence).toBeNull();
+    expect(isCheckpoint({ ...today, picks: [{ generation: 1, codes: [3] }] })).toBe(false);
     expect(upgradeCheckpoint(null)).toBeNull();
   });
 });

@@ -21,6 +21,7 @@ import type { RunCheckpoint } from '../engine/run';
 import { detectLang, formatDuration, onLangChange, reasonText, setLang, t, translateTree, lang, type Lang, type MessageKey } from '../lib/i18n';
 import { defaultSettings, readQuery, toQuery, type Settings } from '../engine/settings';
 import { SettingsForm } from './settings-form';
+import { LinkPicks } from './link-picks';
 import { byId as $ } from '../lib/dom';
 import { errorMessage } from '../lib/errors';
 import { service } from '../engine/service';
@@ -101,6 +102,7 @@ export function startApp(): void {
     $('messages').lastElementChild?.classList.add('notice');
   };
   const form = new SettingsForm(fromQuery, defaults, notice, () => updateButtons());
+  const linkPicks = new LinkPicks(query, (text) => messages.show(text));
   const validate = (): Settings | null => form.validate();
 
   // The view: without WebGL the rest of the page still works, with a message saying why.
@@ -320,7 +322,10 @@ export function startApp(): void {
     chart.reset(settings.target, settings.generations);
     updateMetrics();
     history.replaceState(null, '', `?${toQuery(settings)}${query.has('lang') ? `&lang=${lang()}` : ''}`);
-    void controller.evolve({ ...settings }, from).then(updateProgress);
+    // A "Share run" link's picks go to the run it starts (checked by the kernel first).
+    const picks = from ? null : linkPicks.take(settings.generations);
+    if (picks) void picks.then((p) => controller.evolve({ ...settings }, from, p)).then(updateProgress);
+    else void controller.evolve({ ...settings }, from).then(updateProgress);
   }
 
   $('settings').addEventListener('submit', (e) => {
@@ -457,6 +462,7 @@ export function startApp(): void {
   const warm = controller.ensurePool(initial?.workers ?? defaults.workers).then(
     (pool) => {
       form.applyTargetBounds(pool.targetRange);
+      form.applyStyleBounds(pool.styleRanges);
       form.showPresets(kernelFacts().paperSteps);
       void viewSettled.then(() => view?.setLayout(kernelFacts().layout));
       initial = validate();

@@ -2,12 +2,26 @@
 // (a number out of bounds clamped, with a notice), checked as they are typed with a message at
 // each field, the step slider and the paper's presets. The rules are engine/settings.ts's; this
 // file only moves text between them and the page.
-import { SPECS, boundsKnown, clampSetting, isSettingError, parseSetting, setTargetBounds, type QuerySettings, type SettingError, type SettingName, type Settings } from '../engine/settings';
+import {
+  SPECS,
+  boundsKnown,
+  clampSetting,
+  isSettingError,
+  parseSetting,
+  setStyleBounds,
+  setTargetBounds,
+  type QuerySettings,
+  type SettingError,
+  type SettingName,
+  type Settings,
+} from '../engine/settings';
 import { byId } from '../lib/dom';
 import { t } from '../lib/i18n';
 
 const FIELD_IDS: Record<SettingName, string> = {
   target: 'f-step',
+  cadence: 'f-cadence',
+  kneeLift: 'f-knee',
   population: 'f-pop',
   generations: 'f-gens',
   seed: 'f-seed',
@@ -18,8 +32,10 @@ function field(name: SettingName): HTMLInputElement {
   return byId(FIELD_IDS[name]) as HTMLInputElement;
 }
 
-/** A setting as its field shows it (the target with two decimals, as the slider moves it). */
-function shown(name: SettingName, value: number): string {
+/** A setting as its field shows it (the target with two decimals, as the slider moves it; a
+ *  style target not asked is empty). */
+function shown(name: SettingName, value: number | null): string {
+  if (value === null) return '';
   return name === 'target' ? value.toFixed(2) : String(value);
 }
 
@@ -40,8 +56,9 @@ export class SettingsForm {
     for (const spec of Object.values(SPECS)) {
       let text = fromQuery.text[spec.name] ?? shown(spec.name, defaults[spec.name]);
       // A number out of bounds in the link is clamped (with a notice); a non-number stays, and
-      // its field says why. The target's bounds come from the kernel (applyTargetBounds).
-      const clamped = fromQuery.text[spec.name] !== undefined && boundsKnown(spec) ? clampSetting(spec, text) : null;
+      // its field says why. The target's bounds come from the kernel (applyTargetBounds). A style
+      // target out of its range is not clamped but said at its field: it changes the walk asked for.
+      const clamped = fromQuery.text[spec.name] !== undefined && !spec.optional && boundsKnown(spec) ? clampSetting(spec, text) : null;
       if (clamped?.clamped) {
         this.clampNotices.push(t('settingClamped', { field: t(spec.label), value: text.trim(), min: spec.min, max: spec.max, used: clamped.text }));
         text = clamped.text;
@@ -68,7 +85,7 @@ export class SettingsForm {
 
   /** Reads and checks every field, showing inline messages; the settings if all are valid. */
   validate(): Settings | null {
-    const values: Partial<Settings> = {};
+    const values: Partial<Record<SettingName, number | null>> = {};
     for (const spec of Object.values(SPECS)) {
       const el = field(spec.name);
       const parsed = parseSetting(spec, el.value, t(spec.label));
@@ -85,7 +102,7 @@ export class SettingsForm {
         values[spec.name] = parsed;
       }
     }
-    const target = values.target;
+    const target = values.target ?? undefined;
     if (target !== undefined) {
       this.stepRange.value = String(target);
       byId('step-out').textContent = `${target.toFixed(2)} m`;
@@ -95,18 +112,18 @@ export class SettingsForm {
     formError.hidden = !this.invalid;
     formError.textContent = this.invalid ? t('errorFixInputs') : '';
     this.changed();
-    return this.invalid ? null : (values as Settings);
+    return this.invalid ? null : (values as unknown as Settings);
   }
 
   /** The settings if every field is valid, without touching the form (read on every generation). */
   read(): Settings | null {
-    const values: Partial<Settings> = {};
+    const values: Partial<Record<SettingName, number | null>> = {};
     for (const spec of Object.values(SPECS)) {
       const parsed = parseSetting(spec, field(spec.name).value, '');
       if (isSettingError(parsed)) return null;
       values[spec.name] = parsed;
     }
-    return values as Settings;
+    return values as unknown as Settings;
   }
 
   /** Puts settings into the fields (a restored run) and checks them. */
@@ -134,6 +151,13 @@ export class SettingsForm {
       this.notice(t('settingClamped', { field: t(spec.label), value: text.trim(), min: spec.min, max: spec.max, used: clamped.text }));
       field('target').value = clamped.text;
     }
+  }
+
+  /** The kernel's `styleRanges()` become the style targets' bounds (and the fields' hints); a
+   *  value from the link outside them is said at its field when the form is checked. */
+  applyStyleBounds(ranges: [number, number, number, number]): void {
+    setStyleBounds(ranges);
+    for (const name of ['cadence', 'kneeLift'] as const) field(name).placeholder = t('styleNatural', { min: SPECS[name].min, max: SPECS[name].max });
   }
 
   /** The paper's step lengths as preset buttons (the kernel's, once a worker reported them). */

@@ -17,6 +17,8 @@ export interface KernelSizes {
   metricNames: string[];
   /** The target step lengths the kernel accepts (its `targetRange()`): the form's bounds. */
   targetRange: [number, number];
+  /** The style targets' bounds (its `styleRanges()`): [cadence min, max, knee lift min, max]. */
+  styleRanges: [number, number, number, number];
   /** Paper step lengths, seconds, exclusion reasons, the frame layout and body (kernel.ts). */
   facts: kernel.KernelFacts;
 }
@@ -107,6 +109,7 @@ export const facade = {
       traceColumns: kernel.traceColumns(),
       metricNames: [...kernel.metricNamesInOrder()],
       targetRange: kernel.targetRange(),
+      styleRanges: kernel.styleRanges(),
       facts: kernel.kernelFacts(),
     };
   },
@@ -115,9 +118,10 @@ export const facade = {
     return bytes(kernel.initialPopulation(seed, pop));
   },
 
-  /** Metrics of a contiguous chunk of a population (what the pool workers do). */
-  async evaluate(genomes: Uint8Array, target: number, seconds: number): Promise<Float64Array> {
-    return floats(kernel.evaluate(genomes, target, seconds));
+  /** Metrics of a contiguous chunk of a population (what the pool workers do), the fitness with
+   *  the run's style targets (none when absent). */
+  async evaluate(genomes: Uint8Array, target: number, seconds: number, style?: kernel.Style): Promise<Float64Array> {
+    return floats(kernel.evaluate(genomes, target, seconds, style));
   },
 
   /** A new run (or a saved one resumed); returns its handle and the generation to evaluate. */
@@ -138,6 +142,20 @@ export const facade = {
     const next = step(r);
     if (next) bytes(next.population);
     return { generation: generation!, bestIndex: bestIndex!, best: best!, mean: mean!, archived: archived!, bestGenome: bytes(r.evaluatedGenome(bestIndex!)), next };
+  },
+
+  /** "Breed from these": 1-4 favourite genomes (bytes, one after another) are the parents of
+   *  the generation the run's next `runAdvance` breeds (`Evolution.pick`). */
+  async runPick(id: number, favourites: Uint8Array): Promise<void> {
+    run(id).pick(favourites);
+  },
+
+  /** The paper's figure 4 for the run's gallery of `max` walks: the two that move most
+   *  differently (indices into the gallery's order) and the kernel's SVG of them. */
+  async runFigure(id: number, max: number): Promise<{ pair: number[]; svg: string }> {
+    const r = run(id);
+    const pair = Array.from(r.figurePair(max));
+    return { pair, svg: pair.length > 0 ? r.figureSvg(max) : '' };
   },
 
   /** Up to `max` distinct honest, stable walks of the run's archive, fittest first. */
@@ -240,6 +258,16 @@ export const facade = {
   },
 
   /** The gait cycle as `sanwalk replay CODE --step TARGET --seconds S --cycle FILE.csv` writes it. */
+  /** One walk's gait cycle (`gaitCycle()`: hip and knee over one stride, the normal band). */
+  async gaitCycle(genome: Uint8Array, target: number, seconds: number): Promise<Float64Array> {
+    return floats(kernel.gaitCycle(genome, target, seconds));
+  },
+
+  /** A walk's stick-figure strip of one stride as the kernel's SVG (the paper's figure 4). */
+  async stripSvg(genome: Uint8Array, target: number, figures: number, title: string): Promise<string> {
+    return kernel.stripSvg(genome, target, figures, title);
+  },
+
   async gaitCycleCsv(genome: Uint8Array, target: number, seconds: number): Promise<string> {
     return kernel.gaitCycleCsv(genome, target, seconds);
   },

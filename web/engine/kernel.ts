@@ -372,6 +372,25 @@ export function targetRange(): [number, number] {
   return [r[0]!, r[1]!];
 }
 
+/** The style targets the kernel accepts: [cadence min, max] steps/min, [knee lift min, max]
+ *  degrees (its `styleRanges()`, the `--cadence` and `--knee-lift` bounds). */
+export function styleRanges(): [number, number, number, number] {
+  assertReady();
+  const r = raw.styleRanges();
+  return [r[0]!, r[1]!, r[2]!, r[3]!];
+}
+
+/** A stick-figure strip of one stride of a walk (the paper's figure 4), as SVG text written by
+ *  the kernel: `figures` poses over one walk cycle, titled. */
+export function stripSvg(genome: Uint8Array, target: number, figures: number, title: string): string {
+  assertReady();
+  try {
+    return raw.stripSvg(genome, target, figures, title);
+  } catch (error) {
+    throw asError(error);
+  }
+}
+
 export function excludedReasonName(code: number): string {
   assertReady();
   return raw.excludedReasonName(code);

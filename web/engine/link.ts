@@ -14,7 +14,7 @@ export const MAX_SHARE_URL = 300;
  */
 export const MAX_LINK_CHARS = 2000;
 /** The run settings a link carries in its query (docs/web.md), in this order. */
-export const RUN_KEYS = ['step', 'pop', 'gens', 'seed'] as const;
+export const RUN_KEYS = ['step', 'cadence', 'knee', 'pop', 'gens', 'seed'] as const;
 export type RunKey = (typeof RUN_KEYS)[number];
 
 export interface LinkError {

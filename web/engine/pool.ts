@@ -7,7 +7,7 @@ import * as Comlink from 'comlink';
 import { errorMessage, isWorkerFault, WORKER_FAULT } from '../lib/errors';
 import type { Evaluator } from './ga';
 import type { KernelApi, KernelSizes } from './facade';
-import { setKernelFacts, setMetricNames } from './kernel';
+import { setKernelFacts, setMetricNames, type Style } from './kernel';
 import { Lifeline } from './lifeline';
 
 export type { KernelSizes } from './facade';
@@ -125,6 +125,11 @@ export class WorkerPool implements Evaluator {
     return this.kernelSizes().targetRange;
   }
 
+  /** The kernel's `styleRanges()`: [cadence min, max, knee lift min, max]. */
+  get styleRanges(): [number, number, number, number] {
+    return this.kernelSizes().styleRanges;
+  }
+
   get metricsLen(): number {
     return this.kernelSizes().metricsLen;
   }
@@ -217,7 +222,7 @@ export class WorkerPool implements Evaluator {
     return this.robust(0, 1, (api) => api.initialPopulation(seed, pop));
   }
 
-  async evaluate(genomes: Uint8Array, target: number, seconds: number): Promise<Float64Array> {
+  async evaluate(genomes: Uint8Array, target: number, seconds: number, style?: Style): Promise<Float64Array> {
     const { genomeBytes, metricsLen } = this.kernelSizes();
     const count = genomes.length / genomeBytes;
     if (!Number.isInteger(count)) throw new RangeError(`population of ${genomes.length} bytes is not whole genomes of ${genomeBytes}`);
@@ -232,7 +237,7 @@ export class WorkerPool implements Evaluator {
       const part = await this.robust(c, size, (api) => {
         // A fresh copy per attempt: the transfer empties it.
         const chunk = genomes.slice(first * genomeBytes, (first + size) * genomeBytes);
-        return api.evaluate(Comlink.transfer(chunk, [chunk.buffer]), target, seconds);
+        return api.evaluate(Comlink.transfer(chunk, [chunk.buffer]), target, seconds, style);
       });
       if (part.length !== size * metricsLen) throw new WorkerError(`worker ${c} returned ${part.length} metrics for ${size} genomes`);
       metrics.set(part, first * metricsLen);

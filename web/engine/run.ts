@@ -8,6 +8,7 @@ import { Metric, kernelFacts, metricsAt, type GaitMetrics } from './kernel';
 import { WorkerPool, type WorkerFault } from './pool';
 import { service } from './service';
 import { EXCLUSION_CODES, RunHistory, type HistoryPoint } from './history';
+import { picksText, type RunPick } from './picks';
 import type { Settings } from './settings';
 
 export type { HistoryPoint } from './history';
@@ -26,6 +27,8 @@ export interface RunCheckpoint {
   bestCode: string;
   /** The run's archive parts (EvolutionRun.archive()) so a resumed run keeps its gallery. */
   archive?: ArchiveParts;
+  /** The run's picks ("Breed from these"), made and still to come, read when it is saved. */
+  readonly picks?: readonly RunPick[];
 }
 
 export interface GenerationEvent {
@@ -54,6 +57,8 @@ export interface RunListener {
   generation?(event: GenerationEvent): void;
   /** A worker stopped and its work was redone on a fresh one (the result is unchanged). */
   fault?(fault: WorkerFault): void;
+  /** Favourites were picked ("Breed from these"): the run's checkpoint now carries them. */
+  picked?(pick: RunPick, checkpoint: RunCheckpoint | null): void;
 }
 
 /** What tests read on `window.__sanwalk`: a frozen snapshot, replaced on every change. */
@@ -70,6 +75,8 @@ export interface RunStatus {
   readonly workerFaults: number;
   /** The generation a restored run resumes at (-1 if this run was not restored). */
   readonly resumedFrom: number;
+  /** The run's picks as `sanwalk evolve --picks` takes them ('' if none). */
+  readonly picks: string;
 }
 
 export class RunController {
@@ -96,6 +103,8 @@ export class RunController {
   private workerFaults = 0;
   private resumedFrom = -1;
   private settings: Settings | null = null;
+  /** The last generation's checkpoint (what a pick while paused saves again, with the pick). */
+  private lastCheckpoint: RunCheckpoint | null = null;
 
   get state(): RunState {
     return this._state;
@@ -171,6 +180,7 @@ export class RunController {
       error: this.errorMessage,
       workerFaults: this.workerFaults,
       resumedFrom: this.resumedFrom,
+      picks: picksText(this.evolution?.picks ?? []),
     });
   }
 
@@ -184,7 +194,7 @@ export class RunController {
    * Starts a new run with these settings (stopping any run in progress), or continues a saved
    * one from its checkpoint (a reloaded page): same generations, same result.
    */
-  async evolve(settings: Settings, from?: RunCheckpoint): Promise<void> {
+  async evolve(settings: Settings, from?: RunCheckpoint, picks: readonly RunPick[] = []): Promise<void> {
     const id = ++this.runId;
     this.releasePause();
     this.clear();
@@ -210,9 +220,17 @@ export class RunController {
     this.evolution = null;
     let evolution: EvolutionRun;
     try {
-      const ga = { target: settings.target, population: settings.population, generations: settings.generations, seed: settings.seed, seconds: kernelFacts().evaluationSeconds };
+      const ga = {
+        target: settings.target,
+        cadence: settings.cadence,
+        kneeLift: settings.kneeLift,
+        population: settings.population,
+        generations: settings.generations,
+        seed: settings.seed,
+        seconds: kernelFacts().evaluationSeconds,
+      };
       const start = from ? { ...from.start, archive: from.archive } : undefined;
-      evolution = await EvolutionRun.start(await service(), ga, start);
+      evolution = await EvolutionRun.start(await service(), ga, start, from?.picks ?? picks);
     } catch (error) {
       if (id === this.runId) this.fail(error);
       return;
@@ -260,6 +278,31 @@ export class RunController {
     }
   }
 
+  /** The run's picks so far and to come (none before a run). */
+  get runPicks(): RunPick[] {
+    return this.evolution?.picks ?? [];
+  }
+
+  /** The generation favourites picked now would breed from (null: none, the run is not going or
+   *  is at its last generation). */
+  get pickGeneration(): number | null {
+    if (this._state !== 'running' && this._state !== 'paused') return null;
+    return this.evolution?.pickGeneration ?? null;
+  }
+
+  /**
+   * "Breed from these": the favourites (1-4 genome codes) breed the next generation bred; pause-
+   * safe, as a generation in flight finishes first. The pick is part of the run (status, share
+   * links, the checkpoint, which is saved again with it).
+   */
+  pick(codes: readonly string[]): RunPick {
+    const run = this.evolution;
+    if (!run || this.pickGeneration === null) throw new Error('no run is going that can breed from favourites');
+    const pick = run.pick(codes);
+    for (const l of this.listeners) l.picked?.(pick, this.lastCheckpoint);
+    return pick;
+  }
+
   /** Pauses after the generation in flight. */
   pause(): void {
     if (this._state === 'running') this.pauseRequested = true;
@@ -288,6 +331,7 @@ export class RunController {
 
   private clear(): void {
     this.pauseRequested = false;
+    this.lastCheckpoint = null;
     this.history = new RunHistory(0);
     this.bestCode = '';
     this.bestMetrics = null;
@@ -347,8 +391,9 @@ export class RunController {
       eta,
       excluded: excludedCounts,
       archived: result.archived,
-      checkpoint: result.next ? checkpointOf(settings, { generation: result.generation + 1, population: result.next }, this.history, bestCode) : null,
+      checkpoint: result.next ? checkpointOf(settings, { generation: result.generation + 1, population: result.next }, this.history, bestCode, this.evolution) : null,
     };
+    this.lastCheckpoint = event.checkpoint;
     for (const l of this.listeners) l.generation?.(event);
   }
 
@@ -369,7 +414,7 @@ export class RunController {
  *  the history up to its own generation however far the run has gone since. It keeps no points
  *  of its own: the page holds on to the last generation's event, and a history copied into it
  *  would be the run's whole history again, growing with the run. */
-function checkpointOf(settings: Settings, start: GaStart, history: RunHistory, bestCode: string): RunCheckpoint {
+function checkpointOf(settings: Settings, start: GaStart, history: RunHistory, bestCode: string, run: EvolutionRun | null): RunCheckpoint {
   const generations = start.generation;
   return {
     settings: { ...settings },
@@ -378,5 +423,9 @@ function checkpointOf(settings: Settings, start: GaStart, history: RunHistory, b
       return history.points(generations);
     },
     bestCode,
+    // The picks when saved: one made while paused at this checkpoint is in it.
+    get picks() {
+      return run?.picks ?? [];
+    },
   };
 }

@@ -1,8 +1,8 @@
 // A run's settings (the one settings type of the page, the run and the store): their bounds, defaults, and checking of what a person typed or put in the URL
-// (?step=&pop=&gens=&seed=&workers=&autostart=1). Pure functions, so they are unit-tested.
+// (?step=&cadence=&knee=&pop=&gens=&seed=&workers=&autostart=1). Pure functions, so they are unit-tested.
 import type { MessageKey } from '../lib/i18n';
 
-export type SettingName = 'target' | 'population' | 'generations' | 'seed' | 'workers';
+export type SettingName = 'target' | 'cadence' | 'kneeLift' | 'population' | 'generations' | 'seed' | 'workers';
 
 export interface SettingSpec {
   name: SettingName;
@@ -13,6 +13,8 @@ export interface SettingSpec {
   max: number;
   integer: boolean;
   step: number;
+  /** A style target: empty means not asked (null, the walk's natural value). */
+  optional?: boolean;
 }
 
 export const SPECS: Record<SettingName, SettingSpec> = {
@@ -20,6 +22,10 @@ export const SPECS: Record<SettingName, SettingSpec> = {
   // once a kernel is loaded (NaN until then: not checked, and Evolve waits for the kernel anyway).
   // Its URL key stays `step`, so every link made so far keeps working.
   target: { name: 'target', query: 'step', label: 'targetStepLength', min: Number.NaN, max: Number.NaN, integer: false, step: 0.01 },
+  // The style targets beside the step length (`sanwalk evolve --cadence --knee-lift`): off when
+  // empty; their bounds are the kernel's `styleRanges()` (`setStyleBounds`), NaN until it loaded.
+  cadence: { name: 'cadence', query: 'cadence', label: 'styleCadence', min: Number.NaN, max: Number.NaN, integer: false, step: 1, optional: true },
+  kneeLift: { name: 'kneeLift', query: 'knee', label: 'styleKneeLift', min: Number.NaN, max: Number.NaN, integer: false, step: 1, optional: true },
   population: { name: 'population', query: 'pop', label: 'population', min: 10, max: 10000, integer: true, step: 1 },
   generations: { name: 'generations', query: 'gens', label: 'generations', min: 1, max: 10000, integer: true, step: 1 },
   seed: { name: 'seed', query: 'seed', label: 'seed', min: 0, max: 4294967295, integer: true, step: 1 },
@@ -29,6 +35,9 @@ export const SPECS: Record<SettingName, SettingSpec> = {
 export interface Settings {
   /** The asked step length (m); the achieved one is a walk's `stepLength` metric. */
   target: number;
+  /** Asked cadence (steps/min) and swing knee peak (degrees); null: not asked, walk naturally. */
+  cadence: number | null;
+  kneeLift: number | null;
   population: number;
   generations: number;
   seed: number;
@@ -47,6 +56,14 @@ export function setTargetBounds(range: ArrayLike<number>): void {
   SPECS.target.max = max;
 }
 
+/** Sets the style targets' bounds from the kernel's `styleRanges()` ([cadence min, max, knee
+ *  lift min, max]): one rule with `sanwalk evolve --cadence --knee-lift`. */
+export function setStyleBounds(ranges: ArrayLike<number>): void {
+  const r = Array.from(ranges);
+  if (r.length !== 4 || !r.every(Number.isFinite) || !(r[0]! < r[1]!) || !(r[2]! < r[3]!)) throw new Error(`the kernel's style ranges are not two ranges: ${r.join(', ')}`);
+  [SPECS.cadence.min, SPECS.cadence.max, SPECS.kneeLift.min, SPECS.kneeLift.max] = r as [number, number, number, number];
+}
+
 /** Whether a spec's bounds are known (the step length's come from the kernel). */
 export function boundsKnown(spec: SettingSpec): boolean {
   return Number.isFinite(spec.min) && Number.isFinite(spec.max);
@@ -56,6 +73,8 @@ export function boundsKnown(spec: SettingSpec): boolean {
 export function defaultSettings(cores: number): Settings {
   return {
     target: 0.5,
+    cadence: null,
+    kneeLift: null,
     population: 1000,
     generations: 100,
     seed: 1,
@@ -68,9 +87,11 @@ export interface SettingError {
   values: Record<string, string | number>;
 }
 
-/** Parses one value; a number or an error saying what is wrong, for an inline message. */
-export function parseSetting(spec: SettingSpec, text: string, fieldLabel: string): number | SettingError {
+/** Parses one value; a number (null: an optional one left empty) or an error saying what is
+ *  wrong, for an inline message. */
+export function parseSetting(spec: SettingSpec, text: string, fieldLabel: string): number | null | SettingError {
   const trimmed = text.trim();
+  if (spec.optional && trimmed === '') return null;
   // Number('') is 0 and Number('0x10') is 16: accept plain decimals only.
   if (!/^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/.test(trimmed)) return { key: 'errorMustBeNumber', values: { field: fieldLabel } };
   const value = Number(trimmed);
@@ -80,8 +101,8 @@ export function parseSetting(spec: SettingSpec, text: string, fieldLabel: string
   return value;
 }
 
-export function isSettingError(v: number | SettingError): v is SettingError {
-  return typeof v !== 'number';
+export function isSettingError(v: number | null | SettingError): v is SettingError {
+  return typeof v === 'object' && v !== null;
 }
 
 export interface QuerySettings {
@@ -122,6 +143,9 @@ export function clampSetting(spec: SettingSpec, text: string): { value: number; 
 /** The query string for these settings (share links). */
 export function toQuery(settings: Settings): string {
   const q = new URLSearchParams();
-  for (const spec of Object.values(SPECS)) q.set(spec.query, String(settings[spec.name]));
+  for (const spec of Object.values(SPECS)) {
+    const v = settings[spec.name];
+    if (v !== null) q.set(spec.query, String(v));
+  }
   return q.toString();
 }

@@ -219,9 +219,50 @@ const en = {
   exportCycleCsvHint: 'Hip and knee angles over one stride with the normal band, as `sanwalk replay CODE --cycle FILE.csv` writes them',
 } as const;
 
-export type MessageKey = keyof typeof en;
+// Issue 13, the person steers: style targets, favourites and "Breed from these", the lineup to
+// choose from, the paper's figure (kept in a block of their own).
+const enSteer = {
+  styleTargets: 'Style targets (optional)',
+  styleCadence: 'Cadence',
+  styleKneeLift: 'Knee lift',
+  stepsPerMinute: 'steps/min',
+  styleNatural: 'natural ({min}–{max})',
+  styleHint: 'Empty: the walk’s natural cadence and knee lift. Knee lift is the swing knee’s peak flexion. As `sanwalk evolve --cadence --knee-lift`.',
+  styleAsked: 'asked: {cadence} steps/min, knee lift {knee}°',
+  picksBadGroup: 'The link’s picks are damaged: “{group}” is not GENERATION:CODE,CODE. The run starts without them.',
+  picksBadGeneration: 'The link’s picks are damaged: “{generation}” is not a generation. The run starts without them.',
+  picksBadCodes: 'The link’s picks at generation {generation} are damaged: 1 to {max} genome codes, separated by commas. The run starts without them.',
+  picksOrder: 'The link’s picks are damaged: generation {generation} comes after a later one. The run starts without them.',
+  picksBadCode: 'The link’s picks hold a genome code the kernel cannot read ({reason}). The run starts without them.',
+  picksPastEnd: 'The link’s picks at generation {generation} are past this run’s last generation ({last}); they are left out.',
+  favourite: 'Favourite',
+  favouriteLabel: 'Mark walk {n} as a favourite',
+  breedFromThese: 'Breed from these',
+  breedHint: 'Mark 1 to {max} favourites, then breed the next generation from them (they are kept as elites). Pause the run to choose.',
+  breedHintDone: 'The run has ended: start a run with more generations to breed from favourites.',
+  breedTooMany: 'At most {max} favourites.',
+  breedDone: 'Generation {generation} is bred from {n, plural, one {# favourite} other {# favourites}}.',
+  breedFailed: 'Could not breed from the favourites: {message}',
+  picksSoFar: 'Picks so far: {picks}',
+  gallerySort: 'Sort by',
+  sortFitness: 'fitness',
+  sortHuman: 'human-likeness',
+  sortCadence: 'cadence',
+  sortKneePeak: 'knee peak',
+  galleryCycleLabel: 'Walk {n}: hip and knee over one stride, over the normal band',
+  paperFigureTitle: 'The paper’s figure 4: two walks at each step length',
+  paperFigureIntro:
+    'For each step length, the two gallery walks that move most differently, as stick figures over one stride (drawn by the kernel, as `sanwalk paper --figures`) and as gait-cycle curves.',
+  paperFigureOne: 'Only one honest, stable walk at this step length: no second walk to compare.',
+  paperFigureNone: 'No honest, stable walk at this step length in this budget.',
+  paperFigureAt: 'Step length {target} m',
+  paperFigurePng: 'PNG',
+  paperFigureSvg: 'SVG',
+} as const;
 
-const ja: Record<MessageKey, string> = {
+export type MessageKey = keyof typeof en | keyof typeof enSteer;
+
+const ja: Record<keyof typeof en, string> = {
   title: 'sanwalk',
   subtitle: '遺伝的アルゴリズムで進化する人間の歩行',
   paper: '上田・李・谷内田「遺伝的アルゴリズムを用いた人間の歩行アニメーション」に基づく',
@@ -433,11 +474,49 @@ const ja: Record<MessageKey, string> = {
   exportCycleCsvHint: '一周期の股関節と膝の角度と通常の帯（`sanwalk replay CODE --cycle FILE.csv` と同じ）',
 };
 
-const dictionaries: Record<Lang, Record<MessageKey, string>> = { en, ja };
+const jaSteer: Record<keyof typeof enSteer, string> = {
+  styleTargets: 'スタイルの目標（任意）',
+  styleCadence: 'ケイデンス',
+  styleKneeLift: '膝の上がり',
+  stepsPerMinute: '歩/分',
+  styleNatural: '自然（{min}–{max}）',
+  styleHint: '空欄: その歩行の自然なケイデンスと膝の上がり。膝の上がりは遊脚期の膝の最大屈曲です。`sanwalk evolve --cadence --knee-lift` と同じ。',
+  styleAsked: '目標: {cadence} 歩/分、膝の上がり {knee}°',
+  picksBadGroup: 'リンクの選択が壊れています:「{group}」は 世代:コード,コード ではありません。選択なしで実行します。',
+  picksBadGeneration: 'リンクの選択が壊れています:「{generation}」は世代ではありません。選択なしで実行します。',
+  picksBadCodes: 'リンクの第 {generation} 世代の選択が壊れています: 1〜{max} 個のゲノムコードをカンマ区切りで。選択なしで実行します。',
+  picksOrder: 'リンクの選択が壊れています: 第 {generation} 世代が後の世代の後にあります。選択なしで実行します。',
+  picksBadCode: 'リンクの選択にカーネルが読めないゲノムコードがあります（{reason}）。選択なしで実行します。',
+  picksPastEnd: 'リンクの第 {generation} 世代の選択はこの実行の最終世代（{last}）より後なので除きます。',
+  favourite: 'お気に入り',
+  favouriteLabel: '歩行 {n} をお気に入りにする',
+  breedFromThese: 'これらから交配',
+  breedHint: 'お気に入りを 1〜{max} 個選び、次の世代をそれらから交配します（エリートとして残ります）。選ぶには一時停止してください。',
+  breedHintDone: '実行は終わりました。お気に入りから交配するには、より多い世代で実行を始めてください。',
+  breedTooMany: 'お気に入りは {max} 個までです。',
+  breedDone: '第 {generation} 世代を {n} 個のお気に入りから交配します。',
+  breedFailed: 'お気に入りから交配できませんでした: {message}',
+  picksSoFar: 'これまでの選択: {picks}',
+  gallerySort: '並べ替え',
+  sortFitness: '適応度',
+  sortHuman: '人間らしさ',
+  sortCadence: 'ケイデンス',
+  sortKneePeak: '膝の最大屈曲',
+  galleryCycleLabel: '歩行 {n}: 一周期の股関節と膝（通常の帯の上）',
+  paperFigureTitle: '論文の図 4: 各歩幅の二つの歩行',
+  paperFigureIntro: '各歩幅で、動きが最も異なる二つのギャラリーの歩行を、一周期の棒人間（カーネルが描画、`sanwalk paper --figures` と同じ）と歩行周期の曲線で示します。',
+  paperFigureOne: 'この歩幅で正直で安定な歩行は一つだけです。比べる二つ目はありません。',
+  paperFigureNone: 'この予算ではこの歩幅で正直で安定な歩行はありません。',
+  paperFigureAt: '歩幅 {target} m',
+  paperFigurePng: 'PNG',
+  paperFigureSvg: 'SVG',
+};
+
+const dictionaries: Record<Lang, Record<MessageKey, string>> = { en: { ...en, ...enSteer }, ja: { ...ja, ...jaSteer } };
 
 /** Every message's key (the tests check both languages have the same placeholders). */
 export function messageKeys(): MessageKey[] {
-  return Object.keys(en) as MessageKey[];
+  return Object.keys(dictionaries.en) as MessageKey[];
 }
 
 /** The kernel's exclusion reasons (`excludedReasonName(code)`, English) by code, in the

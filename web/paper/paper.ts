@@ -7,7 +7,7 @@ import { EvolutionRun, type Evaluator, type GenerationResult } from '../engine/g
 import { Metric, kernelFacts } from '../engine/kernel';
 
 /** The service calls paper mode makes beyond the run itself. */
-export type PaperService = Pick<KernelApi, 'runStart' | 'runAdvance' | 'runGallery' | 'runArchive' | 'runFree' | 'walks' | 'replay' | 'encodeCode'>;
+export type PaperService = Pick<KernelApi, 'runStart' | 'runAdvance' | 'runGallery' | 'runArchive' | 'runFree' | 'runPick' | 'runFigure' | 'decodeCode' | 'walks' | 'replay' | 'encodeCode'>;
 
 /** The paper's step lengths (m), as `sanwalk paper` runs them (the kernel's PAPER_STEPS). */
 export function paperSteps(): readonly number[] {

@@ -10,6 +10,7 @@ import type { SettingName, Settings } from '../engine/settings';
 import { API_VERSION, parseInbound, type Outbound, type ShareMetrics } from './api';
 import { MAX_SHARE_URL, appBase, embedSnippet, gaitUrl, runUrl, type LinkError, type RunKey } from '../engine/link';
 import type { LoadedLink } from '../engine/load-link';
+import { picksText } from '../engine/picks';
 import { service } from '../engine/service';
 import './share.css';
 import { errorMessage } from '../lib/errors';
@@ -51,14 +52,19 @@ declare global {
   }
 }
 
-const KEY_TO_SETTING: Record<RunKey, SettingName> = { step: 'target', pop: 'population', gens: 'generations', seed: 'seed' };
+const KEY_TO_SETTING: Record<RunKey, SettingName> = { step: 'target', cadence: 'cadence', knee: 'kneeLift', pop: 'population', gens: 'generations', seed: 'seed' };
 
 export function shareMetrics(m: GaitMetrics): ShareMetrics {
   return { distance: m.distance, steps: m.steps, stepLength: m.stepLength };
 }
 
 function runKeys(s: Settings | null): Partial<Record<RunKey, number>> | null {
-  return s && { step: s.target, pop: s.population, gens: s.generations, seed: s.seed };
+  if (!s) return null;
+  const keys: Partial<Record<RunKey, number>> = { step: s.target, pop: s.population, gens: s.generations, seed: s.seed };
+  // The style targets only when asked: a link without them walks naturally.
+  if (s.cadence !== null) keys.cadence = s.cadence;
+  if (s.kneeLift !== null) keys.knee = s.kneeLift;
+  return keys;
 }
 
 /** The relative link of a gait for the page's own genome-code anchor. */
@@ -158,6 +164,14 @@ export function mountShare(host: ShareHost): Share {
     });
   });
   bRun.addEventListener('click', () => {
+    // A run with picks ("Breed from these") is shared as that run: its own settings and its
+    // picks at their generations (`?picks=K:CODE,CODE;…`, as `sanwalk evolve --picks`).
+    const picks = host.controller.runPicks;
+    const ran = host.controller.runSettings;
+    if (picks.length > 0 && ran) {
+      void copy(runUrl(base, runKeys(ran) ?? {}, { picks: picksText(picks) }), 'shareRun');
+      return;
+    }
     const s = runKeys(host.settings());
     if (s) void copy(runUrl(base, s), 'shareRun');
   });

@@ -166,6 +166,7 @@ export class GaitStore {
       start: { generation: checkpoint.start.generation, population: checkpoint.start.population.slice() },
       history: checkpoint.history.map((h) => ({ ...h, excluded: [...h.excluded] })),
       bestCode: checkpoint.bestCode,
+      picks: (checkpoint.picks ?? []).map((p) => ({ generation: p.generation, codes: [...p.codes] })),
       savedAt: Date.now(),
     };
     if (checkpoint.archive) stored.archive = { genomes: checkpoint.archive.genomes.slice(), metrics: checkpoint.archive.metrics.slice() };
@@ -202,10 +203,20 @@ export class GaitStore {
  */
 export function upgradeCheckpoint(value: unknown): unknown {
   if (typeof value !== 'object' || value === null) return value;
-  const settings = (value as { settings?: unknown }).settings;
-  if (typeof settings !== 'object' || settings === null || 'target' in settings || !('stepLength' in settings)) return value;
-  const { stepLength, ...rest } = settings as Record<string, unknown>;
-  return { ...value, settings: { ...rest, target: stepLength } };
+  let settings = (value as { settings?: unknown }).settings;
+  if (typeof settings !== 'object' || settings === null) return value;
+  let upgraded = value as Record<string, unknown>;
+  if (!('target' in settings) && 'stepLength' in settings) {
+    const { stepLength, ...rest } = settings as Record<string, unknown>;
+    settings = { ...rest, target: stepLength };
+    upgraded = { ...upgraded, settings };
+  }
+  // Runs saved before the style targets and picks (issue 13) asked for neither.
+  if (!('cadence' in (settings as object)) || !('kneeLift' in (settings as object))) {
+    upgraded = { ...upgraded, settings: { cadence: null, kneeLift: null, ...(settings as object) } };
+  }
+  if (!('picks' in upgraded)) upgraded = { ...upgraded, picks: [] };
+  return upgraded;
 }
 
 /** Checks a stored checkpoint's shape: it may come from an older version of the app. */
@@ -214,9 +225,15 @@ export function isCheckpoint(value: unknown): value is StoredCheckpoint {
   const c = value as Partial<StoredCheckpoint>;
   const s = c.settings;
   const num = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v);
+  const asked = (v: unknown): boolean => v === null || num(v);
+  const picks = (v: unknown): boolean =>
+    v === undefined || (Array.isArray(v) && v.every((p) => typeof p === 'object' && p !== null && num(p.generation) && Array.isArray(p.codes) && p.codes.every((c: unknown) => typeof c === 'string')));
   return (
     !!s &&
     num(s.target) &&
+    asked(s.cadence) &&
+    asked(s.kneeLift) &&
+    picks(c.picks) &&
     num(s.population) &&
     num(s.generations) &&
     num(s.seed) &&

@@ -344,6 +344,14 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
       }
       updateSave();
     },
+    picked(_pick, checkpoint) {
+      // A pick made while paused belongs to the checkpoint already stored: save it again with it.
+      if (checkpoint && writer) {
+        const w = writer;
+        const ticket = w.ticket();
+        void withArchive(controller, checkpoint).then((c) => w.write(c, ticket));
+      }
+    },
   });
   // Reset forgets the run, so a reload must not bring it back.
   document.getElementById('b-reset')?.addEventListener('click', () => {

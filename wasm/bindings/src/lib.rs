@@ -91,6 +91,16 @@ pub fn target_range() -> Vec<f64> {
     vec![eval::TARGET_MIN, eval::TARGET_MAX]
 }
 
+/// The style targets a walk may be asked for: [cadence min, cadence max] steps/min, then
+/// [knee lift min, knee lift max] degrees (kernel::eval::CADENCE_RANGE, KNEE_LIFT_RANGE; one
+/// rule with `sanwalk evolve --cadence --knee-lift`).
+#[wasm_bindgen(js_name = styleRanges)]
+pub fn style_ranges() -> Vec<f64> {
+    let [c0, c1] = eval::CADENCE_RANGE;
+    let [k0, k1] = eval::KNEE_LIFT_RANGE;
+    vec![c0, c1, k0, k1]
+}
+
 /// The paper's five step lengths (m), our reading.
 #[wasm_bindgen(js_name = paperSteps)]
 pub fn paper_steps() -> Vec<f64> {
