@@ -6,6 +6,7 @@ import { mountPaper } from '../paper/paper-panel';
 import { mountGallery, type GalleryPanel } from '../gallery/gallery-panel';
 import { service } from '../engine/service';
 import type { RunOfGallery } from '../gallery/links';
+import { drawCycleThumb } from '../chart/cycle-chart';
 
 export interface ManyWalksHooks {
   controller: RunController;
@@ -28,6 +29,8 @@ export function mountManyWalks(stage: HTMLElement, hooks: ManyWalksHooks): Galle
     run: hooks.run,
     showLarge: (genome, title, code) => hooks.showLarge(genome, title, code, hooks.run()?.target ?? hooks.budget()?.target ?? 0.5),
     message: hooks.message,
+    // Each walk's gait cycle is drawn by the chart's code (capabilities meet only here).
+    drawCycle: (canvas, cycle, label) => drawCycleThumb(canvas, cycle, label),
   });
   // Start the kernel's service instance (the runs, the archive) while the page is idle, not as a run starts,
   // when its start-up would share the main thread with the run's first generations.
@@ -39,6 +42,7 @@ export function mountManyWalks(stage: HTMLElement, hooks: ManyWalksHooks): Galle
     budget: hooks.budget,
     showLarge: hooks.showLarge,
     message: hooks.message,
+    drawCycle: (canvas, cycle, label) => drawCycleThumb(canvas, cycle, label),
   });
   return gallery;
 }

@@ -169,3 +169,30 @@ export class CycleChart {
     this.resizeObserver.disconnect();
   }
 }
+
+/** A small gait-cycle picture of one walk (hip above knee over the normal band, each panel
+ *  named): the gallery's lineup and paper mode's figure draw every walk with it, through the
+ *  app (capabilities do not import each other). `label` is the canvas's accessible name. */
+export function drawCycleThumb(canvas: HTMLCanvasElement, cycle: Float64Array, label: string, width = 260, panel = 96): void {
+  const c = parseGaitCycle(cycle);
+  const ratio = Math.max(1, devicePixelRatio || 1);
+  canvas.width = Math.round(width * ratio);
+  canvas.height = Math.round(2 * panel * ratio);
+  canvas.style.aspectRatio = `${width} / ${2 * panel}`;
+  canvas.setAttribute('role', 'img');
+  canvas.setAttribute('aria-label', label);
+  const ctx = canvas.getContext('2d');
+  if (!ctx) return;
+  const w = labels();
+  ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
+  ctx.fillStyle = '#ffffff';
+  ctx.fillRect(0, 0, width, 2 * panel);
+  for (const [i, joint] of (['hip', 'knee'] as const).entries()) {
+    ctx.setTransform(ratio, 0, 0, ratio, 0, i * panel * ratio);
+    drawCyclePanel(ctx, width, panel, cycleJoint(c, joint), w);
+    ctx.fillStyle = '#333';
+    ctx.textAlign = 'right';
+    ctx.textBaseline = 'top';
+    ctx.fillText(w[joint], width - 12, 10);
+  }
+}

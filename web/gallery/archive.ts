@@ -17,14 +17,16 @@ export interface GalleryEntry {
   metrics: GaitMetrics;
   /** The walk's 20 s replay (`sanwalk replay CODE`): what the gallery card shows. */
   replay: GaitMetrics;
+  /** The same replay's gait cycle (`gaitCycle()`: hip and knee over a stride, the normal band). */
+  cycle: Float64Array;
 }
 
 /** The service calls a gallery needs beyond the run (a walk's replay and its reason's name). */
-export type GalleryService = Pick<KernelApi, 'replay' | 'excludedReasonName'>;
+export type GalleryService = Pick<KernelApi, 'replay' | 'excludedReasonName' | 'gaitCycle'>;
 
-/** Up to `max` walks of the run's archive, fittest first, pairwise differing by more than 10% in
- *  cadence or knee flexion range, each at the target step length within 5% (the kernel's rule),
- *  each with its 20 s replay (what the card shows). */
+/** Up to `max` walks of the run's archive, fittest first, pairwise different patterns (knee
+ *  curves at least 8° RMS apart or hip curves 6°), each honest at the target step length and
+ *  stable (the kernel's rule), each with its 20 s replay and gait cycle (what the card shows). */
 export async function galleryOf(run: EvolutionRun, helper: GalleryService, max = GALLERY_MAX): Promise<GalleryEntry[]> {
   const parts = await run.gallery(max);
   const target = run.settings.target;
@@ -33,6 +35,7 @@ export async function galleryOf(run: EvolutionRun, helper: GalleryService, max =
   const genomes = parts.codes.map((_, i) => parts.genomes.slice(i * genomeBytes, (i + 1) * genomeBytes));
   // Each card shows the walk's 20 s replay, the numbers its link and `sanwalk replay` show.
   const replays = await Promise.all(genomes.map((g) => helper.replay(g.slice(), target, kernelFacts().replaySeconds)));
+  const cycles = await Promise.all(genomes.map((g) => helper.gaitCycle(g.slice(), target, kernelFacts().replaySeconds)));
   const reasons = new Map<number, string>();
   for (const r of replays) {
     const code = r[Metric.excluded]!;
@@ -46,5 +49,6 @@ export async function galleryOf(run: EvolutionRun, helper: GalleryService, max =
     // Gallery walks are never excluded in their trial (the archive files only walks).
     metrics: metricsAt(parts.metrics, i, stride, () => ''),
     replay: metricsAt(replays[i]!, 0, stride, reason),
+    cycle: cycles[i]!,
   }));
 }

@@ -13,6 +13,7 @@ import { el } from '../lib/dom';
 import { renderMeasures } from '../view/measures';
 import { errorMessage } from '../lib/errors';
 import { copyText } from '../lib/clipboard';
+import { MAX_FAVOURITES } from '../engine/picks';
 
 /** The lineup replays each walk for this long, at this frame rate (loops on its own length). */
 
@@ -23,7 +24,19 @@ export interface GalleryHooks {
   /** Shows a genome (with its code) in the main view, titled. */
   showLarge(genome: Uint8Array, title: string, code: string): Promise<void>;
   message(text: string): void;
+  /** Draws a walk's `gaitCycle()` on a canvas (the chart's drawing, handed in by the app). */
+  drawCycle?(canvas: HTMLCanvasElement, cycle: Float64Array, label: string): void;
 }
+
+/** The lineup's orders: by the GA's fitness (the gallery's own), human-likeness (RMS from the
+ *  normal curves, lowest first), cadence and swing knee peak (highest first). */
+export type GallerySort = 'fitness' | 'human' | 'cadence' | 'kneePeak';
+const SORTS: Record<GallerySort, { label: MessageKey; key: (e: GalleryEntry) => number }> = {
+  fitness: { label: 'sortFitness', key: (e) => -e.metrics.fitness },
+  human: { label: 'sortHuman', key: (e) => e.replay.humanRms },
+  cadence: { label: 'sortCadence', key: (e) => -e.replay.cadence },
+  kneePeak: { label: 'sortKneePeak', key: (e) => -e.replay.swingKneePeak },
+};
 
 type GalleryState = 'empty' | 'loading' | 'shown' | 'none' | 'error';
 
@@ -37,6 +50,12 @@ export interface GalleryStatus {
   readonly error: string;
   /** A load (the archive's gallery and its lineup view) is under way: tests wait for it. */
   readonly busy: boolean;
+  /** The cards' order (gallery ranks, 0-based) under the sort chosen. */
+  readonly sort: GallerySort;
+  readonly order: readonly number[];
+  /** Ranks marked as favourites, and whether "Breed from these" can be pressed. */
+  readonly favourites: readonly number[];
+  readonly canBreed: boolean;
 }
 
 export class GalleryPanel {
@@ -55,6 +74,13 @@ export class GalleryPanel {
   private entriesRun: RunOfGallery | null = null;
   /** The load in flight (or done). */
   private pending: Promise<void> = Promise.resolve();
+  private sort: GallerySort = 'fitness';
+  /** Favourites by gallery rank (at most MAX_FAVOURITES). */
+  private readonly favourites = new Set<number>();
+  private readonly breedButton: HTMLButtonElement;
+  private readonly breedNote: HTMLElement;
+  private readonly sortSelect: HTMLSelectElement;
+  private readonly sortLabel: HTMLLabelElement;
 
   constructor(
     readonly root: HTMLElement,
@@ -68,9 +94,27 @@ export class GalleryPanel {
     this.lineupBox = el('div', 'lineup', root);
     this.lineupBox.id = 'gallery-lineup';
     this.lineupBox.hidden = true;
+    // The lineup to choose from: sort it, mark favourites, breed the next generation from them.
+    const tools = el('div', 'gallery-tools', root);
+    this.sortLabel = el('label', '', tools);
+    this.sortLabel.htmlFor = 'gallery-sort';
+    this.sortSelect = el('select', '', tools);
+    this.sortSelect.id = 'gallery-sort';
+    this.sortSelect.addEventListener('change', () => {
+      this.sort = this.sortSelect.value as GallerySort;
+      this.render();
+    });
+    this.breedButton = el('button', 'primary', tools);
+    this.breedButton.type = 'button';
+    this.breedButton.id = 'gallery-breed';
+    this.breedButton.addEventListener('click', () => this.breed());
+    this.breedNote = el('p', 'gallery-breed-note', root);
+    this.breedNote.id = 'gallery-breed-note';
+    this.breedNote.setAttribute('aria-live', 'polite');
+    this.breedButton.setAttribute('aria-describedby', this.breedNote.id);
     this.list = el('ol', 'gallery-list', root);
     this.list.id = 'gallery-list';
-    hooks.controller.listen({ state: (s) => this.onState(s) });
+    hooks.controller.listen({ state: (s) => this.onState(s), generation: () => this.renderTools() });
     onLangChange(() => this.render());
     this.render();
   }
@@ -84,7 +128,75 @@ export class GalleryPanel {
       picked: this.picked,
       error: this.error,
       busy: this.loading > 0,
+      sort: this.sort,
+      order: Object.freeze(this.order()),
+      favourites: Object.freeze([...this.favourites].sort((a, b) => a - b)),
+      canBreed: this.canBreed(),
     });
+  }
+
+  /** The gallery's ranks in the order the cards show them (ties keep the gallery's order). */
+  private order(): number[] {
+    const key = SORTS[this.sort].key;
+    return this.entries
+      .map((e, i) => ({ i, k: key(e) }))
+      .sort((a, b) => (Number.isFinite(a.k) ? a.k : Infinity) - (Number.isFinite(b.k) ? b.k : Infinity) || a.i - b.i)
+      .map((x) => x.i);
+  }
+
+  /** Favourites can breed while a run goes on (running or paused) and has a generation left. */
+  private canBreed(): boolean {
+    return this.favourites.size > 0 && this.state === 'shown' && this.hooks.controller.pickGeneration !== null;
+  }
+
+  /** Marks or unmarks a favourite (at most MAX_FAVOURITES). */
+  private toggleFavourite(rank: number, on: boolean): void {
+    if (on && !this.favourites.has(rank) && this.favourites.size >= MAX_FAVOURITES) {
+      this.note(t('breedTooMany', { max: MAX_FAVOURITES }));
+      this.render();
+      return;
+    }
+    if (on) this.favourites.add(rank);
+    else this.favourites.delete(rank);
+    this.render();
+  }
+
+  /** Says something about breeding in the note under the tools (read out to screen readers). */
+  private note(text: string): void {
+    this.breedNote.textContent = text;
+    this.breedNote.dataset.auto = '0';
+  }
+
+  /** "Breed from these": the favourites breed the run's next generation bred; a paused run goes on. */
+  private breed(): void {
+    if (!this.canBreed()) return;
+    const ranks = [...this.favourites].sort((a, b) => a - b);
+    const codes = ranks.map((r) => this.entries[r]!.code);
+    try {
+      const pick = this.hooks.controller.pick(codes);
+      this.favourites.clear();
+      // Shown from 1, as the page counts generations: favourites at K breed K + 1 (0-based).
+      this.note(t('breedDone', { generation: pick.generation + 2, n: codes.length }));
+      this.render();
+      if (this.hooks.controller.state === 'paused') this.hooks.controller.resume();
+    } catch (error) {
+      this.note(t('breedFailed', { message: errorMessage(error) }));
+    }
+  }
+
+  private renderTools(): void {
+    this.sortLabel.textContent = t('gallerySort');
+    if (this.sortSelect.options.length === 0) for (const key of Object.keys(SORTS) as GallerySort[]) el('option', '', this.sortSelect).value = key;
+    for (const o of this.sortSelect.options) o.textContent = t(SORTS[o.value as GallerySort].label);
+    this.sortSelect.value = this.sort;
+    this.sortSelect.disabled = this.state !== 'shown';
+    this.breedButton.textContent = t('breedFromThese');
+    this.breedButton.disabled = !this.canBreed();
+    if (this.breedNote.dataset.auto !== '0') {
+      const run = this.hooks.controller.state;
+      this.breedNote.textContent = this.state !== 'shown' ? '' : run === 'done' ? t('breedHintDone') : t('breedHint', { max: MAX_FAVOURITES });
+      this.breedNote.dataset.auto = '1';
+    }
   }
 
   /** The gallery as `sanwalk:done` carries it, once the gallery being loaded is in. */
@@ -100,10 +212,13 @@ export class GalleryPanel {
     const history = this.hooks.controller.historyLength;
     if (state === 'ready' || (state === 'running' && history === 0)) this.clear();
     else if (state === 'paused' || state === 'done') this.pending = this.load();
+    this.renderTools();
   }
 
   private clear(): void {
     this.request++;
+    this.favourites.clear();
+    this.breedNote.dataset.auto = '1';
     this.entries = [];
     this.picked = -1;
     this.error = '';
@@ -133,6 +248,9 @@ export class GalleryPanel {
     try {
       const entries = await galleryOf(run, await service(), GALLERY_MAX);
       if (request !== this.request) return;
+      // Favourites are of the walks shown: a new gallery's ranks are other walks.
+      if (entries.map((e) => e.code).join() !== this.entries.map((e) => e.code).join()) this.favourites.clear();
+      this.breedNote.dataset.auto = '1';
       this.entries = entries;
       this.entriesRun = this.hooks.run();
       this.picked = -1;
@@ -200,11 +318,10 @@ export class GalleryPanel {
     };
     this.statusLine.textContent = line[this.state];
     this.statusLine.classList.toggle('field-error', this.state === 'error');
+    this.renderTools();
     this.list.replaceChildren();
     if (this.state !== 'shown') return;
-    this.entries.forEach((entry, i) => {
-      this.list.append(this.card(entry, i));
-    });
+    for (const i of this.order()) this.list.append(this.card(this.entries[i]!, i));
   }
 
   private card(entry: GalleryEntry, i: number): HTMLElement {
@@ -214,8 +331,21 @@ export class GalleryPanel {
     const item = el('li', 'gallery-walk');
     item.classList.toggle('picked', i === this.picked);
     item.dataset.code = entry.code;
+    item.dataset.rank = String(i);
+    item.classList.toggle('favourite', this.favourites.has(i));
     el('h3', '', item).textContent = t('galleryWalk', { n: i + 1 });
+    const fav = el('label', 'gallery-favourite', item);
+    const box = el('input', '', fav) as HTMLInputElement;
+    box.type = 'checkbox';
+    box.checked = this.favourites.has(i);
+    box.setAttribute('aria-label', t('favouriteLabel', { n: i + 1 }));
+    box.addEventListener('change', () => this.toggleFavourite(i, box.checked));
+    fav.append(t('favourite'));
     el('p', 'gallery-basis', item).textContent = t('galleryReplay');
+    if (this.hooks.drawCycle) {
+      const canvas = el('canvas', 'gallery-cycle', item) as HTMLCanvasElement;
+      this.hooks.drawCycle(canvas, entry.cycle, t('galleryCycleLabel', { n: i + 1 }));
+    }
     const dl = el('dl', 'gallery-features', item);
     const feature = (key: MessageKey, value: string, id: string): void => {
       const row = el('div', '', dl);

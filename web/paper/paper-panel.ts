@@ -6,7 +6,7 @@ import { service } from '../engine/service';
 import type { LineupView } from '../view/lineup-view';
 import { onLangChange, t, type MessageKey } from '../lib/i18n';
 import { kernelFactsKnown } from '../engine/kernel';
-import { paperCsv, paperSteps, runPaper, type PaperBudget, type PaperRow } from './paper';
+import { paperCsv, paperSteps, runPaper, type PaperBudget, type PaperFigure, type PaperRow } from './paper';
 import { openLineup, showWalks } from '../view/lineup-show';
 import { el } from '../lib/dom';
 import { errorMessage } from '../lib/errors';
@@ -18,6 +18,8 @@ export interface PaperHooks {
   /** Shows a genome (its code, the step length it evolved for) in the main view, titled. */
   showLarge(genome: Uint8Array, title: string, code: string, target: number): Promise<void>;
   message(text: string): void;
+  /** Draws a walk's `gaitCycle()` on a canvas (the chart's drawing, handed in by the app). */
+  drawCycle?(canvas: HTMLCanvasElement, cycle: Float64Array, label: string): void;
 }
 
 type PaperState = 'idle' | 'running' | 'done' | 'stopped' | 'error';
@@ -28,6 +30,8 @@ export interface PaperStatus {
   readonly budget: PaperBudget | null;
   readonly rows: readonly Readonly<Omit<PaperRow, 'genome'>>[];
   readonly error: string;
+  /** The paper's figure 4 per step length: the pair's gallery places and codes, and the SVG's size. */
+  readonly figures: readonly { target: number; pair: readonly number[]; codes: readonly string[]; svgBytes: number }[];
 }
 
 export class PaperPanel {
@@ -46,6 +50,10 @@ export class PaperPanel {
   private readonly table: HTMLTableElement;
   private readonly lineupBox: HTMLElement;
   private readonly csvLink: HTMLAnchorElement;
+  private figures: PaperFigure[] = [];
+  /** The figures' SVG blob URLs (revoked when a new experiment starts). */
+  private figureUrls: string[] = [];
+  private readonly figureBox: HTMLElement;
 
   constructor(
     readonly root: HTMLElement,
@@ -78,6 +86,9 @@ export class PaperPanel {
     this.lineupBox = el('div', 'lineup paper-lineup', root);
     this.lineupBox.id = 'paper-lineup';
     this.lineupBox.hidden = true;
+    this.figureBox = el('section', 'paper-figures', root);
+    this.figureBox.id = 'paper-figures';
+    this.figureBox.hidden = true;
     this.runButton.addEventListener('click', () => void this.start());
     this.stopButton.addEventListener('click', () => this.stop('stopped'));
     // An ordinary run takes the workers: the experiment stops for it.
@@ -92,6 +103,7 @@ export class PaperPanel {
       budget: this.budget,
       rows: Object.freeze(this.rows.map(({ genome: _genome, ...row }) => Object.freeze(row))),
       error: this.error,
+      figures: Object.freeze(this.figures.map((f) => Object.freeze({ target: f.target, pair: [...f.pair], codes: [...f.codes], svgBytes: f.svg.length }))),
     });
   }
 
@@ -118,6 +130,7 @@ export class PaperPanel {
     this.lineupBox.hidden = true;
     if (this.csvUrl) URL.revokeObjectURL(this.csvUrl);
     this.csvUrl = '';
+    this.clearFigures();
     this.progressText = t('paperProgress', { target: (paperSteps()[0] ?? 0).toFixed(2), i: 1, g: 0, n: budget.generations });
     this.render();
     try {
@@ -145,6 +158,11 @@ export class PaperPanel {
           this.rows.push(row);
           this.render();
         },
+        figure: (figure) => {
+          if (cancelled()) return;
+          this.figures.push(figure);
+          this.renderFigure(figure);
+        },
       });
       if (cancelled()) return;
       this.rows = rows;
@@ -170,6 +188,62 @@ export class PaperPanel {
       rows.map((r) => r.genome),
       labels,
       () => token === this.token,
+    );
+  }
+
+  private clearFigures(): void {
+    for (const u of this.figureUrls) URL.revokeObjectURL(u);
+    this.figureUrls = [];
+    this.figures = [];
+    this.figureBox.replaceChildren();
+    this.figureBox.hidden = true;
+  }
+
+  /** One step length's figure: the kernel's SVG strips of the two walks side by side, their
+   *  gait-cycle curves, and the figure as SVG and PNG (the SVG drawn into a canvas). */
+  private renderFigure(f: PaperFigure): void {
+    if (this.figureBox.childElementCount === 0) {
+      el('h3', '', this.figureBox).textContent = t('paperFigureTitle');
+      el('p', 'paper-figure-intro', this.figureBox).textContent = t('paperFigureIntro');
+    }
+    this.figureBox.hidden = false;
+    const at = f.target.toFixed(2);
+    const box = el('figure', 'paper-figure', this.figureBox);
+    box.dataset.target = at;
+    const caption = el('figcaption', '', box);
+    caption.textContent = t('paperFigureAt', { target: at });
+    if (!f.svg) {
+      el('p', 'paper-figure-note', box).textContent = t('paperFigureNone');
+      return;
+    }
+    if (f.pair.length < 2) el('p', 'paper-figure-note', box).textContent = t('paperFigureOne');
+    const url = URL.createObjectURL(new Blob([f.svg], { type: 'image/svg+xml' }));
+    this.figureUrls.push(url);
+    const img = el('img', '', box) as HTMLImageElement;
+    img.src = url;
+    img.alt = `${t('paperFigureAt', { target: at })}: ${f.codes.join(', ')}`;
+    if (this.hooks.drawCycle) {
+      const curves = el('div', 'paper-figure-curves', box);
+      f.cycles.forEach((cycle, i) => {
+        const canvas = el('canvas', 'gallery-cycle', curves) as HTMLCanvasElement;
+        this.hooks.drawCycle!(canvas, cycle, t('galleryCycleLabel', { n: (f.pair[i] ?? i) + 1 }));
+      });
+    }
+    const links = el('div', 'paper-buttons', box);
+    const svg = el('a', 'paper-figure-svg', links) as HTMLAnchorElement;
+    svg.href = url;
+    svg.download = `sanwalk-figure-${at}.svg`;
+    svg.textContent = t('paperFigureSvg');
+    const png = el('button', 'paper-figure-png', links);
+    png.type = 'button';
+    png.textContent = t('paperFigurePng');
+    png.addEventListener(
+      'click',
+      () =>
+        void svgPng(url, img).then(
+          (blob) => download(blob, `sanwalk-figure-${at}.png`),
+          (e: unknown) => this.hooks.message(errorMessage(e)),
+        ),
     );
   }
 
@@ -232,6 +306,35 @@ export class PaperPanel {
     });
     this.table.replaceChildren(head, body);
   }
+}
+
+/** The kernel's SVG drawn into a canvas at twice its size, as PNG. */
+async function svgPng(url: string, shown: HTMLImageElement): Promise<Blob> {
+  const img = new Image();
+  img.src = url;
+  await img.decode();
+  const width = img.naturalWidth || shown.naturalWidth || 800;
+  const height = img.naturalHeight || shown.naturalHeight || 300;
+  const canvas = document.createElement('canvas');
+  canvas.width = width * 2;
+  canvas.height = height * 2;
+  const ctx = canvas.getContext('2d');
+  if (!ctx) throw new Error('no 2D canvas for the picture');
+  ctx.fillStyle = '#ffffff';
+  ctx.fillRect(0, 0, canvas.width, canvas.height);
+  ctx.drawImage(img, 0, 0, canvas.width, canvas.height);
+  return new Promise((resolve, reject) => canvas.toBlob((b) => (b ? resolve(b) : reject(new Error('the figure could not be encoded'))), 'image/png'));
+}
+
+function download(blob: Blob, name: string): void {
+  const url = URL.createObjectURL(blob);
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10_000);
 }
 
 /** Builds the paper card into `host` and publishes `window.__sanwalkPaper`. */

@@ -7,7 +7,25 @@ import { EvolutionRun, type Evaluator, type GenerationResult } from '../engine/g
 import { Metric, kernelFacts } from '../engine/kernel';
 
 /** The service calls paper mode makes beyond the run itself. */
-export type PaperService = Pick<KernelApi, 'runStart' | 'runAdvance' | 'runGallery' | 'runArchive' | 'runFree' | 'runPick' | 'runFigure' | 'decodeCode' | 'walks' | 'replay' | 'encodeCode'>;
+export type PaperService = Pick<
+  KernelApi,
+  'runStart' | 'runAdvance' | 'runGallery' | 'runArchive' | 'runFree' | 'runPick' | 'runFigure' | 'decodeCode' | 'walks' | 'replay' | 'encodeCode' | 'gaitCycle'
+>;
+
+/** The gallery the figure is chosen from: up to 8 walks, as `sanwalk paper --figures` does. */
+export const FIGURE_GALLERY = 8;
+
+/** The paper's figure 4 at one step length: the two gallery walks that move most differently
+ *  (one if the gallery holds one, none if empty), as the kernel's SVG strips and their curves. */
+export interface PaperFigure {
+  target: number;
+  /** The kernel's SVG (`figureSvg`, the file `sanwalk paper --figures DIR` writes); '' if none. */
+  svg: string;
+  /** The walks' places in the run's gallery, their codes and gait cycles (`gaitCycle()`). */
+  pair: number[];
+  codes: string[];
+  cycles: Float64Array[];
+}
 
 /** The paper's step lengths (m), as `sanwalk paper` runs them (the kernel's PAPER_STEPS). */
 export function paperSteps(): readonly number[] {
@@ -50,7 +68,7 @@ export async function runPaper(
   pool: Evaluator,
   helper: PaperService,
   budget: PaperBudget,
-  hooks: { progress?(p: PaperProgress): void; row?(row: PaperRow, index: number): void; cancelled?(): boolean } = {},
+  hooks: { progress?(p: PaperProgress): void; row?(row: PaperRow, index: number): void; figure?(figure: PaperFigure, index: number): void; cancelled?(): boolean } = {},
 ): Promise<PaperRow[]> {
   const rows: PaperRow[] = [];
   const { evaluationSeconds, replaySeconds } = kernelFacts();
@@ -71,6 +89,7 @@ export async function runPaper(
           return rows;
         }
       }
+      if (hooks.figure) hooks.figure(await figureOf(run, helper, target), index);
     } finally {
       run.free();
     }
@@ -93,6 +112,15 @@ export async function runPaper(
     if (hooks.cancelled?.()) return rows;
   }
   return rows;
+}
+
+/** The figure of a finished run: the kernel picks the pair and draws it; the page adds the curves. */
+async function figureOf(run: EvolutionRun, helper: PaperService, target: number): Promise<PaperFigure> {
+  const [{ pair, svg }, gallery] = await Promise.all([run.figure(FIGURE_GALLERY), run.gallery(FIGURE_GALLERY)]);
+  const gb = gallery.codes.length > 0 ? gallery.genomes.length / gallery.codes.length : 0;
+  const genomes = pair.map((i) => gallery.genomes.slice(i * gb, (i + 1) * gb));
+  const cycles = await Promise.all(genomes.map((g) => helper.gaitCycle(g, target, kernelFacts().replaySeconds)));
+  return { target, svg, pair, codes: pair.map((i) => gallery.codes[i]!), cycles };
 }
 
 /** The table as CSV, the columns of `sanwalk paper`'s table (full precision, so it can be diffed). */
