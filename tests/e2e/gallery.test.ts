@@ -52,6 +52,20 @@ describe('gallery and paper mode in Chromium', () => {
     expect(gallery.codes).toEqual(native.map((w) => w.code));
     expect(gallery.archived).toBe(archived.at(-1));
     await expect(page.locator('#gallery-list .gallery-walk').count()).resolves.toBe(native.length);
+    // The lineup to choose from: each walk's gait cycle over the normal band, and a sort control
+    // that reorders the cards (not the gallery): by cadence, highest first, as the CLI's replays say.
+    await expect(page.locator('#gallery-list .gallery-walk canvas.gallery-cycle').count()).resolves.toBe(native.length);
+    await page.locator('#gallery-sort').selectOption('cadence');
+    const byCadence = native
+      .map((w, i) => ({ i, c: (w as unknown as { replay: { cadence: number } }).replay.cadence }))
+      .sort((a, b) => b.c - a.c || a.i - b.i)
+      .map((x) => x.i);
+    await page.waitForFunction((order) => JSON.stringify((window as unknown as { __sanwalkGallery: { order: number[] } }).__sanwalkGallery.order) === JSON.stringify(order), byCadence, {
+      timeout: 10_000,
+    });
+    const ranks = await page.locator('#gallery-list .gallery-walk').evaluateAll((cards) => cards.map((c) => Number((c as HTMLElement).dataset.rank)));
+    expect(ranks).toEqual(byCadence);
+    await page.locator('#gallery-sort').selectOption('fitness');
     // The diversity curve is a series (own right-hand axis) of the fitness panel.
     await expect(page.locator('.chart-fitness .chart-legend').innerText()).resolves.toMatch(/Distinct walks/);
 

@@ -2,6 +2,7 @@
 // favourites marked in the gallery and bred from ("Breed from these") equal `sanwalk evolve
 // --picks K:CODES`, bit for bit; the "Share run" link carries the picks and replays the same run;
 // a damaged picks text or an out-of-range cadence says so and the app goes on.
+import fs from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openSite, status, waitForState, watchProblems, type Site } from '../support/browser';
 import { cliEvolveJson } from '../support/cli';
@@ -137,6 +138,42 @@ describe('style targets and breeding from favourites in Chromium', () => {
     expect(againProblems).toEqual({ console: [], pageErrors: [], failedRequests: [] });
     expect(problems).toEqual({ console: [], pageErrors: [], failedRequests: [] });
     await again.close();
+    await page.close();
+  });
+
+  it("shows the paper's figure 4 per step length, as the kernel's SVG and curves, exportable as SVG and PNG", async () => {
+    const page = await site.context.newPage();
+    const problems = watchProblems(page);
+    await page.goto(`${site.server.url}?pop=300&gens=30&seed=1&workers=2`);
+    await waitForState(page, ['ready'], 60_000);
+    await page.locator('#b-paper').click();
+    type Paper = { state: string; error: string; figures: { target: number; pair: number[]; codes: string[]; svgBytes: number }[] };
+    await page.waitForFunction(() => ['done', 'error'].includes((window as unknown as { __sanwalkPaper: Paper }).__sanwalkPaper.state), undefined, { timeout: 280_000, polling: 200 });
+    const paper = await page.evaluate(() => JSON.parse(JSON.stringify((window as unknown as { __sanwalkPaper: Paper }).__sanwalkPaper)) as Paper);
+    expect(paper.error).toBe('');
+    expect(paper.figures.map((f) => f.target)).toEqual([0.3, 0.4, 0.5, 0.6, 0.7]);
+    // At 0.5 m this budget's gallery holds walks of different patterns: the pair is two of them.
+    const half = paper.figures[2]!;
+    expect(half.pair.length).toBe(2);
+    const native = cliEvolveJson({ step: 0.5, pop: 300, gens: 30, seed: 1 }).gallery as { code: string }[];
+    expect(half.codes).toEqual(half.pair.map((i) => native[i]!.code));
+    const figure = page.locator('#paper-figures figure[data-target="0.50"]');
+    await expect(figure.locator('img').count()).resolves.toBe(1);
+    await expect(figure.locator('canvas.gallery-cycle').count()).resolves.toBe(2);
+    // Step lengths without an honest walk say so instead of a picture.
+    for (const f of paper.figures.filter((x) => x.pair.length === 0)) {
+      await expect(page.locator(`#paper-figures figure[data-target="${f.target.toFixed(2)}"] .paper-figure-note`).count()).resolves.toBe(1);
+    }
+    const [svg] = await Promise.all([page.waitForEvent('download'), figure.locator('.paper-figure-svg').click()]);
+    expect(svg.suggestedFilename()).toBe('sanwalk-figure-0.50.svg');
+    const svgText = fs.readFileSync((await svg.path())!, 'utf8');
+    expect(svgText.startsWith('<svg')).toBe(true);
+    expect(svgText.length).toBe(half.svgBytes);
+    const [png] = await Promise.all([page.waitForEvent('download'), figure.locator('.paper-figure-png').click()]);
+    expect(png.suggestedFilename()).toBe('sanwalk-figure-0.50.png');
+    const bytes = fs.readFileSync((await png.path())!);
+    expect([...bytes.subarray(0, 4)]).toEqual([0x89, 0x50, 0x4e, 0x47]);
+    expect(problems).toEqual({ console: [], pageErrors: [], failedRequests: [] });
     await page.close();
   });
 });

@@ -1,8 +1,10 @@
 // Paper mode's experiment in TypeScript (what the page runs, over the kernel in Node here)
 // gives the table of the native `sanwalk paper --json` for the same budget.
 import { describe, expect, it } from 'vitest';
-import { paperCsv, paperSteps, runPaper, type PaperRow } from '../../web/paper/paper';
-import { cliPaper } from '../support/gallery-cli';
+import { EvolutionRun } from '../../web/engine/ga';
+import { kernelFacts } from '../../web/engine/kernel';
+import { FIGURE_GALLERY, paperCsv, paperSteps, runPaper, type PaperRow } from '../../web/paper/paper';
+import { cliGallery, cliPaper } from '../support/gallery-cli';
 import { nodeGaKernel, nodeService } from '../support/kernel-node';
 
 function withoutGenome(rows: PaperRow[]): Omit<PaperRow, 'genome'>[] {
@@ -43,5 +45,33 @@ describe('paper mode', () => {
       rows[2]!.generations_to_walk === null ? '' : String(rows[2]!.generations_to_walk),
       rows[2]!.code,
     ]);
+  });
+});
+
+describe("the paper's figure 4", () => {
+  it('is the two most different gallery walks of a run, drawn by the kernel with their replays', async () => {
+    const service = nodeService();
+    const settings = { target: 0.5, population: 300, generations: 30, seed: 1, seconds: kernelFacts().evaluationSeconds };
+    const run = await EvolutionRun.start(service, settings);
+    try {
+      for await (const _ of run.generations(nodeGaKernel(2))) {
+        // Every generation evaluated, as the page does.
+      }
+      const { pair, svg } = await run.figure(FIGURE_GALLERY);
+      const gallery = await run.gallery(FIGURE_GALLERY);
+      const native = cliGallery({ step: 0.5, pop: 300, gens: 30, seed: 1 });
+      expect(gallery.codes).toEqual(native.map((w) => w.code));
+      expect(native.length).toBeGreaterThanOrEqual(2);
+      expect(pair.length).toBe(2);
+      expect(new Set(pair).size).toBe(2);
+      expect(svg.startsWith('<svg')).toBe(true);
+      // Titled with each walk's 20 s replay, the numbers `sanwalk evolve --out` gives them.
+      for (const [n, i] of pair.entries()) {
+        const r = (native[i] as unknown as { replay: { step_length: number; cadence: number } }).replay;
+        expect(svg).toContain(`pattern ${n + 1}: step ${r.step_length.toFixed(2)} m, ${r.cadence.toFixed(0)} steps/min`);
+      }
+    } finally {
+      run.free();
+    }
   });
 });
