@@ -173,7 +173,7 @@ export class CycleChart {
 /** A small gait-cycle picture of one walk (hip above knee over the normal band, each panel
  *  named): the gallery's lineup and paper mode's figure draw every walk with it, through the
  *  app (capabilities do not import each other). `label` is the canvas's accessible name. */
-export function drawCycleThumb(canvas: HTMLCanvasElement, cycle: Float64Array, label: string, width = 260, panel = 96): void {
+export function drawCycleThumb(canvas: HTMLCanvasElement, cycle: Float64Array, label: string, width = 280, panel = 140): void {
   const c = parseGaitCycle(cycle);
   const ratio = Math.max(1, devicePixelRatio || 1);
   canvas.width = Math.round(width * ratio);

@@ -138,7 +138,8 @@ const en = {
   exportCyclesWhole: 'The number of walk cycles must be a whole number.',
   // Gallery of distinct walks and paper mode (web/gallery, web/paper).
   galleryTitle: 'Gallery: distinct walks',
-  galleryIntro: 'Walks of this run at the target step length that differ by more than 10% in cadence or knee flexion range, fittest first. Pick the one you like.',
+  galleryIntro:
+    'Honest, stable walks of this run at the target step length, each a different movement pattern (knee curves at least 8° RMS apart, or hip curves 6°), fittest first. Pick the one you like, or mark favourites and breed from them.',
   galleryEmpty: 'The gallery fills when the run ends (or is paused): walks at the target step length, all different.',
   galleryNone: 'No walk of this run reached the target step length yet: more generations or a larger population usually find some.',
   galleryCount: '{n, plural, one {# distinct walk} other {# distinct walks}} found; showing {shown}.',
@@ -226,7 +227,7 @@ const enSteer = {
   styleCadence: 'Cadence',
   styleKneeLift: 'Knee lift',
   stepsPerMinute: 'steps/min',
-  styleNatural: 'natural ({min}–{max})',
+  styleNatural: '{min}–{max}',
   styleHint: 'Empty: the walk’s natural cadence and knee lift. Knee lift is the swing knee’s peak flexion. As `sanwalk evolve --cadence --knee-lift`.',
   styleAsked: 'asked: {cadence} steps/min, knee lift {knee}°',
   picksBadGroup: 'The link’s picks are damaged: “{group}” is not GENERATION:CODE,CODE. The run starts without them.',
@@ -393,7 +394,8 @@ const ja: Record<keyof typeof en, string> = {
   exportCyclesWhole: '歩行周期の数は整数で入力してください。',
   // ギャラリーと論文の実験 (web/gallery, web/paper)
   galleryTitle: 'ギャラリー: 異なる歩き方',
-  galleryIntro: 'この実行で目標の歩幅を歩いた歩行のうち、ケイデンスか膝の屈曲範囲が 10% 以上異なるもの (適応度の高い順)。好きな歩き方を選んでください。',
+  galleryIntro:
+    'この実行で目標の歩幅を正直に安定して歩いた歩行のうち、動きのパターンが異なるもの（膝の曲線が RMS で 8° 以上、または股関節が 6° 以上離れる）、適応度の高い順。好きな歩き方を選ぶか、お気に入りを選んで交配してください。',
   galleryEmpty: '実行が終わる (または一時停止する) とギャラリーに目標の歩幅の異なる歩行が並びます。',
   galleryNone: 'この実行ではまだ目標の歩幅に届いた歩行がありません。世代数か個体数を増やすと見つかることが多いです。',
   galleryCount: '異なる歩行が {n, plural, other {# 個}}見つかりました。{shown} 個を表示しています。',
@@ -479,7 +481,7 @@ const jaSteer: Record<keyof typeof enSteer, string> = {
   styleCadence: 'ケイデンス',
   styleKneeLift: '膝の上がり',
   stepsPerMinute: '歩/分',
-  styleNatural: '自然（{min}–{max}）',
+  styleNatural: '{min}–{max}',
   styleHint: '空欄: その歩行の自然なケイデンスと膝の上がり。膝の上がりは遊脚期の膝の最大屈曲です。`sanwalk evolve --cadence --knee-lift` と同じ。',
   styleAsked: '目標: {cadence} 歩/分、膝の上がり {knee}°',
   picksBadGroup: 'リンクの選択が壊れています:「{group}」は 世代:コード,コード ではありません。選択なしで実行します。',
