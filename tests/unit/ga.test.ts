@@ -67,6 +67,40 @@ describe('GA loop', () => {
     expect(plain.slice(2).map((r) => r.mean)).not.toEqual(results.slice(2).map((r) => r.mean));
   });
 
+  it('resumes a saved run with its picks to the same genome (a pick made at the checkpoint included)', async () => {
+    loadKernel();
+    const a = cliEvolveCode({ step: 0.5, pop: 20, gens: 2, seed: 7 });
+    const b = cliEvolveCode({ step: 0.5, pop: 20, gens: 2, seed: 8 });
+    const picks = [
+      { generation: 1, codes: [a] },
+      { generation: 2, codes: [b, a] },
+    ];
+    const settings = { target: 0.5, population: 24, generations: 5, seed: 4, seconds: kernelFacts().evaluationSeconds };
+    const whole: GenerationResult[] = [];
+    for await (const r of evolveInNode(1, settings, undefined, picks)) whole.push(r);
+    // Stopped after generation 1 (the saved run resumes at 2, where the second pick applies).
+    const first = await EvolutionRun.start(nodeService(), settings, undefined, picks.slice(0, 1));
+    let saved: { population: Uint8Array; archive: Awaited<ReturnType<EvolutionRun['archive']>> } | null = null;
+    try {
+      const loop = first.generations(nodeGaKernel(1));
+      await loop.next();
+      const g1 = await loop.next();
+      // Paused after generation 1: the pick made now is recorded at 2.
+      expect(first.pick(picks[1]!.codes)).toEqual(picks[1]);
+      expect(first.picks).toEqual(picks);
+      saved = { population: (g1.value as GenerationResult).next!, archive: await first.archive() };
+      await loop.return();
+    } finally {
+      first.free();
+    }
+    const rest: GenerationResult[] = [];
+    for await (const r of evolveInNode(2, settings, { generation: 2, population: saved.population, archive: saved.archive }, first.picks)) rest.push(r);
+    expect(rest.map((r) => r.generation)).toEqual([2, 3, 4]);
+    expect(encodeCode(rest.at(-1)!.bestGenome)).toBe(encodeCode(whole.at(-1)!.bestGenome));
+    expect(rest.at(-1)!.best).toBe(whole.at(-1)!.best);
+    expect(encodeCode(whole.at(-1)!.bestGenome)).toBe(cliEvolveCode({ step: 0.5, pop: 24, gens: 5, seed: 4, picks: picksText(picks) }));
+  });
+
   it('records a pick at the generation it breeds from, and refuses one at the last', async () => {
     loadKernel();
     const code = cliEvolveCode({ step: 0.5, pop: 20, gens: 2, seed: 7 });
