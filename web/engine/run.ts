@@ -180,7 +180,7 @@ export class RunController {
       error: this.errorMessage,
       workerFaults: this.workerFaults,
       resumedFrom: this.resumedFrom,
-      picks: picksText(this.evolution?.picks ?? []),
+      picks: picksText(this.runPicks),
     });
   }
 
@@ -278,8 +278,9 @@ export class RunController {
     }
   }
 
-  /** The run's picks so far and to come (none before a run). */
+  /** The run's picks so far and to come (none before a run, or after Reset). */
   get runPicks(): RunPick[] {
+    if (this._state === 'ready' || this._state === 'loading') return [];
     return this.evolution?.picks ?? [];
   }
 
