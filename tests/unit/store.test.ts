@@ -244,8 +244,11 @@ describe('export and share', () => {
 
   it("writes the fields `sanwalk evolve --out` writes, metrics by the kernel's names in its order", async () => {
     const json = JSON.parse(await exportJson(gait, k.metricsJson)) as { metrics: Record<string, unknown> } & Record<string, unknown>;
-    expect(Object.keys(json)).toEqual(['code', 'target', 'seed', 'pop', 'gens', 'metrics']);
-    expect(json).toMatchObject({ code: 'AbC_-d', target: 0.5, seed: 3, pop: 60, gens: 5 });
+    expect(Object.keys(json)).toEqual(['code', 'target', 'cadence', 'knee_lift', 'seed', 'pop', 'gens', 'metrics']);
+    // A gait saved before the style targets asked for none.
+    expect(json).toMatchObject({ code: 'AbC_-d', target: 0.5, cadence: null, knee_lift: null, seed: 3, pop: 60, gens: 5 });
+    const styled = JSON.parse(await exportJson({ ...gait, cadence: 110, kneeLift: null }, k.metricsJson)) as Record<string, unknown>;
+    expect([styled.cadence, styled.knee_lift]).toEqual([110, null]);
     // Every kernel metric, `excluded` replaced at its place by `walked` and `excluded_reason`.
     const keys = k.metricNames().flatMap((n) => (n === 'excluded' ? ['walked', 'excluded_reason'] : [n]));
     expect(Object.keys(json.metrics)).toEqual(keys);

@@ -32,6 +32,10 @@ export interface SavedGait {
   code: string;
   /** Target step length (m) it was evolved and evaluated at. */
   target: number;
+  /** The style targets of the run it came from (null or absent: not asked; records saved
+   *  before the style targets have none). */
+  cadence?: number | null;
+  kneeLift?: number | null;
   /** The run it came from (0 when not from a run, e.g. a shared link). */
   seed: number;
   pop: number;

@@ -56,7 +56,17 @@ export function currentLayout(gait: Pick<SavedGait, 'metrics'>): boolean {
 export async function exportJson(gait: SavedGait, metricsJson: (metrics: Float64Array) => string | Promise<string>, replay?: { metrics: ArrayLike<number> }): Promise<string> {
   if (!currentLayout(gait)) throw new Error(`the saved metrics have ${gait.metrics.length} numbers; the kernel has ${metricNamesInOrder().length}`);
   const metrics = JSON.parse(await metricsJson(Float64Array.from(gait.metrics))) as unknown;
-  const out: Record<string, unknown> = { code: gait.code, target: gait.target, seed: gait.seed, pop: gait.pop, gens: gait.gens, metrics };
+  // The fields in `sanwalk evolve --out`'s order, the style targets null where not asked.
+  const out: Record<string, unknown> = {
+    code: gait.code,
+    target: gait.target,
+    cadence: gait.cadence ?? null,
+    knee_lift: gait.kneeLift ?? null,
+    seed: gait.seed,
+    pop: gait.pop,
+    gens: gait.gens,
+    metrics,
+  };
   if (replay) out.replay = JSON.parse(await metricsJson(Float64Array.from(replay.metrics))) as unknown;
   return `${JSON.stringify(out, null, 2)}\n`;
 }
@@ -278,6 +288,8 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
         name: shown.generation >= 0 ? t('savedNameGeneration', { g: shown.generation + 1, seed: shown.seed }) : t('savedNameLink'),
         code: shown.code,
         target: shown.target,
+        // A run's gait was scored with the run's style targets.
+        ...(shown.generation >= 0 ? { cadence: hooks.controller.runSettings?.cadence ?? null, kneeLift: hooks.controller.runSettings?.kneeLift ?? null } : {}),
         seed: shown.seed,
         pop: shown.pop,
         gens: shown.gens,
@@ -322,6 +334,8 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
           name: t('savedNameRun', { target: settings.target.toFixed(2), seed: settings.seed, pop: settings.population, gens: settings.generations }),
           code: event.bestCode,
           target: settings.target,
+          cadence: settings.cadence,
+          kneeLift: settings.kneeLift,
           seed: settings.seed,
           pop: settings.population,
           gens: settings.generations,
