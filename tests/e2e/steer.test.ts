@@ -81,13 +81,12 @@ describe('style targets and breeding from favourites in Chromium', () => {
     const page = await site.context.newPage();
     const problems = watchProblems(page);
     const run = 'step=0.5&pop=300&gens=30&seed=1&workers=2';
-    await page.goto(`${site.server.url}?${run}&autostart=1`);
-    await waitForState(page, ['running'], 60_000);
-    // Pause late enough that the archive holds honest walks; the pause lands after the
-    // generation in flight, and the pick is recorded at the generation it breeds from.
-    await page.waitForFunction(() => (window as unknown as { __sanwalk: { generation: number } }).__sanwalk.generation >= 20, undefined, { timeout: 240_000, polling: 50 });
-    await page.locator('#b-pause').click();
-    await waitForState(page, ['paused'], 60_000);
+    await page.goto(`${site.server.url}?${run}`);
+    await waitForState(page, ['ready'], 60_000);
+    // Paused right after generation 24 (from 0), late enough that the archive holds honest walks.
+    await page.evaluate(() => (window as unknown as { __sanwalkTest: { pauseAfter(g: number): void } }).__sanwalkTest.pauseAfter(24));
+    await page.locator('#b-evolve').click();
+    await waitForState(page, ['paused'], 240_000);
     await page.waitForFunction(
       () => {
         const g = (window as unknown as Win).__sanwalkGallery;
@@ -113,6 +112,7 @@ describe('style targets and breeding from favourites in Chromium', () => {
       { timeout: 10_000 },
     );
     const paused = (await status(page)).generation;
+    expect(paused).toBe(24);
     await page.locator('#gallery-breed').click();
     const s = await waitForState(page, ['done'], 240_000);
     const picks = await page.evaluate(() => (window as unknown as Win).__sanwalk.picks);

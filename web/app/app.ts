@@ -79,6 +79,16 @@ export function startApp(): void {
   Object.defineProperty(window, '__sanwalkTest', {
     value: Object.freeze({
       killWorker: (i: number) => controller.killWorker(i),
+      /** Pauses the run right after generation `g` (from 0) is reported: an exact pause for tests. */
+      pauseAfter: (g: number): void => {
+        const stop = controller.listen({
+          generation: (e) => {
+            if (e.generation < g) return;
+            stop();
+            controller.pause();
+          },
+        });
+      },
       chartDrawn: () => chart.drawn(),
       /** The view's playback state, with the footprints it was given (the kernel's landings). */
       viewPlayback: (): Promise<Playback | null> => (view ? view.playback() : Promise.resolve(null)),
