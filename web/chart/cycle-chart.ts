@@ -6,7 +6,7 @@
 import { parseGaitCycle, type GaitCycle } from '../engine/kernel';
 import { el } from '../lib/dom';
 import { onLangChange, t } from '../lib/i18n';
-import { CYCLE_COLORS, cyclePictureSize, drawCyclePanel, drawCyclePicture, type CycleData, type CycleJoint, type CycleLabels } from './draw';
+import { CYCLE_COLORS, cyclePictureSize, cyclePlotArea, drawCyclePanel, drawCyclePicture, type CycleData, type CycleJoint, type CycleLabels } from './draw';
 
 function labels(): CycleLabels {
   return {
@@ -34,9 +34,13 @@ export interface CycleStatus {
   readonly drawn: number;
   readonly points: number;
   readonly legs: { left: boolean; right: boolean };
+  /** Where the cursor stands (0..1 of the stride: the view's scrubber), null when none. */
+  readonly cursor: number | null;
 }
 
 const PANEL_HEIGHT = 150;
+/** The stride cursor (the view's scrubber): dark, apart from both legs' colours. */
+const CURSOR_COLOR = '#1b2330';
 
 export class CycleChart {
   private cycle: GaitCycle | null = null;
@@ -48,6 +52,7 @@ export class CycleChart {
   private readonly resizeObserver: ResizeObserver;
   private width = 0;
   private drawnCount = 0;
+  private cursorAt: number | null = null;
 
   constructor(readonly root: HTMLElement) {
     const head = el('div', 'card-head', root);
@@ -86,7 +91,16 @@ export class CycleChart {
   status(): CycleStatus {
     const c = this.cycle;
     const has = (a: Float64Array | undefined): boolean => !!a && a.some((v) => Number.isFinite(v));
-    return Object.freeze({ drawn: this.drawnCount, points: c?.points ?? 0, legs: Object.freeze({ left: has(c?.hipL), right: has(c?.hipR) }) });
+    return Object.freeze({ drawn: this.drawnCount, points: c?.points ?? 0, legs: Object.freeze({ left: has(c?.hipL), right: has(c?.hipR) }), cursor: this.cursorAt });
+  }
+
+  /** Marks `phase` (0..1 of the left leg's stride, the view's playback or scrubber) on both
+   *  panels; null removes the mark. Redrawn only when it moved a visible amount. */
+  cursor(phase: number | null): void {
+    const was = this.cursorAt;
+    if (phase === was || (phase !== null && was !== null && Math.abs(phase - was) < 0.004)) return;
+    this.cursorAt = phase;
+    this.draw();
   }
 
   /** Both panels with the title, legend and caption as one PNG. */
@@ -161,8 +175,23 @@ export class CycleChart {
       ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
       ctx.clearRect(0, 0, width, PANEL_HEIGHT);
       if (c) drawCyclePanel(ctx, width, PANEL_HEIGHT, cycleJoint(c, p.joint), labels());
+      if (c && this.cursorAt !== null) this.drawCursor(ctx, width, this.cursorAt);
     }
     if (c) this.drawnCount++;
+  }
+
+  private drawCursor(ctx: CanvasRenderingContext2D, width: number, phase: number): void {
+    const a = cyclePlotArea(width, PANEL_HEIGHT);
+    const x = Math.round(a.left + Math.min(1, Math.max(0, phase)) * (a.right - a.left)) + 0.5;
+    ctx.save();
+    ctx.strokeStyle = CURSOR_COLOR;
+    ctx.lineWidth = 2;
+    ctx.setLineDash([]);
+    ctx.beginPath();
+    ctx.moveTo(x, a.top);
+    ctx.lineTo(x, a.bottom);
+    ctx.stroke();
+    ctx.restore();
   }
 
   dispose(): void {

@@ -217,6 +217,18 @@ const en = {
   exportCyclePngHint: 'The hip and knee gait-cycle chart as an image',
   exportCycleCsv: 'Gait cycle CSV',
   exportCycleCsvHint: 'Hip and knee angles over one stride with the normal band, as `sanwalk replay CODE --cycle FILE.csv` writes them',
+  // Issue 17: the walker view (web/view/).
+  viewReset: 'Reset view',
+  viewResetHint: 'Back to the side view that follows the walker. Drag to orbit, scroll or pinch to zoom, right-drag or two fingers to pan.',
+  viewCanvasLabel: 'The walker seen from the side: left leg blue, right leg orange. Drag to orbit, scroll to zoom.',
+  viewScrub: 'Stride',
+  viewScrubHint: 'Move through one stride of the left leg, from its heel strike (0%) to the next (100%); the gait-cycle chart marks the same place.',
+  viewTrail: 'Trail of the last stride',
+  viewTrailHint: 'The paths of the knees and feet over the last stride, and three earlier poses, drawn faintly.',
+  legendLeft: 'Left leg',
+  legendRight: 'Right leg',
+  legendUpperBody: 'Upper body: carried at the hip, always upright (its shape is drawn, not simulated)',
+  legendSteps: 'Numbers on the ground: each step’s length (m)',
 } as const;
 
 export type MessageKey = keyof typeof en;
@@ -431,6 +443,17 @@ const ja: Record<MessageKey, string> = {
   exportCyclePngHint: '股関節と膝の歩行周期グラフの画像',
   exportCycleCsv: '歩行周期 CSV',
   exportCycleCsvHint: '一周期の股関節と膝の角度と通常の帯（`sanwalk replay CODE --cycle FILE.csv` と同じ）',
+  viewReset: '視点を戻す',
+  viewResetHint: '歩行者を追う側面の視点に戻します。ドラッグで回転、スクロールかピンチで拡大縮小、右ドラッグか二本指で移動。',
+  viewCanvasLabel: '側面から見た歩行者: 左脚は青、右脚は橙。ドラッグで回転、スクロールで拡大縮小。',
+  viewScrub: '周期',
+  viewScrubHint: '左脚の一周期を、踵接地 (0%) から次の踵接地 (100%) まで動かします。歩行周期グラフにも同じ位置が示されます。',
+  viewTrail: '直前の一周期の軌跡',
+  viewTrailHint: '直前の一周期の膝と足の軌跡と、それ以前の三つの姿勢を薄く描きます。',
+  legendLeft: '左脚',
+  legendRight: '右脚',
+  legendUpperBody: '上半身: 腰で支えられ常に直立 (形は描画のみで、シミュレーションしていません)',
+  legendSteps: '地面の数字: 各歩の歩幅 (m)',
 };
 
 const dictionaries: Record<Lang, Record<MessageKey, string>> = { en, ja };

@@ -214,6 +214,7 @@ export function startApp(): void {
     (v) => {
       view = v;
       viewState = 'shown';
+      v.onPlayback((p) => cycleChart.cursor(p.phase));
       if (pendingGait) v.show(pendingGait.frames, VIEW_FPS, pendingGait.steps, pendingGait.title);
     },
     (error: unknown) => {

@@ -3,6 +3,7 @@
 import * as Comlink from 'comlink';
 import type { FrameLayout } from '../engine/kernel';
 import { WalkerScene, type Playback } from './scene';
+import { ElementProxy, type ForwardedEvent } from './pointer-proxy';
 
 type FrameCallback = (time: number) => void;
 const scope = self as unknown as { requestAnimationFrame?: (cb: FrameCallback) => number };
@@ -13,6 +14,8 @@ const nextFrame = (cb: FrameCallback): void => {
 };
 
 let scene: WalkerScene | null = null;
+/** What the orbit controls listen on: the page forwards the canvas's pointer events to it. */
+const events = new ElementProxy();
 let last = 0;
 /** Shortest time between two drawn frames (ms): 0 on a GPU, ~30 fps under software WebGL. */
 let minFrameMs = 0;
@@ -34,14 +37,28 @@ function need(): WalkerScene {
 
 const api = {
   init(canvas: OffscreenCanvas, width: number, height: number, pixelRatio: number): void {
-    scene = new WalkerScene(canvas);
+    events.setSize(width, height);
+    scene = new WalkerScene(canvas, events);
     scene.setSize(width, height, pixelRatio);
     minFrameMs = scene.softwareRendered ? 30 : 0;
     last = performance.now();
     nextFrame(loop);
   },
   resize(width: number, height: number, pixelRatio: number): void {
+    events.setSize(width, height);
     need().setSize(width, height, pixelRatio);
+  },
+  pointer(event: ForwardedEvent): void {
+    events.dispatch(event);
+  },
+  resetView(): void {
+    need().resetView();
+  },
+  seekPhase(phase: number): void {
+    need().seekPhase(phase);
+  },
+  setTrail(on: boolean): void {
+    need().setTrail(on);
   },
   setLayout(layout: FrameLayout): void {
     need().setLayout(layout);

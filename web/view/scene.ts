@@ -4,18 +4,19 @@
 // the two legs offset in depth. Footprints are the kernel's landings: each step with its step
 // length, each fault (stumble, scuff, stutter) as a small red mark.
 import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { FrameLayout } from '../engine/kernel';
 import { footprintCounts, footprintsOf, type Footprint } from './footprints';
+import { BODY_COLOR, LEFT_LEG_COLOR, LegTrail, RIGHT_LEG_COLOR, buildUpperBody, stepLabel, upperBody } from './figure';
+import type { ElementProxy } from './pointer-proxy';
 
 /** The walker's colour; the e2e test looks for pixels of this hue on the canvas. */
 export const WALKER_COLOR = 0xff5a1f;
 /** The far leg's colour, a shade darker so the legs read apart side-on. */
 export const WALKER_FAR_COLOR = 0xe0450f;
-const FOOTPRINT_COLOR = 0x34435a;
 /** A faulty landing's mark (stumble, scuff, stutter): not a step, but not hidden either. */
 export const FAULT_COLOR = 0xd0342c;
 const BACKGROUND = 0xeef3f8;
-const LEG_DEPTH = 0.11;
 
 let frameLayout: FrameLayout | null = null;
 
@@ -48,9 +49,32 @@ export interface Playback {
   playing: boolean;
   /** The shown walk's footprints in all (the kernel's steps and faults), and how many are down. */
   footprints: { steps: number; faults: number; shown: number };
+  /** Where playback is in the left leg's stride (0..1 from its heel strike), null outside one. */
+  phase: number | null;
+  view: ViewReport;
 }
 
-function makeTextCanvas(width: number, height: number): AnyCanvas {
+/** What the camera shows: the walker's projected height over the view's, and the camera's
+ *  distance and angles about its target (the e2e tests check framing, orbit and zoom). */
+export interface ViewReport {
+  walkerHeightFraction: number;
+  distance: number;
+  /** Angle about the vertical axis from the side view (rad), and height above the ground plane. */
+  azimuth: number;
+  elevation: number;
+  /** Whether the camera is where Reset view puts it. */
+  isDefault: boolean;
+}
+
+/** The default camera: side-on (looking along -z at the model's x-y plane), a little above the
+ *  hips' plane so the footprints read, the whole figure at this share of the view's height. */
+const FRAME_SHARE = 0.6;
+const DEFAULT_ELEVATION = (7 * Math.PI) / 180;
+const FOV = 30;
+/** A stride when the walk has no two left steps to measure one from (s). */
+const FALLBACK_STRIDE_S = 1.1;
+
+function makeTextCanvas(width: number, height: number): HTMLCanvasElement | OffscreenCanvas {
   if (typeof OffscreenCanvas !== 'undefined') return new OffscreenCanvas(width, height);
   const c = document.createElement('canvas');
   c.width = width;
@@ -128,19 +152,25 @@ export function lightScene(scene: THREE.Scene): void {
 export class WalkerScene {
   private readonly renderer: THREE.WebGLRenderer;
   private readonly scene = new THREE.Scene();
-  private readonly camera = new THREE.PerspectiveCamera(32, 16 / 9, 0.05, 200);
+  private readonly camera = new THREE.PerspectiveCamera(FOV, 16 / 9, 0.05, 200);
+  private readonly controls: OrbitControls;
   private readonly walker = new THREE.Group();
-  private readonly pelvis: THREE.Mesh;
+  private upper: THREE.Group | null = null;
   private legs: Leg[] = [];
-  private readonly materials: { near: THREE.Material; far: THREE.Material; joint: THREE.Material };
+  private trails: LegTrail[] = [];
+  private readonly trailGroup = new THREE.Group();
+  private trailOn = true;
+  private readonly materials: { left: THREE.Material; right: THREE.Material; body: THREE.Material; joint: THREE.Material };
   private readonly shadow: THREE.Mesh;
   private readonly footprints = new THREE.Group();
   private readonly footprintGeometry = new THREE.CircleGeometry(1, 20);
-  private readonly footprintMaterial = new THREE.MeshBasicMaterial({ color: FOOTPRINT_COLOR, transparent: true, opacity: 0.55 });
+  private readonly footprintMaterials = [LEFT_LEG_COLOR, RIGHT_LEG_COLOR].map((color) => new THREE.MeshBasicMaterial({ color, transparent: true, opacity: 0.5 }));
   private readonly faultMaterial = new THREE.MeshBasicMaterial({ color: FAULT_COLOR, transparent: true, opacity: 0.8 });
   private frames: Float64Array | null = null;
   private fps = 60;
   private strikes: Footprint[] = [];
+  /** The left leg's heel strikes (s): the strides the scrubber and the gait-cycle chart use. */
+  private leftStrikes: number[] = [];
   private shownStrikes = 0;
   private time = 0;
   private hold = 0;
@@ -152,23 +182,24 @@ export class WalkerScene {
   /** Set when something changed that the next frame must draw. */
   private dirty = true;
 
-  constructor(canvas: AnyCanvas) {
+  /** `events`: the element OrbitControls listens on (the canvas on the page, a stand-in fed
+   *  with the page's events in a worker); none, no orbit. */
+  constructor(canvas: AnyCanvas, events?: HTMLElement | ElementProxy) {
     this.renderer = makeRenderer(canvas);
     lightScene(this.scene);
 
     this.buildGround();
-    this.scene.add(this.footprints);
+    this.scene.add(this.footprints, this.trailGroup);
 
     // Lambert shading: lit and shaded like the paper's figures, and cheap enough for software
     // WebGL (phones without a GPU driver, headless test browsers).
-    const near = new THREE.MeshLambertMaterial({ color: WALKER_COLOR });
-    const far = new THREE.MeshLambertMaterial({ color: WALKER_FAR_COLOR });
-    const joint = new THREE.MeshLambertMaterial({ color: 0x2b3442 });
-    this.pelvis = new THREE.Mesh(new THREE.CapsuleGeometry(0.075, LEG_DEPTH * 2, 4, 12), near);
-    this.pelvis.rotation.x = Math.PI / 2;
-    this.walker.add(this.pelvis);
-    this.materials = { near, far, joint };
-    // The legs are cut to the kernel's body once the page gives its layout (setLayout).
+    this.materials = {
+      left: new THREE.MeshLambertMaterial({ color: LEFT_LEG_COLOR }),
+      right: new THREE.MeshLambertMaterial({ color: RIGHT_LEG_COLOR }),
+      body: new THREE.MeshLambertMaterial({ color: BODY_COLOR }),
+      joint: new THREE.MeshLambertMaterial({ color: 0x2b3442 }),
+    };
+    // The legs and body are cut to the kernel's body once the page gives its layout (setLayout).
     this.walker.visible = false;
     this.scene.add(this.walker);
     this.shadow = new THREE.Mesh(new THREE.CircleGeometry(0.28, 24), new THREE.MeshBasicMaterial({ color: 0x1d2633, transparent: true, opacity: 0.12, depthWrite: false }));
@@ -176,6 +207,13 @@ export class WalkerScene {
     this.shadow.position.y = 0.002;
     this.shadow.scale.set(1.2, 0.5, 1);
     this.scene.add(this.shadow);
+    this.controls = new OrbitControls(this.camera, (events ?? null) as HTMLElement | null);
+    this.controls.enabled = events !== undefined;
+    this.controls.minDistance = 0.8;
+    this.controls.maxDistance = 30;
+    this.controls.maxPolarAngle = Math.PI / 2 - 0.02;
+    this.controls.addEventListener('change', () => (this.dirty = true));
+    this.resetView();
     this.pose();
     // Compile shaders now, at load, rather than in the middle of a run.
     this.renderer.compile(this.scene, this.camera);
@@ -194,12 +232,34 @@ export class WalkerScene {
 
   /** Canvas size in CSS pixels and the device pixel ratio. */
   setSize(width: number, height: number, pixelRatio: number): void {
+    const wasDefault = this.viewReport().isDefault;
     this.renderer.setPixelRatio(Math.min(pixelRatio || 1, 2));
     this.renderer.setSize(Math.max(1, width), Math.max(1, height), false);
     this.camera.aspect = Math.max(1, width) / Math.max(1, height);
-    // On a narrow (phone) view, widen the lens so a whole stride stays in frame.
-    this.camera.fov = this.camera.aspect < 1 ? 52 : 32;
     this.camera.updateProjectionMatrix();
+    if (wasDefault) this.resetView();
+    this.dirty = true;
+  }
+
+  /** The figure's height (m) and the default camera distance that frames it at FRAME_SHARE of
+   *  the view's height, or of its width when the view is taller than wide (a phone). */
+  private framing(): { height: number; distance: number } {
+    const height = frameLayout ? upperBody(frameLayout).height : 1.75;
+    const halfTan = Math.tan(THREE.MathUtils.degToRad(FOV / 2));
+    const byHeight = height / (FRAME_SHARE * 2 * halfTan);
+    // A stride (about the figure's height) must also fit across a narrow view.
+    const byWidth = height / (0.9 * 2 * halfTan * Math.min(1, this.camera.aspect));
+    return { height, distance: Math.max(byHeight, byWidth) };
+  }
+
+  /** Back to the default side view, following the walker. */
+  resetView(): void {
+    const { height, distance } = this.framing();
+    const target = new THREE.Vector3(this.cameraX, height / 2, 0);
+    this.controls.target.copy(target);
+    this.camera.position.set(target.x, target.y + distance * Math.sin(DEFAULT_ELEVATION), distance * Math.cos(DEFAULT_ELEVATION));
+    this.camera.lookAt(target);
+    this.controls.update();
     this.dirty = true;
   }
 
@@ -207,7 +267,7 @@ export class WalkerScene {
   setLayout(l: FrameLayout): void {
     setFrameLayout(l);
     if (this.legs.length > 0) return;
-    const { near, far, joint } = this.materials;
+    const { left, right, body, joint } = this.materials;
     const makeLeg = (z: number, material: THREE.Material): Leg => {
       const thigh = new THREE.Mesh(new THREE.CapsuleGeometry(0.058, l.thigh - 0.1, 4, 12), material);
       const shin = new THREE.Mesh(new THREE.CapsuleGeometry(0.046, l.shin - 0.08, 4, 12), material);
@@ -216,9 +276,14 @@ export class WalkerScene {
       this.walker.add(thigh, shin, knee, foot);
       return { thigh, shin, knee, foot, z };
     };
-    // Left leg nearer the camera (the camera looks from +z).
-    this.legs = [makeLeg(LEG_DEPTH, near), makeLeg(-LEG_DEPTH, far)];
+    // The legs at the kernel's hip joints; the left nearer the camera (it looks from +z).
+    this.legs = [makeLeg(l.hipHalfWidth, left), makeLeg(-l.hipHalfWidth, right)];
+    this.upper = buildUpperBody(l, body, joint);
+    this.walker.add(this.upper);
+    this.trails = [new LegTrail(LEFT_LEG_COLOR, l.hipHalfWidth), new LegTrail(RIGHT_LEG_COLOR, -l.hipHalfWidth)];
+    for (const trail of this.trails) this.trailGroup.add(trail.group);
     this.walker.visible = true;
+    this.resetView();
     this.pose();
     this.dirty = true;
   }
@@ -230,16 +295,15 @@ export class WalkerScene {
     this.frames = frames;
     this.fps = fps;
     this.strikes = footprintsOf(steps);
+    this.leftStrikes = this.strikes.filter((s) => s.step && s.side === 0).map((s) => s.t);
     this.replay();
     this.playing = true;
   }
 
   replay(): void {
-    this.time = 0;
-    this.hold = 0;
-    this.clearFootprints();
+    this.seek(0);
     this.cameraX = this.frames ? this.frames[layout().at.hipX]! : 0;
-    this.dirty = true;
+    this.resetView();
   }
 
   setPlaying(playing: boolean): void {
@@ -250,6 +314,21 @@ export class WalkerScene {
     this.speed = speed;
   }
 
+  /** Whether the trail of the last stride (paths and earlier poses) is drawn. */
+  setTrail(on: boolean): void {
+    this.trailOn = on;
+    this.dirty = true;
+  }
+
+  /** Playback to `phase` (0..1) of the left leg's stride on show (the first whole one if none
+   *  is), paused: the scrubber. */
+  seekPhase(phase: number): void {
+    const stride = this.strideAt(this.time) ?? this.firstStride();
+    if (!stride) return;
+    this.playing = false;
+    this.seek(stride[0] + Math.min(1, Math.max(0, phase)) * (stride[1] - stride[0]));
+  }
+
   get duration(): number {
     if (!this.frames) return 0;
     const { columns, at } = layout();
@@ -258,6 +337,7 @@ export class WalkerScene {
   }
 
   playback(): Playback {
+    const stride = this.strideAt(this.time);
     return {
       hasGait: this.frames !== null,
       time: this.time,
@@ -265,6 +345,8 @@ export class WalkerScene {
       stance: this.frames && this.sample(this.time, layout().at.stance) >= 0.5 ? 'R' : 'L',
       playing: this.playing,
       footprints: { ...footprintCounts(this.strikes), shown: this.shownStrikes },
+      phase: stride ? (this.time - stride[0]) / (stride[1] - stride[0]) : null,
+      view: this.viewReport(),
     };
   }
 
@@ -279,16 +361,79 @@ export class WalkerScene {
       } else {
         this.time = Math.min(end, this.time + dt * this.speed);
       }
-      while (this.shownStrikes < this.strikes.length && this.strikes[this.shownStrikes]!.t <= this.time) {
-        this.addFootprint(this.strikes[this.shownStrikes]!);
-        this.shownStrikes++;
-      }
+      this.dropFootprints();
       this.dirty = true;
     }
     if (!this.dirty) return;
     this.dirty = false;
     this.pose();
     this.renderer.render(this.scene, this.camera);
+  }
+
+  /** Playback to time s, with the footprints made by then. */
+  private seek(s: number): void {
+    this.time = Math.min(Math.max(0, s), this.duration);
+    this.hold = 0;
+    this.clearFootprints();
+    this.dropFootprints();
+    this.dirty = true;
+  }
+
+  private dropFootprints(): void {
+    while (this.shownStrikes < this.strikes.length && this.strikes[this.shownStrikes]!.t <= this.time) {
+      this.addFootprint(this.strikes[this.shownStrikes]!);
+      this.shownStrikes++;
+    }
+  }
+
+  /** The left stride [heel strike, next heel strike] holding time s, if any. */
+  private strideAt(s: number): [number, number] | null {
+    const l = this.leftStrikes;
+    for (let i = 0; i + 1 < l.length; i++) if (l[i]! <= s && s < l[i + 1]!) return [l[i]!, l[i + 1]!];
+    return null;
+  }
+
+  private firstStride(): [number, number] | null {
+    const l = this.leftStrikes;
+    return l.length >= 2 ? [l[0]!, l[1]!] : null;
+  }
+
+  /** The last stride's duration at time s (s): the left stride's, else the typical one. */
+  private strideSeconds(s: number): number {
+    const stride = this.strideAt(s) ?? this.firstStride();
+    return stride ? stride[1] - stride[0] : FALLBACK_STRIDE_S;
+  }
+
+  private viewReport(): ViewReport {
+    const offset = this.camera.position.clone().sub(this.controls.target);
+    const distance = offset.length();
+    const azimuth = Math.atan2(offset.x, offset.z);
+    const elevation = Math.asin(Math.min(1, Math.max(-1, offset.y / Math.max(1e-9, distance))));
+    const frame = this.framing();
+    const isDefault =
+      Math.abs(distance - frame.distance) < 1e-3 &&
+      Math.abs(azimuth) < 1e-3 &&
+      Math.abs(elevation - DEFAULT_ELEVATION) < 1e-3 &&
+      Math.abs(this.controls.target.x - this.cameraX) < 1e-3 &&
+      Math.abs(this.controls.target.y - frame.height / 2) < 1e-3;
+    return { walkerHeightFraction: this.walkerHeightFraction(), distance, azimuth, elevation, isDefault };
+  }
+
+  /** The walker's projected height over the view's (0..1), from its bounding box's corners. */
+  private walkerHeightFraction(): number {
+    if (!this.walker.visible) return 0;
+    this.camera.updateMatrixWorld();
+    const box = new THREE.Box3().setFromObject(this.walker);
+    if (box.isEmpty()) return 0;
+    let lo = Infinity;
+    let hi = -Infinity;
+    const v = new THREE.Vector3();
+    for (let i = 0; i < 8; i++) {
+      v.set(i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z).project(this.camera);
+      lo = Math.min(lo, v.y);
+      hi = Math.max(hi, v.y);
+    }
+    return (Math.min(1, hi) - Math.max(-1, lo)) / 2;
   }
 
   private buildGround(): void {
@@ -329,16 +474,18 @@ export class WalkerScene {
   }
 
   private addFootprint(strike: Footprint): void {
-    const z = strike.side === 0 ? LEG_DEPTH : -LEG_DEPTH;
-    const print = new THREE.Mesh(this.footprintGeometry, strike.step ? this.footprintMaterial : this.faultMaterial);
+    const z = (strike.side === 0 ? 1 : -1) * layout().hipHalfWidth;
+    const print = new THREE.Mesh(this.footprintGeometry, strike.step ? this.footprintMaterials[strike.side]! : this.faultMaterial);
     print.rotation.x = -Math.PI / 2;
     if (strike.step) print.scale.set(0.09, 0.045, 1);
     else print.scale.set(0.035, 0.035, 1);
     print.position.set(strike.x + (strike.step ? 0.03 : 0), strike.step ? 0.003 : 0.004, z);
     this.footprints.add(print);
     if (strike.step) {
-      const label = labelSprite(`${strike.length.toFixed(2)} m`, '#23324a', 0.1);
-      label.position.set(strike.x, 0.06, z + (strike.side === 0 ? 0.14 : -0.14));
+      // Readable at the default framing: about a tenth of the figure's height, just above the
+      // ground at the print, rimmed in the leg's colour.
+      const label = stepLabel(`${strike.length.toFixed(2)} m`, strike.side === 0 ? LEFT_LEG_COLOR : RIGHT_LEG_COLOR, 0.13, makeTextCanvas);
+      label.position.set(strike.x, 0.09, z);
       this.footprints.add(label);
     }
   }
@@ -348,42 +495,50 @@ export class WalkerScene {
     return sampleTrace(this.frames!, this.fps, s, c);
   }
 
-  private placeSegment(mesh: THREE.Mesh, ax: number, ay: number, bx: number, by: number, z: number): void {
-    placeSegment(mesh, ax, ay, bx, by, z);
+  /** One leg's joints at time s: [hipX, hipY, kneeX, kneeY, footX, footY]. */
+  private legAt(s: number, side: number): number[] {
+    const at = layout().at;
+    const [kx, ky, fx, fy] = side === 0 ? [at.kneeLX, at.kneeLY, at.footLX, at.footLY] : [at.kneeRX, at.kneeRY, at.footRX, at.footRY];
+    return [this.sample(s, at.hipX), this.sample(s, at.hipY), this.sample(s, kx), this.sample(s, ky), this.sample(s, fx), this.sample(s, fy)];
   }
 
   /** Poses the body at the current time of the shown walk, or standing when there is none. */
   private pose(): void {
     if (!frameLayout || this.legs.length === 0) return;
-    const { at: Trace, thigh, shin } = frameLayout;
+    const { thigh, shin } = frameLayout;
     const frames = this.frames;
-    const get = frames ? (c: number): number => this.sample(this.time, c) : null;
-    const hipX = get ? get(Trace.hipX) : 0;
-    const hipY = get ? get(Trace.hipY) : thigh + shin;
-    this.pelvis.position.set(hipX, hipY, 0);
-    const cols: [number, number, number, number][] = [
-      [Trace.kneeLX, Trace.kneeLY, Trace.footLX, Trace.footLY],
-      [Trace.kneeRX, Trace.kneeRY, Trace.footRX, Trace.footRY],
-    ];
     this.legs.forEach((leg, side) => {
-      const [kx, ky, fx, fy] = cols[side]!;
-      const knee = get ? [get(kx), get(ky)] : [hipX + (side === 0 ? 0.02 : -0.02), shin];
-      const foot = get ? [get(fx), get(fy)] : [hipX + (side === 0 ? 0.03 : -0.03), 0];
-      this.placeSegment(leg.thigh, hipX, hipY, knee[0]!, knee[1]!, leg.z);
-      this.placeSegment(leg.shin, knee[0]!, knee[1]!, foot[0]!, foot[1]!, leg.z);
-      leg.knee.position.set(knee[0]!, knee[1]!, leg.z);
-      leg.foot.position.set(foot[0]!, Math.max(foot[1]!, 0) + 0.03, leg.z);
+      const [hipX, hipY, kneeX, kneeY, footX, footY] = frames ? this.legAt(this.time, side) : [0, thigh + shin, side === 0 ? 0.02 : -0.02, shin, side === 0 ? 0.03 : -0.03, 0];
+      placeSegment(leg.thigh, hipX!, hipY!, kneeX!, kneeY!, leg.z);
+      placeSegment(leg.shin, kneeX!, kneeY!, footX!, footY!, leg.z);
+      leg.knee.position.set(kneeX!, kneeY!, leg.z);
+      leg.foot.position.set(footX!, Math.max(footY!, 0) + 0.03, leg.z);
+      if (side === 0) this.upper?.position.set(hipX!, hipY!, 0);
     });
+    const hipX = this.upper?.position.x ?? 0;
     this.shadow.position.x = hipX;
-    // Follow the hip smoothly so the walker stays centred without jerks at heel strikes.
-    this.cameraX = frames ? this.cameraX + (hipX - this.cameraX) * (1 - Math.exp(-7 * this.lastDt)) : hipX;
-    const back = this.camera.aspect < 1 ? 3.4 : 4.2;
-    this.camera.position.set(this.cameraX + 0.35, 1.15, back);
-    this.camera.lookAt(this.cameraX + 0.15, 0.62, 0);
+    this.trailGroup.visible = this.trailOn && frames !== null;
+    if (frames) {
+      const from = Math.max(0, this.time - this.strideSeconds(this.time));
+      this.trails.forEach((trail, side) => {
+        trail.update(from, this.time, (s) => this.legAt(s, side));
+      });
+    }
+    // Follow the hip smoothly so the walker stays in frame without jerks at heel strikes; the
+    // camera and its orbit target move together, so an orbited or zoomed view keeps following.
+    const next = frames ? this.cameraX + (hipX - this.cameraX) * (1 - Math.exp(-7 * this.lastDt)) : hipX;
+    const dx = next - this.cameraX;
+    this.cameraX = next;
+    if (dx !== 0) {
+      this.camera.position.x += dx;
+      this.controls.target.x += dx;
+      this.controls.update();
+    }
   }
 
   dispose(): void {
     this.clearFootprints();
+    this.controls.dispose();
     this.renderer.dispose();
   }
 }

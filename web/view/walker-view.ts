@@ -5,8 +5,18 @@ import * as Comlink from 'comlink';
 import { onLangChange, t } from '../lib/i18n';
 import type { RenderWorkerApi } from './render-worker';
 import { kernelFacts, type FrameLayout } from '../engine/kernel';
-import type { Playback } from './scene';
+import type { Playback, ViewReport } from './scene';
 import { startCanvasWorker } from './canvas-worker';
+import { forwardPointerEvents } from './pointer-proxy';
+import { mountViewBar, type ViewBar } from './view-bar';
+import './view.css';
+
+declare global {
+  interface Window {
+    /** The main view's camera and framing, as last reported by its scene (tests read it). */
+    readonly __sanwalkView: ViewReport | null;
+  }
+}
 
 const SPEEDS = [0.25, 0.5, 1, 2, 4] as const;
 
@@ -19,12 +29,16 @@ interface SceneBackend {
   setPlaying(playing: boolean): Promise<void> | void;
   setSpeed(speed: number): Promise<void> | void;
   playback(): Promise<Playback> | Playback;
+  resetView(): Promise<void> | void;
+  seekPhase(phase: number): Promise<void> | void;
+  setTrail(on: boolean): Promise<void> | void;
   dispose(): void;
 }
 
 async function workerBackend(canvas: HTMLCanvasElement, width: number, height: number): Promise<SceneBackend> {
   const worker = new Worker(new URL('./render-worker.ts', import.meta.url), { type: 'module', name: 'sanwalk-render' });
   const api = await startCanvasWorker<RenderWorkerApi>(worker, canvas, width, height, 'render');
+  const stopForwarding = forwardPointerEvents(canvas, (event) => void api.pointer(event));
   return {
     resize: (w, h, r) => api.resize(w, h, r),
     setLayout: (layout) => api.setLayout(layout),
@@ -33,7 +47,11 @@ async function workerBackend(canvas: HTMLCanvasElement, width: number, height: n
     setPlaying: (p) => api.setPlaying(p),
     setSpeed: (s) => api.setSpeed(s),
     playback: () => api.playback(),
+    resetView: () => api.resetView(),
+    seekPhase: (phase) => api.seekPhase(phase),
+    setTrail: (on) => api.setTrail(on),
     dispose: () => {
+      stopForwarding();
       api[Comlink.releaseProxy]();
       worker.terminate();
     },
@@ -43,7 +61,8 @@ async function workerBackend(canvas: HTMLCanvasElement, width: number, height: n
 async function pageBackend(canvas: HTMLCanvasElement, width: number, height: number): Promise<SceneBackend> {
   // Loaded only where the scene cannot go to a worker, so three.js stays out of the page bundle.
   const { WalkerScene } = await import('./scene');
-  const scene = new WalkerScene(canvas);
+  // On the page the orbit controls listen on the canvas itself.
+  const scene = new WalkerScene(canvas, canvas);
   scene.setSize(width, height, devicePixelRatio || 1);
   let last = performance.now();
   let raf = 0;
@@ -61,6 +80,9 @@ async function pageBackend(canvas: HTMLCanvasElement, width: number, height: num
     setPlaying: (p) => scene.setPlaying(p),
     setSpeed: (s) => scene.setSpeed(s),
     playback: () => scene.playback(),
+    resetView: () => scene.resetView(),
+    seekPhase: (phase) => scene.seekPhase(phase),
+    setTrail: (on) => scene.setTrail(on),
     dispose: () => {
       cancelAnimationFrame(raf);
       scene.dispose();
@@ -73,6 +95,9 @@ export class WalkerView {
   private title = '';
   private hudTimer = 0;
   private readonly resizeObserver: ResizeObserver;
+  private last: Playback | null = null;
+  private readonly playbackListeners = new Set<(p: Playback) => void>();
+  bar: ViewBar | null = null;
 
   private constructor(
     private readonly container: HTMLElement,
@@ -85,15 +110,16 @@ export class WalkerView {
       void this.backend.resize(this.container.clientWidth, this.container.clientHeight, devicePixelRatio || 1);
     });
     this.resizeObserver.observe(container);
-    // The line over the view needs the playback clock a few times a second, not every frame.
-    this.hudTimer = window.setInterval(() => void this.updateHud(), 200);
+    // The line over the view, the scrubber and the gait-cycle chart's cursor need the playback
+    // clock ten times a second, not every frame.
+    this.hudTimer = window.setInterval(() => void this.updateHud(), 100);
   }
 
   /** Builds the view in `container`; rejects (with the reason) if WebGL cannot start. */
   static async create(container: HTMLElement): Promise<WalkerView> {
     const canvas = document.createElement('canvas');
     canvas.className = 'walker-canvas';
-    canvas.setAttribute('aria-label', 'walker');
+    canvas.setAttribute('role', 'img');
     container.append(canvas);
     const width = Math.max(1, container.clientWidth);
     const height = Math.max(1, container.clientHeight);
@@ -127,7 +153,10 @@ export class WalkerView {
       speedSelect.append(option);
     }
     speedLabel.append(speedText, speedSelect);
-    controls.append(playButton, replayButton, speedLabel);
+    const resetButton = document.createElement('button');
+    resetButton.type = 'button';
+    resetButton.className = 'view-reset';
+    controls.append(playButton, replayButton, speedLabel, resetButton);
     container.append(hud, controls);
 
     let view: WalkerView | null = null;
@@ -135,14 +164,28 @@ export class WalkerView {
       playButton.textContent = view?.playing === false ? t('play') : t('pauseView');
       replayButton.textContent = t('replay');
       speedText.textContent = t('speed');
+      resetButton.textContent = t('viewReset');
+      resetButton.title = t('viewResetHint');
+      canvas.setAttribute('aria-label', t('viewCanvasLabel'));
       void view?.updateHud();
     };
     view = new WalkerView(container, canvas, backend, hud, relabel);
+    const shown = view;
+    Object.defineProperty(window, '__sanwalkView', { get: () => shown.last?.view ?? null, configurable: true, enumerable: true });
+    view.bar = mountViewBar(container, {
+      scrub: (phase) => {
+        shown.setPlaying(false);
+        void backend.seekPhase(phase);
+      },
+      trail: (on) => void backend.setTrail(on),
+    });
+    view.onPlayback((p) => view?.bar?.update(p));
     relabel();
     onLangChange(relabel);
     const v = view;
     playButton.addEventListener('click', () => v.setPlaying(!v.playing));
     replayButton.addEventListener('click', () => void backend.replay());
+    resetButton.addEventListener('click', () => void backend.resetView());
     speedSelect.addEventListener('change', () => void backend.setSpeed(Number(speedSelect.value)));
     return view;
   }
@@ -178,14 +221,22 @@ export class WalkerView {
     return this.backend.playback();
   }
 
+  /** Called with the playback clock ten times a second (the gait-cycle chart's cursor). */
+  onPlayback(listener: (p: Playback) => void): void {
+    this.playbackListeners.add(listener);
+  }
+
   private async updateHud(): Promise<void> {
     const p = await this.backend.playback();
+    this.last = p;
+    for (const listener of this.playbackListeners) listener(p);
     this.hud.textContent = p.hasGait ? `${this.title}  ·  t = ${p.time.toFixed(1)} s  ·  ${t('stance')} ${p.stance}` : t('noGaitYet');
   }
 
   dispose(): void {
     window.clearInterval(this.hudTimer);
     this.resizeObserver.disconnect();
+    this.bar?.dispose();
     this.backend.dispose();
   }
 }
