@@ -25,3 +25,21 @@ export function countColourPixels(png: Buffer, hex: string, tolerance = 40): num
   }
   return n;
 }
+
+/** The left leg's blue (#1f6feb) lit and shaded: blue high, red low. */
+export function isLeftLegPixel(r: number, g: number, b: number): boolean {
+  return b > 140 && b - r > 100 && g > 50 && g < 190 && b - g > 40;
+}
+
+/** Pixels of each leg's colour in a PNG of the walker view (left blue, right orange). */
+export function countLegPixels(png: Buffer): { left: number; right: number; total: number } {
+  const image = PNG.sync.read(png);
+  let left = 0;
+  let right = 0;
+  for (let i = 0; i < image.data.length; i += 4) {
+    const [r, g, b] = [image.data[i]!, image.data[i + 1]!, image.data[i + 2]!];
+    if (isLeftLegPixel(r, g, b)) left++;
+    else if (isWalkerPixel(r, g, b)) right++;
+  }
+  return { left, right, total: image.width * image.height };
+}

@@ -47,6 +47,8 @@ export interface Playback {
   duration: number;
   stance: 'L' | 'R';
   playing: boolean;
+  /** Playback speed (1: real time; 0.25: slow motion). */
+  speed: number;
   /** The shown walk's footprints in all (the kernel's steps and faults), and how many are down. */
   footprints: { steps: number; faults: number; shown: number };
   /** Where playback is in the left leg's stride (0..1 from its heel strike), null outside one. */
@@ -344,6 +346,7 @@ export class WalkerScene {
       duration: this.duration,
       stance: this.frames && this.sample(this.time, layout().at.stance) >= 0.5 ? 'R' : 'L',
       playing: this.playing,
+      speed: this.speed,
       footprints: { ...footprintCounts(this.strikes), shown: this.shownStrikes },
       phase: stride ? (this.time - stride[0]) / (stride[1] - stride[0]) : null,
       view: this.viewReport(),

@@ -1,4 +1,4 @@
-// The bar under the walker view: a scrubber over the left leg's stride (the gait-cycle chart's
+// The bar under the walker view: the playback buttons, a scrubber over the left leg's stride (the gait-cycle chart's
 // 0-100%, where the chart draws its cursor), the trail switch, and the legend that says which
 // leg is which and what is drawn but not simulated. Under the view, not over it, so nothing
 // covers the walker in a small frame.
@@ -15,9 +15,11 @@ export interface ViewBar {
 
 const hex = (color: number): string => `#${color.toString(16).padStart(6, '0')}`;
 
-export function mountViewBar(view: HTMLElement, act: { scrub(phase: number): void; trail(on: boolean): void }): ViewBar {
+/** The bar after `view`, the playback `controls` first in it. */
+export function mountViewBar(view: HTMLElement, controls: HTMLElement, act: { scrub(phase: number): void; trail(on: boolean): void }): ViewBar {
   const bar = el('div', 'view-bar');
   view.after(bar);
+  bar.append(controls);
   const scrubLabel = el('label', 'view-scrub', bar);
   const scrubText = el('span', 'view-scrub-text', scrubLabel);
   const range = el('input', '', scrubLabel);

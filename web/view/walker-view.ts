@@ -157,7 +157,7 @@ export class WalkerView {
     resetButton.type = 'button';
     resetButton.className = 'view-reset';
     controls.append(playButton, replayButton, speedLabel, resetButton);
-    container.append(hud, controls);
+    container.append(hud);
 
     let view: WalkerView | null = null;
     const relabel = (): void => {
@@ -172,7 +172,7 @@ export class WalkerView {
     view = new WalkerView(container, canvas, backend, hud, relabel);
     const shown = view;
     Object.defineProperty(window, '__sanwalkView', { get: () => shown.last?.view ?? null, configurable: true, enumerable: true });
-    view.bar = mountViewBar(container, {
+    view.bar = mountViewBar(container, controls, {
       scrub: (phase) => {
         shown.setPlaying(false);
         void backend.seekPhase(phase);

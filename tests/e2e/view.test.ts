@@ -1,0 +1,125 @@
+// The walker view a person judges a walk by (issue 17): a side view that frames the figure,
+// both legs in their own colours, orbit and zoom with a way back, slow motion, and a scrubber
+// over the stride that the gait-cycle chart follows. Everything waits on the page's own state
+// (`window.__sanwalkView`, `__sanwalkShown`, `__sanwalkTest.viewPlayback()`).
+import fs from 'node:fs';
+import path from 'node:path';
+import type { Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { openSite, watchProblems, type Site } from '../support/browser';
+import { ROOT } from '../support/kernel-node';
+import { countColourPixels, countLegPixels } from '../support/pixels';
+
+const runs = JSON.parse(fs.readFileSync(path.join(ROOT, 'docs', 'runs', 'paper-seed1.json'), 'utf8')) as { code: string; target: number }[];
+const CODE = runs.find((r) => r.target === 0.5)!.code;
+
+interface ViewReport {
+  walkerHeightFraction: number;
+  distance: number;
+  azimuth: number;
+  elevation: number;
+  isDefault: boolean;
+}
+
+let site: Site;
+
+beforeAll(async () => {
+  site = await openSite();
+});
+
+afterAll(async () => {
+  await site?.close();
+});
+
+const viewReport = (page: Page): Promise<ViewReport> => page.evaluate(() => (window as unknown as { __sanwalkView: ViewReport }).__sanwalkView);
+const playback = (page: Page): Promise<{ playing: boolean; speed: number; phase: number | null; time: number }> =>
+  page.evaluate(() => (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<never> } }).__sanwalkTest.viewPlayback());
+
+/** Opens the linked gait and waits until the view reports it walking in its default framing. */
+async function openWalk(page: Page): Promise<void> {
+  await page.goto(`${site.server.url}?lang=en#g=${CODE}`);
+  await page.waitForFunction(
+    (code) => {
+      const w = window as unknown as { __sanwalkShown?: { code: string; replay: unknown }; __sanwalkView?: ViewReport | null };
+      return w.__sanwalkShown?.code === code && w.__sanwalkShown.replay !== null && (w.__sanwalkView?.walkerHeightFraction ?? 0) > 0;
+    },
+    CODE,
+    { timeout: 60_000, polling: 100 },
+  );
+}
+
+describe('the walker view', () => {
+  it('frames the walker side-on, legs in two colours; orbit and zoom move the camera and Reset view brings it back', async () => {
+    const page = await site.context.newPage();
+    const problems = watchProblems(page);
+    await openWalk(page);
+    const start = await viewReport(page);
+    expect(start.isDefault).toBe(true);
+    expect(start.azimuth).toBeCloseTo(0, 3);
+    expect(start.walkerHeightFraction).toBeGreaterThan(0.4);
+    expect(start.walkerHeightFraction).toBeLessThan(0.8);
+    // Both legs drawn, each in its own colour.
+    const legs = countLegPixels(await page.locator('canvas.walker-canvas').screenshot());
+    expect(legs.left / legs.total).toBeGreaterThan(0.002);
+    expect(legs.right / legs.total).toBeGreaterThan(0.002);
+
+    const box = (await page.locator('canvas.walker-canvas').boundingBox())!;
+    const cx = box.x + box.width / 2;
+    const cy = box.y + box.height / 2;
+    // Zoom: the wheel brings the camera closer.
+    await page.mouse.move(cx, cy);
+    await page.mouse.wheel(0, -600);
+    await page.waitForFunction((d) => (window as unknown as { __sanwalkView: ViewReport }).__sanwalkView.distance < d * 0.9, start.distance, { timeout: 10_000, polling: 100 });
+    // Orbit: a sideways drag turns the camera about the walker.
+    await page.mouse.move(cx, cy);
+    await page.mouse.down();
+    await page.mouse.move(cx + 80, cy, { steps: 4 });
+    await page.mouse.move(cx + 160, cy + 20, { steps: 4 });
+    await page.mouse.up();
+    await page.waitForFunction(() => Math.abs((window as unknown as { __sanwalkView: ViewReport }).__sanwalkView.azimuth) > 0.2, undefined, { timeout: 10_000, polling: 100 });
+    expect((await viewReport(page)).isDefault).toBe(false);
+    // Reset view: the default side view again.
+    await page.locator('button.view-reset').click();
+    await page.waitForFunction(() => (window as unknown as { __sanwalkView: ViewReport }).__sanwalkView.isDefault, undefined, { timeout: 10_000, polling: 100 });
+    const back = await viewReport(page);
+    expect(back.distance).toBeCloseTo(start.distance, 3);
+    expect(back.azimuth).toBeCloseTo(0, 3);
+    expect(problems).toEqual({ console: [], pageErrors: [], failedRequests: [] });
+    await page.close();
+  });
+
+  it('plays in slow motion, and the scrubber pauses at a place in the stride that the gait-cycle chart marks', async () => {
+    const page = await site.context.newPage();
+    const problems = watchProblems(page);
+    await openWalk(page);
+    await page.locator('.view-speed select').selectOption('0.25');
+    await expect.poll(async () => (await playback(page)).speed, { timeout: 10_000 }).toBe(0.25);
+    // The walk reaches its second left stride (the scrubber needs one under the playhead).
+    await page.waitForFunction(() => document.querySelector<HTMLElement>('.view-bar')?.dataset.phase !== '', undefined, { timeout: 60_000, polling: 100 });
+    await page.locator('#view-scrub').fill('25');
+    await expect.poll(async () => (await playback(page)).playing, { timeout: 10_000 }).toBe(false);
+    await expect.poll(async () => (await playback(page)).phase ?? -1, { timeout: 10_000 }).toBeCloseTo(0.25, 2);
+    await page.waitForFunction(() => Math.abs(((window as unknown as { __sanwalkShown: { cycle: { cursor: number | null } } }).__sanwalkShown.cycle.cursor ?? -1) - 0.25) < 0.01, undefined, {
+      timeout: 10_000,
+      polling: 100,
+    });
+    await expect(page.locator('.view-phase').textContent()).resolves.toBe('25%');
+    await expect(page.locator('button.view-play').textContent()).resolves.toBe('Play');
+    // The cursor is drawn on the chart: a dark vertical line at a quarter of the plot's width
+    // (the plot spans x = 44 to width - 10 and y = 8 to height - 34, web/chart/draw.ts).
+    await page.locator('#cycle').scrollIntoViewIfNeeded();
+    const knee = (await page.locator('#cycle-knee').boundingBox())!;
+    const at = 44 + 0.25 * (knee.width - 54);
+    const strip = await page.screenshot({ clip: { x: knee.x + at - 4, y: knee.y + 20, width: 8, height: knee.height - 60 } });
+    expect(countColourPixels(strip, '#1b2330', 30)).toBeGreaterThan(knee.height - 70);
+    // Scrubbing again moves the same stride's playhead, still paused.
+    const first = await playback(page);
+    await page.locator('#view-scrub').fill('75');
+    await expect.poll(async () => (await playback(page)).phase ?? -1, { timeout: 10_000 }).toBeCloseTo(0.75, 2);
+    const second = await playback(page);
+    expect(second.time).toBeGreaterThan(first.time);
+    expect(second.playing).toBe(false);
+    expect(problems).toEqual({ console: [], pageErrors: [], failedRequests: [] });
+    await page.close();
+  });
+});
