@@ -3,11 +3,13 @@
 // over the stride that the gait-cycle chart follows. Everything waits on the page's own state
 // (`window.__sanwalkView`, `__sanwalkShown`, `__sanwalkTest.viewPlayback()`).
 import fs from 'node:fs';
+import os from 'node:os';
 import path from 'node:path';
+import { PNG } from 'pngjs';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openSite, watchProblems, type Site } from '../support/browser';
-import { ROOT } from '../support/kernel-node';
+import { ROOT, loadKernel } from '../support/kernel-node';
 import { countColourPixels, countLegPixels } from '../support/pixels';
 
 const runs = JSON.parse(fs.readFileSync(path.join(ROOT, 'docs', 'runs', 'paper-seed1.json'), 'utf8')) as { code: string; target: number }[];
@@ -46,6 +48,8 @@ async function openWalk(page: Page): Promise<void> {
     CODE,
     { timeout: 60_000, polling: 100 },
   );
+  // And the view has the walk (its clock runs), not only the standing figure.
+  await expect.poll(async () => (await playback(page)).time, { timeout: 60_000 }).toBeGreaterThan(0);
 }
 
 describe('the walker view', () => {
@@ -58,10 +62,12 @@ describe('the walker view', () => {
     expect(start.azimuth).toBeCloseTo(0, 3);
     expect(start.walkerHeightFraction).toBeGreaterThan(0.4);
     expect(start.walkerHeightFraction).toBeLessThan(0.8);
-    // Both legs drawn, each in its own colour.
-    const legs = countLegPixels(await page.locator('canvas.walker-canvas').screenshot());
-    expect(legs.left / legs.total).toBeGreaterThan(0.002);
-    expect(legs.right / legs.total).toBeGreaterThan(0.002);
+    // Both legs drawn, each in its own colour (once the canvas has shown a frame of the walk).
+    const share = async (): Promise<number> => {
+      const legs = countLegPixels(await page.locator('canvas.walker-canvas').screenshot());
+      return Math.min(legs.left, legs.right) / legs.total;
+    };
+    await expect.poll(share, { timeout: 20_000 }).toBeGreaterThan(0.002);
 
     const box = (await page.locator('canvas.walker-canvas').boundingBox())!;
     const cx = box.x + box.width / 2;
@@ -119,6 +125,49 @@ describe('the walker view', () => {
     const second = await playback(page);
     expect(second.time).toBeGreaterThan(first.time);
     expect(second.playing).toBe(false);
+    expect(problems).toEqual({ console: [], pageErrors: [], failedRequests: [] });
+    await page.close();
+  });
+});
+
+describe('the stick-figure strip', () => {
+  it('shows the kernel’s strip of one stride and exports it as SVG and PNG', async () => {
+    const page = await site.context.newPage();
+    const problems = watchProblems(page);
+    await openWalk(page);
+    await page.waitForFunction(
+      (code) => {
+        const s = (window as unknown as { __sanwalkShown: { strip: { code: string; figures: number } } }).__sanwalkShown.strip;
+        return s.code === code && s.figures > 0;
+      },
+      CODE,
+      { timeout: 60_000, polling: 100 },
+    );
+    const figures = await page.evaluate(() => (window as unknown as { __sanwalkShown: { strip: { figures: number } } }).__sanwalkShown.strip.figures);
+    await expect(page.locator('#strip img.strip-image').isVisible()).resolves.toBe(true);
+    await page.locator('#export-menu summary').click();
+    const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'sanwalk-e2e-strip-'));
+    const save = async (kind: string): Promise<{ name: string; bytes: Buffer }> => {
+      const [download] = await Promise.all([page.waitForEvent('download', { timeout: 60_000 }), page.locator(`button[data-export="${kind}"]`).click()]);
+      const file = path.join(dir, download.suggestedFilename());
+      await download.saveAs(file);
+      return { name: download.suggestedFilename(), bytes: fs.readFileSync(file) };
+    };
+    // The SVG is the kernel's own, byte for byte (the same call in Node, with the page's title).
+    const svg = await save('stripSvg');
+    expect(svg.name).toMatch(/-strip\.svg$/);
+    const k = loadKernel();
+    expect(svg.bytes.toString('utf8')).toBe(k.stripSvg(k.decodeCode(CODE), 0.5, figures, 'Genome from the link · target step 0.50 m'));
+    expect(svg.bytes.toString('utf8').match(/<g stroke-linecap/g)?.length).toBe(figures);
+    // The PNG is that SVG drawn at twice its size, both legs' colours in it.
+    const png = await save('stripPng');
+    expect(png.name).toMatch(/-strip\.png$/);
+    const image = PNG.sync.read(png.bytes);
+    const [, w, h] = /width="(\d+)" height="(\d+)"/.exec(svg.bytes.toString('utf8'))!;
+    expect([image.width, image.height]).toEqual([Number(w) * 2, Number(h) * 2]);
+    expect(countColourPixels(png.bytes, '#2f6fd0', 30)).toBeGreaterThan(500);
+    expect(countColourPixels(png.bytes, '#e8823a', 30)).toBeGreaterThan(500);
+    fs.rmSync(dir, { recursive: true, force: true });
     expect(problems).toEqual({ console: [], pageErrors: [], failedRequests: [] });
     await page.close();
   });

@@ -240,6 +240,10 @@ export const facade = {
   },
 
   /** The gait cycle as `sanwalk replay CODE --step TARGET --seconds S --cycle FILE.csv` writes it. */
+  /** The kernel's stick-figure strip of one stride (SVG text), as the paper's figure 4. */
+  async stripSvg(genome: Uint8Array, target: number, figures: number, title: string): Promise<string> {
+    return kernel.stripSvg(genome, target, figures, title);
+  },
   async gaitCycleCsv(genome: Uint8Array, target: number, seconds: number): Promise<string> {
     return kernel.gaitCycleCsv(genome, target, seconds);
   },

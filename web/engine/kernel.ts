@@ -416,6 +416,18 @@ export function bvh(genome: Uint8Array, fps: number, seconds: number, cycles: nu
   }
 }
 
+/** A stick-figure strip of one stride of the walk (the paper's figure 4) as SVG text, written
+ *  by the kernel (kernel::export::strip_svg): `figures` poses over one walk cycle, side by side.
+ *  Throws an Error saying why not (a walk without a whole stride). */
+export function stripSvg(genome: Uint8Array, target: number, figures: number, title: string): string {
+  assertReady();
+  try {
+    return raw.stripSvg(genome, target, figures, title);
+  } catch (error) {
+    throw asError(error);
+  }
+}
+
 /** One run of the GA, a generation at a time (the kernel's `run::Evolution`, the loop of
  *  `sanwalk evolve` and `sanwalk paper`): archive, picks and breeding all inside. */
 export type Evolution = raw.Evolution;

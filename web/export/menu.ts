@@ -23,13 +23,15 @@ export interface ExportHooks {
   hasCycle(): boolean;
   /** The walker view, or null when WebGL could not start. */
   view(): RecordableView | null;
+  /** The stick-figure strip of the gait shown (web/view/strip.ts): its SVG (null: none yet). */
+  strip(): { svg(): string | null; png(): Promise<Blob> };
 }
 
 export const FRAME_RATES = [30, 60, 120] as const;
 const SECONDS = { min: 0.1, max: 600, default: 10 };
 const CYCLES = { min: 1, max: 100, default: 2 };
 
-type Kind = 'bvh' | 'glb' | 'trace' | 'cycleCsv' | 'history' | 'chart' | 'cyclePng' | 'video';
+type Kind = 'bvh' | 'glb' | 'trace' | 'cycleCsv' | 'history' | 'chart' | 'cyclePng' | 'stripSvg' | 'stripPng' | 'video';
 const KINDS: { kind: Kind; label: MessageKey; hint: MessageKey }[] = [
   { kind: 'bvh', label: 'exportBvh', hint: 'exportBvhHint' },
   { kind: 'glb', label: 'exportGlb', hint: 'exportGlbHint' },
@@ -38,6 +40,8 @@ const KINDS: { kind: Kind; label: MessageKey; hint: MessageKey }[] = [
   { kind: 'history', label: 'exportHistory', hint: 'exportHistoryHint' },
   { kind: 'chart', label: 'exportChart', hint: 'exportChartHint' },
   { kind: 'cyclePng', label: 'exportCyclePng', hint: 'exportCyclePngHint' },
+  { kind: 'stripSvg', label: 'exportStripSvg', hint: 'exportStripSvgHint' },
+  { kind: 'stripPng', label: 'exportStripPng', hint: 'exportStripPngHint' },
   { kind: 'video', label: 'exportVideo', hint: 'exportVideoHint' },
 ];
 
@@ -167,6 +171,8 @@ export function mountExportMenu(host: HTMLElement, hooks: ExportHooks): void {
       history,
       chart: history,
       cyclePng: hooks.hasCycle(),
+      stripSvg: hooks.strip().svg() !== null,
+      stripPng: hooks.strip().svg() !== null,
       video: gait && hooks.view() !== null,
     };
     for (const [kind, b] of byKind) b.disabled = busy || !needs[kind];
@@ -217,6 +223,15 @@ export function mountExportMenu(host: HTMLElement, hooks: ExportHooks): void {
     if (kind === 'cyclePng') {
       const name = gait ? `${await fileStem(gait.genome)}-cycle.png` : 'sanwalk-cycle.png';
       download(await hooks.cyclePng(), name);
+      say('exportSaved', { name });
+      return;
+    }
+    if (kind === 'stripSvg' || kind === 'stripPng') {
+      const svg = hooks.strip().svg();
+      if (!svg) throw new Error(t('stripNone'));
+      const stem = gait ? await fileStem(gait.genome) : 'sanwalk';
+      const name = `${stem}-strip.${kind === 'stripSvg' ? 'svg' : 'png'}`;
+      download(kind === 'stripSvg' ? new Blob([svg], { type: 'image/svg+xml' }) : await hooks.strip().png(), name);
       say('exportSaved', { name });
       return;
     }

@@ -229,6 +229,16 @@ const en = {
   legendRight: 'Right leg',
   legendUpperBody: 'Upper body: carried at the hip, always upright (its shape is drawn, not simulated)',
   legendSteps: 'Numbers on the ground: each step’s length (m)',
+  stripTitle: 'One stride, pose by pose',
+  stripTitleTarget: 'target step {target} m',
+  stripCaption: 'Stick figures at even moments of one stride (left heel strike to the next), as in the paper’s Figure 4: left leg blue, right leg orange. Drawn by the kernel.',
+  stripAlt: '{n, plural, one {# stick figure} other {# stick figures}} of one stride of the walk shown, side by side',
+  stripNone: 'The stride appears here when a walk is shown.',
+  stripFailed: 'No stride to draw: {message}.',
+  exportStripSvg: 'Stride strip SVG',
+  exportStripSvgHint: 'The stick-figure strip of one stride (as the paper’s Figure 4), as a vector picture',
+  exportStripPng: 'Stride strip PNG',
+  exportStripPngHint: 'The stick-figure strip of one stride (as the paper’s Figure 4), as an image',
 } as const;
 
 export type MessageKey = keyof typeof en;
@@ -454,6 +464,16 @@ const ja: Record<MessageKey, string> = {
   legendRight: '右脚',
   legendUpperBody: '上半身: 腰で支えられ常に直立 (形は描画のみで、シミュレーションしていません)',
   legendSteps: '地面の数字: 各歩の歩幅 (m)',
+  stripTitle: '一周期の姿勢',
+  stripTitleTarget: '目標歩幅 {target} m',
+  stripCaption: '一周期 (左の踵接地から次の踵接地まで) を等間隔に切った棒人間。論文の図 4 と同じ形式で、左脚は青、右脚は橙。カーネルが描画しています。',
+  stripAlt: '表示中の歩行の一周期を {n} 体の棒人間で横に並べた図',
+  stripNone: '歩行が表示されると、ここに一周期が現れます。',
+  stripFailed: '描ける周期がありません: {message}。',
+  exportStripSvg: '周期の棒人間 SVG',
+  exportStripSvgHint: '一周期の棒人間 (論文の図 4 と同じ形式) のベクター画像',
+  exportStripPng: '周期の棒人間 PNG',
+  exportStripPngHint: '一周期の棒人間 (論文の図 4 と同じ形式) の画像',
 };
 
 const dictionaries: Record<Lang, Record<MessageKey, string>> = { en, ja };

@@ -9,6 +9,7 @@ import { CycleChart, type CycleStatus } from '../chart/cycle-chart';
 import { renderMeasures } from './measures';
 import type { Playback } from '../view/scene';
 import { WalkerView } from '../view/walker-view';
+import { StripCard, type StripStatus } from '../view/strip';
 import { footprintCounts, footprintsOf } from '../view/footprints';
 import { mountExportMenu } from '../export/menu';
 import { mountManyWalks } from '../gallery/mount';
@@ -40,6 +41,8 @@ export interface ShownStatus {
   /** The kernel's landings of the replay: steps and faults (what the footprints are made of). */
   readonly landings: { readonly steps: number; readonly faults: number };
   readonly cycle: CycleStatus;
+  /** The stick-figure strip of one stride (the kernel's SVG) on show. */
+  readonly strip: StripStatus;
   /** The 3D view: starting, shown, or unavailable (no WebGL: a note says so in its place). */
   readonly view: 'starting' | 'shown' | 'unavailable';
 }
@@ -233,6 +236,7 @@ export function startApp(): void {
   );
   const chart = new FitnessChart($('chart'));
   const cycleChart = new CycleChart($('cycle'));
+  const strip = new StripCard($('cycle'));
   Object.defineProperty(window, '__sanwalkShown', {
     get: (): ShownStatus =>
       Object.freeze({
@@ -242,6 +246,7 @@ export function startApp(): void {
         trial: shownWalk ? Object.freeze({ ...shownWalk.trial }) : null,
         landings: Object.freeze({ ...(shownWalk?.landings ?? { steps: 0, faults: 0 }) }),
         cycle: cycleChart.status(),
+        strip: strip.status(),
         view: viewState,
       }),
     configurable: false,
@@ -254,6 +259,7 @@ export function startApp(): void {
     cyclePng: () => cycleChart.png(),
     hasCycle: () => cycleChart.hasCycle,
     view: () => view,
+    strip: () => strip,
   });
 
   // Progress and metrics.
@@ -346,6 +352,7 @@ export function startApp(): void {
     viewRequest++;
     shownWalk = null;
     cycleChart.show(null);
+    void strip.show(null);
   }
 
   /** Shows a gait: one 20 s replay gives the view's frames, its footprints (the kernel's
@@ -364,6 +371,7 @@ export function startApp(): void {
     const landings = footprintCounts(footprintsOf(walk.steps));
     shownWalk = { code, target, replay, trial, landings };
     cycleChart.show(walk.cycle);
+    void strip.show({ genome, target, title, code });
     updateMetrics();
     if (view) view.show(walk.frames, VIEW_FPS, walk.steps, title);
     else pendingGait = { frames: walk.frames, steps: walk.steps, title };
