@@ -5,7 +5,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { loadKernel, evolveInNode } from '../support/kernel-node';
 import { cliEvolveCode } from '../support/cli';
 import { cliReplay } from '../support/cli-replay';
-import { MAX_LINK_CHARS, MAX_SHARE_URL, decodeLink, embedSnippet, gaitUrl, readLink } from '../../web/share/link';
+import { EMBED_SIZES, MAX_LINK_CHARS, MAX_SHARE_URL, decodeLink, embedSnippet, gaitUrl, isLocalHost, readLink } from '../../web/share/link';
 import { loadLink } from '../../web/share/load';
 import { parseInbound } from '../../web/share/api';
 import { seededPopulation } from '../../web/share/seeded';
@@ -262,5 +262,18 @@ describe('evolve from here', () => {
     const plain: number[] = [];
     for await (const g of evolveInNode(1, { target: 0.5, population: 30, generations: 3, seed: 2, seconds: 10 })) plain.push(g.best);
     expect(plain).not.toEqual(a.best);
+  });
+});
+
+describe('embed sizes and local addresses', () => {
+  it('the snippet takes the frame size asked for, 640×480 by default', () => {
+    expect(embedSnippet('https://example.org/?embed=1')).toContain('width="640" height="480"');
+    for (const size of EMBED_SIZES) expect(embedSnippet('https://example.org/?embed=1', 'sanwalk', size)).toContain(`width="${size.width}" height="${size.height}"`);
+    expect(EMBED_SIZES.map((s) => `${s.width}x${s.height}`)).toEqual(['320x240', '640x480', '800x600']);
+  });
+
+  it('a local server is told apart from a published site', () => {
+    for (const h of ['127.0.0.1', '127.1.2.3', 'localhost', 'app.localhost', '[::1]', '0.0.0.0']) expect(isLocalHost(h), h).toBe(true);
+    for (const h of ['example.org', 'user.github.io', '192.168.1.4', '10.0.0.2']) expect(isLocalHost(h), h).toBe(false);
   });
 });

@@ -239,6 +239,8 @@ const en = {
   exportStripSvgHint: 'The stick-figure strip of one stride (as the paper’s Figure 4), as a vector picture',
   exportStripPng: 'Stride strip PNG',
   exportStripPngHint: 'The stick-figure strip of one stride (as the paper’s Figure 4), as an image',
+  shareEmbedSize: 'Frame size',
+  shareEmbedLocal: 'Note: this page is served from {host}, an address on this computer only; a page elsewhere cannot load this embed. Copy the code from the published site.',
 } as const;
 
 export type MessageKey = keyof typeof en;
@@ -474,6 +476,8 @@ const ja: Record<MessageKey, string> = {
   exportStripSvgHint: '一周期の棒人間 (論文の図 4 と同じ形式) のベクター画像',
   exportStripPng: '周期の棒人間 PNG',
   exportStripPngHint: '一周期の棒人間 (論文の図 4 と同じ形式) の画像',
+  shareEmbedSize: '枠の大きさ',
+  shareEmbedLocal: '注意: このページは {host} (このコンピューターだけのアドレス) から配信されています。他のページからはこの埋め込みを読み込めません。公開したサイトからコードをコピーしてください。',
 };
 
 const dictionaries: Record<Lang, Record<MessageKey, string>> = { en, ja };

@@ -114,8 +114,28 @@ function queryText(run: Partial<Record<RunKey, string | number>> | null, extra: 
 }
 
 /** The `<iframe>` snippet for a course page; the URL is escaped for an HTML attribute. */
-export function embedSnippet(src: string, title = 'sanwalk'): string {
-  return `<iframe src="${escapeAttribute(src)}" title="${escapeAttribute(title)}" width="640" height="480" style="border:0;max-width:100%" loading="lazy"></iframe>`;
+export function embedSnippet(src: string, title = 'sanwalk', size: EmbedSize = DEFAULT_EMBED_SIZE): string {
+  return `<iframe src="${escapeAttribute(src)}" title="${escapeAttribute(title)}" width="${size.width}" height="${size.height}" style="border:0;max-width:100%" loading="lazy"></iframe>`;
+}
+
+/** An embed's frame size (CSS px). */
+export interface EmbedSize {
+  width: number;
+  height: number;
+}
+
+/** The frame sizes "Copy embed code" offers: the embed lays out in each (tests/e2e/embed). */
+export const EMBED_SIZES: readonly EmbedSize[] = [
+  { width: 320, height: 240 },
+  { width: 640, height: 480 },
+  { width: 800, height: 600 },
+];
+export const DEFAULT_EMBED_SIZE: EmbedSize = EMBED_SIZES[1]!;
+
+/** Whether a host name is this computer (a snippet pointing at it works nowhere else). */
+export function isLocalHost(hostname: string): boolean {
+  const h = hostname.toLowerCase().replace(/^\[|\]$/g, '');
+  return h === 'localhost' || h.endsWith('.localhost') || h === '::1' || h === '0.0.0.0' || /^127\./.test(h);
 }
 
 function escapeAttribute(text: string): string {

@@ -8,10 +8,11 @@ import type { GenerationEvent, RunCheckpoint, RunController } from '../engine/ru
 import { t, type MessageKey } from '../lib/i18n';
 import type { SettingName, Settings } from '../ui/settings';
 import { API_VERSION, parseInbound, type Outbound, type ShareMetrics } from './api';
-import { MAX_SHARE_URL, appBase, embedSnippet, gaitUrl, runUrl, type LinkError, type RunKey } from './link';
+import { DEFAULT_EMBED_SIZE, EMBED_SIZES, MAX_SHARE_URL, appBase, embedSnippet, gaitUrl, isLocalHost, runUrl, type LinkError, type RunKey } from './link';
 import type { LoadedLink } from './load';
 import { service } from '../engine/service';
 import './share.css';
+import './embed.css';
 import { galleryForDone } from '../gallery/gallery-panel';
 import { errorMessage } from '../lib/errors';
 import { writeClipboard } from '../lib/clipboard';
@@ -106,7 +107,20 @@ export function mountShare(host: ShareHost): Share {
   const bRun = button('shareRun', 'b-share-run');
   const bEmbed = button('shareEmbed', 'b-share-embed');
   const bFrom = button('evolveFromHere', 'b-evolve-from');
-  buttons.append(bGait, bRun, bEmbed, bFrom);
+  // The embed's frame size, offered beside its button.
+  const sizeLabel = el('label', 'share-size');
+  const sizeText = el('span', '', sizeLabel);
+  sizeText.dataset.i18n = 'shareEmbedSize';
+  sizeText.textContent = t('shareEmbedSize');
+  const size = el('select', '', sizeLabel) as HTMLSelectElement;
+  size.id = 'share-embed-size';
+  for (const s of EMBED_SIZES) {
+    const o = el('option', '', size);
+    o.value = `${s.width}x${s.height}`;
+    o.textContent = `${s.width} × ${s.height}`;
+    o.selected = s === DEFAULT_EMBED_SIZE;
+  }
+  buttons.append(bGait, bRun, bEmbed, sizeLabel, bFrom);
   const out = el('input', 'share-out') as HTMLInputElement;
   out.id = 'share-out';
   out.readOnly = true;
@@ -162,7 +176,11 @@ export function mountShare(host: ShareHost): Share {
     refresh();
     const s = runKeys(host.settings());
     const src = current ? gaitUrl(base, current.code, s, { embed: '1' }).url : runUrl(base, s ?? {}, { embed: '1' });
-    void copy(embedSnippet(src), 'shareEmbed');
+    const chosen = EMBED_SIZES.find((e) => `${e.width}x${e.height}` === size.value) ?? DEFAULT_EMBED_SIZE;
+    void copy(embedSnippet(src, 'sanwalk', chosen), 'shareEmbed').then(() => {
+      // A snippet of a local server's page works only on this computer: say so.
+      if (isLocalHost(location.hostname)) note.textContent += ` ${t('shareEmbedLocal', { host: location.host })}`;
+    });
   });
   bFrom.addEventListener('click', () => void evolveFromHere());
 
