@@ -7,6 +7,7 @@ import { EvolutionRun, type GaStart, type GenerationResult } from './ga';
 import { Metric, kernelFacts, metricsAt, type GaitMetrics } from './kernel';
 import { WorkerPool, type WorkerFault } from './pool';
 import { service } from './service';
+import { remainingSeconds, type GenerationCost } from './eta';
 import { EXCLUSION_CODES, RunHistory, type HistoryPoint } from './history';
 
 export type { HistoryPoint } from './history';
@@ -75,6 +76,9 @@ export interface RunStatus {
   readonly workerFaults: number;
   /** The generation a restored run resumes at (-1 if this run was not restored). */
   readonly resumedFrom: number;
+  /** Per generation of this page's run: the time left it predicted and the running time (s) when
+   *  it did (tests compare the prediction with what came). */
+  readonly timing: readonly Readonly<{ generation: number; eta: number; elapsed: number }>[];
 }
 
 export class RunController {
@@ -98,6 +102,10 @@ export class RunController {
   private activeMs = 0;
   private activeSince = 0;
   private evaluationsDone = 0;
+  /** What each generation of this run cost, for the time left (eta.ts). */
+  private costs: GenerationCost[] = [];
+  private lastElapsedMs = 0;
+  private timing: { generation: number; eta: number; elapsed: number }[] = [];
   private workerFaults = 0;
   private resumedFrom = -1;
   private settings: RunSettings | null = null;
@@ -176,6 +184,7 @@ export class RunController {
       error: this.errorMessage,
       workerFaults: this.workerFaults,
       resumedFrom: this.resumedFrom,
+      timing: Object.freeze(this.timing.map((x) => Object.freeze({ ...x }))),
     });
   }
 
@@ -300,6 +309,9 @@ export class RunController {
     this.errorMessage = '';
     this.activeMs = 0;
     this.evaluationsDone = 0;
+    this.costs = [];
+    this.lastElapsedMs = 0;
+    this.timing = [];
     this.resumedFrom = -1;
     this.pool?.evaluationsPerWorker.fill(0);
   }
@@ -323,10 +335,15 @@ export class RunController {
     // Reset or a new run while the worker answered: this generation belongs to no run now.
     if (id !== this.runId) return;
     this.evaluationsDone += settings.population;
-    const elapsed = (this.activeMs + performance.now() - this.activeSince) / 1000;
-    // A resumed run's rate counts only the generations evaluated since it resumed.
-    const done = result.generation + 1 - Math.max(0, this.resumedFrom);
-    const eta = done > 0 ? (elapsed / done) * (settings.generations - result.generation - 1) : 0;
+    const elapsedMs = this.activeMs + performance.now() - this.activeSince;
+    const elapsed = elapsedMs / 1000;
+    // The time left from what the recent generations cost (a resumed run's, since it resumed).
+    let simulated = 0;
+    for (let i = Metric.survived; i < result.metrics.length; i += stride) simulated += result.metrics[i]!;
+    this.costs.push({ ms: elapsedMs - this.lastElapsedMs, simulated });
+    this.lastElapsedMs = elapsedMs;
+    const eta = remainingSeconds(this.costs, settings.generations - result.generation - 1, settings.population * kernelFacts().evaluationSeconds);
+    this.timing.push({ generation: result.generation, eta, elapsed });
     this.generation = result.generation;
     this.bestCode = bestCode;
     this.bestMetrics = bestMetrics;

@@ -1,0 +1,31 @@
+// The time left is honest over a real run in the browser (issue 17): from generation 5 on, each
+// generation's prediction is within 25% of the running time the rest of the run then took
+// (`__sanwalk.timing`: the prediction and the running time at each generation).
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { openSite, waitForState, type Site } from '../support/browser';
+
+let site: Site;
+
+beforeAll(async () => {
+  site = await openSite();
+});
+
+afterAll(async () => {
+  await site?.close();
+});
+
+describe('the time left', () => {
+  it('is within 25% of the real remaining time from generation 5 on', async () => {
+    const page = await site.context.newPage();
+    await page.goto(`${site.server.url}?lang=en&pop=3000&gens=12&seed=1&workers=2&autostart=1`);
+    await waitForState(page, ['done'], 300_000);
+    const timing = await page.evaluate(() => (window as unknown as { __sanwalk: { timing: { generation: number; eta: number; elapsed: number }[] } }).__sanwalk.timing);
+    expect(timing.map((t) => t.generation)).toEqual([...Array(12).keys()]);
+    const end = timing.at(-1)!.elapsed;
+    const rows = timing.slice(4, -1).map((t) => ({ generation: t.generation + 1, predicted: t.eta, actual: end - t.elapsed }));
+    console.log(rows.map((r) => `generation ${r.generation}: ${r.predicted.toFixed(2)} s predicted, ${r.actual.toFixed(2)} s taken`).join('\n'));
+    for (const r of rows) expect(Math.abs(r.predicted - r.actual), `generation ${r.generation}`).toBeLessThanOrEqual(0.25 * r.actual);
+    expect(timing.at(-1)!.eta).toBe(0);
+    await page.close();
+  });
+});

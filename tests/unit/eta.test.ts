@@ -1,0 +1,82 @@
+// The time left (web/engine/eta.ts) is within 25% of what the run really took from generation 5
+// on: over a real run's growth of simulated time (the kernel in Node, its walkers living longer
+// generation by generation) costed as a browser spends it, and over a synthetic run whose cost
+// rises and saturates and whose timings jitter. The old estimate (the mean so far) is not.
+import { describe, expect, it } from 'vitest';
+import { remainingSeconds, type GenerationCost } from '../../web/engine/eta';
+import { Metric, metricsLen } from '../../web/engine/kernel';
+import { evolveInNode, loadKernel } from '../support/kernel-node';
+
+/** The largest relative error of the prediction made after each generation from the fifth (index
+ *  4) to the one before the last, against the sum of the generations that came after it. */
+function worstError(costs: GenerationCost[], maxSimulated: number): number {
+  let worst = 0;
+  for (let g = 4; g < costs.length - 1; g++) {
+    const predicted = remainingSeconds(costs.slice(0, g + 1), costs.length - g - 1, maxSimulated);
+    const actual = costs.slice(g + 1).reduce((a, c) => a + c.ms, 0) / 1000;
+    worst = Math.max(worst, Math.abs(predicted - actual) / actual);
+  }
+  return worst;
+}
+
+/** The old estimate: the mean time per generation so far, times the generations left. */
+function meanSoFar(costs: GenerationCost[]): number {
+  let worst = 0;
+  for (let g = 4; g < costs.length - 1; g++) {
+    const done = costs.slice(0, g + 1).reduce((a, c) => a + c.ms, 0);
+    const predicted = ((done / (g + 1)) * (costs.length - g - 1)) / 1000;
+    const actual = costs.slice(g + 1).reduce((a, c) => a + c.ms, 0) / 1000;
+    worst = Math.max(worst, Math.abs(predicted - actual) / actual);
+  }
+  return worst;
+}
+
+describe('the time left', () => {
+  it('is nothing when nothing remains, and the last cost times the count with one generation known', () => {
+    expect(remainingSeconds([], 5, 100)).toBe(0);
+    expect(remainingSeconds([{ ms: 500, simulated: 40 }], 0, 100)).toBe(0);
+    expect(remainingSeconds([{ ms: 500, simulated: 40 }], 4, 100)).toBeCloseTo(2, 9);
+    expect(remainingSeconds([{ ms: 500, simulated: 0 }], 4, 100)).toBeCloseTo(2, 9);
+  });
+
+  it('never predicts a generation dearer than every walker living the whole trial', () => {
+    const rising = Array.from({ length: 6 }, (_, i) => ({ ms: 100 * (i + 1), simulated: 10 * (i + 1) }));
+    // 10 ms per simulated second; the trend would pass 600 ms, the cap is 60 s simulated = 600 ms
+    // (ten generations).
+    expect(remainingSeconds(rising, 10, 60)).toBeCloseTo((10 * 600) / 1000, 9);
+  });
+
+  it('follows a real run: within 25% from generation 5 on (the mean so far is not)', async () => {
+    loadKernel();
+    // The screenshot script's run (pop 200, 20 generations, seed 1).
+    const population = 200;
+    const seconds = 10;
+    const costs: GenerationCost[] = [];
+    const stride = metricsLen();
+    for await (const g of evolveInNode(1, { target: 0.5, population, generations: 20, seed: 1, seconds })) {
+      let simulated = 0;
+      for (let i = Metric.survived; i < g.metrics.length; i += stride) simulated += g.metrics[i]!;
+      // As in a browser: 0.25 ms per simulated second in wasm, 30 ms per generation to hand the
+      // population to the workers and the results back.
+      costs.push({ ms: 30 + 0.25 * simulated, simulated });
+    }
+
+    // The run's walkers do live longer as it goes (else this test would show nothing).
+    expect(costs.at(-1)!.simulated).toBeGreaterThan(costs[0]!.simulated * 3);
+    expect(worstError(costs, population * seconds)).toBeLessThan(0.25);
+    expect(meanSoFar(costs)).toBeGreaterThan(worstError(costs, population * seconds));
+  });
+
+  it('follows a synthetic run whose cost doubles, with jittered timings', () => {
+    const max = 1000;
+    const costs: GenerationCost[] = [];
+    for (let g = 0; g < 40; g++) {
+      // Walkers live longer (from 45% to 100% of the trial, saturating), timings jitter ±8%.
+      const simulated = max * (1 - 0.55 * Math.exp(-g / 9));
+      const jitter = 1 + 0.08 * Math.sin(g * 2.3);
+      costs.push({ ms: 0.5 * simulated * jitter, simulated });
+    }
+    expect(worstError(costs, max)).toBeLessThan(0.25);
+    expect(meanSoFar(costs)).toBeGreaterThan(0.25);
+  });
+});
