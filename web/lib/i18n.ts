@@ -241,6 +241,9 @@ const en = {
   exportStripPngHint: 'The stick-figure strip of one stride (as the paper’s Figure 4), as an image',
   shareEmbedSize: 'Frame size',
   shareEmbedLocal: 'Note: this page is served from {host}, an address on this computer only; a page elsewhere cannot load this embed. Copy the code from the published site.',
+  paperTableLabel: 'The paper’s experiment: results table (scrolls sideways)',
+  paperShowColumn: 'Show',
+  paperWalkedAtPick: 'only the final pick',
 } as const;
 
 export type MessageKey = keyof typeof en;
@@ -478,6 +481,9 @@ const ja: Record<MessageKey, string> = {
   exportStripPngHint: '一周期の棒人間 (論文の図 4 と同じ形式) の画像',
   shareEmbedSize: '枠の大きさ',
   shareEmbedLocal: '注意: このページは {host} (このコンピューターだけのアドレス) から配信されています。他のページからはこの埋め込みを読み込めません。公開したサイトからコードをコピーしてください。',
+  paperTableLabel: '論文の実験: 結果の表 (横にスクロールします)',
+  paperShowColumn: '表示',
+  paperWalkedAtPick: '最後の選択でのみ',
 };
 
 const dictionaries: Record<Lang, Record<MessageKey, string>> = { en, ja };

@@ -73,6 +73,11 @@ export class PaperPanel {
     this.bar.max = 1;
     this.bar.value = 0;
     const scroll = el('div', 'paper-table-wrap', root);
+    // A box that scrolls sideways on a phone: reachable and named for the keyboard.
+    scroll.tabIndex = 0;
+    scroll.setAttribute('role', 'region');
+    scroll.dataset.i18nAria = 'paperTableLabel';
+    scroll.setAttribute('aria-label', t('paperTableLabel'));
     this.table = el('table', 'paper-table', scroll);
     this.table.id = 'paper-table';
     this.lineupBox = el('div', 'lineup paper-lineup', root);
@@ -200,7 +205,7 @@ export class PaperPanel {
     const hr = el('tr', '', head);
     const cols: MessageKey[] = ['paperTarget', 'paperAchieved', 'distance', 'steps', 'paperWalked', 'paperFirstWalk'];
     for (const c of cols) el('th', '', hr).textContent = t(c);
-    el('th', '', hr);
+    el('span', 'visually-hidden', el('th', '', hr)).textContent = t('paperShowColumn');
     const body = el('tbody', '');
     // The kernel's step lengths; before a worker has reported them, the rows run so far.
     (kernelFactsKnown() ? paperSteps() : this.rows.map((r) => r.target)).forEach((target, i) => {
@@ -214,7 +219,8 @@ export class PaperPanel {
             `${row.distance.toFixed(2)} m`,
             String(row.steps),
             row.walked ? t('yes') : t('no'),
-            row.generations_to_walk === null ? '–' : String(row.generations_to_walk),
+            // A walk found only by the end's pick (no generation's best walked): said so, not "–".
+            row.generations_to_walk === null ? (row.walked ? t('paperWalkedAtPick') : '–') : String(row.generations_to_walk),
           ]
         : [`${target.toFixed(2)} m`, '–', '–', '–', '–', '–'];
       for (const c of cells) el('td', '', tr).textContent = c;

@@ -120,6 +120,7 @@ export class WalkerView {
     const canvas = document.createElement('canvas');
     canvas.className = 'walker-canvas';
     canvas.setAttribute('role', 'img');
+    canvas.setAttribute('aria-label', t('viewCanvasLabel'));
     container.append(canvas);
     const width = Math.max(1, container.clientWidth);
     const height = Math.max(1, container.clientHeight);
