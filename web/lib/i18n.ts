@@ -77,6 +77,7 @@ const en = {
   linkNoGait: 'This link has no gait in it: it needs #g= followed by a gait code.',
   linkBadCode: 'This gait link cannot be opened: {reason}.',
   linkDefaults: 'sanwalk opened with its default settings instead.',
+  linkKeptSettings: 'No gait was opened; the form holds the link’s other settings (step length, population…), ready to evolve.',
   // Issue 6: saved gaits, storage, worker faults, exclusions, settings clamped from the URL.
   savedGaits: 'Saved gaits',
   saveGait: 'Save gait',
@@ -244,6 +245,7 @@ const en = {
   paperTableLabel: 'The paper’s experiment: results table (scrolls sideways)',
   paperShowColumn: 'Show',
   paperWalkedAtPick: 'only the final pick',
+  paperRunsSide: 'Paper mode is running (see its card)',
 } as const;
 
 export type MessageKey = keyof typeof en;
@@ -319,6 +321,7 @@ const ja: Record<MessageKey, string> = {
   linkNoGait: 'このリンクには歩行が含まれていません (#g= の後に遺伝子コードが必要です)。',
   linkBadCode: 'この歩行リンクは開けません: {reason}。',
   linkDefaults: '代わりに既定の設定で開きました。',
+  linkKeptSettings: '歩行は開けませんでした。フォームにはリンクの他の設定 (歩幅、個体数など) が入っていて、そのまま進化できます。',
   // Issue 6
   savedGaits: '保存した歩行',
   saveGait: '歩行を保存',
@@ -484,6 +487,7 @@ const ja: Record<MessageKey, string> = {
   paperTableLabel: '論文の実験: 結果の表 (横にスクロールします)',
   paperShowColumn: '表示',
   paperWalkedAtPick: '最後の選択でのみ',
+  paperRunsSide: '論文の実験を実行中 (下のカード)',
 };
 
 const dictionaries: Record<Lang, Record<MessageKey, string>> = { en, ja };

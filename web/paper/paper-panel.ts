@@ -22,6 +22,9 @@ export interface PaperHooks {
 
 type PaperState = 'idle' | 'running' | 'done' | 'stopped' | 'error';
 
+/** Dispatched on `document` when paper mode starts or stops (detail: its state). */
+export const PAPER_STATE_EVENT = 'sanwalk:paper-state';
+
 /** What tests read on `window.__sanwalkPaper`. */
 export interface PaperStatus {
   readonly state: PaperState;
@@ -178,7 +181,14 @@ export class PaperPanel {
     );
   }
 
+  private shownState: PaperState | null = null;
+
   private render(): void {
+    // The page's side panel says paper mode runs (it does not run through the page's run).
+    if (this.state !== this.shownState) {
+      this.shownState = this.state;
+      document.dispatchEvent(new CustomEvent(PAPER_STATE_EVENT, { detail: this.state }));
+    }
     for (const h of this.root.querySelectorAll<HTMLElement>('[data-key]')) h.textContent = t(h.dataset.key as MessageKey);
     const running = this.state === 'running';
     this.runButton.disabled = running;

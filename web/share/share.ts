@@ -205,7 +205,9 @@ export function mountShare(host: ShareHost): Share {
     }
     if (!loaded.ok) {
       const message = linkMessage(loaded.error);
-      host.message(fromPage ? `${message} ${t('linkDefaults')}` : message);
+      // What the form holds now: the link's own settings, if it had any, else the defaults.
+      const linkSettings = [...new URLSearchParams(location.search).keys()].some((k) => k in KEY_TO_SETTING);
+      host.message(fromPage ? `${message} ${t(linkSettings ? 'linkKeptSettings' : 'linkDefaults')}` : message);
       status = Object.freeze({ ...status, error: message });
       post({ type: 'sanwalk:error', message });
       return;

@@ -13,6 +13,7 @@ import { StripCard, type StripStatus } from '../view/strip';
 import { footprintCounts, footprintsOf } from '../view/footprints';
 import { mountExportMenu } from '../export/menu';
 import { mountManyWalks } from '../gallery/mount';
+import { PAPER_STATE_EVENT } from '../paper/paper-panel';
 import { mountSavedGaits, type ShownGait } from '../store/saved-gaits';
 import { mountExclusions } from './exclusions';
 import { gaitHref, mountShare } from '../share/share';
@@ -285,6 +286,11 @@ export function startApp(): void {
     });
   }
   const updateProgress = (): void => schedule(drawProgress);
+  let paperState = 'idle';
+  document.addEventListener(PAPER_STATE_EVENT, (e) => {
+    paperState = String((e as CustomEvent).detail);
+    updateProgress();
+  });
   const updateMetrics = (): void => schedule(drawMetrics);
 
   function updateButtons(): void {
@@ -306,6 +312,7 @@ export function startApp(): void {
     bar.value = generations > 0 ? done / generations : 0;
     let text: string;
     if (state === 'loading') text = t('loading');
+    else if (paperState === 'running' && state !== 'running') text = t('paperRunsSide');
     else if (!lastEvent && state !== 'running' && done === 0) text = t('notStarted');
     else text = t('generationOf', { i: done, n: generations });
     if (state === 'paused') text += ` — ${t('paused')}`;
