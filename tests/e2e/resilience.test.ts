@@ -65,15 +65,15 @@ describe('nothing lost, nothing crashes', () => {
     await page.waitForFunction(() => document.querySelector('#p-excluded')?.textContent?.includes('generation 2'), undefined, { timeout: 10_000 });
     const line = await page.locator('#p-excluded').textContent();
     expect(line).toContain(`${fell} fell`);
-    expect(line).toContain(`${blew} blew up`);
-    // The reasons by the kernel's names (fetched from a worker, so they may follow the counts
+    expect(line).toContain(`${blew} broke the simulation`);
+    // The kernel's reasons in plain words (fetched from a worker, so they may follow the counts
     // by a frame), with their counts.
     await page.waitForFunction(() => [...document.querySelectorAll('#p-excluded-detail li')].every((li) => !li.textContent?.startsWith('#')), undefined, { timeout: 10_000 });
     const details = await page.locator('#p-excluded-detail li').allTextContents();
     const named = last.map((n, code) => ({ n, code })).filter(({ n, code }) => code > 0 && n > 0);
     expect(details.length).toBe(named.length);
     expect(named.length).toBeGreaterThan(0);
-    for (const d of details) expect(d).toMatch(/^(hip too low|knee too low|unstable simulation|foot sank into the ground): \d+$/);
+    for (const d of details) expect(d).toMatch(/^(fell \(hips too low\)|knee buckled|the simulation failed|foot went into the ground): \d+$/);
     await page.close();
   });
 

@@ -17,6 +17,9 @@ describe('strings', () => {
     const { detectLang, setLang, t } = await import('../../web/lib/i18n');
     expect(detectLang(new URLSearchParams('lang=ja'), 'en-US')).toBe('ja');
     expect(detectLang(new URLSearchParams(''), 'ja-JP')).toBe('ja');
+    // The language chosen last time wins over the browser's; the link's wins over both.
+    expect(detectLang(new URLSearchParams(''), 'en-US', 'ja')).toBe('ja');
+    expect(detectLang(new URLSearchParams('lang=en'), 'ja-JP', 'ja')).toBe('en');
     expect(detectLang(new URLSearchParams('lang=xx'), 'de')).toBe('en');
     setLang('en');
     expect(t('generationOf', { i: 3, n: 5 })).toBe('Generation 3 of 5');
@@ -68,9 +71,11 @@ describe('plurals', () => {
 describe('exclusion reasons', () => {
   const k = loadKernel();
 
-  it("English shows the kernel's own name; Japanese a translation by code for every code the kernel names", () => {
+  it('English and Japanese say every reason the kernel names in plain words', () => {
     setLang('en');
-    for (let code = 1; code <= 4; code++) expect(reasonText(k.excludedReasonName(code))).toBe(k.excludedReasonName(code));
+    const plain = [1, 2, 3, 4].map((code) => reasonText(k.excludedReasonName(code)));
+    expect([...plain].sort()).toEqual(['fell (hips too low)', 'foot went into the ground', 'knee buckled', 'the simulation failed']);
+    for (let code = 1; code <= 4; code++) expect(reasonText(k.excludedReasonName(code)), `code ${code}`).not.toBe(k.excludedReasonName(code));
     setLang('ja');
     for (let code = 1; code <= 4; code++) {
       const name = k.excludedReasonName(code);

@@ -47,7 +47,8 @@ const en = {
   perMinute: '/min',
   excluded: 'Excluded',
   outcome: 'Outcome',
-  walking: 'not excluded',
+  walking: 'Stays up ✓ (not a walk at the target yet)',
+  walksTick: 'Walks ✓',
   fromGeneration: 'from generation {g}',
   genomeCode: 'Genome code',
   stance: 'stance',
@@ -102,7 +103,7 @@ const en = {
   discardRun: 'Discard',
   workerRedone: 'A worker stopped; its work was redone (the result is unchanged).',
   excludedNone: 'No individual excluded',
-  excludedSummary: 'Excluded in generation {g}: {fell} fell, {blew} blew up, {sank} sank into the ground',
+  excludedSummary: 'Left out in generation {g}: {fell} fell, {blew} broke the simulation, {sank} put a foot into the ground',
   settingClamped: '{field} {value} from the link is outside {min}–{max}; using {used}.',
   // Export menu (web/export/menu.ts)
   export: 'Export',
@@ -246,6 +247,12 @@ const en = {
   paperShowColumn: 'Show',
   paperWalkedAtPick: 'only the final pick',
   paperRunsSide: 'Paper mode is running (see its card)',
+  hintStepShown: 'Mean forward distance from one foot to the other at each step, over the 20 s replay',
+  hintDistanceShown: 'How far the hip moved forward in the 20 s replay',
+  hintStepsShown: 'Landings of the swing foot ahead of the standing foot in the 20 s replay',
+  hintCadence: 'Steps per minute (people: about 100–120)',
+  hintFitness: 'The GA’s score from a 10 s trial: higher for walking farther at a step length close to the target without falling. It ranks walks; it has no unit.',
+  hintOutcome: 'Walks ✓: steady steps at the target step length (the kernel’s test); otherwise whether and why the walk was stopped (fell, knee buckled, …)',
 } as const;
 
 export type MessageKey = keyof typeof en;
@@ -292,7 +299,8 @@ const ja: Record<MessageKey, string> = {
   perMinute: '/分',
   excluded: '除外',
   outcome: '判定',
-  walking: '除外なし',
+  walking: '倒れない ✓ (目標の歩行ではまだない)',
+  walksTick: '歩ける ✓',
   fromGeneration: '第 {g} 世代の個体',
   genomeCode: '遺伝子コード',
   stance: '立脚',
@@ -346,7 +354,7 @@ const ja: Record<MessageKey, string> = {
   discardRun: '破棄',
   workerRedone: 'ワーカーが停止したため、その計算をやり直しました (結果は変わりません)。',
   excludedNone: '除外された個体はありません',
-  excludedSummary: '第 {g} 世代の除外: 転倒 {fell}・発散 {blew}・足が地面に沈んだ {sank}',
+  excludedSummary: '第 {g} 世代の除外: 転倒 {fell}・シミュレーション破綻 {blew}・足が地面にめり込んだ {sank}',
   settingClamped: 'リンクの{field} {value} は {min}–{max} の範囲外のため、{used} を使います。',
   export: '書き出し',
   exportForGait: '表示中の歩行をアニメーションツール用に書き出します。',
@@ -488,6 +496,12 @@ const ja: Record<MessageKey, string> = {
   paperShowColumn: '表示',
   paperWalkedAtPick: '最後の選択でのみ',
   paperRunsSide: '論文の実験を実行中 (下のカード)',
+  hintStepShown: '20 秒の再生での、一歩ごとの足から足までの平均前進距離',
+  hintDistanceShown: '20 秒の再生で腰が前に進んだ距離',
+  hintStepsShown: '20 秒の再生で、振り出した足が支持脚より前に着地した回数',
+  hintCadence: '1 分あたりの歩数（人: 約 100–120）',
+  hintFitness: '10 秒の試行での GA の評価値: 目標歩幅に近い歩幅で倒れずに遠くまで歩くほど高い。歩行の順位付けに使い、単位はありません。',
+  hintOutcome: '歩ける ✓: 目標歩幅で安定して歩く（カーネルの判定）。そうでなければ止められたかとその理由（転倒、膝が折れた など）',
 };
 
 const dictionaries: Record<Lang, Record<MessageKey, string>> = { en, ja };
@@ -497,27 +511,50 @@ export function messageKeys(): MessageKey[] {
   return Object.keys(en) as MessageKey[];
 }
 
-/** The kernel's exclusion reasons (`excludedReasonName(code)`, English) by code, in the
- *  languages other than English; English shows the kernel's own name. */
-/** The kernel's exclusion reasons (`excludedReasonName`, its own words) translated, keyed by
- *  those words; a reason the kernel adds shows in its own words until it is translated here. */
-const REASONS: Record<Exclude<Lang, 'en'>, Record<string, string>> = {
-  ja: { 'hip too low': '腰が低すぎる', 'knee too low': '膝が低すぎる', 'unstable simulation': 'シミュレーションが不安定', 'foot sank into the ground': '足が地面に沈んだ' },
+/** The kernel's exclusion reasons (`excludedReasonName`, its own terse words) in plain words,
+ *  keyed by those words; a reason the kernel adds shows in its own words until it is named here. */
+const REASONS: Record<Lang, Record<string, string>> = {
+  en: { 'hip too low': 'fell (hips too low)', 'knee too low': 'knee buckled', 'unstable simulation': 'the simulation failed', 'foot sank into the ground': 'foot went into the ground' },
+  ja: { 'hip too low': '転倒 (腰が低すぎる)', 'knee too low': '膝が折れた', 'unstable simulation': 'シミュレーションが破綻', 'foot sank into the ground': '足が地面にめり込んだ' },
 };
 
-/** An exclusion reason (the kernel's name) in the current language. */
+/** An exclusion reason (the kernel's name) in plain words in the current language. */
 export function reasonText(kernelName: string): string {
-  if (current === 'en') return kernelName;
   return REASONS[current][kernelName] ?? kernelName;
 }
 
 let current: Lang = 'en';
 const listeners = new Set<() => void>();
 
-export function detectLang(query: URLSearchParams, navigatorLanguage: string | undefined): Lang {
+/** The language asked for in the link, else the one the person chose last time on this browser
+ *  (`remembered`), else the browser's. */
+export function detectLang(query: URLSearchParams, navigatorLanguage: string | undefined, remembered: Lang | null = null): Lang {
   const asked = query.get('lang');
   if (asked === 'en' || asked === 'ja') return asked;
+  if (remembered) return remembered;
   return navigatorLanguage?.toLowerCase().startsWith('ja') ? 'ja' : 'en';
+}
+
+const LANG_KEY = 'sanwalk.lang';
+
+/** The language chosen last on this browser (localStorage), or null. */
+export function rememberedLang(): Lang | null {
+  try {
+    const v = globalThis.localStorage?.getItem(LANG_KEY);
+    return v === 'en' || v === 'ja' ? v : null;
+  } catch {
+    // Storage can be off (private windows, embeds with blocked storage): nothing remembered.
+    return null;
+  }
+}
+
+/** Remembers a person's choice of language for the next visit. */
+export function rememberLang(l: Lang): void {
+  try {
+    globalThis.localStorage?.setItem(LANG_KEY, l);
+  } catch {
+    // As above: not remembered, still switched.
+  }
 }
 
 export function lang(): Lang {
@@ -601,6 +638,7 @@ function pluralForm(name: string, cases: string, values: Record<string, string |
 export function translateTree(root: ParentNode): void {
   for (const el of root.querySelectorAll<HTMLElement>('[data-i18n]')) el.textContent = t(el.dataset.i18n as MessageKey);
   for (const el of root.querySelectorAll<HTMLElement>('[data-i18n-aria]')) el.setAttribute('aria-label', t(el.dataset.i18nAria as MessageKey));
+  for (const el of root.querySelectorAll<HTMLElement>('[data-i18n-title]')) el.title = t(el.dataset.i18nTitle as MessageKey);
 }
 
 /** Seconds as "1 m 05 s" / "42 s". */

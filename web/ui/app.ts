@@ -19,7 +19,7 @@ import { mountExclusions } from './exclusions';
 import { gaitHref, mountShare } from '../share/share';
 import type { GaitMetrics } from '../engine/kernel';
 import type { RunCheckpoint } from '../engine/run';
-import { detectLang, formatDuration, onLangChange, reasonText, setLang, t, translateTree, lang, type Lang, type MessageKey } from '../lib/i18n';
+import { detectLang, formatDuration, onLangChange, reasonText, rememberLang, rememberedLang, setLang, t, translateTree, lang, type Lang, type MessageKey } from '../lib/i18n';
 import { SPECS, boundsKnown, clampSetting, defaultSettings, isSettingError, parseSetting, readQuery, setStepBounds, toQuery, type SettingError, type SettingName, type Settings } from './settings';
 import { errorMessage } from '../lib/errors';
 import { service } from '../engine/service';
@@ -76,7 +76,7 @@ function formatNumber(value: number, digits: number): string {
 
 export function startApp(): void {
   const query = new URLSearchParams(location.search);
-  setLang(detectLang(query, navigator.language));
+  setLang(detectLang(query, navigator.language, rememberedLang()));
   const langSelect = $('lang') as HTMLSelectElement;
   langSelect.value = lang();
   translateTree(document);
@@ -211,7 +211,7 @@ export function startApp(): void {
   let shownGenome: Uint8Array | null = null;
   let shownTarget = defaults.stepLength;
   /** The shown gait's numbers: its 20 s replay (every measure) and its 10 s trial (fitness). */
-  let shownWalk: { code: string; target: number; replay: GaitMetrics; trial: GaitMetrics; landings: { steps: number; faults: number } } | null = null;
+  let shownWalk: { code: string; target: number; replay: GaitMetrics; trial: GaitMetrics; landings: { steps: number; faults: number }; walks: boolean } | null = null;
   /** Whether the 3D view started (tests read it as `__sanwalkShown.view`). */
   let viewState: 'starting' | 'shown' | 'unavailable' = 'starting';
   const viewSettled = WalkerView.create($('view')).then(
@@ -337,7 +337,8 @@ export function startApp(): void {
     const fitness = shownWalk ? shownWalk.trial.fitness : lastEvent ? lastEvent.best : null;
     $('m-fitness').textContent = fitness !== null && m ? formatNumber(fitness, 3) : '–';
     const outcome = $('m-outcome');
-    outcome.textContent = m ? (m.excluded ? `${t('excluded')}: ${reasonText(m.excludedReason)}` : t('walking')) : '–';
+    // "Walks" is the kernel's word for it (walks()); standing up alone is said apart.
+    outcome.textContent = m ? (m.excluded ? `${t('excluded')}: ${reasonText(m.excludedReason)}` : shownWalk?.walks && m === shownWalk.replay ? t('walksTick') : t('walking')) : '–';
     outcome.title = outcome.textContent;
     if (m !== measuresShown) {
       measuresShown = m;
@@ -370,13 +371,13 @@ export function startApp(): void {
     const kernel = await service();
     const walk = await kernel.walk(genome.slice(), target, kernelFacts().replaySeconds, VIEW_FPS, kernelFacts().evaluationSeconds);
     const named = (raw: Float64Array): GaitMetrics => metricsAt(raw, 0, raw.length, (c) => kernelFacts().exclusionReasons[c] ?? '');
-    const [replay, trial, code] = [named(walk.replay), named(walk.trial), await kernel.encodeCode(genome.slice())];
+    const [replay, trial, code, walks] = [named(walk.replay), named(walk.trial), await kernel.encodeCode(genome.slice()), await kernel.walks(genome.slice(), target)];
     // A newer best may have arrived while this one was simulated: show only the latest.
     if (request !== viewRequest) return;
     shownGenome = genome.slice();
     shownTarget = target;
     const landings = footprintCounts(footprintsOf(walk.steps));
-    shownWalk = { code, target, replay, trial, landings };
+    shownWalk = { code, target, replay, trial, landings, walks };
     cycleChart.show(walk.cycle);
     void strip.show({ genome, target, title, code });
     updateMetrics();
@@ -455,7 +456,10 @@ export function startApp(): void {
     updateMetrics();
     updateProgress();
   });
-  langSelect.addEventListener('change', () => setLang(langSelect.value as Lang));
+  langSelect.addEventListener('change', () => {
+    rememberLang(langSelect.value as Lang);
+    setLang(langSelect.value as Lang);
+  });
   onLangChange(() => {
     translateTree(document);
     validate();
