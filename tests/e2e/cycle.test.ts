@@ -76,14 +76,16 @@ describe('the shown walk: one 20 s replay for numbers, footprints and gait cycle
 
     // Footprints: the kernel's landings of this replay, given to the view.
     expect(s.landings).toEqual({ steps: cli.steps, faults: cli.stumbles + cli.scuffs + cli.stutters });
-    await page.waitForFunction(
-      async () => {
-        const p = await (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<{ footprints: { steps: number } } | null> } }).__sanwalkTest.viewPlayback();
-        return p !== null && p.footprints.steps > 0;
-      },
-      undefined,
-      { timeout: 30_000 },
-    );
+    // (Polled: waitForFunction takes an async predicate's promise as already true.)
+    await expect
+      .poll(
+        () =>
+          page.evaluate(
+            async () => (await (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<{ footprints: { steps: number } } | null> } }).__sanwalkTest.viewPlayback())?.footprints.steps ?? 0,
+          ),
+        { timeout: 30_000 },
+      )
+      .toBeGreaterThan(0);
     const playback = await page.evaluate(() => (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<{ footprints: { steps: number; faults: number } }> } }).__sanwalkTest.viewPlayback());
     expect({ steps: playback.footprints.steps, faults: playback.footprints.faults }).toEqual(s.landings);
 

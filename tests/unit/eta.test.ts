@@ -3,7 +3,7 @@
 // generation by generation) costed as a browser spends it, and over a synthetic run whose cost
 // rises and saturates and whose timings jitter. The old estimate (the mean so far) is not.
 import { describe, expect, it } from 'vitest';
-import { remainingSeconds, type GenerationCost } from '../../web/engine/eta';
+import { PICK_GENERATIONS, remainingSeconds, type GenerationCost } from '../../web/engine/eta';
 import { Metric, metricsLen } from '../../web/engine/kernel';
 import { evolveInNode, loadKernel } from '../support/kernel-node';
 
@@ -35,15 +35,16 @@ describe('the time left', () => {
   it('is nothing when nothing remains, and the last cost times the count with one generation known', () => {
     expect(remainingSeconds([], 5, 100)).toBe(0);
     expect(remainingSeconds([{ ms: 500, simulated: 40 }], 0, 100)).toBe(0);
-    expect(remainingSeconds([{ ms: 500, simulated: 40 }], 4, 100)).toBeCloseTo(2, 9);
-    expect(remainingSeconds([{ ms: 500, simulated: 0 }], 4, 100)).toBeCloseTo(2, 9);
+    // Four generations and the result's pick at the end (PICK_GENERATIONS of one).
+    expect(remainingSeconds([{ ms: 500, simulated: 40 }], 4, 100)).toBeCloseTo(0.5 * (4 + PICK_GENERATIONS), 9);
+    expect(remainingSeconds([{ ms: 500, simulated: 0 }], 4, 100)).toBeCloseTo(0.5 * (4 + PICK_GENERATIONS), 9);
   });
 
   it('never predicts a generation dearer than every walker living the whole trial', () => {
     const rising = Array.from({ length: 6 }, (_, i) => ({ ms: 100 * (i + 1), simulated: 10 * (i + 1) }));
     // 10 ms per simulated second; the trend would pass 600 ms, the cap is 60 s simulated = 600 ms
     // (ten generations).
-    expect(remainingSeconds(rising, 10, 60)).toBeCloseTo((10 * 600) / 1000, 9);
+    expect(remainingSeconds(rising, 10, 60)).toBeCloseTo(((10 + PICK_GENERATIONS) * 600) / 1000, 9);
   });
 
   it('follows a real run: within 25% from generation 5 on (the mean so far is not)', async () => {
@@ -60,6 +61,8 @@ describe('the time left', () => {
       // population to the workers and the results back.
       costs.push({ ms: 30 + 0.25 * simulated, simulated });
     }
+    // The last generation also picks the result.
+    costs.at(-1)!.ms *= 1 + PICK_GENERATIONS;
 
     // The run's walkers do live longer as it goes (else this test would show nothing).
     expect(costs.at(-1)!.simulated).toBeGreaterThan(costs[0]!.simulated * 3);
@@ -76,6 +79,7 @@ describe('the time left', () => {
       const jitter = 1 + 0.08 * Math.sin(g * 2.3);
       costs.push({ ms: 0.5 * simulated * jitter, simulated });
     }
+    costs.at(-1)!.ms *= 1 + PICK_GENERATIONS;
     expect(worstError(costs, max)).toBeLessThan(0.25);
     expect(meanSoFar(costs)).toBeGreaterThan(0.25);
   });

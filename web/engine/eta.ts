@@ -15,6 +15,10 @@ export interface GenerationCost {
  *  a busy machine), recent enough to follow the run. */
 export const ETA_WINDOW = 10;
 
+/** The result's pick at the end of a run, in generations' work: measured in Chromium, the last
+ *  generation of a population-3000 run takes about half a generation longer than the others. */
+export const PICK_GENERATIONS = 0.5;
+
 /** Seconds left for `remaining` generations after `costs` (oldest first), each simulating at most
  *  `maxSimulated` seconds. 0 when nothing remains; the last generation's cost times the count
  *  when there is no trend to read yet. */
@@ -40,6 +44,9 @@ export function remainingSeconds(costs: readonly GenerationCost[], remaining: nu
   const at = (j: number): number => Math.min(cap, Math.max(level * 0.5, level + slope * (n - 1 - meanX + j)));
   let total = 0;
   for (let j = 1; j <= remaining; j++) total += at(j);
+  // The last generation also picks the run's result (the kernel replays its best candidates for
+  // the replay and the stability check).
+  total += at(remaining) * PICK_GENERATIONS;
   return total / 1000;
 }
 

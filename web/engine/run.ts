@@ -7,7 +7,7 @@ import { EvolutionRun, type GaStart, type GenerationResult } from './ga';
 import { Metric, kernelFacts, metricsAt, type GaitMetrics } from './kernel';
 import { WorkerPool, type WorkerFault } from './pool';
 import { service } from './service';
-import { remainingSeconds, type GenerationCost } from './eta';
+import { ETA_WINDOW, remainingSeconds, type GenerationCost } from './eta';
 import { EXCLUSION_CODES, RunHistory, type HistoryPoint } from './history';
 
 export type { HistoryPoint } from './history';
@@ -105,7 +105,12 @@ export class RunController {
   /** What each generation of this run cost, for the time left (eta.ts). */
   private costs: GenerationCost[] = [];
   private lastElapsedMs = 0;
-  private timing: { generation: number; eta: number; elapsed: number }[] = [];
+  /** Each generation's predicted time left and running time (s), by generation: room for the
+   *  whole run at once, so a long run allocates nothing per generation for them. */
+  private timingEta = new Float64Array(0);
+  private timingElapsed = new Float64Array(0);
+  private timingFrom = 0;
+  private timingCount = 0;
   private workerFaults = 0;
   private resumedFrom = -1;
   private settings: RunSettings | null = null;
@@ -184,7 +189,7 @@ export class RunController {
       error: this.errorMessage,
       workerFaults: this.workerFaults,
       resumedFrom: this.resumedFrom,
-      timing: Object.freeze(this.timing.map((x) => Object.freeze({ ...x }))),
+      timing: Object.freeze(Array.from({ length: this.timingCount }, (_, i) => Object.freeze({ generation: this.timingFrom + i, eta: this.timingEta[i]!, elapsed: this.timingElapsed[i]! }))),
     });
   }
 
@@ -311,7 +316,7 @@ export class RunController {
     this.evaluationsDone = 0;
     this.costs = [];
     this.lastElapsedMs = 0;
-    this.timing = [];
+    this.timingCount = 0;
     this.resumedFrom = -1;
     this.pool?.evaluationsPerWorker.fill(0);
   }
@@ -341,9 +346,22 @@ export class RunController {
     let simulated = 0;
     for (let i = Metric.survived; i < result.metrics.length; i += stride) simulated += result.metrics[i]!;
     this.costs.push({ ms: elapsedMs - this.lastElapsedMs, simulated });
+    // The start-up generation and the window the estimate reads: no more (eta.ts).
+    if (this.costs.length > ETA_WINDOW + 1) this.costs.splice(1, 1);
     this.lastElapsedMs = elapsedMs;
     const eta = remainingSeconds(this.costs, settings.generations - result.generation - 1, settings.population * kernelFacts().evaluationSeconds);
-    this.timing.push({ generation: result.generation, eta, elapsed });
+    if (this.timingCount === 0) {
+      this.timingFrom = result.generation;
+      if (this.timingEta.length < settings.generations) {
+        this.timingEta = new Float64Array(settings.generations);
+        this.timingElapsed = new Float64Array(settings.generations);
+      }
+    }
+    if (this.timingCount < this.timingEta.length) {
+      this.timingEta[this.timingCount] = eta;
+      this.timingElapsed[this.timingCount] = elapsed;
+      this.timingCount++;
+    }
     this.generation = result.generation;
     this.bestCode = bestCode;
     this.bestMetrics = bestMetrics;
