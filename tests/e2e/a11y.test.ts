@@ -56,6 +56,9 @@ describe('axe-core', () => {
         { timeout: 60_000, polling: 100 },
       );
       expect(await seriousViolations(page)).toEqual([]);
+      // Every page has its level-one heading (the embed's is for screen readers only).
+      // (Rendered ones: the hidden page header's does not count.)
+      await expect(page.evaluate(() => [...document.querySelectorAll('h1')].filter((h) => h.getClientRects().length > 0).length)).resolves.toBe(1);
       await page.close();
     });
   }

@@ -5,7 +5,7 @@
 // textContent, never run or inserted as HTML.
 import type { GaitMetrics } from '../engine/kernel';
 import type { GenerationEvent, RunCheckpoint, RunController } from '../engine/run';
-import { t, type MessageKey } from '../lib/i18n';
+import { onLangChange, t, type MessageKey } from '../lib/i18n';
 import type { SettingName, Settings } from '../ui/settings';
 import { API_VERSION, parseInbound, type Outbound, type ShareMetrics } from './api';
 import { DEFAULT_EMBED_SIZE, EMBED_SIZES, MAX_SHARE_URL, appBase, embedSnippet, gaitUrl, isLocalHost, runUrl, type LinkError, type RunKey } from './link';
@@ -81,7 +81,14 @@ export function mountShare(host: ShareHost): Share {
   const framed = window.parent !== window;
   const hasGait = new URLSearchParams(location.hash.slice(1)).has('g') || query.has('code');
   const embed: ShareStatus['embed'] = embedded ? (hasGait ? 'player' : 'evolver') : '';
-  if (embed) document.documentElement.dataset.embed = embed;
+  if (embed) {
+    document.documentElement.dataset.embed = embed;
+    // The page's header (and its h1) is hidden in a frame: the frame's page still has a title.
+    const heading = el('h1', 'visually-hidden');
+    heading.textContent = `sanwalk — ${t('subtitle')}`;
+    onLangChange(() => (heading.textContent = `sanwalk — ${t('subtitle')}`));
+    document.body.prepend(heading);
+  }
 
   let status: ShareStatus = Object.freeze({ code: '', link: '', metrics: null, error: '', embed });
   Object.defineProperty(window, '__sanwalkShare', { get: () => status, configurable: false, enumerable: true });
