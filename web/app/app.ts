@@ -9,16 +9,18 @@ import { CycleChart, type CycleStatus } from '../chart/cycle-chart';
 import { renderMeasures } from '../view/measures';
 import type { Playback } from '../view/scene';
 import { WalkerView } from '../view/walker-view';
+import { StripCard, type StripStatus } from '../view/strip';
 import { footprintCounts, footprintsOf } from '../view/footprints';
 import { mountExportMenu } from '../export/menu';
 import { mountManyWalks } from './many-walks';
 import type { GalleryPanel } from '../gallery/gallery-panel';
+import { PAPER_STATE_EVENT } from '../paper/paper-panel';
 import { mountSavedGaits, type ShownGait } from '../store/saved-gaits';
 import { mountExclusions } from './exclusions';
 import { gaitHref, mountShare } from '../share/share';
 import type { GaitMetrics } from '../engine/kernel';
 import type { RunCheckpoint } from '../engine/run';
-import { detectLang, formatDuration, onLangChange, reasonText, setLang, t, translateTree, lang, type Lang, type MessageKey } from '../lib/i18n';
+import { detectLang, formatDuration, onLangChange, reasonText, rememberLang, rememberedLang, setLang, t, translateTree, lang, type Lang, type MessageKey } from '../lib/i18n';
 import { defaultSettings, readQuery, toQuery, type Settings } from '../engine/settings';
 import { SettingsForm } from './settings-form';
 import { LinkPicks } from './link-picks';
@@ -44,6 +46,8 @@ export interface ShownStatus {
   /** The kernel's landings of the replay: steps and faults (what the footprints are made of). */
   readonly landings: { readonly steps: number; readonly faults: number };
   readonly cycle: CycleStatus;
+  /** The stick-figure strip of one stride (the kernel's SVG) on show. */
+  readonly strip: StripStatus;
   /** The 3D view: starting, shown, or unavailable (no WebGL: a note says so in its place). */
   readonly view: 'starting' | 'shown' | 'unavailable';
 }
@@ -58,7 +62,7 @@ function formatNumber(value: number, digits: number): string {
 
 export function startApp(): void {
   const query = new URLSearchParams(location.search);
-  setLang(detectLang(query, navigator.language));
+  setLang(detectLang(query, navigator.language, rememberedLang()));
   const langSelect = $('lang') as HTMLSelectElement;
   langSelect.value = lang();
   translateTree(document);
@@ -123,13 +127,14 @@ export function startApp(): void {
   let shownGenome: Uint8Array | null = null;
   let shownTarget = defaults.target;
   /** The shown gait's numbers: its 20 s replay (every measure) and its 10 s trial (fitness). */
-  let shownWalk: { code: string; target: number; replay: GaitMetrics; trial: GaitMetrics; landings: { steps: number; faults: number } } | null = null;
+  let shownWalk: { code: string; target: number; replay: GaitMetrics; trial: GaitMetrics; landings: { steps: number; faults: number }; walks: boolean } | null = null;
   /** Whether the 3D view started (tests read it as `__sanwalkShown.view`). */
   let viewState: 'starting' | 'shown' | 'unavailable' = 'starting';
   const viewSettled = WalkerView.create($('view')).then(
     (v) => {
       view = v;
       viewState = 'shown';
+      v.onPlayback((p) => cycleChart.cursor(p.phase));
       if (pendingGait) v.show(pendingGait.frames, VIEW_FPS, pendingGait.steps, pendingGait.title);
     },
     (error: unknown) => {
@@ -148,6 +153,7 @@ export function startApp(): void {
   );
   const chart = new FitnessChart($('chart'));
   const cycleChart = new CycleChart($('cycle'));
+  const strip = new StripCard($('cycle'));
   Object.defineProperty(window, '__sanwalkShown', {
     get: (): ShownStatus =>
       Object.freeze({
@@ -157,6 +163,7 @@ export function startApp(): void {
         trial: shownWalk ? Object.freeze({ ...shownWalk.trial }) : null,
         landings: Object.freeze({ ...(shownWalk?.landings ?? { steps: 0, faults: 0 }) }),
         cycle: cycleChart.status(),
+        strip: strip.status(),
         view: viewState,
       }),
     configurable: false,
@@ -169,6 +176,7 @@ export function startApp(): void {
     cyclePng: () => cycleChart.png(),
     hasCycle: () => cycleChart.hasCycle,
     view: () => view,
+    strip: () => strip,
   });
 
   // Progress and metrics.
@@ -194,6 +202,11 @@ export function startApp(): void {
     });
   }
   const updateProgress = (): void => schedule(drawProgress);
+  let paperState = 'idle';
+  document.addEventListener(PAPER_STATE_EVENT, (e) => {
+    paperState = String((e as CustomEvent).detail);
+    updateProgress();
+  });
   const updateMetrics = (): void => schedule(drawMetrics);
 
   function updateButtons(): void {
@@ -214,6 +227,7 @@ export function startApp(): void {
     bar.value = generations > 0 ? done / generations : 0;
     let text: string;
     if (state === 'loading') text = t('loading');
+    else if (paperState === 'running' && state !== 'running') text = t('paperRunsSide');
     else if (!lastEvent && state !== 'running' && done === 0) text = t('notStarted');
     else text = t('generationOf', { i: done, n: generations });
     if (state === 'paused') text += ` — ${t('paused')}`;
@@ -238,7 +252,8 @@ export function startApp(): void {
     const fitness = shownWalk ? shownWalk.trial.fitness : lastEvent ? lastEvent.best : null;
     $('m-fitness').textContent = fitness !== null && m ? formatNumber(fitness, 3) : '–';
     const outcome = $('m-outcome');
-    outcome.textContent = m ? (m.excluded ? `${t('excluded')}: ${reasonText(m.excludedReason)}` : t('walking')) : '–';
+    // "Walks" is the kernel's word for it (walks()); standing up alone is said apart.
+    outcome.textContent = m ? (m.excluded ? `${t('excluded')}: ${reasonText(m.excludedReason)}` : shownWalk?.walks && m === shownWalk.replay ? t('walksTick') : t('walking')) : '–';
     outcome.title = outcome.textContent;
     if (m !== measuresShown) {
       measuresShown = m;
@@ -260,6 +275,7 @@ export function startApp(): void {
     viewRequest++;
     shownWalk = null;
     cycleChart.show(null);
+    void strip.show(null);
   }
 
   /** Shows a gait: one 20 s replay gives the view's frames, its footprints (the kernel's
@@ -270,14 +286,15 @@ export function startApp(): void {
     const kernel = await service();
     const walk = await kernel.walk(genome.slice(), target, kernelFacts().replaySeconds, VIEW_FPS, kernelFacts().evaluationSeconds);
     const named = (raw: Float64Array): GaitMetrics => metricsAt(raw, 0, raw.length, (c) => kernelFacts().exclusionReasons[c] ?? '');
-    const [replay, trial, code] = [named(walk.replay), named(walk.trial), await kernel.encodeCode(genome.slice())];
+    const [replay, trial, code, walks] = [named(walk.replay), named(walk.trial), await kernel.encodeCode(genome.slice()), await kernel.walks(genome.slice(), target)];
     // A newer best may have arrived while this one was simulated: show only the latest.
     if (request !== viewRequest) return;
     shownGenome = genome.slice();
     shownTarget = target;
     const landings = footprintCounts(footprintsOf(walk.steps));
-    shownWalk = { code, target, replay, trial, landings };
+    shownWalk = { code, target, replay, trial, landings, walks };
     cycleChart.show(walk.cycle);
+    void strip.show({ genome, target, title, code });
     updateMetrics();
     if (view) view.show(walk.frames, VIEW_FPS, walk.steps, title);
     else pendingGait = { frames: walk.frames, steps: walk.steps, title };
@@ -353,7 +370,10 @@ export function startApp(): void {
     updateMetrics();
     updateProgress();
   });
-  langSelect.addEventListener('change', () => setLang(langSelect.value as Lang));
+  langSelect.addEventListener('change', () => {
+    rememberLang(langSelect.value as Lang);
+    setLang(langSelect.value as Lang);
+  });
   onLangChange(() => {
     translateTree(document);
     validate();

@@ -380,17 +380,6 @@ export function styleRanges(): [number, number, number, number] {
   return [r[0]!, r[1]!, r[2]!, r[3]!];
 }
 
-/** A stick-figure strip of one stride of a walk (the paper's figure 4), as SVG text written by
- *  the kernel: `figures` poses over one walk cycle, titled. */
-export function stripSvg(genome: Uint8Array, target: number, figures: number, title: string): string {
-  assertReady();
-  try {
-    return raw.stripSvg(genome, target, figures, title);
-  } catch (error) {
-    throw asError(error);
-  }
-}
-
 export function excludedReasonName(code: number): string {
   assertReady();
   return raw.excludedReasonName(code);
@@ -443,6 +432,18 @@ export function bvh(genome: Uint8Array, fps: number, seconds: number, cycles: nu
   assertReady();
   try {
     return raw.bvh(genome, fps, seconds, cycles);
+  } catch (error) {
+    throw asError(error);
+  }
+}
+
+/** A stick-figure strip of one stride of the walk (the paper's figure 4) as SVG text, written
+ *  by the kernel (kernel::export::strip_svg): `figures` poses over one walk cycle, side by side.
+ *  Throws an Error saying why not (a walk without a whole stride). */
+export function stripSvg(genome: Uint8Array, target: number, figures: number, title: string): string {
+  assertReady();
+  try {
+    return raw.stripSvg(genome, target, figures, title);
   } catch (error) {
     throw asError(error);
   }

@@ -7,6 +7,7 @@ import { EvolutionRun, type GaStart, type GenerationResult } from './ga';
 import { Metric, kernelFacts, metricsAt, type GaitMetrics } from './kernel';
 import { WorkerPool, type WorkerFault } from './pool';
 import { service } from './service';
+import { ETA_WINDOW, remainingSeconds, type GenerationCost } from './eta';
 import { EXCLUSION_CODES, RunHistory, type HistoryPoint } from './history';
 import { picksText, type RunPick } from './picks';
 import type { Settings } from './settings';
@@ -77,6 +78,9 @@ export interface RunStatus {
   readonly resumedFrom: number;
   /** The run's picks as `sanwalk evolve --picks` takes them ('' if none). */
   readonly picks: string;
+  /** Per generation of this page's run: the time left it predicted and the running time (s) when
+   *  it did (tests compare the prediction with what came). */
+  readonly timing: readonly Readonly<{ generation: number; eta: number; elapsed: number }>[];
 }
 
 export class RunController {
@@ -100,6 +104,15 @@ export class RunController {
   private activeMs = 0;
   private activeSince = 0;
   private evaluationsDone = 0;
+  /** What each generation of this run cost, for the time left (eta.ts). */
+  private costs: GenerationCost[] = [];
+  private lastElapsedMs = 0;
+  /** Each generation's predicted time left and running time (s), by generation: room for the
+   *  whole run at once, so a long run allocates nothing per generation for them. */
+  private timingEta = new Float64Array(0);
+  private timingElapsed = new Float64Array(0);
+  private timingFrom = 0;
+  private timingCount = 0;
   private workerFaults = 0;
   private resumedFrom = -1;
   private settings: Settings | null = null;
@@ -181,6 +194,7 @@ export class RunController {
       workerFaults: this.workerFaults,
       resumedFrom: this.resumedFrom,
       picks: picksText(this.runPicks),
+      timing: Object.freeze(Array.from({ length: this.timingCount }, (_, i) => Object.freeze({ generation: this.timingFrom + i, eta: this.timingEta[i]!, elapsed: this.timingElapsed[i]! }))),
     });
   }
 
@@ -340,6 +354,9 @@ export class RunController {
     this.errorMessage = '';
     this.activeMs = 0;
     this.evaluationsDone = 0;
+    this.costs = [];
+    this.lastElapsedMs = 0;
+    this.timingCount = 0;
     this.resumedFrom = -1;
     this.pool?.evaluationsPerWorker.fill(0);
   }
@@ -363,10 +380,28 @@ export class RunController {
     // Reset or a new run while the worker answered: this generation belongs to no run now.
     if (id !== this.runId) return;
     this.evaluationsDone += settings.population;
-    const elapsed = (this.activeMs + performance.now() - this.activeSince) / 1000;
-    // A resumed run's rate counts only the generations evaluated since it resumed.
-    const done = result.generation + 1 - Math.max(0, this.resumedFrom);
-    const eta = done > 0 ? (elapsed / done) * (settings.generations - result.generation - 1) : 0;
+    const elapsedMs = this.activeMs + performance.now() - this.activeSince;
+    const elapsed = elapsedMs / 1000;
+    // The time left from what the recent generations cost (a resumed run's, since it resumed).
+    let simulated = 0;
+    for (let i = Metric.survived; i < result.metrics.length; i += stride) simulated += result.metrics[i]!;
+    this.costs.push({ ms: elapsedMs - this.lastElapsedMs, simulated });
+    // The start-up generation and the window the estimate reads: no more (eta.ts).
+    if (this.costs.length > ETA_WINDOW + 1) this.costs.splice(1, 1);
+    this.lastElapsedMs = elapsedMs;
+    const eta = remainingSeconds(this.costs, settings.generations - result.generation - 1, settings.population * kernelFacts().evaluationSeconds);
+    if (this.timingCount === 0) {
+      this.timingFrom = result.generation;
+      if (this.timingEta.length < settings.generations) {
+        this.timingEta = new Float64Array(settings.generations);
+        this.timingElapsed = new Float64Array(settings.generations);
+      }
+    }
+    if (this.timingCount < this.timingEta.length) {
+      this.timingEta[this.timingCount] = eta;
+      this.timingElapsed[this.timingCount] = elapsed;
+      this.timingCount++;
+    }
     this.generation = result.generation;
     this.bestCode = bestCode;
     this.bestMetrics = bestMetrics;

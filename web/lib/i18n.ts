@@ -47,7 +47,8 @@ const en = {
   perMinute: '/min',
   excluded: 'Excluded',
   outcome: 'Outcome',
-  walking: 'not excluded',
+  walking: 'Stays up, not yet a walk',
+  walksTick: 'Walks ✓',
   fromGeneration: 'from generation {g}',
   genomeCode: 'Genome code',
   stance: 'stance',
@@ -77,6 +78,7 @@ const en = {
   linkNoGait: 'This link has no gait in it: it needs #g= followed by a gait code.',
   linkBadCode: 'This gait link cannot be opened: {reason}.',
   linkDefaults: 'sanwalk opened with its default settings instead.',
+  linkKeptSettings: 'No gait was opened; the form holds the link’s other settings (step length, population…), ready to evolve.',
   // Issue 6: saved gaits, storage, worker faults, exclusions, settings clamped from the URL.
   savedGaits: 'Saved gaits',
   saveGait: 'Save gait',
@@ -101,7 +103,7 @@ const en = {
   discardRun: 'Discard',
   workerRedone: 'A worker stopped; its work was redone (the result is unchanged).',
   excludedNone: 'No individual excluded',
-  excludedSummary: 'Excluded in generation {g}: {fell} fell, {blew} blew up, {sank} sank into the ground',
+  excludedSummary: 'Left out in generation {g}: {fell} fell, {blew} broke the simulation, {sank} put a foot into the ground',
   settingClamped: '{field} {value} from the link is outside {min}–{max}; using {used}.',
   // Export menu (web/export/menu.ts)
   export: 'Export',
@@ -218,6 +220,40 @@ const en = {
   exportCyclePngHint: 'The hip and knee gait-cycle chart as an image',
   exportCycleCsv: 'Gait cycle CSV',
   exportCycleCsvHint: 'Hip and knee angles over one stride with the normal band, as `sanwalk replay CODE --cycle FILE.csv` writes them',
+  // Issue 17: the walker view (web/view/).
+  viewReset: 'Reset view',
+  viewResetHint: 'Back to the side view that follows the walker. Drag to orbit, scroll or pinch to zoom, right-drag or two fingers to pan.',
+  viewCanvasLabel: 'The walker seen from the side: left leg blue, right leg orange. Drag to orbit, scroll to zoom.',
+  viewScrub: 'Stride',
+  viewScrubHint: 'Move through one stride of the left leg, from its heel strike (0%) to the next (100%); the gait-cycle chart marks the same place.',
+  viewTrail: 'Trail of the last stride',
+  viewTrailHint: 'The paths of the knees and feet over the last stride, and three earlier poses, drawn faintly.',
+  legendLeft: 'Left leg',
+  legendRight: 'Right leg',
+  legendUpperBody: 'Upper body: carried at the hip, always upright (its shape is drawn, not simulated)',
+  legendSteps: 'Numbers on the ground: each step’s length (m)',
+  stripTitle: 'One stride, pose by pose',
+  stripTitleTarget: 'target step {target} m',
+  stripCaption: 'Stick figures at even moments of one stride (left heel strike to the next), as in the paper’s Figure 4: left leg blue, right leg orange. Drawn by the kernel.',
+  stripAlt: '{n, plural, one {# stick figure} other {# stick figures}} of one stride of the walk shown, side by side',
+  stripNone: 'The stride appears here when a walk is shown.',
+  stripFailed: 'No stride to draw: {message}.',
+  exportStripSvg: 'Stride strip SVG',
+  exportStripSvgHint: 'The stick-figure strip of one stride (as the paper’s Figure 4), as a vector picture',
+  exportStripPng: 'Stride strip PNG',
+  exportStripPngHint: 'The stick-figure strip of one stride (as the paper’s Figure 4), as an image',
+  shareEmbedSize: 'Frame size',
+  shareEmbedLocal: 'Note: this page is served from {host}, an address on this computer only; a page elsewhere cannot load this embed. Copy the code from the published site.',
+  paperTableLabel: 'The paper’s experiment: results table (scrolls sideways)',
+  paperShowColumn: 'Show',
+  paperWalkedAtPick: 'only the final pick',
+  paperRunsSide: 'Paper mode is running (see its card)',
+  hintStepShown: 'Mean forward distance from one foot to the other at each step, over the 20 s replay',
+  hintDistanceShown: 'How far the hip moved forward in the 20 s replay',
+  hintStepsShown: 'Landings of the swing foot ahead of the standing foot in the 20 s replay',
+  hintCadence: 'Steps per minute (people: about 100–120)',
+  hintFitness: 'The GA’s score from a 10 s trial: higher for walking farther at a step length close to the target without falling. It ranks walks; it has no unit.',
+  hintOutcome: 'Walks ✓: steady steps at the target step length (the kernel’s test); otherwise whether and why the walk was stopped (fell, knee buckled, …)',
 } as const;
 
 // Issue 13, the person steers: style targets, favourites and "Breed from these", the lineup to
@@ -303,7 +339,8 @@ const ja: Record<keyof typeof en, string> = {
   perMinute: '/分',
   excluded: '除外',
   outcome: '判定',
-  walking: '除外なし',
+  walking: '倒れないが歩行ではない',
+  walksTick: '歩ける ✓',
   fromGeneration: '第 {g} 世代の個体',
   genomeCode: '遺伝子コード',
   stance: '立脚',
@@ -332,6 +369,7 @@ const ja: Record<keyof typeof en, string> = {
   linkNoGait: 'このリンクには歩行が含まれていません (#g= の後に遺伝子コードが必要です)。',
   linkBadCode: 'この歩行リンクは開けません: {reason}。',
   linkDefaults: '代わりに既定の設定で開きました。',
+  linkKeptSettings: '歩行は開けませんでした。フォームにはリンクの他の設定 (歩幅、個体数など) が入っていて、そのまま進化できます。',
   // Issue 6
   savedGaits: '保存した歩行',
   saveGait: '歩行を保存',
@@ -356,7 +394,7 @@ const ja: Record<keyof typeof en, string> = {
   discardRun: '破棄',
   workerRedone: 'ワーカーが停止したため、その計算をやり直しました (結果は変わりません)。',
   excludedNone: '除外された個体はありません',
-  excludedSummary: '第 {g} 世代の除外: 転倒 {fell}・発散 {blew}・足が地面に沈んだ {sank}',
+  excludedSummary: '第 {g} 世代の除外: 転倒 {fell}・シミュレーション破綻 {blew}・足が地面にめり込んだ {sank}',
   settingClamped: 'リンクの{field} {value} は {min}–{max} の範囲外のため、{used} を使います。',
   export: '書き出し',
   exportForGait: '表示中の歩行をアニメーションツール用に書き出します。',
@@ -472,6 +510,39 @@ const ja: Record<keyof typeof en, string> = {
   exportCyclePngHint: '股関節と膝の歩行周期グラフの画像',
   exportCycleCsv: '歩行周期 CSV',
   exportCycleCsvHint: '一周期の股関節と膝の角度と通常の帯（`sanwalk replay CODE --cycle FILE.csv` と同じ）',
+  viewReset: '視点を戻す',
+  viewResetHint: '歩行者を追う側面の視点に戻します。ドラッグで回転、スクロールかピンチで拡大縮小、右ドラッグか二本指で移動。',
+  viewCanvasLabel: '側面から見た歩行者: 左脚は青、右脚は橙。ドラッグで回転、スクロールで拡大縮小。',
+  viewScrub: '周期',
+  viewScrubHint: '左脚の一周期を、踵接地 (0%) から次の踵接地 (100%) まで動かします。歩行周期グラフにも同じ位置が示されます。',
+  viewTrail: '直前の一周期の軌跡',
+  viewTrailHint: '直前の一周期の膝と足の軌跡と、それ以前の三つの姿勢を薄く描きます。',
+  legendLeft: '左脚',
+  legendRight: '右脚',
+  legendUpperBody: '上半身: 腰で支えられ常に直立 (形は描画のみで、シミュレーションしていません)',
+  legendSteps: '地面の数字: 各歩の歩幅 (m)',
+  stripTitle: '一周期の姿勢',
+  stripTitleTarget: '目標歩幅 {target} m',
+  stripCaption: '一周期 (左の踵接地から次の踵接地まで) を等間隔に切った棒人間。論文の図 4 と同じ形式で、左脚は青、右脚は橙。カーネルが描画しています。',
+  stripAlt: '表示中の歩行の一周期を {n} 体の棒人間で横に並べた図',
+  stripNone: '歩行が表示されると、ここに一周期が現れます。',
+  stripFailed: '描ける周期がありません: {message}。',
+  exportStripSvg: '周期の棒人間 SVG',
+  exportStripSvgHint: '一周期の棒人間 (論文の図 4 と同じ形式) のベクター画像',
+  exportStripPng: '周期の棒人間 PNG',
+  exportStripPngHint: '一周期の棒人間 (論文の図 4 と同じ形式) の画像',
+  shareEmbedSize: '枠の大きさ',
+  shareEmbedLocal: '注意: このページは {host} (このコンピューターだけのアドレス) から配信されています。他のページからはこの埋め込みを読み込めません。公開したサイトからコードをコピーしてください。',
+  paperTableLabel: '論文の実験: 結果の表 (横にスクロールします)',
+  paperShowColumn: '表示',
+  paperWalkedAtPick: '最後の選択でのみ',
+  paperRunsSide: '論文の実験を実行中 (下のカード)',
+  hintStepShown: '20 秒の再生での、一歩ごとの足から足までの平均前進距離',
+  hintDistanceShown: '20 秒の再生で腰が前に進んだ距離',
+  hintStepsShown: '20 秒の再生で、振り出した足が支持脚より前に着地した回数',
+  hintCadence: '1 分あたりの歩数（人: 約 100–120）',
+  hintFitness: '10 秒の試行での GA の評価値: 目標歩幅に近い歩幅で倒れずに遠くまで歩くほど高い。歩行の順位付けに使い、単位はありません。',
+  hintOutcome: '歩ける ✓: 目標歩幅で安定して歩く（カーネルの判定）。そうでなければ止められたかとその理由（転倒、膝が折れた など）',
 };
 
 const jaSteer: Record<keyof typeof enSteer, string> = {
@@ -517,27 +588,50 @@ export function messageKeys(): MessageKey[] {
   return Object.keys(dictionaries.en) as MessageKey[];
 }
 
-/** The kernel's exclusion reasons (`excludedReasonName(code)`, English) by code, in the
- *  languages other than English; English shows the kernel's own name. */
-/** The kernel's exclusion reasons (`excludedReasonName`, its own words) translated, keyed by
- *  those words; a reason the kernel adds shows in its own words until it is translated here. */
-const REASONS: Record<Exclude<Lang, 'en'>, Record<string, string>> = {
-  ja: { 'hip too low': '腰が低すぎる', 'knee too low': '膝が低すぎる', 'unstable simulation': 'シミュレーションが不安定', 'foot sank into the ground': '足が地面に沈んだ' },
+/** The kernel's exclusion reasons (`excludedReasonName`, its own terse words) in plain words,
+ *  keyed by those words; a reason the kernel adds shows in its own words until it is named here. */
+const REASONS: Record<Lang, Record<string, string>> = {
+  en: { 'hip too low': 'fell (hips too low)', 'knee too low': 'knee buckled', 'unstable simulation': 'the simulation failed', 'foot sank into the ground': 'foot went into the ground' },
+  ja: { 'hip too low': '転倒 (腰が低すぎる)', 'knee too low': '膝が折れた', 'unstable simulation': 'シミュレーションが破綻', 'foot sank into the ground': '足が地面にめり込んだ' },
 };
 
-/** An exclusion reason (the kernel's name) in the current language. */
+/** An exclusion reason (the kernel's name) in plain words in the current language. */
 export function reasonText(kernelName: string): string {
-  if (current === 'en') return kernelName;
   return REASONS[current][kernelName] ?? kernelName;
 }
 
 let current: Lang = 'en';
 const listeners = new Set<() => void>();
 
-export function detectLang(query: URLSearchParams, navigatorLanguage: string | undefined): Lang {
+/** The language asked for in the link, else the one the person chose last time on this browser
+ *  (`remembered`), else the browser's. */
+export function detectLang(query: URLSearchParams, navigatorLanguage: string | undefined, remembered: Lang | null = null): Lang {
   const asked = query.get('lang');
   if (asked === 'en' || asked === 'ja') return asked;
+  if (remembered) return remembered;
   return navigatorLanguage?.toLowerCase().startsWith('ja') ? 'ja' : 'en';
+}
+
+const LANG_KEY = 'sanwalk.lang';
+
+/** The language chosen last on this browser (localStorage), or null. */
+export function rememberedLang(): Lang | null {
+  try {
+    const v = globalThis.localStorage?.getItem(LANG_KEY);
+    return v === 'en' || v === 'ja' ? v : null;
+  } catch {
+    // Storage can be off (private windows, embeds with blocked storage): nothing remembered.
+    return null;
+  }
+}
+
+/** Remembers a person's choice of language for the next visit. */
+export function rememberLang(l: Lang): void {
+  try {
+    globalThis.localStorage?.setItem(LANG_KEY, l);
+  } catch {
+    // As above: not remembered, still switched.
+  }
 }
 
 export function lang(): Lang {
@@ -621,6 +715,7 @@ function pluralForm(name: string, cases: string, values: Record<string, string |
 export function translateTree(root: ParentNode): void {
   for (const el of root.querySelectorAll<HTMLElement>('[data-i18n]')) el.textContent = t(el.dataset.i18n as MessageKey);
   for (const el of root.querySelectorAll<HTMLElement>('[data-i18n-aria]')) el.setAttribute('aria-label', t(el.dataset.i18nAria as MessageKey));
+  for (const el of root.querySelectorAll<HTMLElement>('[data-i18n-title]')) el.title = t(el.dataset.i18nTitle as MessageKey);
 }
 
 /** Seconds as "1 m 05 s" / "42 s". */

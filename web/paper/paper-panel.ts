@@ -24,6 +24,9 @@ export interface PaperHooks {
 
 type PaperState = 'idle' | 'running' | 'done' | 'stopped' | 'error';
 
+/** Dispatched on `document` when paper mode starts or stops (detail: its state). */
+export const PAPER_STATE_EVENT = 'sanwalk:paper-state';
+
 /** What tests read on `window.__sanwalkPaper`. */
 export interface PaperStatus {
   readonly state: PaperState;
@@ -81,6 +84,11 @@ export class PaperPanel {
     this.bar.max = 1;
     this.bar.value = 0;
     const scroll = el('div', 'paper-table-wrap', root);
+    // A box that scrolls sideways on a phone: reachable and named for the keyboard.
+    scroll.tabIndex = 0;
+    scroll.setAttribute('role', 'region');
+    scroll.dataset.i18nAria = 'paperTableLabel';
+    scroll.setAttribute('aria-label', t('paperTableLabel'));
     this.table = el('table', 'paper-table', scroll);
     this.table.id = 'paper-table';
     this.lineupBox = el('div', 'lineup paper-lineup', root);
@@ -191,6 +199,8 @@ export class PaperPanel {
     );
   }
 
+  private shownState: PaperState | null = null;
+
   private clearFigures(): void {
     for (const u of this.figureUrls) URL.revokeObjectURL(u);
     this.figureUrls = [];
@@ -248,6 +258,11 @@ export class PaperPanel {
   }
 
   private render(): void {
+    // The page's side panel says paper mode runs (it does not run through the page's run).
+    if (this.state !== this.shownState) {
+      this.shownState = this.state;
+      document.dispatchEvent(new CustomEvent(PAPER_STATE_EVENT, { detail: this.state }));
+    }
     for (const h of this.root.querySelectorAll<HTMLElement>('[data-key]')) h.textContent = t(h.dataset.key as MessageKey);
     const running = this.state === 'running';
     this.runButton.disabled = running;
@@ -274,7 +289,7 @@ export class PaperPanel {
     const hr = el('tr', '', head);
     const cols: MessageKey[] = ['paperTarget', 'paperAchieved', 'distance', 'steps', 'paperWalked', 'paperFirstWalk'];
     for (const c of cols) el('th', '', hr).textContent = t(c);
-    el('th', '', hr);
+    el('span', 'visually-hidden', el('th', '', hr)).textContent = t('paperShowColumn');
     const body = el('tbody', '');
     // The kernel's step lengths; before a worker has reported them, the rows run so far.
     (kernelFactsKnown() ? paperSteps() : this.rows.map((r) => r.target)).forEach((target, i) => {
@@ -288,7 +303,8 @@ export class PaperPanel {
             `${row.distance.toFixed(2)} m`,
             String(row.steps),
             row.walked ? t('yes') : t('no'),
-            row.generations_to_walk === null ? '–' : String(row.generations_to_walk),
+            // A walk found only by the end's pick (no generation's best walked): said so, not "–".
+            row.generations_to_walk === null ? (row.walked ? t('paperWalkedAtPick') : '–') : String(row.generations_to_walk),
           ]
         : [`${target.toFixed(2)} m`, '–', '–', '–', '–', '–'];
       for (const c of cells) el('td', '', tr).textContent = c;

@@ -5,14 +5,15 @@
 // textContent, never run or inserted as HTML.
 import type { GaitMetrics } from '../engine/kernel';
 import type { GenerationEvent, RunCheckpoint, RunController } from '../engine/run';
-import { t, type MessageKey } from '../lib/i18n';
+import { onLangChange, t, type MessageKey } from '../lib/i18n';
 import type { SettingName, Settings } from '../engine/settings';
 import { API_VERSION, parseInbound, type Outbound, type ShareMetrics } from './api';
-import { MAX_SHARE_URL, appBase, embedSnippet, gaitUrl, runUrl, type LinkError, type RunKey } from '../engine/link';
+import { DEFAULT_EMBED_SIZE, EMBED_SIZES, MAX_SHARE_URL, appBase, embedSnippet, gaitUrl, isLocalHost, runUrl, type LinkError, type RunKey } from '../engine/link';
 import type { LoadedLink } from '../engine/load-link';
 import { picksText } from '../engine/picks';
 import { service } from '../engine/service';
 import './share.css';
+import './embed.css';
 import { errorMessage } from '../lib/errors';
 import { writeClipboard } from '../lib/clipboard';
 import { el } from '../lib/dom';
@@ -89,7 +90,14 @@ export function mountShare(host: ShareHost): Share {
   const framed = window.parent !== window;
   const hasGait = new URLSearchParams(location.hash.slice(1)).has('g') || query.has('code');
   const embed: ShareStatus['embed'] = embedded ? (hasGait ? 'player' : 'evolver') : '';
-  if (embed) document.documentElement.dataset.embed = embed;
+  if (embed) {
+    document.documentElement.dataset.embed = embed;
+    // The page's header (and its h1) is hidden in a frame: the frame's page still has a title.
+    const heading = el('h1', 'visually-hidden');
+    heading.textContent = `sanwalk — ${t('subtitle')}`;
+    onLangChange(() => (heading.textContent = `sanwalk — ${t('subtitle')}`));
+    document.body.prepend(heading);
+  }
 
   let status: ShareStatus = Object.freeze({ code: '', link: '', metrics: null, error: '', embed });
   Object.defineProperty(window, '__sanwalkShare', { get: () => status, configurable: false, enumerable: true });
@@ -115,7 +123,20 @@ export function mountShare(host: ShareHost): Share {
   const bRun = button('shareRun', 'b-share-run');
   const bEmbed = button('shareEmbed', 'b-share-embed');
   const bFrom = button('evolveFromHere', 'b-evolve-from');
-  buttons.append(bGait, bRun, bEmbed, bFrom);
+  // The embed's frame size, offered beside its button.
+  const sizeLabel = el('label', 'share-size');
+  const sizeText = el('span', '', sizeLabel);
+  sizeText.dataset.i18n = 'shareEmbedSize';
+  sizeText.textContent = t('shareEmbedSize');
+  const size = el('select', '', sizeLabel) as HTMLSelectElement;
+  size.id = 'share-embed-size';
+  for (const s of EMBED_SIZES) {
+    const o = el('option', '', size);
+    o.value = `${s.width}x${s.height}`;
+    o.textContent = `${s.width} × ${s.height}`;
+    o.selected = s === DEFAULT_EMBED_SIZE;
+  }
+  buttons.append(bGait, bRun, bEmbed, sizeLabel, bFrom);
   const out = el('input', 'share-out') as HTMLInputElement;
   out.id = 'share-out';
   out.readOnly = true;
@@ -179,7 +200,11 @@ export function mountShare(host: ShareHost): Share {
     refresh();
     const s = runKeys(host.settings());
     const src = current ? gaitUrl(base, current.code, s, { embed: '1' }).url : runUrl(base, s ?? {}, { embed: '1' });
-    void copy(embedSnippet(src), 'shareEmbed');
+    const chosen = EMBED_SIZES.find((e) => `${e.width}x${e.height}` === size.value) ?? DEFAULT_EMBED_SIZE;
+    void copy(embedSnippet(src, 'sanwalk', chosen), 'shareEmbed').then(() => {
+      // A snippet of a local server's page works only on this computer: say so.
+      if (isLocalHost(location.hostname)) note.textContent += ` ${t('shareEmbedLocal', { host: location.host })}`;
+    });
   });
   bFrom.addEventListener('click', () => void evolveFromHere());
 
@@ -204,7 +229,9 @@ export function mountShare(host: ShareHost): Share {
     }
     if (!loaded.ok) {
       const message = linkMessage(loaded.error);
-      host.message(fromPage ? `${message} ${t('linkDefaults')}` : message);
+      // What the form holds now: the link's own settings, if it had any, else the defaults.
+      const linkSettings = [...new URLSearchParams(location.search).keys()].some((k) => k in KEY_TO_SETTING);
+      host.message(fromPage ? `${message} ${t(linkSettings ? 'linkKeptSettings' : 'linkDefaults')}` : message);
       status = Object.freeze({ ...status, error: message });
       post({ type: 'sanwalk:error', message });
       return;
