@@ -5,6 +5,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openSite, status, waitForShown, waitForState, watchProblems, type Site } from '../support/browser';
 import { cliEvolveCode } from '../support/cli';
 import { countColourPixels, countWalkerPixels } from '../support/pixels';
+import type { Area } from '../../web/chart/draw';
 
 let site: Site;
 
@@ -60,12 +61,27 @@ describe('sanwalk in Chromium', () => {
     await page.locator('#chart').scrollIntoViewIfNeeded();
     await expect.poll(async () => countColourPixels(await page.locator('.chart-fitness canvas').screenshot(), '#1f6feb'), { timeout: 10_000 }).toBeGreaterThan(40);
     expect(countColourPixels(await page.locator('.chart-step canvas').screenshot(), '#0f9d76')).toBeGreaterThan(40);
+    // The archive's count on its own strip under the fitness plot: its purple line is drawn
+    // there, and none of it in the fitness plot (no second axis over the fitness).
+    const layout = await page.evaluate(() =>
+      (window as unknown as { __sanwalkTest: { chartDrawn(): Promise<{ layout: { fitness: { height: number; plot: Area; strip: Area | null } } } | null> } }).__sanwalkTest
+        .chartDrawn()
+        .then((d) => d?.layout.fitness),
+    );
+    expect(layout?.strip).toBeTruthy();
+    const strip = layout!.strip!;
+    expect(strip.top).toBeGreaterThan(layout!.plot.bottom);
+    const fitnessBox = (await page.locator('.chart-fitness canvas').boundingBox())!;
+    expect(fitnessBox.height).toBeCloseTo(layout!.height, 0);
+    const region = (r: Area) => ({ x: fitnessBox.x + r.left, y: fitnessBox.y + r.top, width: r.right - r.left, height: r.bottom - r.top });
+    expect(countColourPixels(await page.screenshot({ clip: region(strip) }), '#8e44ad')).toBeGreaterThan(20);
+    expect(countColourPixels(await page.screenshot({ clip: region(layout!.plot) }), '#8e44ad')).toBe(0);
     // The cursor reads out the generation under it.
     const box = (await page.locator('.chart-fitness canvas').boundingBox())!;
     await page.mouse.move(box.x + box.width - 41, box.y + box.height / 2);
     await expect
       .poll(() => page.locator('.chart-fitness .chart-readout').textContent(), { timeout: 10_000 })
-      .toMatch(/^Generation 5 · Best -?\d+\.\d{3} · Mean -?\d+\.\d{3} · Distinct walks \(archive\) \d+$/);
+      .toMatch(/^Generation 5 · Best -?\d+\.\d{3} · Mean -?\d+\.\d{3} · Different walks found \d+$/);
     // And the keys, on the step-length panel: Home to generation 1, the target beside it.
     await page.locator('.chart-step canvas').focus();
     await page.keyboard.press('Home');

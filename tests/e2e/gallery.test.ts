@@ -66,8 +66,9 @@ describe('gallery and paper mode in Chromium', () => {
     const ranks = await page.locator('#gallery-list .gallery-walk').evaluateAll((cards) => cards.map((c) => Number((c as HTMLElement).dataset.rank)));
     expect(ranks).toEqual(byCadence);
     await page.locator('#gallery-sort').selectOption('fitness');
-    // The diversity curve is a series (own right-hand axis) of the fitness panel.
-    await expect(page.locator('.chart-fitness .chart-legend').innerText()).resolves.toMatch(/Distinct walks/);
+    // The diversity curve is a series of the fitness panel, on its own strip (not in the legend).
+    await expect(page.locator('.chart-fitness canvas').getAttribute('aria-label')).resolves.toMatch(/Different walks found/);
+    await expect(page.locator('.chart-fitness .chart-legend').innerText()).resolves.not.toMatch(/Different walks/);
 
     // All walkers drawn in the one lineup view.
     await page.locator('#gallery-lineup').scrollIntoViewIfNeeded();

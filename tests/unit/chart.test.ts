@@ -3,7 +3,7 @@
 // each pixel column's range, at a cost of the width, not the run); the cursor reads the values
 // of the generation under it. The drawing is checked on a context that records its calls.
 import { describe, expect, it } from 'vitest';
-import { ChartColumns, drawPanel, generationAt, generationTicks, niceTicks, plotArea, type ChartLabels, type Context2D } from '../../web/chart/draw';
+import { ChartColumns, drawPanel, drawPicture, generationAt, generationTicks, niceTicks, panelHeight, pictureSize, plotArea, stripArea, type ChartLabels, type Context2D } from '../../web/chart/draw';
 import { ChartRenderer, type PictureCanvas } from '../../web/chart/renderer';
 
 const LABELS: ChartLabels = {
@@ -12,7 +12,7 @@ const LABELS: ChartLabels = {
   stepTitle: 'Best step length (m)',
   best: 'Best',
   mean: 'Mean',
-  diversity: 'Distinct walks',
+  diversity: 'Different walks found',
   bestStepLength: 'Best step length',
   target: 'Target',
 };
@@ -135,6 +135,61 @@ describe('chart drawing', () => {
     expect(high.length).toBeGreaterThanOrEqual(1);
     expect(high.length).toBeLessThanOrEqual(2);
     expect(high[0]![1]).toBeLessThan(a.top + (a.bottom - a.top) * 0.25);
+  });
+
+  it('the archive count is drawn on its own strip under the fitness plot, with its own axis', () => {
+    const c = new ChartColumns();
+    c.reset(0.5, 30);
+    for (let i = 0; i < 30; i++) c.push({ generation: i + 1, best: 100 + i, mean: 50, stepLength: 0.4, archived: Math.floor(i / 3) });
+    const { ctx, calls } = recorder();
+    drawPanel(ctx, 'fitness', W, H, c, LABELS, 0);
+    const a = plotArea(W, H);
+    const s = stripArea(W, H);
+    expect(panelHeight('fitness', H)).toBeGreaterThan(H);
+    expect(panelHeight('step', H)).toBe(H);
+    expect(s.top).toBeGreaterThan(H);
+    expect(s.bottom).toBeLessThanOrEqual(panelHeight('fitness', H));
+    expect([s.left, s.right]).toEqual([a.left, a.right]);
+    // The count's line: every point in the strip, 0 walks at its bottom, the most (9) highest.
+    const walks = path(calls, '#8e44ad');
+    expect(walks.length).toBe(30);
+    for (const [, y] of walks) {
+      expect(y).toBeGreaterThanOrEqual(s.top - 1e-9);
+      expect(y).toBeLessThanOrEqual(s.bottom + 1e-9);
+    }
+    expect(walks[0]![1]).toBeCloseTo(s.bottom, 6);
+    expect(walks[29]![1]).toBeLessThan(walks[0]![1]);
+    // Its own axis: whole numbers left of the strip, from 0 to at least 9, beside the strip;
+    // its title above it; and no number right of the plots (no second y-axis).
+    const text = calls.filter((call) => call.name === 'fillText').map((call) => ({ t: String(call.args[0]), x: call.args[1] as number, y: call.args[2] as number }));
+    const stripNumbers = text.filter((tx) => tx.x === s.left - 6 && tx.y >= s.top - 1e-9 && tx.y <= s.bottom + 1e-9).map((tx) => Number(tx.t));
+    expect(stripNumbers).toContain(0);
+    expect(Math.max(...stripNumbers)).toBeGreaterThanOrEqual(9);
+    for (const v of stripNumbers) expect(Number.isInteger(v)).toBe(true);
+    expect(text.find((tx) => tx.t === 'Different walks found')?.y).toBeLessThan(s.top);
+    expect(text.filter((tx) => tx.x > a.right + 1)).toEqual([]);
+    // The axis lines of both: one along the strip's left edge down to its bottom.
+    expect(calls.some((call) => call.name === 'lineTo' && call.args[0] === s.left + 0.5 && call.args[1] === s.bottom + 0.5)).toBe(true);
+  });
+
+  it('the exported picture holds both panels and the strip', () => {
+    const c = new ChartColumns();
+    c.reset(0.5, 5);
+    for (let i = 0; i < 5; i++) c.push({ generation: i + 1, best: i, mean: 0, stepLength: 0.4, archived: i });
+    const { ctx, calls } = recorder();
+    drawPicture(ctx, W, H, c, LABELS);
+    const size = pictureSize(W, H);
+    expect(size.height).toBeGreaterThanOrEqual(panelHeight('fitness', H) + panelHeight('step', H));
+    const walks = path(calls, '#8e44ad');
+    expect(walks.length).toBe(5);
+    // The step panel's line (and its legend swatch), under the fitness panel and its strip.
+    const step = path(calls, '#0f9d76');
+    expect(step.length).toBeGreaterThanOrEqual(5);
+    // Each panel drawn at its own offset: the step panel below the fitness panel and its strip.
+    const offsets = calls.filter((call) => call.name === 'translate').map((call) => call.args[1] as number);
+    expect(offsets.length).toBe(2);
+    expect(offsets[1]! - offsets[0]!).toBeGreaterThanOrEqual(panelHeight('fitness', H));
+    expect(offsets[1]! + H).toBeLessThanOrEqual(size.height);
   });
 
   it('the target step length is one dashed line across the step-length panel', () => {

@@ -2,7 +2,7 @@
 // of milliseconds a time under software rendering) never blocks the page. Typed comlink API.
 import * as Comlink from 'comlink';
 import type { ChartLabels, ChartPoint, PanelName, Readout } from './draw';
-import { ChartRenderer, type ChartSize, type CursorMove } from './renderer';
+import { ChartRenderer, type ChartSize, type ChartStatus, type CursorMove } from './renderer';
 
 let chart: ChartRenderer | null = null;
 
@@ -35,7 +35,7 @@ const api = {
   cursor(panel: PanelName, move: CursorMove | null): Readout | null {
     return need().cursor(panel, move);
   },
-  status(): { count: number; points: number } {
+  status(): ChartStatus {
     return need().status();
   },
   png(): Promise<Blob> {

@@ -1,5 +1,6 @@
 // Drawing the run's two charts on 2D canvases: best and mean fitness per generation (with the
-// run's diversity, the distinct walks in its gait archive, on a right-hand axis), and the best
+// run's diversity, the distinct walks in its gait archive, on its own small strip below, with
+// its own axis), and the best
 // individual's step length against the target step length. Free of the DOM, so the chart worker
 // (chart-worker.ts) and the page's fallback (no OffscreenCanvas) draw with the same code.
 //
@@ -55,8 +56,8 @@ export interface SeriesLook {
   dash?: number[];
   /** Dots at each generation while there is room for them. */
   dots?: boolean;
-  /** On the right-hand axis (the diversity count). */
-  right?: boolean;
+  /** In the panel's own small strip below the plot, on its own axis (the diversity count). */
+  strip?: boolean;
 }
 
 export const PANELS: Record<PanelName, { title: keyof ChartLabels; series: SeriesLook[] }> = {
@@ -65,7 +66,7 @@ export const PANELS: Record<PanelName, { title: keyof ChartLabels; series: Serie
     series: [
       { key: 'best', label: 'best', color: COLORS.best, width: 2, dots: true },
       { key: 'mean', label: 'mean', color: COLORS.mean, width: 1.5, dash: [5, 4] },
-      { key: 'archived', label: 'diversity', color: COLORS.diversity, width: 1.5, right: true },
+      { key: 'archived', label: 'diversity', color: COLORS.diversity, width: 1.5, strip: true },
     ],
   },
   step: {
@@ -156,10 +157,15 @@ export function valueRange(panel: PanelName, lo: number, hi: number): [number, n
   return [bottom, top];
 }
 
-/** Where a panel's plot sits in its canvas (CSS pixels): the same on both panels, so a
- *  generation sits at the same x in each (the right margin holds the distinct-walks axis). */
+export interface Area {
+  left: number;
+  top: number;
+  right: number;
+  bottom: number;
+}
+
 /** The left and bottom axis lines of a plot area. */
-function drawAxes(ctx: Context2D, a: { left: number; top: number; right: number; bottom: number }): void {
+function drawAxes(ctx: Context2D, a: Area): void {
   ctx.strokeStyle = COLORS.axis;
   ctx.beginPath();
   ctx.moveTo(a.left + 0.5, a.top);
@@ -168,8 +174,35 @@ function drawAxes(ctx: Context2D, a: { left: number; top: number; right: number;
   ctx.stroke();
 }
 
-export function plotArea(width: number, height: number): { left: number; top: number; right: number; bottom: number } {
-  return { left: 52, top: 10, right: width - 40, bottom: height - 36 };
+/** Where a panel's plot sits in its canvas (CSS pixels): the same on both panels, so a
+ *  generation sits at the same x in each. */
+export function plotArea(width: number, height: number): Area {
+  return { left: 52, top: 10, right: width - 20, bottom: height - 36 };
+}
+
+/** Height (CSS px) of the strip under the fitness plot that counts the archive's walks. */
+export const STRIP_HEIGHT = 62;
+
+/** Whether a panel has the archive's strip under its plot. */
+export function hasStrip(panel: PanelName): boolean {
+  return PANELS[panel].series.some((s) => s.strip);
+}
+
+/** A panel's canvas height (CSS px) for a plot of `height`: the plot, and the strip if it has one. */
+export function panelHeight(panel: PanelName, height: number): number {
+  return height + (hasStrip(panel) ? STRIP_HEIGHT : 0);
+}
+
+/** Where the archive's strip sits under a plot of `width` x `height`: the plot's x range (a
+ *  generation at the same x), its title above it, its own axis on the left. */
+export function stripArea(width: number, height: number): Area {
+  const a = plotArea(width, height);
+  return { left: a.left, top: height + 18, right: a.right, bottom: height + STRIP_HEIGHT - 6 };
+}
+
+/** A panel's layout, for tests: the plot and the strip (if any), in CSS pixels of its canvas. */
+export function panelLayout(panel: PanelName, width: number, height: number): { height: number; plot: Area; strip: Area | null } {
+  return { height: panelHeight(panel, height), plot: plotArea(width, height), strip: hasStrip(panel) ? stripArea(width, height) : null };
 }
 
 /** What the cursor reads at one generation: the values of each series there. */
@@ -194,7 +227,8 @@ export function readoutAt(panel: PanelName, data: ChartColumns, g: number): Read
 }
 
 /**
- * Draws one panel into `ctx` (already scaled to CSS pixels, and cleared) over a `width` x `height` area:
+ * Draws one panel into `ctx` (already scaled to CSS pixels, and cleared) over a `width` x `height` plot
+ * (and, on the fitness panel, the archive's strip under it: `panelHeight` in all):
  * grid, axes with their numbers, the series, and a cursor line at generation `cursor` (from 1)
  * if it is one of the points. Long runs are drawn as each pixel column's range, so the cost
  * stays that of the canvas width, not of the run's length.
@@ -213,7 +247,7 @@ export function drawPanel(ctx: Context2D, panel: PanelName, width: number, heigh
     for (let i = 0; i < n; i++) {
       const v = data.value(s.key, i);
       if (!Number.isFinite(v)) continue;
-      if (s.right) walks = Math.max(walks, v);
+      if (s.strip) walks = Math.max(walks, v);
       else {
         lo = Math.min(lo, v);
         hi = Math.max(hi, v);
@@ -236,8 +270,13 @@ export function drawPanel(ctx: Context2D, panel: PanelName, width: number, heigh
     if (y1 > yt.ticks[yt.ticks.length - 1]!) yt.ticks.push(y1);
   }
   const y = (v: number): number => a.bottom - ((v - y0) / (y1 - y0)) * (a.bottom - a.top);
-  const walksTop = Math.max(4, walks);
-  const yRight = (v: number): number => a.bottom - (v / walksTop) * (a.bottom - a.top);
+  const sa = stripArea(width, height);
+  const walksTicks = generationTicks(0, Math.max(2, walks), 2);
+  // The strip's axis runs from 0 to its top tick, a whole number at or above the most walks.
+  const wStep = walksTicks.length > 1 ? walksTicks[1]! - walksTicks[0]! : 1;
+  if (walksTicks[walksTicks.length - 1]! < walks) walksTicks.push(walksTicks[walksTicks.length - 1]! + wStep);
+  const walksTop = Math.max(1, walksTicks[walksTicks.length - 1]!);
+  const yStrip = (v: number): number => sa.bottom - (v / walksTop) * (sa.bottom - sa.top);
 
   ctx.font = FONT;
   ctx.lineWidth = 1;
@@ -267,25 +306,39 @@ export function drawPanel(ctx: Context2D, panel: PanelName, width: number, heigh
   for (const g of xt) ctx.fillText(String(g), x(g), a.bottom + 6);
   ctx.fillText(labels.generation, (a.left + a.right) / 2, a.bottom + 21);
 
-  // The right axis: distinct walks, whole numbers, in the diversity colour.
-  if (series.some((s) => s.right)) {
+  drawAxes(ctx, a);
+
+  // The strip: different walks found, whole numbers on its own left axis, its title above it.
+  const strip = series.find((s) => s.strip);
+  if (strip) {
+    ctx.strokeStyle = COLORS.grid;
+    ctx.beginPath();
+    for (const v of walksTicks) {
+      const py = Math.round(yStrip(v)) + 0.5;
+      ctx.moveTo(sa.left, py);
+      ctx.lineTo(sa.right, py);
+    }
+    ctx.stroke();
+    ctx.fillStyle = COLORS.axis;
+    ctx.textAlign = 'right';
+    ctx.textBaseline = 'middle';
+    for (const v of walksTicks) ctx.fillText(String(v), sa.left - 6, yStrip(v));
     ctx.fillStyle = COLORS.diversity;
     ctx.textAlign = 'left';
-    ctx.textBaseline = 'middle';
-    const wt = generationTicks(0, walksTop, Math.max(2, Math.round((a.bottom - a.top) / 30)));
-    for (const v of wt) ctx.fillText(String(v), a.right + 6, yRight(v));
+    ctx.textBaseline = 'bottom';
+    ctx.fillText(labels[strip.label], sa.left, sa.top - 3);
+    drawAxes(ctx, sa);
   }
-
-  drawAxes(ctx, a);
 
   // The series, clipped to the plot.
   ctx.save();
   ctx.beginPath();
   ctx.rect(a.left - 4, a.top - 4, a.right - a.left + 8, a.bottom - a.top + 8);
+  if (strip) ctx.rect(sa.left - 4, sa.top - 4, sa.right - sa.left + 8, sa.bottom - sa.top + 8);
   ctx.clip();
   const columnsPerPoint = (a.right - a.left) / Math.max(1, n - 1);
   for (const s of series) {
-    const py = s.right ? yRight : y;
+    const py = s.strip ? yStrip : y;
     ctx.strokeStyle = s.color;
     ctx.lineWidth = s.width;
     ctx.setLineDash(s.dash ?? []);
@@ -350,6 +403,10 @@ export function drawPanel(ctx: Context2D, panel: PanelName, width: number, heigh
     ctx.beginPath();
     ctx.moveTo(px, a.top);
     ctx.lineTo(px, a.bottom);
+    if (strip) {
+      ctx.moveTo(px, sa.top);
+      ctx.lineTo(px, sa.bottom);
+    }
     ctx.stroke();
     ctx.setLineDash([]);
     for (const s of series) {
@@ -358,7 +415,7 @@ export function drawPanel(ctx: Context2D, panel: PanelName, width: number, heigh
       ctx.fillStyle = '#ffffff';
       ctx.lineWidth = 2;
       ctx.beginPath();
-      ctx.arc(px, (s.right ? yRight : y)(data.value(s.key, cursor - 1)), 4, 0, 2 * Math.PI);
+      ctx.arc(px, (s.strip ? yStrip : y)(data.value(s.key, cursor - 1)), 4, 0, 2 * Math.PI);
       ctx.fill();
       ctx.stroke();
     }
@@ -371,7 +428,7 @@ const PICTURE_FOOT = 22;
 
 /** Size in CSS pixels of the exported picture of both panels of `width` x `height`. */
 export function pictureSize(width: number, height: number): { width: number; height: number } {
-  return { width, height: 2 * (PICTURE_HEAD + height + PICTURE_FOOT) };
+  return { width, height: 2 * (PICTURE_HEAD + PICTURE_FOOT) + panelHeight('fitness', height) + panelHeight('step', height) };
 }
 
 /** Both panels one under the other with their titles and legends, on white: the PNG export. */
@@ -391,10 +448,11 @@ export function drawPicture(ctx: Context2D, width: number, height: number, data:
     ctx.translate(0, top);
     drawPanel(ctx, panel, width, height, data, labels, 0);
     ctx.restore();
-    top += height;
+    top += panelHeight(panel, height);
     ctx.font = '12px system-ui, -apple-system, "Segoe UI", sans-serif';
     let x = 52;
-    for (const s of PANELS[panel].series) {
+    // The strip says what it counts itself.
+    for (const s of PANELS[panel].series.filter((look) => !look.strip)) {
       ctx.strokeStyle = s.color;
       ctx.lineWidth = 2;
       ctx.setLineDash(s.dash ?? []);

@@ -1,5 +1,5 @@
 // The run's live charts on the page: best and mean fitness per generation (with the run's
-// diversity, the distinct walks in its gait archive, on a right-hand axis), and the best
+// diversity, the different walks in its gait archive, on a small strip of its own), and the best
 // individual's step length against the target. Titles, legends and the cursor's readout are
 // page text; the panels are canvases drawn by the chart worker (chart-worker.ts) through
 // OffscreenCanvas, or on the page where the browser has no OffscreenCanvas. The page only
@@ -8,9 +8,9 @@ import * as Comlink from 'comlink';
 import { el } from '../lib/dom';
 import { onLangChange, t } from '../lib/i18n';
 import { startCanvasWorker } from '../view/canvas-worker';
-import { PANELS, type ChartLabels, type ChartPoint, type PanelName, type Readout } from './draw';
+import { PANELS, panelHeight, type ChartLabels, type ChartPoint, type PanelName, type Readout } from './draw';
 import type { ChartWorkerApi } from './chart-worker';
-import type { ChartSize, CursorMove } from './renderer';
+import type { ChartSize, ChartStatus, CursorMove } from './renderer';
 import { errorMessage } from '../lib/errors';
 
 export type { ChartPoint } from './draw';
@@ -22,7 +22,7 @@ interface ChartBackend {
   resize(size: ChartSize): unknown;
   setLabels(labels: ChartLabels): unknown;
   cursor(panel: PanelName, move: CursorMove | null): Promise<Readout | null> | Readout | null;
-  status(): Promise<{ count: number; points: number }> | { count: number; points: number };
+  status(): Promise<ChartStatus> | ChartStatus;
   png(): Promise<Blob>;
   dispose(): void;
 }
@@ -140,8 +140,8 @@ export class FitnessChart {
     }, 0);
   }
 
-  /** How often the panels were drawn and with how many points; null if the chart failed. */
-  async drawn(): Promise<{ count: number; points: number } | null> {
+  /** How often the panels were drawn, with how many points, and their layout; null if the chart failed. */
+  async drawn(): Promise<ChartStatus | null> {
     const b = await this.ready;
     return b ? b.status() : null;
   }
@@ -203,7 +203,7 @@ export class FitnessChart {
   private place(size: ChartSize): void {
     for (const p of this.panels) {
       p.canvas.style.width = `${size.width}px`;
-      p.canvas.style.height = `${size.height}px`;
+      p.canvas.style.height = `${panelHeight(p.name, size.height)}px`;
     }
   }
 
@@ -214,12 +214,14 @@ export class FitnessChart {
       p.title.textContent = words[spec.title];
       p.canvas.setAttribute('aria-label', `${words[spec.title]}: ${spec.series.map((s) => words[s.label]).join(', ')} / ${words.generation}`);
       p.legend.replaceChildren(
-        ...spec.series.map((s) => {
-          const li = el('li', '');
-          el('span', `chart-swatch chart-swatch-${s.key}`, li);
-          li.append(words[s.label]);
-          return li;
-        }),
+        ...spec.series
+          .filter((s) => !s.strip)
+          .map((s) => {
+            const li = el('li', '');
+            el('span', `chart-swatch chart-swatch-${s.key}`, li);
+            li.append(words[s.label]);
+            return li;
+          }),
       );
     }
   }

@@ -1,7 +1,22 @@
 // The chart's state and drawing loop: the points, the words, the size and the cursor, drawn
 // into two canvases (one per panel) at most a few times a second. The chart worker runs one
 // over OffscreenCanvases; without OffscreenCanvas the page runs one itself.
-import { ChartColumns, drawPanel, drawPicture, generationAt, pictureSize, readoutAt, type ChartLabels, type ChartPoint, type Context2D, type PanelName, type Readout } from './draw';
+import {
+  ChartColumns,
+  drawPanel,
+  drawPicture,
+  generationAt,
+  panelHeight,
+  panelLayout,
+  pictureSize,
+  readoutAt,
+  type Area,
+  type ChartLabels,
+  type ChartPoint,
+  type Context2D,
+  type PanelName,
+  type Readout,
+} from './draw';
 
 /** However many points arrive, the panels redraw at most this often (ms). */
 const MIN_REDRAW_MS = 250;
@@ -14,6 +29,13 @@ export interface ChartSize {
 
 /** Where the cursor goes: under a pointer at CSS x, some generations on, or to an end. */
 export type CursorMove = { x: number } | { by: number } | { to: 'first' | 'last' };
+
+/** What the chart's tests read: draws, points, and where each panel's plot and strip are. */
+export interface ChartStatus {
+  count: number;
+  points: number;
+  layout: Record<PanelName, { height: number; plot: Area; strip: Area | null }>;
+}
 
 /** A canvas for the exported picture: OffscreenCanvas in a worker, either kind on the page. */
 export type PictureCanvas = { width: number; height: number; getContext(kind: '2d'): Context2D | null };
@@ -78,8 +100,10 @@ export class ChartRenderer {
   }
 
   /** How often the panels were drawn and with how many points (what the page's tests read). */
-  status(): { count: number; points: number } {
-    return { ...this.drawn };
+  status(): ChartStatus {
+    const { width, height } = this.size;
+    const layout = (panel: PanelName) => panelLayout(panel, width, height);
+    return { ...this.drawn, layout: { fitness: layout('fitness'), step: layout('step') } };
   }
 
   /** Both panels with titles and legends in one picture, in device pixels. */
@@ -96,9 +120,9 @@ export class ChartRenderer {
 
   private applySize(): void {
     const { width, height, pixelRatio } = this.size;
-    for (const { canvas } of Object.values(this.panels)) {
+    for (const [panel, { canvas }] of Object.entries(this.panels) as [PanelName, { canvas: PictureCanvas }][]) {
       canvas.width = Math.round(width * pixelRatio);
-      canvas.height = Math.round(height * pixelRatio);
+      canvas.height = Math.round(panelHeight(panel, height) * pixelRatio);
     }
   }
 
@@ -117,7 +141,7 @@ export class ChartRenderer {
     const { width, height, pixelRatio } = this.size;
     for (const [panel, { ctx }] of Object.entries(this.panels) as [PanelName, { ctx: Context2D }][]) {
       ctx.setTransform(pixelRatio, 0, 0, pixelRatio, 0, 0);
-      ctx.clearRect(0, 0, width, height);
+      ctx.clearRect(0, 0, width, panelHeight(panel, height));
       drawPanel(ctx, panel, width, height, this.data, this.labels, this.at);
     }
     this.drawn = { count: this.drawn.count + 1, points: this.data.length };
