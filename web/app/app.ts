@@ -7,6 +7,7 @@ import { WorkerError } from '../engine/pool';
 import { Metric, kernelFacts, metricsAt } from '../engine/kernel';
 import { CycleChart, type CycleStatus } from '../chart/cycle-chart';
 import { renderMeasures } from '../view/measures';
+import { setInfo } from '../lib/info';
 import type { Playback } from '../view/scene';
 import { WalkerView } from '../view/walker-view';
 import { StripCard, type StripStatus } from '../view/strip';
@@ -66,6 +67,7 @@ export function startApp(): void {
   const langSelect = $('lang') as HTMLSelectElement;
   langSelect.value = lang();
   translateTree(document);
+  explainMetrics();
 
   const messages = new Messages($('messages'));
   window.addEventListener('error', (e) => {
@@ -376,6 +378,7 @@ export function startApp(): void {
   });
   onLangChange(() => {
     translateTree(document);
+    explainMetrics();
     validate();
     updateProgress();
     measuresShown = undefined;
@@ -539,5 +542,13 @@ class Messages {
 
   clear(): void {
     this.el.replaceChildren();
+  }
+}
+
+/** The hint of each number above the measures (fitness among them) behind its ⓘ button too. */
+function explainMetrics(): void {
+  for (const row of document.querySelectorAll<HTMLElement>('#metrics > div[data-i18n-title]')) {
+    const key = row.querySelector<HTMLElement>('dt [data-i18n]')?.dataset.i18n as MessageKey | undefined;
+    if (key) setInfo(row, t(key), t(row.dataset.i18nTitle as MessageKey));
   }
 }

@@ -252,6 +252,7 @@ const en = {
   hintDistanceShown: 'How far the hip moved forward in the 20 s replay',
   hintStepsShown: 'Landings of the swing foot ahead of the standing foot in the 20 s replay',
   hintCadence: 'Steps per minute (people: about 100–120)',
+  infoWhat: 'What is {label}?',
   hintFitness: 'The GA’s score from a 10 s trial: higher for walking farther at a step length close to the target without falling. It ranks walks; it has no unit.',
   hintOutcome: 'Walks ✓: steady steps at the target step length (the kernel’s test); otherwise whether and why the walk was stopped (fell, knee buckled, …)',
 } as const;
@@ -541,6 +542,7 @@ const ja: Record<keyof typeof en, string> = {
   hintDistanceShown: '20 秒の再生で腰が前に進んだ距離',
   hintStepsShown: '20 秒の再生で、振り出した足が支持脚より前に着地した回数',
   hintCadence: '1 分あたりの歩数（人: 約 100–120）',
+  infoWhat: '「{label}」とは?',
   hintFitness: '10 秒の試行での GA の評価値: 目標歩幅に近い歩幅で倒れずに遠くまで歩くほど高い。歩行の順位付けに使い、単位はありません。',
   hintOutcome: '歩ける ✓: 目標歩幅で安定して歩く（カーネルの判定）。そうでなければ止められたかとその理由（転倒、膝が折れた など）',
 };

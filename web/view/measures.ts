@@ -3,6 +3,7 @@
 // compact definition list. One list of rows, so every place shows the same measures alike.
 import { METRIC_KEYS, type GaitMetrics } from '../engine/kernel';
 import { t, type MessageKey } from '../lib/i18n';
+import { closeInfo, setInfo } from '../lib/info';
 
 /** One row: its label, the value as text, and a hint (what people do, what it means). */
 export interface MeasureRow {
@@ -40,19 +41,20 @@ export function measureRows(m: GaitMetrics): MeasureRow[] {
 /** Fills `dl` with the rows (or dashes when there is no walk): `<div data-measure><dt><dd>`. */
 export function renderMeasures(dl: HTMLElement, m: GaitMetrics | null): void {
   const rows = measureRows(m ?? blank());
-  dl.replaceChildren(
-    ...rows.map((r) => {
-      const row = document.createElement('div');
-      row.dataset.measure = r.id;
-      row.title = t(r.hint);
-      const dt = document.createElement('dt');
-      dt.textContent = t(r.label);
-      const dd = document.createElement('dd');
-      dd.textContent = m ? r.value : '–';
-      row.append(dt, dd);
-      return row;
-    }),
-  );
+  closeInfo(dl);
+  const made = rows.map((r) => {
+    const row = document.createElement('div');
+    row.dataset.measure = r.id;
+    const dt = document.createElement('dt');
+    dt.textContent = t(r.label);
+    const dd = document.createElement('dd');
+    dd.textContent = m ? r.value : '–';
+    row.append(dt, dd);
+    return row;
+  });
+  dl.replaceChildren(...made);
+  // Each row's hint on hover, and behind its ⓘ button for a tap or the keyboard.
+  for (const [i, r] of rows.entries()) setInfo(made[i]!, t(r.label), t(r.hint));
 }
 
 /** A walk with no numbers yet (every row a dash). */
