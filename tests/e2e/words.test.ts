@@ -79,6 +79,39 @@ describe('words for people', () => {
     await page.close();
   });
 
+  it("a saved gait's default title follows the language; a renamed one stays as typed", async () => {
+    const page = await site.context.newPage();
+    await page.goto(`${site.server.url}?lang=en#g=${CODE}`);
+    await waitForShown(page, CODE);
+    const before = await page.locator('#saved-list .saved-item').count();
+    for (let i = 1; i <= 2; i++) {
+      await page.waitForFunction(() => !(document.querySelector('#b-save-gait') as HTMLButtonElement | null)?.disabled, undefined, { timeout: 10_000 });
+      await page.locator('#b-save-gait').click();
+      await page.waitForFunction((n) => document.querySelectorAll('#saved-list .saved-item').length === n, before + i, { timeout: 10_000 });
+    }
+    // Newest first: rename the first of the two.
+    const names = page.locator('#saved-list .saved-name');
+    await expect(names.nth(0).textContent()).resolves.toBe('Gait from a link');
+    await page.locator('#saved-list .saved-item').nth(0).locator('[data-action=rename]').click();
+    await page.locator('.saved-rename-input').fill('My favourite walk');
+    await page.locator('.saved-rename-input').press('Enter');
+    await page.waitForFunction(() => document.querySelector('#saved-list .saved-name')?.textContent === 'My favourite walk', undefined, { timeout: 10_000 });
+    await page.locator('#lang').selectOption('ja');
+    await page.waitForFunction(() => document.querySelectorAll('#saved-list .saved-name')[1]?.textContent === 'リンクの歩行', undefined, { timeout: 10_000 });
+    await expect(names.nth(0).textContent()).resolves.toBe('My favourite walk');
+    // And after a reload (the link's ?lang=en wins), read back from IndexedDB in English.
+    await page.reload();
+    await waitForShown(page, CODE);
+    await page.waitForFunction((n) => document.querySelectorAll('#saved-list .saved-item').length === n, before + 2, { timeout: 10_000 });
+    await expect(names.nth(1).textContent()).resolves.toBe('Gait from a link');
+    await expect(names.nth(0).textContent()).resolves.toBe('My favourite walk');
+    for (let i = 0; i < 2; i++) {
+      await page.locator('#saved-list .saved-item').first().locator('[data-action=delete]').click();
+      await page.waitForFunction((n) => document.querySelectorAll('#saved-list .saved-item').length === n, before + 1 - i, { timeout: 10_000 });
+    }
+    await page.close();
+  });
+
   it('remembers the language chosen across a reload; a link’s ?lang= still wins', async () => {
     const page = await site.context.newPage();
     await page.goto(site.server.url);

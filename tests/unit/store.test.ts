@@ -5,7 +5,8 @@
 import 'fake-indexeddb/auto';
 import { IDBFactory as FakeIDBFactory } from 'fake-indexeddb';
 import { describe, expect, it } from 'vitest';
-import { CheckpointWriter, GaitStore, StoreError, isCheckpoint, upgradeCheckpoint, type NewGait } from '../../web/store/db';
+import { CheckpointWriter, GaitStore, StoreError, gaitTitle, isCheckpoint, upgradeCheckpoint, type NewGait } from '../../web/store/db';
+import { setLang } from '../../web/lib/i18n';
 import { exportJson, shareLink } from '../../web/store/saved-gaits';
 import type { SavedGait } from '../../web/store/db';
 import { loadKernel } from '../support/kernel-node';
@@ -77,6 +78,52 @@ describe('saved gaits in IndexedDB (idb)', () => {
     expect(error).toBeInstanceOf(StoreError);
     expect((error as StoreError).message).toMatch(/no saved gait/);
     expect((await store.list()).map((g) => g.name)).toEqual(['kept']);
+  });
+
+  it("a default title follows the page's language, a typed one stays as typed; older records migrate on read", async () => {
+    const factory = new FakeIDBFactory();
+    const store = await GaitStore.open(factory);
+    setLang('en');
+    try {
+      // Today's records: a default title kept with its kind.
+      const run = await store.add({ ...gait('Best of run: 0.50 m, seed 3, 60 × 5', 5), kind: 'run', defaultTitle: 'run' });
+      const fromLink = await store.add({ ...gait('Gait from a link', 4), generation: -1, defaultTitle: 'link' });
+      const typed = await store.add({ ...gait('Generation 5, seed 3', 3), defaultTitle: 'generation' });
+      await store.rename(typed, 'My walker');
+      // Older records, a title only: defaults in English and in Japanese, and one typed that
+      // only looks like a default with other numbers (seed 9 is not this gait's).
+      const oldEn = await store.add(gait('Generation 5, seed 3', 2));
+      const oldJa = await store.add({ ...gait('実行の最良個体: 0.50 m・シード 3・60 × 5', 1), kind: 'run' });
+      const oldTyped = await store.add(gait('Generation 5, seed 9', 0));
+      const titles = async (): Promise<Record<number, string>> => Object.fromEntries((await store.list()).map((g) => [g.id, gaitTitle(g)]));
+
+      expect(await titles()).toEqual({
+        [run]: 'Best of run: 0.50 m, seed 3, 60 × 5',
+        [fromLink]: 'Gait from a link',
+        [typed]: 'My walker',
+        [oldEn]: 'Generation 5, seed 3',
+        [oldJa]: 'Best of run: 0.50 m, seed 3, 60 × 5',
+        [oldTyped]: 'Generation 5, seed 9',
+      });
+      setLang('ja');
+      expect(await titles()).toEqual({
+        [run]: '実行の最良個体: 0.50 m・シード 3・60 × 5',
+        [fromLink]: 'リンクの歩行',
+        [typed]: 'My walker',
+        [oldEn]: '第 5 世代・シード 3',
+        [oldJa]: '実行の最良個体: 0.50 m・シード 3・60 × 5',
+        [oldTyped]: 'Generation 5, seed 9',
+      });
+      // Another connection reads the same (the migration is on read; a rename rewrites the record).
+      const raw = await GaitStore.open(factory).then((s2) => s2.list());
+      expect(raw.find((g) => g.id === oldEn)?.defaultTitle).toBe('generation');
+      expect(raw.find((g) => g.id === oldTyped)?.defaultTitle).toBeNull();
+      await store.rename(oldJa, '歩幅 0.5 の歩き');
+      setLang('en');
+      expect((await titles())[oldJa]).toBe('歩幅 0.5 の歩き');
+    } finally {
+      setLang('en');
+    }
   });
 
   it('renames in one transaction: a delete queued behind it cannot come between its read and its write', async () => {

@@ -16,7 +16,7 @@ import { mountExportMenu } from '../export/menu';
 import { mountManyWalks } from './many-walks';
 import type { GalleryPanel } from '../gallery/gallery-panel';
 import { PAPER_STATE_EVENT } from '../paper/paper-panel';
-import { mountSavedGaits, type ShownGait } from '../store/saved-gaits';
+import { SHOWN_GAIT_EVENT, mountSavedGaits, type ShownGait } from '../store/saved-gaits';
 import { mountExclusions } from './exclusions';
 import { gaitHref, mountShare } from '../share/share';
 import type { GaitMetrics } from '../engine/kernel';
@@ -188,6 +188,11 @@ export function startApp(): void {
   let runSettings: Settings | null = null;
   /** The gait on show with where it came from: what "Save gait" saves. */
   let shownGait: ShownGait | null = null;
+  /** The gait on show changed: the Save button follows (a gait from a link or the gallery too). */
+  function setShownGait(g: ShownGait | null): void {
+    shownGait = g;
+    window.dispatchEvent(new Event(SHOWN_GAIT_EVENT));
+  }
 
   // DOM writes wait for the next frame and are merged, so a burst of generation events costs
   // one style/layout pass, not one per event: each main-thread task stays short.
@@ -329,7 +334,7 @@ export function startApp(): void {
         tag.textContent = t('fromGeneration', { g: shown });
         const s = runSettings;
         // The view shows only the latest request, so this is the gait it is about to show.
-        shownGait = s && { code: event.bestCode, metrics: event.bestMetricsRaw, target: s.target, seed: s.seed, pop: s.population, gens: s.generations, generation: event.generation };
+        setShownGait(s && { code: event.bestCode, metrics: event.bestMetricsRaw, target: s.target, seed: s.seed, pop: s.population, gens: s.generations, generation: event.generation });
         showGait(event.bestGenome, t('fromGeneration', { g: shown }), s?.target ?? defaults.target).catch((e: unknown) => messages.show(t('errorGeneric', { message: errorMessage(e) })));
       }
     },
@@ -411,7 +416,7 @@ export function startApp(): void {
       const genome = await (await service()).decodeCode(code);
       shownBest = Infinity; // stays until a new run starts
       const target = runSettings?.target ?? defaults.target;
-      shownGait = { code, metrics: null, target, seed: 0, pop: 0, gens: 0, generation: -1 };
+      setShownGait({ code, metrics: null, target, seed: 0, pop: 0, gens: 0, generation: -1 });
       await showGait(genome, title, target);
     },
     evaluate: (code, target) => measure(code, target, kernelFacts().evaluationSeconds),
@@ -435,7 +440,7 @@ export function startApp(): void {
         void service()
           .then((kernel) => kernel.decodeCode(c.bestCode))
           .then((genome) => {
-            shownGait = { code: c.bestCode, metrics: null, target: settings.target, seed: settings.seed, pop: settings.population, gens: settings.generations, generation: g - 1 };
+            setShownGait({ code: c.bestCode, metrics: null, target: settings.target, seed: settings.seed, pop: settings.population, gens: settings.generations, generation: g - 1 });
             return showGait(genome, t('fromGeneration', { g }), settings.target);
           })
           .catch((e: unknown) => messages.show(t('errorGeneric', { message: errorMessage(e) })));
@@ -465,7 +470,7 @@ export function startApp(): void {
       const tag = $('gait-tag');
       tag.hidden = false;
       tag.textContent = t('sharedGait');
-      shownGait = { code, metrics: null, target, seed: 0, pop: 0, gens: 0, generation: -1 };
+      setShownGait({ code, metrics: null, target, seed: 0, pop: 0, gens: 0, generation: -1 });
       updateMetrics();
       updateProgress();
       showGait(genome, t('sharedGait'), target).catch((e: unknown) => messages.show(t('errorGeneric', { message: errorMessage(e) })));
@@ -482,7 +487,7 @@ export function startApp(): void {
     budget: () => validate(),
     showLarge: async (genome, title, code, target) => {
       shownBest = Infinity; // stays until a new run starts
-      shownGait = { code, metrics: null, target, seed: 0, pop: 0, gens: 0, generation: -1 };
+      setShownGait({ code, metrics: null, target, seed: 0, pop: 0, gens: 0, generation: -1 });
       await showGait(genome, title, target);
     },
     message: (text) => messages.show(text),

@@ -652,7 +652,12 @@ export function onLangChange(listener: () => void): void {
 
 /** The message in the current language, with `{name}` placeholders filled in. */
 export function t(key: MessageKey, values: Record<string, string | number> = {}): string {
-  return format(dictionaries[current][key], values, current);
+  return tIn(current, key, values);
+}
+
+/** The message in `language`, whatever the page's is (a stored title checked in both). */
+export function tIn(language: Lang, key: MessageKey, values: Record<string, string | number> = {}): string {
+  return format(dictionaries[language][key], values, language);
 }
 
 const pluralRules = new Map<Lang, Intl.PluralRules>();

@@ -4,6 +4,7 @@
 // so the page can say so and keep running without storage.
 import { type DBSchema, type IDBPDatabase, wrap } from 'idb';
 import type { RunCheckpoint } from '../engine/run';
+import { lang, tIn, type Lang } from '../lib/i18n';
 
 const DB_NAME = 'sanwalk';
 const DB_VERSION = 1;
@@ -48,6 +49,38 @@ export interface SavedGait {
   excludedReason: string;
   kind: 'saved' | 'run';
   savedAt: number;
+  /** Which default title it has, drawn from its fields in the page's language (`gaitTitle`), or
+   *  null: `name` is a title the person typed. Absent in records saved before titles followed
+   *  the language; `list()` tells them apart by their name (`upgradeGait`). */
+  defaultTitle?: DefaultTitle | null;
+}
+
+/** The default titles: a run's generation, a gait from a link, the best of a finished run. */
+export type DefaultTitle = 'generation' | 'link' | 'run';
+const DEFAULT_TITLES: readonly DefaultTitle[] = ['generation', 'link', 'run'];
+const LANGS: readonly Lang[] = ['en', 'ja'];
+
+type TitleParts = Pick<SavedGait, 'target' | 'seed' | 'pop' | 'gens' | 'generation'>;
+
+/** A gait's default title `which` in `language` (the page's by default), from its fields. */
+export function defaultTitle(gait: TitleParts, which: DefaultTitle, language: Lang = lang()): string {
+  if (which === 'generation') return tIn(language, 'savedNameGeneration', { g: gait.generation + 1, seed: gait.seed });
+  if (which === 'link') return tIn(language, 'savedNameLink');
+  return tIn(language, 'savedNameRun', { target: gait.target.toFixed(2), seed: gait.seed, pop: gait.pop, gens: gait.gens });
+}
+
+/** The title a saved gait shows: its default one in the page's language, or the one typed. */
+export function gaitTitle(gait: TitleParts & Pick<SavedGait, 'name' | 'defaultTitle'>): string {
+  return gait.defaultTitle ? defaultTitle(gait, gait.defaultTitle) : gait.name;
+}
+
+/** A saved gait in today's shape: a record from before titles followed the language has only
+ *  its title as then shown; if that is a default title in either language it is one again, else
+ *  it was typed. Migrated on read (the record is rewritten only by a rename). */
+export function upgradeGait(gait: SavedGait): SavedGait {
+  if (gait.defaultTitle !== undefined) return gait;
+  for (const which of DEFAULT_TITLES) for (const language of LANGS) if (gait.name === defaultTitle(gait, which, language)) return { ...gait, defaultTitle: which };
+  return { ...gait, defaultTitle: null };
 }
 
 export type NewGait = Omit<SavedGait, 'id'>;
@@ -126,7 +159,7 @@ export class GaitStore {
 
   /** Saved gaits, newest first. */
   async list(): Promise<SavedGait[]> {
-    const all = await this.guard(() => this.db.getAll(GAITS));
+    const all = (await this.guard(() => this.db.getAll(GAITS))).map(upgradeGait);
     return all.sort((a, b) => b.savedAt - a.savedAt || b.id - a.id);
   }
 
@@ -151,7 +184,8 @@ export class GaitStore {
         await tx.done.catch(() => undefined);
         throw new StoreError('failed', `no saved gait ${id}`);
       }
-      await tx.store.put({ ...gait, name });
+      // A title typed is kept as typed, in every language.
+      await tx.store.put({ ...gait, name, defaultTitle: null });
       await tx.done;
     });
   }

@@ -7,10 +7,13 @@ import type { GenerationEvent, RunCheckpoint, RunController } from '../engine/ru
 import type { Settings } from '../engine/settings';
 import { t, onLangChange, type MessageKey } from '../lib/i18n';
 import { appBase, gaitUrl } from '../engine/link';
-import { CheckpointWriter, GaitStore, StoreError, type NewGait, type SavedGait, type StoredCheckpoint } from './db';
+import { CheckpointWriter, GaitStore, StoreError, defaultTitle, gaitTitle, type NewGait, type SavedGait, type StoredCheckpoint } from './db';
 import { service } from '../engine/service';
 import { writeClipboard } from '../lib/clipboard';
 import { el } from '../lib/dom';
+
+/** Dispatched on `window` by the page when the gait on show changes (the Save button follows). */
+export const SHOWN_GAIT_EVENT = 'sanwalk:shown-gait';
 
 /** The gait the view shows, as the page knows it. */
 export interface ShownGait {
@@ -169,7 +172,9 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
     const li = el('li', `saved-item saved-${gait.kind}`);
     li.dataset.id = String(gait.id);
     li.dataset.code = gait.code;
-    const name = el('span', 'saved-name', gait.name);
+    // A default title in the page's language; one the person typed as typed.
+    const title = gaitTitle(gait);
+    const name = el('span', 'saved-name', title);
     name.title = gait.code;
     // Older saves had another metrics layout: their numbers are re-measured on export.
     // Before the kernel has told the page its metric names (the pool is starting) it shows '–'.
@@ -194,7 +199,7 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
       return b;
     };
     actions.append(
-      button('savedShow', 'show', () => hooks.show(gait.code, gait.name)),
+      button('savedShow', 'show', () => hooks.show(gait.code, gaitTitle(gait))),
       button('savedRename', 'rename', () => startRename(li, name, gait)),
       button('savedShare', 'share', () => share(gait)),
       button('savedExport', 'export', () => download(gait)),
@@ -210,7 +215,8 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
   function startRename(li: HTMLLIElement, name: HTMLSpanElement, gait: SavedGait): void {
     const field = el('input', 'saved-rename-input');
     field.type = 'text';
-    field.value = gait.name;
+    const shownTitle = gaitTitle(gait);
+    field.value = shownTitle;
     field.maxLength = 80;
     field.setAttribute('aria-label', t('savedRename'));
     let done = false;
@@ -218,7 +224,8 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
       if (done) return;
       done = true;
       const next = field.value.trim();
-      if (keep && next && next !== gait.name) await store?.rename(gait.id, next);
+      // Left as shown, a default title stays one (and follows the language).
+      if (keep && next && next !== shownTitle) await store?.rename(gait.id, next);
       await refresh();
     };
     field.addEventListener('keydown', (e) => {
@@ -251,7 +258,11 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
     const url = URL.createObjectURL(blob);
     const a = el('a');
     a.href = url;
-    a.download = `sanwalk-${gait.name.replace(/[^\w.-]+/g, '_').slice(0, 40) || 'gait'}.json`;
+    a.download = `sanwalk-${
+      gaitTitle(gait)
+        .replace(/[^\w.-]+/g, '_')
+        .slice(0, 40) || 'gait'
+    }.json`;
     document.body.append(a);
     a.click();
     a.remove();
@@ -284,8 +295,11 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
       } else {
         ({ metrics, reason } = await hooks.evaluate(shown.code, shown.target));
       }
+      const which = shown.generation >= 0 ? 'generation' : 'link';
       await add({
-        name: shown.generation >= 0 ? t('savedNameGeneration', { g: shown.generation + 1, seed: shown.seed }) : t('savedNameLink'),
+        // Kept in the language of the day (what older pages read), shown in the page's.
+        name: defaultTitle(shown, which),
+        defaultTitle: which,
         code: shown.code,
         target: shown.target,
         // A run's gait was scored with the run's style targets.
@@ -306,6 +320,7 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
   });
 
   onLangChange(translate);
+  window.addEventListener(SHOWN_GAIT_EVENT, updateSave);
   translate();
   // The list's step lengths need the kernel's metric table, which comes with the worker pool.
   void whenMetricNames().then(render);
@@ -331,7 +346,8 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
         void writer?.clear();
         const excluded = event.bestMetricsRaw[Metric.excluded] ?? 0;
         void add({
-          name: t('savedNameRun', { target: settings.target.toFixed(2), seed: settings.seed, pop: settings.population, gens: settings.generations }),
+          name: defaultTitle({ target: settings.target, seed: settings.seed, pop: settings.population, gens: settings.generations, generation: event.generation }, 'run'),
+          defaultTitle: 'run',
           code: event.bestCode,
           target: settings.target,
           cadence: settings.cadence,
