@@ -73,9 +73,11 @@ describe('sanwalk in Chromium', () => {
     expect(strip.top).toBeGreaterThan(layout!.plot.bottom);
     const fitnessBox = (await page.locator('.chart-fitness canvas').boundingBox())!;
     expect(fitnessBox.height).toBeCloseTo(layout!.height, 0);
-    const region = (r: Area) => ({ x: fitnessBox.x + r.left, y: fitnessBox.y + r.top, width: r.right - r.left, height: r.bottom - r.top });
-    expect(countColourPixels(await page.screenshot({ clip: region(strip) }), '#8e44ad')).toBeGreaterThan(20);
-    expect(countColourPixels(await page.screenshot({ clip: region(layout!.plot) }), '#8e44ad')).toBe(0);
+    // The canvas's own screenshot (CSS pixels at this page's scale 1), the areas with their edges.
+    const shot = await page.locator('.chart-fitness canvas').screenshot();
+    const around = (r: Area) => ({ left: r.left - 2, top: r.top - 2, right: r.right + 2, bottom: r.bottom + 2 });
+    expect(countColourPixels(shot, '#8e44ad', 40, around(strip))).toBeGreaterThan(20);
+    expect(countColourPixels(shot, '#8e44ad', 40, around(layout!.plot))).toBe(0);
     // The cursor reads out the generation under it.
     const box = (await page.locator('.chart-fitness canvas').boundingBox())!;
     await page.mouse.move(box.x + box.width - 41, box.y + box.height / 2);

@@ -15,13 +15,18 @@ export function countWalkerPixels(png: Buffer): { walker: number; total: number 
   return { walker, total: image.width * image.height };
 }
 
-/** Pixels of a PNG within `tolerance` (per channel) of the colour `hex` ('#1f6feb'). */
-export function countColourPixels(png: Buffer, hex: string, tolerance = 40): number {
+/** Pixels of a PNG within `tolerance` (per channel) of the colour `hex` ('#1f6feb'), in the
+ *  whole image or only in `region` (image pixels, edges included). */
+export function countColourPixels(png: Buffer, hex: string, tolerance = 40, region?: { left: number; top: number; right: number; bottom: number }): number {
   const image = PNG.sync.read(png);
   const want = [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
+  const r = region ?? { left: 0, top: 0, right: image.width - 1, bottom: image.height - 1 };
   let n = 0;
-  for (let i = 0; i < image.data.length; i += 4) {
-    if (want.every((v, c) => Math.abs(image.data[i + c]! - v) <= tolerance)) n++;
+  for (let y = Math.max(0, Math.floor(r.top)); y <= Math.min(image.height - 1, Math.ceil(r.bottom)); y++) {
+    for (let x = Math.max(0, Math.floor(r.left)); x <= Math.min(image.width - 1, Math.ceil(r.right)); x++) {
+      const i = 4 * (y * image.width + x);
+      if (want.every((v, c) => Math.abs(image.data[i + c]! - v) <= tolerance)) n++;
+    }
   }
   return n;
 }
