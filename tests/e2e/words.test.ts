@@ -33,6 +33,85 @@ describe('words for people', () => {
     await page.close();
   });
 
+  it('on a phone, a tap on the ⓘ of Fitness shows what it means; Escape and a tap elsewhere close it', async () => {
+    const page = await site.context.newPage();
+    await page.setViewportSize({ width: 390, height: 844 });
+    await page.goto(`${site.server.url}?lang=en#g=${CODE}`);
+    await waitForShown(page, CODE);
+    const info = page.getByRole('button', { name: 'What is Fitness (10 s trial)?' });
+    await expect(info.count()).resolves.toBe(1);
+    const line = page.locator('#metrics + .info-line');
+    await expect(line.isVisible()).resolves.toBe(false);
+    // A real touch (the browser's touch input, not a click) at the button's middle.
+    await info.scrollIntoViewIfNeeded();
+    const box = (await info.boundingBox())!;
+    expect(box.width).toBeGreaterThanOrEqual(24);
+    const cdp = await page.context().newCDPSession(page);
+    await cdp.send('Emulation.setTouchEmulationEnabled', { enabled: true, maxTouchPoints: 1 });
+    const touch = async (x: number, y: number): Promise<void> => {
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y }] });
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    };
+    await touch(box.x + box.width / 2, box.y + box.height / 2);
+    await page.waitForFunction(() => !(document.querySelector('#metrics + .info-line') as HTMLElement | null)?.hidden, undefined, { timeout: 10_000 });
+    await expect(line.textContent()).resolves.toMatch(/score/);
+    await expect(line.isVisible()).resolves.toBe(true);
+    await expect(info.getAttribute('aria-expanded')).resolves.toBe('true');
+    // A tap elsewhere closes it.
+    const heading = (await page.locator('#measures-title').boundingBox())!;
+    await touch(heading.x + 4, heading.y + heading.height / 2);
+    await page.waitForFunction(() => (document.querySelector('#metrics + .info-line') as HTMLElement | null)?.hidden === true, undefined, { timeout: 10_000 });
+    await expect(info.getAttribute('aria-expanded')).resolves.toBe('false');
+    // The keyboard: Enter on the focused button opens, Escape closes and keeps the focus there.
+    await info.focus();
+    await page.keyboard.press('Enter');
+    await expect(line.isVisible()).resolves.toBe(true);
+    await page.keyboard.press('Escape');
+    await expect(line.isVisible()).resolves.toBe(false);
+    await expect(info.evaluate((b) => b === document.activeElement)).resolves.toBe(true);
+    // Each gait measure has one too, and the explanation follows the language.
+    await expect(page.locator('#gait-measures button.info-btn').count()).resolves.toBe(10);
+    await page.getByRole('button', { name: 'What is Speed?' }).click();
+    await expect(page.locator('#gait-measures + .info-line').textContent()).resolves.toBe('Mean forward speed of the hip');
+    await page.locator('#lang').selectOption('ja');
+    await expect(page.getByRole('button', { name: '「適応度（10秒の試行）」とは?' }).count()).resolves.toBe(1);
+    await page.locator('#lang').selectOption('en');
+    await page.close();
+  });
+
+  it("a saved gait's default title follows the language; a renamed one stays as typed", async () => {
+    const page = await site.context.newPage();
+    await page.goto(`${site.server.url}?lang=en#g=${CODE}`);
+    await waitForShown(page, CODE);
+    const before = await page.locator('#saved-list .saved-item').count();
+    for (let i = 1; i <= 2; i++) {
+      await page.waitForFunction(() => !(document.querySelector('#b-save-gait') as HTMLButtonElement | null)?.disabled, undefined, { timeout: 10_000 });
+      await page.locator('#b-save-gait').click();
+      await page.waitForFunction((n) => document.querySelectorAll('#saved-list .saved-item').length === n, before + i, { timeout: 10_000 });
+    }
+    // Newest first: rename the first of the two.
+    const names = page.locator('#saved-list .saved-name');
+    await expect(names.nth(0).textContent()).resolves.toBe('Gait from a link');
+    await page.locator('#saved-list .saved-item').nth(0).locator('[data-action=rename]').click();
+    await page.locator('.saved-rename-input').fill('My favourite walk');
+    await page.locator('.saved-rename-input').press('Enter');
+    await page.waitForFunction(() => document.querySelector('#saved-list .saved-name')?.textContent === 'My favourite walk', undefined, { timeout: 10_000 });
+    await page.locator('#lang').selectOption('ja');
+    await page.waitForFunction(() => document.querySelectorAll('#saved-list .saved-name')[1]?.textContent === 'リンクの歩行', undefined, { timeout: 10_000 });
+    await expect(names.nth(0).textContent()).resolves.toBe('My favourite walk');
+    // And after a reload (the link's ?lang=en wins), read back from IndexedDB in English.
+    await page.reload();
+    await waitForShown(page, CODE);
+    await page.waitForFunction((n) => document.querySelectorAll('#saved-list .saved-item').length === n, before + 2, { timeout: 10_000 });
+    await expect(names.nth(1).textContent()).resolves.toBe('Gait from a link');
+    await expect(names.nth(0).textContent()).resolves.toBe('My favourite walk');
+    for (let i = 0; i < 2; i++) {
+      await page.locator('#saved-list .saved-item').first().locator('[data-action=delete]').click();
+      await page.waitForFunction((n) => document.querySelectorAll('#saved-list .saved-item').length === n, before + 1 - i, { timeout: 10_000 });
+    }
+    await page.close();
+  });
+
   it('remembers the language chosen across a reload; a link’s ?lang= still wins', async () => {
     const page = await site.context.newPage();
     await page.goto(site.server.url);

@@ -160,7 +160,7 @@ const en = {
   copied: 'Copied',
   copyFailed: 'Could not copy; select it by hand: {text}',
   galleryGait: 'gallery walk {n}',
-  diversity: 'Distinct walks (archive)',
+  diversity: 'Different walks found',
   walksArchived: 'Walks',
   paperTitle: 'The paper’s experiment',
   paperIntro: 'Evolves all five step lengths (0.30–0.70 m) one after another with the population, generations and seed set above, as `sanwalk paper` does.',
@@ -252,6 +252,7 @@ const en = {
   hintDistanceShown: 'How far the hip moved forward in the 20 s replay',
   hintStepsShown: 'Landings of the swing foot ahead of the standing foot in the 20 s replay',
   hintCadence: 'Steps per minute (people: about 100–120)',
+  infoWhat: 'What is {label}?',
   hintFitness: 'The GA’s score from a 10 s trial: higher for walking farther at a step length close to the target without falling. It ranks walks; it has no unit.',
   hintOutcome: 'Walks ✓: steady steps at the target step length (the kernel’s test); otherwise whether and why the walk was stopped (fell, knee buckled, …)',
 } as const;
@@ -450,7 +451,7 @@ const ja: Record<keyof typeof en, string> = {
   copied: 'コピーしました',
   copyFailed: 'コピーできませんでした。手で選択してください: {text}',
   galleryGait: 'ギャラリーの歩行 {n}',
-  diversity: '異なる歩行の数 (アーカイブ)',
+  diversity: '見つかった異なる歩き方',
   walksArchived: '歩行数',
   paperTitle: '論文の実験',
   paperIntro: '上の個体数・世代数・乱数シードで、5 つの歩幅 (0.30〜0.70 m) を順に進化させます (`sanwalk paper` と同じ)。',
@@ -541,6 +542,7 @@ const ja: Record<keyof typeof en, string> = {
   hintDistanceShown: '20 秒の再生で腰が前に進んだ距離',
   hintStepsShown: '20 秒の再生で、振り出した足が支持脚より前に着地した回数',
   hintCadence: '1 分あたりの歩数（人: 約 100–120）',
+  infoWhat: '「{label}」とは?',
   hintFitness: '10 秒の試行での GA の評価値: 目標歩幅に近い歩幅で倒れずに遠くまで歩くほど高い。歩行の順位付けに使い、単位はありません。',
   hintOutcome: '歩ける ✓: 目標歩幅で安定して歩く（カーネルの判定）。そうでなければ止められたかとその理由（転倒、膝が折れた など）',
 };
@@ -650,7 +652,12 @@ export function onLangChange(listener: () => void): void {
 
 /** The message in the current language, with `{name}` placeholders filled in. */
 export function t(key: MessageKey, values: Record<string, string | number> = {}): string {
-  return format(dictionaries[current][key], values, current);
+  return tIn(current, key, values);
+}
+
+/** The message in `language`, whatever the page's is (a stored title checked in both). */
+export function tIn(language: Lang, key: MessageKey, values: Record<string, string | number> = {}): string {
+  return format(dictionaries[language][key], values, language);
 }
 
 const pluralRules = new Map<Lang, Intl.PluralRules>();
