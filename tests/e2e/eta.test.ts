@@ -18,7 +18,7 @@ afterAll(async () => {
 describe('the time left', () => {
   it('is within 25% of the real remaining time from generation 5 on', async () => {
     const page = await site.context.newPage();
-    await page.goto(`${site.server.url}?lang=en&pop=3000&gens=12&seed=1&workers=2&autostart=1`);
+    await page.goto(`${site.server.url}?lang=en&pop=6000&gens=12&seed=1&workers=2&autostart=1`);
     await waitForState(page, ['done'], 300_000);
     const timing = await page.evaluate(() => (window as unknown as { __sanwalk: { timing: { generation: number; eta: number; elapsed: number }[] } }).__sanwalk.timing);
     expect(timing.map((t) => t.generation)).toEqual([...Array(12).keys()]);

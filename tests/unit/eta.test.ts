@@ -9,10 +9,10 @@ import { evolveInNode, loadKernel } from '../support/kernel-node';
 
 /** The largest relative error of the prediction made after each generation from the fifth (index
  *  4) to the one before the last, against the sum of the generations that came after it. */
-function worstError(costs: GenerationCost[], maxSimulated: number): number {
+function worstError(costs: GenerationCost[], population: number, seconds: number): number {
   let worst = 0;
   for (let g = 4; g < costs.length - 1; g++) {
-    const predicted = remainingSeconds(costs.slice(0, g + 1), costs.length - g - 1, maxSimulated);
+    const predicted = remainingSeconds(costs.slice(0, g + 1), costs.length - g - 1, population, seconds);
     const actual = costs.slice(g + 1).reduce((a, c) => a + c.ms, 0) / 1000;
     worst = Math.max(worst, Math.abs(predicted - actual) / actual);
   }
@@ -33,18 +33,18 @@ function meanSoFar(costs: GenerationCost[]): number {
 
 describe('the time left', () => {
   it('is nothing when nothing remains, and the last cost times the count with one generation known', () => {
-    expect(remainingSeconds([], 5, 100)).toBe(0);
-    expect(remainingSeconds([{ ms: 500, simulated: 40 }], 0, 100)).toBe(0);
+    expect(remainingSeconds([], 5, 10, 10)).toBe(0);
+    expect(remainingSeconds([{ ms: 500, simulated: 40 }], 0, 10, 10)).toBe(0);
     // Four generations and the result's pick at the end (PICK_GENERATIONS of one).
-    expect(remainingSeconds([{ ms: 500, simulated: 40 }], 4, 100)).toBeCloseTo(0.5 * (4 + PICK_GENERATIONS), 9);
-    expect(remainingSeconds([{ ms: 500, simulated: 0 }], 4, 100)).toBeCloseTo(0.5 * (4 + PICK_GENERATIONS), 9);
+    expect(remainingSeconds([{ ms: 500, simulated: 40 }], 4, 10, 10)).toBeCloseTo(0.5 * (4 + PICK_GENERATIONS), 9);
+    expect(remainingSeconds([{ ms: 500, simulated: 0 }], 4, 10, 10)).toBeCloseTo(0.5 * (4 + PICK_GENERATIONS), 9);
   });
 
   it('never predicts a generation dearer than every walker living the whole trial', () => {
-    const rising = Array.from({ length: 6 }, (_, i) => ({ ms: 100 * (i + 1), simulated: 10 * (i + 1) }));
-    // 10 ms per simulated second; the trend would pass 600 ms, the cap is 60 s simulated = 600 ms
-    // (ten generations).
-    expect(remainingSeconds(rising, 10, 60)).toBeCloseTo(((10 + PICK_GENERATIONS) * 600) / 1000, 9);
+    // 6 walkers of 10 s: at most 60 simulated seconds a generation; the trend would pass it.
+    const rising = Array.from({ length: 6 }, (_, i) => ({ ms: 50 + 10 * 10 * (i + 1), simulated: 10 * (i + 1) }));
+    // 50 ms a generation and 10 ms per simulated second: a whole-trial generation costs 650 ms.
+    expect(remainingSeconds(rising, 10, 6, 10)).toBeCloseTo(((10 + PICK_GENERATIONS) * 650) / 1000, 9);
   });
 
   it('follows a real run: within 25% from generation 5 on (the mean so far is not)', async () => {
@@ -66,11 +66,12 @@ describe('the time left', () => {
 
     // The run's walkers do live longer as it goes (else this test would show nothing).
     expect(costs.at(-1)!.simulated).toBeGreaterThan(costs[0]!.simulated * 3);
-    expect(worstError(costs, population * seconds)).toBeLessThan(0.25);
-    expect(meanSoFar(costs)).toBeGreaterThan(worstError(costs, population * seconds));
+    expect(worstError(costs, population, seconds)).toBeLessThan(0.25);
+    expect(meanSoFar(costs)).toBeGreaterThan(worstError(costs, population, seconds));
   });
 
   it('follows a synthetic run whose cost doubles, with jittered timings', () => {
+    // 100 walkers of 10 s.
     const max = 1000;
     const costs: GenerationCost[] = [];
     for (let g = 0; g < 40; g++) {
@@ -80,7 +81,7 @@ describe('the time left', () => {
       costs.push({ ms: 0.5 * simulated * jitter, simulated });
     }
     costs.at(-1)!.ms *= 1 + PICK_GENERATIONS;
-    expect(worstError(costs, max)).toBeLessThan(0.25);
+    expect(worstError(costs, 100, 10)).toBeLessThan(0.25);
     expect(meanSoFar(costs)).toBeGreaterThan(0.25);
   });
 });

@@ -389,7 +389,7 @@ export class RunController {
     // The start-up generation and the window the estimate reads: no more (eta.ts).
     if (this.costs.length > ETA_WINDOW + 1) this.costs.splice(1, 1);
     this.lastElapsedMs = elapsedMs;
-    const eta = remainingSeconds(this.costs, settings.generations - result.generation - 1, settings.population * kernelFacts().evaluationSeconds);
+    const eta = remainingSeconds(this.costs, settings.generations - result.generation - 1, settings.population, kernelFacts().evaluationSeconds);
     if (this.timingCount === 0) {
       this.timingFrom = result.generation;
       if (this.timingEta.length < settings.generations) {
