@@ -109,8 +109,9 @@ describe('the walker view', () => {
       timeout: 10_000,
       polling: 100,
     });
-    await expect(page.locator('.view-phase').textContent()).resolves.toBe('25%');
-    await expect(page.locator('button.view-play').textContent()).resolves.toBe('Play');
+    // The bar's label follows the playhead on the view's next report: waited for, not read once.
+    await expect.poll(() => page.locator('.view-phase').textContent(), { timeout: 10_000 }).toBe('25%');
+    await expect.poll(() => page.locator('button.view-play').textContent(), { timeout: 10_000 }).toBe('Play');
     // The cursor is drawn on the chart: a dark vertical line at a quarter of the plot's width
     // (the plot spans x = 44 to width - 10 and y = 8 to height - 34, web/chart/draw.ts).
     await page.locator('#cycle').scrollIntoViewIfNeeded();

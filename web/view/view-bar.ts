@@ -72,7 +72,12 @@ export function mountViewBar(view: HTMLElement, controls: HTMLElement, act: { sc
     range.setAttribute('aria-valuetext', `${Math.round(percent)}%`);
   };
   show(0);
+  // A scrub pauses the view; a report already on its way from the view says "playing" at the old
+  // place, and would put the label and the thumb back there. Such reports are passed over until
+  // the view says it has paused.
+  let scrubbing = false;
   range.addEventListener('input', () => {
+    scrubbing = true;
     show(Number(range.value));
     act.scrub(Number(range.value) / 100);
   });
@@ -80,6 +85,8 @@ export function mountViewBar(view: HTMLElement, controls: HTMLElement, act: { sc
 
   return {
     update(p) {
+      if (scrubbing && p.playing) return;
+      if (!p.playing) scrubbing = false;
       bar.dataset.phase = p.phase === null ? '' : p.phase.toFixed(3);
       // While paused the scrubber stays where the person put it.
       if (!p.playing || p.phase === null) return;
