@@ -2,9 +2,9 @@
 // splits it) ends with the same genome as the native `sanwalk evolve`.
 import { describe, expect, it } from 'vitest';
 import type { GenerationResult } from '../../web/engine/ga';
-import { kernelFacts, encodeCode } from '../../web/engine/kernel';
+import { kernelFacts, encodeCode, maxPicks } from '../../web/engine/kernel';
 import { EvolutionRun } from '../../web/engine/ga';
-import { isPicksError, parsePicks, picksText } from '../../web/engine/picks';
+import { MAX_FAVOURITES, isPicksError, parsePicks, picksText } from '../../web/engine/picks';
 import { cliEvolveCode, cliEvolveJson } from '../support/cli';
 import { evolveInNode, loadKernel, nodeGaKernel, nodeService } from '../support/kernel-node';
 
@@ -148,5 +148,10 @@ describe('picks text', () => {
     expect(key('3:A,B,C,D,E')).toBe('picksBadCodes');
     expect(key('3:A<b>')).toBe('picksBadCodes');
     expect(key('5:AQ;3:AQ')).toBe('picksOrder');
+  });
+
+  it('allows as many favourites as the kernel takes', () => {
+    loadKernel();
+    expect(MAX_FAVOURITES).toBe(maxPicks());
   });
 });

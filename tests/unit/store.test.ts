@@ -182,16 +182,21 @@ describe('storage unavailable', () => {
   });
 });
 
+/** A checkpoint's body past its settings: two generations evaluated, about to do the third. */
+const checkpointBody = {
+  start: { generation: 2, population: new Uint8Array(8) },
+  history: [
+    { generation: 0, best: 1, mean: 0.5, stepLength: 0.3, distance: 1, excluded: [2] },
+    { generation: 1, best: 1, mean: 0.5, stepLength: 0.3, distance: 1, excluded: [1, 1] },
+  ],
+  bestCode: 'AQ',
+  savedAt: 0,
+};
+
 describe('stored checkpoints', () => {
   const good = {
     settings: { target: 0.5, cadence: null, kneeLift: 50, population: 2, generations: 5, seed: 1, workers: 2 },
-    start: { generation: 2, population: new Uint8Array(8) },
-    history: [
-      { generation: 0, best: 1, mean: 0.5, stepLength: 0.3, distance: 1, excluded: [2] },
-      { generation: 1, best: 1, mean: 0.5, stepLength: 0.3, distance: 1, excluded: [1, 1] },
-    ],
-    bestCode: 'AQ',
-    savedAt: 0,
+    ...checkpointBody,
   };
 
   it('accepts a well-formed one', () => {
@@ -213,16 +218,7 @@ describe('stored checkpoints', () => {
 describe('checkpoints stored by an older page', () => {
   // Before the settings were one type, the asked step length was stored as `settings.stepLength`.
   const { target, ...sizes } = { target: 0.5, population: 2, generations: 5, seed: 1, workers: 2 };
-  const old = {
-    settings: { stepLength: target, ...sizes },
-    start: { generation: 2, population: new Uint8Array(8) },
-    history: [
-      { generation: 0, best: 1, mean: 0.5, stepLength: 0.3, distance: 1, excluded: [2] },
-      { generation: 1, best: 1, mean: 0.5, stepLength: 0.3, distance: 1, excluded: [1, 1] },
-    ],
-    bestCode: 'AQ',
-    savedAt: 0,
-  };
+  const old = { settings: { stepLength: target, ...sizes }, ...checkpointBody };
 
   /** Puts `value` in the run store as an older page did, past GaitStore (raw IndexedDB). */
   function putRaw(factory: IDBFactory, value: unknown): Promise<void> {

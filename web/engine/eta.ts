@@ -41,7 +41,8 @@ export function remainingSeconds(costs: readonly GenerationCost[], remaining: nu
   const ms = recent.map((c) => c.ms);
   // Walkers never live shorter on the whole, nor longer than the whole trial.
   const simSlope = Math.max(0, theilSen(index, simulated));
-  const simAt = (i: number): number => Math.min(population * seconds, median(simulated.map((y, k) => y - simSlope * k)) + simSlope * i);
+  const simIntercept = median(simulated.map((y, k) => y - simSlope * k));
+  const simAt = (i: number): number => Math.min(population * seconds, simIntercept + simSlope * i);
   // Running time per simulated second, never negative; with the simulated seconds too even to
   // read it (a run at the cap, or one generation known), the recent level.
   const perSecond = Math.max(0, theilSen(simulated, ms));

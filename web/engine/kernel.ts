@@ -437,6 +437,13 @@ export function bvh(genome: Uint8Array, fps: number, seconds: number, cycles: nu
   }
 }
 
+/** How many favourites one pick may hold (kernel::run::MAX_PICKS; `picks.ts` keeps it for link
+ *  checks made before a kernel is loaded, and a unit test holds the two equal). */
+export function maxPicks(): number {
+  assertReady();
+  return raw.maxPicks();
+}
+
 /** A stick-figure strip of one stride of the walk (the paper's figure 4) as SVG text, written
  *  by the kernel (kernel::export::strip_svg): `figures` poses over one walk cycle, side by side.
  *  Throws an Error saying why not (a walk without a whole stride). */

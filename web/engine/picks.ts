@@ -5,7 +5,8 @@
 // checked by the kernel when the run starts.
 import type { MessageKey } from '../lib/i18n';
 
-/** Favourites per pick: the kernel's `Evolution.pick` takes 1 to 4. */
+/** Favourites per pick: the kernel's `Evolution.pick` takes 1 to 4 (`maxPicks()`; a link is read
+ *  before any kernel is loaded, so the number stands here too, held equal by a unit test). */
 export const MAX_FAVOURITES = 4;
 
 /** One pick: at `generation` (0-based, the kernel's), these genome codes breed the next one. */

@@ -508,6 +508,12 @@ pub fn exclusion_count() -> u32 {
     Exclusion::ALL.len() as u32
 }
 
+/// How many favourites a person may pick at once (`Evolution.pick`, `--picks`).
+#[wasm_bindgen(js_name = maxPicks)]
+pub fn max_picks() -> usize {
+    kernel::run::MAX_PICKS
+}
+
 /// A stick-figure strip of one stride of the walk (the paper's figure 4), as SVG text
 /// (kernel::export::strip_svg): `figures` poses over one walk cycle, side by side.
 #[wasm_bindgen(js_name = stripSvg)]

@@ -336,7 +336,8 @@ pub fn styled_fitness(o: &Outcome, target: f64, seconds: f64, asked: &Style) -> 
         // shuffle (about 200 a minute), which looks nothing like a walk.
         let natural = match asked.cadence {
             // An asked cadence is met within 10%; the wide shoulder is the slope a walk at twice
-            // the tempo climbs on (with the narrow term alone 1 seed in 3 met 100/min: measured).
+            // the tempo climbs on. Width and weight chosen over nine variants (docs/model.md,
+            // "Style targets"; `node scripts/variety-targets.mjs --run` re-measures the kept one).
             Some(cadence) => {
                 let c = (o.cadence - cadence) / (0.08 * cadence);
                 1.5 * (0.75 * libm::exp(-c * c) + 0.25 * libm::exp(-(c / 4.0) * (c / 4.0)))
