@@ -375,6 +375,12 @@ impl EvolutionRun {
         self.inner.generation() as u32
     }
 
+    /// How many generations the run has: the asked number, plus `moreGenerations()` for each
+    /// time the person bred from picks at its end.
+    pub fn generations(&self) -> u32 {
+        self.inner.config().generations as u32
+    }
+
     /// What to evaluate next.
     pub fn population(&self) -> Vec<u8> {
         to_bytes(self.inner.population())
@@ -397,7 +403,8 @@ impl EvolutionRun {
     /// "Breed from these": 1-4 favourite genomes (bytes, one after another) become the parents
     /// of the generation the next `advance` breeds (kernel::run::Evolution::pick). Record them
     /// with the generation they were picked at (`generation()`): `sanwalk evolve --picks
-    /// K:CODE,...` replays the same run.
+    /// K:CODE,...` replays the same run. Picks at the last generation (before or after it is
+    /// evaluated) go on past the end, for `moreGenerations()` more.
     pub fn pick(&mut self, favourites: &[u8]) -> Result<(), JsError> {
         self.inner.pick(genomes(favourites)?).map_err(|e| JsError::new(&e))
     }
@@ -512,6 +519,12 @@ pub fn exclusion_count() -> u32 {
 #[wasm_bindgen(js_name = maxPicks)]
 pub fn max_picks() -> usize {
     kernel::run::MAX_PICKS
+}
+
+/// How many generations a run goes on for when the person breeds from picks at its end.
+#[wasm_bindgen(js_name = moreGenerations)]
+pub fn more_generations() -> u32 {
+    kernel::run::MORE_GENERATIONS as u32
 }
 
 /// A stick-figure strip of one stride of the walk (the paper's figure 4), as SVG text

@@ -16,7 +16,8 @@ const USAGE: &str = "sanwalk: evolve human walking gaits (Ueda, Lee & Yachida)
 usage:
   sanwalk evolve --step M [--pop 1000] [--gens 100] [--seed S] [--threads N] [--out FILE]
                  [--cadence STEPS_PER_MIN (70-160)] [--knee-lift DEGREES (20-80)]
-                 [--picks K:CODE,CODE;K2:CODE]  (favourites at generation K breed generation K+1)
+                 [--picks K:CODE,CODE;K2:CODE]  (favourites at generation K breed generation K+1;
+                                                 at the last generation, 20 more generations)
                  [--from CODE|FILE]  (generation 0 with individual 0 replaced: evolve from here)
   sanwalk paper [--pop 1000] [--gens 100] [--seed S] [--threads N] [--json] [--figures DIR]
   sanwalk replay FILE|CODE [--seconds 20] [--step M] [--trace FILE.csv] [--cycle FILE.csv] [--strip FILE.svg]
@@ -180,8 +181,9 @@ fn operators(a: &Args) -> Result<Operators, String> {
 }
 
 /// Evolve at one step length, printing generation lines when `verbose`; also finds the first
-/// generation whose best walks in its 20 s replay.
-fn run_one(spec: &RunSpec, verbose: bool) -> Result<(run::Evolved, Option<u64>), String> {
+/// generation whose best walks in its 20 s replay, and counts the generations run (more than
+/// asked when picks at the end went on past it).
+fn run_one(spec: &RunSpec, verbose: bool) -> Result<(run::Evolved, Option<u64>, u64), String> {
     let mut settings = Settings::new(spec.target, EVAL_SECONDS);
     settings.style = spec.style;
     let mut first_walk = None;
@@ -195,10 +197,13 @@ fn run_one(spec: &RunSpec, verbose: bool) -> Result<(run::Evolved, Option<u64>),
         from: spec.from.clone(),
     };
     let mut run = run::Evolution::new(config);
+    let mut picked = 0;
     while !run.is_done() {
-        // Picks at generation K are the parents of generation K + 1 (the page's "Breed from these").
+        // Picks at generation K are the parents of generation K + 1 (the page's "Breed from
+        // these"); at the last generation they go on past the end (run::MORE_GENERATIONS).
         if let Some((_, favourites)) = spec.picks.iter().find(|(k, _)| *k == run.generation()) {
-            run.pick(favourites.clone())?;
+            run.pick(favourites.clone()).map_err(|e| format!("--picks at generation {}: {e}", run.generation()))?;
+            picked += 1;
         }
         let outcomes = evaluate_all(run.population(), &settings, spec.threads);
         let g = run.advance(outcomes)?;
@@ -211,7 +216,11 @@ fn run_one(spec: &RunSpec, verbose: bool) -> Result<(run::Evolved, Option<u64>),
         }
         clock = Instant::now();
     }
-    Ok((run.finish(), first_walk))
+    if let Some((k, _)) = spec.picks.get(picked) {
+        return Err(format!("--picks at generation {k}, but the run ended at generation {}", run.generation()));
+    }
+    let generations = run.config().generations;
+    Ok((run.finish(), first_walk, generations))
 }
 
 /// `--picks "K:CODE,CODE;K2:CODE"`: at generation K the favourites (1-4 genome codes) become the
@@ -231,7 +240,11 @@ fn picks(a: &Args) -> Result<Vec<(u64, Vec<Genome>)>, String> {
                 .collect::<Result<Vec<_>, _>>()?;
             Ok((k, genomes))
         })
-        .collect()
+        .collect::<Result<Vec<_>, String>>()
+        .and_then(|picks| match picks.windows(2).find(|w| w[1].0 <= w[0].0) {
+            Some(w) => Err(format!("--picks: generation {} after {}; generations must rise", w[1].0, w[0].0)),
+            None => Ok(picks),
+        })
 }
 
 fn evolve_cmd(a: &Args) -> Result<(), String> {
@@ -249,7 +262,7 @@ fn evolve_cmd(a: &Args) -> Result<(), String> {
         style: style(a)?,
         picks: picks(a)?,
     };
-    let (mut evolved, first_walk) = run_one(&spec, true)?;
+    let (mut evolved, first_walk, generations_run) = run_one(&spec, true)?;
     let best = evolved.population[evolved.best].clone();
     // Each gallery walk with its 20 s replay: the numbers the page shows for it.
     let gallery: Vec<Value> = evolved
@@ -268,6 +281,7 @@ fn evolve_cmd(a: &Args) -> Result<(), String> {
         "seed": spec.seed,
         "pop": spec.pop,
         "gens": spec.gens,
+        "generations_run": generations_run,
         "generations_to_walk": first_walk,
         "metrics": metrics_json(&evolved.outcomes[evolved.best]),
         "gallery": gallery,
@@ -295,7 +309,7 @@ fn paper_cmd(a: &Args) -> Result<(), String> {
     }
     for target in PAPER_STEPS {
         let started = Instant::now();
-        let (mut evolved, first_walk) = run_one(
+        let (mut evolved, first_walk, _) = run_one(
             &RunSpec {
                 target,
                 pop,

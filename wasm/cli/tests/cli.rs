@@ -208,7 +208,23 @@ fn picks_are_part_of_the_run() {
     assert_eq!(one_json["code"], two_json["code"]);
     assert_eq!(one[..3], plain_lines[..3], "generations 0-2 are evaluated before the pick breeds");
     assert_ne!(one[3..], plain_lines[3..], "generation 3 on descends from the picks");
-    let bad = sanwalk(&["evolve", "--step", "0.5", "--picks", "2:not-a-code"]);
-    assert_eq!(bad.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&bad.stderr).contains("--picks"));
+    // Picks at the last generation (5) go on past the end, for MORE_GENERATIONS more.
+    let (more, more_json) = run(Some(&format!("5:{code}")), "2");
+    let total = 6 + kernel::run::MORE_GENERATIONS as usize;
+    assert_eq!(more.len(), total);
+    assert_eq!(more_json["generations_run"], total);
+    assert_eq!(more[..6], plain_lines[..], "the asked generations are the plain run's");
+    for (picks, says) in [
+        ("2:not-a-code".to_string(), "--picks"),
+        (format!("1:{code};0:{code}"), "generations must rise"),
+        (format!("9:{code}"), "the run ended at generation"),
+    ] {
+        let bad = sanwalk(&["evolve", "--step", "0.5", "--pop", "4", "--gens", "2", "--picks", &picks]);
+        assert_eq!(bad.status.code(), Some(2), "{picks}");
+        assert!(
+            String::from_utf8_lossy(&bad.stderr).contains(says),
+            "{picks}: {}",
+            String::from_utf8_lossy(&bad.stderr)
+        );
+    }
 }

@@ -376,6 +376,10 @@ struct Tally {
     knee_max: f64,
     clearance_sum: f64,
     swing_peak: f64,
+    /// When the first and the last step landed: the cadence is timed over the steps a viewer
+    /// times, not over the trial (the start before the first step is not walking).
+    first_step_time: f64,
+    last_step_time: f64,
     gait: GaitTally,
 }
 
@@ -389,6 +393,8 @@ impl Tally {
             knee_max: f64::NEG_INFINITY,
             clearance_sum: 0.0,
             swing_peak: 0.0,
+            first_step_time: 0.0,
+            last_step_time: 0.0,
             gait: GaitTally::new(),
         }
     }
@@ -398,7 +404,10 @@ impl Tally {
         if let Some(s) = strike.filter(|s| s.kind == Landing::Step) {
             if self.steps > 0 {
                 self.length_sum += s.length;
+            } else {
+                self.first_step_time = s.time;
             }
+            self.last_step_time = s.time;
             self.steps += 1;
             self.clearance_sum += self.swing_peak;
             self.swing_peak = 0.0;
@@ -415,6 +424,20 @@ impl Tally {
         self.gait.record(sim, strike);
     }
 
+    /// Steps per minute as a viewer times them: from the first step to the last, one step per
+    /// interval (as the step length averages the steps after the first). Fewer than three steps
+    /// give no steady interval: then steps over the whole trial, so a falling walker still has one.
+    fn cadence(&self, time: f64) -> f64 {
+        let span = self.last_step_time - self.first_step_time;
+        if self.steps >= 3 && span > 0.0 {
+            60.0 * (self.steps - 1) as f64 / span
+        } else if time > 0.0 {
+            60.0 * self.steps as f64 / time
+        } else {
+            0.0
+        }
+    }
+
     fn outcome(&self, sim: &Sim, settings: &Settings) -> Outcome {
         let time = sim.time();
         let distance = sim.hip_x - self.start_x;
@@ -425,7 +448,7 @@ impl Tally {
             step_length: if self.steps >= 2 { self.length_sum / (self.steps - 1) as f64 } else { 0.0 },
             excluded: sim.excluded,
             time,
-            cadence: if time > 0.0 { 60.0 * self.steps as f64 / time } else { 0.0 },
+            cadence: self.cadence(time),
             knee_range: if self.knee_max >= self.knee_min { self.knee_max - self.knee_min } else { 0.0 },
             clearance: if self.steps > 0 { self.clearance_sum / self.steps as f64 } else { 0.0 },
             speed: if time > 0.0 { distance / time } else { 0.0 },

@@ -73,6 +73,9 @@ pub struct Evolution {
 /// How many favourites a person may pick at once.
 pub const MAX_PICKS: usize = 4;
 
+/// How many generations a run goes on for when the person breeds from picks at its end.
+pub const MORE_GENERATIONS: u64 = 20;
+
 impl Evolution {
     /// Generation 0: random genomes from the seed, individual 0 replaced by `config.from`.
     pub fn new(config: Config) -> Evolution {
@@ -212,10 +215,20 @@ impl Evolution {
         if favourites.len() > self.config.size {
             return Err("more picks than the population holds".into());
         }
-        if self.done || self.generation + 1 >= self.config.generations {
-            return Err("the run has no generation left to breed from picks".into());
+        if self.generation + 1 >= self.config.generations {
+            // Picks at the last generation, before or after it is evaluated, go on past the
+            // end: the run gets `MORE_GENERATIONS` more, the last of them again an end (the
+            // gallery kept, the result picked). The next generation is the same either way.
+            self.config.generations += MORE_GENERATIONS;
         }
-        self.picks = favourites;
+        if self.done {
+            let Config { seed, size, ref ops, .. } = self.config;
+            self.population = next_generation_from_picks(seed, self.generation, size, &favourites, ops);
+            self.generation += 1;
+            self.done = false;
+        } else {
+            self.picks = favourites;
+        }
         Ok(())
     }
 
@@ -348,6 +361,42 @@ mod tests {
         let mut run = Evolution::new(config());
         assert!(run.pick(Vec::new()).is_err());
         assert!(run.pick(vec![run.population()[0].clone(); 5]).is_err());
+    }
+
+    /// "Breed from these" at the end: the run goes on for `MORE_GENERATIONS` more, bred from the
+    /// picks, and picking at the last generation before evaluating it gives the same run.
+    #[test]
+    fn picks_at_the_end_go_on_past_it() {
+        let ended = |picks_before: bool| {
+            let mut run = Evolution::new(config());
+            let mut favourites = Vec::new();
+            // Up to the asked end: generation 4 evaluated (the end, or picked at before it).
+            while !run.is_done() && run.generation() < 5 {
+                if picks_before && run.generation() == 4 {
+                    favourites = vec![run.population()[5].clone()];
+                    run.pick(favourites.clone()).unwrap();
+                }
+                let outcomes = evaluate_all(run.population());
+                run.advance(outcomes).unwrap();
+            }
+            if !picks_before {
+                favourites = vec![run.evaluated()[5].clone()];
+                run.pick(favourites.clone()).unwrap();
+            }
+            assert!(!run.is_done(), "the run goes on");
+            assert_eq!((run.generation(), run.config().generations), (5, 5 + MORE_GENERATIONS));
+            assert_eq!(run.population()[0], favourites[0], "the pick leads the bred generation");
+            run
+        };
+        let (after, before) = (ended(false), ended(true));
+        assert_eq!(after.population(), before.population());
+        let mut run = after;
+        while !run.is_done() {
+            let outcomes = evaluate_all(run.population());
+            run.advance(outcomes).unwrap();
+        }
+        assert_eq!(run.generation() + 1, 5 + MORE_GENERATIONS);
+        assert!(run.advance(evaluate_all(run.population())).is_err(), "an end again");
     }
 
     #[test]

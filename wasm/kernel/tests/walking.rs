@@ -157,23 +157,30 @@ fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
 fn steps_land_on_the_ground_ahead_and_alternate_feet() {
     let g = walker();
     let settings = Settings::new(0.5, 20.0);
-    let mut steps = Vec::new();
-    simulate(g, &settings, |_, strike| {
+    let mut landings = Vec::new();
+    let outcome = simulate(g, &settings, |_, strike| {
         if let Some(s) = strike {
             assert!(s.at[1].abs() < 1e-3, "landed at height {}", s.at[1]);
-            if s.kind == Landing::Step {
-                steps.push(s);
+            if s.kind != Landing::Replant {
+                landings.push(s);
             }
         }
     });
+    let steps: Vec<_> = landings.iter().filter(|s| s.kind == Landing::Step).collect();
     assert!(steps.len() >= REPLAY_MIN_STEPS as usize);
     for w in steps.windows(2) {
         assert_ne!(w[0].side, w[1].side, "steps alternate feet: {w:?}");
         assert!(w[1].length >= STEP_MIN, "a step lands ahead: {w:?}");
-        // Each step starts from the footprint the step before left (replants in between land
-        // within a centimetre of it).
+    }
+    // Each step starts from the footprint the landing before it left (replants in between land
+    // within a centimetre of it); a fault (stumble, scuff) leaves a footprint of its own.
+    for w in landings.windows(2).filter(|w| w[1].kind == Landing::Step) {
         assert!((w[1].at[0] - w[1].length - w[0].at[0]).abs() < kernel::sim::IN_PLACE, "{w:?}");
     }
+    // The cadence is what a viewer times from the footprints: steps from the first to the last.
+    let (first, last) = (steps[0], steps[steps.len() - 1]);
+    let timed = 60.0 * (steps.len() - 1) as f64 / (last.time - first.time);
+    assert!((outcome.cadence - timed).abs() < 1e-9, "cadence {} but footprints {timed}", outcome.cadence);
 }
 
 /// Every landing is classified by what a viewer sees, and only forward, cleared, alternating
