@@ -80,6 +80,51 @@ pub fn most_different(walks: &[&Outcome]) -> Vec<usize> {
     }
 }
 
+/// The largest set of up to `max` walks (given fittest first) that move differently pairwise;
+/// of equal sizes, the one first in rank order. A depth-first search in rank
+/// order with a size bound; it stops at `max`, and after `SEARCH_BUDGET` tries keeps the best so
+/// far, so its time is bounded whatever the archive holds.
+pub fn largest_lineup(walks: &[&Outcome], max: usize) -> Vec<usize> {
+    if walks.is_empty() || max == 0 {
+        return Vec::new();
+    }
+    let apart: Vec<Vec<bool>> =
+        (0..walks.len()).map(|i| (0..walks.len()).map(|j| i != j && differs(walks[i], walks[j])).collect()).collect();
+    struct Search<'a> {
+        apart: &'a [Vec<bool>],
+        max: usize,
+        best: Vec<usize>,
+        tries: u32,
+    }
+    impl Search<'_> {
+        fn grow(&mut self, lineup: &mut Vec<usize>, candidates: &[usize]) {
+            if lineup.len() > self.best.len() {
+                self.best = lineup.clone();
+            }
+            for (k, &c) in candidates.iter().enumerate() {
+                if self.best.len() >= self.max
+                    || lineup.len() + candidates.len() - k <= self.best.len()
+                    || self.tries >= SEARCH_BUDGET
+                {
+                    return;
+                }
+                self.tries += 1;
+                let next: Vec<usize> = candidates[k + 1..].iter().copied().filter(|&x| self.apart[c][x]).collect();
+                lineup.push(c);
+                self.grow(lineup, &next);
+                lineup.pop();
+            }
+        }
+    }
+    let mut search = Search { apart: &apart, max, best: Vec::new(), tries: 0 };
+    let all: Vec<usize> = (0..walks.len()).collect();
+    search.grow(&mut Vec::new(), &all);
+    search.best
+}
+
+/// How many lineups `largest_lineup` tries at most.
+pub const SEARCH_BUDGET: u32 = 20_000;
+
 /// The archive cell of a walk: cadence, swing knee peak, hip swing.
 fn cell(o: &Outcome) -> Cell {
     let hip = &o.gait.hip_cycle;
@@ -138,28 +183,24 @@ impl Archive {
     }
 
     /// The gallery [paper 5, figure 4]: up to `max` walks, fittest first, each walking honestly
-    /// at `target` in its 20 s replay and for 120 s (`run::walks`, `run::stable`), and each
-    /// moving differently from every one before it (`differs`).
+    /// at `target` in its 20 s replay and for 120 s (`run::walks`, `run::stable`), moving
+    /// differently from each other (`differs`): of such lineups the largest, and of those the
+    /// one whose walks rank fittest (`largest_lineup`). Picking greedily, fittest first, found
+    /// 3 where a 0.7 m run held 4; the fittest honest walk may be left out for a walk like it.
     pub fn gallery(&mut self, max: usize, target: f64) -> Vec<&Entry> {
         let mut order: Vec<Cell> = self.cells.keys().copied().collect();
         order.sort_by(|a, b| self.cells[b].outcome.fitness.total_cmp(&self.cells[a].outcome.fitness));
-        let mut picked: Vec<Cell> = Vec::new();
-        for key in order {
-            if picked.len() == max {
-                break;
-            }
-            if !picked.iter().all(|p| differs(&self.cells[p].outcome, &self.cells[&key].outcome)) {
-                continue;
-            }
-            let e = self.cells.get_mut(&key).expect("a key of the map");
-            let honest = *e
-                .honest
-                .get_or_insert_with(|| crate::run::walks(&e.genome, target) && crate::run::stable(&e.genome, target));
-            if honest {
-                picked.push(key);
-            }
-        }
-        picked.iter().map(|k| &self.cells[k]).collect()
+        let honest: Vec<Cell> = order
+            .into_iter()
+            .filter(|key| {
+                let e = self.cells.get_mut(key).expect("a key of the map");
+                *e.honest.get_or_insert_with(|| {
+                    crate::run::walks(&e.genome, target) && crate::run::stable(&e.genome, target)
+                })
+            })
+            .collect();
+        let outcomes: Vec<&Outcome> = honest.iter().map(|k| &self.cells[k].outcome).collect();
+        largest_lineup(&outcomes, max).into_iter().map(|i| &self.cells[&honest[i]]).collect()
     }
 
     /// Genomes (codec bytes) and their metrics, entry by entry in cell order: what crosses the
@@ -243,5 +284,25 @@ mod tests {
         let key = |x: &Archive| x.ranked().iter().map(|e| (e.genome.clone(), e.outcome)).collect::<Vec<_>>();
         assert_eq!(key(&back), key(&a));
         assert!(Archive::from_parts(&b[1..], &m).is_err());
+    }
+
+    /// Knee curves are their peak's difference / sqrt 2 apart (RMS), so walks differ when their
+    /// peaks are more than 11.3° apart. Fittest first: 48°, 38°, 58°, 20°, 80°. Taken greedily,
+    /// 48° shuts out 38° and 58°: three walks; the largest lineup holds four.
+    #[test]
+    fn the_lineup_is_the_largest_set_of_different_walks() {
+        let walks = [48.0, 38.0, 58.0, 20.0, 80.0].map(|knee| walk(1.0, 100.0, knee, 40.0));
+        let refs: Vec<&Outcome> = walks.iter().collect();
+        assert!(!differs(&walks[0], &walks[1]) && !differs(&walks[0], &walks[2]) && differs(&walks[1], &walks[2]));
+        let mut greedy: Vec<usize> = Vec::new();
+        for i in 0..walks.len() {
+            if greedy.iter().all(|&j| differs(&walks[i], &walks[j])) {
+                greedy.push(i);
+            }
+        }
+        assert_eq!(greedy, [0, 3, 4]);
+        assert_eq!(largest_lineup(&refs, 8), [1, 2, 3, 4]);
+        assert_eq!(largest_lineup(&refs, 2), [0, 3], "at most two: the pair first in rank order");
+        assert!(largest_lineup(&[], 8).is_empty());
     }
 }

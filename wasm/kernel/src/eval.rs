@@ -328,6 +328,16 @@ pub fn styled_fitness(o: &Outcome, target: f64, seconds: f64, asked: &Style) -> 
     } else {
         0.0
     };
+    // An asked cadence scales the step-length match too: a walk at the step length but twice
+    // the tempo keeps a tenth of it, so the GA leaves a quick walk it found first for a slower
+    // one (measured against six other cadence terms: docs/model.md, "Style targets").
+    let matching = match asked.cadence {
+        Some(cadence) if o.steps >= 3 => {
+            let c = (o.cadence - cadence) / (0.08 * cadence);
+            matching * (0.1 + 0.9 / (1.0 + c * c))
+        }
+        _ => matching,
+    };
     let stepped = o.step_length * o.steps.saturating_sub(1) as f64;
     let walking = o.excluded == Exclusion::None && stepped >= threshold;
     let weight = if walking { 1.0 } else { 0.25 };

@@ -179,14 +179,16 @@ impl Evolution {
                 // The last generation, which the run's result is picked from, keeps the honest,
                 // stable walks found on the way (the gallery): elitism alone loses them to
                 // fitter walks that turn out not to walk honestly in the replay.
-                let kept: Vec<Genome> = self
-                    .archive
-                    .gallery(LAST_GALLERY, settings.target)
-                    .iter()
-                    .map(|e| e.genome.clone())
-                    .filter(|g| !immigrants.contains(g))
-                    .collect();
-                immigrants.extend(kept);
+                // The fittest honest walk too, which a lineup of different walks may leave out.
+                let lineup: Vec<Genome> =
+                    self.archive.gallery(LAST_GALLERY, settings.target).iter().map(|e| e.genome.clone()).collect();
+                let fittest =
+                    self.archive.ranked().into_iter().find(|e| e.honest == Some(true)).map(|e| e.genome.clone());
+                for g in fittest.into_iter().chain(lineup) {
+                    if !immigrants.contains(&g) {
+                        immigrants.push(g);
+                    }
+                }
             }
             Some(next_generation(seed, self.generation, &self.population, &fitness, ops, &immigrants))
         };
