@@ -68,6 +68,9 @@ pub struct Evolution {
     done: bool,
     /// The person's favourites for the next breeding, if they picked (`pick`).
     picks: Vec<Genome>,
+    /// Picks came at the last generation before it was evaluated: it is still an end, whose
+    /// report's best is the run's pick, as when the picks come after it.
+    end_picked: bool,
 }
 
 /// How many favourites a person may pick at once.
@@ -112,6 +115,7 @@ impl Evolution {
             archive,
             done: false,
             picks: Vec::new(),
+            end_picked: false,
         })
     }
 
@@ -155,7 +159,7 @@ impl Evolution {
         let fitness: Vec<f64> = outcomes.iter().map(|o| o.fitness).collect();
         let last = self.generation + 1 == generations;
         // The run's result is the kernel's pick: a walk that walks honestly and stays up.
-        let best = if last {
+        let best = if last || std::mem::take(&mut self.end_picked) {
             pick(&self.population, &fitness, settings.target, PICK_CANDIDATES)
         } else {
             best_index(&fitness).expect("a population is never empty")
@@ -222,6 +226,7 @@ impl Evolution {
             // end: the run gets `MORE_GENERATIONS` more, the last of them again an end (the
             // gallery kept, the result picked). The next generation is the same either way.
             self.config.generations += MORE_GENERATIONS;
+            self.end_picked = !self.done;
         }
         if self.done {
             let Config { seed, size, ref ops, .. } = self.config;
@@ -373,13 +378,14 @@ mod tests {
             let mut run = Evolution::new(config());
             let mut favourites = Vec::new();
             // Up to the asked end: generation 4 evaluated (the end, or picked at before it).
+            let mut end_best = 0;
             while !run.is_done() && run.generation() < 5 {
                 if picks_before && run.generation() == 4 {
                     favourites = vec![run.population()[5].clone()];
                     run.pick(favourites.clone()).unwrap();
                 }
                 let outcomes = evaluate_all(run.population());
-                run.advance(outcomes).unwrap();
+                end_best = run.advance(outcomes).unwrap().best;
             }
             if !picks_before {
                 favourites = vec![run.evaluated()[5].clone()];
@@ -388,10 +394,11 @@ mod tests {
             assert!(!run.is_done(), "the run goes on");
             assert_eq!((run.generation(), run.config().generations), (5, 5 + MORE_GENERATIONS));
             assert_eq!(run.population()[0], favourites[0], "the pick leads the bred generation");
-            run
+            (run, end_best)
         };
-        let (after, before) = (ended(false), ended(true));
+        let ((after, after_best), (before, before_best)) = (ended(false), ended(true));
         assert_eq!(after.population(), before.population());
+        assert_eq!(after_best, before_best, "the end reports the same best either way");
         let mut run = after;
         while !run.is_done() {
             let outcomes = evaluate_all(run.population());

@@ -337,3 +337,37 @@ fn the_step_length_is_hip_travel_per_step() {
         100.0 * worst_from_start
     );
 }
+
+/// An end's report names the run's pick (an honest walk), not the fittest, also when the person
+/// picks at the last generation before it is evaluated and the run goes on past it: the page's
+/// history is the same whether the pick came before or after the end.
+#[test]
+fn an_end_picked_before_it_is_evaluated_reports_the_runs_pick() {
+    let settings = Settings::new(0.5, 10.0);
+    let config = run::Config {
+        seed: 3,
+        size: 24,
+        generations: 2,
+        settings: settings.clone(),
+        ops: Operators::default(),
+        from: Some(walker().clone()),
+    };
+    let end_report = |picks_before: bool| {
+        let mut run = run::Evolution::new(config.clone());
+        let outcomes = run.population().iter().map(|g| kernel::evaluate(g, &settings)).collect();
+        run.advance(outcomes).unwrap();
+        let at = run.population().iter().position(|g| g == walker()).expect("the walker is kept as an elite");
+        if picks_before {
+            run.pick(vec![walker().clone()]).unwrap();
+        }
+        // A random genome made the fittest: the fittest is not the walk the run picks.
+        let mut outcomes: Vec<_> = run.population().iter().map(|g| kernel::evaluate(g, &settings)).collect();
+        let decoy = (at + 1) % outcomes.len();
+        outcomes[decoy].fitness = outcomes[at].fitness + 1.0;
+        (run.advance(outcomes).unwrap().best, at, decoy)
+    };
+    let (after, at, decoy) = end_report(false);
+    assert_ne!(at, decoy);
+    assert_eq!(after, at, "the natural end reports the pick");
+    assert_eq!(end_report(true).0, at, "an end picked at before it is evaluated reports the pick too");
+}
