@@ -2,9 +2,9 @@
 // splits it) ends with the same genome as the native `sanwalk evolve`.
 import { describe, expect, it } from 'vitest';
 import type { GenerationResult } from '../../web/engine/ga';
-import { kernelFacts, encodeCode, maxPicks } from '../../web/engine/kernel';
-import { EvolutionRun } from '../../web/engine/ga';
-import { MAX_FAVOURITES, isPicksError, parsePicks, picksText } from '../../web/engine/picks';
+import { kernelFacts, encodeCode, evaluate, genomeBytes, maxPicks, moreGenerations, newEvolution, resumeEvolution } from '../../web/engine/kernel';
+import { EvolutionRun, type GaSettings } from '../../web/engine/ga';
+import { MAX_FAVOURITES, isPicksError, parsePicks, picksReach, picksText } from '../../web/engine/picks';
 import { cliEvolveCode, cliEvolveJson } from '../support/cli';
 import { evolveInNode, loadKernel, nodeGaKernel, nodeService } from '../support/kernel-node';
 
@@ -101,7 +101,7 @@ describe('GA loop', () => {
     expect(encodeCode(whole.at(-1)!.bestGenome)).toBe(cliEvolveCode({ step: 0.5, pop: 24, gens: 5, seed: 4, picks: picksText(picks) }));
   });
 
-  it('records a pick at the generation it breeds from, and refuses one at the last', async () => {
+  it('records a pick at the generation it breeds from, and one at the last goes on past the end', async () => {
     loadKernel();
     const code = cliEvolveCode({ step: 0.5, pop: 20, gens: 2, seed: 7 });
     const run = await EvolutionRun.start(nodeService(), { target: 0.5, population: 20, generations: 3, seed: 1, seconds: kernelFacts().evaluationSeconds });
@@ -111,7 +111,7 @@ describe('GA loop', () => {
       expect(run.pick([code])).toEqual({ generation: 0, codes: [code] });
       const loop = run.generations(nodeGaKernel(1));
       await loop.next();
-      // Paused after generation 0: the next pick breeds from generation 1, the last takes none.
+      // Paused after generation 0: the next pick breeds from generation 1.
       expect(run.pickGeneration).toBe(1);
       run.pick([code, code]);
       expect(run.picks).toEqual([
@@ -119,12 +119,153 @@ describe('GA loop', () => {
         { generation: 1, codes: [code, code] },
       ]);
       await loop.next();
-      expect(run.pickGeneration).toBeNull();
-      expect(() => run.pick([code])).toThrow(/no generation left/);
-      await loop.return();
+      // Paused before generation 2, the last: a pick now would be at it (and go on past the end).
+      expect(run.pickGeneration).toBe(2);
+      expect(((await loop.next()).value as GenerationResult).next).toBeNull();
+      // Generation 2 evaluated: the run has ended, and a pick at it goes on past it.
+      expect(await loop.next()).toEqual({ done: true, value: undefined });
+      expect(run.ended).toBe(true);
+      expect(run.totalGenerations).toBe(3);
+      expect(run.pickGeneration).toBe(2);
+      expect(run.endPick).toBeNull();
+      expect(run.pick([code])).toEqual({ generation: 2, codes: [code] });
+      expect(run.endPick).toEqual({ generation: 2, codes: [code] });
+      const past = await run.generations(nodeGaKernel(1)).next();
+      expect((past.value as GenerationResult).generation).toBe(3);
+      expect(run.totalGenerations).toBe(3 + moreGenerations());
+      expect(run.ended).toBe(false);
     } finally {
       run.free();
     }
+    expect(run.pickGeneration).toBeNull();
+    expect(() => run.pick([code])).toThrow(/freed/);
+  });
+
+  it('the kernel: a pick at an ended run breeds at once, isDone() false, generations() up by moreGenerations()', () => {
+    loadKernel();
+    const config = { seed: 5, population: 12, generations: 2, target: 0.5, seconds: kernelFacts().evaluationSeconds, archiveShare: 0 };
+    const run = newEvolution(config);
+    try {
+      expect(run.generations()).toBe(2);
+      while (!run.isDone()) run.advance(evaluate(run.population(), config.target, config.seconds));
+      expect(run.generation()).toBe(1);
+      const favourite = run.evaluatedGenome(0);
+      run.pick(favourite);
+      expect(run.isDone()).toBe(false);
+      expect(run.generation()).toBe(2);
+      expect(run.generations()).toBe(2 + moreGenerations());
+      expect(kernelFacts().moreGenerations).toBe(moreGenerations());
+      // The favourite leads the generation bred from it.
+      expect(encodeCode(run.population().slice(0, genomeBytes()))).toBe(encodeCode(favourite));
+      // A run saved past its asked end resumes only with its generations now.
+      const population = run.population();
+      const none = [new Uint8Array(0), new Float64Array(0)] as const;
+      expect(() => resumeEvolution(config, 2, population, ...none)).toThrow(/past the run/);
+      const resumed = resumeEvolution({ ...config, generations: run.generations() }, 2, population, ...none);
+      expect([resumed.generation(), resumed.generations(), resumed.isDone()]).toEqual([2, 2 + moreGenerations(), false]);
+      resumed.free();
+    } finally {
+      run.free();
+    }
+  });
+
+  /** The page's run in Node to its end, and each time it ends with favourites left in `ends`,
+   *  "Breed from these" there (the codes given the results so far) and on to the new end. */
+  async function breedAtEnds(settings: GaSettings, ends: ((results: GenerationResult[]) => string[])[]): Promise<{ results: GenerationResult[]; run: EvolutionRun }> {
+    const run = await EvolutionRun.start(nodeService(), settings);
+    const results: GenerationResult[] = [];
+    for (let end = 0; ; end++) {
+      for await (const g of run.generations(nodeGaKernel(2))) results.push(g);
+      expect(run.ended).toBe(true);
+      expect(run.pickGeneration).toBe(run.totalGenerations - 1);
+      const codes = ends[end];
+      if (!codes) return { results, run };
+      run.pick(codes(results));
+    }
+  }
+
+  it('bred from favourites after its end, goes on to equal sanwalk evolve --picks "K:CODE", K its last generation', async () => {
+    loadKernel();
+    const settings = { target: 0.5, population: 20, generations: 3, seed: 3, seconds: kernelFacts().evaluationSeconds };
+    const a = cliEvolveCode({ step: 0.5, pop: 20, gens: 2, seed: 7 });
+    const more = moreGenerations();
+    const { results, run } = await breedAtEnds(settings, [() => [a]]);
+    try {
+      expect(results.map((r) => r.generation)).toEqual(Array.from({ length: 3 + more }, (_, g) => g));
+      expect(run.picks).toEqual([{ generation: 2, codes: [a] }]);
+      expect(run.totalGenerations).toBe(3 + more);
+      const json = cliEvolveJson({ step: 0.5, pop: 20, gens: 3, seed: 3, picks: picksText(run.picks) });
+      expect([json.gens, json.generations_run]).toEqual([3, 3 + more]);
+      expect(encodeCode(results.at(-1)!.bestGenome)).toBe(json.code);
+      expect(results.at(-1)!.best).toBe((json.metrics as { fitness: number }).fitness);
+      // The same picks given at the start (a link's: taken before the last generation is
+      // evaluated) give the same generations past the end, and the same result.
+      const replayed: GenerationResult[] = [];
+      for await (const r of evolveInNode(1, settings, undefined, run.picks)) replayed.push(r);
+      expect(replayed.length).toBe(3 + more);
+      expect(replayed.slice(3).map((r) => [r.best, r.mean])).toEqual(results.slice(3).map((r) => [r.best, r.mean]));
+      expect(encodeCode(replayed.at(-1)!.bestGenome)).toBe(json.code);
+    } finally {
+      run.free();
+    }
+  });
+
+  it('breeds at two ends in a row (gens 2, picks 1:A;21:B): on to 22, then to 42, as the CLI', async () => {
+    loadKernel();
+    const settings = { target: 0.5, population: 16, generations: 2, seed: 2, seconds: kernelFacts().evaluationSeconds };
+    const a = cliEvolveCode({ step: 0.5, pop: 20, gens: 2, seed: 7 });
+    const more = moreGenerations();
+    // At the second end, the first end's result and the run's best of now.
+    const { results, run } = await breedAtEnds(settings, [() => [a], (r) => [encodeCode(r[1]!.bestGenome), encodeCode(r.at(-1)!.bestGenome)]]);
+    try {
+      expect(run.totalGenerations).toBe(2 + 2 * more);
+      expect(results.length).toBe(2 + 2 * more);
+      const picks = run.picks;
+      expect(picks.map((p) => p.generation)).toEqual([1, 1 + more]);
+      // A link with these picks reaches the second: it exists thanks to the first.
+      expect(picksReach(picks, 2, more)).toEqual({ generations: 2 + 2 * more, kept: picks, past: [] });
+      const json = cliEvolveJson({ step: 0.5, pop: 16, gens: 2, seed: 2, picks: picksText(picks) });
+      expect(json.generations_run).toBe(2 + 2 * more);
+      expect(encodeCode(results.at(-1)!.bestGenome)).toBe(json.code);
+      expect(results.at(-1)!.best).toBe((json.metrics as { fitness: number }).fitness);
+    } finally {
+      run.free();
+    }
+  });
+
+  it('resumes a run saved after it went on past its end, with its generations then, to the same genome', async () => {
+    loadKernel();
+    const settings = { target: 0.5, population: 16, generations: 2, seed: 6, seconds: kernelFacts().evaluationSeconds };
+    const a = cliEvolveCode({ step: 0.5, pop: 20, gens: 2, seed: 8 });
+    const { results: whole, run } = await breedAtEnds(settings, [() => [a]]);
+    run.free();
+    // The same run stopped after generation 4 (past the asked end): saved as the page saves it.
+    const first = await EvolutionRun.start(nodeService(), settings);
+    let saved: { generation: number; population: Uint8Array; archive: Awaited<ReturnType<EvolutionRun['archive']>>; generations: number } | null = null;
+    try {
+      for await (const _ of first.generations(nodeGaKernel(1))) {
+        // to the end
+      }
+      first.pick([a]);
+      const loop = first.generations(nodeGaKernel(1));
+      for (let g = 2; g <= 4; g++) {
+        const r = (await loop.next()).value as GenerationResult;
+        expect(r.generation).toBe(g);
+        if (g === 4) saved = { generation: 5, population: r.next!, archive: await first.archive(), generations: first.totalGenerations };
+      }
+      await loop.return();
+    } finally {
+      first.free();
+    }
+    expect(saved!.generations).toBe(2 + moreGenerations());
+    // With the asked generations the kernel refuses it; with the run's then it ends as the whole.
+    await expect(EvolutionRun.start(nodeService(), settings, saved!)).rejects.toThrow(/past the run/);
+    const rest: GenerationResult[] = [];
+    for await (const r of evolveInNode(2, { ...settings, generations: saved!.generations }, saved!, first.picks)) rest.push(r);
+    expect(rest[0]!.generation).toBe(5);
+    expect(rest.at(-1)!.generation).toBe(1 + moreGenerations());
+    expect(encodeCode(rest.at(-1)!.bestGenome)).toBe(encodeCode(whole.at(-1)!.bestGenome));
+    expect(rest.at(-1)!.best).toBe(whole.at(-1)!.best);
   });
 });
 
@@ -148,6 +289,19 @@ describe('picks text', () => {
     expect(key('3:A,B,C,D,E')).toBe('picksBadCodes');
     expect(key('3:A<b>')).toBe('picksBadCodes');
     expect(key('5:AQ;3:AQ')).toBe('picksOrder');
+  });
+
+  it('reach past the end as the kernel extends the run: gens=60 with 59:A;79:B runs to 100, a pick after the end is refused', () => {
+    const A = { generation: 59, codes: ['AQ'] };
+    const B = { generation: 79, codes: ['Ag'] };
+    expect(picksReach([A, B], 60, 20)).toEqual({ generations: 100, kept: [A, B], past: [] });
+    // Before the end: no extension.
+    expect(picksReach([{ generation: 30, codes: ['AQ'] }], 60, 20)).toEqual({ generations: 60, kept: [{ generation: 30, codes: ['AQ'] }], past: [] });
+    // 80 is past the end of 59:A's run (0..79); 60 is past the asked run's.
+    const late = { generation: 80, codes: ['Aw'] };
+    expect(picksReach([A, late], 60, 20)).toEqual({ generations: 80, kept: [A], past: [late] });
+    expect(picksReach([{ generation: 60, codes: ['AQ'] }, B], 60, 20)).toEqual({ generations: 60, kept: [], past: [{ generation: 60, codes: ['AQ'] }, B] });
+    expect(picksReach([], 60, 20)).toEqual({ generations: 60, kept: [], past: [] });
   });
 
   it('allows as many favourites as the kernel takes', () => {

@@ -42,4 +42,17 @@ describe('run history', () => {
     expect(() => h.push(point(2))).toThrow(/full/);
     expect(() => h.at(2)).toThrow(RangeError);
   });
+
+  it('makes room for a run that went on past its end, keeping what it holds', () => {
+    const h = new RunHistory(3);
+    for (let g = 0; g < 3; g++) h.push(point(g, { excluded: [1, 0, g] }));
+    h.reserve(2);
+    expect(h.capacity).toBe(3);
+    h.reserve(23);
+    expect(h.capacity).toBe(23);
+    for (let g = 3; g < 23; g++) h.push(point(g));
+    expect(h.points().slice(0, 3)).toEqual([0, 1, 2].map((g) => point(g, { excluded: g === 0 ? [1] : [1, 0, g] })));
+    expect(h.at(22)).toEqual(point(22));
+    expect(() => h.push(point(23))).toThrow(/full/);
+  });
 });

@@ -203,6 +203,30 @@ describe('stored checkpoints', () => {
     expect(isCheckpoint(good)).toBe(true);
   });
 
+  it('accepts one past its asked end with the generations it went on to (a pick at the end), and stores them', async () => {
+    // Asked 2, bred from favourites at generation 1 (the end): 22 now, saved about to do 5.
+    const past = {
+      ...good,
+      settings: { ...good.settings, generations: 2 },
+      start: { generation: 5, population: new Uint8Array(8) },
+      history: Array.from({ length: 5 }, (_, g) => ({ generation: g, best: 1, mean: 0.5, stepLength: 0.3, distance: 1, excluded: [2], archived: 0 })),
+      picks: [{ generation: 1, codes: ['AQ'] }],
+      generations: 22,
+    };
+    expect(isCheckpoint(past)).toBe(true);
+    // Without them (an old page's record) it is past the run; with fewer than asked, damaged.
+    expect(isCheckpoint({ ...past, generations: undefined })).toBe(false);
+    expect(isCheckpoint({ ...past, generations: 1 })).toBe(false);
+    expect(isCheckpoint({ ...past, start: { generation: 22, population: new Uint8Array(8) } })).toBe(false);
+    const store = await GaitStore.open(new FakeIDBFactory());
+    await store.saveCheckpoint(past);
+    const loaded = await store.loadCheckpoint();
+    expect(loaded?.generations).toBe(22);
+    expect(loaded?.settings.generations).toBe(2);
+    expect(loaded?.start.generation).toBe(5);
+    expect(loaded?.picks).toEqual(past.picks);
+  });
+
   it.each([
     ['null', null],
     ['a population that is not bytes', { ...good, start: { generation: 2, population: [0, 1] } }],

@@ -228,7 +228,8 @@ export function startApp(): void {
     const status = $('p-status');
     const bar = $('p-bar') as HTMLProgressElement;
     const state = controller.state;
-    const generations = runSettings?.generations ?? 0;
+    // The run's generations now: more than asked once a pick at an end went on past it.
+    const generations = controller.totalGenerations || (runSettings?.generations ?? 0);
     // A restored run has generations done before any event of this page.
     const done = lastEvent ? lastEvent.generation + 1 : Math.max(0, controller.currentGeneration + 1);
     bar.value = generations > 0 ? done / generations : 0;

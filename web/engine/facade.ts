@@ -59,6 +59,9 @@ export interface RunStep {
 /** What `Evolution.advance` said of one evaluated generation. */
 export interface RunAdvance {
   generation: number;
+  /** The run's generations now (the kernel's `generations()`: the asked number, plus
+   *  `moreGenerations()` for each pick at an end). */
+  generations: number;
   /** The generation's best (in the last generation, the kernel's pick: the run's result). */
   bestIndex: number;
   best: number;
@@ -125,13 +128,13 @@ export const facade = {
   },
 
   /** A new run (or a saved one resumed); returns its handle and the generation to evaluate. */
-  async runStart(config: kernel.EvolutionConfig, start?: RunStart): Promise<{ id: number; archived: number } & RunStep> {
+  async runStart(config: kernel.EvolutionConfig, start?: RunStart): Promise<{ id: number; archived: number; generations: number } & RunStep> {
     const r = start
       ? kernel.resumeEvolution(config, start.generation, start.population, start.archive?.genomes ?? new Uint8Array(0), start.archive?.metrics ?? new Float64Array(0))
       : kernel.newEvolution(config);
     const id = nextRun++;
     runs.set(id, r);
-    return { id, archived: r.archiveSize(), generation: r.generation(), population: bytes(r.population()) };
+    return { id, archived: r.archiveSize(), generations: r.generations(), generation: r.generation(), population: bytes(r.population()) };
   },
 
   /** Hands a run the metrics of the generation it asked for; the kernel files the archive, picks
@@ -141,13 +144,21 @@ export const facade = {
     const [generation, bestIndex, best, mean, archived] = r.advance(metrics) as unknown as number[];
     const next = step(r);
     if (next) bytes(next.population);
-    return { generation: generation!, bestIndex: bestIndex!, best: best!, mean: mean!, archived: archived!, bestGenome: bytes(r.evaluatedGenome(bestIndex!)), next };
+    return { generation: generation!, generations: r.generations(), bestIndex: bestIndex!, best: best!, mean: mean!, archived: archived!, bestGenome: bytes(r.evaluatedGenome(bestIndex!)), next };
   },
 
   /** "Breed from these": 1-4 favourite genomes (bytes, one after another) are the parents of
-   *  the generation the run's next `runAdvance` breeds (`Evolution.pick`). */
-  async runPick(id: number, favourites: Uint8Array): Promise<void> {
-    run(id).pick(favourites);
+   *  the generation the run's next `runAdvance` breeds (`Evolution.pick`). At the last
+   *  generation the run goes on past its end (`generations` grows by `moreGenerations()`); on a
+   *  run that had ended the kernel breeds at once, and `next` is the generation to evaluate
+   *  (null when the run had not ended: the next `runAdvance` breeds). */
+  async runPick(id: number, favourites: Uint8Array): Promise<{ generations: number; next: RunStep | null }> {
+    const r = run(id);
+    const ended = r.isDone();
+    r.pick(favourites);
+    const next = ended ? step(r) : null;
+    if (next) bytes(next.population);
+    return { generations: r.generations(), next };
   },
 
   /** The paper's figure 4 for the run's gallery of `max` walks: the two that move most

@@ -59,9 +59,14 @@ export class EvolutionRun {
   private nextGeneration: number;
   /** A generation is being evaluated and advanced: a pick now is for the one after it. */
   private evaluating = false;
+  /** A pick is being handed to the kernel: no other pick until it has taken it. */
+  private handing = false;
   /** The run's picks ("Breed from these"), by generation: those made and those still to come
    *  (a link's or a checkpoint's), as `sanwalk evolve --picks` takes them. */
   private picks_: RunPick[];
+  /** The run's generations now (the kernel's `generations()`): the asked number, plus
+   *  `moreGenerations()` for each pick at an end. */
+  private generations_: number;
 
   private constructor(
     readonly service: RunService,
@@ -70,18 +75,28 @@ export class EvolutionRun {
     private population: Uint8Array | null,
     private archived_: number,
     generation: number,
+    generations: number,
     picks: readonly RunPick[],
   ) {
     this.nextGeneration = generation;
+    this.generations_ = generations;
     this.picks_ = picks.map((p) => ({ generation: p.generation, codes: [...p.codes] }));
   }
 
   /** A new run, or a saved one from its `start` (population and archive parts); `picks` are the
-   *  favourites to breed from at their generations (a link's, or a saved run's). */
+   *  favourites to breed from at their generations (a link's, or a saved run's).
+   *  `settings.generations` is the run's total: the asked number for a new run, the total when
+   *  it was saved for a saved one that went on past an end. */
   static async start(service: RunService, settings: GaSettings, start?: RunStart, picks: readonly RunPick[] = []): Promise<EvolutionRun> {
     const { seed, population, generations, target, seconds } = settings;
     const first = await service.runStart({ seed, population, generations, target, seconds, archiveShare: 0, style: styleOf(settings) }, start);
-    return new EvolutionRun(service, first.id, { ...settings }, first.population, first.archived, first.generation, picks);
+    return new EvolutionRun(service, first.id, { ...settings }, first.population, first.archived, first.generation, first.generations, picks);
+  }
+
+  /** The run's generations now: the asked number, plus `moreGenerations()` for each pick at an
+   *  end (the kernel's `generations()`, as the last call into the run left it). */
+  get totalGenerations(): number {
+    return this.generations_;
   }
 
   /** The run's picks so far and to come, by generation (a copy). */
@@ -89,32 +104,64 @@ export class EvolutionRun {
     return this.picks_.map((p) => ({ generation: p.generation, codes: [...p.codes] }));
   }
 
+  /** Whether the run has evaluated its last generation (and no pick at it has bred past it). */
+  get ended(): boolean {
+    return this.population === null;
+  }
+
   /** The generation a pick made now breeds from: the one about to be evaluated, or, while one
-   *  is being evaluated, the next (null once there is none left to breed). */
+   *  is being evaluated, the next; at the last generation (about to be evaluated, in flight, or
+   *  the run ended) the last one, and the run goes on past its end (null once freed, and while
+   *  a pick is being handed to the kernel). */
   get pickGeneration(): number | null {
-    const k = this.evaluating ? this.nextGeneration + 1 : this.nextGeneration;
-    // Favourites at generation K breed generation K + 1, so the last generation takes none.
-    return this.population && k < this.settings.generations - 1 ? k : null;
+    if (this.freed || this.handing) return null;
+    const last = this.generations_ - 1;
+    if (!this.population) return last;
+    return this.evaluating ? Math.min(this.nextGeneration + 1, last) : this.nextGeneration;
   }
 
   /**
    * "Breed from these": 1-4 favourites (genome codes) become the parents of the generation after
    * `pickGeneration` (and are kept as elites). Recorded with that generation, as `--picks`
-   * replays it; picks after it (a link's) no longer apply: the run has left that path.
+   * replays it; picks after it (a link's) no longer apply: the run has left that path. A pick at
+   * the last generation goes on past the end: before that generation is evaluated the kernel
+   * takes it then; once the run has ended (or while its last generation is in flight) it waits
+   * for `breedPastEnd` (the next `generations()` calls it), which gives the same next
+   * generation.
    */
   pick(codes: readonly string[]): RunPick {
     const generation = this.pickGeneration;
-    if (generation === null) throw new Error('the run has no generation left to breed');
+    if (generation === null) throw new Error('the run was freed: it cannot breed from favourites');
     if (codes.length < 1 || codes.length > MAX_FAVOURITES) throw new RangeError(`breed from 1 to ${MAX_FAVOURITES} favourites, not ${codes.length}`);
     const pick = { generation, codes: [...codes] };
     this.picks_ = [...this.picks_.filter((p) => p.generation < generation), pick];
     return { generation, codes: [...codes] };
   }
 
-  /** Hands the kernel the favourites picked for the generation about to be evaluated. */
-  private async applyPick(): Promise<void> {
-    const pick = this.picks_.find((p) => p.generation === this.nextGeneration);
-    if (!pick) return;
+  /** The pick at the end of an ended run, waiting to breed past it (null: none, or the run has
+   *  not ended). */
+  get endPick(): RunPick | null {
+    if (this.population) return null;
+    const last = this.generations_ - 1;
+    const pick = this.picks_.find((p) => p.generation === last);
+    return pick ? { generation: pick.generation, codes: [...pick.codes] } : null;
+  }
+
+  /** The ended run goes on past its end from the pick at its last generation (`endPick`): the
+   *  kernel breeds the next generation from the favourites at once and the run has
+   *  `moreGenerations()` more. Returns the generation to evaluate next (a copy) and the pick. */
+  async breedPastEnd(): Promise<{ generation: number; population: Uint8Array; pick: RunPick }> {
+    const pick = this.endPick;
+    if (!pick) throw new Error('the run has not ended with favourites picked at its last generation');
+    const bred = await this.hand(pick);
+    if (!bred.next) throw new Error('the kernel did not breed past the end of the run');
+    this.population = bred.next.population;
+    this.nextGeneration = bred.next.generation;
+    return { generation: bred.next.generation, population: bred.next.population.slice(), pick };
+  }
+
+  /** A pick's genomes, one after another, as the kernel's `pick` takes them. */
+  private async favourites(pick: RunPick): Promise<Uint8Array> {
     const genomes = await Promise.all(pick.codes.map((c) => this.service.decodeCode(c)));
     const favourites = new Uint8Array(genomes.reduce((n, g) => n + g.length, 0));
     let at = 0;
@@ -122,7 +169,27 @@ export class EvolutionRun {
       favourites.set(g, at);
       at += g.length;
     }
-    await this.service.runPick(this.id, favourites);
+    return favourites;
+  }
+
+  /** Hands the kernel the favourites picked for the generation about to be evaluated (at the
+   *  last generation the kernel extends the run). */
+  private async applyPick(): Promise<void> {
+    const pick = this.picks_.find((p) => p.generation === this.nextGeneration);
+    if (!pick) return;
+    await this.hand(pick);
+  }
+
+  /** Gives the kernel a pick (`Evolution.pick`); the run's generations are what it says then. */
+  private async hand(pick: RunPick): Promise<Awaited<ReturnType<RunService['runPick']>>> {
+    this.handing = true;
+    try {
+      const picked = await this.service.runPick(this.id, await this.favourites(pick));
+      this.generations_ = picked.generations;
+      return picked;
+    } finally {
+      this.handing = false;
+    }
   }
 
   /** Distinct walks in the run's archive after the last generation evaluated. */
@@ -133,13 +200,19 @@ export class EvolutionRun {
   /**
    * Evaluates the run's generations on `evaluator`, yielding after each. The caller pauses by
    * not pulling the next value and stops with `return()`; the last yielded `bestGenome` is the
-   * run's result.
+   * run's result. An ended run with a pick at its end (`endPick`) goes on past it; called again
+   * after such a pick, it evaluates the generations past the end.
    */
   async *generations(evaluator: Evaluator): AsyncGenerator<GenerationResult, void, void> {
     const { genomeBytes, metricsLen } = evaluator;
     const { target, seconds } = this.settings;
     const style = styleOf(this.settings);
-    while (this.population) {
+    for (;;) {
+      if (!this.population) {
+        if (!this.endPick) return;
+        await this.breedPastEnd();
+      }
+      if (!this.population) return;
       if (this.population.length !== this.settings.population * genomeBytes)
         throw new RangeError(`a population of ${this.settings.population} needs ${this.settings.population * genomeBytes} bytes, got ${this.population.length}`);
       await this.applyPick();
@@ -153,8 +226,9 @@ export class EvolutionRun {
         this.evaluating = false;
       }
       this.archived_ = g.archived;
+      this.generations_ = g.generations;
       this.population = g.next?.population ?? null;
-      this.nextGeneration = g.next?.generation ?? this.settings.generations;
+      this.nextGeneration = g.next?.generation ?? g.generations;
       yield {
         generation: g.generation,
         bestIndex: g.bestIndex,

@@ -24,23 +24,48 @@ export const EXCLUSION_CODES = 8;
 
 export class RunHistory {
   private rows = 0;
-  private readonly best: Float64Array;
-  private readonly mean: Float64Array;
-  private readonly stepLength: Float64Array;
-  private readonly distance: Float64Array;
-  private readonly archived: Float64Array;
+  private capacity_: number;
+  private best: Float64Array;
+  private mean: Float64Array;
+  private stepLength: Float64Array;
+  private distance: Float64Array;
+  private archived: Float64Array;
   /** `EXCLUSION_CODES` counts per row. */
-  private readonly excluded: Uint32Array;
+  private excluded: Uint32Array;
 
   /** Room for `capacity` generations (generation g is row g): a run's whole length. */
-  constructor(readonly capacity: number) {
+  constructor(capacity: number) {
     if (!Number.isInteger(capacity) || capacity < 0) throw new RangeError(`history capacity must be a whole number ≥ 0, got ${capacity}`);
+    this.capacity_ = capacity;
     this.best = new Float64Array(capacity);
     this.mean = new Float64Array(capacity);
     this.stepLength = new Float64Array(capacity);
     this.distance = new Float64Array(capacity);
     this.archived = new Float64Array(capacity);
     this.excluded = new Uint32Array(capacity * EXCLUSION_CODES);
+  }
+
+  /** Generations the history has room for. */
+  get capacity(): number {
+    return this.capacity_;
+  }
+
+  /** Makes room for `capacity` generations, keeping the rows: a run that went on past its end
+   *  (a pick there) asks for its new length once. */
+  reserve(capacity: number): void {
+    if (!Number.isInteger(capacity) || capacity <= this.capacity_) return;
+    const more = <T extends Float64Array | Uint32Array>(a: T, n: number): T => {
+      const b = new (a.constructor as new (n: number) => T)(n);
+      b.set(a);
+      return b;
+    };
+    this.best = more(this.best, capacity);
+    this.mean = more(this.mean, capacity);
+    this.stepLength = more(this.stepLength, capacity);
+    this.distance = more(this.distance, capacity);
+    this.archived = more(this.archived, capacity);
+    this.excluded = more(this.excluded, capacity * EXCLUSION_CODES);
+    this.capacity_ = capacity;
   }
 
   /** A history of `capacity` rows holding these points (a saved run's, in generation order). */

@@ -165,6 +165,9 @@ export interface KernelFacts {
   /** The kernel's exclusion reasons by code (0: none). */
   exclusionReasons: string[];
   layout: FrameLayout;
+  /** How many generations a run goes on for when the person breeds from favourites at its end
+   *  (`moreGenerations()`, kernel::run::MORE_GENERATIONS). */
+  moreGenerations: number;
 }
 
 function layoutOf(names: readonly string[], body: ArrayLike<number>): FrameLayout {
@@ -206,6 +209,7 @@ function readFacts(): KernelFacts {
     stableSeconds: raw.stableSeconds(),
     exclusionReasons: reasons,
     layout: layoutOf(raw.traceColumnNames(), raw.bodyDimensions()),
+    moreGenerations: raw.moreGenerations(),
   };
 }
 
@@ -442,6 +446,13 @@ export function bvh(genome: Uint8Array, fps: number, seconds: number, cycles: nu
 export function maxPicks(): number {
   assertReady();
   return raw.maxPicks();
+}
+
+/** How many generations a run goes on for when the person breeds from favourites at its end
+ *  (kernel::run::MORE_GENERATIONS; a thread without a kernel reads it in `kernelFacts()`). */
+export function moreGenerations(): number {
+  assertReady();
+  return raw.moreGenerations();
 }
 
 /** A stick-figure strip of one stride of the walk (the paper's figure 4) as SVG text, written

@@ -30,10 +30,15 @@ export interface RunCheckpoint {
   archive?: ArchiveParts;
   /** The run's picks ("Breed from these"), made and still to come, read when it is saved. */
   readonly picks?: readonly RunPick[];
+  /** The run's generations when it was saved: `settings.generations` (the asked number, which
+   *  links keep) plus `moreGenerations()` for each pick at an end it went on past. Absent in a
+   *  checkpoint saved before runs went on past their end: the asked number. */
+  generations?: number;
 }
 
 export interface GenerationEvent {
   generation: number;
+  /** The run's generations now (more than asked once a pick at an end went on past it). */
   generations: number;
   best: number;
   mean: number;
@@ -58,7 +63,9 @@ export interface RunListener {
   generation?(event: GenerationEvent): void;
   /** A worker stopped and its work was redone on a fresh one (the result is unchanged). */
   fault?(fault: WorkerFault): void;
-  /** Favourites were picked ("Breed from these"): the run's checkpoint now carries them. */
+  /** Favourites were picked ("Breed from these"): the run's checkpoint now carries them. A pick
+   *  at an ended run is told once the run has bred past the end, with the checkpoint of the
+   *  generation bred from them. */
   picked?(pick: RunPick, checkpoint: RunCheckpoint | null): void;
 }
 
@@ -81,6 +88,15 @@ export interface RunStatus {
   /** Per generation of this page's run: the time left it predicted and the running time (s) when
    *  it did (tests compare the prediction with what came). */
   readonly timing: readonly Readonly<{ generation: number; eta: number; elapsed: number }>[];
+}
+
+/** A run as the controller drives it: its kernel run, the pool evaluating it, its settings and
+ *  its id (a newer run or Reset makes it stale). */
+interface DrivenRun {
+  evolution: EvolutionRun;
+  pool: WorkerPool;
+  settings: Settings;
+  id: number;
 }
 
 export class RunController {
@@ -118,6 +134,8 @@ export class RunController {
   private settings: Settings | null = null;
   /** The last generation's checkpoint (what a pick while paused saves again, with the pick). */
   private lastCheckpoint: RunCheckpoint | null = null;
+  /** The run that has ended, while "Breed from these" can take it on past its end. */
+  private ended: DrivenRun | null = null;
 
   get state(): RunState {
     return this._state;
@@ -141,6 +159,12 @@ export class RunController {
   /** The last completed generation (from 0; -1 before the first). */
   get currentGeneration(): number {
     return this.generation;
+  }
+
+  /** The run's generations now: the asked number, plus `moreGenerations()` for each time the
+   *  person bred from favourites at an end (what "Generation n of N" and the time left count). */
+  get totalGenerations(): number {
+    return this.generations;
   }
 
   listen(listener: RunListener): () => void {
@@ -212,10 +236,14 @@ export class RunController {
     const id = ++this.runId;
     this.releasePause();
     this.clear();
-    this.generations = settings.generations;
+    // A saved run that went on past an end resumes with its generations then (the kernel's
+    // `resume` refuses a generation past the asked number).
+    const generations = Math.max(settings.generations, from?.generations ?? settings.generations);
+    this.generations = generations;
     this.settings = { ...settings };
-    // Room for the whole run at once (a resumed run's earlier generations included).
-    this.history = from ? RunHistory.from(from.history, settings.generations) : new RunHistory(settings.generations);
+    // Room for the whole run at once (a resumed run's earlier generations included); a pick at
+    // an end makes more (RunHistory.reserve).
+    this.history = from ? RunHistory.from(from.history, generations) : new RunHistory(generations);
     if (from) {
       this.generation = from.start.generation - 1;
       this.resumedFrom = from.start.generation;
@@ -239,7 +267,7 @@ export class RunController {
         cadence: settings.cadence,
         kneeLift: settings.kneeLift,
         population: settings.population,
-        generations: settings.generations,
+        generations,
         seed: settings.seed,
         seconds: kernelFacts().evaluationSeconds,
       };
@@ -254,14 +282,22 @@ export class RunController {
       return;
     }
     this.evolution = evolution;
+    this.generations = evolution.totalGenerations;
     this.activeSince = performance.now();
     this.setState('running');
-    const run = evolution.generations(pool);
+    await this.drive({ evolution, pool, settings, id });
+  }
+
+  /** Evaluates the run's generations on the pool to its end, pausing when asked, and says
+   *  'done' there (where "Breed from these" goes on past the end: `goOn`). */
+  private async drive(run: DrivenRun): Promise<void> {
+    const { evolution, pool, settings, id } = run;
+    const generations = evolution.generations(pool);
     try {
       for (;;) {
-        const next = await run.next();
+        const next = await generations.next();
         if (id !== this.runId) {
-          await run.return();
+          await generations.return();
           return;
         }
         if (next.done) break;
@@ -278,6 +314,7 @@ export class RunController {
         }
       }
       this.activeMs += performance.now() - this.activeSince;
+      this.ended = run;
       this.setState('done');
     } catch (error) {
       if (id !== this.runId) return;
@@ -292,28 +329,59 @@ export class RunController {
     }
   }
 
+  /** The ended run goes on past its end from the pick made there, on the same workers, to a new
+   *  end (running again: progress, charts, time left as before). */
+  private async goOn(run: DrivenRun): Promise<void> {
+    const { evolution, settings, id } = run;
+    this.activeSince = performance.now();
+    this.setState('running');
+    try {
+      const bred = await evolution.breedPastEnd();
+      if (id !== this.runId) return;
+      this.generations = evolution.totalGenerations;
+      this.history.reserve(this.generations);
+      // What a reload resumes from now: the generation bred from the favourites.
+      const checkpoint = checkpointOf(settings, { generation: bred.generation, population: bred.population }, this.history, this.bestCode, evolution);
+      this.lastCheckpoint = checkpoint;
+      for (const l of this.listeners) l.picked?.(bred.pick, checkpoint);
+    } catch (error) {
+      if (id === this.runId) this.fail(error);
+      return;
+    }
+    await this.drive(run);
+  }
+
   /** The run's picks so far and to come (none before a run, or after Reset). */
   get runPicks(): RunPick[] {
     if (this._state === 'ready' || this._state === 'loading') return [];
     return this.evolution?.picks ?? [];
   }
 
-  /** The generation favourites picked now would breed from (null: none, the run is not going or
-   *  is at its last generation). */
+  /** The generation favourites picked now would breed from (null: none, no run is going or
+   *  has ended). At the run's last generation (`totalGenerations - 1`, also once it has ended)
+   *  the pick goes on past the end for `moreGenerations()` more. */
   get pickGeneration(): number | null {
-    if (this._state !== 'running' && this._state !== 'paused') return null;
+    if (this._state !== 'running' && this._state !== 'paused' && this._state !== 'done') return null;
     return this.evolution?.pickGeneration ?? null;
   }
 
   /**
    * "Breed from these": the favourites (1-4 genome codes) breed the next generation bred; pause-
    * safe, as a generation in flight finishes first. The pick is part of the run (status, share
-   * links, the checkpoint, which is saved again with it).
+   * links, the checkpoint, which is saved again with it). At an ended run it breeds the next
+   * generation from them and the run goes on, with the same workers, to a new end.
    */
   pick(codes: readonly string[]): RunPick {
     const run = this.evolution;
     if (!run || this.pickGeneration === null) throw new Error('no run is going that can breed from favourites');
     const pick = run.pick(codes);
+    const ended = this._state === 'done' ? this.ended : null;
+    if (ended) {
+      // Breeds past the end and tells the listeners then, with the checkpoint of the bred.
+      this.ended = null;
+      void this.goOn(ended);
+      return pick;
+    }
     for (const l of this.listeners) l.picked?.(pick, this.lastCheckpoint);
     return pick;
   }
@@ -346,6 +414,7 @@ export class RunController {
 
   private clear(): void {
     this.pauseRequested = false;
+    this.ended = null;
     this.lastCheckpoint = null;
     this.history = new RunHistory(0);
     this.bestCode = '';
@@ -389,13 +458,20 @@ export class RunController {
     // The start-up generation and the window the estimate reads: no more (eta.ts).
     if (this.costs.length > ETA_WINDOW + 1) this.costs.splice(1, 1);
     this.lastElapsedMs = elapsedMs;
-    const eta = remainingSeconds(this.costs, settings.generations - result.generation - 1, settings.population, kernelFacts().evaluationSeconds);
+    // The run's generations now: more than asked once a pick at an end went on past it.
+    const generations = this.evolution?.totalGenerations ?? settings.generations;
+    this.generations = generations;
+    this.history.reserve(generations);
+    const eta = remainingSeconds(this.costs, generations - result.generation - 1, settings.population, kernelFacts().evaluationSeconds);
     if (this.timingCount === 0) {
       this.timingFrom = result.generation;
-      if (this.timingEta.length < settings.generations) {
-        this.timingEta = new Float64Array(settings.generations);
-        this.timingElapsed = new Float64Array(settings.generations);
+      if (this.timingEta.length < generations) {
+        this.timingEta = new Float64Array(generations);
+        this.timingElapsed = new Float64Array(generations);
       }
+    } else if (this.timingEta.length < generations - this.timingFrom) {
+      this.timingEta = grown(this.timingEta, generations - this.timingFrom);
+      this.timingElapsed = grown(this.timingElapsed, generations - this.timingFrom);
     }
     if (this.timingCount < this.timingEta.length) {
       this.timingEta[this.timingCount] = eta;
@@ -416,7 +492,7 @@ export class RunController {
     });
     const event: GenerationEvent = {
       generation: result.generation,
-      generations: settings.generations,
+      generations,
       best: result.best,
       mean: result.mean,
       bestMetrics,
@@ -427,7 +503,7 @@ export class RunController {
       eta,
       excluded: excludedCounts,
       archived: result.archived,
-      checkpoint: result.next ? checkpointOf(settings, { generation: result.generation + 1, population: result.next }, this.history, bestCode, this.evolution) : null,
+      checkpoint: result.next ? checkpointOf(settings, { generation: result.generation + 1, population: result.next }, this.history, bestCode, this.evolution, generations) : null,
     };
     this.lastCheckpoint = event.checkpoint;
     for (const l of this.listeners) l.generation?.(event);
@@ -450,18 +526,26 @@ export class RunController {
  *  the history up to its own generation however far the run has gone since. It keeps no points
  *  of its own: the page holds on to the last generation's event, and a history copied into it
  *  would be the run's whole history again, growing with the run. */
-function checkpointOf(settings: Settings, start: GaStart, history: RunHistory, bestCode: string, run: EvolutionRun | null): RunCheckpoint {
-  const generations = start.generation;
+function checkpointOf(settings: Settings, start: GaStart, history: RunHistory, bestCode: string, run: EvolutionRun | null, total = run?.totalGenerations ?? settings.generations): RunCheckpoint {
+  const done = start.generation;
   return {
     settings: { ...settings },
     start,
     get history() {
-      return history.points(generations);
+      return history.points(done);
     },
     bestCode,
+    generations: total,
     // The picks when saved: one made while paused at this checkpoint is in it.
     get picks() {
       return run?.picks ?? [];
     },
   };
+}
+
+/** `a` in a longer array (the time left's record, when a pick at an end made the run longer). */
+function grown(a: Float64Array, length: number): Float64Array<ArrayBuffer> {
+  const b = new Float64Array(length);
+  b.set(a);
+  return b;
 }

@@ -14,6 +14,7 @@ import { renderMeasures } from '../view/measures';
 import { errorMessage } from '../lib/errors';
 import { copyText } from '../lib/clipboard';
 import { MAX_FAVOURITES } from '../engine/picks';
+import { kernelFacts, kernelFactsKnown } from '../engine/kernel';
 
 /** The lineup replays each walk for this long, at this frame rate (loops on its own length). */
 
@@ -144,9 +145,18 @@ export class GalleryPanel {
       .map((x) => x.i);
   }
 
-  /** Favourites can breed while a run goes on (running or paused) and has a generation left. */
+  /** Favourites can breed while a run goes on (running or paused) and once it has ended: at its
+   *  last generation the run goes on past the end. */
   private canBreed(): boolean {
     return this.favourites.size > 0 && this.state === 'shown' && this.hooks.controller.pickGeneration !== null;
+  }
+
+  /** How many generations breeding now adds: the kernel's `moreGenerations()` when the pick is
+   *  at the run's last generation (it goes on past the end), else 0. */
+  private moreIfBred(): number {
+    const c = this.hooks.controller;
+    const k = c.pickGeneration;
+    return k !== null && k === c.totalGenerations - 1 && kernelFactsKnown() ? kernelFacts().moreGenerations : 0;
   }
 
   /** Marks or unmarks a favourite (at most MAX_FAVOURITES). */
@@ -172,11 +182,13 @@ export class GalleryPanel {
     if (!this.canBreed()) return;
     const ranks = [...this.favourites].sort((a, b) => a - b);
     const codes = ranks.map((r) => this.entries[r]!.code);
+    const more = this.moreIfBred();
     try {
       const pick = this.hooks.controller.pick(codes);
       this.favourites.clear();
       // Shown from 1, as the page counts generations: favourites at K breed K + 1 (0-based).
-      this.note(t('breedDone', { generation: pick.generation + 2, n: codes.length }));
+      const bred = { generation: pick.generation + 2, n: codes.length };
+      this.note(more > 0 ? t('breedDonePastEnd', { ...bred, more, total: pick.generation + 1 + more }) : t('breedDone', bred));
       this.render();
       if (this.hooks.controller.state === 'paused') this.hooks.controller.resume();
     } catch (error) {
@@ -190,11 +202,20 @@ export class GalleryPanel {
     for (const o of this.sortSelect.options) o.textContent = t(SORTS[o.value as GallerySort].label);
     this.sortSelect.value = this.sort;
     this.sortSelect.disabled = this.state !== 'shown';
-    this.breedButton.textContent = t('breedFromThese');
+    // At the run's last generation (and once it has ended) breeding goes on past the end.
+    const more = this.moreIfBred();
+    this.breedButton.textContent = more > 0 ? t('breedFromTheseMore', { more }) : t('breedFromThese');
     this.breedButton.disabled = !this.canBreed();
     if (this.breedNote.dataset.auto !== '0') {
       const run = this.hooks.controller.state;
-      this.breedNote.textContent = this.state !== 'shown' ? '' : run === 'done' ? t('breedHintDone') : t('breedHint', { max: MAX_FAVOURITES });
+      this.breedNote.textContent =
+        this.state !== 'shown'
+          ? ''
+          : run === 'done'
+            ? t('breedHintDone', { max: MAX_FAVOURITES, more })
+            : more > 0
+              ? t('breedHintLast', { max: MAX_FAVOURITES, more })
+              : t('breedHint', { max: MAX_FAVOURITES });
       this.breedNote.dataset.auto = '1';
     }
   }

@@ -207,6 +207,8 @@ export class GaitStore {
       picks: (checkpoint.picks ?? []).map((p) => ({ generation: p.generation, codes: [...p.codes] })),
       savedAt: Date.now(),
     };
+    // A run that went on past its end (a pick there) resumes with its generations then.
+    if (checkpoint.generations !== undefined) stored.generations = checkpoint.generations;
     if (checkpoint.archive) stored.archive = { genomes: checkpoint.archive.genomes.slice(), metrics: checkpoint.archive.metrics.slice() };
     // Resolves when the transaction commits (so the checkpoint is really stored).
     await this.guard(async () => {
@@ -280,8 +282,9 @@ export function isCheckpoint(value: unknown): value is StoredCheckpoint {
     num(c.start.generation) &&
     c.start.population instanceof Uint8Array &&
     typeof c.bestCode === 'string' &&
+    (c.generations === undefined || (num(c.generations) && c.generations >= s.generations)) &&
     c.start.generation > 0 &&
-    c.start.generation < s.generations &&
+    c.start.generation < (c.generations ?? s.generations) &&
     Array.isArray(c.history) &&
     c.history.length === c.start.generation &&
     c.history.every((h) => typeof h === 'object' && h !== null && num(h.generation) && Array.isArray(h.excluded))

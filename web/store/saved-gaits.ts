@@ -135,7 +135,11 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
   function offerResume(saved: StoredCheckpoint): void {
     const box = el('div', 'message resume-offer');
     box.id = 'resume-offer';
-    const text = el('span', '', t('runRestored', { g: saved.start.generation, n: saved.settings.generations, pop: saved.settings.population, target: saved.settings.target.toFixed(2) }));
+    const text = el(
+      'span',
+      '',
+      t('runRestored', { g: saved.start.generation, n: saved.generations ?? saved.settings.generations, pop: saved.settings.population, target: saved.settings.target.toFixed(2) }),
+    );
     const resume = el('button', 'primary', t('resumeRun'));
     resume.type = 'button';
     resume.id = 'b-resume-saved';
