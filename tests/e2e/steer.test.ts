@@ -1,11 +1,14 @@
 // The person steers, in Chromium: a run with an asked cadence equals `sanwalk evolve --cadence`;
 // favourites marked in the gallery and bred from ("Breed from these") equal `sanwalk evolve
-// --picks K:CODES`, bit for bit; the "Share run" link carries the picks and replays the same run;
-// a damaged picks text or an out-of-range cadence says so and the app goes on.
+// --picks K:CODES`, bit for bit; bred from at the run's end, the run goes on past it (twice)
+// and equals `--picks` at the last generations; the "Share run" link carries the picks and replays
+// the same run; a damaged picks text, a pick past the run's end or an out-of-range cadence says so
+// and the app goes on.
 import fs from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openSite, status, waitForState, watchProblems, type Site } from '../support/browser';
 import { cliEvolveJson } from '../support/cli';
+import { loadKernel } from '../support/kernel-node';
 
 let site: Site;
 
@@ -29,9 +32,12 @@ interface GalleryStatus {
 
 interface Steered {
   state: string;
+  generation: number;
+  generations: number;
   bestCode: string;
   picks: string;
   history: { best: number }[];
+  timing: { generation: number; eta: number }[];
 }
 
 type Win = { __sanwalkGallery: GalleryStatus; __sanwalk: Steered };
@@ -138,6 +144,131 @@ describe('style targets and breeding from favourites in Chromium', () => {
     expect(againProblems).toEqual({ console: [], pageErrors: [], failedRequests: [] });
     expect(problems).toEqual({ console: [], pageErrors: [], failedRequests: [] });
     await again.close();
+    await page.close();
+  });
+
+  it('breeds from favourites after the run has ended: it goes on past the end, twice, equals sanwalk evolve --picks at the last generations, and its link replays it', async () => {
+    const more = loadKernel().moreGenerations();
+    const page = await site.context.newPage();
+    const problems = watchProblems(page);
+    const asked = 20;
+    await page.goto(`${site.server.url}?step=0.5&pop=300&gens=${asked}&seed=1&workers=2`);
+    await waitForState(page, ['ready'], 60_000);
+    const steered = (): Promise<Steered> => page.evaluate(() => JSON.parse(JSON.stringify((window as unknown as Win).__sanwalk)) as Steered);
+    const gallery = async (): Promise<GalleryStatus> => {
+      await page.waitForFunction(
+        () => {
+          const g = (window as unknown as Win).__sanwalkGallery;
+          return ['shown', 'none', 'error'].includes(g.state) && !g.busy;
+        },
+        undefined,
+        { timeout: 60_000 },
+      );
+      return page.evaluate(() => JSON.parse(JSON.stringify((window as unknown as Win).__sanwalkGallery)) as GalleryStatus);
+    };
+    /** Waits for the run's end at `generations` (it says 'done' at every end). */
+    const endAt = async (generations: number): Promise<Steered> => {
+      await page.waitForFunction(
+        (n) => {
+          const s = (window as unknown as Win).__sanwalk;
+          return s.state === 'error' || (s.state === 'done' && s.generations === n && s.generation === n - 1);
+        },
+        generations,
+        { timeout: 280_000, polling: 200 },
+      );
+      const s = await steered();
+      expect(s.state, (s as unknown as { error: string }).error).toBe('done');
+      return s;
+    };
+    /** Marks the first `n` walks of the gallery at the end and presses "Breed from these". */
+    const breed = async (n: number, total: number): Promise<string[]> => {
+      const shown = await gallery();
+      expect(shown.state, shown.error).toBe('shown');
+      const marked = Math.min(n, shown.codes.length);
+      // At the end the button says the run goes on, by the kernel's number.
+      await expect(page.locator('#gallery-breed').innerText()).resolves.toBe(`Breed from these: ${more} more generations`);
+      await expect(page.locator('#gallery-breed-note').innerText()).resolves.toMatch(new RegExp(`run has ended.*${more} more generations`));
+      for (let i = 0; i < marked; i++) await page.getByRole('checkbox', { name: `Mark walk ${i + 1} as a favourite` }).check();
+      await page.waitForFunction((k) => (window as unknown as Win).__sanwalkGallery.canBreed && (window as unknown as Win).__sanwalkGallery.favourites.length === k, marked, { timeout: 10_000 });
+      await page.locator('#gallery-breed').click();
+      await expect(page.locator('#gallery-breed-note').innerText()).resolves.toMatch(new RegExp(`goes on for ${more} more generations, to generation ${total}`));
+      return shown.codes.slice(0, marked);
+    };
+
+    await page.locator('#b-evolve').click();
+    let s = await endAt(asked);
+    await expect(page.locator('#p-status').innerText()).resolves.toBe(`Generation ${asked} of ${asked} — Done`);
+    const first = await breed(1, asked + more);
+    // Going on past the end: running again on the same page, to the new end.
+    s = await endAt(asked + more);
+    expect(s.history.length).toBe(asked + more);
+    await expect(page.locator('#p-status').innerText()).resolves.toBe(`Generation ${asked + more} of ${asked + more} — Done`);
+    // The time left counted the generations past the asked end: none left at the old end, some
+    // after it.
+    const eta = (g: number): number | undefined => s.timing.find((t) => t.generation === g)?.eta;
+    expect(eta(asked - 1)).toBe(0);
+    expect(eta(asked)).toBeGreaterThan(0);
+    expect(eta(asked + more - 1)).toBe(0);
+    // And again at the new end, with two favourites.
+    const second = await breed(2, asked + 2 * more);
+    s = await endAt(asked + 2 * more);
+    // The chart grew with the run.
+    await expect
+      .poll(() => page.evaluate(() => (window as unknown as { __sanwalkTest: { chartDrawn(): Promise<{ points: number } | null> } }).__sanwalkTest.chartDrawn().then((d) => d?.points)), {
+        timeout: 10_000,
+      })
+      .toBe(asked + 2 * more);
+
+    // Favourites at the end are recorded at the last generation, as --picks takes them.
+    const picks = `${asked - 1}:${first.join(',')};${asked + more - 1}:${second.join(',')}`;
+    expect(s.picks).toBe(picks);
+    const native = cliEvolveJson({ step: 0.5, pop: 300, gens: asked, seed: 1, picks });
+    expect([native.gens, native.generations_run]).toEqual([asked, asked + 2 * more]);
+    expect(s.bestCode).toBe(native.code);
+    expect(s.history.at(-1)!.best).toBe((native.metrics as { fitness: number }).fitness);
+
+    // "Share run": the asked generations and the picks; the link replays the run to its last end.
+    await page.locator('#b-share-run').click();
+    await page.waitForFunction(() => (document.querySelector('#share-out') as HTMLInputElement | null)?.value, undefined, { timeout: 10_000 });
+    const link = new URL(await page.locator('#share-out').inputValue());
+    expect(link.searchParams.get('gens')).toBe(String(asked));
+    expect(link.searchParams.get('picks')).toBe(picks);
+    const again = await site.context.newPage();
+    const againProblems = watchProblems(again);
+    await again.goto(`${link.href}&workers=2&autostart=1`);
+    await again.waitForFunction((n) => ['done', 'error'].includes((window as unknown as Win).__sanwalk.state) && (window as unknown as Win).__sanwalk.generations === n, asked + 2 * more, {
+      timeout: 280_000,
+      polling: 200,
+    });
+    const replayed = await again.evaluate(() => JSON.parse(JSON.stringify((window as unknown as Win).__sanwalk)) as Steered);
+    expect(replayed.state).toBe('done');
+    expect(replayed.generation).toBe(asked + 2 * more - 1);
+    expect(replayed.bestCode).toBe(native.code);
+    expect(replayed.picks).toBe(picks);
+    expect(againProblems).toEqual({ console: [], pageErrors: [], failedRequests: [] });
+    expect(problems).toEqual({ console: [], pageErrors: [], failedRequests: [] });
+    await again.close();
+    await page.close();
+  });
+
+  it("refuses a link's picks past the run's end (says which, keeps the rest), and reaches a pick that only an end-pick made", async () => {
+    const more = loadKernel().moreGenerations();
+    const a = cliEvolveJson({ step: 0.5, pop: 20, gens: 2, seed: 7 }).code as string;
+    const b = cliEvolveJson({ step: 0.5, pop: 20, gens: 2, seed: 8 }).code as string;
+    const page = await site.context.newPage();
+    const problems = watchProblems(page);
+    // gens=2: 1 is the end, 1 + more the end of the run it goes on to, 1 + 2 × more the end of
+    // the next; 2 + 2 × more is past it.
+    const valid = `1:${a};${1 + more}:${b}`;
+    await page.goto(`${site.server.url}?step=0.5&pop=12&gens=2&seed=1&workers=2&picks=${valid};${2 + 2 * more}:${a}&autostart=1`);
+    const s = (await waitForState(page, ['done'], 120_000)) as unknown as Steered;
+    expect(await page.locator('#messages').innerText()).toMatch(new RegExp(`picks at generation ${2 + 2 * more} come after this run’s last generation \\(${1 + 2 * more},`));
+    expect(s.generations).toBe(2 + 2 * more);
+    expect(s.picks).toBe(valid);
+    const native = cliEvolveJson({ step: 0.5, pop: 12, gens: 2, seed: 1, picks: valid });
+    expect(native.generations_run).toBe(2 + 2 * more);
+    expect(s.bestCode).toBe(native.code);
+    expect(problems).toEqual({ console: [], pageErrors: [], failedRequests: [] });
     await page.close();
   });
 

@@ -432,7 +432,7 @@ export function startApp(): void {
       runSettings = settings;
       lastEvent = null;
       shownBest = -Infinity;
-      chart.reset(settings.target, settings.generations);
+      chart.reset(settings.target, c.generations ?? settings.generations);
       for (const h of c.history) chart.push({ generation: h.generation + 1, best: h.best, mean: h.mean, stepLength: h.stepLength, archived: h.archived });
       void controller.evolve({ ...settings }, c).then(updateProgress);
       updateProgress();
