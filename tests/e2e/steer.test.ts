@@ -251,6 +251,51 @@ describe('style targets and breeding from favourites in Chromium', () => {
     await page.close();
   });
 
+  it('resumes a run saved after it went on past its end, after a reload, to the genome of sanwalk evolve --picks', async () => {
+    const more = loadKernel().moreGenerations();
+    const asked = 20;
+    const page = await site.context.newPage();
+    const problems = watchProblems(page);
+    await page.goto(`${site.server.url}?step=0.5&pop=300&gens=${asked}&seed=1&workers=2&autostart=1`);
+    await waitForState(page, ['done'], 240_000);
+    await page.waitForFunction(
+      () => {
+        const g = (window as unknown as Win).__sanwalkGallery;
+        return ['shown', 'none', 'error'].includes(g.state) && !g.busy;
+      },
+      undefined,
+      { timeout: 60_000 },
+    );
+    const shown = await page.evaluate(() => JSON.parse(JSON.stringify((window as unknown as Win).__sanwalkGallery)) as GalleryStatus);
+    expect(shown.state, shown.error).toBe('shown');
+    await page.getByRole('checkbox', { name: 'Mark walk 1 as a favourite' }).check();
+    await page.waitForFunction(() => (window as unknown as Win).__sanwalkGallery.canBreed, undefined, { timeout: 10_000 });
+    // Bred at the end, then paused 5 generations past it, with the checkpoint on disk.
+    const paused = asked + 4;
+    await page.evaluate((g) => (window as unknown as { __sanwalkTest: { pauseAfter(g: number): void } }).__sanwalkTest.pauseAfter(g), paused);
+    await page.locator('#gallery-breed').click();
+    await page.waitForFunction((g) => (window as unknown as Win).__sanwalk.state === 'paused' && (window as unknown as Win).__sanwalk.generation === g, paused, { timeout: 240_000, polling: 100 });
+    await page.waitForFunction((g) => (window as unknown as { __sanwalkStore?: { checkpoint: number } }).__sanwalkStore?.checkpoint === g, paused + 1, { timeout: 30_000, polling: 20 });
+    const picks = `${asked - 1}:${shown.codes[0]}`;
+    expect((await waitForState(page, ['paused'], 1000)) as unknown as Steered).toMatchObject({ picks, generations: asked + more });
+    await page.reload();
+
+    await page.waitForSelector('#b-resume-saved', { timeout: 60_000 });
+    await expect(page.locator('#resume-offer').innerText()).resolves.toMatch(new RegExp(`after generation ${paused + 1} of ${asked + more}`));
+    await waitForState(page, ['ready'], 60_000);
+    await page.locator('#b-resume-saved').click();
+    const s = (await waitForState(page, ['done'], 240_000)) as unknown as Steered & { resumedFrom: number };
+    expect(s.resumedFrom).toBe(paused + 1);
+    expect([s.generation, s.generations, s.history.length]).toEqual([asked + more - 1, asked + more, asked + more]);
+    expect(s.picks).toBe(picks);
+    const native = cliEvolveJson({ step: 0.5, pop: 300, gens: asked, seed: 1, picks });
+    expect(native.generations_run).toBe(asked + more);
+    expect(s.bestCode).toBe(native.code);
+    expect(s.history.at(-1)!.best).toBe((native.metrics as { fitness: number }).fitness);
+    expect(problems).toEqual({ console: [], pageErrors: [], failedRequests: [] });
+    await page.close();
+  });
+
   it("refuses a link's picks past the run's end (says which, keeps the rest), and reaches a pick that only an end-pick made", async () => {
     const more = loadKernel().moreGenerations();
     const a = cliEvolveJson({ step: 0.5, pop: 20, gens: 2, seed: 7 }).code as string;
