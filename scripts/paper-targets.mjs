@@ -17,6 +17,9 @@ const runs = path.join(root, 'docs', 'runs');
 const small = [1, 2, 3].map((s) => ({ file: `paper-small-seed${s}.json`, args: ['--pop', '300', '--gens', '60', '--seed', String(s)] }));
 const full = { file: 'paper-seed1.json', args: ['--seed', '1'] };
 
+/** Whole degrees, with no "-0" for a knee a hair past straight. */
+const deg = (x) => (Math.round(x) === 0 ? '0' : x.toFixed(0));
+
 if (process.argv.includes('--run')) {
   execFileSync('cargo', ['build', '--release', '--quiet', '--manifest-path', 'wasm/Cargo.toml', '-p', 'sanwalk-cli'], { cwd: root, stdio: 'inherit' });
   const bin = path.join(root, 'wasm', 'target', 'release', 'sanwalk');
@@ -81,7 +84,7 @@ console.log('| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |
 const row = (budget, r) => {
   const m = r.replay;
   console.log(
-    `| ${budget} | ${r.seed} | ${r.target.toFixed(2)} | ${m.step_length.toFixed(3)} | ${m.steps} | ${m.late_faults} | ${m.swing_knee_peak.toFixed(0)} | ${m.knee_at_strike.toFixed(0)} | ${(100 * m.cleared_share).toFixed(0)}% | ${m.cadence.toFixed(0)} | ${m.human_rms.toFixed(1)} | ${stable(r) ? 'yes' : 'no'} |`,
+    `| ${budget} | ${r.seed} | ${r.target.toFixed(2)} | ${m.step_length.toFixed(3)} | ${m.steps} | ${m.late_faults} | ${deg(m.swing_knee_peak)} | ${deg(m.knee_at_strike)} | ${(100 * m.cleared_share).toFixed(0)}% | ${m.cadence.toFixed(0)} | ${m.human_rms.toFixed(1)} | ${stable(r) ? 'yes' : 'no'} |`,
   );
 };
 for (const r of smallRows) row('300 × 60', r);

@@ -6,10 +6,11 @@
 //   (the kernel's gallery keeps only such walks: within 5% in the 20 s replay, 15+ steps, no
 //   fault after 2 s, 120 s stable, knee curves 8° RMS or hip curves 6° RMS apart);
 // - the style targets: `--cadence 100` and `--cadence 130`, `--knee-lift 40` and `--knee-lift 60`
-//   at 0.6 m with seeds 1-3: the 20 s replay's step length, cadence and swing knee peak.
+//   at 0.6 m with seeds 1-3: the 20 s replay's step length, cadence and swing knee peak; the
+//   cadence runs also at the command's default budget (population 1000, 100 generations).
 //
 //   node scripts/variety-targets.mjs          read docs/runs/variety.json
-//   node scripts/variety-targets.mjs --run    re-run the 16 runs first (about 2 minutes)
+//   node scripts/variety-targets.mjs --run    re-run the 22 runs first (about 5 minutes)
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
@@ -31,6 +32,9 @@ const styles = [
   ['knee-lift', 40],
   ['knee-lift', 60],
 ].flatMap(([style, asked]) => [1, 2, 3].map((seed) => ({ kind: style, asked, step: 0.6, seed, args: ['--step', '0.6', ...budget, '--seed', String(seed), `--${style}`, String(asked)] })));
+// The cadence target names no budget: also at the command's default one (population 1000, 100
+// generations), what `sanwalk evolve --step 0.6 --cadence 100 --seed 3` runs.
+const defaults = [100, 130].flatMap((asked) => [1, 2, 3].map((seed) => ({ kind: 'cadence', asked, step: 0.6, seed, args: ['--step', '0.6', '--seed', String(seed), '--cadence', String(asked)] })));
 
 /** What a run's JSON is reduced to: its gallery's walks, or the result's replay. */
 const summarise = (run, json) => {
@@ -49,7 +53,7 @@ if (process.argv.includes('--run')) {
   const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'sanwalk-variety-'));
   const rows = [];
   const t0 = Date.now();
-  for (const run of [...galleries, ...styles]) {
+  for (const run of [...galleries, ...styles, ...defaults]) {
     const out = path.join(tmp, 'run.json');
     execFileSync(bin, ['evolve', ...run.args, '--out', out], { cwd: root, stdio: 'ignore' });
     rows.push(summarise(run, JSON.parse(fs.readFileSync(out, 'utf8'))));
@@ -81,3 +85,12 @@ for (const r of styleRows) {
   console.log(`| \`${r.command}\` | ${r.result.step_length.toFixed(3)} m (${pct(stepOff)}) | ${r.asked}${unit} | ${got.toFixed(1)}${unit} (${pct(off)}) | ${ok ? 'yes' : 'no'} |`);
 }
 console.log(`\nstyle runs meeting both: ${met} of ${styleRows.length}`);
+const cadenceRows = styleRows.filter((r) => r.kind === 'cadence');
+for (const [name, small] of [
+  ['--pop 300 --gens 60', true],
+  ['the default budget', false],
+]) {
+  const these = cadenceRows.filter((r) => r.args.includes('--pop') === small);
+  const ok = these.filter((r) => Math.abs(r.result.step_length - r.step) <= 0.05 * r.step && Math.abs(r.result.cadence - r.asked) <= 0.1 * r.asked);
+  console.log(`cadence runs meeting both at ${name}: ${ok.length} of ${these.length}`);
+}

@@ -38,6 +38,7 @@ describe('footprints', () => {
 
   it('on kernel walks: as many step footprints as the replay counts steps, and a mark for every fault', () => {
     const k = loadKernel();
+    const settle = k.kernelFacts().settleSeconds;
     const codes = committedCodes().slice(0, 12);
     expect(codes.length).toBeGreaterThan(3);
     let stepped = 0;
@@ -48,18 +49,19 @@ describe('footprints', () => {
       const m = metricsAt(k.replay(genome, 0.5, 20), 0, k.metricsLen(), (c) => k.excludedReasonName(c));
       const prints = footprintsOf(steps);
       expect(footprintCounts(prints), code).toEqual({ steps: m.steps, faults: m.stumbles + m.scuffs + m.stutters });
-      // A step's label is its kernel step length; their mean is the replay's step length.
-      const lengths = prints.filter((p) => p.step).map((p) => p.length);
-      if (lengths.length > 0) {
+      // The replay's step length and cadence are what a viewer measures on the footprints of
+      // the walk after the start (docs/interface.md): the mean step, and the steps from the
+      // first to the last over the time between them.
+      const steady = prints.filter((p) => p.step && p.t >= settle);
+      if (steady.length >= 3) {
         stepped++;
-        // The replay's step length is the mean over the steps after the first (docs/interface.md).
-        const counted = lengths.length > 1 ? lengths.slice(1) : lengths;
-        expect(counted.reduce((a, b) => a + b, 0) / counted.length).toBeCloseTo(m.stepLength, 6);
+        expect(steady.reduce((a, p) => a + p.length, 0) / steady.length, code).toBeCloseTo(m.stepLength, 9);
+        expect(m.cadence, code).toBeCloseTo((60 * (steady.length - 1)) / (steady.at(-1)!.t - steady[0]!.t), 6);
       }
       for (let i = 1; i < prints.length; i++) expect(prints[i]!.t).toBeGreaterThanOrEqual(prints[i - 1]!.t);
       expect(prints.every((p) => k.landingName(p.kind) !== 'replant')).toBe(true);
     }
-    expect(stepped).toBeGreaterThan(0);
+    expect(stepped).toBeGreaterThan(3);
   });
 
   it('on a kernel trajectory, frames have traceColumns() columns and time runs at the frame rate', () => {

@@ -161,6 +161,9 @@ export interface KernelFacts {
    *  (`sanwalk replay`'s default), and of the stability check. */
   evaluationSeconds: number;
   replaySeconds: number;
+  /** The start (s): faults before it do not count; step length and cadence are over the steps
+   *  after it. */
+  settleSeconds: number;
   stableSeconds: number;
   /** The kernel's exclusion reasons by code (0: none). */
   exclusionReasons: string[];
@@ -206,6 +209,7 @@ function readFacts(): KernelFacts {
     paperSteps: Array.from(raw.paperSteps()),
     evaluationSeconds: raw.evaluationSeconds(),
     replaySeconds: raw.replaySeconds(),
+    settleSeconds: raw.settleSeconds(),
     stableSeconds: raw.stableSeconds(),
     exclusionReasons: reasons,
     layout: layoutOf(raw.traceColumnNames(), raw.bodyDimensions()),
@@ -229,7 +233,7 @@ export interface KernelLanding {
   side: 0 | 1;
   /** x of the landed foot (m). */
   x: number;
-  /** Forward distance from the stance foot (m); the step length for a step. */
+  /** Forward distance from the stance foot's footprint (m); the step length for a step. */
   length: number;
   kind: number;
 }

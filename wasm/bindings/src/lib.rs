@@ -119,6 +119,13 @@ pub fn replay_seconds() -> f64 {
     eval::REPLAY_SECONDS
 }
 
+/// The start (s): faults before it do not count, and the step length and cadence are measured
+/// over the steps after it (kernel::gait::SETTLE_SECONDS).
+#[wasm_bindgen(js_name = settleSeconds)]
+pub fn settle_seconds() -> f64 {
+    kernel::gait::SETTLE_SECONDS
+}
+
 #[wasm_bindgen(js_name = stableSeconds)]
 pub fn stable_seconds() -> f64 {
     eval::STABLE_SECONDS

@@ -5,7 +5,7 @@
 
 use crate::body::Body;
 use crate::dynamics::{Pose, Side};
-use crate::gait::{Cycle, GaitTally, Measures, PATTERN_POINTS};
+use crate::gait::{Cycle, GaitTally, Measures, PATTERN_POINTS, SETTLE_SECONDS};
 use crate::genome::Genome;
 use crate::sim::{Exclusion, Landing, Sim, Strike, DEFAULT_RATE_HZ};
 
@@ -74,7 +74,7 @@ pub struct Outcome {
     /// Landings that were steps (`Landing::Step`).
     pub steps: u32,
     /// Mean step length over the steps after the first (m); 0 with fewer than two steps.
-    /// A step's length is the forward distance from the stance foot to the landing foot.
+    /// A step's length is the forward distance from the stance foot's footprint to the landing foot.
     pub step_length: f64,
     pub excluded: Exclusion,
     /// Simulated time before the end or the exclusion (s).
@@ -386,10 +386,12 @@ struct Tally {
     knee_max: f64,
     clearance_sum: f64,
     swing_peak: f64,
-    /// When the first and the last step landed: the cadence is timed over the steps a viewer
-    /// times, not over the trial (the start before the first step is not walking).
-    first_step_time: f64,
-    last_step_time: f64,
+    /// The steps after the start (`SETTLE_SECONDS`), the walk a viewer measures: their
+    /// number, summed lengths, and when the first and the last of them landed.
+    steady_steps: u32,
+    steady_length_sum: f64,
+    first_steady_time: f64,
+    last_steady_time: f64,
     gait: GaitTally,
 }
 
@@ -403,8 +405,10 @@ impl Tally {
             knee_max: f64::NEG_INFINITY,
             clearance_sum: 0.0,
             swing_peak: 0.0,
-            first_step_time: 0.0,
-            last_step_time: 0.0,
+            steady_steps: 0,
+            steady_length_sum: 0.0,
+            first_steady_time: 0.0,
+            last_steady_time: 0.0,
             gait: GaitTally::new(),
         }
     }
@@ -414,10 +418,15 @@ impl Tally {
         if let Some(s) = strike.filter(|s| s.kind == Landing::Step) {
             if self.steps > 0 {
                 self.length_sum += s.length;
-            } else {
-                self.first_step_time = s.time;
             }
-            self.last_step_time = s.time;
+            if s.time >= SETTLE_SECONDS {
+                if self.steady_steps == 0 {
+                    self.first_steady_time = s.time;
+                }
+                self.steady_steps += 1;
+                self.steady_length_sum += s.length;
+                self.last_steady_time = s.time;
+            }
             self.steps += 1;
             self.clearance_sum += self.swing_peak;
             self.swing_peak = 0.0;
@@ -434,15 +443,28 @@ impl Tally {
         self.gait.record(sim, strike);
     }
 
-    /// Steps per minute as a viewer times them: from the first step to the last, one step per
-    /// interval (as the step length averages the steps after the first). Fewer than three steps
-    /// give no steady interval: then steps over the whole trial, so a falling walker still has one.
+    /// Steps per minute as a viewer times the walk: over the steps after the start, from the
+    /// first to the last, one step per interval. With fewer than three such steps (a walker
+    /// that fell early) there is no steady walk to time: steps over the whole time.
     fn cadence(&self, time: f64) -> f64 {
-        let span = self.last_step_time - self.first_step_time;
-        if self.steps >= 3 && span > 0.0 {
-            60.0 * (self.steps - 1) as f64 / span
+        let span = self.last_steady_time - self.first_steady_time;
+        if self.steady_steps >= 3 && span > 0.0 {
+            60.0 * (self.steady_steps - 1) as f64 / span
         } else if time > 0.0 {
             60.0 * self.steps as f64 / time
+        } else {
+            0.0
+        }
+    }
+
+    /// The mean step as a viewer measures the footprints of the walk after the start; with
+    /// fewer than two such steps, the mean of the steps after the first (the first is from the
+    /// starting pose, not from a footprint of the walk).
+    fn step_length(&self) -> f64 {
+        if self.steady_steps >= 2 {
+            self.steady_length_sum / self.steady_steps as f64
+        } else if self.steps >= 2 {
+            self.length_sum / (self.steps - 1) as f64
         } else {
             0.0
         }
@@ -455,7 +477,7 @@ impl Tally {
             fitness: 0.0,
             distance,
             steps: self.steps,
-            step_length: if self.steps >= 2 { self.length_sum / (self.steps - 1) as f64 } else { 0.0 },
+            step_length: self.step_length(),
             excluded: sim.excluded,
             time,
             cadence: self.cadence(time),

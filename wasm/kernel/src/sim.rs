@@ -165,7 +165,7 @@ pub struct Strike {
     /// The foot that landed.
     pub side: Side,
     pub time: f64,
-    /// Forward distance from the stance foot to the one that landed (negative if it landed
+    /// Forward distance from the stance foot's footprint (where it landed) to the one that landed (negative if it landed
     /// behind).
     pub length: f64,
     pub at: [f64; 2],
@@ -202,6 +202,10 @@ pub struct Sim {
     pub last_step: Option<Side>,
     /// Where each foot (by `Side`) last stood, to tell a landing in place.
     pub stood: [[f64; 2]; 2],
+    /// Where each foot last left a footprint (a landing that is not a replant; the start's
+    /// stance foot): a step's length is from the other foot's footprint, as a viewer measures
+    /// the drawn footprints, though replants may have crept the foot since.
+    pub footprint: [[f64; 2]; 2],
     /// Landings so far, by `Landing` kind.
     pub landings: [u32; 5],
     /// Off for physics tests: no heel strikes, feet pass through the ground.
@@ -248,6 +252,7 @@ impl Sim {
             swing_cleared: true,
             last_step: Some(Side::Left),
             stood: [[0.0; 2], [f64::NAN; 2]],
+            footprint: [[0.0; 2], [f64::NAN; 2]],
             landings: [0; 5],
             ground: true,
             actuated: true,
@@ -416,7 +421,9 @@ impl Sim {
             if alpha > 0.0 {
                 w.chain.rk4(&mut w.q, &mut w.qd, &force, alpha * remaining);
             }
-            let from = w.foot;
+            // From the other foot's footprint (where the old stance foot landed), not from
+            // where replants may have crept it since.
+            let from = self.footprint[w.stance as usize];
             w.heel_strike();
             let landed = w.stance;
             match pins[landed as usize] {
@@ -437,6 +444,9 @@ impl Sim {
                 Landing::Step
             };
             self.stood[landed as usize] = w.foot;
+            if kind != Landing::Replant {
+                self.footprint[landed as usize] = w.foot;
+            }
             self.landings[kind as usize] += 1;
             if kind == Landing::Step {
                 self.last_step = Some(landed);

@@ -172,15 +172,24 @@ fn steps_land_on_the_ground_ahead_and_alternate_feet() {
         assert_ne!(w[0].side, w[1].side, "steps alternate feet: {w:?}");
         assert!(w[1].length >= STEP_MIN, "a step lands ahead: {w:?}");
     }
-    // Each step starts from the footprint the landing before it left (replants in between land
-    // within a centimetre of it); a fault (stumble, scuff) leaves a footprint of its own.
-    for w in landings.windows(2).filter(|w| w[1].kind == Landing::Step) {
-        assert!((w[1].at[0] - w[1].length - w[0].at[0]).abs() < kernel::sim::IN_PLACE, "{w:?}");
+    // Each step is measured from the other foot's last footprint (a fault leaves one of its
+    // own; replants leave none), exactly as a viewer measures the drawn footprints.
+    let mut footprint = [0.0, f64::NAN]; // the start's stance foot (left) at 0
+    for s in &landings {
+        if s.kind == Landing::Step {
+            let from = footprint[s.side.other() as usize];
+            assert!((s.at[0] - s.length - from).abs() < 1e-12, "{s:?} from {from}");
+        }
+        footprint[s.side as usize] = s.at[0];
     }
-    // The cadence is what a viewer times from the footprints: steps from the first to the last.
-    let (first, last) = (steps[0], steps[steps.len() - 1]);
-    let timed = 60.0 * (steps.len() - 1) as f64 / (last.time - first.time);
+    // The step length and cadence are what a viewer measures on the footprints of the walk
+    // after the start: the mean step, and the steps from the first to the last.
+    let steady: Vec<_> = steps.iter().filter(|s| s.time >= kernel::gait::SETTLE_SECONDS).collect();
+    let (first, last) = (steady[0], steady[steady.len() - 1]);
+    let timed = 60.0 * (steady.len() - 1) as f64 / (last.time - first.time);
     assert!((outcome.cadence - timed).abs() < 1e-9, "cadence {} but footprints {timed}", outcome.cadence);
+    let mean = steady.iter().map(|s| s.length).sum::<f64>() / steady.len() as f64;
+    assert!((outcome.step_length - mean).abs() < 1e-12, "step length {} but footprints {mean}", outcome.step_length);
 }
 
 /// Every landing is classified by what a viewer sees, and only forward, cleared, alternating
@@ -273,14 +282,13 @@ fn committed_codes() -> Vec<(f64, Genome)> {
 }
 
 /// A step is what a viewer counts [model 6]: over any 20 s replay the reported step length
-/// (the mean forward distance from the stance foot to the landing foot, over the steps after
-/// the first) agrees within 3% with the hip's travel between the first and the last step
-/// divided by the steps between them, over committed, gallery and evolved gaits, a run's whole
-/// last generation, and random and extreme genomes: every one that takes 15 steps with no
-/// faulty landing after the start. Measured from
-/// the first step, the fixed starting pose (which is not a step) does not count; measured from
-/// t = 0 the same walks agree within 4% when they take 30 steps or more (the starting pose's
-/// offset, spread over the steps: 3.3% is the largest seen).
+/// (the mean forward distance from the other foot's footprint to the landing foot, over the
+/// steps after the start's 2 s) agrees within 3% with the hip's travel between the first and
+/// the last of those steps divided by the steps between them, over committed, gallery and
+/// evolved gaits, a run's whole last generation, and random and extreme genomes: every one
+/// that takes 15 steps with no faulty landing after the start. The start (the fixed starting
+/// pose, and the short or faulty steps some walks take to get going) is not the walk a viewer
+/// measures, so it does not count.
 #[test]
 fn the_step_length_is_hip_travel_per_step() {
     let mut gaits: Vec<(f64, Genome)> = committed_codes();
@@ -293,14 +301,16 @@ fn the_step_length_is_hip_travel_per_step() {
         let mut rng = SplitMix64::stream(99, 0, i);
         gaits.push((0.5, if i % 2 == 0 { Genome::random(&mut rng) } else { Genome::extreme(&mut rng) }));
     }
-    let (mut checked, mut faulty, mut worst, mut worst_from_start) = (0, 0, 0.0f64, 0.0f64);
+    let (mut checked, mut faulty, mut worst) = (0, 0, 0.0f64);
     for (k, (target, g)) in gaits.iter().enumerate() {
         let settings = Settings::new(*target, kernel::eval::REPLAY_SECONDS);
-        let (mut first, mut last) = (None, 0.0);
+        // Over the steps after the start, as the step length is measured.
+        let (mut first, mut last, mut counted) = (None, 0.0, 0u32);
         let o = simulate(g, &settings, |sim, strike| {
-            if strike.is_some_and(|s| s.kind == Landing::Step) {
+            if strike.is_some_and(|s| s.kind == Landing::Step && s.time >= kernel::gait::SETTLE_SECONDS) {
                 first.get_or_insert(sim.hip_x);
                 last = sim.hip_x;
+                counted += 1;
             }
         });
         if o.steps < REPLAY_MIN_STEPS || o.excluded != Exclusion::None || o.distance <= 0.0 {
@@ -314,7 +324,8 @@ fn the_step_length_is_hip_travel_per_step() {
             faulty += 1;
             continue;
         }
-        let per_step = (last - first.unwrap()) / (o.steps - 1) as f64;
+        assert!(counted >= 2, "gait {k}: steps after the start");
+        let per_step = (last - first.unwrap()) / (counted - 1) as f64;
         let gap = (per_step - o.step_length).abs() / o.step_length;
         worst = worst.max(gap);
         assert!(
@@ -323,19 +334,10 @@ fn the_step_length_is_hip_travel_per_step() {
             g.to_code(),
             o.step_length
         );
-        if o.steps >= 30 {
-            let from_start = (o.distance / o.steps as f64 - o.step_length).abs() / o.step_length;
-            worst_from_start = worst_from_start.max(from_start);
-            assert!(from_start <= 0.04, "gait {k} ({}): from t = 0, {from_start:.3}", g.to_code());
-        }
         checked += 1;
     }
     assert!(checked > evolved_count + 20, "a run's whole generation is checked too: {checked}");
-    eprintln!(
-        "{checked} walks checked, largest gap {:.2}% (from t = 0, walks of 30+ steps: {:.2}%); {faulty} faulty walks left out",
-        100.0 * worst,
-        100.0 * worst_from_start
-    );
+    eprintln!("{checked} walks checked, largest gap {:.2}%; {faulty} faulty walks left out", 100.0 * worst);
 }
 
 /// An end's report names the run's pick (an honest walk), not the fittest, also when the person
