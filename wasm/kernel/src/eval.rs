@@ -324,7 +324,12 @@ pub fn styled_fitness(o: &Outcome, target: f64, seconds: f64, asked: &Style) -> 
     let honest = 1.0 / (1.0 + g.late_faults as f64);
     let matching = if o.steps >= 3 {
         let e = (o.step_length - target) / target;
-        libm::exp(-(e / 0.25) * (e / 0.25)) + 2.0 * libm::exp(-(e / 0.05) * (e / 0.05))
+        // The widest term is the slope from a walk at half again the step length: with the
+        // step length measured after the start, 0.3 m runs otherwise settled at 0.45-0.48 m
+        // (docs/model.md, "How the fitness was chosen").
+        0.5 * libm::exp(-(e / 0.6) * (e / 0.6))
+            + libm::exp(-(e / 0.25) * (e / 0.25))
+            + 2.0 * libm::exp(-(e / 0.05) * (e / 0.05))
     } else {
         0.0
     };
