@@ -7,7 +7,7 @@
 import fs from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openSite, status, waitForState, watchProblems, type Site } from '../support/browser';
-import { cliEvolveJson } from '../support/cli';
+import { cliEvolveJson, sanwalk } from '../support/cli';
 import { loadKernel } from '../support/kernel-node';
 
 let site: Site;
@@ -36,7 +36,7 @@ interface Steered {
   generations: number;
   bestCode: string;
   picks: string;
-  history: { best: number }[];
+  history: { best: number; mean: number }[];
   timing: { generation: number; eta: number }[];
 }
 
@@ -127,8 +127,18 @@ describe('style targets and breeding from favourites in Chromium', () => {
     const native = cliEvolveJson({ step: 0.5, pop: 300, gens: 30, seed: 1, picks });
     expect(s.bestCode).toBe(native.code);
     expect(s.history.at(-1)!.best).toBe((native.metrics as { fitness: number }).fitness);
-    // Without the picks it is another run.
-    expect(cliEvolveJson({ step: 0.5, pop: 300, gens: 30, seed: 1 }).code).not.toBe(native.code);
+    // Without the picks it is another run from the pick on (the result may still be the same
+    // walk: the favourites can be the run's best), and the same run up to it: the generations'
+    // mean fitness, as the page's history and the command's generation lines give it.
+    const plainMeans = sanwalk(['evolve', '--step', '0.5', '--pop', '300', '--gens', '30', '--seed', '1'])
+      .split('\n')
+      .filter((l) => l.startsWith('generation'))
+      .map((l) => Number(/mean\s+(\S+)/.exec(l)![1]));
+    const pageMeans = s.history.map((h) => Number(h.mean.toFixed(5)));
+    expect(plainMeans).toHaveLength(30);
+    // Picked at generation paused + 1, which is evaluated as before; the next is bred from them.
+    expect(pageMeans.slice(0, paused + 2)).toEqual(plainMeans.slice(0, paused + 2));
+    expect(pageMeans.slice(paused + 2)).not.toEqual(plainMeans.slice(paused + 2));
 
     // "Share run" carries the picks; the link replays the same run, picks at the same generations.
     await page.locator('#b-share-run').click();
@@ -151,7 +161,8 @@ describe('style targets and breeding from favourites in Chromium', () => {
     const more = loadKernel().moreGenerations();
     const page = await site.context.newPage();
     const problems = watchProblems(page);
-    const asked = 20;
+    // Long enough for the gallery to hold honest, stable walks at the end (at 20 it holds none).
+    const asked = 30;
     await page.goto(`${site.server.url}?step=0.5&pop=300&gens=${asked}&seed=1&workers=2`);
     await waitForState(page, ['ready'], 60_000);
     const steered = (): Promise<Steered> => page.evaluate(() => JSON.parse(JSON.stringify((window as unknown as Win).__sanwalk)) as Steered);
@@ -253,7 +264,8 @@ describe('style targets and breeding from favourites in Chromium', () => {
 
   it('resumes a run saved after it went on past its end, after a reload, to the genome of sanwalk evolve --picks', async () => {
     const more = loadKernel().moreGenerations();
-    const asked = 20;
+    // Long enough for the gallery to hold honest, stable walks at the end (at 20 it holds none).
+    const asked = 30;
     const page = await site.context.newPage();
     const problems = watchProblems(page);
     await page.goto(`${site.server.url}?step=0.5&pop=300&gens=${asked}&seed=1&workers=2&autostart=1`);
