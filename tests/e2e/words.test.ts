@@ -44,7 +44,19 @@ describe('words for people', () => {
     await expect(line.isVisible()).resolves.toBe(false);
     // A real touch (the browser's touch input, not a click) at the button's middle.
     await info.scrollIntoViewIfNeeded();
-    const box = (await info.boundingBox())!;
+    // Where the button is once the page has stopped moving (the walk's measures and views
+    // settle after it is shown): a touch aimed at a box from before a reflow misses.
+    const settled = async (): Promise<{ x: number; y: number; width: number; height: number }> => {
+      let box = (await info.boundingBox())!;
+      for (let i = 0; i < 20; i++) {
+        await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+        const again = (await info.boundingBox())!;
+        if (again.x === box.x && again.y === box.y) return again;
+        box = again;
+      }
+      return box;
+    };
+    const box = await settled();
     expect(box.width).toBeGreaterThanOrEqual(24);
     const cdp = await page.context().newCDPSession(page);
     await cdp.send('Emulation.setTouchEmulationEnabled', { enabled: true, maxTouchPoints: 1 });
