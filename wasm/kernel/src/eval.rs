@@ -73,13 +73,15 @@ pub struct Outcome {
     pub distance: f64,
     /// Landings that were steps (`Landing::Step`).
     pub steps: u32,
-    /// Mean step length over the steps after the first (m); 0 with fewer than two steps.
-    /// A step's length is the forward distance from the stance foot's footprint to the landing foot.
+    /// Mean step length over the steps after the start's `SETTLE_SECONDS` (m; with fewer than
+    /// two such steps, over the steps after the first; 0 with fewer than two steps). A step's
+    /// length is the forward distance from the stance foot's footprint to the landing foot.
     pub step_length: f64,
     pub excluded: Exclusion,
     /// Simulated time before the end or the exclusion (s).
     pub time: f64,
-    /// Steps per minute.
+    /// Steps per minute, over the steps after the start's `SETTLE_SECONDS`: (steps - 1) over
+    /// the time from the first of them to the last (with fewer than three, steps over `time`).
     pub cadence: f64,
     /// Range of knee flexion over both legs after the first second (rad).
     pub knee_range: f64,
@@ -335,7 +337,7 @@ pub fn styled_fitness(o: &Outcome, target: f64, seconds: f64, asked: &Style) -> 
     };
     // An asked cadence scales the step-length match too: a walk at the step length but twice
     // the tempo keeps a tenth of it, so the GA leaves a quick walk it found first for a slower
-    // one (measured against six other cadence terms: docs/model.md, "Style targets").
+    // one (the cadence terms measured: docs/model.md, "Style targets").
     let matching = match asked.cadence {
         Some(cadence) if o.steps >= 3 => {
             let c = (o.cadence - cadence) / (0.08 * cadence);

@@ -165,8 +165,8 @@ pub struct Strike {
     /// The foot that landed.
     pub side: Side,
     pub time: f64,
-    /// Forward distance from the stance foot's footprint (where it landed) to the one that landed (negative if it landed
-    /// behind).
+    /// Forward distance from the stance foot's footprint (where it landed) to the one that
+    /// landed (negative if it landed behind).
     pub length: f64,
     pub at: [f64; 2],
     pub kind: Landing,
