@@ -87,6 +87,8 @@ describe('saved gaits in IndexedDB (idb)', () => {
     try {
       // Today's records: a default title kept with its kind.
       const run = await store.add({ ...gait('Best of run: 0.50 m, seed 3, 60 × 5', 5), kind: 'run', defaultTitle: 'run' });
+      // A run bred from favourites at its end went on past its asked 5 generations, to 25.
+      const past = await store.add({ ...gait('Best of run: 0.50 m, seed 3, 60 × 25', 6), kind: 'run', defaultTitle: 'run', generation: 24 });
       const fromLink = await store.add({ ...gait('Gait from a link', 4), generation: -1, defaultTitle: 'link' });
       const typed = await store.add({ ...gait('Generation 5, seed 3', 3), defaultTitle: 'generation' });
       await store.rename(typed, 'My walker');
@@ -99,6 +101,7 @@ describe('saved gaits in IndexedDB (idb)', () => {
 
       expect(await titles()).toEqual({
         [run]: 'Best of run: 0.50 m, seed 3, 60 × 5',
+        [past]: 'Best of run: 0.50 m, seed 3, 60 × 25',
         [fromLink]: 'Gait from a link',
         [typed]: 'My walker',
         [oldEn]: 'Generation 5, seed 3',
@@ -108,6 +111,7 @@ describe('saved gaits in IndexedDB (idb)', () => {
       setLang('ja');
       expect(await titles()).toEqual({
         [run]: '実行の最良個体: 0.50 m・シード 3・60 × 5',
+        [past]: '実行の最良個体: 0.50 m・シード 3・60 × 25',
         [fromLink]: 'リンクの歩行',
         [typed]: 'My walker',
         [oldEn]: '第 5 世代・シード 3',

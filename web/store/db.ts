@@ -66,7 +66,9 @@ type TitleParts = Pick<SavedGait, 'target' | 'seed' | 'pop' | 'gens' | 'generati
 export function defaultTitle(gait: TitleParts, which: DefaultTitle, language: Lang = lang()): string {
   if (which === 'generation') return tIn(language, 'savedNameGeneration', { g: gait.generation + 1, seed: gait.seed });
   if (which === 'link') return tIn(language, 'savedNameLink');
-  return tIn(language, 'savedNameRun', { target: gait.target.toFixed(2), seed: gait.seed, pop: gait.pop, gens: gait.gens });
+  // The generations the run ran: more than the asked `gens` (which its links keep) once the
+  // person bred from favourites at an end and it went on past it.
+  return tIn(language, 'savedNameRun', { target: gait.target.toFixed(2), seed: gait.seed, pop: gait.pop, gens: Math.max(gait.gens, gait.generation + 1) });
 }
 
 /** The title a saved gait shows: its default one in the page's language, or the one typed. */
