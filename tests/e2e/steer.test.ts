@@ -5,6 +5,7 @@
 // the same run; a damaged picks text, a pick past the run's end or an out-of-range cadence says so
 // and the app goes on.
 import fs from 'node:fs';
+import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openSite, status, waitForState, watchProblems, type Site } from '../support/browser';
 import { cliEvolveJson, sanwalk } from '../support/cli';
@@ -41,6 +42,19 @@ interface Steered {
 }
 
 type Win = { __sanwalkGallery: GalleryStatus; __sanwalk: Steered };
+
+/** The gallery once it has settled (shown, empty or failed, and not filling). */
+async function settledGallery(page: Page): Promise<GalleryStatus> {
+  await page.waitForFunction(
+    () => {
+      const g = (window as unknown as Win).__sanwalkGallery;
+      return ['shown', 'none', 'error'].includes(g.state) && !g.busy;
+    },
+    undefined,
+    { timeout: 60_000 },
+  );
+  return page.evaluate(() => JSON.parse(JSON.stringify((window as unknown as Win).__sanwalkGallery)) as GalleryStatus);
+}
 
 describe('style targets and breeding from favourites in Chromium', () => {
   it('runs ?step=0.6&cadence=130 to the genome and fitness of sanwalk evolve --cadence 130', async () => {
@@ -93,15 +107,7 @@ describe('style targets and breeding from favourites in Chromium', () => {
     await page.evaluate(() => (window as unknown as { __sanwalkTest: { pauseAfter(g: number): void } }).__sanwalkTest.pauseAfter(24));
     await page.locator('#b-evolve').click();
     await waitForState(page, ['paused'], 240_000);
-    await page.waitForFunction(
-      () => {
-        const g = (window as unknown as Win).__sanwalkGallery;
-        return ['shown', 'none', 'error'].includes(g.state) && !g.busy;
-      },
-      undefined,
-      { timeout: 60_000 },
-    );
-    const shown = await page.evaluate(() => JSON.parse(JSON.stringify((window as unknown as Win).__sanwalkGallery)) as GalleryStatus);
+    const shown = await settledGallery(page);
     expect(shown.state, shown.error).toBe('shown');
     // Each walk with its curves, and a labelled favourite box.
     const cards = page.locator('#gallery-list .gallery-walk');
@@ -166,17 +172,7 @@ describe('style targets and breeding from favourites in Chromium', () => {
     await page.goto(`${site.server.url}?step=0.5&pop=300&gens=${asked}&seed=1&workers=2`);
     await waitForState(page, ['ready'], 60_000);
     const steered = (): Promise<Steered> => page.evaluate(() => JSON.parse(JSON.stringify((window as unknown as Win).__sanwalk)) as Steered);
-    const gallery = async (): Promise<GalleryStatus> => {
-      await page.waitForFunction(
-        () => {
-          const g = (window as unknown as Win).__sanwalkGallery;
-          return ['shown', 'none', 'error'].includes(g.state) && !g.busy;
-        },
-        undefined,
-        { timeout: 60_000 },
-      );
-      return page.evaluate(() => JSON.parse(JSON.stringify((window as unknown as Win).__sanwalkGallery)) as GalleryStatus);
-    };
+    const gallery = (): Promise<GalleryStatus> => settledGallery(page);
     /** Waits for the run's end at `generations` (it says 'done' at every end). */
     const endAt = async (generations: number): Promise<Steered> => {
       await page.waitForFunction(
@@ -270,15 +266,7 @@ describe('style targets and breeding from favourites in Chromium', () => {
     const problems = watchProblems(page);
     await page.goto(`${site.server.url}?step=0.5&pop=300&gens=${asked}&seed=1&workers=2&autostart=1`);
     await waitForState(page, ['done'], 240_000);
-    await page.waitForFunction(
-      () => {
-        const g = (window as unknown as Win).__sanwalkGallery;
-        return ['shown', 'none', 'error'].includes(g.state) && !g.busy;
-      },
-      undefined,
-      { timeout: 60_000 },
-    );
-    const shown = await page.evaluate(() => JSON.parse(JSON.stringify((window as unknown as Win).__sanwalkGallery)) as GalleryStatus);
+    const shown = await settledGallery(page);
     expect(shown.state, shown.error).toBe('shown');
     await page.getByRole('checkbox', { name: 'Mark walk 1 as a favourite' }).check();
     await page.waitForFunction(() => (window as unknown as Win).__sanwalkGallery.canBreed, undefined, { timeout: 10_000 });
