@@ -11,6 +11,8 @@ use serde_json::{json, Value};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
+/// The command's usage. Its "20 more generations" is `kernel::run::MORE_GENERATIONS` (a CLI test
+/// holds the two equal).
 const USAGE: &str = "sanwalk: evolve human walking gaits (Ueda, Lee & Yachida)
 
 usage:

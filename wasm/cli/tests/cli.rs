@@ -208,6 +208,9 @@ fn picks_are_part_of_the_run() {
     assert_eq!(one_json["code"], two_json["code"]);
     assert_eq!(one[..3], plain_lines[..3], "generations 0-2 are evaluated before the pick breeds");
     assert_ne!(one[3..], plain_lines[3..], "generation 3 on descends from the picks");
+    // The usage says how many more, the kernel's number.
+    let help = String::from_utf8(sanwalk(&["--help"]).stdout).unwrap();
+    assert!(help.contains(&format!("{} more generations", kernel::run::MORE_GENERATIONS)), "{help}");
     // Picks at the last generation (5) go on past the end, for MORE_GENERATIONS more.
     let (more, more_json) = run(Some(&format!("5:{code}")), "2");
     let total = 6 + kernel::run::MORE_GENERATIONS as usize;
