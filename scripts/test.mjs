@@ -17,6 +17,9 @@ const manifest = ['--manifest-path', 'wasm/Cargo.toml'];
 const npx = path.join(root, 'node_modules', '.bin');
 
 const summary = [];
+// Each failed test by name with its first message line, printed again in the summary: CI keeps
+// only the last lines of a run, and the name is what a failure is fixed from.
+const failures = [];
 let passed = 0;
 let failed = 0;
 
@@ -37,6 +40,18 @@ function run(cmd, args, env = {}) {
     child.on('error', (e) => resolve({ code: 127, output: `${output}\n${e.message}` }));
     child.on('close', (code) => resolve({ code: code ?? 1, output }));
   });
+}
+
+function firstLine(text) {
+  // biome-ignore lint/suspicious/noControlCharactersInRegex: vitest's messages carry ANSI colours
+  const plain = String(text ?? '').replace(/\x1b\[[0-9;]*m/g, '');
+  return (
+    plain
+      .split('\n')
+      .find((l) => l.trim() !== '')
+      ?.trim()
+      .slice(0, 300) ?? '(no message)'
+  );
 }
 
 function record(name, p, f) {
@@ -76,7 +91,14 @@ async function vitest(name, config, jsonName) {
     f = (report.numFailedTests ?? 0) + (report.numRuntimeErrorTestSuites ?? 0);
     // A file that failed to load has no failed tests but is a failed suite.
     for (const suite of report.testResults ?? []) {
-      if (suite.status === 'failed' && (suite.assertionResults ?? []).length === 0) f += 1;
+      const file = path.relative(root, suite.name ?? '');
+      if (suite.status === 'failed' && (suite.assertionResults ?? []).length === 0) {
+        f += 1;
+        failures.push(`${file}: ${firstLine(suite.message)}`);
+      }
+      for (const test of suite.assertionResults ?? []) {
+        if (test.status === 'failed') failures.push(`${file} › ${test.fullName}: ${firstLine(test.failureMessages?.[0])}`);
+      }
     }
   } catch {
     // No report at all: vitest itself could not run.
@@ -119,6 +141,7 @@ if (want('e2e')) {
 
 console.log('\n=== summary');
 for (const line of summary) console.log(line);
+for (const line of failures) console.log(`  failed: ${line}`);
 console.log(`(${((Date.now() - started) / 1000).toFixed(0)} s)`);
 console.log(`${passed} passed, ${failed} failed`);
 process.exit(failed > 0 ? 1 : 0);

@@ -18,6 +18,11 @@ afterAll(async () => {
 describe('the time left', () => {
   it('is within 25% of the real remaining time from generation 5 on', async () => {
     const page = await site.context.newPage();
+    // A short run first: a browser just launched is still starting its own processes, and in
+    // about one run in eight that slowed the measured run's first generations by half
+    // (417-555 ms against 290-330), which no estimate made from them can know.
+    await page.goto(`${site.server.url}?lang=en&pop=200&gens=2&seed=1&workers=2&autostart=1`);
+    await waitForState(page, ['done'], 120_000);
     await page.goto(`${site.server.url}?lang=en&pop=6000&gens=12&seed=1&workers=2&autostart=1`);
     await waitForState(page, ['done'], 300_000);
     const timing = await page.evaluate(() => (window as unknown as { __sanwalk: { timing: { generation: number; eta: number; elapsed: number }[] } }).__sanwalk.timing);

@@ -1,10 +1,11 @@
 // The time left (web/engine/eta.ts) is within 25% of what the run really took from generation 5
-// on: over a real run's growth of simulated time (the kernel in Node, its walkers living longer
+// on: over a real run's growth of physics work (the kernel in Node, its walkers living longer
 // generation by generation) costed as a browser spends it, and over a synthetic run whose cost
-// rises and saturates and whose timings jitter. The old estimate (the mean so far) is not.
+// rises and saturates and whose timings jitter, one generation twice as slow. The old estimate
+// (the mean so far) is not.
 import { describe, expect, it } from 'vitest';
-import { PICK_GENERATIONS, remainingSeconds, type GenerationCost } from '../../web/engine/eta';
-import { Metric, metricsLen } from '../../web/engine/kernel';
+import { PICK_GENERATIONS, generationWork, integrations, remainingSeconds, type GenerationCost } from '../../web/engine/eta';
+import { kernelFacts, metricsLen } from '../../web/engine/kernel';
 import { evolveInNode, loadKernel } from '../support/kernel-node';
 
 /** The largest relative error of the prediction made after each generation from the fifth (index
@@ -34,17 +35,24 @@ function meanSoFar(costs: GenerationCost[]): number {
 describe('the time left', () => {
   it('is nothing when nothing remains, and the last cost times the count with one generation known', () => {
     expect(remainingSeconds([], 5, 10, 10)).toBe(0);
-    expect(remainingSeconds([{ ms: 500, simulated: 40 }], 0, 10, 10)).toBe(0);
+    expect(remainingSeconds([{ ms: 500, work: 9600, simulated: 40 }], 0, 10, 10)).toBe(0);
     // Four generations and the result's pick at the end (PICK_GENERATIONS of one).
-    expect(remainingSeconds([{ ms: 500, simulated: 40 }], 4, 10, 10)).toBeCloseTo(0.5 * (4 + PICK_GENERATIONS), 9);
-    expect(remainingSeconds([{ ms: 500, simulated: 0 }], 4, 10, 10)).toBeCloseTo(0.5 * (4 + PICK_GENERATIONS), 9);
+    expect(remainingSeconds([{ ms: 500, work: 9600, simulated: 40 }], 4, 10, 10)).toBeCloseTo(0.5 * (4 + PICK_GENERATIONS), 9);
+    // Nothing simulated: the running time as it is.
+    expect(remainingSeconds([{ ms: 500, work: 0, simulated: 0 }], 4, 10, 10)).toBeCloseTo(0.5 * (4 + PICK_GENERATIONS), 9);
+  });
+
+  it('counts one integration a physics step and two more a landing', () => {
+    expect(integrations(10, 0, 240)).toBe(2400);
+    expect(integrations(0.5, 3, 240)).toBe(126);
   });
 
   it('never predicts a generation dearer than every walker living the whole trial', () => {
-    // 6 walkers of 10 s: at most 60 simulated seconds a generation; the trend would pass it.
-    const rising = Array.from({ length: 6 }, (_, i) => ({ ms: 50 + 10 * 10 * (i + 1), simulated: 10 * (i + 1) }));
-    // 50 ms a generation and 10 ms per simulated second: a whole-trial generation costs 650 ms.
-    expect(remainingSeconds(rising, 10, 6, 10)).toBeCloseTo(((10 + PICK_GENERATIONS) * 650) / 1000, 9);
+    // 6 walkers of 10 s at 300 integrations a simulated second: at most 18000 a generation;
+    // the trend would pass it.
+    const rising = Array.from({ length: 6 }, (_, i) => ({ ms: 100 * (i + 1), work: 3000 * (i + 1), simulated: 10 * (i + 1) }));
+    // 1 ms per 30 integrations: a whole-trial generation costs 600 ms.
+    expect(remainingSeconds(rising, 10, 6, 10)).toBeCloseTo(((10 + PICK_GENERATIONS) * 600) / 1000, 9);
   });
 
   it('follows a real run: within 25% from generation 5 on (the mean so far is not)', async () => {
@@ -52,35 +60,39 @@ describe('the time left', () => {
     // The screenshot script's run (pop 200, 20 generations, seed 1).
     const population = 200;
     const seconds = 10;
+    const { rateHz } = kernelFacts();
     const costs: GenerationCost[] = [];
     const stride = metricsLen();
     for await (const g of evolveInNode(1, { target: 0.5, population, generations: 20, seed: 1, seconds })) {
-      let simulated = 0;
-      for (let i = Metric.survived; i < g.metrics.length; i += stride) simulated += g.metrics[i]!;
-      // As in a browser: 0.25 ms per simulated second in wasm, 30 ms per generation to hand the
-      // population to the workers and the results back.
-      costs.push({ ms: 30 + 0.25 * simulated, simulated });
+      const { work, simulated } = generationWork(g.metrics, stride, rateHz);
+      // As in Chromium: in proportion to the integrations, about 0.3 µs each on two workers.
+      costs.push({ ms: 0.0003 * work, work, simulated });
     }
     // The last generation also picks the result.
     costs.at(-1)!.ms *= 1 + PICK_GENERATIONS;
 
-    // The run's walkers do live longer as it goes (else this test would show nothing).
+    // The run's walkers do live longer as it goes (else this test would show nothing), and
+    // they cost less per simulated second as they stumble and replant less.
     expect(costs.at(-1)!.simulated).toBeGreaterThan(costs[0]!.simulated * 3);
+    expect(costs.at(-1)!.work / costs.at(-1)!.simulated).toBeLessThan(costs[0]!.work / costs[0]!.simulated);
     expect(worstError(costs, population, seconds)).toBeLessThan(0.25);
     expect(meanSoFar(costs)).toBeGreaterThan(worstError(costs, population, seconds));
   });
 
-  it('follows a synthetic run whose cost doubles, with jittered timings', () => {
+  it('follows a synthetic run whose cost doubles, with jittered timings and one slow generation', () => {
     // 100 walkers of 10 s.
     const max = 1000;
     const costs: GenerationCost[] = [];
     for (let g = 0; g < 40; g++) {
-      // Walkers live longer (from 45% to 100% of the trial, saturating), timings jitter ±8%.
-      const simulated = max * (1 - 0.55 * Math.exp(-g / 9));
+      // Walkers live longer (from 30% to 100% of the trial, saturating) and need fewer
+      // integrations a simulated second (from 590 to 360); timings jitter ±8%.
+      const simulated = max * (1 - 0.7 * Math.exp(-g / 9));
+      const work = simulated * (360 + 230 * Math.exp(-g / 6));
       const jitter = 1 + 0.08 * Math.sin(g * 2.3);
-      costs.push({ ms: 0.5 * simulated * jitter, simulated });
+      costs.push({ ms: 0.001 * work * jitter * (g === 7 ? 2 : 1), work, simulated });
     }
     costs.at(-1)!.ms *= 1 + PICK_GENERATIONS;
+    expect(costs.at(-1)!.ms).toBeGreaterThan(2 * costs[0]!.ms);
     expect(worstError(costs, 100, 10)).toBeLessThan(0.25);
     expect(meanSoFar(costs)).toBeGreaterThan(0.25);
   });

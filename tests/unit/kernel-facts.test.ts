@@ -46,6 +46,8 @@ describe('kernel facts', () => {
     const f = k.kernelFacts();
     expect(f.paperSteps).toEqual([0.3, 0.4, 0.5, 0.6, 0.7]);
     expect([f.evaluationSeconds, f.replaySeconds, f.stableSeconds]).toEqual([10, 20, 120]);
+    // 240 physics steps a simulated second (the docs/model.md rate); the time left counts in them.
+    expect(f.rateHz).toBe(240);
     expect(f.layout.columns).toBe(k.traceColumns());
     expect(f.exclusionReasons[0]).toBe('none');
     expect(f.exclusionReasons.slice(1)).toEqual([1, 2, 3, 4].map((c) => k.excludedReasonName(c)));

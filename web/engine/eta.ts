@@ -1,13 +1,16 @@
 // The time a run has left, from what its recent generations cost. Evaluations stop when a walker
-// falls, so as walkers live longer a generation takes longer (twice as long at the end of a run
-// as at its start is usual): the estimate extends the recent trend of the generations' simulated
-// time, capped at every walker living the whole trial, and prices it by the running time's
-// recent line in the simulated time.
+// falls, so as walkers live longer a generation takes longer (half as long again at the end of
+// a run as at its start is usual): the estimate extends the recent trend of the generations'
+// physics work, fading (`TREND_FADE`), capped at every walker living the whole trial, and
+// prices it at the recent running time per unit of that work.
+import { Metric } from './kernel';
 
-/** One evaluated generation: its duration (ms, running time only) and the simulated seconds its
+/** One evaluated generation: its duration (ms, running time only), its physics work (`work`:
+ *  the RK4 integrations its walkers took, `integrations()`), and the simulated seconds its
  *  walkers lived in all (the sum of the kernel's `time` metric). */
 export interface GenerationCost {
   ms: number;
+  work: number;
   simulated: number;
 }
 
@@ -20,39 +23,81 @@ export const ETA_WINDOW = 10;
  *  no longer than the others within their jitter. */
 export const PICK_GENERATIONS = 0.1;
 
+/** How much of the work's recent growth each further generation keeps. A GA's gains come fast
+ *  and then slow, so a straight trend read from the first generations runs ahead of the run: over
+ *  the Chromium runs of pop 6000 (12 and 16 generations) and 4000 (20), and the kernel's runs in
+ *  Node from pop 200 × 20 to 6000 × 16, a fade of 0.85 a generation halved the worst error of
+ *  most, and brought pop 200 × 20 from 50% to 21% (a straight trend: 1.0). Runs of 30 generations
+ *  and more, whose walkers learn to walk in jumps mid-run, stay out of 25% under any fade. */
+export const TREND_FADE = 0.85;
+
+/** The RK4 integrations one walker's trial took, from its metrics: one per physics step of the
+ *  time it lived (`rateHz` a simulated second), and two more per landing, where the kernel redoes
+ *  the step up to the touchdown and runs the rest of it on the new stance foot (`Sim::integrate`).
+ *  Landings are the steps and the faults: stumbles, scuffs, stutters and replants.
+ *
+ *  Why not the simulated seconds: a walker that stumbles and replants costs more per simulated
+ *  second than one that walks. In Chromium (pop 6000, 12 generations, seeds 1-3) a generation's
+ *  integrations per simulated second fell from about 590 to 360 as the walkers learnt to walk,
+ *  and the running time is in proportion to the integrations (a line through them meets 0 within
+ *  a few percent of a generation), where a line in the simulated seconds leaves half the time
+ *  as a fixed part that the jitter of a few generations cannot pin down. */
+export function integrations(time: number, landings: number, rateHz: number): number {
+  return time * rateHz + 2 * landings;
+}
+
+/** A generation's physics work (`integrations` summed over its walkers) and simulated seconds,
+ *  from its metrics (`stride` f64s a walker). */
+export function generationWork(metrics: Float64Array, stride: number, rateHz: number): { work: number; simulated: number } {
+  let work = 0;
+  let simulated = 0;
+  for (let i = 0; i < metrics.length; i += stride) {
+    const m = (key: number): number => metrics[i + key]!;
+    const landings = m(Metric.steps) + m(Metric.stumbles) + m(Metric.scuffs) + m(Metric.stutters) + m(Metric.replants);
+    simulated += m(Metric.survived);
+    work += integrations(m(Metric.survived), landings, rateHz);
+  }
+  return { work, simulated };
+}
+
 /** Seconds left for `remaining` generations of `population` walkers, each simulated for at most
  *  `seconds`, after `costs` (oldest first). 0 when nothing remains; the last generation's cost
  *  times the count when there is no trend to read yet.
  *
- *  A generation's running time is a fixed part (handing the population out and the metrics
- *  back, breeding, the page's own work) plus a part proportional to the simulated seconds its
- *  walkers lived. The simulated seconds are the kernel's, the same on every machine and smooth
- *  from generation to generation, while the running time jitters: so the trend is read from the
- *  simulated seconds (walkers live longer as the run goes, up to the whole trial), and the
- *  running time as a line in them, fitted to the recent generations. Both fits are Theil-Sen
- *  (the median of the slopes between every two generations, the line through the median), so
- *  one slow generation (a worker restarted) does not move them. */
+ *  A generation's running time is in proportion to its physics work (`integrations`), so the
+ *  price is one number, the median of the recent generations' running time per integration,
+ *  which one slow generation does not move. The work is the kernel's, the same on every machine
+ *  and smooth from generation to generation, so its trend is read from it (walkers live longer
+ *  as the run goes) as a Theil-Sen line (the median of the slopes between every two generations,
+ *  the line through the median), never falling, its slope fading by `TREND_FADE` a generation,
+ *  and capped at every walker living the whole trial at the recent work per simulated second. */
 export function remainingSeconds(costs: readonly GenerationCost[], remaining: number, population: number, seconds: number): number {
   if (remaining <= 0 || costs.length === 0) return 0;
   // The first generation also paid for starting up (workers, compiling): not a cost to extend.
   const recent = (costs.length > 2 ? costs.slice(1) : costs).slice(-ETA_WINDOW);
+  const worked = recent.filter((c) => c.work > 0);
+  // Nothing simulated at all (no work to price by): the recent running time, as it is.
+  if (worked.length === 0) return (median(recent.map((c) => c.ms)) * (remaining + PICK_GENERATIONS)) / 1000;
+  const works = recent.map((c) => c.work);
   const index = recent.map((_, i) => i);
-  const simulated = recent.map((c) => c.simulated);
-  const ms = recent.map((c) => c.ms);
-  // Walkers never live shorter on the whole, nor longer than the whole trial.
-  const simSlope = Math.max(0, theilSen(index, simulated));
-  const simIntercept = median(simulated.map((y, k) => y - simSlope * k));
-  const simAt = (i: number): number => Math.min(population * seconds, simIntercept + simSlope * i);
-  // Running time per simulated second, never negative; with the simulated seconds too even to
-  // read it (a run at the cap, or one generation known), the recent level.
-  const perSecond = Math.max(0, theilSen(simulated, ms));
-  const level = median(ms.map((y, k) => y - perSecond * simulated[k]!));
-  const n = recent.length;
-  const at = (j: number): number => Math.max(0, level + perSecond * simAt(n - 1 + j));
+  const slope = Math.max(0, theilSen(index, works));
+  const intercept = median(works.map((y, k) => y - slope * k));
+  const lived = worked.filter((c) => c.simulated > 0);
+  const cap = lived.length > 0 ? population * seconds * median(lived.map((c) => c.work / c.simulated)) : Infinity;
+  const perWork = median(worked.map((c) => c.ms / c.work));
+  // The trend's work at the latest generation, then its growth, fading generation by generation.
+  let work = intercept + slope * (recent.length - 1);
+  let growth = slope;
   let total = 0;
-  for (let j = 1; j <= remaining; j++) total += at(j);
+  let last = 0;
+  for (let j = 1; j <= remaining; j++) {
+    growth *= TREND_FADE;
+    work += growth;
+    last = perWork * Math.max(0, Math.min(cap, work));
+    total += last;
+  }
   // The last generation also picks the run's result (the kernel replays its best candidates).
-  total += at(remaining) * PICK_GENERATIONS;
+  total += last * PICK_GENERATIONS;
   return total / 1000;
 }
 

@@ -165,6 +165,8 @@ export interface KernelFacts {
    *  after it. */
   settleSeconds: number;
   stableSeconds: number;
+  /** Physics steps per simulated second. */
+  rateHz: number;
   /** The kernel's exclusion reasons by code (0: none). */
   exclusionReasons: string[];
   layout: FrameLayout;
@@ -211,6 +213,7 @@ function readFacts(): KernelFacts {
     replaySeconds: raw.replaySeconds(),
     settleSeconds: raw.settleSeconds(),
     stableSeconds: raw.stableSeconds(),
+    rateHz: raw.rateHz(),
     exclusionReasons: reasons,
     layout: layoutOf(raw.traceColumnNames(), raw.bodyDimensions()),
     moreGenerations: raw.moreGenerations(),

@@ -7,7 +7,7 @@ import { EvolutionRun, type GaStart, type GenerationResult } from './ga';
 import { Metric, kernelFacts, metricsAt, type GaitMetrics } from './kernel';
 import { WorkerPool, type WorkerFault } from './pool';
 import { service } from './service';
-import { ETA_WINDOW, remainingSeconds, type GenerationCost } from './eta';
+import { ETA_WINDOW, generationWork, remainingSeconds, type GenerationCost } from './eta';
 import { EXCLUSION_CODES, RunHistory, type HistoryPoint } from './history';
 import { picksText, type RunPick } from './picks';
 import type { Settings } from './settings';
@@ -452,9 +452,8 @@ export class RunController {
     const elapsedMs = this.activeMs + performance.now() - this.activeSince;
     const elapsed = elapsedMs / 1000;
     // The time left from what the recent generations cost (a resumed run's, since it resumed).
-    let simulated = 0;
-    for (let i = Metric.survived; i < result.metrics.length; i += stride) simulated += result.metrics[i]!;
-    this.costs.push({ ms: elapsedMs - this.lastElapsedMs, simulated });
+    const { work, simulated } = generationWork(result.metrics, stride, kernelFacts().rateHz);
+    this.costs.push({ ms: elapsedMs - this.lastElapsedMs, work, simulated });
     // The start-up generation and the window the estimate reads: no more (eta.ts).
     if (this.costs.length > ETA_WINDOW + 1) this.costs.splice(1, 1);
     this.lastElapsedMs = elapsedMs;

@@ -114,6 +114,12 @@ pub fn evaluation_seconds() -> f64 {
     eval::EVALUATION_SECONDS
 }
 
+/// Physics steps per simulated second (kernel::sim::DEFAULT_RATE_HZ, the GA's and the replay's).
+#[wasm_bindgen(js_name = rateHz)]
+pub fn rate_hz() -> u32 {
+    kernel::sim::DEFAULT_RATE_HZ
+}
+
 #[wasm_bindgen(js_name = replaySeconds)]
 pub fn replay_seconds() -> f64 {
     eval::REPLAY_SECONDS
