@@ -4,6 +4,7 @@
 // each generation; the rows are printed).
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openSite, waitForState, type Site } from '../support/browser';
+import { waitForQuietMachine } from '../support/quiet';
 
 let site: Site;
 
@@ -23,6 +24,12 @@ describe('the time left', () => {
     // (417-555 ms against 290-330), which no estimate made from them can know.
     await page.goto(`${site.server.url}?lang=en&pop=200&gens=2&seed=1&workers=2&autostart=1`);
     await waitForState(page, ['done'], 120_000);
+    // And the machine quiet (the test before may still be closing its browser; the walker drawn
+    // at the warm-up's end keeps a core busy): the estimate's honesty is measured, not the
+    // machine's other work.
+    await page.goto('about:blank');
+    const busy = await waitForQuietMachine();
+    console.log(`machine ${busy === null ? 'load not measurable' : `${Math.round(busy * 100)}% busy`} before the run`);
     await page.goto(`${site.server.url}?lang=en&pop=6000&gens=12&seed=1&workers=2&autostart=1`);
     await waitForState(page, ['done'], 300_000);
     const timing = await page.evaluate(() => (window as unknown as { __sanwalk: { timing: { generation: number; eta: number; elapsed: number }[] } }).__sanwalk.timing);
