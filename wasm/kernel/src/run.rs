@@ -79,6 +79,52 @@ pub const MAX_PICKS: usize = 4;
 /// How many generations a run goes on for when the person breeds from picks at its end.
 pub const MORE_GENERATIONS: u64 = 20;
 
+/// The run's generations after a pick at generation `at` (0-based) of a run of `generations`:
+/// a pick at the last generation goes on past the end for `MORE_GENERATIONS` more, one before it
+/// leaves the run as it is, and one past the end is `None` (the run never gets there). The one
+/// rule `Evolution::pick` extends a run by and `picks_reach` foresees it with, so the two cannot
+/// disagree.
+fn reach_after_pick(generations: u64, at: u64) -> Option<u64> {
+    if at >= generations {
+        None
+    } else if at + 1 == generations {
+        Some(generations.saturating_add(MORE_GENERATIONS))
+    } else {
+        Some(generations)
+    }
+}
+
+/// Where a run's picks reach (`picks_reach`).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Reach {
+    /// The run's generations with the kept picks: the asked number, plus `MORE_GENERATIONS` for
+    /// each kept pick at an end.
+    pub generations: u64,
+    /// For each pick, in order: whether the run gets to its generation (false: past the end).
+    pub kept: Vec<bool>,
+}
+
+/// How far a run of `asked` generations goes with picks at `pick_generations` (0-based, rising,
+/// as `sanwalk evolve --picks` and a shared link give them), and which of them it gets to, before
+/// it runs: walking the picks in order, one at or before the current last generation is kept, and
+/// one at it goes on past the end (`reach_after_pick`), so a later pick may lie in generations
+/// only an earlier pick made (asked 60, picks 59 and 79: a run of 100). A pick past the current
+/// end is not kept and changes nothing (nor do the later ones, which are past it too).
+pub fn picks_reach(asked: u64, pick_generations: &[u64]) -> Reach {
+    let mut generations = asked;
+    let kept = pick_generations
+        .iter()
+        .map(|&at| match reach_after_pick(generations, at) {
+            Some(reached) => {
+                generations = reached;
+                true
+            }
+            None => false,
+        })
+        .collect();
+    Reach { generations, kept }
+}
+
 impl Evolution {
     /// Generation 0: random genomes from the seed, individual 0 replaced by `config.from`.
     pub fn new(config: Config) -> Evolution {
@@ -221,11 +267,13 @@ impl Evolution {
         if favourites.len() > self.config.size {
             return Err("more picks than the population holds".into());
         }
-        if self.generation + 1 >= self.config.generations {
+        let generations =
+            reach_after_pick(self.config.generations, self.generation).expect("a run's generation is within it");
+        if generations > self.config.generations {
             // Picks at the last generation, before or after it is evaluated, go on past the
             // end: the run gets `MORE_GENERATIONS` more, the last of them again an end (the
             // gallery kept, the result picked). The next generation is the same either way.
-            self.config.generations += MORE_GENERATIONS;
+            self.config.generations = generations;
             self.end_picked = !self.done;
         }
         if self.done {
@@ -406,6 +454,52 @@ mod tests {
         }
         assert_eq!(run.generation() + 1, 5 + MORE_GENERATIONS);
         assert!(run.advance(evaluate_all(run.population())).is_err(), "an end again");
+    }
+
+    /// `picks_reach` foresees what `Evolution::pick` does: a run of 2 with picks before the end
+    /// (0), at it (1: on to 22), at the end that pick made (21: on to 42) and past the last end
+    /// (42) ends where it said, having met exactly the picks it kept, whether the picks at an end
+    /// come before it is evaluated (as `--picks` gives them) or after (as the page's end does).
+    #[test]
+    fn picks_reach_where_the_run_goes() {
+        let asked = 2;
+        let at = [0, 1, 1 + MORE_GENERATIONS, 2 + 2 * MORE_GENERATIONS];
+        let reach = picks_reach(asked, &at);
+        assert_eq!(reach, Reach { generations: 2 + 2 * MORE_GENERATIONS, kept: vec![true, true, true, false] });
+        let config = Config { size: 8, generations: asked, ..config() };
+        for after_end in [false, true] {
+            let mut run = Evolution::new(config.clone());
+            let mut met = vec![false; at.len()];
+            let mut meet = |run: &mut Evolution, favourite: Genome| {
+                if let Some(i) = at.iter().position(|&k| k == run.generation()) {
+                    met[i] = true;
+                    run.pick(vec![favourite]).unwrap();
+                }
+            };
+            loop {
+                let last = run.generation() + 1 == run.config().generations;
+                if !(after_end && last) {
+                    let favourite = run.population()[1].clone();
+                    meet(&mut run, favourite);
+                }
+                let outcomes = evaluate_all(run.population());
+                run.advance(outcomes).unwrap();
+                if run.is_done() && after_end {
+                    let favourite = run.evaluated()[1].clone();
+                    meet(&mut run, favourite);
+                }
+                if run.is_done() {
+                    break;
+                }
+            }
+            assert_eq!(run.config().generations, reach.generations, "after the end: {after_end}");
+            assert_eq!(run.generation() + 1, reach.generations);
+            assert_eq!(met, reach.kept, "after the end: {after_end}");
+        }
+        // Past the asked end at once: nothing kept, nothing added; no picks, the asked run.
+        assert_eq!(picks_reach(5, &[5, 30]), Reach { generations: 5, kept: vec![false, false] });
+        assert_eq!(picks_reach(5, &[]), Reach { generations: 5, kept: Vec::new() });
+        assert_eq!(picks_reach(5, &[2]), Reach { generations: 5, kept: vec![true] });
     }
 
     #[test]
