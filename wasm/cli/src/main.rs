@@ -186,6 +186,18 @@ fn operators(a: &Args) -> Result<Operators, String> {
 /// generation whose best walks in its 20 s replay, and counts the generations run (more than
 /// asked when picks at the end went on past it).
 fn run_one(spec: &RunSpec, verbose: bool) -> Result<(run::Evolved, Option<u64>, u64), String> {
+    // Where the picks reach, before anything runs: a pick past the end is refused at once, not
+    // found out after the whole evolution (the kernel's rule, the one `Evolution::pick` uses).
+    let reach = run::picks_reach(spec.gens, &spec.picks.iter().map(|(k, _)| *k).collect::<Vec<_>>());
+    if let Some(past) = reach.kept.iter().position(|kept| !kept) {
+        return Err(format!(
+            "--picks at generation {}, but the run ends at generation {} (counted from 0; only a pick at the \
+             last generation goes on past the end, for {} more)",
+            spec.picks[past].0,
+            reach.generations - 1,
+            run::MORE_GENERATIONS
+        ));
+    }
     let mut settings = Settings::new(spec.target, EVAL_SECONDS);
     settings.style = spec.style;
     let mut first_walk = None;
@@ -218,10 +230,9 @@ fn run_one(spec: &RunSpec, verbose: bool) -> Result<(run::Evolved, Option<u64>, 
         }
         clock = Instant::now();
     }
-    if let Some((k, _)) = spec.picks.get(picked) {
-        return Err(format!("--picks at generation {k}, but the run ended at generation {}", run.generation()));
-    }
     let generations = run.config().generations;
+    // The reach said so before the run: the kernel extends a run by the same rule.
+    assert_eq!((picked, generations), (spec.picks.len(), reach.generations), "the picks reach where the run went");
     Ok((run.finish(), first_walk, generations))
 }
 

@@ -217,17 +217,29 @@ fn picks_are_part_of_the_run() {
     assert_eq!(more.len(), total);
     assert_eq!(more_json["generations_run"], total);
     assert_eq!(more[..6], plain_lines[..], "the asked generations are the plain run's");
+    let more = kernel::run::MORE_GENERATIONS;
+    // A pick at the end a pick made (gens 2: 1 goes on to 22, 21 to 42) is reached.
+    let twice =
+        sanwalk(&["evolve", "--step", "0.5", "--pop", "4", "--gens", "2", "--picks", &format!("1:{code};21:{code}")]);
+    assert!(twice.status.success(), "{}", String::from_utf8_lossy(&twice.stderr));
+    let twice_lines = deterministic_lines(&twice.stdout).into_iter().filter(|l| l.starts_with("generation")).count();
+    assert_eq!(twice_lines as u64, 2 + 2 * more);
+    // Bad picks are refused before the run starts: no generation is evaluated (no line printed).
     for (picks, says) in [
-        ("2:not-a-code".to_string(), "--picks"),
-        (format!("1:{code};0:{code}"), "generations must rise"),
-        (format!("9:{code}"), "the run ended at generation"),
+        ("2:not-a-code".to_string(), "--picks".to_string()),
+        (format!("1:{code};0:{code}"), "generations must rise".to_string()),
+        (format!("9:{code}"), "--picks at generation 9, but the run ends at generation 1".to_string()),
+        (format!("2:{code}"), "--picks at generation 2, but the run ends at generation 1".to_string()),
+        (
+            format!("1:{code};22:{code}"),
+            format!("--picks at generation 22, but the run ends at generation {}", 1 + more),
+        ),
+        (format!("0:{code};1:{code};{}:{code}", 2 + 2 * more), format!("the run ends at generation {}", 1 + more)),
     ] {
         let bad = sanwalk(&["evolve", "--step", "0.5", "--pop", "4", "--gens", "2", "--picks", &picks]);
         assert_eq!(bad.status.code(), Some(2), "{picks}");
-        assert!(
-            String::from_utf8_lossy(&bad.stderr).contains(says),
-            "{picks}: {}",
-            String::from_utf8_lossy(&bad.stderr)
-        );
+        let stderr = String::from_utf8_lossy(&bad.stderr);
+        assert!(stderr.contains(&says), "{picks}: {stderr}");
+        assert!(bad.stdout.is_empty(), "{picks}: refused after running: {}", String::from_utf8_lossy(&bad.stdout));
     }
 }
