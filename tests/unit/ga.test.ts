@@ -2,9 +2,9 @@
 // splits it) ends with the same genome as the native `sanwalk evolve`.
 import { describe, expect, it } from 'vitest';
 import type { GenerationResult } from '../../web/engine/ga';
-import { kernelFacts, encodeCode, evaluate, genomeBytes, maxPicks, moreGenerations, newEvolution, resumeEvolution } from '../../web/engine/kernel';
+import { kernelFacts, encodeCode, evaluate, genomeBytes, maxPicks, moreGenerations, newEvolution, picksReach, resumeEvolution } from '../../web/engine/kernel';
 import { EvolutionRun, type GaSettings } from '../../web/engine/ga';
-import { MAX_FAVOURITES, isPicksError, parsePicks, picksReach, picksText } from '../../web/engine/picks';
+import { MAX_FAVOURITES, isPicksError, parsePicks, picksText } from '../../web/engine/picks';
 import { cliEvolveCode, cliEvolveJson } from '../support/cli';
 import { evolveInNode, loadKernel, nodeGaKernel, nodeService } from '../support/kernel-node';
 
@@ -223,7 +223,12 @@ describe('GA loop', () => {
       const picks = run.picks;
       expect(picks.map((p) => p.generation)).toEqual([1, 1 + more]);
       // A link with these picks reaches the second: it exists thanks to the first.
-      expect(picksReach(picks, 2, more)).toEqual({ generations: 2 + 2 * more, kept: picks, past: [] });
+      expect(
+        picksReach(
+          2,
+          picks.map((p) => p.generation),
+        ),
+      ).toEqual({ generations: 2 + 2 * more, kept: [true, true] });
       const json = cliEvolveJson({ step: 0.5, pop: 16, gens: 2, seed: 2, picks: picksText(picks) });
       expect(json.generations_run).toBe(2 + 2 * more);
       expect(encodeCode(results.at(-1)!.bestGenome)).toBe(json.code);
@@ -291,17 +296,21 @@ describe('picks text', () => {
     expect(key('5:AQ;3:AQ')).toBe('picksOrder');
   });
 
-  it('reach past the end as the kernel extends the run: gens=60 with 59:A;79:B runs to 100, a pick after the end is refused', () => {
-    const A = { generation: 59, codes: ['AQ'] };
-    const B = { generation: 79, codes: ['Ag'] };
-    expect(picksReach([A, B], 60, 20)).toEqual({ generations: 100, kept: [A, B], past: [] });
+  it("reach past the end by the kernel's rule: gens=60 with 59:A;79:B runs to 100, a pick after the end is not kept", async () => {
+    loadKernel();
+    const more = moreGenerations();
+    expect(picksReach(60, [59, 59 + more])).toEqual({ generations: 60 + 2 * more, kept: [true, true] });
     // Before the end: no extension.
-    expect(picksReach([{ generation: 30, codes: ['AQ'] }], 60, 20)).toEqual({ generations: 60, kept: [{ generation: 30, codes: ['AQ'] }], past: [] });
-    // 80 is past the end of 59:A's run (0..79); 60 is past the asked run's.
-    const late = { generation: 80, codes: ['Aw'] };
-    expect(picksReach([A, late], 60, 20)).toEqual({ generations: 80, kept: [A], past: [late] });
-    expect(picksReach([{ generation: 60, codes: ['AQ'] }, B], 60, 20)).toEqual({ generations: 60, kept: [], past: [{ generation: 60, codes: ['AQ'] }, B] });
-    expect(picksReach([], 60, 20)).toEqual({ generations: 60, kept: [], past: [] });
+    expect(picksReach(60, [30])).toEqual({ generations: 60, kept: [true] });
+    // 60 + more is past the end of 59's run (0..59 + more); 60 is past the asked run's.
+    expect(picksReach(60, [59, 60 + more])).toEqual({ generations: 60 + more, kept: [true, false] });
+    expect(picksReach(60, [60, 59 + more])).toEqual({ generations: 60, kept: [false, false] });
+    expect(picksReach(60, [])).toEqual({ generations: 60, kept: [] });
+    // Through the facade (the page's main thread asks the service), the same answer.
+    expect(await nodeService().picksReach(60, [59, 60 + more])).toEqual({ generations: 60 + more, kept: [true, false] });
+    // A number the kernel cannot count in is an error, not a wrapped generation.
+    expect(() => picksReach(60, [2 ** 32])).toThrow(/not a generation/);
+    expect(() => picksReach(-1, [])).toThrow(/not a generation/);
   });
 
   it('allows as many favourites as the kernel takes', () => {

@@ -1,11 +1,11 @@
 // The picks a "Share run" link carries (`?picks=K:CODE,CODE;…`, as `sanwalk evolve --picks`):
 // the run the link starts breeds from the same favourites at the same generations. A pick at the
 // run's last generation goes on past the end for the kernel's `moreGenerations()`, so a later
-// pick may be at a generation only it made (gens=60, picks 59:A;79:B: to 80, then to 100). A
-// damaged picks text, a code the kernel cannot read, or a pick past the run's end (which
-// `sanwalk evolve --picks` refuses) is said in a message and left out; the run and the app go on.
-import { kernelFacts } from '../engine/kernel';
-import { isPicksError, parsePicks, picksReach, type RunPick } from '../engine/picks';
+// pick may be at a generation only it made (gens=60, picks 59:A;79:B: to 80, then to 100); the
+// kernel says where they reach (`picksReach`, its rule for `Evolution.pick`). A damaged picks
+// text, a code the kernel cannot read, or a pick past the run's end (which `sanwalk evolve
+// --picks` refuses) is said in a message and left out; the run and the app go on.
+import { isPicksError, parsePicks, type RunPick } from '../engine/picks';
 import { service } from '../engine/service';
 import { errorMessage } from '../lib/errors';
 import { t } from '../lib/i18n';
@@ -40,10 +40,14 @@ export class LinkPicks {
       const kernel = await service();
       // Favourites at generation K breed generation K + 1; at the run's last generation (as far
       // as the picks before took it) the run goes on past the end.
-      const reach = picksReach(picks, generations, kernelFacts().moreGenerations);
-      kept = reach.kept;
+      const reach = await kernel.picksReach(
+        generations,
+        picks.map((p) => p.generation),
+      );
+      kept = picks.filter((_, i) => reach.kept[i]);
+      const past = picks.filter((_, i) => !reach.kept[i]);
       // Shown as the link writes generations (from 0, as --picks).
-      if (reach.past.length > 0) this.message(t('picksPastEnd', { generation: reach.past.map((p) => p.generation).join(', '), last: reach.generations - 1 }));
+      if (past.length > 0) this.message(t('picksPastEnd', { generation: past.map((p) => p.generation).join(', '), last: reach.generations - 1 }));
       for (const p of kept) for (const code of p.codes) await kernel.decodeCode(code);
     } catch (error) {
       this.message(t('picksBadCode', { reason: errorMessage(error) }));

@@ -240,6 +240,12 @@ export const facade = {
 
   // Links (share/): decoding a link and replaying its gait, and "evolve from here".
 
+  /** Where a link's picks (at `generations`, rising) reach in a run of `asked` generations, and
+   *  which the run gets to (the kernel's rule: `kernel.picksReach`). */
+  async picksReach(asked: number, generations: number[]): Promise<kernel.PicksReach> {
+    return kernel.picksReach(asked, generations);
+  },
+
   /** Decodes a link and replays its gait at the link's step length (else `target`). */
   async loadLink(text: string, target: number): Promise<LoadedLink> {
     return loadLink(kernel, text, target);

@@ -462,6 +462,33 @@ export function moreGenerations(): number {
   return raw.moreGenerations();
 }
 
+/** Where a run's picks reach (`picksReach`). */
+export interface PicksReach {
+  /** The run's generations with the kept picks: the asked number, plus `moreGenerations()` for
+   *  each kept pick at an end. */
+  generations: number;
+  /** Per pick, in order: whether the run gets to its generation (false: past the end). */
+  kept: boolean[];
+}
+
+/** How far a run of `asked` generations goes with picks at `generations` (0-based, rising, as
+ *  `parsePicks` gives them), and which of them it gets to: the kernel's rule
+ *  (kernel::run::picks_reach, the one `Evolution.pick` extends a run by, and `sanwalk evolve
+ *  --picks` refuses a pick past the end with). A pick at the last generation so far goes on past
+ *  the end for `moreGenerations()`, so a later pick may lie in generations only it made. */
+export function picksReach(asked: number, generations: readonly number[]): PicksReach {
+  assertReady();
+  // The kernel counts generations in u32s: a number that is not one would wrap silently.
+  for (const n of [asked, ...generations]) if (!Number.isInteger(n) || n < 0 || n > 0xffffffff) throw new Error(`${n} is not a generation`);
+  let r: Uint32Array;
+  try {
+    r = raw.picksReach(asked, Uint32Array.from(generations));
+  } catch (error) {
+    throw asError(error);
+  }
+  return { generations: r[0]!, kept: Array.from(r.subarray(1), (k) => k === 1) };
+}
+
 /** A stick-figure strip of one stride of the walk (the paper's figure 4) as SVG text, written
  *  by the kernel (kernel::export::strip_svg): `figures` poses over one walk cycle, side by side.
  *  Throws an Error saying why not (a walk without a whole stride). */

@@ -50,24 +50,3 @@ export function parsePicks(text: string): RunPick[] | PicksError {
 export function isPicksError(v: RunPick[] | PicksError): v is PicksError {
   return !Array.isArray(v);
 }
-
-/** How far a run of `asked` generations goes with these picks (rising, as `parsePicks` gives
- *  them), as the kernel's `Evolution.pick` extends it: a pick at the run's last generation goes
- *  on past the end for `more` generations (`moreGenerations()`), so a later pick may be at a
- *  generation only that pick made. `generations` is the run's total with the picks `kept`;
- *  `past` are those after its end, which the run never reaches (`sanwalk evolve --picks`
- *  refuses them). */
-export function picksReach(picks: readonly RunPick[], asked: number, more: number): { generations: number; kept: RunPick[]; past: RunPick[] } {
-  let generations = asked;
-  const kept: RunPick[] = [];
-  const past: RunPick[] = [];
-  for (const p of picks) {
-    if (p.generation > generations - 1) {
-      past.push(p);
-      continue;
-    }
-    kept.push(p);
-    if (p.generation === generations - 1) generations += more;
-  }
-  return { generations, kept, past };
-}

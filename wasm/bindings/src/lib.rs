@@ -540,6 +540,22 @@ pub fn more_generations() -> u32 {
     kernel::run::MORE_GENERATIONS as u32
 }
 
+/// Where a run's picks reach (kernel::run::picks_reach, by the rule `Evolution.pick` extends a
+/// run with): for a run of `asked` generations and picks at `generations` (0-based, rising),
+/// `[total, kept…]`: the run's generations with the kept picks, then per pick 1 if the run gets
+/// to it and 0 if it lies past the end (as `sanwalk evolve --picks` refuses it).
+#[wasm_bindgen(js_name = picksReach)]
+pub fn picks_reach(asked: u32, generations: &[u32]) -> Result<Vec<u32>, JsError> {
+    let at: Vec<u64> = generations.iter().map(|&g| g as u64).collect();
+    let reach = kernel::run::picks_reach(asked as u64, &at);
+    // Only picks at the ends of a run near u32::MAX generations could take it past (the page
+    // counts generations in u32s, as `Evolution.generations()`).
+    let total = u32::try_from(reach.generations).map_err(|_| {
+        JsError::new(&format!("a run of {} generations is more than a run may have", reach.generations))
+    })?;
+    Ok(std::iter::once(total).chain(reach.kept.iter().map(|&kept| kept as u32)).collect())
+}
+
 /// A stick-figure strip of one stride of the walk (the paper's figure 4), as SVG text
 /// (kernel::export::strip_svg): `figures` poses over one walk cycle, side by side.
 #[wasm_bindgen(js_name = stripSvg)]
