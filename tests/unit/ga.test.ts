@@ -160,8 +160,10 @@ describe('GA loop', () => {
       // A run saved past its asked end resumes only with its generations now.
       const population = run.population();
       const none = [new Uint8Array(0), new Float64Array(0)] as const;
-      expect(() => resumeEvolution(config, 2, population, ...none)).toThrow(/past the run/);
-      const resumed = resumeEvolution({ ...config, generations: run.generations() }, 2, population, ...none);
+      expect(() => resumeEvolution(config, 2, 2, population, ...none)).toThrow(/past the run/);
+      // Its asked generations are its generations now less whole extensions past an end.
+      expect(() => resumeEvolution({ ...config, generations: run.generations() }, 3, 2, population, ...none)).toThrow(/asked for 3/);
+      const resumed = resumeEvolution({ ...config, generations: run.generations() }, 2, 2, population, ...none);
       expect([resumed.generation(), resumed.generations(), resumed.isDone()]).toEqual([2, 2 + moreGenerations(), false]);
       resumed.free();
     } finally {

@@ -38,11 +38,13 @@ export interface ShownWalk {
 }
 
 /** Where a saved run resumes: the generation to evaluate next, its population and the archive's
- *  parts (empty for a run seeded by "evolve from here"). */
+ *  parts (empty for a run seeded by "evolve from here"), and the generations it was asked for
+ *  when picks at an end took it past them (the run's config has its generations then). */
 export interface RunStart {
   generation: number;
   population: Uint8Array;
   archive?: ArchiveParts;
+  asked?: number;
 }
 
 export interface ArchiveParts {
@@ -130,7 +132,7 @@ export const facade = {
   /** A new run (or a saved one resumed); returns its handle and the generation to evaluate. */
   async runStart(config: kernel.EvolutionConfig, start?: RunStart): Promise<{ id: number; archived: number; generations: number } & RunStep> {
     const r = start
-      ? kernel.resumeEvolution(config, start.generation, start.population, start.archive?.genomes ?? new Uint8Array(0), start.archive?.metrics ?? new Float64Array(0))
+      ? kernel.resumeEvolution(config, start.asked ?? config.generations, start.generation, start.population, start.archive?.genomes ?? new Uint8Array(0), start.archive?.metrics ?? new Float64Array(0))
       : kernel.newEvolution(config);
     const id = nextRun++;
     runs.set(id, r);

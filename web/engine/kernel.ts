@@ -525,12 +525,15 @@ export function newEvolution(c: EvolutionConfig, from: Uint8Array = new Uint8Arr
   return new raw.Evolution(c.seed, c.population, c.generations, c.target, c.seconds, asked(c.style?.cadence), asked(c.style?.kneeLift), c.archiveShare, from);
 }
 
-/** A run saved before evaluating `generation`: its population and its archive's parts. */
-export function resumeEvolution(c: EvolutionConfig, generation: number, population: Uint8Array, archiveGenomes: Uint8Array, archiveMetrics: Float64Array): Evolution {
+/** A run saved before evaluating `generation`: its population and its archive's parts.
+ *  `c.generations` is the run's generations then, `askedGenerations` what it was asked for
+ *  (fewer when picks at an end went on past it). */
+export function resumeEvolution(c: EvolutionConfig, askedGenerations: number, generation: number, population: Uint8Array, archiveGenomes: Uint8Array, archiveMetrics: Float64Array): Evolution {
   assertReady();
   return raw.Evolution.resume(
     c.seed,
     c.population,
+    askedGenerations,
     c.generations,
     c.target,
     c.seconds,

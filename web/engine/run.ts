@@ -271,7 +271,7 @@ export class RunController {
         seed: settings.seed,
         seconds: kernelFacts().evaluationSeconds,
       };
-      const start = from ? { ...from.start, archive: from.archive } : undefined;
+      const start = from ? { ...from.start, archive: from.archive, asked: settings.generations } : undefined;
       evolution = await EvolutionRun.start(await service(), ga, start, from?.picks ?? picks);
     } catch (error) {
       if (id === this.runId) this.fail(error);

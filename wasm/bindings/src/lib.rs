@@ -361,10 +361,12 @@ impl EvolutionRun {
     }
 
     /// A run saved before evaluating `generation`: its population and its archive's parts.
+    /// `generations` is the run's then (more than `asked` when picks at an end went on past it).
     #[allow(clippy::too_many_arguments)]
     pub fn resume(
         seed: u32,
         pop: u32,
+        asked: u32,
         generations: u32,
         target: f64,
         seconds: f64,
@@ -378,8 +380,9 @@ impl EvolutionRun {
     ) -> Result<EvolutionRun, JsError> {
         let config = run_config(seed, pop, generations, target, seconds, cadence, knee_lift, archive_share)?;
         let archive = Archive::from_parts(archive_genomes, archive_metrics).map_err(|e| JsError::new(&e))?;
-        let inner = kernel::run::Evolution::resume(config, generation as u64, genomes(population)?, archive)
-            .map_err(|e| JsError::new(&e))?;
+        let inner =
+            kernel::run::Evolution::resume(config, asked as u64, generation as u64, genomes(population)?, archive)
+                .map_err(|e| JsError::new(&e))?;
         Ok(EvolutionRun { inner })
     }
 

@@ -71,6 +71,9 @@ pub struct Evolution {
     /// Picks came at the last generation before it was evaluated: it is still an end, whose
     /// report's best is the run's pick, as when the picks come after it.
     end_picked: bool,
+    /// The generations the run was asked for: its ends are this and each `MORE_GENERATIONS`
+    /// after it that a pick went on to (`was_an_end`).
+    asked: u64,
 }
 
 /// How many favourites a person may pick at once.
@@ -132,18 +135,29 @@ impl Evolution {
         if let Some(g) = &config.from {
             population[0] = g.clone();
         }
-        Evolution::resume(config, 0, population, Archive::new()).expect("a fresh run is whole")
+        let asked = config.generations;
+        Evolution::resume(config, asked, 0, population, Archive::new()).expect("a fresh run is whole")
     }
 
-    /// A run saved before evaluating `generation`: its population and archive.
+    /// A run saved before evaluating `generation`: its population and archive. `asked` is the
+    /// generations it was asked for, `config.generations` its generations then (more when picks
+    /// at an end went on past it), so that a pick at an earlier end made again (the page replays
+    /// a run's picks when it resumes) reports the run's pick there, as it did the first time.
     pub fn resume(
         config: Config,
+        asked: u64,
         generation: u64,
         population: Vec<Genome>,
         archive: Archive,
     ) -> Result<Evolution, String> {
         if config.size == 0 || config.generations == 0 {
             return Err("a run needs at least one genome and one generation".into());
+        }
+        if asked == 0 || asked > config.generations || !(config.generations - asked).is_multiple_of(MORE_GENERATIONS) {
+            return Err(format!(
+                "a run asked for {asked} generations cannot have {} (picks at an end add {MORE_GENERATIONS})",
+                config.generations
+            ));
         }
         if population.len() != config.size {
             return Err(format!("a run of {} genomes cannot resume from {}", config.size, population.len()));
@@ -162,6 +176,7 @@ impl Evolution {
             done: false,
             picks: Vec::new(),
             end_picked: false,
+            asked,
         })
     }
 
@@ -275,6 +290,9 @@ impl Evolution {
             // gallery kept, the result picked). The next generation is the same either way.
             self.config.generations = generations;
             self.end_picked = !self.done;
+        } else if self.was_an_end(self.generation) {
+            // The same picks made again at an end they already went on from (a resumed run).
+            self.end_picked = !self.done;
         }
         if self.done {
             let Config { seed, size, ref ops, .. } = self.config;
@@ -285,6 +303,13 @@ impl Evolution {
             self.picks = favourites;
         }
         Ok(())
+    }
+
+    /// Whether `generation` was the run's last before picks at it went on past it: the asked
+    /// last generation, or the last of `MORE_GENERATIONS` more after it, within the run now.
+    fn was_an_end(&self, generation: u64) -> bool {
+        let after = generation + 1;
+        after >= self.asked && after < self.config.generations && (after - self.asked).is_multiple_of(MORE_GENERATIONS)
     }
 
     /// The generation `advance` last took (what its report is of).
@@ -377,7 +402,8 @@ mod tests {
         let (bytes, metrics) = first.archive().to_parts();
         let archive = Archive::from_parts(&bytes, &metrics).unwrap();
         let mut resumed =
-            Evolution::resume(config(), first.generation(), first.population().to_vec(), archive).unwrap();
+            Evolution::resume(config(), config().generations, first.generation(), first.population().to_vec(), archive)
+                .unwrap();
         assert_eq!(resumed.generation(), 2);
         while !resumed.is_done() {
             let outcomes = evaluate_all(resumed.population());
@@ -512,7 +538,18 @@ mod tests {
         }
         assert!(run.is_done());
         assert!(run.advance(evaluate_all(run.population())).is_err(), "a finished run takes no more");
-        assert!(Evolution::resume(config(), 5, initial_population(3, 24), Archive::new()).is_err());
-        assert!(Evolution::resume(config(), 0, initial_population(3, 23), Archive::new()).is_err());
+        assert!(
+            Evolution::resume(config(), config().generations, 5, initial_population(3, 24), Archive::new()).is_err()
+        );
+        assert!(
+            Evolution::resume(config(), config().generations, 0, initial_population(3, 23), Archive::new()).is_err()
+        );
+        // The asked generations must be the run's, less whole extensions past an end.
+        let extended = Config { generations: 5 + MORE_GENERATIONS, ..config() };
+        assert!(Evolution::resume(extended.clone(), 5, 7, initial_population(3, 24), Archive::new()).is_ok());
+        for asked in [0, 4, 6, 5 + 2 * MORE_GENERATIONS] {
+            let resumed = Evolution::resume(extended.clone(), asked, 7, initial_population(3, 24), Archive::new());
+            assert!(resumed.is_err(), "asked {asked}");
+        }
     }
 }

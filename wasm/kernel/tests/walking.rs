@@ -342,7 +342,8 @@ fn the_step_length_is_hip_travel_per_step() {
 
 /// An end's report names the run's pick (an honest walk), not the fittest, also when the person
 /// picks at the last generation before it is evaluated and the run goes on past it: the page's
-/// history is the same whether the pick came before or after the end.
+/// history is the same whether the pick came before or after the end, and when a run saved with
+/// that pick in flight resumes (the page makes its picks again) and reaches the old end.
 #[test]
 fn an_end_picked_before_it_is_evaluated_reports_the_runs_pick() {
     let settings = Settings::new(0.5, 10.0);
@@ -354,22 +355,38 @@ fn an_end_picked_before_it_is_evaluated_reports_the_runs_pick() {
         ops: Operators::default(),
         from: Some(walker().clone()),
     };
-    let end_report = |picks_before: bool| {
+    #[derive(PartialEq)]
+    enum Pick {
+        After,
+        Before,
+        Resumed,
+    }
+    let end_report = |how: Pick| {
         let mut run = run::Evolution::new(config.clone());
         let outcomes = run.population().iter().map(|g| kernel::evaluate(g, &settings)).collect();
         run.advance(outcomes).unwrap();
+        if how == Pick::Resumed {
+            // Saved before evaluating generation 1 with a pick there in flight: the run's
+            // generations then are 2 + MORE_GENERATIONS; it was asked for 2.
+            let saved = run::Config { generations: 2 + run::MORE_GENERATIONS, ..config.clone() };
+            run = run::Evolution::resume(saved, 2, run.generation(), run.population().to_vec(), run.archive().clone())
+                .unwrap();
+        }
         let at = run.population().iter().position(|g| g == walker()).expect("the walker is kept as an elite");
-        if picks_before {
+        if how != Pick::After {
             run.pick(vec![walker().clone()]).unwrap();
         }
         // A random genome made the fittest: the fittest is not the walk the run picks.
         let mut outcomes: Vec<_> = run.population().iter().map(|g| kernel::evaluate(g, &settings)).collect();
         let decoy = (at + 1) % outcomes.len();
         outcomes[decoy].fitness = outcomes[at].fitness + 1.0;
-        (run.advance(outcomes).unwrap().best, at, decoy)
+        let report = run.advance(outcomes).unwrap();
+        assert_eq!(run.config().generations, if how == Pick::After { 2 } else { 2 + run::MORE_GENERATIONS });
+        (report.best, at, decoy)
     };
-    let (after, at, decoy) = end_report(false);
+    let (after, at, decoy) = end_report(Pick::After);
     assert_ne!(at, decoy);
     assert_eq!(after, at, "the natural end reports the pick");
-    assert_eq!(end_report(true).0, at, "an end picked at before it is evaluated reports the pick too");
+    assert_eq!(end_report(Pick::Before).0, at, "an end picked at before it is evaluated reports the pick too");
+    assert_eq!(end_report(Pick::Resumed).0, at, "and so does that end when the run resumes with the pick");
 }
