@@ -1,6 +1,7 @@
 // The walker view a person judges a walk by (issue 17): a side view that frames the figure,
-// both legs in their own colours, orbit and zoom with a way back, slow motion, and a scrubber
-// over the stride that the gait-cycle chart follows. Everything waits on the page's own state
+// both legs in their own colours, orbit and zoom with a way back (by pointer and by keyboard),
+// slow motion, and a scrubber over the stride that the gait-cycle chart follows. Everything
+// waits on the page's own state
 // (`window.__sanwalkView`, `__sanwalkShown`, `__sanwalkTest.viewPlayback()`).
 import fs from 'node:fs';
 import os from 'node:os';
@@ -36,6 +37,12 @@ afterAll(async () => {
 const viewReport = (page: Page): Promise<ViewReport> => page.evaluate(() => (window as unknown as { __sanwalkView: ViewReport }).__sanwalkView);
 const playback = (page: Page): Promise<{ playing: boolean; speed: number; phase: number | null; time: number }> =>
   page.evaluate(() => (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<never> } }).__sanwalkTest.viewPlayback());
+
+/** Waits until the view reports `field` moved off `from`, and returns that report. */
+async function moved(page: Page, field: 'azimuth' | 'elevation' | 'distance', from: number): Promise<ViewReport> {
+  await page.waitForFunction(([f, x]) => Math.abs((window as unknown as { __sanwalkView: ViewReport }).__sanwalkView[f] - x) > 1e-4, [field, from] as const, { timeout: 10_000, polling: 100 });
+  return viewReport(page);
+}
 
 /** Opens the linked gait and waits until the view reports it walking in its default framing. */
 async function openWalk(page: Page): Promise<void> {
@@ -93,6 +100,108 @@ describe('the walker view', () => {
     expect(problems).toEqual({ console: [], pageErrors: [], failedRequests: [] });
     await page.close();
   });
+
+  // The same keys whether the scene draws in its worker or, where the browser cannot hand a
+  // canvas to one (no transferControlToOffscreen), on the page.
+  for (const backend of ['worker', 'page'] as const) {
+    it(`orbits, zooms and resets from the keyboard, drawn ${backend === 'worker' ? 'in a worker' : 'on the page'}; its keys do not scroll the page`, async () => {
+      const page = await site.context.newPage();
+      const problems = watchProblems(page);
+      if (backend === 'page') {
+        await page.addInitScript(() => {
+          delete (HTMLCanvasElement.prototype as Partial<HTMLCanvasElement>).transferControlToOffscreen;
+        });
+      }
+      await openWalk(page);
+      const canvas = page.locator('canvas.walker-canvas');
+      // A canvas handed to a worker has no context on the page; one drawn on the page has three's.
+      const onPage = await canvas.evaluate((c: HTMLCanvasElement) => {
+        try {
+          return c.getContext('webgl2') !== null;
+        } catch {
+          return false;
+        }
+      });
+      expect(onPage).toBe(backend === 'page');
+      // Paused, so the walk does not loop back to the default view (replay resets it) mid-test.
+      await page.locator('button.view-play').click();
+      await expect.poll(async () => (await playback(page)).playing, { timeout: 10_000 }).toBe(false);
+
+      // Named, described by its keys, and reached with Tab like the controls around it; the keys
+      // show over the view while it has the keyboard's focus.
+      expect(await canvas.getAttribute('tabindex')).toBe('0');
+      expect(await canvas.getAttribute('aria-label')).toMatch(/walker/);
+      const hint = page.locator(`#${await canvas.getAttribute('aria-describedby')}`);
+      expect(await hint.textContent()).toBe('Arrow keys orbit, + and - zoom, 0 or Home resets the view.');
+      await expect(hint.isVisible()).resolves.toBe(false);
+      await canvas.focus();
+      await page.keyboard.press('Shift+Tab');
+      await page.keyboard.press('Tab');
+      expect(await canvas.evaluate((c) => c === document.activeElement)).toBe(true);
+      await expect(hint.isVisible()).resolves.toBe(true);
+
+      // Every key as it reaches the window, after the view's listener: whether its default (a
+      // scroll, a focus move) was kept from happening.
+      await page.evaluate(() => {
+        const w = window as unknown as { __keysSeen: [string, boolean][] };
+        w.__keysSeen = [];
+        window.addEventListener('keydown', (e) => w.__keysSeen.push([e.key, e.defaultPrevented]));
+      });
+      // The page can scroll, so an arrow key the view let through would move it.
+      expect(await page.evaluate(() => document.documentElement.scrollHeight > innerHeight + 200)).toBe(true);
+      const scrolled = await page.evaluate(() => window.scrollY);
+
+      const STEP = Math.PI / 18;
+      const start = await viewReport(page);
+      expect(start.isDefault).toBe(true);
+      // Left and right turn the camera a step about the walker (to its left: azimuth down).
+      await page.keyboard.press('ArrowLeft');
+      const left = await moved(page, 'azimuth', start.azimuth);
+      expect(left.azimuth - start.azimuth).toBeCloseTo(-STEP, 3);
+      expect(left.distance).toBeCloseTo(start.distance, 3);
+      expect(left.isDefault).toBe(false);
+      // Up raises it a step.
+      await page.keyboard.press('ArrowUp');
+      const up = await moved(page, 'elevation', left.elevation);
+      expect(up.elevation - left.elevation).toBeCloseTo(STEP, 3);
+      // Down stops where dragging does, just above the ground plane (scene.ts: a polar angle of
+      // at most 90° - 0.02 rad). The keys reach the scene in order, so once Right has turned the
+      // camera back, the three Downs before it have been done.
+      for (const key of ['ArrowDown', 'ArrowDown', 'ArrowDown', 'ArrowRight']) await page.keyboard.press(key);
+      const low = await moved(page, 'azimuth', left.azimuth);
+      expect(low.azimuth).toBeCloseTo(start.azimuth, 3);
+      expect(low.elevation).toBeCloseTo(0.02, 3);
+      // And the arrows did not scroll the page (checked before Home, which would scroll it back).
+      expect(await page.evaluate(() => window.scrollY)).toBe(scrolled);
+      // + brings the camera 10% closer, - takes it back.
+      await page.keyboard.press('+');
+      const near = await moved(page, 'distance', low.distance);
+      expect(near.distance / low.distance).toBeCloseTo(1 / 1.1, 3);
+      await page.keyboard.press('-');
+      const far = await moved(page, 'distance', near.distance);
+      expect(far.distance).toBeCloseTo(low.distance, 3);
+      // Home is the Reset view button: the default view again; so is 0.
+      await page.keyboard.press('Home');
+      await page.waitForFunction(() => (window as unknown as { __sanwalkView: ViewReport }).__sanwalkView.isDefault, undefined, { timeout: 10_000, polling: 100 });
+      expect((await viewReport(page)).distance).toBeCloseTo(start.distance, 3);
+      await page.keyboard.press('=');
+      await moved(page, 'distance', start.distance);
+      await page.keyboard.press('0');
+      await page.waitForFunction(() => (window as unknown as { __sanwalkView: ViewReport }).__sanwalkView.isDefault, undefined, { timeout: 10_000, polling: 100 });
+
+      // None of them scrolled the page.
+      expect(await page.evaluate(() => window.scrollY)).toBe(scrolled);
+      // Tab is the page's: focus moves on, and the hint goes.
+      await page.keyboard.press('Tab');
+      expect(await canvas.evaluate((c) => c === document.activeElement)).toBe(false);
+      await expect(hint.isVisible()).resolves.toBe(false);
+      const seen = await page.evaluate(() => (window as unknown as { __keysSeen: [string, boolean][] }).__keysSeen);
+      const handled = ['ArrowLeft', 'ArrowUp', 'ArrowDown', 'ArrowDown', 'ArrowDown', 'ArrowRight', '+', '-', 'Home', '=', '0'];
+      expect(seen).toEqual([...handled.map((key) => [key, true]), ['Tab', false]]);
+      expect(problems).toEqual({ console: [], pageErrors: [], failedRequests: [] });
+      await page.close();
+    });
+  }
 
   it('plays in slow motion, and the scrubber pauses at a place in the stride that the gait-cycle chart marks', async () => {
     const page = await site.context.newPage();

@@ -4,6 +4,7 @@ import * as Comlink from 'comlink';
 import type { FrameLayout } from '../engine/kernel';
 import { WalkerScene, type Playback } from './scene';
 import { ElementProxy, type ForwardedEvent } from './pointer-proxy';
+import type { ViewMove } from './view-keys';
 
 type FrameCallback = (time: number) => void;
 const scope = self as unknown as { requestAnimationFrame?: (cb: FrameCallback) => number };
@@ -53,6 +54,9 @@ const api = {
   },
   resetView(): void {
     need().resetView();
+  },
+  nudge(move: ViewMove): void {
+    need().nudge(move);
   },
   seekPhase(phase: number): void {
     need().seekPhase(phase);

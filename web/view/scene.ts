@@ -9,6 +9,7 @@ import type { FrameLayout } from '../engine/kernel';
 import { footprintCounts, footprintsOf, type Footprint } from './footprints';
 import { BODY_COLOR, LEFT_LEG_COLOR, LegTrail, RIGHT_LEG_COLOR, buildUpperBody, stepLabel, upperBody } from './figure';
 import type { ElementProxy } from './pointer-proxy';
+import type { ViewMove } from './view-keys';
 
 /** The walker's colour; the e2e test looks for pixels of this hue on the canvas. */
 export const WALKER_COLOR = 0xff5a1f;
@@ -75,6 +76,10 @@ const DEFAULT_ELEVATION = (7 * Math.PI) / 180;
 const FOV = 30;
 /** A stride when the walk has no two left steps to measure one from (s). */
 const FALLBACK_STRIDE_S = 1.1;
+/** One arrow key's turn of the camera about the walker, and one + or - key's change of its
+ *  distance (a factor), the same on every screen. */
+const ORBIT_STEP = (10 * Math.PI) / 180;
+const ZOOM_STEP = 1.1;
 
 function makeTextCanvas(width: number, height: number): HTMLCanvasElement | OffscreenCanvas {
   if (typeof OffscreenCanvas !== 'undefined') return new OffscreenCanvas(width, height);
@@ -262,6 +267,26 @@ export class WalkerScene {
     this.camera.position.set(target.x, target.y + distance * Math.sin(DEFAULT_ELEVATION), distance * Math.cos(DEFAULT_ELEVATION));
     this.camera.lookAt(target);
     this.controls.update();
+    this.dirty = true;
+  }
+
+  /** One key's move (view-keys.ts): a turn of ORBIT_STEP about the walker or a zoom by ZOOM_STEP,
+   *  through the orbit controls, so the pointer's limits hold for the keys too (the polar angles
+   *  that keep the camera above the ground, the nearest and farthest distance). */
+  nudge(move: ViewMove): void {
+    const controls = this.controls;
+    if (move === 'orbitLeft' || move === 'orbitRight') {
+      // OrbitControls' own keys turn this way: left moves the camera to its left (azimuth down).
+      controls.rotateLeft(move === 'orbitLeft' ? ORBIT_STEP : -ORBIT_STEP);
+    } else if (move === 'orbitUp' || move === 'orbitDown') {
+      controls.rotateUp(move === 'orbitUp' ? ORBIT_STEP : -ORBIT_STEP);
+    } else {
+      // Along the line to the target, as the wheel does; update() clamps the distance.
+      const offset = this.camera.position.clone().sub(controls.target);
+      offset.multiplyScalar(move === 'zoomIn' ? 1 / ZOOM_STEP : ZOOM_STEP);
+      this.camera.position.copy(controls.target).add(offset);
+      controls.update();
+    }
     this.dirty = true;
   }
 

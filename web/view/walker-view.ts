@@ -9,6 +9,7 @@ import type { Playback, ViewReport } from './scene';
 import { startCanvasWorker } from './canvas-worker';
 import { forwardPointerEvents } from './pointer-proxy';
 import { mountViewBar, type ViewBar } from './view-bar';
+import { listenViewKeys, type ViewMove } from './view-keys';
 import './view.css';
 
 declare global {
@@ -30,6 +31,7 @@ interface SceneBackend {
   setSpeed(speed: number): Promise<void> | void;
   playback(): Promise<Playback> | Playback;
   resetView(): Promise<void> | void;
+  nudge(move: ViewMove): Promise<void> | void;
   seekPhase(phase: number): Promise<void> | void;
   setTrail(on: boolean): Promise<void> | void;
   dispose(): void;
@@ -48,6 +50,7 @@ async function workerBackend(canvas: HTMLCanvasElement, width: number, height: n
     setSpeed: (s) => api.setSpeed(s),
     playback: () => api.playback(),
     resetView: () => api.resetView(),
+    nudge: (move) => api.nudge(move),
     seekPhase: (phase) => api.seekPhase(phase),
     setTrail: (on) => api.setTrail(on),
     dispose: () => {
@@ -81,6 +84,7 @@ async function pageBackend(canvas: HTMLCanvasElement, width: number, height: num
     setSpeed: (s) => scene.setSpeed(s),
     playback: () => scene.playback(),
     resetView: () => scene.resetView(),
+    nudge: (move) => scene.nudge(move),
     seekPhase: (phase) => scene.seekPhase(phase),
     setTrail: (on) => scene.setTrail(on),
     dispose: () => {
@@ -97,6 +101,7 @@ export class WalkerView {
   private readonly resizeObserver: ResizeObserver;
   private last: Playback | null = null;
   private readonly playbackListeners = new Set<(p: Playback) => void>();
+  private readonly stopKeys: () => void;
   bar: ViewBar | null = null;
 
   private constructor(
@@ -113,15 +118,25 @@ export class WalkerView {
     // The line over the view, the scrubber and the gait-cycle chart's cursor need the playback
     // clock ten times a second, not every frame.
     this.hudTimer = window.setInterval(() => void this.updateHud(), 100);
+    // The keys do what the pointer does, and 0 or Home what the Reset view button does.
+    this.stopKeys = listenViewKeys(canvas, (action) => void (action === 'reset' ? backend.resetView() : backend.nudge(action)));
   }
 
   /** Builds the view in `container`; rejects (with the reason) if WebGL cannot start. */
   static async create(container: HTMLElement): Promise<WalkerView> {
     const canvas = document.createElement('canvas');
     canvas.className = 'walker-canvas';
-    canvas.setAttribute('role', 'img');
+    // Focusable and worked by keys (view-keys.ts): an application to screen readers, which then
+    // pass the arrow keys to it rather than read on with them.
+    canvas.tabIndex = 0;
+    canvas.setAttribute('role', 'application');
     canvas.setAttribute('aria-label', t('viewCanvasLabel'));
-    container.append(canvas);
+    // The keys, said to screen readers and shown over the view while it has the keyboard's focus.
+    const keysHint = document.createElement('p');
+    keysHint.className = 'view-keys';
+    keysHint.id = 'view-keys';
+    canvas.setAttribute('aria-describedby', keysHint.id);
+    container.append(canvas, keysHint);
     const width = Math.max(1, container.clientWidth);
     const height = Math.max(1, container.clientHeight);
     let backend: SceneBackend;
@@ -129,6 +144,7 @@ export class WalkerView {
       backend = 'transferControlToOffscreen' in canvas && typeof OffscreenCanvas !== 'undefined' ? await workerBackend(canvas, width, height) : await pageBackend(canvas, width, height);
     } catch (error) {
       canvas.remove();
+      keysHint.remove();
       throw error;
     }
 
@@ -168,6 +184,7 @@ export class WalkerView {
       resetButton.textContent = t('viewReset');
       resetButton.title = t('viewResetHint');
       canvas.setAttribute('aria-label', t('viewCanvasLabel'));
+      keysHint.textContent = t('viewKeys');
       void view?.updateHud();
     };
     view = new WalkerView(container, canvas, backend, hud, relabel);
@@ -236,6 +253,7 @@ export class WalkerView {
 
   dispose(): void {
     window.clearInterval(this.hudTimer);
+    this.stopKeys();
     this.resizeObserver.disconnect();
     this.bar?.dispose();
     this.backend.dispose();
