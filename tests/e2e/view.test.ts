@@ -1,7 +1,7 @@
 // The walker view a person judges a walk by (issue 17): a side view that frames the figure,
 // both legs in their own colours, orbit and zoom with a way back (by pointer and by keyboard),
-// slow motion, and a scrubber over the stride that the gait-cycle chart follows. Everything
-// waits on the page's own state
+// step labels readable on a phone, slow motion, and a scrubber over the stride that the
+// gait-cycle chart follows. Everything waits on the page's own state
 // (`window.__sanwalkView`, `__sanwalkShown`, `__sanwalkTest.viewPlayback()`).
 import fs from 'node:fs';
 import os from 'node:os';
@@ -22,6 +22,7 @@ interface ViewReport {
   azimuth: number;
   elevation: number;
   isDefault: boolean;
+  stepLabelPx: number | null;
 }
 
 let site: Site;
@@ -202,6 +203,32 @@ describe('the walker view', () => {
       await page.close();
     });
   }
+
+  it('labels each step large enough to read on a phone, and no larger than needed on a desktop', async () => {
+    // The least text height of a label in view at the default framing (CSS px), and the most:
+    // the labels grow to a readable size in a small view, not past it in a large one.
+    const screens = [
+      { name: 'phone', size: { width: 390, height: 844 }, least: 11, most: 14 },
+      { name: 'desktop', size: { width: 1280, height: 800 }, least: 11, most: 14 },
+    ];
+    for (const screen of screens) {
+      const page = await site.context.newPage();
+      await page.setViewportSize(screen.size);
+      await openWalk(page);
+      await page.waitForFunction(
+        () => {
+          const v = (window as unknown as { __sanwalkView: ViewReport }).__sanwalkView;
+          return v.isDefault && v.stepLabelPx !== null;
+        },
+        undefined,
+        { timeout: 60_000, polling: 100 },
+      );
+      const px = (await viewReport(page)).stepLabelPx!;
+      expect(px, screen.name).toBeGreaterThanOrEqual(screen.least);
+      expect(px, screen.name).toBeLessThanOrEqual(screen.most);
+      await page.close();
+    }
+  });
 
   it('plays in slow motion, and the scrubber pauses at a place in the stride that the gait-cycle chart marks', async () => {
     const page = await site.context.newPage();

@@ -99,29 +99,49 @@ export class LegTrail {
   }
 }
 
-/** A step-length label: dark text on a white tag with a rim in the leg's colour, large enough to
- *  read at the default framing. */
+/** A step-length label's text (its font's size) over the label's height: the scene sizes labels
+ *  by it so their text is readable on a small screen. */
+export const STEP_LABEL_TEXT_SHARE = 42 / 64;
+/** The label's width over its height: the tag fits "0.00 m" with a little room either side. */
+const STEP_LABEL_ASPECT = 176 / 64;
+/** Room between the ground and a label's lower edge (m). */
+const STEP_LABEL_LIFT = 0.025;
+
+/** A step-length label: dark text on a white tag with a rim in the leg's colour, `height` tall in
+ *  the world (sizeStepLabel). */
 export function stepLabel(text: string, color: number, height: number, makeCanvas: (w: number, h: number) => HTMLCanvasElement | OffscreenCanvas): THREE.Sprite {
-  const canvas = makeCanvas(192, 80);
+  const canvas = makeCanvas(176, 64);
   const ctx = canvas.getContext('2d') as CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D | null;
   if (ctx) {
     ctx.fillStyle = 'rgba(255,255,255,0.92)';
     ctx.strokeStyle = `#${color.toString(16).padStart(6, '0')}`;
-    ctx.lineWidth = 6;
+    ctx.lineWidth = 5;
     ctx.beginPath();
-    ctx.roundRect(4, 4, 184, 72, 14);
+    ctx.roundRect(3, 3, 170, 58, 12);
     ctx.fill();
     ctx.stroke();
-    ctx.font = '700 44px system-ui, -apple-system, "Segoe UI", sans-serif';
+    ctx.font = '700 42px system-ui, -apple-system, "Segoe UI", sans-serif';
     ctx.textAlign = 'center';
     ctx.textBaseline = 'middle';
     ctx.fillStyle = '#1b2330';
-    ctx.fillText(text, 96, 42);
+    ctx.fillText(text, 88, 34);
   }
   const texture = new THREE.CanvasTexture(canvas as OffscreenCanvas);
   texture.colorSpace = THREE.SRGBColorSpace;
   const sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: texture, transparent: true, depthWrite: false, depthTest: false }));
-  sprite.scale.set(height * 2.4, height, 1);
+  sizeStepLabel(sprite, height);
   sprite.renderOrder = 2;
   return sprite;
+}
+
+/** A label's width for its height (m). */
+export function stepLabelWidth(height: number): number {
+  return height * STEP_LABEL_ASPECT;
+}
+
+/** A label `height` tall (m) on `row` 0, its lower edge just above the ground, or on row 1, just
+ *  above row 0. */
+export function sizeStepLabel(sprite: THREE.Sprite, height: number, row = 0): void {
+  sprite.scale.set(stepLabelWidth(height), height, 1);
+  sprite.position.y = STEP_LABEL_LIFT + height * (0.5 + 1.05 * row);
 }

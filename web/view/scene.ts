@@ -7,7 +7,7 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { FrameLayout } from '../engine/kernel';
 import { footprintCounts, footprintsOf, type Footprint } from './footprints';
-import { BODY_COLOR, LEFT_LEG_COLOR, LegTrail, RIGHT_LEG_COLOR, buildUpperBody, stepLabel, upperBody } from './figure';
+import { BODY_COLOR, LEFT_LEG_COLOR, LegTrail, RIGHT_LEG_COLOR, STEP_LABEL_TEXT_SHARE, buildUpperBody, sizeStepLabel, stepLabel, stepLabelWidth, upperBody } from './figure';
 import type { ElementProxy } from './pointer-proxy';
 import type { ViewMove } from './view-keys';
 
@@ -67,6 +67,9 @@ export interface ViewReport {
   elevation: number;
   /** Whether the camera is where Reset view puts it. */
   isDefault: boolean;
+  /** The smallest step-length label in view: its text's height on screen (CSS px, the font's
+   *  size), null while none is (the e2e test holds a phone's to a readable size). */
+  stepLabelPx: number | null;
 }
 
 /** The default camera: side-on (looking along -z at the model's x-y plane), a little above the
@@ -80,6 +83,11 @@ const FALLBACK_STRIDE_S = 1.1;
  *  distance (a factor), the same on every screen. */
 const ORBIT_STEP = (10 * Math.PI) / 180;
 const ZOOM_STEP = 1.1;
+/** The step-length labels' height in the world (m), at the least: about a tenth of the figure's. */
+const STEP_LABEL_HEIGHT = 0.13;
+/** The labels' text at the default framing, at the least (CSS px): in a small view (a phone's) the
+ *  labels grow to it, in a large one they keep STEP_LABEL_HEIGHT. */
+const STEP_LABEL_MIN_PX = 12;
 
 function makeTextCanvas(width: number, height: number): HTMLCanvasElement | OffscreenCanvas {
   if (typeof OffscreenCanvas !== 'undefined') return new OffscreenCanvas(width, height);
@@ -188,6 +196,8 @@ export class WalkerScene {
   private lastDt = 1 / 60;
   /** Set when something changed that the next frame must draw. */
   private dirty = true;
+  /** The step-length labels' height in the world (m), for this view's size (stepLabelHeight). */
+  private labelHeight = STEP_LABEL_HEIGHT;
 
   /** `events`: the element OrbitControls listens on (the canvas on the page, a stand-in fed
    *  with the page's events in a worker); none, no orbit. */
@@ -245,7 +255,39 @@ export class WalkerScene {
     this.camera.aspect = Math.max(1, width) / Math.max(1, height);
     this.camera.updateProjectionMatrix();
     if (wasDefault) this.resetView();
+    this.sizeStepLabels();
     this.dirty = true;
+  }
+
+  /** The step-length labels' height (m): STEP_LABEL_HEIGHT, or taller where that would put their
+   *  text under STEP_LABEL_MIN_PX at the default framing (a small view, a phone's). Tied to the
+   *  default framing, not the camera, so zooming still brings them nearer. */
+  private stepLabelHeight(): number {
+    const viewHeight = this.renderer.getSize(new THREE.Vector2()).y;
+    const metresPerPx = (2 * this.framing().distance * Math.tan(THREE.MathUtils.degToRad(FOV / 2))) / Math.max(1, viewHeight);
+    return Math.max(STEP_LABEL_HEIGHT, (STEP_LABEL_MIN_PX / STEP_LABEL_TEXT_SHARE) * metresPerPx);
+  }
+
+  /** Labels drawn already take the new height too (the view was resized, or the body changed). */
+  private sizeStepLabels(): void {
+    this.labelHeight = this.stepLabelHeight();
+    this.layStepLabels();
+  }
+
+  /** Sizes the step-length labels and lays them along the path, in the order the steps were
+   *  made: each on the row on the ground unless it would cover the last label there (steps
+   *  shorter than a label is wide, as a phone's taller labels are), then on the row above. */
+  private layStepLabels(): void {
+    const width = stepLabelWidth(this.labelHeight);
+    const lastX = [-Infinity, -Infinity];
+    for (const child of this.footprints.children) {
+      if (!(child instanceof THREE.Sprite)) continue;
+      const clear = lastX.findIndex((x) => Math.abs(child.position.x - x) >= width);
+      // Both rows taken: the one whose last label is the farther back.
+      const row = clear >= 0 ? clear : lastX[0]! <= lastX[1]! ? 0 : 1;
+      sizeStepLabel(child, this.labelHeight, row);
+      lastX[row] = child.position.x;
+    }
   }
 
   /** The figure's height (m) and the default camera distance that frames it at FRAME_SHARE of
@@ -311,6 +353,7 @@ export class WalkerScene {
     for (const trail of this.trails) this.trailGroup.add(trail.group);
     this.walker.visible = true;
     this.resetView();
+    this.sizeStepLabels();
     this.pose();
     this.dirty = true;
   }
@@ -433,6 +476,7 @@ export class WalkerScene {
   }
 
   private viewReport(): ViewReport {
+    this.camera.updateMatrixWorld();
     const offset = this.camera.position.clone().sub(this.controls.target);
     const distance = offset.length();
     const azimuth = Math.atan2(offset.x, offset.z);
@@ -444,7 +488,25 @@ export class WalkerScene {
       Math.abs(elevation - DEFAULT_ELEVATION) < 1e-3 &&
       Math.abs(this.controls.target.x - this.cameraX) < 1e-3 &&
       Math.abs(this.controls.target.y - frame.height / 2) < 1e-3;
-    return { walkerHeightFraction: this.walkerHeightFraction(), distance, azimuth, elevation, isDefault };
+    return { walkerHeightFraction: this.walkerHeightFraction(), distance, azimuth, elevation, isDefault, stepLabelPx: this.stepLabelPx() };
+  }
+
+  /** The text height on screen (CSS px) of the smallest step-length label whose centre is in view:
+   *  a sprite faces the camera, so its height shrinks only with its depth. */
+  private stepLabelPx(): number | null {
+    const viewHeight = this.renderer.getSize(new THREE.Vector2()).y;
+    const halfTan = Math.tan(THREE.MathUtils.degToRad(this.camera.fov / 2));
+    const v = new THREE.Vector3();
+    let least: number | null = null;
+    for (const child of this.footprints.children) {
+      if (!(child instanceof THREE.Sprite)) continue;
+      const depth = -v.copy(child.position).applyMatrix4(this.camera.matrixWorldInverse).z;
+      v.copy(child.position).project(this.camera);
+      if (depth <= this.camera.near || Math.abs(v.x) > 1 || Math.abs(v.y) > 1) continue;
+      const px = (child.scale.y * STEP_LABEL_TEXT_SHARE * viewHeight) / (2 * depth * halfTan);
+      least = least === null ? px : Math.min(least, px);
+    }
+    return least;
   }
 
   /** The walker's projected height over the view's (0..1), from its bounding box's corners. */
@@ -510,11 +572,13 @@ export class WalkerScene {
     print.position.set(strike.x + (strike.step ? 0.03 : 0), strike.step ? 0.003 : 0.004, z);
     this.footprints.add(print);
     if (strike.step) {
-      // Readable at the default framing: about a tenth of the figure's height, just above the
-      // ground at the print, rimmed in the leg's colour.
-      const label = stepLabel(`${strike.length.toFixed(2)} m`, strike.side === 0 ? LEFT_LEG_COLOR : RIGHT_LEG_COLOR, 0.13, makeTextCanvas);
-      label.position.set(strike.x, 0.09, z);
+      // Readable at the default framing (stepLabelHeight), just above the ground at the print,
+      // rimmed in the leg's colour.
+      const label = stepLabel(`${strike.length.toFixed(2)} m`, strike.side === 0 ? LEFT_LEG_COLOR : RIGHT_LEG_COLOR, this.labelHeight, makeTextCanvas);
+      label.position.x = strike.x;
+      label.position.z = z;
       this.footprints.add(label);
+      this.layStepLabels();
     }
   }
 
