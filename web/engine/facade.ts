@@ -132,7 +132,14 @@ export const facade = {
   /** A new run (or a saved one resumed); returns its handle and the generation to evaluate. */
   async runStart(config: kernel.EvolutionConfig, start?: RunStart): Promise<{ id: number; archived: number; generations: number } & RunStep> {
     const r = start
-      ? kernel.resumeEvolution(config, start.asked ?? config.generations, start.generation, start.population, start.archive?.genomes ?? new Uint8Array(0), start.archive?.metrics ?? new Float64Array(0))
+      ? kernel.resumeEvolution(
+          config,
+          start.asked ?? config.generations,
+          start.generation,
+          start.population,
+          start.archive?.genomes ?? new Uint8Array(0),
+          start.archive?.metrics ?? new Float64Array(0),
+        )
       : kernel.newEvolution(config);
     const id = nextRun++;
     runs.set(id, r);
