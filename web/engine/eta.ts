@@ -27,8 +27,15 @@ export const PICK_GENERATIONS = 0.1;
  *  and then slow, so a straight trend read from the first generations runs ahead of the run: over
  *  the Chromium runs of pop 6000 (12 and 16 generations) and 4000 (20), and the kernel's runs in
  *  Node from pop 200 × 20 to 6000 × 16, a fade of 0.85 a generation halved the worst error of
- *  most, and brought pop 200 × 20 from 50% to 21% (a straight trend: 1.0). Runs of 30 generations
- *  and more, whose walkers learn to walk in jumps mid-run, stay out of 25% under any fade. */
+ *  most, and brought pop 200 × 20 from 50% to 21% (a straight trend: 1.0).
+ *
+ *  What no trend foresees: in the page's default run (pop 1000 × 100) the walkers' work grows
+ *  eightfold up to generation 40, after first generations that slow down. Over seeds 1-3 (the
+ *  kernel in Node, costs in proportion to the work) the estimate is within 25% at 60-76% of the
+ *  generations from the fifth (a straight trend: 57-66%, and twice the time around generation 30),
+ *  and over the first 20 it says about a third of the time the run then takes (a straight
+ *  trend: about two thirds). Fades read from the run itself (its trend's curvature, or the fade
+ *  that best foretold its past generations) read those slowing first generations the same way. */
 export const TREND_FADE = 0.85;
 
 /** The RK4 integrations one walker's trial took, from its metrics: one per physics step of the
