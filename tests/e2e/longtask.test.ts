@@ -21,6 +21,7 @@ interface TraceEvent {
   ph: string;
   pid: number;
   tid: number;
+  ts?: number;
   dur?: number;
   tdur?: number;
   args?: { name?: string };
@@ -75,7 +76,15 @@ describe('main thread during a population-1000 run', () => {
     const mains = new Set(events.filter((e) => e.name === 'thread_name' && e.args?.name === 'CrRendererMain').map((e) => `${e.pid}:${e.tid}`));
     const tasks = events.filter((e) => e.name === 'RunTask' && e.ph === 'X' && mains.has(`${e.pid}:${e.tid}`));
     expect(tasks.length, 'main-thread tasks traced').toBeGreaterThan(10);
-    const busy = tasks.filter((e) => (e.tdur ?? e.dur ?? 0) > 50_000).map((e) => ({ wallMs: Math.round((e.dur ?? 0) / 1000), cpuMs: Math.round((e.tdur ?? 0) / 1000) }));
+    // Each such task with the heaviest work traced inside it (a script's function call, a
+    // garbage collection, a layout…), so a failure says what kept the thread busy.
+    const inside = (task: TraceEvent): string[] =>
+      events
+        .filter((e) => e !== task && e.ph === 'X' && e.pid === task.pid && e.tid === task.tid && (e.ts ?? 0) >= (task.ts ?? 0) && (e.ts ?? 0) + (e.dur ?? 0) <= (task.ts ?? 0) + (task.dur ?? 0))
+        .sort((a, b) => (b.dur ?? 0) - (a.dur ?? 0))
+        .slice(0, 4)
+        .map((e) => `${e.name} ${Math.round((e.dur ?? 0) / 1000)} ms`);
+    const busy = tasks.filter((e) => (e.tdur ?? e.dur ?? 0) > 50_000).map((e) => ({ wallMs: Math.round((e.dur ?? 0) / 1000), cpuMs: Math.round((e.tdur ?? 0) / 1000), inside: inside(e) }));
     expect(busy, `main-thread tasks over 50 ms of the thread's own time: ${JSON.stringify(busy)}`).toEqual([]);
     // What the page's own long-task observer saw (wall time), for the record: with the machine
     // otherwise quiet it sees none; a task stretched by other processes shows here but not above.

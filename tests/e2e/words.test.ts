@@ -56,7 +56,12 @@ describe('words for people', () => {
       }
       return box;
     };
-    const box = await settled();
+    let box = await settled();
+    // And the button is what is at that point now (nothing laid over it, nothing moved since).
+    const hit = (x: number, y: number): Promise<boolean> =>
+      page.evaluate(([px, py]) => document.elementFromPoint(px!, py!)?.closest('button')?.getAttribute('aria-label') === 'What is Fitness (10 s trial)?', [x, y]);
+    for (let i = 0; i < 20 && !(await hit(box.x + box.width / 2, box.y + box.height / 2)); i++) box = await settled();
+    await expect(hit(box.x + box.width / 2, box.y + box.height / 2), 'the ⓘ button is under the touch point').resolves.toBe(true);
     expect(box.width).toBeGreaterThanOrEqual(24);
     const cdp = await page.context().newCDPSession(page);
     await cdp.send('Emulation.setTouchEmulationEnabled', { enabled: true, maxTouchPoints: 1 });
