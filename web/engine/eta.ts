@@ -24,18 +24,18 @@ export const ETA_WINDOW = 10;
 export const PICK_GENERATIONS = 0.1;
 
 /** How much of the work's recent growth each further generation keeps. A GA's gains come fast
- *  and then slow, so a straight trend read from the first generations runs ahead of the run: over
- *  the Chromium runs of pop 6000 (12 and 16 generations) and 4000 (20), and the kernel's runs in
- *  Node from pop 200 × 20 to 6000 × 16, a fade of 0.85 a generation halved the worst error of
- *  most, and brought pop 200 × 20 from 50% to 21% (a straight trend: 1.0).
+ *  and then slow, so a straight trend read from the first generations runs ahead of the run.
+ *  `node scripts/eta-check.mjs` (the kernel in Node, costs in proportion to the work): with a fade
+ *  of 0.85 a generation the worst error from generation 5 (three or more left) is 20% at pop
+ *  200 × 20 (a straight trend: 48%) and 3-13% at pop 6000 × 12, seeds 1-3 (straight: 6-16%).
  *
  *  What no trend foresees: in the page's default run (pop 1000 × 100) the walkers' work grows
- *  eightfold up to generation 40, after first generations that slow down. Over seeds 1-3 (the
- *  kernel in Node, costs in proportion to the work) the estimate is within 25% at 60-76% of the
- *  generations from the fifth (a straight trend: 57-66%, and twice the time around generation 30),
- *  and over the first 20 it says about a third of the time the run then takes (a straight
- *  trend: about two thirds). Fades read from the run itself (its trend's curvature, or the fade
- *  that best foretold its past generations) read those slowing first generations the same way. */
+ *  several-fold up to generation 40, after first generations that slow down. Over seeds 1-3 the
+ *  estimate is within 25% at 61-76% of the generations from the fifth (straight: 57-74%, and up to
+ *  1.9 times the time later on), and over generations 5-20 it says about a third of the time the
+ *  run then takes (mean error -64% to -65%; straight: -14% to -35%). Fades read from the run
+ *  itself (its trend's curvature, or the fade that best foretold its past generations), tried in
+ *  a throwaway script, read those slowing first generations the same way. */
 export const TREND_FADE = 0.85;
 
 /** The RK4 integrations one walker's trial took, from its metrics: one per physics step of the
@@ -44,11 +44,13 @@ export const TREND_FADE = 0.85;
  *  Landings are the steps and the faults: stumbles, scuffs, stutters and replants.
  *
  *  Why not the simulated seconds: a walker that stumbles and replants costs more per simulated
- *  second than one that walks. In Chromium (pop 6000, 12 generations, seeds 1-3) a generation's
- *  integrations per simulated second fell from about 590 to 360 as the walkers learnt to walk,
- *  and the running time is in proportion to the integrations (a line through them meets 0 within
- *  a few percent of a generation), where a line in the simulated seconds leaves half the time
- *  as a fixed part that the jitter of a few generations cannot pin down. */
+ *  second than one that walks. A generation's integrations per simulated second fall from about
+ *  590 to 360 as the walkers learn to walk (pop 6000 × 12, seed 1: `node scripts/eta-check.mjs`),
+ *  and the running time follows the integrations: in Chromium a least-squares line of it in them
+ *  meets zero work within a quarter of a generation's time (-101, 9 and -55 ms of about 390 ms in
+ *  three runs), where a line in the simulated seconds leaves about half of it as a fixed part
+ *  (176-211 ms) that the jitter of a few generations cannot pin down (`tests/e2e/eta.test.ts`
+ *  prints both lines). */
 export function integrations(time: number, landings: number, rateHz: number): number {
   return time * rateHz + 2 * landings;
 }
@@ -77,8 +79,9 @@ export function generationWork(metrics: Float64Array, stride: number, rateHz: nu
  *  and smooth from generation to generation, so its trend is read from it (walkers live longer
  *  as the run goes) as a Theil-Sen line (the median of the slopes between every two generations,
  *  the line through the median), never falling, its slope fading by `TREND_FADE` a generation,
- *  and capped at every walker living the whole trial at the recent work per simulated second. */
-export function remainingSeconds(costs: readonly GenerationCost[], remaining: number, population: number, seconds: number): number {
+ *  and capped at every walker living the whole trial at the recent work per simulated second.
+ *  `fade` is that fade (1: a straight trend, for `scripts/eta-check.mjs`'s comparison). */
+export function remainingSeconds(costs: readonly GenerationCost[], remaining: number, population: number, seconds: number, fade = TREND_FADE): number {
   if (remaining <= 0 || costs.length === 0) return 0;
   // The first generation also paid for starting up (workers, compiling): not a cost to extend.
   const recent = (costs.length > 2 ? costs.slice(1) : costs).slice(-ETA_WINDOW);
@@ -98,7 +101,7 @@ export function remainingSeconds(costs: readonly GenerationCost[], remaining: nu
   let total = 0;
   let last = 0;
   for (let j = 1; j <= remaining; j++) {
-    growth *= TREND_FADE;
+    growth *= fade;
     work += growth;
     last = perWork * Math.max(0, Math.min(cap, work));
     total += last;

@@ -87,7 +87,7 @@ export interface RunStatus {
   readonly picks: string;
   /** Per generation of this page's run: the time left it predicted and the running time (s) when
    *  it did (tests compare the prediction with what came). */
-  readonly timing: readonly Readonly<{ generation: number; eta: number; elapsed: number }>[];
+  readonly timing: readonly Readonly<{ generation: number; eta: number; elapsed: number; work: number; simulated: number }>[];
 }
 
 /** A run as the controller drives it: its kernel run, the pool evaluating it, its settings and
@@ -123,10 +123,10 @@ export class RunController {
   /** What each generation of this run cost, for the time left (eta.ts). */
   private costs: GenerationCost[] = [];
   private lastElapsedMs = 0;
-  /** Each generation's predicted time left and running time (s), by generation: room for the
-   *  whole run at once, so a long run allocates nothing per generation for them. */
-  private timingEta = new Float64Array(0);
-  private timingElapsed = new Float64Array(0);
+  /** Each generation's predicted time left and running time (s), and its work and simulated
+   *  seconds, TIMING_FIELDS a generation in that order: room for the whole run at once, so a long
+   *  run allocates nothing per generation for them. */
+  private timing = new Float64Array(0);
   private timingFrom = 0;
   private timingCount = 0;
   private workerFaults = 0;
@@ -218,7 +218,12 @@ export class RunController {
       workerFaults: this.workerFaults,
       resumedFrom: this.resumedFrom,
       picks: picksText(this.runPicks),
-      timing: Object.freeze(Array.from({ length: this.timingCount }, (_, i) => Object.freeze({ generation: this.timingFrom + i, eta: this.timingEta[i]!, elapsed: this.timingElapsed[i]! }))),
+      timing: Object.freeze(
+        Array.from({ length: this.timingCount }, (_, i) => {
+          const [eta, elapsed, work, simulated] = this.timing.subarray(i * TIMING_FIELDS, (i + 1) * TIMING_FIELDS);
+          return Object.freeze({ generation: this.timingFrom + i, eta: eta!, elapsed: elapsed!, work: work!, simulated: simulated! });
+        }),
+      ),
     });
   }
 
@@ -464,17 +469,16 @@ export class RunController {
     const eta = remainingSeconds(this.costs, generations - result.generation - 1, settings.population, kernelFacts().evaluationSeconds);
     if (this.timingCount === 0) {
       this.timingFrom = result.generation;
-      if (this.timingEta.length < generations) {
-        this.timingEta = new Float64Array(generations);
-        this.timingElapsed = new Float64Array(generations);
-      }
-    } else if (this.timingEta.length < generations - this.timingFrom) {
-      this.timingEta = grown(this.timingEta, generations - this.timingFrom);
-      this.timingElapsed = grown(this.timingElapsed, generations - this.timingFrom);
+      if (this.timing.length < generations * TIMING_FIELDS) this.timing = new Float64Array(generations * TIMING_FIELDS);
+    } else if (this.timing.length < (generations - this.timingFrom) * TIMING_FIELDS) {
+      this.timing = grown(this.timing, (generations - this.timingFrom) * TIMING_FIELDS);
     }
-    if (this.timingCount < this.timingEta.length) {
-      this.timingEta[this.timingCount] = eta;
-      this.timingElapsed[this.timingCount] = elapsed;
+    if ((this.timingCount + 1) * TIMING_FIELDS <= this.timing.length) {
+      const at = this.timingCount * TIMING_FIELDS;
+      this.timing[at] = eta;
+      this.timing[at + 1] = elapsed;
+      this.timing[at + 2] = work;
+      this.timing[at + 3] = simulated;
       this.timingCount++;
     }
     this.generation = result.generation;
@@ -541,6 +545,9 @@ function checkpointOf(settings: Settings, start: GaStart, history: RunHistory, b
     },
   };
 }
+
+/** f64s a generation in the time left's record (`RunController.timing`). */
+const TIMING_FIELDS = 4;
 
 /** `a` in a longer array (the time left's record, when a pick at an end made the run longer). */
 function grown(a: Float64Array, length: number): Float64Array<ArrayBuffer> {
