@@ -472,6 +472,36 @@ impl EvolutionRun {
         Ok(vec![g.index as f64, g.best as f64, g.best_outcome.fitness, g.mean_fitness, g.archived as f64])
     }
 
+    /// The individuals of `population()` whose outcome the run does not know yet, in order
+    /// (kernel::run::Evolution::pending): only these need evaluating; the others are genomes the
+    /// run evaluated before (an elite carried over, a copy of a parent) or repeats of an earlier
+    /// individual of the generation.
+    pub fn pending(&self) -> Vec<u32> {
+        self.inner.pending().into_iter().map(|i| i as u32).collect()
+    }
+
+    /// `advance` with the metrics of the `pending()` individuals only, in its order, and the trial
+    /// they were evaluated at: the others take the outcome the run knows for their genome. The
+    /// same summary, and the same run, as `advance` with every individual evaluated.
+    #[wasm_bindgen(js_name = advancePending)]
+    pub fn advance_pending(&mut self, trial: &[f64], metrics: &[f64]) -> Result<Vec<f64>, JsError> {
+        let at = trial_of(trial)?;
+        let outcomes = outcomes(metrics, self.inner.pending().len())?;
+        let g = self.inner.advance_pending(&at, outcomes).map_err(|e| JsError::new(&e))?;
+        Ok(vec![g.index as f64, g.best as f64, g.best_outcome.fitness, g.mean_fitness, g.archived as f64])
+    }
+
+    /// The metrics of the whole generation `advance` last took (`metricsLen()` each, in order).
+    #[wasm_bindgen(js_name = evaluatedMetrics)]
+    pub fn evaluated_metrics(&self) -> Vec<f64> {
+        self.inner.outcomes().iter().flat_map(|o| o.to_array()).collect()
+    }
+
+    /// Evaluations the run has not made because it knew their outcome, in all.
+    pub fn saved(&self) -> f64 {
+        self.inner.saved() as f64
+    }
+
     /// "Breed from these": 1-4 favourite genomes (bytes, one after another) become the parents
     /// of the generation the next `advance` breeds (kernel::run::Evolution::pick). Record them
     /// with the generation they were picked at (`generation()`): `sanwalk evolve --picks

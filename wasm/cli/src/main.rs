@@ -24,6 +24,8 @@ usage:
                  [--from CODE|FILE]  (generation 0 with individual 0 replaced: evolve from here)
   sanwalk paper [--pop 1000] [--gens 100] [--seed S] [--threads N] [--json] [--figures DIR]
   sanwalk replay FILE|CODE [--seconds 20] [--step M] [--trace FILE.csv] [--cycle FILE.csv] [--strip FILE.svg]
+                 [--hz N (60-7680)]  (a study: the walk simulated at another physics rate; prints
+                                      the rate and whether it still walks honestly)
                  [--network FILE.csv]  (each node's output and actuator target, frame by frame at 60 fps)
                  [--bvh FILE.bvh [--fps 30|60|120] [--cycles N]]
   sanwalk bench [--json] [--threads N] [--set gen0|walking|FILE]";
@@ -228,10 +230,12 @@ fn run_one(spec: &RunSpec, verbose: bool) -> Result<(run::Evolved, Option<u64>, 
             run.pick(favourites.clone()).map_err(|e| format!("--picks at generation {}: {e}", run.generation()))?;
             picked += 1;
         }
-        // The run's trial goes to the evaluation and comes back with its outcomes.
+        // The run's trial goes to the evaluation and comes back with its outcomes; only the
+        // genomes whose outcome the run does not know yet are evaluated (elites, copies).
         let trial = run.trial().clone();
-        let outcomes = evaluate_all(run.population(), trial.settings(), spec.threads);
-        let g = run.advance(&trial, outcomes)?;
+        let pending: Vec<Genome> = run.pending().into_iter().map(|i| run.population()[i].clone()).collect();
+        let outcomes = evaluate_all(&pending, trial.settings(), spec.threads);
+        let g = run.advance_pending(&trial, outcomes)?;
         let rate = spec.pop as f64 / clock.elapsed().as_secs_f64();
         if first_walk.is_none() && g.best_outcome.distance > 0.0 && trial::walks(&run.evaluated()[g.best], spec.target)
         {
@@ -424,6 +428,10 @@ fn paper_line(target: f64, r: &Outcome, walked: bool, stable: bool, first_walk: 
     )
 }
 
+/// The physics rates `replay --hz` may simulate at: from a quarter of the kernel's to 32 times it.
+const MIN_STUDY_HZ: u32 = 60;
+const MAX_STUDY_HZ: u32 = 7680;
+
 /// A genome from a code, or from a JSON file with a `code` field (what `evolve --out` writes).
 fn load_genome(arg: &str) -> Result<Genome, String> {
     if std::path::Path::new(arg).is_file() {
@@ -446,6 +454,13 @@ fn replay_cmd(a: &Args) -> Result<(), String> {
     let genome = load_genome(arg)?;
     let mut settings = Settings::new(a.in_range("step", 0.5, TARGET_MIN, TARGET_MAX)?, REPLAY_SECONDS);
     settings.seconds = a.in_range("seconds", REPLAY_SECONDS, 0.1, 3600.0)?;
+    // A study of the physics step: the same walk simulated at another rate (the walk's own is
+    // the kernel's); its output then says the rate and whether the walk still walks honestly.
+    let study_hz =
+        if a.has("hz") { Some(a.in_range("hz", DEFAULT_RATE_HZ, MIN_STUDY_HZ, MAX_STUDY_HZ)?) } else { None };
+    if let Some(hz) = study_hz {
+        settings.rate_hz = hz;
+    }
     let outcome = if let Some(path) = a.text("trace") {
         let (frames, outcome) = eval::trajectory(&genome, &settings, 60)?;
         std::fs::write(path, kernel::export::trajectory_csv(&frames))
@@ -480,6 +495,13 @@ fn replay_cmd(a: &Args) -> Result<(), String> {
     let mut m = metrics_json(&outcome);
     m["code"] = json!(genome.to_code());
     m["seconds"] = json!(settings.seconds);
+    if let Some(hz) = study_hz {
+        m["hz"] = json!(hz);
+        // The kernel's rule for a walk: not excluded, the replay's steps for its length, the
+        // step length within 5% of the one asked for, no stumble after the start.
+        let min_steps = kernel::population::min_steps(settings.seconds);
+        m["walks"] = json!(outcome.walks(settings.target, min_steps));
+    }
     println!("{}", serde_json::to_string(&m).unwrap());
     Ok(())
 }

@@ -295,3 +295,33 @@ fn replay_writes_the_network_frame_by_frame_beside_the_trace() {
     assert!(!bad.status.success());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("cannot write"));
 }
+
+/// `replay --hz N`: the same walk at another physics rate, as a study. At the kernel's own rate
+/// it is the plain replay with the rate and the walk rule added; at 1920 Hz it is another
+/// simulation of the same walk; a rate out of range is refused.
+#[test]
+fn replay_at_another_physics_rate_says_the_rate_and_whether_it_walks() {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/runs/paper-small-seed1.json"))
+        .unwrap();
+    let rows: Vec<serde_json::Value> = serde_json::from_str(&text).unwrap();
+    let row = rows.iter().find(|r| r["target"] == 0.5).unwrap();
+    let code = row["code"].as_str().unwrap();
+    let json = |args: &[&str]| -> serde_json::Value {
+        let r = sanwalk(&[&["replay", code, "--step", "0.5"][..], args].concat());
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        serde_json::from_slice(&r.stdout).unwrap()
+    };
+    let plain = json(&[]);
+    assert!(plain.get("hz").is_none() && plain.get("walks").is_none(), "the plain replay is as it was");
+    let mut own = json(&["--hz", "240"]);
+    assert_eq!((own["hz"].as_u64(), own["walks"].as_bool()), (Some(240), Some(row["walked"].as_bool().unwrap())));
+    own.as_object_mut().unwrap().retain(|k, _| k != "hz" && k != "walks");
+    assert_eq!(own, plain, "at the kernel's own rate, the same replay");
+    let fine = json(&["--hz", "1920"]);
+    assert_eq!(fine["hz"], 1920);
+    assert!(fine["walks"].is_boolean());
+    assert_ne!(fine["distance"], plain["distance"], "another rate is another simulation");
+    let r = sanwalk(&["replay", code, "--hz", "20"]);
+    assert_eq!(r.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&r.stderr).contains("--hz 20 is out of range"));
+}

@@ -5,7 +5,7 @@
 use crate::archive::Archive;
 use crate::eval::{Outcome, Settings, REPLAY_MIN_STEPS};
 use crate::ga::{best_index, initial_population, next_generation, next_generation_from_picks, ranking, Operators};
-use crate::genome::Genome;
+use crate::genome::{Genome, GENOME_BYTES};
 use crate::trial::{replay, stable, Trial};
 
 /// A generation's summary.
@@ -75,6 +75,123 @@ pub struct Evolution {
     /// The generations the run was asked for: its ends are this and each `MORE_GENERATIONS`
     /// after it that a pick went on to (`was_an_end`).
     asked: u64,
+    /// Outcomes already known in the run (`Known`).
+    known: Known,
+    /// Evaluations the run did not make because it knew their outcome (`saved`).
+    saved: u64,
+}
+
+/// The outcomes a run knows already, by the genome's bytes: those of the generation it last
+/// evaluated and those of its archive's walks. A run has one trial for its whole life (`advance`
+/// refuses any other), and an evaluation is a pure function of the genome and the trial, so
+/// within a run the bytes alone key an outcome, and the outcome found here is the one evaluating
+/// the genome again would give, to the bit: an elite carried over, an archive walk brought back,
+/// a child that is a copy of its parent keep the outcome they had. A genome seen only in older
+/// generations is evaluated again: it is rare (a copy of a parent is a copy of the last
+/// generation), and keeping every outcome of a run would hold one per evaluation.
+#[derive(Clone, Debug, Default)]
+struct Known {
+    genomes: Table,
+    /// In the order of `genomes`.
+    outcomes: Vec<Outcome>,
+}
+
+impl Known {
+    fn get(&self, key: &[u8; GENOME_BYTES]) -> Option<&Outcome> {
+        self.genomes.get(key).map(|p| &self.outcomes[p])
+    }
+
+    /// What a run knows after evaluating `population` (`outcomes`) and filing it in `archive`:
+    /// this generation's outcomes, and those of the archive's walks it knew already. A walk of
+    /// a resumed run's archive is known only once the run evaluates it itself: the archive was
+    /// saved by whatever build ran the run then, whose outcomes this build need not give.
+    fn remember(&mut self, population: &[Genome], outcomes: &[Outcome], archive: &Archive) {
+        let entries = archive.ranked();
+        let mut now = Known { genomes: Table::with_room(population.len() + entries.len()), outcomes: Vec::new() };
+        let mut add = |key: [u8; GENOME_BYTES], o: &Outcome| {
+            if now.genomes.add(key).1 {
+                now.outcomes.push(*o);
+            }
+        };
+        for (g, o) in population.iter().zip(outcomes) {
+            add(g.to_bytes(), o);
+        }
+        for e in entries {
+            let key = e.genome.to_bytes();
+            if let Some(o) = self.get(&key) {
+                add(key, o);
+            }
+        }
+        *self = now;
+    }
+}
+
+/// Genomes' bytes, each at the position it was added in: a hash table with open addressing
+/// (far less code in the kernel's wasm than a map of 90-byte keys).
+#[derive(Clone, Debug)]
+struct Table {
+    keys: Vec<[u8; GENOME_BYTES]>,
+    /// For each slot, 1 + the position in `keys` of the key in it, or 0 for none. A power of
+    /// two long, more than twice the keys.
+    slots: Vec<u32>,
+}
+
+impl Default for Table {
+    fn default() -> Table {
+        Table::with_room(0)
+    }
+}
+
+impl Table {
+    fn with_room(keys: usize) -> Table {
+        Table { keys: Vec::with_capacity(keys), slots: vec![0; (2 * keys + 2).next_power_of_two()] }
+    }
+
+    /// The slot holding `key`, or the empty slot where it goes.
+    fn slot(&self, key: &[u8; GENOME_BYTES]) -> usize {
+        let mask = self.slots.len() - 1;
+        // A genome's bytes end with its CRC and its last weights: mixed, they spread well.
+        let tail = u64::from_le_bytes(key[GENOME_BYTES - 8..].try_into().expect("8 bytes"));
+        let mut s = (tail.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 32) as usize & mask;
+        while self.slots[s] != 0 && self.keys[self.slots[s] as usize - 1] != *key {
+            s = (s + 1) & mask;
+        }
+        s
+    }
+
+    fn get(&self, key: &[u8; GENOME_BYTES]) -> Option<usize> {
+        (self.slots[self.slot(key)] as usize).checked_sub(1)
+    }
+
+    /// Adds `key` if it is not in yet: its position, and whether it was added.
+    fn add(&mut self, key: [u8; GENOME_BYTES]) -> (usize, bool) {
+        if 2 * (self.keys.len() + 1) >= self.slots.len() {
+            let mut bigger = Table::with_room(2 * self.keys.len());
+            for k in self.keys.drain(..) {
+                bigger.add(k);
+            }
+            *self = bigger;
+        }
+        let s = self.slot(&key);
+        match self.slots[s] {
+            0 => {
+                self.keys.push(key);
+                self.slots[s] = self.keys.len() as u32;
+                (self.keys.len() - 1, true)
+            }
+            k => (k as usize - 1, false),
+        }
+    }
+}
+
+/// Where an individual's outcome comes from (`Evolution::sources`).
+enum Source {
+    /// The run knows it (`Known`'s position).
+    Known(usize),
+    /// It must be evaluated (`pending`).
+    Evaluate,
+    /// It is the genome of an earlier individual of the generation, which is evaluated.
+    SameAs(usize),
 }
 
 /// How many favourites a person may pick at once.
@@ -178,6 +295,8 @@ impl Evolution {
             picks: Vec::new(),
             end_picked: false,
             asked,
+            known: Known::default(),
+            saved: 0,
         })
     }
 
@@ -213,6 +332,63 @@ impl Evolution {
         self.done
     }
 
+    /// The individuals of `population()` whose outcome the run does not know yet, in order: what
+    /// needs evaluating. The others are genomes the run evaluated before (`Known`), or the same
+    /// genome as an earlier individual of this generation (evaluated once, for both).
+    pub fn pending(&self) -> Vec<usize> {
+        let sources = self.sources();
+        (0..sources.len()).filter(|&i| matches!(sources[i], Source::Evaluate)).collect()
+    }
+
+    fn sources(&self) -> Vec<Source> {
+        let mut first = Table::with_room(self.population.len());
+        let mut firsts = Vec::new();
+        let mut source = |(i, g): (usize, &Genome)| {
+            let key = g.to_bytes();
+            if let Some(p) = self.known.genomes.get(&key) {
+                return Source::Known(p);
+            }
+            match first.add(key) {
+                (_, true) => {
+                    firsts.push(i);
+                    Source::Evaluate
+                }
+                (p, false) => Source::SameAs(firsts[p]),
+            }
+        };
+        self.population.iter().enumerate().map(&mut source).collect()
+    }
+
+    /// Evaluations the run has not made because it knew their outcome (`pending`), in all.
+    pub fn saved(&self) -> u64 {
+        self.saved
+    }
+
+    /// `advance` with the outcomes of `pending()` only, in its order: the other individuals take
+    /// the outcome the run knows for their genome. The same report and the same next generation
+    /// as `advance` with every individual evaluated.
+    pub fn advance_pending(&mut self, at: &Trial, outcomes: Vec<Outcome>) -> Result<Generation, String> {
+        let sources = self.sources();
+        let pending = sources.iter().filter(|s| matches!(s, Source::Evaluate)).count();
+        if outcomes.len() != pending {
+            return Err(format!("{} outcomes for the {pending} genomes to evaluate", outcomes.len()));
+        }
+        let mut given = outcomes.into_iter();
+        let mut all: Vec<Outcome> = Vec::with_capacity(sources.len());
+        for s in &sources {
+            let o = match *s {
+                Source::Known(p) => self.known.outcomes[p],
+                Source::Evaluate => given.next().expect("one outcome for each pending genome"),
+                Source::SameAs(i) => all[i],
+            };
+            all.push(o);
+        }
+        let saved = (all.len() - pending) as u64;
+        let report = self.advance(at, all)?;
+        self.saved += saved;
+        Ok(report)
+    }
+
     /// Take the outcomes of `population()`, in order, evaluated `at` the run's trial (any other
     /// is refused): file them in the archive, pick the generation's best (in the last
     /// generation, the run's result: `pick`), and breed the next generation (with the archive's
@@ -242,6 +418,7 @@ impl Evolution {
         };
         let mean_fitness = fitness.iter().sum::<f64>() / fitness.len() as f64;
         self.archive.update(&self.population, &outcomes, settings.target, settings.seconds);
+        self.known.remember(&self.population, &outcomes, &self.archive);
         let report = Generation {
             index: self.generation,
             best,
@@ -330,6 +507,12 @@ impl Evolution {
     /// The generation `advance` last took (what its report is of).
     pub fn evaluated(&self) -> &[Genome] {
         &self.evaluated
+    }
+
+    /// Its outcomes, in order: those handed to `advance`, or to `advance_pending` with the known
+    /// ones filled in.
+    pub fn outcomes(&self) -> &[Outcome] {
+        &self.outcomes
     }
 
     /// The finished run.
@@ -432,6 +615,89 @@ mod tests {
             end.outcomes.iter().map(|o| o.fitness.to_bits()).collect::<Vec<_>>(),
             whole.outcomes.iter().map(|o| o.fitness.to_bits()).collect::<Vec<_>>()
         );
+    }
+
+    /// Outcomes as bits, to compare runs exactly.
+    fn bits(outcomes: &[Outcome]) -> Vec<Vec<u64>> {
+        outcomes.iter().map(|o| o.to_array().iter().map(|x| x.to_bits()).collect()).collect()
+    }
+
+    /// Only the genomes the run does not know are evaluated, and the run is the same, outcome
+    /// for outcome and generation for generation, as the run that evaluates every genome: with
+    /// archive walks brought back into each generation, with picks, and resumed half-way.
+    #[test]
+    fn a_run_that_evaluates_only_what_it_does_not_know_is_the_same_run() {
+        let config = Config { ops: Operators { archive_share: 0.2, ..Operators::default() }, ..config() };
+        let mut whole = Evolution::new(config.clone());
+        let mut known = Evolution::new(config.clone());
+        let mut evaluations = 0;
+        while !whole.is_done() {
+            if whole.generation() == 3 {
+                let favourites = vec![whole.population()[4].clone(), whole.population()[9].clone()];
+                whole.pick(favourites.clone()).unwrap();
+                known.pick(favourites).unwrap();
+            }
+            let pending = known.pending();
+            evaluations += pending.len();
+            let outcomes = pending.iter().map(|&i| config.trial.evaluate(&known.population()[i])).collect();
+            let a = known.advance_pending(&config.trial, outcomes).unwrap();
+            let b = step(&mut whole).unwrap();
+            assert_eq!((a.best, a.archived), (b.best, b.archived), "generation {}", b.index);
+            assert_eq!(a.mean_fitness.to_bits(), b.mean_fitness.to_bits());
+            assert_eq!(known.evaluated(), whole.evaluated());
+            assert_eq!(bits(&known.outcomes), bits(&whole.outcomes), "generation {}", b.index);
+            assert_eq!(known.population(), whole.population());
+        }
+        let saved = known.saved() as usize;
+        assert_eq!(evaluations + saved, config.size * config.generations as usize);
+        // Each generation after the first carries at least its elite over, and brings back
+        // archive walks (a fifth of 24), evaluated before.
+        let elites = crate::population::elite_count(config.size, &config.ops);
+        assert!(saved >= elites * (config.generations as usize - 1), "saved {saved}");
+        assert_eq!(whole.saved(), 0, "a run handed every outcome saves nothing");
+
+        // Resumed from generation 2, the run evaluates the whole of that generation again (the
+        // saved archive's outcomes are not taken on trust) and ends where the whole run ends.
+        let mut first = Evolution::new(config.clone());
+        for _ in 0..2 {
+            let outcomes = first.pending().iter().map(|&i| config.trial.evaluate(&first.population()[i])).collect();
+            first.advance_pending(&config.trial, outcomes).unwrap();
+        }
+        let (genomes, metrics) = first.archive().to_parts();
+        let archive = Archive::from_parts(&genomes, &metrics).unwrap();
+        let mut resumed = Evolution::resume(config.clone(), 5, 2, first.population().to_vec(), archive).unwrap();
+        let distinct = {
+            let mut d: Vec<_> = resumed.population().iter().map(Genome::to_bytes).collect();
+            d.sort();
+            d.dedup();
+            d.len()
+        };
+        assert_eq!(resumed.pending().len(), distinct, "nothing is known on resuming");
+        while !resumed.is_done() {
+            let outcomes = resumed.pending().iter().map(|&i| config.trial.evaluate(&resumed.population()[i])).collect();
+            resumed.advance_pending(&config.trial, outcomes).unwrap();
+        }
+        let plain = evolve(&config, |t, population| population.iter().map(|g| t.evaluate(g)).collect(), |_, _| {});
+        let end = resumed.finish();
+        assert_eq!(end.population, plain.population);
+        assert_eq!(bits(&end.outcomes), bits(&plain.outcomes));
+    }
+
+    /// The same genome twice in a generation is evaluated once; the count of outcomes handed
+    /// back is checked against what is pending.
+    #[test]
+    fn a_genome_twice_in_a_generation_is_evaluated_once() {
+        let g = initial_population(7, 1).remove(0);
+        let h = initial_population(8, 1).remove(0);
+        let population = vec![g.clone(), h.clone(), g.clone(), g, h];
+        let config = Config { size: 5, ..config() };
+        let mut run = Evolution::resume(config.clone(), 5, 0, population.clone(), Archive::new()).unwrap();
+        assert_eq!(run.pending(), vec![0, 1]);
+        assert!(run.advance_pending(&config.trial, Vec::new()).unwrap_err().contains("0 outcomes for the 2"));
+        let two = vec![config.trial.evaluate(&population[0]), config.trial.evaluate(&population[1])];
+        run.advance_pending(&config.trial, two.clone()).unwrap();
+        assert_eq!(bits(&run.outcomes), bits(&[two[0], two[1], two[0], two[0], two[1]]));
+        assert_eq!(run.saved(), 3);
     }
 
     #[test]
