@@ -25,7 +25,7 @@ const runs = (args.length > 0 ? args : ['200x20:1', '6000x12:1', '6000x12:2', '6
 
 // The page's own modules (TypeScript), loaded through Vite.
 const server = await createServer({ root, server: { middlewareMode: true }, appType: 'custom', logLevel: 'silent' });
-const eta = await server.ssrLoadModule('/web/engine/eta.ts');
+const eta = await server.ssrLoadModule('/web/evolve/page/eta.ts');
 const node = await server.ssrLoadModule('/tests/support/kernel-node.ts');
 const kernel = node.loadKernel();
 const facts = kernel.kernelFacts();

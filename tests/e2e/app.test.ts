@@ -5,7 +5,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openSite, status, waitForShown, waitForState, watchProblems, type Site } from '../support/browser';
 import { cliEvolveCode } from '../support/cli';
 import { countColourPixels, countWalkerPixels } from '../support/pixels';
-import type { Area } from '../../web/chart/draw';
+import type { Area } from '../../web/chart/shared/draw';
 
 let site: Site;
 

@@ -10,7 +10,7 @@ import { openSite, waitForState, watchProblems, type Site } from '../support/bro
 import { ROOT } from '../support/kernel-node';
 import { countColourPixels } from '../support/pixels';
 import { cliCycleCsv, cliReplayJson } from '../support/cli-replay';
-import { CYCLE_COLORS } from '../../web/chart/draw';
+import { CYCLE_COLORS } from '../../web/chart/shared/draw';
 
 const runs = JSON.parse(fs.readFileSync(path.join(ROOT, 'docs', 'runs', 'paper-seed1.json'), 'utf8')) as { code: string; target: number }[];
 const CODE = runs.find((r) => r.target === 0.5)!.code;

@@ -5,9 +5,9 @@
 // run then took depends on the machine's other work too, so it is printed here, and judged
 // against recorded Chromium timings in tests/unit/eta.test.ts, where the load cannot move it.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { generationWork, remainingSeconds, type GenerationCost } from '../../web/engine/eta';
-import { metricsLen } from '../../web/engine/kernel';
-import { kernelFacts } from '../../web/engine/kernel-facts';
+import { generationWork, remainingSeconds, type GenerationCost } from '../../web/evolve/page/eta';
+import { metricsLen } from '../../web/evolve/worker/kernel';
+import { kernelFacts } from '../../web/lib/kernel-facts';
 import { openSite, waitForState, type Site } from '../support/browser';
 import { evolveInNode, loadKernel } from '../support/kernel-node';
 

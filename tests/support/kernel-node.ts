@@ -2,11 +2,11 @@
 // loop's kernel over it, optionally splitting each evaluation into chunks like the worker pool.
 import fs from 'node:fs';
 import path from 'node:path';
-import * as kernel from '../../web/engine/kernel';
-import { facade, type KernelApi, type RunStart } from '../../web/engine/facade';
-import { EvolutionRun, type Evaluator, type GaSettings, type GenerationResult } from '../../web/engine/evolution-run';
-import { chunkRanges } from '../../web/engine/pool';
-import type { RunPick } from '../../web/engine/picks';
+import * as kernel from '../../web/evolve/worker/kernel';
+import { facade, type KernelApi, type RunStart } from '../../web/evolve/worker/facade';
+import { EvolutionRun, type Evaluator, type GaSettings, type GenerationResult } from '../../web/evolve/page/evolution-run';
+import { chunkRanges } from '../../web/evolve/page/pool';
+import type { RunPick } from '../../web/evolve/page/picks';
 
 export const ROOT = path.resolve(import.meta.dirname, '..', '..');
 export const WASM = path.join(ROOT, 'wasm', 'pkg', 'sanwalk_wasm_bg.wasm');

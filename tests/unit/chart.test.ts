@@ -3,9 +3,9 @@
 // each pixel column's range, at a cost of the width, not the run); the cursor reads the values
 // of the generation under it. The drawing is checked on a context that records its calls.
 import { describe, expect, it } from 'vitest';
-import { ChartColumns, generationAt, generationTicks, niceTicks, panelHeight, plotArea, stripArea, type ChartLabels, type Context2D } from '../../web/chart/draw';
-import { drawPanel, drawPicture, pictureSize } from '../../web/chart/panel-draw';
-import { ChartRenderer, type PictureCanvas } from '../../web/chart/renderer';
+import { ChartColumns, generationAt, generationTicks, niceTicks, panelHeight, plotArea, stripArea, type ChartLabels, type Context2D } from '../../web/chart/shared/draw';
+import { drawPanel, drawPicture, pictureSize } from '../../web/chart/shared/panel-draw';
+import { ChartRenderer, type PictureCanvas } from '../../web/chart/shared/renderer';
 
 const LABELS: ChartLabels = {
   generation: 'Generation',

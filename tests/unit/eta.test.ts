@@ -6,9 +6,9 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { PICK_GENERATIONS, generationWork, integrations, remainingSeconds, type GenerationCost } from '../../web/engine/eta';
-import { metricsLen } from '../../web/engine/kernel';
-import { kernelFacts } from '../../web/engine/kernel-facts';
+import { PICK_GENERATIONS, generationWork, integrations, remainingSeconds, type GenerationCost } from '../../web/evolve/page/eta';
+import { metricsLen } from '../../web/evolve/worker/kernel';
+import { kernelFacts } from '../../web/lib/kernel-facts';
 import { ROOT, evolveInNode, loadKernel } from '../support/kernel-node';
 
 /** The largest relative error of the prediction made after each generation from the fifth (index

@@ -3,7 +3,7 @@
 // and in ga.test.ts). The pool's chunk ranges: pool.test.ts; the split itself, on real workers
 // through WorkerPool.evaluate, is tested in the browser (tests/e2e/pool.test.ts).
 import { describe, expect, it } from 'vitest';
-import { fitnessOf, Metric } from '../../web/engine/kernel-facts';
+import { fitnessOf, Metric } from '../../web/lib/kernel-facts';
 import { loadKernel } from '../support/kernel-node';
 
 const k = loadKernel();

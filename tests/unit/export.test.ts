@@ -11,8 +11,8 @@ import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 // @ts-expect-error the validator ships no types; its one call is typed where it is used.
 import * as validator from 'gltf-validator';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { exportGlb, segmentLengths } from '../../web/engine/gltf';
-import { historyCsv, TRACE_FPS } from '../../web/export/formats';
+import { exportGlb, segmentLengths } from '../../web/export/worker/gltf';
+import { historyCsv, TRACE_FPS } from '../../web/export/page/formats';
 import { loadKernel, ROOT } from '../support/kernel-node';
 
 const k = loadKernel();

@@ -3,8 +3,8 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { footprintCounts, footprintsOf } from '../../web/view/footprints';
-import { Landing, STEP_COLUMNS, metricsAt } from '../../web/engine/kernel-facts';
+import { footprintCounts, footprintsOf } from '../../web/walker/shared/footprints';
+import { Landing, STEP_COLUMNS, metricsAt } from '../../web/lib/kernel-facts';
 import { ROOT, loadKernel } from '../support/kernel-node';
 
 /** Genome codes of the committed runs (docs/runs): gaits that walk, whatever they measure now. */

@@ -1,11 +1,11 @@
 // The page's run (the kernel's Evolution, each generation evaluated in chunks as the worker pool
 // splits it) ends with the same genome as the native `sanwalk evolve`.
 import { describe, expect, it } from 'vitest';
-import type { GenerationResult } from '../../web/engine/evolution-run';
-import { encodeCode, evaluate, genomeBytes, maxPicks, moreGenerations, newEvolution, picksReach, resumeEvolution } from '../../web/engine/kernel';
-import { kernelFacts } from '../../web/engine/kernel-facts';
-import { EvolutionRun, type GaSettings } from '../../web/engine/evolution-run';
-import { MAX_FAVOURITES, picksText } from '../../web/engine/picks';
+import type { GenerationResult } from '../../web/evolve/page/evolution-run';
+import { encodeCode, evaluate, genomeBytes, maxPicks, moreGenerations, newEvolution, picksReach, resumeEvolution } from '../../web/evolve/worker/kernel';
+import { kernelFacts } from '../../web/lib/kernel-facts';
+import { EvolutionRun, type GaSettings } from '../../web/evolve/page/evolution-run';
+import { MAX_FAVOURITES, picksText } from '../../web/evolve/page/picks';
 import { isPicksError, parsePicks } from '../../web/share/picks';
 import { cliEvolveCode, cliEvolveJson } from '../support/cli';
 import { evolveInNode, loadKernel, nodeGaKernel, nodeService } from '../support/kernel-node';

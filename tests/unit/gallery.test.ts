@@ -2,11 +2,11 @@
 // `sanwalk evolve --out` gallery, and the archive only watches (the run's result is unchanged).
 // The archive lives in the run's kernel Evolution; the gallery reads it there.
 import { describe, expect, it } from 'vitest';
-import type { ArchiveParts } from '../../web/engine/facade';
-import { EvolutionRun } from '../../web/engine/evolution-run';
-import { encodeCode, initialPopulation } from '../../web/engine/kernel';
-import { kernelFacts, type GaitMetrics, type MetricKey } from '../../web/engine/kernel-facts';
-import { galleryOf, type GalleryEntry } from '../../web/gallery/archive';
+import type { ArchiveParts } from '../../web/evolve/worker/facade';
+import { EvolutionRun } from '../../web/evolve/page/evolution-run';
+import { encodeCode, initialPopulation } from '../../web/evolve/worker/kernel';
+import { kernelFacts, type GaitMetrics, type MetricKey } from '../../web/lib/kernel-facts';
+import { galleryOf, type GalleryEntry } from '../../web/gallery/page/archive';
 import { cliEvolveCode } from '../support/cli';
 import { cliGallery } from '../support/gallery-cli';
 import { nodeGaKernel, nodeService } from '../support/kernel-node';

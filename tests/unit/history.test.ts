@@ -1,7 +1,7 @@
 // The run's history (web/engine/history.ts): every generation it is given, as points, in columns
 // sized once for the run; exclusion counts by code; a saved run restored and continued.
 import { describe, expect, it } from 'vitest';
-import { EXCLUSION_CODES, RunHistory, type HistoryPoint } from '../../web/engine/history';
+import { EXCLUSION_CODES, RunHistory, type HistoryPoint } from '../../web/evolve/page/history';
 
 function point(g: number, over: Partial<HistoryPoint> = {}): HistoryPoint {
   return { generation: g, best: 1 + g / 10, mean: g / 20, stepLength: 0.3 + g / 100, distance: 10 + g, excluded: [5, 0, 2], archived: Math.floor(g / 3), ...over };

@@ -22,7 +22,7 @@ const COPIES: { what: string; pattern: RegExp; allowedIn?: string[] }[] = [
   { what: 'the body lengths (0.43 m thigh and shin)', pattern: /\b0\.43\b/ },
   { what: 'the BVH hip half width', pattern: /HIP_HALF_WIDTH\s*=/ },
   { what: "Rust's {:.6} formatting", pattern: /fixed6|half to even/i },
-  { what: 'the trace column list', pattern: /'hip_x'/, allowedIn: ['web/engine/kernel-facts.ts'] },
+  { what: 'the trace column list', pattern: /'hip_x'/, allowedIn: ['web/lib/kernel-facts.ts'] },
   { what: "the CLI's metrics JSON (walked / excluded_reason)", pattern: /excluded_reason/ },
   { what: 'a trace column count', pattern: /TRACE_COLUMNS\s*=\s*\d/ },
 ];

@@ -12,23 +12,25 @@ import { ROOT } from '../support/kernel-node';
 /** What each part of web/ may import from web/, besides itself. `main.ts` is the page's entry,
  *  `bench` the bench page's. The table is docs/web.md's drawing; a new folder must be added to
  *  both. */
-const CAPABILITY = ['view', 'engine', 'lib'];
+const CAPABILITY = ['walker', 'chart', 'evolve', 'lib'];
 const ALLOWED: Record<string, readonly string[]> = {
   lib: [],
-  engine: ['lib'],
-  view: ['engine', 'lib'],
-  chart: CAPABILITY,
+  evolve: ['lib', 'export/worker'],
+  walker: ['evolve', 'lib', 'network'],
+  chart: ['evolve', 'lib'],
+  network: CAPABILITY,
+  population: CAPABILITY,
   gallery: CAPABILITY,
   paper: CAPABILITY,
   share: CAPABILITY,
   export: CAPABILITY,
   store: CAPABILITY,
-  app: ['view', 'chart', 'gallery', 'paper', 'share', 'export', 'store', 'engine', 'lib'],
-  bench: ['engine', 'lib'],
+  app: ['walker', 'chart', 'network', 'population', 'gallery', 'paper', 'share', 'export', 'store', 'evolve', 'lib'],
+  bench: ['evolve', 'lib'],
   'main.ts': ['app', 'lib'],
 };
 /** The only parts that may reach the built kernel (wasm/pkg) directly. */
-const KERNEL_IMPORTERS = ['engine', 'bench'];
+const KERNEL_IMPORTERS = ['evolve', 'bench'];
 
 /** The part of web/ a path (relative to web/) is in: its top folder, or the file at the top. */
 function partOf(rel: string): string {
@@ -62,7 +64,7 @@ function violations(files: Record<string, string>): string[] {
         continue;
       }
       const to = partOf(target);
-      if (to !== from && !allowed.includes(to)) found.push(`${file} -> ${spec} (${from} may import ${allowed.join(', ') || 'nothing in web/'})`);
+      if (to !== from && !allowed.some((a) => a === to || target.startsWith(`${a}/`))) found.push(`${file} -> ${spec} (${from} may import ${allowed.join(', ') || 'nothing in web/'})`);
     }
   }
   return found;
@@ -83,29 +85,29 @@ describe('layers of web/', () => {
     // The scan sees the page: every part, and the imports that are there.
     expect(Object.keys(files).length).toBeGreaterThan(40);
     expect(new Set(Object.keys(files).map(partOf))).toEqual(new Set(Object.keys(ALLOWED)));
-    expect(importsOf(files['app/app.ts']!)).toContain('../engine/run-controller');
+    expect(importsOf(files['app/app.ts']!)).toContain('../evolve/page/run-controller');
     expect(violations(files)).toEqual([]);
   });
 
   it('catch an import that points the wrong way', () => {
     expect(
       violations({
-        'lib/dom.ts': "import { t } from './i18n';\nimport { service } from '../engine/service';",
-        'engine/facade.ts': "const { exportGlb } = await import('../export/gltf');",
-        'share/share.ts': "import { galleryForDone } from '../gallery/gallery-panel';\n// from '../app/app' in a comment is prose",
-        'gallery/x.ts': "import { startApp } from '../app/app';",
-        'view/lineup-view.ts': "new Worker(new URL('../app/worker.ts', import.meta.url));",
-        'chart/draw.ts': "import init from '../../wasm/pkg/sanwalk_wasm.js';",
-        'engine/worker.ts': "import wasmUrl from '../../wasm/pkg/sanwalk_wasm_bg.wasm?url';",
+        'lib/dom.ts': "import { t } from './i18n';\nimport { service } from '../evolve/page/service';",
+        'evolve/worker/facade.ts': "const { exportGlb } = await import('../../export/worker/gltf');\nimport { menu } from '../../export/page/menu';",
+        'share/share.ts': "import { galleryForDone } from '../gallery/page/gallery-panel';\n// from '../app/app' in a comment is prose",
+        'gallery/page/x.ts': "import { startApp } from '../../app/app';",
+        'walker/page/lineup-view.ts': "new Worker(new URL('../../app/worker.ts', import.meta.url));",
+        'chart/shared/draw.ts': "import init from '../../../wasm/pkg/sanwalk_wasm.js';",
+        'evolve/worker/worker.ts': "import wasmUrl from '../../../wasm/pkg/sanwalk_wasm_bg.wasm?url';",
         'ui/app.ts': '',
       }),
     ).toEqual([
-      'lib/dom.ts -> ../engine/service (lib may import nothing in web/)',
-      'engine/facade.ts -> ../export/gltf (engine may import lib)',
-      'share/share.ts -> ../gallery/gallery-panel (share may import view, engine, lib)',
-      'gallery/x.ts -> ../app/app (gallery may import view, engine, lib)',
-      'view/lineup-view.ts -> ../app/worker.ts (view may import engine, lib)',
-      'chart/draw.ts -> ../../wasm/pkg/sanwalk_wasm.js (outside web/: only engine and bench import the kernel)',
+      'lib/dom.ts -> ../evolve/page/service (lib may import nothing in web/)',
+      'evolve/worker/facade.ts -> ../../export/page/menu (evolve may import lib, export/worker)',
+      'share/share.ts -> ../gallery/page/gallery-panel (share may import walker, chart, evolve, lib)',
+      'gallery/page/x.ts -> ../../app/app (gallery may import walker, chart, evolve, lib)',
+      'walker/page/lineup-view.ts -> ../../app/worker.ts (walker may import evolve, lib, network)',
+      'chart/shared/draw.ts -> ../../../wasm/pkg/sanwalk_wasm.js (outside web/: only evolve and bench import the kernel)',
       'ui/app.ts: web/ui is in no layer (add it to ALLOWED and docs/web.md)',
     ]);
   });

@@ -1,7 +1,7 @@
 // A worker's calls fail together when the worker dies, and a settled call leaves nothing behind
 // (web/engine/lifeline.ts; the page's heap grew by one reaction per call before it).
 import { describe, expect, it } from 'vitest';
-import { Lifeline } from '../../web/engine/lifeline';
+import { Lifeline } from '../../web/evolve/page/lifeline';
 
 describe('lifeline of a worker', () => {
   it('passes answers and errors through, and lets go of each call once it settles', async () => {

@@ -1,9 +1,9 @@
 // The page's metric table is the kernel's (built from metricNames() at init, nothing hard-coded),
 // and what the page writes for a gait is what the native CLI writes for it.
 import { describe, expect, it } from 'vitest';
-import { METRIC_KERNEL_NAMES, METRIC_KEYS, Metric, metricsAt, parseGaitCycle, type GaitMetrics } from '../../web/engine/kernel-facts';
+import { METRIC_KERNEL_NAMES, METRIC_KEYS, Metric, metricsAt, parseGaitCycle, type GaitMetrics } from '../../web/lib/kernel-facts';
 import { exportJson } from '../../web/store/saved-gaits';
-import { measureRows } from '../../web/view/measures';
+import { measureRows } from '../../web/walker/page/measures';
 import type { SavedGait } from '../../web/store/db';
 import { loadKernel } from '../support/kernel-node';
 import { cliEvolveJson } from '../support/cli';

@@ -5,7 +5,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { Metric } from '../../web/engine/kernel';
+import { Metric } from '../../web/evolve/worker/kernel';
 import { cliNetwork } from '../support/cli-replay';
 import { ROOT, loadKernel } from '../support/kernel-node';
 

@@ -1,8 +1,8 @@
 // Paper mode's experiment in TypeScript (what the page runs, over the kernel in Node here)
 // gives the table of the native `sanwalk paper --json` for the same budget.
 import { describe, expect, it } from 'vitest';
-import { EvolutionRun } from '../../web/engine/evolution-run';
-import { kernelFacts } from '../../web/engine/kernel-facts';
+import { EvolutionRun } from '../../web/evolve/page/evolution-run';
+import { kernelFacts } from '../../web/lib/kernel-facts';
 import { FIGURE_GALLERY, paperCsv, paperSteps, runPaper, type PaperRow } from '../../web/paper/paper';
 import { cliGallery, cliPaper } from '../support/gallery-cli';
 import { nodeGaKernel, nodeService } from '../support/kernel-node';

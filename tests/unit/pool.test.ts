@@ -1,7 +1,7 @@
 // The worker pool's pure parts: how a generation is cut into chunks, and how long a worker may
 // take before it counts as stuck. The split itself on real workers: tests/e2e/pool.test.ts.
 import { describe, expect, it } from 'vitest';
-import { chunkRanges, deadlineMs } from '../../web/engine/pool';
+import { chunkRanges, deadlineMs } from '../../web/evolve/page/pool';
 
 describe('worker deadline', () => {
   it('is at least the floor and grows with the chunk and the measured time per genome', () => {

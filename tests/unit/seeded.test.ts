@@ -1,9 +1,9 @@
 // "Evolve from here" in the browser (generation 0 with individual 0 replaced by the shared
 // genome) is the same run as `sanwalk evolve --from CODE`.
 import { describe, expect, it } from 'vitest';
-import { decodeCode, encodeCode, evaluate, genomeBytes, initialPopulation, trial } from '../../web/engine/kernel';
-import { kernelFacts } from '../../web/engine/kernel-facts';
-import { seededPopulation } from '../../web/engine/seeded';
+import { decodeCode, encodeCode, evaluate, genomeBytes, initialPopulation, trial } from '../../web/evolve/worker/kernel';
+import { kernelFacts } from '../../web/lib/kernel-facts';
+import { seededPopulation } from '../../web/evolve/worker/seeded';
 import { cliEvolveCode } from '../support/cli';
 import { loadKernel, evolveInNode } from '../support/kernel-node';
 

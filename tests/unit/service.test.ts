@@ -5,8 +5,8 @@
 // first one's replay traps as a panicking kernel would, as worker.ts reports it.
 import * as Comlink from 'comlink';
 import { describe, expect, it } from 'vitest';
-import { facade, type KernelApi } from '../../web/engine/facade';
-import { KernelService, type KernelWorker } from '../../web/engine/service';
+import { facade, type KernelApi } from '../../web/evolve/worker/facade';
+import { KernelService, type KernelWorker } from '../../web/evolve/page/service';
 import { KERNEL_TRAP } from '../../web/lib/errors';
 import { loadKernel } from '../support/kernel-node';
 

@@ -7,9 +7,9 @@ import { cliEvolveCode } from '../support/cli';
 import { cliReplay } from '../support/cli-replay';
 import { EMBED_SIZES, MAX_LINK_CHARS, MAX_SHARE_URL, decodeLink, embedSnippet, gaitUrl, isLocalHost, readLink } from '../../web/share/link';
 import { loadLink } from '../../web/share/load-link';
-import { facade } from '../../web/engine/facade';
+import { facade } from '../../web/evolve/worker/facade';
 import { parseInbound } from '../../web/share/api';
-import { seededPopulation } from '../../web/engine/seeded';
+import { seededPopulation } from '../../web/evolve/worker/seeded';
 import { t } from '../../web/lib/i18n';
 
 const k = loadKernel();

@@ -1,7 +1,7 @@
 // The walker view's keys (web/view/view-keys.ts): which key does what, and which are left to the
 // page and the browser (the e2e view test presses them on the page).
 import { describe, expect, it } from 'vitest';
-import { viewKeyAction } from '../../web/view/view-keys';
+import { viewKeyAction } from '../../web/walker/shared/view-keys';
 
 const press = (key: string, mods: { ctrlKey?: boolean; altKey?: boolean; metaKey?: boolean } = {}) => viewKeyAction({ key, ctrlKey: false, altKey: false, metaKey: false, ...mods });
 

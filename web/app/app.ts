@@ -2,13 +2,13 @@
 // gait on show and where it came from: shown.ts, progress.ts, metrics-panel.ts, the run's
 // controls: run-controls.ts, the capabilities: capabilities.ts, the tests' hooks: test-hooks.ts),
 // then warms the kernel up and opens the page's own link.
-import { FitnessChart } from '../chart/fitness-chart';
-import { kernelFacts } from '../engine/kernel-facts';
-import { RunController } from '../engine/run-controller';
-import { defaultSettings, readQuery } from '../engine/settings';
+import { FitnessChart } from '../chart/page/fitness-chart';
+import { kernelFacts } from '../lib/kernel-facts';
+import { RunController } from '../evolve/page/run-controller';
+import { defaultSettings, readQuery } from '../evolve/page/settings';
 import { byId as $ } from '../lib/dom';
 import { detectLang, lang, loadLanguage, onLangChange, rememberLang, rememberedLang, setLang, translateTree, type Lang } from '../lib/i18n';
-import type { GalleryPanel } from '../gallery/gallery-panel';
+import type { GalleryPanel } from '../gallery/page/gallery-panel';
 import { mountExport, mountSaved, mountSharing, mountWalks, type PageParts } from './capabilities';
 import { mountCourse } from './course';
 import { mountExclusions } from './exclusions';

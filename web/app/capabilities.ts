@@ -1,11 +1,11 @@
 // The capabilities on the page, each mounted with the hooks it needs from the page (they never
 // import each other): the export menu, the saved gaits, sharing, and the gallery with paper mode.
-import type { FitnessChart } from '../chart/fitness-chart';
-import { Metric, kernelFacts } from '../engine/kernel-facts';
-import type { RunController } from '../engine/run-controller';
-import { service } from '../engine/service';
-import { mountExportMenu } from '../export/menu';
-import type { GalleryPanel } from '../gallery/gallery-panel';
+import type { FitnessChart } from '../chart/page/fitness-chart';
+import { Metric, kernelFacts } from '../lib/kernel-facts';
+import type { RunController } from '../evolve/page/run-controller';
+import { service } from '../evolve/page/service';
+import { mountExportMenu } from '../export/page/menu';
+import type { GalleryPanel } from '../gallery/page/gallery-panel';
 import { byId as $ } from '../lib/dom';
 import { t } from '../lib/i18n';
 import { mountShare, type Share } from '../share/share';
@@ -17,7 +17,7 @@ import type { PageRun } from './page-run';
 import type { Progress } from './progress';
 import type { RunControls } from './run-controls';
 import type { SettingsForm } from './settings-form';
-import type { Settings } from '../engine/settings';
+import type { Settings } from '../evolve/page/settings';
 import type { GaitOnShow } from './shown';
 
 /** The page's parts the capabilities are given hooks into. */

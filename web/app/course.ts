@@ -3,14 +3,14 @@
 // under the fitness chart (fed each generation, stepped by the chart's cursor), `?show=network`
 // for embeds, and the example walk the page opens on when its URL names no genome.
 import example from 'virtual:sanwalk-example';
-import { PopulationChart } from '../chart/population-chart';
-import type { PopulationStatus } from '../chart/population-renderer';
-import { kernelFacts } from '../engine/kernel-facts';
-import { service } from '../engine/service';
+import { PopulationChart } from '../population/page/population-chart';
+import type { PopulationStatus } from '../population/shared/population-renderer';
+import { kernelFacts } from '../lib/kernel-facts';
+import { service } from '../evolve/page/service';
 import { byId as $, el } from '../lib/dom';
 import { onLangChange, t } from '../lib/i18n';
-import { NetworkView, type NetworkStatus } from '../view/network-view';
-import type { WalkerView } from '../view/walker-view';
+import { NetworkView, type NetworkStatus } from '../network/network-view';
+import type { WalkerView } from '../walker/page/walker-view';
 import type { PageParts } from './capabilities';
 import { VIEW_FPS } from './shown';
 

@@ -3,8 +3,8 @@
 // up numerically, "foot sank into the ground" a foot that sank. The reasons are the kernel's
 // (its names by code, kernelFacts().exclusionReasons), shown translated by name (i18n.ts
 // reasonText); the summary words are the page's, in both languages.
-import type { RunController } from '../engine/run-controller';
-import { kernelFacts } from '../engine/kernel-facts';
+import type { RunController } from '../evolve/page/run-controller';
+import { kernelFacts } from '../lib/kernel-facts';
 import { onLangChange, reasonText, t } from '../lib/i18n';
 
 /** The kernel's reasons by what happened to the walker. */

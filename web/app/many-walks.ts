@@ -1,13 +1,13 @@
 // Mounts the gallery and paper mode cards under the main view and chart (two capabilities side
 // by side, neither mounting the other): the one call app.ts makes.
-import type { RunController } from '../engine/run-controller';
+import type { RunController } from '../evolve/page/run-controller';
 import type { PaperBudget } from '../paper/paper';
 import { mountPaper } from '../paper/paper-panel';
-import { mountGallery, type GalleryPanel } from '../gallery/gallery-panel';
-import { service } from '../engine/service';
-import type { RunOfGallery } from '../gallery/links';
-import { drawCycleThumb } from '../chart/cycle-chart';
-import { walkLineup } from '../gallery/lineup-show';
+import { mountGallery, type GalleryPanel } from '../gallery/page/gallery-panel';
+import { service } from '../evolve/page/service';
+import type { RunOfGallery } from '../gallery/page/links';
+import { drawCycleThumb } from '../chart/page/cycle-chart';
+import { walkLineup } from '../gallery/page/lineup-show';
 
 export interface ManyWalksHooks {
   controller: RunController;

@@ -1,12 +1,12 @@
 // The numbers above the measures and the gait's measures: every number but fitness is the shown
 // gait's 20 s replay (the one its link, the embed player and `sanwalk replay` show); fitness is
 // the GA's 10 s trial of the same genome (what the run ranks by).
-import { kernelFacts, type GaitMetrics } from '../engine/kernel-facts';
+import { kernelFacts, type GaitMetrics } from '../lib/kernel-facts';
 import { byId as $ } from '../lib/dom';
 import { reasonText, t, type MessageKey } from '../lib/i18n';
 import { setInfo } from '../lib/info';
 import { gaitHref } from '../share/share';
-import { renderMeasures } from '../view/measures';
+import { renderMeasures } from '../walker/page/measures';
 import type { FrameBatch } from './frame';
 import type { PageRun } from './page-run';
 import type { GaitOnShow } from './shown';

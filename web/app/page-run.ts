@@ -1,8 +1,8 @@
 // The run the page shows: its settings (the form's until a run starts, a link's when one set
 // them) and its latest generation event. Progress, the metrics and share read it; the run's
 // controls write it.
-import type { GenerationEvent } from '../engine/run-controller';
-import type { Settings } from '../engine/settings';
+import type { GenerationEvent } from '../evolve/page/run-controller';
+import type { Settings } from '../evolve/page/settings';
 
 export class PageRun {
   /** The settings of the run on show, or of the next one (null while the form is invalid). */

@@ -1,5 +1,5 @@
 // The progress line: "Generation n of N", the bar, evaluations per second and the time left.
-import type { RunController } from '../engine/run-controller';
+import type { RunController } from '../evolve/page/run-controller';
 import { byId as $ } from '../lib/dom';
 import { formatDuration, t } from '../lib/i18n';
 import { PAPER_STATE_EVENT } from '../paper/paper-panel';

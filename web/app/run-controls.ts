@@ -2,10 +2,10 @@
 // Pause, Resume, Reset, the buttons' state, and what each generation changes on the page (the
 // chart, the progress, the gait on show following the run's best). Errors and worker faults of
 // the run are said in the messages.
-import type { FitnessChart } from '../chart/fitness-chart';
-import { WorkerError } from '../engine/pool';
-import type { GenerationEvent, RunCheckpoint, RunController, RunState } from '../engine/run-controller';
-import { toQuery, type Settings } from '../engine/settings';
+import type { FitnessChart } from '../chart/page/fitness-chart';
+import { WorkerError } from '../evolve/page/pool';
+import type { GenerationEvent, RunCheckpoint, RunController, RunState } from '../evolve/page/run-controller';
+import { toQuery, type Settings } from '../evolve/page/settings';
 import { byId as $ } from '../lib/dom';
 import { lang, t, type MessageKey } from '../lib/i18n';
 import type { LinkPicks } from '../share/link-picks';

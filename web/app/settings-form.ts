@@ -14,7 +14,7 @@ import {
   type SettingError,
   type SettingName,
   type Settings,
-} from '../engine/settings';
+} from '../evolve/page/settings';
 import { byId } from '../lib/dom';
 import { t } from '../lib/i18n';
 

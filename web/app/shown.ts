@@ -2,16 +2,16 @@
 // or a link. One place shows a gait (one 20 s replay gives the view's frames, its footprints,
 // the gait cycle, the strip and every measure; the 10 s trial its fitness) and remembers its
 // origin, which "Save gait" saves and Export exports.
-import { CycleChart, type CycleStatus } from '../chart/cycle-chart';
-import { kernelFacts, metricsAt, type GaitMetrics } from '../engine/kernel-facts';
-import type { GenerationEvent } from '../engine/run-controller';
-import { service } from '../engine/service';
-import type { Settings } from '../engine/settings';
+import { CycleChart, type CycleStatus } from '../chart/page/cycle-chart';
+import { kernelFacts, metricsAt, type GaitMetrics } from '../lib/kernel-facts';
+import type { GenerationEvent } from '../evolve/page/run-controller';
+import { service } from '../evolve/page/service';
+import type { Settings } from '../evolve/page/settings';
 import { errorMessage } from '../lib/errors';
 import { t } from '../lib/i18n';
-import { footprintCounts, footprintsOf } from '../view/footprints';
-import { StripCard, type StripStatus } from '../view/strip';
-import { WalkerView } from '../view/walker-view';
+import { footprintCounts, footprintsOf } from '../walker/shared/footprints';
+import { StripCard, type StripStatus } from '../walker/page/strip';
+import { WalkerView } from '../walker/page/walker-view';
 import { SHOWN_GAIT_EVENT, type ShownGait } from '../store/saved-gaits';
 import type { Messages } from './messages';
 

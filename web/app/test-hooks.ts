@@ -2,10 +2,10 @@
 // status), `window.__sanwalkShown` (the gait on show) and `window.__sanwalkTest` (stopping a
 // worker mid-generation as a browser would, an exact pause, how often the chart has drawn, the
 // view's playback, and a generation evaluated by the page's pool). Nothing else.
-import type { FitnessChart } from '../chart/fitness-chart';
-import type { RunController, RunStatus } from '../engine/run-controller';
-import { service } from '../engine/service';
-import type { Playback } from '../view/scene';
+import type { FitnessChart } from '../chart/page/fitness-chart';
+import type { RunController, RunStatus } from '../evolve/page/run-controller';
+import { service } from '../evolve/page/service';
+import type { Playback } from '../walker/shared/scene';
 import type { GaitOnShow, ShownStatus } from './shown';
 
 declare global {

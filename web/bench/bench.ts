@@ -4,11 +4,11 @@
 // walking gait at 0.5 m, and the paper's full run for one step length with its first honest walk.
 // Every run goes through the app's own worker pool and GA loop, so it measures what users get.
 import wasmUrl from '../../wasm/pkg/sanwalk_wasm_bg.wasm?url';
-import { facade } from '../engine/facade';
-import { EvolutionRun, type GaSettings, type GenerationResult } from '../engine/evolution-run';
-import { decodeCode, genomeBytes, initKernel, initialPopulation, trial, walks } from '../engine/kernel';
-import { Metric, kernelFacts } from '../engine/kernel-facts';
-import { WorkerPool } from '../engine/pool';
+import { facade } from '../evolve/worker/facade';
+import { EvolutionRun, type GaSettings, type GenerationResult } from '../evolve/page/evolution-run';
+import { decodeCode, genomeBytes, initKernel, initialPopulation, trial, walks } from '../evolve/worker/kernel';
+import { Metric, kernelFacts } from '../lib/kernel-facts';
+import { WorkerPool } from '../evolve/page/pool';
 import { errorMessage } from '../lib/errors';
 import walkingSetText from './walking-set.txt?raw';
 

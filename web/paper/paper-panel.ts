@@ -1,10 +1,10 @@
 // Paper mode on the page: one button reruns the paper's experiment (all five step lengths with
 // the budget in the settings form) over the GA's worker pool, shows progress, then the table
 // (the rows of `sanwalk paper`), the five walkers side by side, and the table as CSV.
-import type { RunController } from '../engine/run-controller';
-import { service } from '../engine/service';
+import type { RunController } from '../evolve/page/run-controller';
+import { service } from '../evolve/page/service';
 import { onLangChange, t, type MessageKey } from '../lib/i18n';
-import { kernelFactsKnown } from '../engine/kernel-facts';
+import { kernelFactsKnown } from '../lib/kernel-facts';
 import { paperCsv, paperSteps, runPaper, type PaperBudget, type PaperFigure, type PaperRow } from './paper';
 import { el } from '../lib/dom';
 import { errorMessage } from '../lib/errors';

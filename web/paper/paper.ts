@@ -2,9 +2,9 @@
 // (population, generations, seed), exactly as `sanwalk paper` runs it: the same GA loop, the
 // first generation whose best genome walks, and at the end the kernel's pick of the final
 // generation replayed for 20 s. The loop orders kernel calls only, so its table is the CLI's.
-import type { KernelApi } from '../engine/facade';
-import { EvolutionRun, type Evaluator, type GenerationResult } from '../engine/evolution-run';
-import { Metric, kernelFacts } from '../engine/kernel-facts';
+import type { KernelApi } from '../evolve/worker/facade';
+import { EvolutionRun, type Evaluator, type GenerationResult } from '../evolve/page/evolution-run';
+import { Metric, kernelFacts } from '../lib/kernel-facts';
 
 /** The service calls paper mode makes beyond the run itself. */
 export type PaperService = Pick<

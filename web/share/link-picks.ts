@@ -5,9 +5,9 @@
 // kernel says where they reach (`picksReach`, its rule for `Evolution.pick`). A damaged picks
 // text, a code the kernel cannot read, or a pick past the run's end (which `sanwalk evolve
 // --picks` refuses) is said in a message and left out; the run and the app go on.
-import type { RunPick } from '../engine/picks';
+import type { RunPick } from '../evolve/page/picks';
 import { isPicksError, parsePicks } from './picks';
-import { service } from '../engine/service';
+import { service } from '../evolve/page/service';
 import { errorMessage } from '../lib/errors';
 import { t } from '../lib/i18n';
 

@@ -3,8 +3,8 @@
 // the link's step length, else `target`). The kernel is an argument (the page's service
 // instance, or the facade in the unit tests), so both run the same code. Never throws: every
 // bad link is a LinkError saying what is wrong.
-import type { GaitMetrics } from '../engine/kernel-facts';
-import { SPECS, isSettingError, parseSetting } from '../engine/settings';
+import type { GaitMetrics } from '../lib/kernel-facts';
+import { SPECS, isSettingError, parseSetting } from '../evolve/page/settings';
 import { errorMessage } from '../lib/errors';
 import { isLinkError, readLink, type LinkError, type RunKey } from './link';
 

@@ -2,7 +2,7 @@
 // it (the run writes it: engine/picks.ts `picksText`). Reading never throws: a damaged one is an
 // error saying what is wrong, and the genome codes in it are checked by the kernel when the run
 // starts (link-picks.ts).
-import { MAX_FAVOURITES, type RunPick } from '../engine/picks';
+import { MAX_FAVOURITES, type RunPick } from '../evolve/page/picks';
 import type { MessageKey } from '../lib/i18n';
 
 export interface PicksError {

@@ -3,15 +3,15 @@
 // `?embed=1` page, and the message API to the page around an <iframe> (api.ts, README.md).
 // Everything from a link or a message is data: it is decoded by the kernel and shown with
 // textContent, never run or inserted as HTML.
-import type { GaitMetrics } from '../engine/kernel-facts';
-import type { GenerationEvent, RunCheckpoint, RunController } from '../engine/run-controller';
+import type { GaitMetrics } from '../lib/kernel-facts';
+import type { GenerationEvent, RunCheckpoint, RunController } from '../evolve/page/run-controller';
 import { onLangChange, t, type MessageKey } from '../lib/i18n';
-import { defaultSettings, type SettingName, type Settings } from '../engine/settings';
+import { defaultSettings, type SettingName, type Settings } from '../evolve/page/settings';
 import { API_VERSION, parseInbound, type Outbound, type ShareMetrics } from './api';
 import { DEFAULT_EMBED_SIZE, EMBED_SIZES, MAX_SHARE_URL, appBase, embedSnippet, gaitUrl, isLocalHost, runUrl, type LinkError, type RunKey } from './link';
 import { loadLink, type LoadedLink } from './load-link';
-import { picksText } from '../engine/picks';
-import { service } from '../engine/service';
+import { picksText } from '../evolve/page/picks';
+import { service } from '../evolve/page/service';
 import './share.css';
 import './embed.css';
 import { errorMessage } from '../lib/errors';

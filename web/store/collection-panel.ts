@@ -3,7 +3,7 @@
 // whether the browser promised to keep the site's data (persist.ts).
 import { t, onLangChange, type MessageKey } from '../lib/i18n';
 import { el, saveBlob } from '../lib/dom';
-import { service } from '../engine/service';
+import { service } from '../evolve/page/service';
 import { errorMessage } from '../lib/errors';
 import type { GaitStore, SavedGait } from './db';
 import { COLLECTION_VERSION, MAX_COLLECTION_BYTES, collectionText, importCollection, type EntryProblem, type FileProblem, type ImportResult } from './collection';

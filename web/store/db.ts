@@ -3,7 +3,7 @@
 // (private mode, a blocked profile) or be full (the `idb` library wraps its requests in promises): every failure becomes a StoreError saying which,
 // so the page can say so and keep running without storage.
 import { type DBSchema, type IDBPDatabase, wrap } from 'idb';
-import type { RunCheckpoint } from '../engine/run-controller';
+import type { RunCheckpoint } from '../evolve/page/run-controller';
 import { lang, loadLanguage, tIn, type Lang } from '../lib/i18n';
 
 const DB_NAME = 'sanwalk';

@@ -5,15 +5,15 @@
 // offered (resume-offers.ts), the list follows the other tabs' changes (tab-sync.ts), and the
 // whole collection goes to a file and back (collection-panel.ts). Without IndexedDB (private
 // mode, storage full) the panel says so and the rest of the app runs on.
-import { Metric, metricNamesInOrder, metricNamesKnown, whenMetricNames } from '../engine/kernel-facts';
-import type { GenerationEvent, RunCheckpoint, RunController, RunState } from '../engine/run-controller';
-import type { Settings } from '../engine/settings';
+import { Metric, metricNamesInOrder, metricNamesKnown, whenMetricNames } from '../lib/kernel-facts';
+import type { GenerationEvent, RunCheckpoint, RunController, RunState } from '../evolve/page/run-controller';
+import type { Settings } from '../evolve/page/settings';
 import { t, onLangChange, type MessageKey } from '../lib/i18n';
 import { GaitStore, StoreError, defaultTitle, gaitTitle, type NewGait, type SavedGait, type StoredCheckpoint } from './db';
 import { connectTabs, type StoreTabs } from './store-tabs';
 import { CollectionRow } from './collection-panel';
 import { Persistence } from './persist';
-import { service } from '../engine/service';
+import { service } from '../evolve/page/service';
 import { writeClipboard } from '../lib/clipboard';
 import { el } from '../lib/dom';
 

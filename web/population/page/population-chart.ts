@@ -1,0 +1,202 @@
+// The population view on the page (issue 23, selection seen working): each generation's
+// individuals as dots, step length against fitness, coloured by what became of them in their
+// trial, elites and the person's picks marked. The kernel says each one's fate (`population` on
+// the service instance); the dots are drawn by the population worker through OffscreenCanvas (on
+// the page where there is none), so the main thread only copies a generation's two numbers per
+// individual and posts them. The fitness chart's cursor steps it through generations.
+import * as Comlink from 'comlink';
+import { Metric } from '../../lib/kernel-facts';
+import { service } from '../../evolve/page/service';
+import { el } from '../../lib/dom';
+import { errorMessage } from '../../lib/errors';
+import { onLangChange, t, type MessageKey } from '../../lib/i18n';
+import { startCanvasWorker } from '../../lib/canvas-worker';
+import { FATE_COLORS, FATE_COUNT, type PopulationGeneration, type PopulationLabels } from '../shared/population-draw';
+import type { PopulationSize, PopulationStatus } from '../shared/population-renderer';
+import type { PopulationWorkerApi } from '../worker/population-worker';
+
+/** The page's words for the kernel's fates, in its code order (`fateName`: walks, not yet a walk,
+ *  fell, knee buckled, foot in the ground, broke the simulation; a unit test holds the order). */
+const FATE_KEYS: readonly MessageKey[] = ['fateWalks', 'fateNotYet', 'fateFell', 'fateKnee', 'fateSank', 'fateBroke'];
+
+interface Backend {
+  reset(target: number): unknown;
+  push(g: PopulationGeneration): Promise<PopulationStatus> | PopulationStatus;
+  show(generation: number): Promise<PopulationStatus> | PopulationStatus;
+  resize(size: PopulationSize): unknown;
+  setLabels(labels: PopulationLabels): unknown;
+}
+
+function labels(): PopulationLabels {
+  return { x: t('populationAxisX'), y: t('populationAxisY'), target: t('target'), empty: t('populationEmpty') };
+}
+
+async function workerBackend(canvas: HTMLCanvasElement, size: PopulationSize): Promise<Backend> {
+  const worker = new Worker(new URL('../worker/population-worker.ts', import.meta.url), { type: 'module', name: 'sanwalk-population' });
+  const api = await startCanvasWorker<PopulationWorkerApi>(worker, canvas, size.width, size.height, 'population', labels());
+  return {
+    reset: (target) => api.reset(target),
+    push: (g) => api.push(Comlink.transfer(g, [g.xy.buffer as ArrayBuffer, g.fates.buffer as ArrayBuffer])),
+    show: (generation) => api.show(generation),
+    resize: (s) => api.resize(s),
+    setLabels: (l) => api.setLabels(l),
+  };
+}
+
+async function pageBackend(canvas: HTMLCanvasElement, size: PopulationSize): Promise<Backend> {
+  const { PopulationRenderer } = await import('../shared/population-renderer');
+  const ctx = canvas.getContext('2d');
+  if (!ctx) throw new Error('this browser gives no 2D canvas for the population view');
+  const view = new PopulationRenderer(canvas, ctx, size, labels());
+  return view;
+}
+
+export class PopulationChart {
+  readonly root: HTMLElement;
+  private canvas: HTMLCanvasElement;
+  private readonly title: HTMLElement;
+  private readonly hint: HTMLElement;
+  private readonly legend: HTMLElement;
+  private readonly ready: Promise<Backend | null>;
+  private current: PopulationStatus = { generation: 0, generations: 0, individuals: 0, counts: new Array<number>(FATE_COUNT).fill(0), elites: 0, picks: 0, draws: 0 };
+  private failure = '';
+  private width = 0;
+  /** Generations pushed and not yet in the view: they go in order, one request at a time. */
+  private queue: Promise<unknown> = Promise.resolve();
+  private runId = 0;
+  private readonly resizeObserver: ResizeObserver;
+
+  constructor(parent: HTMLElement) {
+    this.root = el('section', 'population-card', parent);
+    this.root.id = 'population';
+    this.title = el('h3', 'population-title', this.root);
+    this.canvas = el('canvas', 'population-canvas', this.root);
+    this.canvas.setAttribute('role', 'img');
+    this.legend = el('ul', 'population-legend', this.root);
+    this.hint = el('p', 'population-hint', this.root);
+    const size = this.size();
+    this.width = size.width;
+    this.place(size);
+    this.ready = this.start(size);
+    this.relabel();
+    onLangChange(() => {
+      this.relabel();
+      void this.ready.then((b) => b?.setLabels(labels()));
+    });
+    this.resizeObserver = new ResizeObserver(() => this.resize());
+    this.resizeObserver.observe(this.root);
+  }
+
+  /** A new run at `target`: no generations yet. */
+  reset(target: number): void {
+    this.runId++;
+    this.current = { ...this.current, generation: 0, generations: 0, individuals: 0, counts: new Array<number>(FATE_COUNT).fill(0), elites: 0, picks: 0 };
+    this.queue = this.queue.then(() => this.ready.then((b) => b?.reset(target)));
+    this.relabel();
+  }
+
+  /** Generation `generation` (from 0) of `size` individuals evaluated: their `metrics` (the
+   *  kernel's, in population order); its first `picks` individuals are the person's picks. */
+  push(generation: number, metrics: Float64Array, size: number, target: number, picks: number): void {
+    const run = this.runId;
+    const stride = size > 0 ? metrics.length / size : 0;
+    const xy = new Float32Array(2 * size);
+    for (let i = 0; i < size; i++) {
+      xy[2 * i] = metrics[i * stride + Metric.stepLength]!;
+      xy[2 * i + 1] = metrics[i * stride + Metric.fitness]!;
+    }
+    const copy = metrics.slice();
+    this.queue = this.queue
+      .then(async () => {
+        const [{ fates, elites }, backend] = await Promise.all([(await service()).population(copy, target, size), this.ready]);
+        if (!backend || run !== this.runId) return;
+        // Generation 0 is random: no elites yet; a generation bred from picks leads with them.
+        const g: PopulationGeneration = { generation: generation + 1, xy, fates, elites: generation === 0 ? 0 : Math.max(elites, picks), picks };
+        this.show(await backend.push(g));
+      })
+      .catch((error: unknown) => {
+        this.failure = errorMessage(error);
+        this.relabel();
+      });
+  }
+
+  /** Shows generation `generation` (from 1; the fitness chart's cursor), or the latest (null). */
+  follow(generation: number | null): void {
+    this.queue = this.queue.then(async () => {
+      const b = await this.ready;
+      if (b) this.show(await b.show(generation ?? 0));
+    });
+  }
+
+  /** What tests read: the generation on show and its counts by fate. */
+  status(): PopulationStatus {
+    return this.current;
+  }
+
+  private show(s: PopulationStatus): void {
+    this.current = s;
+    this.relabel();
+  }
+
+  private relabel(): void {
+    const s = this.current;
+    this.title.textContent = s.generation > 0 ? `${t('populationTitle')} · ${t('populationOf', { g: s.generation, n: s.individuals })}` : t('populationTitle');
+    const c = s.counts;
+    this.canvas.setAttribute(
+      'aria-label',
+      s.generation > 0 ? t('populationLabel', { g: s.generation, walks: c[0] ?? 0, notYet: c[1] ?? 0, fell: c[2] ?? 0, knee: c[3] ?? 0, sank: c[4] ?? 0, broke: c[5] ?? 0 }) : t('populationEmpty'),
+    );
+    const items = FATE_KEYS.map((key, fate) => {
+      const li = el('li', '');
+      const swatch = el('span', 'population-swatch', li);
+      swatch.style.background = FATE_COLORS[fate]!;
+      li.append(s.generation > 0 ? `${t(key)} ${c[fate] ?? 0}` : t(key));
+      return li;
+    });
+    const elites = el('li', '');
+    el('span', 'population-swatch population-elite', elites);
+    elites.append(t('populationElites'));
+    const picks = el('li', '');
+    el('span', 'population-swatch population-pick', picks);
+    picks.append(t('populationPicks'));
+    this.legend.replaceChildren(...items, elites, picks);
+    this.hint.textContent = this.failure ? t('errorGeneric', { message: this.failure }) : t('populationHint');
+  }
+
+  private size(): PopulationSize {
+    const width = Math.max(200, Math.floor(this.root.clientWidth || 320));
+    return { width, height: width < 500 ? 190 : 230, pixelRatio: devicePixelRatio || 1 };
+  }
+
+  private place(size: PopulationSize): void {
+    this.canvas.style.width = `${size.width}px`;
+    this.canvas.style.height = `${size.height}px`;
+  }
+
+  private resize(): void {
+    const size = this.size();
+    if (size.width === this.width) return;
+    this.width = size.width;
+    this.place(size);
+    void this.ready.then((b) => b?.resize(size));
+  }
+
+  private async start(size: PopulationSize): Promise<Backend | null> {
+    try {
+      if ('transferControlToOffscreen' in HTMLCanvasElement.prototype && typeof OffscreenCanvas !== 'undefined') {
+        try {
+          return await workerBackend(this.canvas, size);
+        } catch {
+          const fresh = this.canvas.cloneNode() as HTMLCanvasElement;
+          this.canvas.replaceWith(fresh);
+          this.canvas = fresh;
+        }
+      }
+      return await pageBackend(this.canvas, size);
+    } catch (error) {
+      this.failure = errorMessage(error);
+      this.relabel();
+      return null;
+    }
+  }
+}

@@ -1,0 +1,92 @@
+// A module worker that owns the 3D scene and draws it into an OffscreenCanvas, so WebGL work
+// (slow under software rendering) never blocks the page's main thread. Typed comlink API.
+import * as Comlink from 'comlink';
+import type { FrameLayout } from '../../lib/kernel-facts';
+import { WalkerScene, type Playback } from '../shared/scene';
+import { ElementProxy, type ForwardedEvent } from '../shared/pointer-proxy';
+import type { ViewMove } from '../shared/view-keys';
+
+type FrameCallback = (time: number) => void;
+const scope = self as unknown as { requestAnimationFrame?: (cb: FrameCallback) => number };
+// Dedicated workers have requestAnimationFrame where OffscreenCanvas is supported; else a timer.
+const nextFrame = (cb: FrameCallback): void => {
+  if (scope.requestAnimationFrame) scope.requestAnimationFrame(cb);
+  else setTimeout(() => cb(performance.now()), 16);
+};
+
+let scene: WalkerScene | null = null;
+/** What the orbit controls listen on: the page forwards the canvas's pointer events to it. */
+const events = new ElementProxy();
+let last = 0;
+/** Shortest time between two drawn frames (ms): 0 on a GPU, ~30 fps under software WebGL. */
+let minFrameMs = 0;
+
+function loop(now: number): void {
+  if (!scene) return;
+  if (now - last >= minFrameMs) {
+    const dt = Math.min(0.1, Math.max(0, (now - last) / 1000));
+    last = now;
+    scene.advance(dt);
+  }
+  nextFrame(loop);
+}
+
+function need(): WalkerScene {
+  if (!scene) throw new Error('render worker used before init()');
+  return scene;
+}
+
+const api = {
+  init(canvas: OffscreenCanvas, width: number, height: number, pixelRatio: number): void {
+    events.setSize(width, height);
+    scene = new WalkerScene(canvas, events);
+    scene.setSize(width, height, pixelRatio);
+    minFrameMs = scene.softwareRendered ? 30 : 0;
+    last = performance.now();
+    nextFrame(loop);
+  },
+  resize(width: number, height: number, pixelRatio: number): void {
+    events.setSize(width, height);
+    need().setSize(width, height, pixelRatio);
+  },
+  pointer(event: ForwardedEvent): void {
+    events.dispatch(event);
+  },
+  resetView(): void {
+    need().resetView();
+  },
+  nudge(move: ViewMove): void {
+    need().nudge(move);
+  },
+  seekPhase(phase: number): void {
+    need().seekPhase(phase);
+  },
+  setMark(part: { leg: 0 | 1; joint: 'hip' | 'knee' | 'foot' } | null): void {
+    need().setMark(part);
+  },
+  setTrail(on: boolean): void {
+    need().setTrail(on);
+  },
+  setLayout(layout: FrameLayout): void {
+    need().setLayout(layout);
+  },
+  show(frames: Float64Array, fps: number, steps: Float64Array, layout: FrameLayout): void {
+    need().show(frames, fps, steps, layout);
+  },
+  replay(): void {
+    need().replay();
+  },
+  setPlaying(playing: boolean): void {
+    need().setPlaying(playing);
+  },
+  setSpeed(speed: number): void {
+    need().setSpeed(speed);
+  },
+  playback(): Playback {
+    return need().playback();
+  },
+};
+
+export type RenderWorkerApi = typeof api;
+
+Comlink.expose(api);
