@@ -29,6 +29,41 @@ describe('GA loop', () => {
     }
   });
 
+  it('evaluates only the genomes the run does not know, and is the run that evaluates them all', async () => {
+    loadKernel();
+    const settings = { target: 0.5, population: 60, generations: 4, seed: 11, seconds: kernelFacts().evaluationSeconds };
+    const kernelAt = nodeGaKernel(2);
+    const asked: number[] = [];
+    const counting = {
+      ...kernelAt,
+      evaluate: (genomes: Uint8Array, trial: Parameters<typeof kernelAt.evaluate>[1]) => {
+        asked.push(genomes.length / genomeBytes());
+        return kernelAt.evaluate(genomes, trial);
+      },
+    };
+    const run = await EvolutionRun.start(nodeService(), settings);
+    const results: GenerationResult[] = [];
+    for await (const r of run.generations(counting)) results.push(r);
+    run.free();
+    // The same run with every genome evaluated and handed over whole (`runAdvance`).
+    const service = nodeService();
+    let step = await service.runStart({ ...settings, archiveShare: 0 });
+    const whole: Float64Array[] = [];
+    for (let g = 0; g < settings.generations; g++) {
+      const all = await kernelAt.evaluate(step.population, step.trial);
+      const advanced = await service.runAdvance(step.id, all);
+      whole.push(all.metrics);
+      if (advanced.next) step = { ...step, ...advanced.next };
+    }
+    await service.runFree(step.id);
+    expect(results.map((r) => Array.from(r.metrics))).toEqual(whole.map((m) => Array.from(m)));
+    // Generation 0 is all new; after it each generation carries its elite over, known.
+    expect(asked[0]).toBe(60);
+    const saved = asked.slice(1).map((n) => 60 - n);
+    expect(saved.every((n) => n >= 1)).toBe(true);
+    expect(results.at(-1)!.saved).toBe(saved.reduce((a, b) => a + b, 0));
+  });
+
   it('gives the same best genome split over 1 or 2 workers', async () => {
     const a = await runTs(1, 0.5, 24, 2, 9);
     const b = await runTs(2, 0.5, 24, 2, 9);

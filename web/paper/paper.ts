@@ -9,7 +9,7 @@ import { Metric, kernelFacts } from '../lib/kernel-facts';
 /** The service calls paper mode makes beyond the run itself. */
 export type PaperService = Pick<
   KernelApi,
-  'runStart' | 'runAdvance' | 'runGallery' | 'runArchive' | 'runFree' | 'runPick' | 'runFigure' | 'decodeCode' | 'walks' | 'replay' | 'encodeCode' | 'gaitCycle'
+  'runStart' | 'runAdvancePending' | 'runGallery' | 'runArchive' | 'runFree' | 'runPick' | 'runFigure' | 'decodeCode' | 'walks' | 'replay' | 'encodeCode' | 'gaitCycle'
 >;
 
 /** The gallery the figure is chosen from: up to 8 walks, as `sanwalk paper --figures` does. */

@@ -19,7 +19,7 @@ export interface Evaluator {
 }
 
 /** The service calls a run needs (facade.ts). */
-export type RunService = Pick<KernelApi, 'runStart' | 'runAdvance' | 'runGallery' | 'runArchive' | 'runFree' | 'runPick' | 'runFigure' | 'decodeCode'>;
+export type RunService = Pick<KernelApi, 'runStart' | 'runAdvancePending' | 'runGallery' | 'runArchive' | 'runFree' | 'runPick' | 'runFigure' | 'decodeCode'>;
 
 /** What the GA needs of a run's settings (the asked step length `target`, the sizes, the seed),
  *  and the simulated seconds per evaluation; the style targets (cadence, knee lift) absent or
@@ -45,6 +45,9 @@ export interface GenerationResult {
   metrics: Float64Array;
   /** Distinct walks in the run's archive so far. */
   archived: number;
+  /** Evaluations the run has not made so far because it knew their outcome (elites carried
+   *  over, copies of a parent, repeats within a generation). */
+  saved: number;
   /** The bred population of generation + 1 (null after the last generation): what a saved
    *  run resumes from, so resuming re-evaluates exactly what an uninterrupted run would. */
   next: Uint8Array | null;
@@ -75,6 +78,8 @@ export class EvolutionRun {
     /** The run's trial as the kernel made it: each generation is evaluated at it, untouched. */
     private readonly trial: Trial,
     private population: Uint8Array | null,
+    /** The individuals of `population` the run does not know the outcome of: what is evaluated. */
+    private pending: Uint32Array,
     private archived_: number,
     generation: number,
     generations: number,
@@ -92,7 +97,7 @@ export class EvolutionRun {
   static async start(service: RunService, settings: GaSettings, start?: RunStart, picks: readonly RunPick[] = []): Promise<EvolutionRun> {
     const { seed, population, generations, target, seconds } = settings;
     const first = await service.runStart({ seed, population, generations, target, seconds, archiveShare: 0, style: styleOf(settings) }, start);
-    return new EvolutionRun(service, first.id, { ...settings }, first.trial, first.population, first.archived, first.generation, first.generations, picks);
+    return new EvolutionRun(service, first.id, { ...settings }, first.trial, first.population, first.pending, first.archived, first.generation, first.generations, picks);
   }
 
   /** The run's generations now: the asked number, plus `moreGenerations()` for each pick at an
@@ -158,6 +163,7 @@ export class EvolutionRun {
     const bred = await this.hand(pick);
     if (!bred.next) throw new Error('the kernel did not breed past the end of the run');
     this.population = bred.next.population;
+    this.pending = bred.next.pending;
     this.nextGeneration = bred.next.generation;
     return { generation: bred.next.generation, population: bred.next.population.slice(), pick };
   }
@@ -217,19 +223,22 @@ export class EvolutionRun {
         throw new RangeError(`a population of ${this.settings.population} needs ${this.settings.population * genomeBytes} bytes, got ${this.population.length}`);
       await this.applyPick();
       this.evaluating = true;
-      let g: Awaited<ReturnType<RunService['runAdvance']>>;
+      let g: Awaited<ReturnType<RunService['runAdvancePending']>>;
       let metrics: Float64Array;
       try {
-        // The run's trial goes out with the generation and comes back with its metrics.
-        const evaluated = await evaluator.evaluate(this.population, this.trial);
-        metrics = evaluated.metrics;
-        g = await this.service.runAdvance(this.id, evaluated);
+        // The run's trial goes out with the genomes whose outcome the run does not know and
+        // comes back with their metrics; the kernel fills in the rest.
+        const genomes = pendingGenomes(this.population, this.pending, genomeBytes);
+        const evaluated = this.pending.length > 0 ? await evaluator.evaluate(genomes, this.trial) : { metrics: new Float64Array(0), trial: this.trial };
+        g = await this.service.runAdvancePending(this.id, evaluated);
+        metrics = g.metrics;
       } finally {
         this.evaluating = false;
       }
       this.archived_ = g.archived;
       this.generations_ = g.generations;
       this.population = g.next?.population ?? null;
+      this.pending = g.next?.pending ?? new Uint32Array(0);
       this.nextGeneration = g.next?.generation ?? g.generations;
       yield {
         generation: g.generation,
@@ -240,6 +249,7 @@ export class EvolutionRun {
         bestMetrics: metrics.slice(g.bestIndex * metricsLen, (g.bestIndex + 1) * metricsLen),
         metrics,
         archived: g.archived,
+        saved: g.saved,
         next: this.population ? this.population.slice() : null,
       };
     }
@@ -266,4 +276,11 @@ export class EvolutionRun {
     this.freed = true;
     void this.service.runFree(this.id).catch(() => undefined);
   }
+}
+
+/** The genomes at `pending` of a population, one after another. */
+function pendingGenomes(population: Uint8Array, pending: Uint32Array, genomeBytes: number): Uint8Array {
+  const genomes = new Uint8Array(pending.length * genomeBytes);
+  for (const [k, i] of pending.entries()) genomes.set(population.subarray(i * genomeBytes, (i + 1) * genomeBytes), k * genomeBytes);
+  return genomes;
 }

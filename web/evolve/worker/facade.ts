@@ -63,6 +63,9 @@ export interface ArchiveParts {
 export interface RunStep {
   generation: number;
   population: Uint8Array;
+  /** The individuals whose outcome the run does not know yet, in order (`Evolution.pending`):
+   *  only these are evaluated; elites carried over and copies of a parent keep their outcome. */
+  pending: Uint32Array;
 }
 
 /** What `Evolution.advance` said of one evaluated generation. */
@@ -78,6 +81,11 @@ export interface RunAdvance {
   /** Distinct walks in the run's archive so far. */
   archived: number;
   bestGenome: Uint8Array;
+  /** The whole generation's metrics, `metricsLen()` each, in population order (the evaluated
+   *  ones and the ones the run knew). */
+  metrics: Float64Array;
+  /** Evaluations the run has not made because it knew their outcome, in all. */
+  saved: number;
   /** The next generation to evaluate, or null after the last. */
   next: RunStep | null;
 }
@@ -108,7 +116,26 @@ function run(id: number): kernel.Evolution {
 }
 
 function step(r: kernel.Evolution): RunStep | null {
-  return r.isDone() ? null : { generation: r.generation(), population: r.population() };
+  return r.isDone() ? null : { generation: r.generation(), population: r.population(), pending: r.pending() };
+}
+
+/** What a run said of the generation it just took ([generation, best index, best, mean,
+ *  archived]), with the whole generation's metrics and the next generation. */
+function advanced(r: kernel.Evolution, [generation, bestIndex, best, mean, archived]: number[]): RunAdvance {
+  const next = step(r);
+  if (next) bytes(next.population);
+  return {
+    generation: generation!,
+    generations: r.generations(),
+    bestIndex: bestIndex!,
+    best: best!,
+    mean: mean!,
+    archived: archived!,
+    bestGenome: bytes(r.evaluatedGenome(bestIndex!)),
+    metrics: floats(r.evaluatedMetrics()),
+    saved: r.saved(),
+    next,
+  };
 }
 
 /** Every call into one kernel instance (which must be initialised first: worker.ts does it). */
@@ -155,7 +182,7 @@ export const facade = {
       : kernel.newEvolution(config);
     const id = nextRun++;
     runs.set(id, r);
-    return { id, archived: r.archiveSize(), generations: r.generations(), trial: r.trial(), generation: r.generation(), population: bytes(r.population()) };
+    return { id, archived: r.archiveSize(), generations: r.generations(), trial: r.trial(), generation: r.generation(), population: bytes(r.population()), pending: r.pending() };
   },
 
   /** Hands a run the metrics of the generation it asked for, with the trial they were evaluated
@@ -163,10 +190,14 @@ export const facade = {
    *  breeds the next generation. */
   async runAdvance(id: number, evaluated: kernel.Evaluated): Promise<RunAdvance> {
     const r = run(id);
-    const [generation, bestIndex, best, mean, archived] = r.advance(evaluated.trial, evaluated.metrics) as unknown as number[];
-    const next = step(r);
-    if (next) bytes(next.population);
-    return { generation: generation!, generations: r.generations(), bestIndex: bestIndex!, best: best!, mean: mean!, archived: archived!, bestGenome: bytes(r.evaluatedGenome(bestIndex!)), next };
+    return advanced(r, r.advance(evaluated.trial, evaluated.metrics) as unknown as number[]);
+  },
+
+  /** `runAdvance` with the metrics of the generation's `pending` individuals only, in their
+   *  order: the others take the outcome the run knows for their genome (the same run). */
+  async runAdvancePending(id: number, evaluated: kernel.Evaluated): Promise<RunAdvance> {
+    const r = run(id);
+    return advanced(r, r.advancePending(evaluated.trial, evaluated.metrics) as unknown as number[]);
   },
 
   /** "Breed from these": 1-4 favourite genomes (bytes, one after another) are the parents of
