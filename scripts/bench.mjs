@@ -9,7 +9,9 @@
 // object). `--write` puts the table into BENCHMARKS.md between its bench markers; without it
 // the tree is left as it was. `--quick` checks the plumbing in a minute (never written).
 // `--sizes` measures the sizes only (the kernel, the JavaScript, the first screen and its three.js
-// copies per thread: scripts/first-screen.mjs), in a minute, and prints them.
+// copies per thread: scripts/first-screen.mjs), in a minute, and prints them. `--workers` measures
+// only the worker scaling in Chromium (1, 2 and 4 workers, in rounds) and the paper run with its
+// workers' idle time and the evaluations it did not make, in a few minutes, and prints them.
 // A benchmark, not a test: it asserts nothing, it reports figures and the machine.
 import fs from 'node:fs';
 import os from 'node:os';
@@ -26,6 +28,7 @@ const asJson = process.argv.includes('--json');
 const quick = process.argv.includes('--quick');
 const write = process.argv.includes('--write');
 const sizesOnly = process.argv.includes('--sizes');
+const workersOnly = process.argv.includes('--workers');
 
 function machine() {
   const cpu = (fs.readFileSync('/proc/cpuinfo', 'utf8').match(/model name\s*:\s*(.*)/) ?? [])[1] ?? os.cpus()[0]?.model ?? 'unknown CPU';
@@ -63,6 +66,48 @@ if (sizesOnly) {
       for (const [kind, bytes] of Object.entries(result.first_screen_by_kind_gzip_bytes)) console.log(`first screen ${kind}: ${kb(bytes)} gzip`);
       console.log(`first screen: ${kb(result.first_screen_gzip_bytes)} gzip (target under 300 KB: ${result.first_screen_gzip_bytes < 300_000 ? 'met' : 'not met'})`);
       console.log(`three.js copies: ${threeCopies(result.first_screen_threads)}`);
+    }
+  } finally {
+    await context.close();
+    await server.close();
+    fs.rmSync(profile, { recursive: true, force: true });
+  }
+  process.exit(0);
+}
+if (workersOnly) {
+  const server = await serveStatic(path.join(root, 'dist'), { prefix: '/bench/' });
+  const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'sanwalk-bench-'));
+  const context = await chromium.launchPersistentContext(profile, {
+    executablePath: await chromiumPath(),
+    headless: true,
+    args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
+  });
+  try {
+    const page = await context.newPage();
+    await page.goto(`${server.url}bench.html?run=1&workers=1${quick ? '&quick=1' : ''}`);
+    let shown = '';
+    for (;;) {
+      const state = await page.evaluate(() => ({
+        result: window.__benchResult,
+        error: window.__benchError,
+        status: document.querySelector('#status')?.textContent ?? '',
+        out: document.querySelector('#out')?.textContent ?? '',
+      }));
+      if (state.error) throw new Error(`bench page: ${state.error}`);
+      if (state.result) {
+        const loads = os
+          .loadavg()
+          .map((x) => x.toFixed(1))
+          .join(', ');
+        if (asJson) console.log(JSON.stringify({ machine: machine(), load_average: loads, ...state.result }, null, 2));
+        else console.log(`${machine()}; load average ${loads}\n${state.out}`);
+        break;
+      }
+      if (state.status !== shown) {
+        shown = state.status;
+        log(`  ${shown}`);
+      }
+      await page.waitForTimeout(1000);
     }
   } finally {
     await context.close();
@@ -212,10 +257,20 @@ const result = {
   walking_wasm_evals_per_s: browser.walking_wasm_evals_per_s,
   walking_wasm_native_ratio: browser.walking_wasm_steps_per_s / walkingNative1.steps_per_s,
   walking_wasm_node_native_ratio: nodeWalking.steps_per_s / walkingNative1.steps_per_s,
-  walking_workers: browser.walking_workers.map((w) => ({ workers: w.workers, evals_per_s: w.evals_per_s, steps_per_s: w.steps_per_s, speedup: w.speedup })),
+  walking_workers: browser.walking_workers.map((w) => ({
+    workers: w.workers,
+    evals_per_s: w.evals_per_s,
+    steps_per_s: w.steps_per_s,
+    speedup: w.speedup,
+    speedup_min: w.speedup_min,
+    speedup_max: w.speedup_max,
+    rounds: w.rounds,
+  })),
   time_to_walk_s: browser.time_to_walk_s,
   time_to_walk_runs: browser.time_to_walk_runs,
   paper_one_step_s: browser.paper_one_step_s,
+  paper_workers: browser.paper_workers,
+  paper_evaluations_saved: browser.paper_evaluations_saved,
   paper_one_step_walked: browser.paper_one_step_walked,
   paper_first_walk_s: browser.paper_first_walk_s,
   paper_first_walk_generation: browser.paper_first_walk_generation,
@@ -255,7 +310,7 @@ const rows = [
   ...browser.walking_workers.map((w) => [
     `Chromium, ${w.workers} worker(s), walking set`,
     `${f0(w.evals_per_s)} evals/s`,
-    `speed-up ${f2(w.speedup)}, efficiency ${(100 * w.efficiency).toFixed(0)}%${w.workers === 2 ? ` (${aim('walking_two_workers_speedup', '1.9')})` : ''}`,
+    `speed-up ${f2(w.speedup)} (median of ${w.rounds} rounds, ${f2(w.speedup_min)}-${f2(w.speedup_max)}), efficiency ${(100 * w.efficiency).toFixed(0)}%${w.workers === 2 ? ` (${aim('walking_two_workers_speedup', '1.9')})` : ''}`,
   ]),
   [
     'first walking gait at 0.5 m (median of 5 seeds)',
@@ -263,6 +318,12 @@ const rows = [
     `runs: ${result.time_to_walk_runs.map((r) => (r.seconds === null ? '-' : r.seconds.toFixed(1))).join(', ')} s (target 5 s)`,
   ],
   ['paper run, one step length (1000 x 100), all cores', `${f2(result.paper_one_step_s)} s`, `best walks: ${result.paper_one_step_walked ? 'yes' : 'no'} (${aim('paper_one_step_s', '10 s')})`],
+  [
+    `paper run: its ${browser.paper_workers.workers} workers' time idle`,
+    `${(100 * browser.paper_workers.idle_share).toFixed(1)}%`,
+    `${(100 * browser.paper_workers.waiting_share).toFixed(1)}% waiting for each other's chunks, ${(100 * browser.paper_workers.between_share).toFixed(1)}% between generations (target under 5%)`,
+  ],
+  ['paper run: evaluations not made (outcome known)', `${f0(browser.paper_evaluations_saved)} of ${f0(browser.paper_evaluations)}`, 'elites carried over, copies of a parent, repeats in a generation'],
   [
     'paper run: its first honest walk (20 s replay walks)',
     result.paper_first_walk_s === null ? 'none' : `${f2(result.paper_first_walk_s)} s`,

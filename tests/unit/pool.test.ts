@@ -1,7 +1,7 @@
 // The worker pool's pure parts: how a generation is cut into chunks, and how long a worker may
 // take before it counts as stuck. The split itself on real workers: tests/e2e/pool.test.ts.
 import { describe, expect, it } from 'vitest';
-import { chunkRanges, deadlineMs } from '../../web/evolve/page/pool';
+import { chunkRanges, deadlineMs, guidedRanges } from '../../web/evolve/page/pool';
 
 describe('worker deadline', () => {
   it('is at least the floor and grows with the chunk and the measured time per genome', () => {
@@ -32,6 +32,35 @@ describe('chunkRanges (the pool split)', () => {
       expect(next).toBe(count);
       const sizes = ranges.map((r) => r.size);
       expect(Math.max(...sizes) - Math.min(...sizes)).toBeLessThanOrEqual(1);
+    }
+  });
+});
+
+describe('guidedRanges (the chunks a generation is handed out in)', () => {
+  it('covers every index once, contiguously, in chunks that shrink to a few genomes at the end', () => {
+    for (const [count, workers] of [
+      [1000, 2],
+      [1000, 4],
+      [60, 2],
+      [5, 3],
+      [1, 1],
+      [0, 2],
+    ] as const) {
+      const ranges = guidedRanges(count, workers);
+      let next = 0;
+      for (const r of ranges) {
+        expect(r.start).toBe(next);
+        expect(r.size).toBeGreaterThan(0);
+        next += r.size;
+      }
+      expect(next).toBe(count);
+      const sizes = ranges.map((r) => r.size);
+      for (let k = 1; k < sizes.length; k++) expect(sizes[k]).toBeLessThanOrEqual(sizes[k - 1]!);
+      // The first chunk leaves room for the other workers; the last ones are small.
+      if (count >= 16 * workers) {
+        expect(sizes[0]).toBeLessThanOrEqual(Math.ceil(count / (2 * workers)));
+        expect(sizes.at(-1)).toBeLessThanOrEqual(8);
+      }
     }
   });
 });

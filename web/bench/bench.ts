@@ -8,7 +8,7 @@ import { facade } from '../evolve/worker/facade';
 import { EvolutionRun, type GaSettings, type GenerationResult } from '../evolve/page/evolution-run';
 import { decodeCode, genomeBytes, initKernel, initialPopulation, trial, walks } from '../evolve/worker/kernel';
 import { Metric, kernelFacts } from '../lib/kernel-facts';
-import { WorkerPool } from '../evolve/page/pool';
+import { type PoolUsage, WorkerPool } from '../evolve/page/pool';
 import { errorMessage } from '../lib/errors';
 import walkingSetText from './walking-set.txt?raw';
 
@@ -48,14 +48,39 @@ export interface BrowserBench {
    *  20 s replay (the `walks` binding), and that generation; null if none did. */
   paper_first_walk_s: number | null;
   paper_first_walk_generation: number | null;
+  /** Evaluations the paper run did not make because it knew their outcome, of population x
+   *  generations. */
+  paper_evaluations_saved: number;
+  paper_evaluations: number;
+  /** The paper run's use of its workers (`PoolUse`). */
+  paper_workers: PoolUse;
 }
 
 interface WorkerRow {
   workers: number;
   evals_per_s: number;
   steps_per_s: number;
+  /** The median over the rounds of each round's speed-up against one worker in the same round,
+   *  and the lowest and highest of them. */
   speedup: number;
+  speedup_min: number;
+  speedup_max: number;
   efficiency: number;
+  rounds: number;
+}
+
+/** How a run used its pool: of the workers' time over the whole run (workers x wall time), the
+ *  share idle while another worker finished its chunks (`waiting`), the share with every worker
+ *  idle between generations (the kernel breeding, the page), and both; and the generation with
+ *  the most waiting (ms). */
+export interface PoolUse {
+  workers: number;
+  run_s: number;
+  waiting_share: number;
+  between_share: number;
+  idle_share: number;
+  worst_waiting_ms: number;
+  worst_generation: number;
 }
 
 const out = document.querySelector<HTMLPreElement>('#out')!;
@@ -72,43 +97,75 @@ function setStatus(text: string, fraction: number): void {
   progress.value = fraction;
 }
 
-/** Best of `tries` timings of evaluating `population` on `pool`; returns seconds and steps. */
-async function timeSet(pool: WorkerPool, population: Uint8Array, tries: number): Promise<{ seconds: number; steps: number }> {
+/** One timing of evaluating `population` on `pool`: seconds and physics steps. */
+async function timeSet(pool: WorkerPool, population: Uint8Array): Promise<{ seconds: number; steps: number }> {
   const size = population.length / genomeBytes();
-  // One untimed pass first: the engine compiles the kernel's hot code to its optimising tier
-  // while it runs, and the figure is for the code users run after the first seconds.
   const at = trial(SET.target, kernelFacts().evaluationSeconds);
-  await pool.evaluate(population.slice(), at);
-  let best = Infinity;
+  const t0 = performance.now();
+  const { metrics } = await pool.evaluate(population.slice(), at);
+  const seconds = (performance.now() - t0) / 1000;
   let steps = 0;
-  for (let i = 0; i < (QUICK ? 1 : tries); i++) {
-    const t0 = performance.now();
-    const { metrics } = await pool.evaluate(population.slice(), at);
-    const seconds = (performance.now() - t0) / 1000;
-    if (seconds < best) {
-      best = seconds;
-      steps = 0;
-      for (let k = 0; k < size; k++) steps += Math.round(metrics[k * pool.metricsLen + Metric.survived]! * RATE_HZ);
-    }
-  }
-  return { seconds: best, steps };
+  for (let k = 0; k < size; k++) steps += Math.round(metrics[k * pool.metricsLen + Metric.survived]! * RATE_HZ);
+  return { seconds, steps };
 }
 
-/** Evaluations per second on `population` with 1..`cores` workers. */
-async function workerScaling(population: Uint8Array, cores: number, label: string, progress: [number, number]): Promise<WorkerRow[]> {
+const median = (xs: number[]): number => {
+  const s = [...xs].sort((a, b) => a - b);
+  return s.length % 2 ? s[(s.length - 1) / 2]! : (s[s.length / 2 - 1]! + s[s.length / 2]!) / 2;
+};
+
+/** Rounds of the bench's scaling: each round times every pool size once, one after another, so
+ *  a round's speed-ups compare timings a few seconds apart on a shared machine. */
+const ROUNDS = 5;
+
+/** Evaluations per second on `population` with each of `counts` workers, over `ROUNDS` rounds:
+ *  the median round's rate, and each pool size's speed-up against one worker in the same round
+ *  (median, lowest, highest). The pools are made and warmed up first (one untimed pass: the
+ *  engine compiles the kernel's hot code to its optimising tier while it runs). */
+async function workerScaling(population: Uint8Array, counts: number[], label: string, progress: [number, number]): Promise<WorkerRow[]> {
   const size = population.length / genomeBytes();
-  const rows: WorkerRow[] = [];
-  for (let n = 1; n <= cores; n++) {
-    setStatus(`${label}: ${n} worker(s)`, progress[0] + (progress[1] * n) / cores);
-    const pool = await WorkerPool.create(n);
-    const r = await timeSet(pool, population, 3);
-    pool.terminate();
-    const evals = size / r.seconds;
-    const speedup = evals / (rows[0]?.evals_per_s ?? evals);
-    rows.push({ workers: n, evals_per_s: evals, steps_per_s: r.steps / r.seconds, speedup, efficiency: speedup / n });
-    say(`${label}, ${n} worker(s): ${evals.toFixed(0)} evals/s, ${(r.steps / r.seconds).toFixed(0)} steps/s, speed-up ${speedup.toFixed(2)}, efficiency ${((100 * speedup) / n).toFixed(0)}%`);
+  const rounds = QUICK ? 1 : ROUNDS;
+  const pools: WorkerPool[] = [];
+  try {
+    for (const n of counts) {
+      const pool = await WorkerPool.create(n);
+      pools.push(pool);
+      await timeSet(pool, population);
+    }
+    const times = counts.map(() => [] as { seconds: number; steps: number }[]);
+    for (let r = 0; r < rounds; r++) {
+      setStatus(`${label}: round ${r + 1} of ${rounds}`, progress[0] + (progress[1] * (r + 1)) / rounds);
+      for (const [k, pool] of pools.entries()) times[k]!.push(await timeSet(pool, population));
+    }
+    return counts.map((n, k) => {
+      const ratios = times[k]!.map((t, r) => times[0]![r]!.seconds / t.seconds);
+      const seconds = median(times[k]!.map((t) => t.seconds));
+      const steps = times[k]![0]!.steps;
+      const speedup = median(ratios);
+      const row = {
+        workers: n,
+        evals_per_s: size / seconds,
+        steps_per_s: steps / seconds,
+        speedup,
+        speedup_min: Math.min(...ratios),
+        speedup_max: Math.max(...ratios),
+        efficiency: speedup / n,
+        rounds,
+      };
+      say(
+        `${label}, ${n} worker(s): ${row.evals_per_s.toFixed(0)} evals/s, ${row.steps_per_s.toFixed(0)} steps/s, speed-up ${speedup.toFixed(2)} (${row.speedup_min.toFixed(2)}-${row.speedup_max.toFixed(2)} over ${rounds} rounds), efficiency ${((100 * speedup) / n).toFixed(0)}%`,
+      );
+      return row;
+    });
+  } finally {
+    for (const pool of pools) pool.terminate();
   }
-  return rows;
+}
+
+/** Pool sizes the scaling measures: 1 to the cores, and 4 (more workers than cores, on a
+ *  2-core machine, says what oversubscribing costs). */
+function poolSizes(cores: number): number[] {
+  return [...new Set([...Array.from({ length: cores }, (_, i) => i + 1), 4])].sort((a, b) => a - b);
 }
 
 /** A run as the page drives it: the kernel's Evolution (here on this page's own kernel, as the
@@ -135,6 +192,51 @@ async function timeToWalk(pool: WorkerPool, seed: number, generations: number): 
 
 /** `?quick=1`: a smoke run of the plumbing (one seed, a tiny "paper" run); not figures. */
 const QUICK = new URLSearchParams(location.search).get('quick') === '1';
+/** `?workers=1`: only the worker scaling and the paper run (`npm run bench -- --workers`). */
+const WORKERS_ONLY = new URLSearchParams(location.search).get('workers') === '1';
+
+/** The paper run on `pool`, with how it used its workers (`PoolUse`). */
+async function paperRun(pool: WorkerPool, paper: { population: number; generations: number }) {
+  const t0 = performance.now();
+  let last = null as null | GenerationResult;
+  let firstWalk = null as null | { seconds: number; generation: number };
+  let [waitingMs, evaluatingMs, busyMs, worst, worstGeneration] = [0, 0, 0, 0, 0];
+  pool.lastUsage = null;
+  for await (const g of evolve(pool, { target: 0.5, ...paper, seed: 1, seconds: kernelFacts().evaluationSeconds })) {
+    last = g;
+    const use = pool.lastUsage as PoolUsage | null;
+    pool.lastUsage = null;
+    if (use) {
+      const waiting = use.busyMs.reduce((idle, busy) => idle + use.wallMs - busy, 0);
+      [waitingMs, evaluatingMs, busyMs] = [waitingMs + waiting, evaluatingMs + use.wallMs, busyMs + use.busyMs.reduce((a, b) => a + b, 0)];
+      if (waiting > worst) [worst, worstGeneration] = [waiting, g.generation];
+    }
+    if (!firstWalk && g.bestMetrics[Metric.distance]! > 0 && walks(g.bestGenome, 0.5)) firstWalk = { seconds: (performance.now() - t0) / 1000, generation: g.generation };
+    setStatus(`the paper’s full run: generation ${g.generation + 1} of ${paper.generations}`, 0.55 + (0.45 * (g.generation + 1)) / paper.generations);
+  }
+  const runMs = performance.now() - t0;
+  const capacity = pool.size * runMs;
+  const use: PoolUse = {
+    workers: pool.size,
+    run_s: runMs / 1000,
+    waiting_share: waitingMs / capacity,
+    between_share: (pool.size * (runMs - evaluatingMs)) / capacity,
+    idle_share: 1 - busyMs / capacity,
+    worst_waiting_ms: worst,
+    worst_generation: worstGeneration,
+  };
+  const walked = last ? walks(last.bestGenome, 0.5) : false;
+  const saved = last?.saved ?? 0;
+  const pct = (x: number) => `${(100 * x).toFixed(1)}%`;
+  say(
+    `paper run, one step length: ${use.run_s.toFixed(1)} s (best walks: ${walked ? 'yes' : 'no'}); first honest walk ${firstWalk ? `${firstWalk.seconds.toFixed(2)} s in (generation ${firstWalk.generation})` : 'none'}`,
+  );
+  say(`paper run: ${saved} of ${paper.population * paper.generations} evaluations not made (their outcome was known)`);
+  say(
+    `paper run, ${pool.size} workers: idle ${pct(use.idle_share)} of their time (${pct(use.waiting_share)} waiting for each other's chunks, ${pct(use.between_share)} between generations); most waiting ${use.worst_waiting_ms.toFixed(0)} ms (generation ${use.worst_generation})`,
+  );
+  return { seconds: use.run_s, walked, firstWalk, saved, use };
+}
 
 export async function runBench(): Promise<BrowserBench> {
   await initKernel(new URL(wasmUrl, location.href));
@@ -143,13 +245,13 @@ export async function runBench(): Promise<BrowserBench> {
   say(`${navigator.userAgent}\nhardwareConcurrency ${cores}`);
 
   // One worker's figures are the first row of each scaling.
-  const workers = await workerScaling(initialPopulation(SET.seed, SET.size), cores, 'generation 0', [0.02, 0.09]);
+  const workers = await workerScaling(initialPopulation(SET.seed, SET.size), poolSizes(cores), 'generation 0', [0.02, 0.09]);
   const walking = walkingSet();
-  const walkingWorkers = await workerScaling(walking, cores, 'walking set', [0.11, 0.09]);
+  const walkingWorkers = await workerScaling(walking, poolSizes(cores), 'walking set', [0.11, 0.09]);
 
   const pool = await WorkerPool.create(cores);
   const runs: BrowserBench['time_to_walk_runs'] = [];
-  const seeds = QUICK ? [1] : [1, 2, 3, 4, 5];
+  const seeds = WORKERS_ONLY ? [] : QUICK ? [1] : [1, 2, 3, 4, 5];
   for (const seed of seeds) {
     setStatus(`time to the first walk, seed ${seed} of 5`, 0.2 + 0.06 * seed);
     const r = await timeToWalk(pool, seed, QUICK ? 3 : 100);
@@ -160,24 +262,11 @@ export async function runBench(): Promise<BrowserBench> {
     .map((r) => r.seconds)
     .filter((s): s is number => s !== null)
     .sort((a, b) => a - b);
-  const median = times.length === seeds.length ? times[Math.floor(times.length / 2)]! : null;
+  const timeToWalk_ = times.length === seeds.length && seeds.length > 0 ? times[Math.floor(times.length / 2)]! : null;
 
   setStatus('the paper’s full run for one step length (1000 x 100)', 0.55);
-  const t0 = performance.now();
-  let last = null as null | { bestGenome: Uint8Array; generation: number };
-  let firstWalk = null as null | { seconds: number; generation: number };
-  const paper = QUICK ? { population: 60, generations: 3 } : { population: 1000, generations: 100 };
-  for await (const g of evolve(pool, { target: 0.5, ...paper, seed: 1, seconds: kernelFacts().evaluationSeconds })) {
-    last = g;
-    if (!firstWalk && g.bestMetrics[Metric.distance]! > 0 && walks(g.bestGenome, 0.5)) firstWalk = { seconds: (performance.now() - t0) / 1000, generation: g.generation };
-    setStatus(`the paper’s full run: generation ${g.generation + 1} of ${paper.generations}`, 0.55 + (0.45 * (g.generation + 1)) / paper.generations);
-  }
-  const paperSeconds = (performance.now() - t0) / 1000;
+  const paper = await paperRun(pool, QUICK ? { population: 60, generations: 3 } : { population: 1000, generations: 100 });
   pool.terminate();
-  const walked = last ? walks(last.bestGenome, 0.5) : false;
-  say(
-    `paper run, one step length: ${paperSeconds.toFixed(1)} s (best walks: ${walked ? 'yes' : 'no'}); first honest walk ${firstWalk ? `${firstWalk.seconds.toFixed(2)} s in (generation ${firstWalk.generation})` : 'none'}`,
-  );
   setStatus('done', 1);
   return {
     userAgent: navigator.userAgent,
@@ -189,12 +278,15 @@ export async function runBench(): Promise<BrowserBench> {
     walking_wasm_steps_per_s: walkingWorkers[0]!.steps_per_s,
     walking_wasm_evals_per_s: walkingWorkers[0]!.evals_per_s,
     walking_workers: walkingWorkers,
-    time_to_walk_s: median,
+    time_to_walk_s: timeToWalk_,
     time_to_walk_runs: runs,
-    paper_one_step_s: paperSeconds,
-    paper_one_step_walked: walked,
-    paper_first_walk_s: firstWalk?.seconds ?? null,
-    paper_first_walk_generation: firstWalk?.generation ?? null,
+    paper_one_step_s: paper.seconds,
+    paper_one_step_walked: paper.walked,
+    paper_first_walk_s: paper.firstWalk?.seconds ?? null,
+    paper_first_walk_generation: paper.firstWalk?.generation ?? null,
+    paper_evaluations_saved: paper.saved,
+    paper_evaluations: QUICK ? 180 : 100_000,
+    paper_workers: paper.use,
   };
 }
 

@@ -51,8 +51,11 @@ export function deadlineMs(genomes: number, msPerGenome: number | null): number 
   return Math.max(DEADLINE_FLOOR_MS, per * Math.max(1, genomes) * DEADLINE_FACTOR + DEADLINE_FLOOR_MS);
 }
 
-/** Chunks per worker in each generation, and the fewest genomes worth a message. */
-const CHUNKS_PER_WORKER = 4;
+/** Each chunk handed out takes this share of what is left per worker (guided self-scheduling):
+ *  big chunks first, then smaller and smaller ones, so the workers finish close together however
+ *  long each walk lasts (a walker lives the whole 10 s trial, a faller 0.2 s of it). */
+const CHUNK_SHARE = 0.5;
+/** The fewest genomes worth a message. */
 const MIN_CHUNK = 8;
 
 export class WorkerError extends Error {
@@ -69,6 +72,25 @@ export function chunkRanges(count: number, parts: number): { start: number; size
     start += size;
   }
   return ranges;
+}
+
+/** The chunks `evaluate` hands out in turn to `workers` workers as they come free: contiguous,
+ *  covering every index once, each `CHUNK_SHARE` of what is left per worker (at least
+ *  `MIN_CHUNK`), so the last chunks are small. */
+export function guidedRanges(count: number, workers: number): { start: number; size: number }[] {
+  const ranges: { start: number; size: number }[] = [];
+  for (let start = 0; start < count; ) {
+    const size = Math.min(count - start, Math.max(MIN_CHUNK, Math.ceil(((count - start) * CHUNK_SHARE) / workers)));
+    ranges.push({ start, size });
+    start += size;
+  }
+  return ranges;
+}
+
+/** How the workers were used by one `evaluate`: its wall time and each worker's busy time (ms). */
+export interface PoolUsage {
+  wallMs: number;
+  busyMs: number[];
 }
 
 /** Default pool size: one worker per logical core. */
@@ -89,6 +111,8 @@ export class WorkerPool implements Evaluator {
   faults = 0;
   /** Told about each replaced worker (the page shows a notice). */
   onFault: ((fault: WorkerFault) => void) | null = null;
+  /** How the last `evaluate` used the workers (the bench's idle time). */
+  lastUsage: PoolUsage | null = null;
 
   private constructor(size: number) {
     this.workers = Array.from({ length: size }, (_, i) => startPoolWorker(i));
@@ -230,11 +254,13 @@ export class WorkerPool implements Evaluator {
     if (!Number.isInteger(count)) throw new RangeError(`population of ${genomes.length} bytes is not whole genomes of ${genomeBytes}`);
     const metrics = new Float64Array(count * metricsLen);
     let evaluatedAt: Trial | null = null;
-    // A few chunks per worker, handed out as workers come free: walks end early at very
+    // Chunks handed out as workers come free, smaller and smaller: walks end early at very
     // different times, so equal-sized halves would leave one worker idle while the other
-    // finishes (measured: 1.64x on 2 workers with halves). Results still land by index.
-    const ranges = chunkRanges(count, Math.min(this.workers.length * CHUNKS_PER_WORKER, Math.ceil(count / MIN_CHUNK)));
+    // finishes (BENCHMARKS.md). Results still land by index.
+    const ranges = guidedRanges(count, this.workers.length);
     let next = 0;
+    const busyMs = this.workers.map(() => 0);
+    const began = performance.now();
     const runChunk = async (c: number, { start: first, size }: { start: number; size: number }): Promise<void> => {
       const started = performance.now();
       const part = await this.robust(c, size, (api) => {
@@ -248,6 +274,7 @@ export class WorkerPool implements Evaluator {
       evaluatedAt ??= part.trial;
       metrics.set(part.metrics, first * metricsLen);
       this.evaluationsPerWorker[c]! += size;
+      busyMs[c]! += performance.now() - started;
       const perGenome = (performance.now() - started) / size;
       this.msPerGenome = Math.max(this.msPerGenome ?? 0, perGenome);
     };
@@ -255,6 +282,7 @@ export class WorkerPool implements Evaluator {
       while (next < ranges.length) await runChunk(c, ranges[next++]!);
     });
     await Promise.all(jobs);
+    this.lastUsage = { wallMs: performance.now() - began, busyMs };
     return { metrics, trial: evaluatedAt ?? trial };
   }
 
