@@ -6,14 +6,13 @@
 //! differ from each other: knee curves at least 8° RMS apart over the stride, or hip curves at
 //! least 6° (`gait::pattern_distance`).
 //!
-//! Filing is in index order and cells are kept in a BTreeMap, so the archive is a pure
+//! Filing is in index order and cells are kept in cell order, so the archive is a pure
 //! function of the run: the same natively and in the browser.
 
 use crate::eval::{Outcome, Settings, METRICS_LEN};
 use crate::gait::pattern_distance;
 use crate::genome::{Genome, GENOME_BYTES};
 use crate::sim::Exclusion;
-use std::collections::BTreeMap;
 
 /// Most cells kept; past it the least fit cell goes.
 pub const CAPACITY: usize = 64;
@@ -37,7 +36,8 @@ pub struct Entry {
 
 #[derive(Clone, Debug, Default)]
 pub struct Archive {
-    cells: BTreeMap<Cell, Entry>,
+    /// Sorted by cell, each cell once (a sorted list: less code in the wasm than a map).
+    cells: Vec<(Cell, Entry)>,
 }
 
 /// Whether an evaluated walk belongs in the archive for `target`.
@@ -154,27 +154,32 @@ impl Archive {
                 continue;
             }
             let cell = cell(o);
-            let better = self.cells.get(&cell).is_none_or(|e| o.fitness > e.outcome.fitness);
-            if better {
-                self.cells.insert(cell, Entry { genome: g.clone(), outcome: *o, honest: None });
+            let entry = || Entry { genome: g.clone(), outcome: *o, honest: None };
+            match self.cells.binary_search_by(|(c, _)| c.cmp(&cell)) {
+                Ok(at) if o.fitness > self.cells[at].1.outcome.fitness => self.cells[at].1 = entry(),
+                Ok(_) => {}
+                Err(at) => self.cells.insert(at, (cell, entry())),
             }
         }
         while self.cells.len() > CAPACITY {
-            let worst = self
-                .cells
-                .iter()
-                .min_by(|a, b| a.1.outcome.fitness.total_cmp(&b.1.outcome.fitness))
-                .map(|(k, _)| *k)
-                .unwrap();
-            self.cells.remove(&worst);
+            // The least fit cell, the first in cell order on ties.
+            let mut worst = 0;
+            for (at, (_, e)) in self.cells.iter().enumerate() {
+                if e.outcome.fitness.total_cmp(&self.cells[worst].1.outcome.fitness).is_lt() {
+                    worst = at;
+                }
+            }
+            self.cells.remove(worst);
         }
     }
 
     /// Entries from fittest to least fit (ties by cell order).
     pub fn ranked(&self) -> Vec<&Entry> {
-        let mut v: Vec<&Entry> = self.cells.values().collect();
-        v.sort_by(|a, b| b.outcome.fitness.total_cmp(&a.outcome.fitness));
-        v
+        let v: Vec<&Entry> = self.cells.iter().map(|(_, e)| e).collect();
+        crate::ga::stable_order(v.len(), &|a, b| v[b].outcome.fitness.total_cmp(&v[a].outcome.fitness))
+            .into_iter()
+            .map(|i| v[i])
+            .collect()
     }
 
     /// The fittest `k` genomes, to keep breeding from.
@@ -191,10 +196,9 @@ impl Archive {
     /// a 0.7 m run held 4; the first-ranked honest walk may be left out for a walk like it.
     pub fn gallery(&mut self, max: usize, settings: &Settings) -> Vec<&Entry> {
         let target = settings.target;
-        let mut order: Vec<Cell> = self.cells.keys().copied().collect();
         let human = |o: &Outcome| crate::eval::human_tempo(o.cadence, settings);
-        order.sort_by(|a, b| {
-            let (a, b) = (&self.cells[a].outcome, &self.cells[b].outcome);
+        let order: Vec<usize> = crate::ga::stable_order(self.cells.len(), &|a, b| {
+            let (a, b) = (&self.cells[a].1.outcome, &self.cells[b].1.outcome);
             human(b).cmp(&human(a)).then_with(|| {
                 if human(a) {
                     a.gait.human_rms.total_cmp(&b.gait.human_rms)
@@ -203,17 +207,17 @@ impl Archive {
                 }
             })
         });
-        let honest: Vec<Cell> = order
+        let honest: Vec<usize> = order
             .into_iter()
-            .filter(|key| {
-                let e = self.cells.get_mut(key).expect("a key of the map");
+            .filter(|&at| {
+                let e = &mut self.cells[at].1;
                 *e.honest.get_or_insert_with(|| {
                     crate::trial::walks(&e.genome, target) && crate::trial::stable(&e.genome, target)
                 })
             })
             .collect();
-        let outcomes: Vec<&Outcome> = honest.iter().map(|k| &self.cells[k].outcome).collect();
-        largest_lineup(&outcomes, max).into_iter().map(|i| &self.cells[&honest[i]]).collect()
+        let outcomes: Vec<&Outcome> = honest.iter().map(|&at| &self.cells[at].1.outcome).collect();
+        largest_lineup(&outcomes, max).into_iter().map(|i| &self.cells[honest[i]].1).collect()
     }
 
     /// Genomes (codec bytes) and their metrics, entry by entry in cell order: what crosses the
@@ -221,7 +225,7 @@ impl Archive {
     pub fn to_parts(&self) -> (Vec<u8>, Vec<f64>) {
         let mut bytes = Vec::with_capacity(self.len() * GENOME_BYTES);
         let mut metrics = Vec::with_capacity(self.len() * METRICS_LEN);
-        for e in self.cells.values() {
+        for (_, e) in &self.cells {
             bytes.extend_from_slice(&e.genome.to_bytes());
             metrics.extend_from_slice(&e.outcome.to_array());
         }
@@ -237,7 +241,12 @@ impl Archive {
         for (b, m) in bytes.chunks(GENOME_BYTES).zip(metrics.chunks(METRICS_LEN)) {
             let genome = Genome::from_bytes(b).map_err(|e| format!("archive genome: {e}"))?;
             let outcome = Outcome::from_array(m).ok_or("archive metrics are damaged")?;
-            a.cells.insert(cell(&outcome), Entry { genome, outcome, honest: None });
+            let (cell, entry) = (cell(&outcome), Entry { genome, outcome, honest: None });
+            // A cell given twice keeps the later entry.
+            match a.cells.binary_search_by(|(c, _)| c.cmp(&cell)) {
+                Ok(at) => a.cells[at].1 = entry,
+                Err(at) => a.cells.insert(at, (cell, entry)),
+            }
         }
         Ok(a)
     }

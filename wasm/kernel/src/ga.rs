@@ -66,9 +66,37 @@ pub fn best_index(fitness: &[f64]) -> Option<usize> {
 
 /// Indices from fittest to least fit, ties by index.
 pub fn ranking(fitness: &[f64]) -> Vec<usize> {
-    let mut order: Vec<usize> = (0..fitness.len()).collect();
-    order.sort_by(|&a, &b| key(fitness[b]).total_cmp(&key(fitness[a])).then(a.cmp(&b)));
-    order
+    stable_order(fitness.len(), &|a, b| key(fitness[b]).total_cmp(&key(fitness[a])))
+}
+
+/// The indices `0..n` in the order `cmp` puts them, equal ones in index order: a stable sort, so
+/// its order is the one any stable sort gives. Every ordering the kernel makes goes through this
+/// one function: each `sort_by` would be a copy of the standard library's sort in the wasm.
+pub fn stable_order(n: usize, cmp: &dyn Fn(usize, usize) -> std::cmp::Ordering) -> Vec<usize> {
+    // Bottom-up merge sort: runs of `width` merged pairwise from `from` into `to`.
+    let mut from: Vec<usize> = (0..n).collect();
+    let mut to = from.clone();
+    let mut width = 1;
+    while width < n {
+        for start in (0..n).step_by(2 * width) {
+            let (mid, end) = ((start + width).min(n), (start + 2 * width).min(n));
+            let (mut i, mut j) = (start, mid);
+            for slot in &mut to[start..end] {
+                // The left run's element goes first unless the right one is strictly before it.
+                let left = i < mid && (j >= end || cmp(from[j], from[i]) != std::cmp::Ordering::Less);
+                if left {
+                    *slot = from[i];
+                    i += 1;
+                } else {
+                    *slot = from[j];
+                    j += 1;
+                }
+            }
+        }
+        std::mem::swap(&mut from, &mut to);
+        width *= 2;
+    }
+    from
 }
 
 /// Breed generation `generation + 1` from `population` (generation `generation`) and its
@@ -200,6 +228,21 @@ mod tests {
         // Breeding is a pure function of its inputs.
         assert_eq!(next, next_generation(5, 0, &pop, &fitness, &Operators::default(), &[]));
         assert_ne!(next, next_generation(6, 0, &pop, &fitness, &Operators::default(), &[]));
+    }
+
+    /// The kernel's one sort orders as the standard library's stable sort does, ties kept in
+    /// index order, NaN fitness last.
+    #[test]
+    fn stable_order_is_a_stable_sort() {
+        let mut rng = SplitMix64::new(9);
+        for n in [0, 1, 2, 3, 7, 8, 9, 64, 1000] {
+            // Few distinct values: many ties.
+            let values: Vec<u32> = (0..n).map(|_| rng.below(5)).collect();
+            let mut expected: Vec<usize> = (0..n).collect();
+            expected.sort_by(|&a, &b| values[b].cmp(&values[a]));
+            assert_eq!(stable_order(n, &|a, b| values[b].cmp(&values[a])), expected, "n = {n}");
+        }
+        assert_eq!(ranking(&[1.0, f64::NAN, 3.0, 1.0, 3.0]), [2, 4, 0, 3, 1]);
     }
 
     #[test]

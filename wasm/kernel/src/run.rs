@@ -551,12 +551,11 @@ pub fn pick(population: &[Genome], fitness: &[f64], settings: &Settings, candida
         .map(|&i| (i, replay(&population[i], target)))
         .filter(|(_, o)| o.walks(target, REPLAY_MIN_STEPS))
         .collect();
-    let mut human: Vec<&(usize, Outcome)> =
+    let human: Vec<&(usize, Outcome)> =
         walking.iter().filter(|(_, o)| crate::eval::human_tempo(o.cadence, settings)).collect();
-    human.sort_by(|a, b| a.1.gait.human_rms.total_cmp(&b.1.gait.human_rms));
-    human
-        .iter()
-        .map(|(i, _)| *i)
+    crate::ga::stable_order(human.len(), &|a, b| human[a].1.gait.human_rms.total_cmp(&human[b].1.gait.human_rms))
+        .into_iter()
+        .map(|k| human[k].0)
         .find(|&i| stable(&population[i], target))
         .or_else(|| walking.iter().map(|(i, _)| *i).find(|&i| stable(&population[i], target)))
         .or(walking.first().map(|(i, _)| *i))
