@@ -93,10 +93,12 @@ describe('sanwalk in Chromium', () => {
     // The page draws on its next frame.
     await page.waitForFunction(() => document.querySelector('#p-status')?.textContent?.includes('5 of 5'), undefined, { timeout: 10_000 });
 
-    // Both workers evaluated, and together exactly pop × gens individuals.
+    // Both workers evaluated, and together exactly pop × gens individuals less those whose
+    // outcome the run knew (each generation's elite after the first, at least).
     expect(s.workerEvaluations.length).toBe(2);
     expect(s.workerEvaluations.filter((n) => n > 0).length).toBeGreaterThanOrEqual(2);
-    expect(s.workerEvaluations.reduce((a, b) => a + b, 0)).toBe(60 * 5);
+    expect(s.evaluationsSaved).toBeGreaterThanOrEqual(4);
+    expect(s.workerEvaluations.reduce((a, b) => a + b, 0) + s.evaluationsSaved).toBe(60 * 5);
 
     // Same result as the native GA.
     expect(s.bestCode).toBe(cliEvolveCode({ step: 0.5, pop: 60, gens: 5, seed: 3 }));

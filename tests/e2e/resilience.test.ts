@@ -44,8 +44,10 @@ describe('nothing lost, nothing crashes', () => {
     // Each kill was noticed and its work redone on a fresh worker.
     expect((s as unknown as { workerFaults: number }).workerFaults).toBe(2);
     expect(s.history.map((h) => h.generation)).toEqual(Array.from({ length: 16 }, (_, g) => g));
-    // Every individual was evaluated exactly once in the end (redone chunks count once).
-    expect(s.workerEvaluations.reduce((a, b) => a + b, 0)).toBe(100 * 16);
+    // Every individual was evaluated exactly once in the end (redone chunks count once), but
+    // those whose outcome the run knew (at least each generation's elite after the first).
+    expect(s.evaluationsSaved).toBeGreaterThanOrEqual(15);
+    expect(s.workerEvaluations.reduce((a, b) => a + b, 0) + s.evaluationsSaved).toBe(100 * 16);
     expect(s.bestCode).toBe(cliEvolveCode({ step: 0.5, pop: 100, gens: 16, seed: 5 }));
     await expect(page.locator('#messages .message.notice').first().textContent()).resolves.toMatch(/worker stopped; its work was redone/);
     // The worker's death is handled, not reported as a page error.
@@ -99,7 +101,7 @@ describe('nothing lost, nothing crashes', () => {
     expect(resumedFrom).toBeLessThan(60);
     // The whole history, the part before the reload restored, and only the rest evaluated again.
     expect(s.history.map((h) => h.generation)).toEqual(Array.from({ length: 60 }, (_, i) => i));
-    expect(s.workerEvaluations.reduce((a, b) => a + b, 0)).toBe(100 * (60 - resumedFrom));
+    expect(s.workerEvaluations.reduce((a, b) => a + b, 0) + s.evaluationsSaved).toBe(100 * (60 - resumedFrom));
     expect(s.bestCode).toBe(cliEvolveCode({ step: 0.4, pop: 100, gens: 60, seed: 4 }));
     await page.waitForFunction(() => document.querySelector('#p-status')?.textContent?.includes('60 of 60'), undefined, { timeout: 10_000 });
 

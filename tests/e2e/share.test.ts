@@ -95,7 +95,8 @@ describe('share links and embedding in Chromium', () => {
     await page.locator('#b-evolve-from').click();
     const s = await waitForState(page, ['done'], 120_000);
     expect(s.history.map((h) => h.generation)).toEqual([0, 1]);
-    expect(s.workerEvaluations.reduce((a, b) => a + b, 0)).toBe(40 * 2);
+    expect(s.evaluationsSaved).toBeGreaterThanOrEqual(1);
+    expect(s.workerEvaluations.reduce((a, b) => a + b, 0) + s.evaluationsSaved).toBe(40 * 2);
     expect(problems).toEqual({ console: [], pageErrors: [], failedRequests: [] });
     await page.close();
   });

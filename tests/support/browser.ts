@@ -64,6 +64,7 @@ export interface Status {
   history: { generation: number; best: number; mean: number; stepLength: number; distance: number }[];
   bestCode: string;
   workerEvaluations: number[];
+  evaluationsSaved: number;
   bestMetrics: Record<string, number | string> | null;
   error: string;
 }

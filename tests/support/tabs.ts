@@ -31,7 +31,7 @@ export interface TabBrowser {
 }
 
 type Win = {
-  __sanwalk: { state: string; history: { generation: number }[]; bestCode: string; workerEvaluations: number[]; resumedFrom: number };
+  __sanwalk: { state: string; history: { generation: number }[]; bestCode: string; workerEvaluations: number[]; evaluationsSaved: number; resumedFrom: number };
   __sanwalkStore?: { checkpoint: number; run: string | null; offered: string[] | null };
   __sanwalkTest: { pauseAfter(g: number): void };
   __saved: { name: string; text: string }[];
@@ -113,7 +113,7 @@ async function endsAsNative(tab: Tab, spec: RunSpec, id: string): Promise<void> 
   expect(s.resumedFrom).toBe(spec.pauseAfter + 1);
   // The whole history, the part before the close restored, and only the rest evaluated again.
   expect(s.history.map((h) => h.generation)).toEqual(Array.from({ length: spec.gens }, (_, i) => i));
-  expect(s.workerEvaluations.reduce((a, b) => a + b, 0)).toBe(spec.pop * (spec.gens - spec.pauseAfter - 1));
+  expect(s.workerEvaluations.reduce((a, b) => a + b, 0) + s.evaluationsSaved).toBe(spec.pop * (spec.gens - spec.pauseAfter - 1));
   expect(s.bestCode).toBe(cliEvolveCode(spec));
   // The finished run's record is deleted (then its lock let go): nothing to offer after a close.
   const stored = async (): Promise<boolean> => (await storedRuns(tab)).some((r) => r.id === id);

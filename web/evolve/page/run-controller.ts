@@ -83,6 +83,9 @@ export interface RunStatus {
   readonly history: readonly Readonly<HistoryPoint>[];
   readonly bestCode: string;
   readonly workerEvaluations: readonly number[];
+  /** Evaluations this run did not make because it knew their outcome (beside
+   *  `workerEvaluations`, every individual of every generation evaluated here). */
+  readonly evaluationsSaved: number;
   readonly bestMetrics: Readonly<GaitMetrics> | null;
   readonly error: string;
   /** Workers replaced after a fault since the page loaded. */
@@ -137,6 +140,7 @@ export class RunController {
   private timingCount = 0;
   private workerFaults = 0;
   private resumedFrom = -1;
+  private evaluationsSaved = 0;
   private settings: Settings | null = null;
   /** The last generation's checkpoint (what a pick while paused saves again, with the pick). */
   private lastCheckpoint: RunCheckpoint | null = null;
@@ -219,6 +223,7 @@ export class RunController {
       history: Object.freeze(this.history.points().map((h) => Object.freeze(h))),
       bestCode: this.bestCode,
       workerEvaluations: Object.freeze(this.pool ? [...this.pool.evaluationsPerWorker] : []),
+      evaluationsSaved: this.evaluationsSaved,
       bestMetrics: this.bestMetrics ? Object.freeze({ ...this.bestMetrics }) : null,
       error: this.errorMessage,
       workerFaults: this.workerFaults,
@@ -312,6 +317,7 @@ export class RunController {
           return;
         }
         if (next.done) break;
+        this.evaluationsSaved = next.value.saved;
         await this.report(pool, next.value, settings, id);
         if (id !== this.runId) return;
         if (this.pauseRequested) {
@@ -438,6 +444,7 @@ export class RunController {
     this.lastElapsedMs = 0;
     this.timingCount = 0;
     this.resumedFrom = -1;
+    this.evaluationsSaved = 0;
     this.pool?.evaluationsPerWorker.fill(0);
   }
 
