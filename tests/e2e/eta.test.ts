@@ -38,7 +38,7 @@ describe('the time left', () => {
     loadKernel();
     const { rateHz, evaluationSeconds } = kernelFacts();
     const inNode: { work: number; simulated: number }[] = [];
-    for await (const g of evolveInNode(1, { ...RUN, seconds: evaluationSeconds })) inNode.push(generationWork(g.metrics, metricsLen(), rateHz));
+    for await (const g of evolveInNode(1, RUN)) inNode.push(generationWork(g.metrics, metricsLen(), rateHz));
     expect(timing.map((t) => ({ work: t.work, simulated: t.simulated }))).toEqual(inNode);
 
     // Each prediction is the estimator over the page's own costs up to it (their running times

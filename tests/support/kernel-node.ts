@@ -4,7 +4,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import * as kernel from '../../web/evolve/worker/kernel';
 import { facade, type KernelApi, type RunStart } from '../../web/evolve/worker/facade';
-import { EvolutionRun, type Evaluator, type GaSettings, type GenerationResult } from '../../web/evolve/page/evolution-run';
+import { EvolutionRun, type Evaluator, type RunSettings, type GenerationResult } from '../../web/evolve/page/evolution-run';
 import { chunkRanges } from '../../web/evolve/page/pool';
 import type { RunPick } from '../../web/evolve/page/picks';
 
@@ -46,7 +46,7 @@ export function nodeService(): KernelApi {
 }
 
 /** The page's run (the kernel's `Evolution` in the service, evaluated in `parts` chunks), in Node. */
-export async function* evolveInNode(parts: number, settings: GaSettings, start?: RunStart, picks: readonly RunPick[] = []): AsyncGenerator<GenerationResult, void, void> {
+export async function* evolveInNode(parts: number, settings: RunSettings, start?: RunStart, picks: readonly RunPick[] = []): AsyncGenerator<GenerationResult, void, void> {
   const run = await EvolutionRun.start(nodeService(), settings, start, picks);
   try {
     yield* run.generations(nodeGaKernel(parts));

@@ -25,14 +25,14 @@ describe('errors', () => {
   });
 
   it('a bad target is the kernel’s message, from the run and from an evaluation', async () => {
-    const settings = { target: 5, population: 10, generations: 2, seed: 1, seconds: 10 };
+    const settings = { target: 5, population: 10, generations: 2, seed: 1 };
     const run = EvolutionRun.start(nodeService(), settings);
     await expect(run).rejects.toThrow(/is outside 0.2-0.9 m/);
     const error = await run.catch((e: unknown) => e);
     expect(isWorkerFault(error)).toBe(false);
     // A trial is checked when the kernel makes it, and again where its numbers arrive.
     expect(() => loadKernel().trial(5, 10)).toThrow(/is outside 0.2-0.9 m/);
-    const evaluation = nodeGaKernel(1).evaluate(new Uint8Array(0), Float64Array.of(5, 10, Number.NaN, Number.NaN));
+    const evaluation = nodeGaKernel(1).evaluate(new Uint8Array(0), { target: 5, seconds: 10, cadence: null, kneeLift: null });
     await expect(evaluation).rejects.toThrow(/is outside 0.2-0.9 m/);
   });
 });

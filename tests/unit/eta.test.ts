@@ -66,7 +66,7 @@ describe('the time left', () => {
     const { rateHz } = kernelFacts();
     const costs: GenerationCost[] = [];
     const stride = metricsLen();
-    for await (const g of evolveInNode(1, { target: 0.5, population, generations: 20, seed: 1, seconds })) {
+    for await (const g of evolveInNode(1, { target: 0.5, population, generations: 20, seed: 1 })) {
       const { work, simulated } = generationWork(g.metrics, stride, rateHz);
       // As in Chromium: in proportion to the integrations, about 0.3 µs each on two workers.
       costs.push({ ms: 0.0003 * work, work, simulated });

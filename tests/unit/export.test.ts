@@ -53,7 +53,7 @@ function walkingGenome(): Uint8Array {
  *  `Evolution`, plain elitism), so its last frame is off the grid. */
 function stoppingGenome(): Uint8Array {
   const gb = k.genomeBytes();
-  const run = k.newEvolution({ seed: 7, population: 60, generations: 4, target: 0.5, seconds: 10, archiveShare: 0 });
+  const run = k.Evolution.start({ seed: 7, population: 60, generations: 4 }, k.trial(0.5, 10));
   try {
     for (let g = 0; g < 3; g++) run.advance(run.trial(), k.evaluate(run.population(), run.trial()));
     const pop = run.population();

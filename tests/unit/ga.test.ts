@@ -2,9 +2,9 @@
 // splits it) ends with the same genome as the native `sanwalk evolve`.
 import { describe, expect, it } from 'vitest';
 import type { GenerationResult } from '../../web/evolve/page/evolution-run';
-import { encodeCode, evaluate, genomeBytes, maxPicks, moreGenerations, newEvolution, picksReach, resumeEvolution } from '../../web/evolve/worker/kernel';
+import { Evolution, encodeCode, evaluate, genomeBytes, maxPicks, moreGenerations, picksReach, trial } from '../../web/evolve/worker/kernel';
 import { kernelFacts } from '../../web/lib/kernel-facts';
-import { EvolutionRun, type GaSettings } from '../../web/evolve/page/evolution-run';
+import { EvolutionRun, type RunSettings } from '../../web/evolve/page/evolution-run';
 import { MAX_FAVOURITES, picksText } from '../../web/evolve/page/picks';
 import { isPicksError, parsePicks } from '../../web/share/picks';
 import { cliEvolveCode, cliEvolveJson } from '../support/cli';
@@ -13,7 +13,7 @@ import { evolveInNode, loadKernel, nodeGaKernel, nodeService } from '../support/
 async function runTs(parts: number, step: number, pop: number, gens: number, seed: number): Promise<GenerationResult[]> {
   loadKernel();
   const results: GenerationResult[] = [];
-  for await (const r of evolveInNode(parts, { target: step, population: pop, generations: gens, seed, seconds: kernelFacts().evaluationSeconds })) {
+  for await (const r of evolveInNode(parts, { target: step, population: pop, generations: gens, seed })) {
     results.push(r);
   }
   return results;
@@ -44,7 +44,7 @@ describe('GA loop', () => {
 
   it('matches the CLI with style targets: --step 0.6 --cadence 110 --knee-lift 60', async () => {
     loadKernel();
-    const settings = { target: 0.6, cadence: 110, kneeLift: 60, population: 30, generations: 3, seed: 2, seconds: kernelFacts().evaluationSeconds };
+    const settings = { target: 0.6, cadence: 110, kneeLift: 60, population: 30, generations: 3, seed: 2 };
     const results: GenerationResult[] = [];
     for await (const r of evolveInNode(2, settings)) results.push(r);
     const json = cliEvolveJson({ step: 0.6, pop: 30, gens: 3, seed: 2, cadence: 110, kneeLift: 60 });
@@ -56,7 +56,7 @@ describe('GA loop', () => {
     loadKernel();
     const favourites = [cliEvolveCode({ step: 0.5, pop: 20, gens: 2, seed: 7 }), cliEvolveCode({ step: 0.5, pop: 20, gens: 2, seed: 8 })];
     const picks = [{ generation: 1, codes: favourites }];
-    const settings = { target: 0.5, population: 30, generations: 4, seed: 3, seconds: kernelFacts().evaluationSeconds };
+    const settings = { target: 0.5, population: 30, generations: 4, seed: 3 };
     const results: GenerationResult[] = [];
     for await (const r of evolveInNode(2, settings, undefined, picks)) results.push(r);
     const json = cliEvolveJson({ step: 0.5, pop: 30, gens: 4, seed: 3, picks: picksText(picks) });
@@ -77,7 +77,7 @@ describe('GA loop', () => {
       { generation: 1, codes: [a] },
       { generation: 2, codes: [b, a] },
     ];
-    const settings = { target: 0.5, population: 24, generations: 5, seed: 4, seconds: kernelFacts().evaluationSeconds };
+    const settings = { target: 0.5, population: 24, generations: 5, seed: 4 };
     const whole: GenerationResult[] = [];
     for await (const r of evolveInNode(1, settings, undefined, picks)) whole.push(r);
     // Stopped after generation 1 (the saved run resumes at 2, where the second pick applies).
@@ -106,7 +106,7 @@ describe('GA loop', () => {
   it('records a pick at the generation it breeds from, and one at the last goes on past the end', async () => {
     loadKernel();
     const code = cliEvolveCode({ step: 0.5, pop: 20, gens: 2, seed: 7 });
-    const run = await EvolutionRun.start(nodeService(), { target: 0.5, population: 20, generations: 3, seed: 1, seconds: kernelFacts().evaluationSeconds });
+    const run = await EvolutionRun.start(nodeService(), { target: 0.5, population: 20, generations: 3, seed: 1 });
     try {
       expect(run.pickGeneration).toBe(0);
       expect(() => run.pick([])).toThrow(/1 to 4/);
@@ -146,10 +146,10 @@ describe('GA loop', () => {
   it('the run owns its trial: a generation evaluated at another step length (or style) is refused, and the run goes on', async () => {
     const service = nodeService();
     const seconds = kernelFacts().evaluationSeconds;
-    const first = await service.runStart({ seed: 4, population: 12, generations: 3, target: 0.5, seconds, archiveShare: 0 });
+    const first = await service.runStart({ seed: 4, population: 12, generations: 3, target: 0.5 });
     try {
       // The run hands out its trial (the kernel's numbers: step length, seconds, no style asked).
-      expect(Array.from(first.trial)).toEqual([0.5, seconds, Number.NaN, Number.NaN]);
+      expect(first.trial).toEqual({ target: 0.5, seconds, cadence: null, kneeLift: null });
       const pool = nodeGaKernel(2);
       for (const other of [await service.trial(0.6, seconds), await service.trial(0.5, seconds, { cadence: 100, kneeLift: null })]) {
         const elsewhere = await pool.evaluate(first.population, other);
@@ -165,8 +165,9 @@ describe('GA loop', () => {
 
   it('the kernel: a pick at an ended run breeds at once, isDone() false, generations() up by moreGenerations()', () => {
     loadKernel();
-    const config = { seed: 5, population: 12, generations: 2, target: 0.5, seconds: kernelFacts().evaluationSeconds, archiveShare: 0 };
-    const run = newEvolution(config);
+    const config = { seed: 5, population: 12, generations: 2 };
+    const at = trial(0.5, kernelFacts().evaluationSeconds);
+    const run = Evolution.start(config, at);
     try {
       expect(run.generations()).toBe(2);
       while (!run.isDone()) run.advance(run.trial(), evaluate(run.population(), run.trial()));
@@ -182,10 +183,10 @@ describe('GA loop', () => {
       // A run saved past its asked end resumes only with its generations now.
       const population = run.population();
       const none = [new Uint8Array(0), new Float64Array(0)] as const;
-      expect(() => resumeEvolution(config, 2, 2, population, ...none)).toThrow(/past the run/);
+      expect(() => Evolution.resume(config, at, 2, 2, population, ...none)).toThrow(/past the run/);
       // Its asked generations are its generations now less whole extensions past an end.
-      expect(() => resumeEvolution({ ...config, generations: run.generations() }, 3, 2, population, ...none)).toThrow(/asked for 3/);
-      const resumed = resumeEvolution({ ...config, generations: run.generations() }, 2, 2, population, ...none);
+      expect(() => Evolution.resume({ ...config, generations: run.generations() }, at, 3, 2, population, ...none)).toThrow(/asked for 3/);
+      const resumed = Evolution.resume({ ...config, generations: run.generations() }, at, 2, 2, population, ...none);
       expect([resumed.generation(), resumed.generations(), resumed.isDone()]).toEqual([2, 2 + moreGenerations(), false]);
       resumed.free();
     } finally {
@@ -195,7 +196,7 @@ describe('GA loop', () => {
 
   /** The page's run in Node to its end, and each time it ends with favourites left in `ends`,
    *  "Breed from these" there (the codes given the results so far) and on to the new end. */
-  async function breedAtEnds(settings: GaSettings, ends: ((results: GenerationResult[]) => string[])[]): Promise<{ results: GenerationResult[]; run: EvolutionRun }> {
+  async function breedAtEnds(settings: RunSettings, ends: ((results: GenerationResult[]) => string[])[]): Promise<{ results: GenerationResult[]; run: EvolutionRun }> {
     const run = await EvolutionRun.start(nodeService(), settings);
     const results: GenerationResult[] = [];
     for (let end = 0; ; end++) {
@@ -210,7 +211,7 @@ describe('GA loop', () => {
 
   it('bred from favourites after its end, goes on to equal sanwalk evolve --picks "K:CODE", K its last generation', async () => {
     loadKernel();
-    const settings = { target: 0.5, population: 20, generations: 3, seed: 3, seconds: kernelFacts().evaluationSeconds };
+    const settings = { target: 0.5, population: 20, generations: 3, seed: 3 };
     const a = cliEvolveCode({ step: 0.5, pop: 20, gens: 2, seed: 7 });
     const more = moreGenerations();
     const { results, run } = await breedAtEnds(settings, [() => [a]]);
@@ -236,7 +237,7 @@ describe('GA loop', () => {
 
   it('breeds at two ends in a row (gens 2, picks 1:A;21:B): on to 22, then to 42, as the CLI', async () => {
     loadKernel();
-    const settings = { target: 0.5, population: 16, generations: 2, seed: 2, seconds: kernelFacts().evaluationSeconds };
+    const settings = { target: 0.5, population: 16, generations: 2, seed: 2 };
     const a = cliEvolveCode({ step: 0.5, pop: 20, gens: 2, seed: 7 });
     const more = moreGenerations();
     // At the second end, the first end's result and the run's best of now.
@@ -264,7 +265,7 @@ describe('GA loop', () => {
 
   it('resumes a run saved after it went on past its end, with its generations then, to the same genome', async () => {
     loadKernel();
-    const settings = { target: 0.5, population: 16, generations: 2, seed: 6, seconds: kernelFacts().evaluationSeconds };
+    const settings = { target: 0.5, population: 16, generations: 2, seed: 6 };
     const a = cliEvolveCode({ step: 0.5, pop: 20, gens: 2, seed: 8 });
     const { results: whole, run } = await breedAtEnds(settings, [() => [a]]);
     run.free();

@@ -14,7 +14,7 @@ import { nodeGaKernel, nodeService } from '../support/kernel-node';
 // The small budget of the README's table, which finds several distinct honest walks at 0.5 m
 // (the gallery keeps only walks that step within 5% in their 20 s replay and walk 120 s).
 const RUN = { step: 0.5, pop: 300, gens: 60, seed: 1 } as const;
-const settings = () => ({ target: RUN.step, population: RUN.pop, generations: RUN.gens, seed: RUN.seed, seconds: kernelFacts().evaluationSeconds });
+const settings = () => ({ target: RUN.step, population: RUN.pop, generations: RUN.gens, seed: RUN.seed });
 
 interface ArchivedRun {
   gallery: GalleryEntry[];

@@ -2,7 +2,6 @@
 // gives the table of the native `sanwalk paper --json` for the same budget.
 import { describe, expect, it } from 'vitest';
 import { EvolutionRun } from '../../web/evolve/page/evolution-run';
-import { kernelFacts } from '../../web/lib/kernel-facts';
 import { FIGURE_GALLERY, paperCsv, paperSteps, runPaper, type PaperRow } from '../../web/paper/paper';
 import { cliGallery, cliPaper } from '../support/gallery-cli';
 import { nodeGaKernel, nodeService } from '../support/kernel-node';
@@ -51,7 +50,7 @@ describe('paper mode', () => {
 describe("the paper's figure 4", () => {
   it('is the two most different gallery walks of a run, drawn by the kernel with their replays', async () => {
     const service = nodeService();
-    const settings = { target: 0.5, population: 300, generations: 30, seed: 1, seconds: kernelFacts().evaluationSeconds };
+    const settings = { target: 0.5, population: 300, generations: 30, seed: 1 };
     const run = await EvolutionRun.start(service, settings);
     try {
       for await (const _ of run.generations(nodeGaKernel(2))) {

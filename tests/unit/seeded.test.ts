@@ -11,7 +11,7 @@ describe('evolve from here', () => {
   it('matches the native evolve --from for the same settings', async () => {
     loadKernel();
     const from = cliEvolveCode({ step: 0.5, pop: 30, gens: 3, seed: 2 });
-    const settings = { target: 0.5, population: 30, generations: 3, seed: 7, seconds: kernelFacts().evaluationSeconds };
+    const settings = { target: 0.5, population: 30, generations: 3, seed: 7 };
     const population = seededPopulation(initialPopulation(settings.seed, settings.population), decodeCode(from), genomeBytes());
     let last = '';
     let first = -Infinity;

@@ -1,7 +1,7 @@
 // Checking of settings typed or given in the URL: bounds (the step length's from the kernel's
 // targetRange()), parsing, clamping, and the URL query.
 import { beforeAll, describe, expect, it } from 'vitest';
-import { SPECS, boundsKnown, clampSetting, defaultSettings, isSettingError, parseSetting, readQuery, setStyleBounds, setTargetBounds, toQuery } from '../../web/evolve/page/settings';
+import { SPECS, boundsKnown, clampSetting, defaultSettings, isSettingError, parseSetting, readQuery, setStyleBounds, setTargetBounds, toQuery } from '../../web/evolve/shared/settings';
 import { loadKernel } from '../support/kernel-node';
 
 const k = loadKernel();

@@ -248,7 +248,7 @@ describe('evolve from here', () => {
       const population = seededPopulation(k.initialPopulation(2, 30), genome, gb);
       const best: number[] = [];
       let last: Uint8Array | null = null;
-      for await (const g of evolveInNode(1, { target: 0.5, population: 30, generations: 3, seed: 2, seconds: 10 }, { generation: 0, population })) {
+      for await (const g of evolveInNode(1, { target: 0.5, population: 30, generations: 3, seed: 2 }, { generation: 0, population })) {
         best.push(g.best);
         last = g.bestGenome;
       }
@@ -261,7 +261,7 @@ describe('evolve from here', () => {
     expect(a.best[0]).toBeGreaterThanOrEqual(own);
     // Seeding changes the run: the unseeded run of the same settings differs.
     const plain: number[] = [];
-    for await (const g of evolveInNode(1, { target: 0.5, population: 30, generations: 3, seed: 2, seconds: 10 })) plain.push(g.best);
+    for await (const g of evolveInNode(1, { target: 0.5, population: 30, generations: 3, seed: 2 })) plain.push(g.best);
     expect(plain).not.toEqual(a.best);
   });
 });

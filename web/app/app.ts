@@ -5,7 +5,7 @@
 import { FitnessChart } from '../chart/page/fitness-chart';
 import { kernelFacts } from '../lib/kernel-facts';
 import { RunController } from '../evolve/page/run-controller';
-import { defaultSettings, readQuery } from '../evolve/page/settings';
+import { defaultSettings, readQuery } from '../evolve/shared/settings';
 import { byId as $ } from '../lib/dom';
 import { detectLang, lang, loadLanguage, onLangChange, rememberLang, rememberedLang, setLang, translateTree, type Lang } from '../lib/i18n';
 import type { GalleryPanel } from '../gallery/page/gallery-panel';

@@ -17,7 +17,7 @@ import type { PageRun } from './page-run';
 import type { Progress } from './progress';
 import type { RunControls } from './run-controls';
 import type { SettingsForm } from './settings-form';
-import type { Settings } from '../evolve/page/settings';
+import type { Settings } from '../evolve/shared/settings';
 import type { GaitOnShow } from './shown';
 
 /** The page's parts the capabilities are given hooks into. */

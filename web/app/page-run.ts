@@ -2,7 +2,7 @@
 // them) and its latest generation event. Progress, the metrics and share read it; the run's
 // controls write it.
 import type { GenerationEvent } from '../evolve/page/run-controller';
-import type { Settings } from '../evolve/page/settings';
+import type { Settings } from '../evolve/shared/settings';
 
 export class PageRun {
   /** The settings of the run on show, or of the next one (null while the form is invalid). */

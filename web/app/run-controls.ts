@@ -5,7 +5,7 @@
 import type { FitnessChart } from '../chart/page/fitness-chart';
 import { WorkerError } from '../evolve/page/pool';
 import type { GenerationEvent, RunCheckpoint, RunController, RunState } from '../evolve/page/run-controller';
-import { toQuery, type Settings } from '../evolve/page/settings';
+import { toQuery, type Settings } from '../evolve/shared/settings';
 import { byId as $ } from '../lib/dom';
 import { lang, t, type MessageKey } from '../lib/i18n';
 import type { LinkPicks } from '../share/link-picks';

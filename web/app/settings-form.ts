@@ -14,7 +14,7 @@ import {
   type SettingError,
   type SettingName,
   type Settings,
-} from '../evolve/page/settings';
+} from '../evolve/shared/settings';
 import { byId } from '../lib/dom';
 import { t } from '../lib/i18n';
 

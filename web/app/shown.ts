@@ -6,7 +6,7 @@ import { CycleChart, type CycleStatus } from '../chart/page/cycle-chart';
 import { kernelFacts, metricsAt, type GaitMetrics } from '../lib/kernel-facts';
 import type { GenerationEvent } from '../evolve/page/run-controller';
 import { service } from '../evolve/page/service';
-import type { Settings } from '../evolve/page/settings';
+import type { Settings } from '../evolve/shared/settings';
 import { errorMessage } from '../lib/errors';
 import { t } from '../lib/i18n';
 import { footprintCounts, footprintsOf } from '../walker/shared/footprints';

@@ -5,7 +5,7 @@
 // Every run goes through the app's own worker pool and GA loop, so it measures what users get.
 import wasmUrl from '../../wasm/pkg/sanwalk_wasm_bg.wasm?url';
 import { facade } from '../evolve/worker/facade';
-import { EvolutionRun, type GaSettings, type GenerationResult } from '../evolve/page/evolution-run';
+import { EvolutionRun, type RunSettings, type GenerationResult } from '../evolve/page/evolution-run';
 import { decodeCode, genomeBytes, initKernel, initialPopulation, trial, walks } from '../evolve/worker/kernel';
 import { Metric, kernelFacts } from '../lib/kernel-facts';
 import { WorkerPool } from '../evolve/page/pool';
@@ -113,7 +113,7 @@ async function workerScaling(population: Uint8Array, cores: number, label: strin
 
 /** A run as the page drives it: the kernel's Evolution (here on this page's own kernel, as the
  *  service instance would hold it), its generations evaluated on `pool`. */
-async function* evolve(pool: WorkerPool, settings: GaSettings): AsyncGenerator<GenerationResult, void, void> {
+async function* evolve(pool: WorkerPool, settings: RunSettings): AsyncGenerator<GenerationResult, void, void> {
   const run = await EvolutionRun.start(facade, settings);
   try {
     yield* run.generations(pool);
@@ -125,7 +125,7 @@ async function* evolve(pool: WorkerPool, settings: GaSettings): AsyncGenerator<G
 /** Seconds until the first generation whose best walks, or null within `generations`. */
 async function timeToWalk(pool: WorkerPool, seed: number, generations: number): Promise<{ seconds: number | null; generation: number | null }> {
   const t0 = performance.now();
-  for await (const g of evolve(pool, { target: 0.5, population: 1000, generations, seed, seconds: kernelFacts().evaluationSeconds })) {
+  for await (const g of evolve(pool, { target: 0.5, population: 1000, generations, seed })) {
     if (g.bestMetrics[Metric.distance]! > 0 && walks(g.bestGenome, 0.5)) {
       return { seconds: (performance.now() - t0) / 1000, generation: g.generation };
     }
@@ -167,7 +167,7 @@ export async function runBench(): Promise<BrowserBench> {
   let last = null as null | { bestGenome: Uint8Array; generation: number };
   let firstWalk = null as null | { seconds: number; generation: number };
   const paper = QUICK ? { population: 60, generations: 3 } : { population: 1000, generations: 100 };
-  for await (const g of evolve(pool, { target: 0.5, ...paper, seed: 1, seconds: kernelFacts().evaluationSeconds })) {
+  for await (const g of evolve(pool, { target: 0.5, ...paper, seed: 1 })) {
     last = g;
     if (!firstWalk && g.bestMetrics[Metric.distance]! > 0 && walks(g.bestGenome, 0.5)) firstWalk = { seconds: (performance.now() - t0) / 1000, generation: g.generation };
     setStatus(`the paper’s full run: generation ${g.generation + 1} of ${paper.generations}`, 0.55 + (0.45 * (g.generation + 1)) / paper.generations);

@@ -255,11 +255,17 @@ export interface Style {
 /** No style asked: the fitness's own natural cadence and knee lift. */
 export const NO_STYLE: Style = { cadence: null, kneeLift: null };
 
-/** A run's trial as the kernel made it (`trial()`, kernel::trial::Trial): the asked step length,
- *  each evaluation's seconds, cadence and knee lift (NaN where not asked). The run hands it out
- *  with each generation, it is carried untouched to the workers that evaluate it, and it comes
- *  back with their metrics: the kernel refuses a generation evaluated at another. */
-export type Trial = Float64Array;
+/** A run's trial (kernel::trial::Trial) as its numbers cross threads: the asked step length (m),
+ *  each evaluation's simulated seconds, the asked cadence and knee lift (null where not asked).
+ *  Made and checked by the kernel once per run (`Evolution.trial()`); each worker that evaluates
+ *  the run's generations makes its own kernel `Trial` from it once, and it comes back with their
+ *  metrics: the kernel refuses a generation evaluated at another. */
+export interface Trial {
+  target: number;
+  seconds: number;
+  cadence: number | null;
+  kneeLift: number | null;
+}
 
 /** One generation's metrics (`metricsLen()` f64s per genome, in order) and the trial the workers
  *  evaluated them at. */
@@ -292,18 +298,6 @@ export interface PicksReach {
   generations: number;
   /** Per pick, in order: whether the run gets to its generation (false: past the end). */
   kept: boolean[];
-}
-
-/** What a run is: the CLI's `evolve` options. `archiveShare` 0 is plain elitism (its default). */
-export interface EvolutionConfig {
-  seed: number;
-  population: number;
-  generations: number;
-  target: number;
-  seconds: number;
-  archiveShare: number;
-  /** The style targets (none when absent). */
-  style?: Style;
 }
 
 /** One stride of a walk, in degrees, at `points` places 0, 100/points, … % from heel strike. */

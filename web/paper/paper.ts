@@ -71,12 +71,12 @@ export async function runPaper(
   hooks: { progress?(p: PaperProgress): void; row?(row: PaperRow, index: number): void; figure?(figure: PaperFigure, index: number): void; cancelled?(): boolean } = {},
 ): Promise<PaperRow[]> {
   const rows: PaperRow[] = [];
-  const { evaluationSeconds, replaySeconds } = kernelFacts();
+  const { replaySeconds } = kernelFacts();
   const steps = paperSteps();
   for (const [index, target] of steps.entries()) {
     let firstWalk: number | null = null;
     let last: GenerationResult | null = null;
-    const run = await EvolutionRun.start(helper, { target, population: budget.population, generations: budget.generations, seed: budget.seed, seconds: evaluationSeconds });
+    const run = await EvolutionRun.start(helper, { target, population: budget.population, generations: budget.generations, seed: budget.seed });
     const loop = run.generations(pool);
     try {
       for await (const result of loop) {

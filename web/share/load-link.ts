@@ -4,7 +4,7 @@
 // instance, or the facade in the unit tests), so both run the same code. Never throws: every
 // bad link is a LinkError saying what is wrong.
 import type { GaitMetrics } from '../lib/kernel-facts';
-import { SPECS, isSettingError, parseSetting } from '../evolve/page/settings';
+import { SPECS, isSettingError, parseSetting } from '../evolve/shared/settings';
 import { errorMessage } from '../lib/errors';
 import { isLinkError, readLink, type LinkError, type RunKey } from './link';
 

@@ -6,7 +6,7 @@
 import type { GaitMetrics } from '../lib/kernel-facts';
 import type { GenerationEvent, RunCheckpoint, RunController } from '../evolve/page/run-controller';
 import { onLangChange, t, type MessageKey } from '../lib/i18n';
-import { defaultSettings, type SettingName, type Settings } from '../evolve/page/settings';
+import { defaultSettings, type SettingName, type Settings } from '../evolve/shared/settings';
 import { API_VERSION, parseInbound, type Outbound, type ShareMetrics } from './api';
 import { DEFAULT_EMBED_SIZE, EMBED_SIZES, MAX_SHARE_URL, appBase, embedSnippet, gaitUrl, isLocalHost, runUrl, type LinkError, type RunKey } from './link';
 import { loadLink, type LoadedLink } from './load-link';

@@ -7,7 +7,7 @@
 // mode, storage full) the panel says so and the rest of the app runs on.
 import { Metric, metricNamesInOrder, metricNamesKnown, whenMetricNames } from '../lib/kernel-facts';
 import type { GenerationEvent, RunCheckpoint, RunController, RunState } from '../evolve/page/run-controller';
-import type { Settings } from '../evolve/page/settings';
+import type { Settings } from '../evolve/shared/settings';
 import { t, onLangChange, type MessageKey } from '../lib/i18n';
 import { GaitStore, StoreError, defaultTitle, gaitTitle, type NewGait, type SavedGait, type StoredCheckpoint } from './db';
 import { connectTabs, type StoreTabs } from './store-tabs';

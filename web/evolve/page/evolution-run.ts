@@ -3,10 +3,9 @@
 // held in the service instance. This file only spreads each generation's evaluation over an
 // `Evaluator` (the worker pool in the browser, the kernel in Node for the tests) and hands the
 // metrics back, so the page ends on the command's genome.
-import type { ArchiveParts, GalleryParts, KernelApi, RunStart } from '../worker/facade';
-import type { Evaluated, Style, Trial } from '../../lib/kernel-facts';
+import type { ArchiveParts, GalleryParts, KernelApi, RunSettings, RunStart } from '../worker/facade';
+import type { Evaluated, Trial } from '../../lib/kernel-facts';
 import { MAX_FAVOURITES, type RunPick } from './picks';
-import type { Settings } from './settings';
 
 /** What evaluates a generation: the worker pool, or the kernel itself in the unit tests. */
 export interface Evaluator {
@@ -21,15 +20,7 @@ export interface Evaluator {
 /** The service calls a run needs (facade.ts). */
 export type RunService = Pick<KernelApi, 'runStart' | 'runAdvance' | 'runGallery' | 'runArchive' | 'runFree' | 'runPick' | 'runFigure' | 'decodeCode'>;
 
-/** What the GA needs of a run's settings (the asked step length `target`, the sizes, the seed),
- *  and the simulated seconds per evaluation; the style targets (cadence, knee lift) absent or
- *  null when not asked. */
-export type GaSettings = Pick<Settings, 'target' | 'population' | 'generations' | 'seed'> & Partial<Pick<Settings, 'cadence' | 'kneeLift'>> & { seconds: number };
-
-/** The style targets of a run's settings, as the kernel takes them. */
-export function styleOf(s: Partial<Pick<Settings, 'cadence' | 'kneeLift'>>): Style {
-  return { cadence: s.cadence ?? null, kneeLift: s.kneeLift ?? null };
-}
+export type { RunSettings } from '../worker/facade';
 
 /** What one evaluated generation reports. */
 export interface GenerationResult {
@@ -71,7 +62,7 @@ export class EvolutionRun {
   private constructor(
     readonly service: RunService,
     private readonly id: number,
-    readonly settings: GaSettings,
+    readonly settings: RunSettings,
     /** The run's trial as the kernel made it: each generation is evaluated at it, untouched. */
     private readonly trial: Trial,
     private population: Uint8Array | null,
@@ -89,9 +80,8 @@ export class EvolutionRun {
    *  favourites to breed from at their generations (a link's, or a saved run's).
    *  `settings.generations` is the run's total: the asked number for a new run, the total when
    *  it was saved for a saved one that went on past an end. */
-  static async start(service: RunService, settings: GaSettings, start?: RunStart, picks: readonly RunPick[] = []): Promise<EvolutionRun> {
-    const { seed, population, generations, target, seconds } = settings;
-    const first = await service.runStart({ seed, population, generations, target, seconds, archiveShare: 0, style: styleOf(settings) }, start);
+  static async start(service: RunService, settings: RunSettings, start?: RunStart, picks: readonly RunPick[] = []): Promise<EvolutionRun> {
+    const first = await service.runStart(settings, start);
     return new EvolutionRun(service, first.id, { ...settings }, first.trial, first.population, first.archived, first.generation, first.generations, picks);
   }
 

@@ -25,6 +25,8 @@ interface PoolWorker {
   busy: number;
   /** Test hook: a kill to do once the next call is under way. */
   killOnNextCall: (() => void) | null;
+  /** The trials this worker holds (the pool's numbers for them): each run's is sent once. */
+  trials: Set<number>;
 }
 
 /** A worker that stopped and whose work was given to a fresh one. */
@@ -168,11 +170,11 @@ export class WorkerPool implements Evaluator {
    * deadline or traps; a kernel error (the input's fault) is thrown at once. `work` is called once per attempt, so it must build its own (transferred)
    * inputs. The kernel is deterministic, so a redone piece gives the same numbers.
    */
-  private async robust<T>(index: number, genomes: number, work: (api: Comlink.Remote<KernelApi>) => Promise<T>): Promise<T> {
+  private async robust<T>(index: number, genomes: number, work: (worker: PoolWorker) => Promise<T>): Promise<T> {
     for (let attempt = 1; ; attempt++) {
       const worker = this.workers[index]!;
       try {
-        return await this.call(worker, () => work(worker.api), deadlineMs(genomes, this.msPerGenome));
+        return await this.call(worker, () => work(worker), deadlineMs(genomes, this.msPerGenome));
       } catch (error) {
         if (this.terminated || attempt >= MAX_ATTEMPTS || !isWorkerFault(error)) throw error;
         await this.replace(index, worker, errorMessage(error));
@@ -219,7 +221,7 @@ export class WorkerPool implements Evaluator {
   }
 
   initialPopulation(seed: number, pop: number): Promise<Uint8Array> {
-    return this.robust(0, 1, (api) => api.initialPopulation(seed, pop));
+    return this.robust(0, 1, (w) => w.api.initialPopulation(seed, pop));
   }
 
   /** A generation's metrics, evaluated by the workers at the run's `trial` (carried untouched),
@@ -229,6 +231,7 @@ export class WorkerPool implements Evaluator {
     const count = genomes.length / genomeBytes;
     if (!Number.isInteger(count)) throw new RangeError(`population of ${genomes.length} bytes is not whole genomes of ${genomeBytes}`);
     const metrics = new Float64Array(count * metricsLen);
+    const trialId = this.trialId(trial);
     let evaluatedAt: Trial | null = null;
     // A few chunks per worker, handed out as workers come free: walks end early at very
     // different times, so equal-sized halves would leave one worker idle while the other
@@ -237,10 +240,16 @@ export class WorkerPool implements Evaluator {
     let next = 0;
     const runChunk = async (c: number, { start: first, size }: { start: number; size: number }): Promise<void> => {
       const started = performance.now();
-      const part = await this.robust(c, size, (api) => {
+      const part = await this.robust(c, size, async (w) => {
+        // The run's trial goes to each worker once (a fresh one after a fault gets it again);
+        // the chunk only names it.
+        if (!w.trials.has(trialId)) {
+          await w.api.holdTrial(trialId, trial);
+          w.trials.add(trialId);
+        }
         // A fresh copy per attempt: the transfer empties it.
         const chunk = genomes.slice(first * genomeBytes, (first + size) * genomeBytes);
-        return api.evaluate(Comlink.transfer(chunk, [chunk.buffer]), trial);
+        return w.api.evaluate(Comlink.transfer(chunk, [chunk.buffer]), trialId);
       });
       if (part.metrics.length !== size * metricsLen) throw new WorkerError(`worker ${c} returned ${part.metrics.length} metrics for ${size} genomes`);
       // Every chunk of a generation at one trial: the run refuses any other, so a mixed one too.
@@ -258,6 +267,20 @@ export class WorkerPool implements Evaluator {
     return { metrics, trial: evaluatedAt ?? trial };
   }
 
+  /** The pool's number for a trial: the same numbers, the same number, so the workers make each
+   *  run's trial once. */
+  private trialId(trial: Trial): number {
+    const key = trialKey(trial);
+    let id = this.trialIds.get(key);
+    if (id === undefined) {
+      id = this.trialIds.size + 1;
+      this.trialIds.set(key, id);
+    }
+    return id;
+  }
+
+  private readonly trialIds = new Map<string, number>();
+
   terminate(): void {
     this.terminated = true;
     for (const w of this.workers) {
@@ -267,9 +290,13 @@ export class WorkerPool implements Evaluator {
   }
 }
 
-/** Whether two trials are the same numbers (NaN, "not asked", equal to NaN). */
+/** A trial's numbers as one text: two trials are the same when every number is. */
+function trialKey(t: Trial): string {
+  return JSON.stringify([t.target, t.seconds, t.cadence, t.kneeLift]);
+}
+
 function sameTrial(a: Trial, b: Trial): boolean {
-  return a.length === b.length && a.every((x, i) => Object.is(x, b[i]));
+  return trialKey(a) === trialKey(b);
 }
 
 function startPoolWorker(index: number): PoolWorker {
@@ -283,6 +310,7 @@ function startPoolWorker(index: number): PoolWorker {
     },
     busy: 0,
     killOnNextCall: null,
+    trials: new Set(),
   };
   worker.addEventListener('error', (event) => {
     event.preventDefault();

@@ -10,13 +10,13 @@ import { service } from './service';
 import { ETA_WINDOW, generationWork, remainingSeconds, type GenerationCost } from './eta';
 import { EXCLUSION_CODES, RunHistory, type HistoryPoint } from './history';
 import { picksText, type RunPick } from './picks';
-import type { Settings } from './settings';
+import type { Settings } from '../shared/settings';
 
 export type { HistoryPoint } from './history';
 
 export type RunState = 'loading' | 'ready' | 'running' | 'paused' | 'done' | 'error';
 
-export type { Settings } from './settings';
+export type { Settings } from '../shared/settings';
 
 /** An unfinished run as saved: resuming evaluates `start` and continues to the same result. */
 export interface RunCheckpoint {
@@ -273,17 +273,8 @@ export class RunController {
     this.evolution = null;
     let evolution: EvolutionRun;
     try {
-      const ga = {
-        target: settings.target,
-        cadence: settings.cadence,
-        kneeLift: settings.kneeLift,
-        population: settings.population,
-        generations,
-        seed: settings.seed,
-        seconds: kernelFacts().evaluationSeconds,
-      };
       const start = from ? { ...from.start, archive: from.archive, asked: settings.generations } : undefined;
-      evolution = await EvolutionRun.start(await service(), ga, start, from?.picks ?? picks);
+      evolution = await EvolutionRun.start(await service(), { ...settings, generations }, start, from?.picks ?? picks);
     } catch (error) {
       if (id === this.runId) this.fail(error);
       return;

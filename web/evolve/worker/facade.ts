@@ -6,6 +6,11 @@
 import * as Comlink from 'comlink';
 import { seededPopulation } from './seeded';
 import * as kernel from './kernel';
+import type { Settings } from '../shared/settings';
+
+/** What a run is asked for: its settings (the page's, the run's and the store's one type; the
+ *  pool's size is not the run's), the style targets null or absent when not asked. */
+export type RunSettings = Pick<Settings, 'target' | 'population' | 'generations' | 'seed'> & Partial<Pick<Settings, 'cadence' | 'kneeLift'>>;
 
 /** What the page needs to know of the kernel once it has started. */
 export interface KernelSizes {
@@ -100,6 +105,8 @@ function floats(value: Float64Array): Float64Array {
 /** Runs held by this instance, by handle (only the service instance holds any). */
 const runs = new Map<number, kernel.Evolution>();
 let nextRun = 1;
+/** Trials held by this instance for the chunks that refer to them, by the pool's number. */
+const trials = new Map<number, kernel.KernelTrial>();
 
 function run(id: number): kernel.Evolution {
   const r = runs.get(id);
@@ -130,29 +137,43 @@ export const facade = {
     return bytes(kernel.initialPopulation(seed, pop));
   },
 
-  /** Metrics of a contiguous chunk of a population in the run's trial (what the pool workers do),
-   *  handed back with the trial they were evaluated at. */
-  async evaluate(genomes: Uint8Array, trial: kernel.Trial): Promise<kernel.Evaluated> {
-    return { metrics: floats(kernel.evaluate(genomes, trial)), trial };
+  /** Holds a run's trial in this instance under `id` (the pool's number for it): the kernel makes
+   *  its own `Trial` from the numbers once, checked, and every chunk of the run refers to it by
+   *  `id`. A pool worker receives each run's trial once. */
+  async holdTrial(id: number, at: kernel.Trial): Promise<void> {
+    if (trials.has(id)) return;
+    trials.set(id, kernel.holdTrial(at));
   },
 
-  /** A run's trial made by the kernel (for a generation evaluated outside a run: tests, bench). */
+  /** Metrics of a contiguous chunk of a population in the held trial `trialId` (what the pool
+   *  workers do), handed back with that trial's numbers. */
+  async evaluate(genomes: Uint8Array, trialId: number): Promise<kernel.Evaluated> {
+    const held = trials.get(trialId);
+    if (!held) throw new Error(`no trial ${trialId} is held by this kernel instance`);
+    return { metrics: floats(kernel.evaluate(genomes, held)), trial: kernel.trialOf(held) };
+  },
+
+  /** A trial made by the kernel (for a generation evaluated outside a run: tests, bench). */
   async trial(target: number, seconds: number, style?: kernel.Style): Promise<kernel.Trial> {
     return kernel.trial(target, seconds, style);
   },
 
-  /** A new run (or a saved one resumed); returns its handle and the generation to evaluate. */
-  async runStart(config: kernel.EvolutionConfig, start?: RunStart): Promise<{ id: number; archived: number; generations: number; trial: kernel.Trial } & RunStep> {
+  /** A new run of `settings` (or a saved one resumed): the kernel makes its trial once, from the
+   *  asked step length and style and the kernel's evaluation seconds. Returns its handle, its
+   *  trial's numbers and the generation to evaluate. */
+  async runStart(settings: RunSettings, start?: RunStart): Promise<{ id: number; archived: number; generations: number; trial: kernel.Trial } & RunStep> {
+    const at = kernel.trial(settings.target, kernel.kernelFacts().evaluationSeconds, { cadence: settings.cadence ?? null, kneeLift: settings.kneeLift ?? null });
     const r = start
-      ? kernel.resumeEvolution(
-          config,
-          start.asked ?? config.generations,
+      ? kernel.Evolution.resume(
+          settings,
+          at,
+          start.asked ?? settings.generations,
           start.generation,
           start.population,
           start.archive?.genomes ?? new Uint8Array(0),
           start.archive?.metrics ?? new Float64Array(0),
         )
-      : kernel.newEvolution(config);
+      : kernel.Evolution.start(settings, at);
     const id = nextRun++;
     runs.set(id, r);
     return { id, archived: r.archiveSize(), generations: r.generations(), trial: r.trial(), generation: r.generation(), population: bytes(r.population()) };
@@ -163,10 +184,10 @@ export const facade = {
    *  breeds the next generation. */
   async runAdvance(id: number, evaluated: kernel.Evaluated): Promise<RunAdvance> {
     const r = run(id);
-    const [generation, bestIndex, best, mean, archived] = r.advance(evaluated.trial, evaluated.metrics) as unknown as number[];
+    const g = r.advance(evaluated.trial, evaluated.metrics);
     const next = step(r);
     if (next) bytes(next.population);
-    return { generation: generation!, generations: r.generations(), bestIndex: bestIndex!, best: best!, mean: mean!, archived: archived!, bestGenome: bytes(r.evaluatedGenome(bestIndex!)), next };
+    return { ...g, generations: r.generations(), bestGenome: bytes(r.evaluatedGenome(g.bestIndex)), next };
   },
 
   /** "Breed from these": 1-4 favourite genomes (bytes, one after another) are the parents of

@@ -1,7 +1,7 @@
 // The gallery in the shape the `sanwalk:done` message carries. Share URLs are built by web/share
 // (settings in the query, the genome in `#g=`): the app hands the gallery `walkLink`.
 import type { GaitMetrics } from '../../lib/kernel-facts';
-import type { Settings } from '../../evolve/page/settings';
+import type { Settings } from '../../evolve/shared/settings';
 import type { GalleryEntry } from './archive';
 
 /** The settings of the run a gallery belongs to that its links carry. */

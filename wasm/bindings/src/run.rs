@@ -1,0 +1,244 @@
+//! One run of the GA a generation at a time (kernel::run): the page's run and paper mode use it
+//! as `sanwalk evolve` and `sanwalk paper` do. The page evaluates `population()` over its
+//! workers in the run's `trial()` and hands the metrics to `advance`.
+
+use crate::trial::Trial;
+use crate::{genome, genomes, js, to_bytes};
+use kernel::archive::Archive;
+use kernel::eval::{self, Outcome};
+use kernel::ga::Operators;
+use kernel::genome::Genome;
+use kernel::METRICS_LEN;
+use wasm_bindgen::prelude::*;
+
+/// What a run is (kernel::run::Config): its seed, population, generations, archive share and
+/// trial, checked once, here.
+#[wasm_bindgen]
+pub struct RunConfig {
+    inner: kernel::run::Config,
+}
+
+#[wasm_bindgen]
+impl RunConfig {
+    #[wasm_bindgen(constructor)]
+    pub fn new(seed: u32, pop: u32, generations: u32, archive_share: f64, trial: &Trial) -> Result<RunConfig, JsError> {
+        if pop == 0 || generations == 0 {
+            return Err(JsError::new("a run needs at least one genome and one generation"));
+        }
+        if !(0.0..=0.5).contains(&archive_share) {
+            return Err(JsError::new(&format!("archive share {archive_share} is outside 0-0.5")));
+        }
+        Ok(RunConfig {
+            inner: kernel::run::Config {
+                seed: seed as u64,
+                size: pop as usize,
+                generations: generations as u64,
+                trial: trial.inner.clone(),
+                ops: Operators { archive_share, ..Operators::default() },
+                from: None,
+            },
+        })
+    }
+}
+
+/// What `Evolution.advance` says of one evaluated generation (kernel::run::Generation).
+#[wasm_bindgen]
+pub struct Generation {
+    /// The generation taken (0-based).
+    pub generation: u32,
+    /// Its best individual's index (in the last generation, the kernel's pick: the run's result).
+    #[wasm_bindgen(js_name = bestIndex)]
+    pub best_index: u32,
+    /// The best fitness and the mean.
+    pub best: f64,
+    pub mean: f64,
+    /// Distinct walks in the run's archive so far.
+    pub archived: u32,
+}
+
+/// Where a run's picks reach (kernel::run::picks_reach): the run's generations with the kept
+/// picks, and per pick whether the run gets to it (1) or it lies past the end (0).
+#[wasm_bindgen(getter_with_clone)]
+pub struct PicksReach {
+    pub generations: u32,
+    pub kept: Vec<u8>,
+}
+
+/// Where a run's picks reach, by the rule `Evolution.pick` extends a run with: a run of `asked`
+/// generations and picks at `generations` (0-based, rising), as `sanwalk evolve --picks` refuses
+/// a pick past the end.
+#[wasm_bindgen(js_name = picksReach)]
+pub fn picks_reach(asked: u32, generations: &[u32]) -> Result<PicksReach, JsError> {
+    let at: Vec<u64> = generations.iter().map(|&g| g as u64).collect();
+    let reach = kernel::run::picks_reach(asked as u64, &at);
+    // Only picks at the ends of a run near u32::MAX generations could take it past (the page
+    // counts generations in u32s, as `Evolution.generations()`).
+    let total = u32::try_from(reach.generations).map_err(|_| {
+        JsError::new(&format!("a run of {} generations is more than a run may have", reach.generations))
+    })?;
+    Ok(PicksReach { generations: total, kept: reach.kept.iter().map(|&kept| kept as u8).collect() })
+}
+
+fn outcomes(metrics: &[f64], count: usize) -> Result<Vec<Outcome>, JsError> {
+    if metrics.len() != count * METRICS_LEN {
+        return Err(JsError::new(&format!("{count} genomes but {} metric values", metrics.len())));
+    }
+    metrics
+        .chunks(METRICS_LEN)
+        .map(|m| Outcome::from_array(m).ok_or_else(|| JsError::new("metrics are not finite outcomes")))
+        .collect()
+}
+
+/// One run of the GA, a generation at a time (kernel::run::Evolution).
+#[wasm_bindgen]
+pub struct Evolution {
+    inner: kernel::run::Evolution,
+}
+
+#[wasm_bindgen]
+impl Evolution {
+    /// Generation 0 of the run `config`; `from` (a genome's bytes, or empty) replaces individual
+    /// 0 ("evolve from here").
+    #[wasm_bindgen(constructor)]
+    pub fn new(config: &RunConfig, from: &[u8]) -> Result<Evolution, JsError> {
+        let mut config = config.inner.clone();
+        if !from.is_empty() {
+            config.from = Some(genome(from)?);
+        }
+        Ok(Evolution { inner: kernel::run::Evolution::new(config) })
+    }
+
+    /// A run saved before evaluating `generation`: its population and its archive's parts.
+    /// `config`'s generations are the run's then (more than `asked` when picks at an end went on
+    /// past it).
+    pub fn resume(
+        config: &RunConfig,
+        asked: u32,
+        generation: u32,
+        population: &[u8],
+        archive_genomes: &[u8],
+        archive_metrics: &[f64],
+    ) -> Result<Evolution, JsError> {
+        let archive = Archive::from_parts(archive_genomes, archive_metrics).map_err(js)?;
+        let inner = kernel::run::Evolution::resume(
+            config.inner.clone(),
+            asked as u64,
+            generation as u64,
+            genomes(population)?,
+            archive,
+        )
+        .map_err(js)?;
+        Ok(Evolution { inner })
+    }
+
+    /// The run's trial: what its generations are evaluated at and handed back with to `advance`.
+    pub fn trial(&self) -> Trial {
+        Trial::from_kernel(self.inner.trial().clone())
+    }
+
+    /// The generation `population()` is (0-based).
+    pub fn generation(&self) -> u32 {
+        self.inner.generation() as u32
+    }
+
+    /// How many generations the run has: the asked number, plus `moreGenerations()` for each
+    /// time the person bred from picks at its end.
+    pub fn generations(&self) -> u32 {
+        self.inner.config().generations as u32
+    }
+
+    /// What to evaluate next.
+    pub fn population(&self) -> Vec<u8> {
+        to_bytes(self.inner.population())
+    }
+
+    #[wasm_bindgen(js_name = isDone)]
+    pub fn is_done(&self) -> bool {
+        self.inner.is_done()
+    }
+
+    /// Take the metrics of `population()` (`metricsLen()` each, in order) with the trial they
+    /// were evaluated at (a generation evaluated at any other than the run's is refused); in the
+    /// last generation the best is the run's result (the kernel's pick).
+    pub fn advance(&mut self, trial: &Trial, metrics: &[f64]) -> Result<Generation, JsError> {
+        let outcomes = outcomes(metrics, self.inner.population().len())?;
+        let g = self.inner.advance(&trial.inner, outcomes).map_err(js)?;
+        Ok(Generation {
+            generation: g.index as u32,
+            best_index: g.best as u32,
+            best: g.best_outcome.fitness,
+            mean: g.mean_fitness,
+            archived: g.archived as u32,
+        })
+    }
+
+    /// "Breed from these": 1-4 favourite genomes (bytes, one after another) become the parents
+    /// of the generation the next `advance` breeds (kernel::run::Evolution::pick). Record them
+    /// with the generation they were picked at (`generation()`): `sanwalk evolve --picks
+    /// K:CODE,...` replays the same run. Picks at the last generation (before or after it is
+    /// evaluated) go on past the end, for `moreGenerations()` more.
+    pub fn pick(&mut self, favourites: &[u8]) -> Result<(), JsError> {
+        self.inner.pick(genomes(favourites)?).map_err(js)
+    }
+
+    /// The genome at `index` of the generation `advance` last took.
+    #[wasm_bindgen(js_name = evaluatedGenome)]
+    pub fn evaluated_genome(&self, index: usize) -> Result<Vec<u8>, JsError> {
+        let g = self.inner.evaluated().get(index).ok_or_else(|| JsError::new(&format!("no genome {index}")))?;
+        Ok(g.to_bytes().to_vec())
+    }
+
+    /// The run's archive as parts (genomes, then `archiveMetrics`), for a saved run.
+    #[wasm_bindgen(js_name = archiveGenomes)]
+    pub fn archive_genomes(&self) -> Vec<u8> {
+        self.inner.archive().to_parts().0
+    }
+
+    #[wasm_bindgen(js_name = archiveMetrics)]
+    pub fn archive_metrics(&self) -> Vec<f64> {
+        self.inner.archive().to_parts().1
+    }
+
+    /// The gallery: up to `max` distinct honest, stable walks (kernel::archive::Archive::gallery).
+    #[wasm_bindgen(js_name = galleryGenomes)]
+    pub fn gallery_genomes(&mut self, max: usize) -> Vec<u8> {
+        let settings = self.inner.trial().settings().clone();
+        let g: Vec<Genome> =
+            self.inner.archive_mut().gallery(max, &settings).iter().map(|e| e.genome.clone()).collect();
+        to_bytes(&g)
+    }
+
+    /// ...and their metrics (their evaluations, as filed), `metricsLen()` each.
+    #[wasm_bindgen(js_name = galleryMetrics)]
+    pub fn gallery_metrics(&mut self, max: usize) -> Vec<f64> {
+        let settings = self.inner.trial().settings().clone();
+        self.inner.archive_mut().gallery(max, &settings).iter().flat_map(|e| e.outcome.to_array()).collect()
+    }
+
+    /// The paper's figure 4 from the gallery of `max` walks: which two move most differently,
+    /// as indices into the gallery's order (one index if it holds one walk, none if empty).
+    #[wasm_bindgen(js_name = figurePair)]
+    pub fn figure_pair(&mut self, max: usize) -> Vec<u32> {
+        let settings = self.inner.trial().settings().clone();
+        let gallery = self.inner.archive_mut().gallery(max, &settings);
+        let outcomes: Vec<&eval::Outcome> = gallery.iter().map(|e| &e.outcome).collect();
+        kernel::archive::most_different(&outcomes).into_iter().map(|i| i as u32).collect()
+    }
+
+    /// ...and the figure as SVG: the two walks' stick-figure strips of one stride, titled with
+    /// their 20 s replays' measures (the same file as `sanwalk paper --figures DIR` writes).
+    #[wasm_bindgen(js_name = figureSvg)]
+    pub fn figure_svg(&mut self, max: usize) -> Result<String, JsError> {
+        let settings = self.inner.trial().settings().clone();
+        let target = settings.target;
+        let gallery: Vec<(Genome, eval::Outcome)> =
+            self.inner.archive_mut().gallery(max, &settings).iter().map(|e| (e.genome.clone(), e.outcome)).collect();
+        kernel::export::paper_figure(&gallery, target).map_err(js)
+    }
+
+    /// Distinct walks in the run's archive.
+    #[wasm_bindgen(js_name = archiveSize)]
+    pub fn archive_size(&self) -> usize {
+        self.inner.archive().len()
+    }
+}

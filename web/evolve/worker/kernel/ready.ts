@@ -1,0 +1,16 @@
+// Whether this thread's kernel is instantiated (kernel.ts `initKernel*`): every wrapper asks
+// before it calls the wasm, so a call made too early says so instead of trapping.
+
+let ready = false;
+
+export function markReady(): void {
+  ready = true;
+}
+
+export function isReady(): boolean {
+  return ready;
+}
+
+export function assertReady(): void {
+  if (!ready) throw new Error('sanwalk kernel used before initKernel()/initKernelSync()');
+}
