@@ -1,10 +1,10 @@
 #!/usr/bin/env node
-// `npm run bench:peer` (issue 16): the same planar biped in MuJoCo's official WASM build
+// `npm run bench:peer`: the same planar biped in MuJoCo's official WASM build
 // (npm `mujoco-js`, an optional dev dependency) in Node, one core, at 1/240 s with RK4 and with
 // implicitfast, beside sanwalk's kernel on the walking set (natively on one thread, and as WASM
 // in Node), measured in turns in one run so that load on the machine falls on all of them alike;
 // and natively, when the `mujoco` Python package is installed (scripts/peer-native.py, same MJCF).
-// Like for like (issue 24): WASM against WASM and native against native, at the same step and at
+// Like for like: WASM against WASM and native against native, at the same step and at
 // equal accuracy (MuJoCo RK4 at the coarsest step whose error on the kernel's hanging-chain test
 // is at most the kernel's at 240 Hz; the chain is the same four segments in both, chainXml).
 // Prints the ratios; with --json ends with one JSON object.
@@ -126,7 +126,7 @@ const result = {
   ratio_wasm_implicitfast: best.wasm.steps_per_s / best.implicitfast.steps_per_s,
   ratio_native_rk4: ratio(best.native.steps_per_s, best.native_rk4?.steps_per_s),
   ratio_native_implicitfast: ratio(best.native.steps_per_s, best.native_implicitfast?.steps_per_s),
-  // Mixed (sanwalk native over MuJoCo WASM), as issue 16 reported it.
+  // Mixed (sanwalk native over MuJoCo WASM), as the first bench reported it.
   ratio_rk4: best.native.steps_per_s / best.rk4.steps_per_s,
   ratio_implicitfast: best.native.steps_per_s / best.implicitfast.steps_per_s,
   // At equal accuracy: MuJoCo RK4 at the coarsest step whose hanging-chain energy error is at most

@@ -5,7 +5,7 @@
 // whole trial), worker scaling in Chromium on both, time to the first walking gait, the paper's
 // full run for one step length and its first honest walk, sizes, time to the first rendered
 // frame, and (when mujoco-js is installed) MuJoCo's WASM build on the same biped at 1/240 s RK4.
-// Prints a table with issue 24's targets, met or not (or, with --json, ends with one JSON
+// Prints a table with the physics-speed targets, met or not (or, with --json, ends with one JSON
 // object). `--write` puts the table into BENCHMARKS.md between its bench markers; without it
 // the tree is left as it was. `--quick` checks the plumbing in a minute (never written).
 // `--sizes` measures the sizes only (the kernel, the JavaScript, the first screen and its three.js
@@ -176,8 +176,8 @@ const pageJs = jsFiles.filter((f) => f.startsWith('main') || f.startsWith('index
 const pageJsGzip = pageJs.reduce((sum, f) => sum + gz(fs.readFileSync(path.join(assets, f))), 0);
 
 const twoWorkers = browser.walking_workers.find((w) => w.workers === 2);
-/** Issue 24's targets: the figure, the target and whether it is met, on this run. Simulated
- *  seconds per second: steps/s over the kernel's rate; twice issue 24's starting figures (17,600
+/** The physics-speed targets: the figure, the target and whether it is met, on this run. Simulated
+ *  seconds per second: steps/s over the kernel's rate; twice the figures before the physics was made faster (17,600
  *  natively and about 11,900 in Chromium on the walking set, one core). */
 const targets = {
   walking_native_simulated_s_per_s: { value: walkingNative1.steps_per_s / RATE_HZ, target: 35200 },

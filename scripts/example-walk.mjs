@@ -1,4 +1,4 @@
-// The example walk the page opens on when its URL names no genome (issue 23): of the committed
+// The example walk the page opens on when its URL names no genome: of the committed
 // paper-budget walks (`sanwalk paper --seed 1`, docs/runs/paper-seed1.json), the one that walks
 // and keeps walking for 120 s whose gait is closest to a person's by the kernel's own measure
 // (`human_rms`, its replay's RMS distance from the normal hip and knee curves, degrees). Chosen

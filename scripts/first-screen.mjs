@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// What the first screen loads (issue 26's size target: under 300 KB gzip): the app opened in
+// What the first screen loads (its size target: under 300 KB gzip): the app opened in
 // headless Chromium until its kernel workers are ready and its 3D view is shown, every file it
 // fetched from the build counted at gzip -9 (JavaScript, CSS, WASM, HTML, fonts), and how many
 // copies of three.js each thread loads (a thread's files followed from its entry through their

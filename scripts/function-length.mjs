@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// No function in web/ longer than MAX_LINES lines (issue 26): a long closure hides its parts'
+// No function in web/ longer than MAX_LINES lines: a long closure hides its parts'
 // jobs and state from whoever reads it. Every function counts from its first line to its last,
 // nested ones included in their outer function, so a 400-line closure cannot pass as many small
 // inner functions. Uses TypeScript's own parser (no type checking: fast).

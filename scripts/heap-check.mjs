@@ -1,4 +1,4 @@
-// Long-run memory check (issue 6, point 5): `npm run heap`. Not part of `npm test`: it is a
+// Long-run memory check: `npm run heap`. Not part of `npm test`: it is a
 // measurement of a minute or two, reported with the machine, like the benchmarks.
 // Runs 500 generations of population 200 in Chromium against dist/ and reads the page's JS heap
 // through CDP after forcing garbage collection, at generation 50 and every 50 after, paused

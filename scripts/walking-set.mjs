@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// Makes web/bench/walking-set.txt, the bench's second genome set (issue 16): genomes from the
+// Makes web/bench/walking-set.txt, the bench's second genome set: genomes from the
 // late generations of fixed seeded runs, the work a run spends its time on (most of them walk
 // the whole 10 s trial), where the generation-0 set is random genomes that fall within a second.
 // The same runs as `sanwalk evolve --step 0.5 --pop 300 --gens 60 --seed S` (plain elitism),
@@ -74,7 +74,7 @@ let setSimulated = 0;
 for (let k = 0; k < codes.length; k++) setSimulated += check[k * stride + TIME];
 const mean = setSimulated / codes.length;
 const header = [
-  '# sanwalk bench: the walking set (issue 16). One genome code a line; lines starting with # are comments.',
+  '# sanwalk bench: the walking set. One genome code a line; lines starting with # are comments.',
   `# Made by \`node scripts/walking-set.mjs --seeds ${SEEDS} --per-generation ${PER_GENERATION}\`: the runs of`,
   `# \`sanwalk evolve --step ${RUN.target} --pop ${RUN.population} --gens ${RUN.generations} --seed S\` for S = 1..${SEEDS},`,
   `# at each of generations ${RUN.from}-${RUN.generations - 1}, ${PER_GENERATION} genomes of the population evaluated that ran the whole trial`,

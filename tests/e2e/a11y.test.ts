@@ -1,4 +1,4 @@
-// Accessibility (issue 17): axe-core finds no serious or critical violation on the desktop page,
+// Accessibility: axe-core finds no serious or critical violation on the desktop page,
 // the phone page and the embeds, in English and Japanese, with a walk shown.
 import fs from 'node:fs';
 import { createRequire } from 'node:module';

@@ -173,7 +173,7 @@ describe('sanwalk in Chromium', () => {
     await waitForState(page, ['ready'], 60_000);
     await expect(page.locator('#e-population').isVisible()).resolves.toBe(true);
     await expect(page.locator('#e-population').textContent()).resolves.toMatch(/number/);
-    // A number out of range in the link is clamped, with a notice, not refused (issue 6).
+    // A number out of range in the link is clamped, with a notice, not refused.
     await expect(page.locator('#f-step').inputValue()).resolves.toBe('0.90');
     await expect(page.locator('#messages').textContent()).resolves.toMatch(/1\.5.*0\.2.*0\.9/);
     await expect(page.locator('#b-evolve').isDisabled()).resolves.toBe(true);

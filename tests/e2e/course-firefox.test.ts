@@ -1,4 +1,4 @@
-// The first screen in Firefox (issue 23): with no genome in the URL the page opens on the example
+// The first screen in Firefox: with no genome in the URL the page opens on the example
 // walk with its numbers filled. Headless Firefox here has no WebGL, so a note stands in the 3D
 // view's place; the network view plays the example on its own clock.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -36,7 +36,7 @@ describe('the first screen in Firefox', () => {
         EXAMPLE.code,
       );
       const ms = await page.evaluate(() => performance.now());
-      console.log(`Firefox ${device.name}: the example's numbers filled ${Math.round(ms)} ms after navigation started (issue 23 target: 2000 ms)`);
+      console.log(`Firefox ${device.name}: the example's numbers filled ${Math.round(ms)} ms after navigation started (target: 2000 ms)`);
       for (const id of ['m-step', 'm-distance', 'm-steps', 'm-cadence', 'm-fitness', 'm-outcome']) expect(await page.$eval(`#${id}`, (e) => e.textContent), id).not.toBe('–');
       const view = await page.evaluate(() => (window as unknown as { __sanwalkShown: { view: string } }).__sanwalkShown.view);
       if (view === 'unavailable') expect(await page.$eval('#view-note', (e) => (e as HTMLElement).offsetHeight > 0)).toBe(true);

@@ -1,4 +1,4 @@
-// A course page can teach with it (issue 23), in Chromium: the page with no genome opens on the
+// A course page can teach with it, in Chromium: the page with no genome opens on the
 // example walk walking with its numbers filled; the network view's lights and targets equal
 // `sanwalk replay --network` frame for frame for three genomes, change in the frame the output
 // does and follow the walker view; `?embed=1&show=network` fits its frames; the population view
@@ -63,7 +63,7 @@ describe('the first screen walks', () => {
         { timeout: 60_000, polling: 20 },
       );
       const ms = await page.evaluate(() => performance.now());
-      console.log(`${device.name}: the example walk walks with its numbers filled ${Math.round(ms)} ms after navigation started (issue 23 target: 2000 ms)`);
+      console.log(`${device.name}: the example walk walks with its numbers filled ${Math.round(ms)} ms after navigation started (target: 2000 ms)`);
       const first = await page.evaluate(() => (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<{ time: number; playing: boolean } | null> } }).__sanwalkTest.viewPlayback());
       await page.waitForTimeout(300);
       const later = await page.evaluate(() => (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<{ time: number; playing: boolean } | null> } }).__sanwalkTest.viewPlayback());

@@ -1,4 +1,4 @@
-// The embed fits its frame (issue 17): the player and the evolver lay out at the sizes "Copy
+// The embed fits its frame: the player and the evolver lay out at the sizes "Copy
 // embed code" offers and at a phone's width with no sideways or inner scrolling, no text cut and
 // nothing outside the frame; the walker fills its view; the snippet offers the sizes and says
 // when the page's address is this computer's.

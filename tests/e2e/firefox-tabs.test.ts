@@ -1,4 +1,4 @@
-// Issue 25 in Firefox (puppeteer-core over WebDriver BiDi, as firefox.test.ts): the same tab paths
+// Several tabs of one profile in Firefox (puppeteer-core over WebDriver BiDi, as firefox.test.ts): the same tab paths
 // as tabs.test.ts (tests/support/tabs.ts), in Firefox's own IndexedDB, Web Locks and
 // BroadcastChannel. Headless Firefox has no WebGL: the 3D view says so, runs and storage work.
 import fs from 'node:fs';

@@ -85,7 +85,7 @@ describe('gallery and paper mode in Chromium', () => {
     await expect
       .poll(
         async () => {
-          // The main view's figure (issue 23): both legs in their colours, the left blue.
+          // The main view's figure: both legs in their colours, the left blue.
           const { left, right, total } = countLegPixels(await page.locator('#gallery-lineup canvas').screenshot());
           return Math.min(left, right) / total;
         },
@@ -140,7 +140,7 @@ describe('gallery and paper mode in Chromium', () => {
     await expect
       .poll(
         async () => {
-          // The main view's figure (issue 23): both legs in their colours, the left blue.
+          // The main view's figure: both legs in their colours, the left blue.
           const { left, right, total } = countLegPixels(await page.locator('#paper-lineup canvas').screenshot());
           return Math.min(left, right) / total;
         },

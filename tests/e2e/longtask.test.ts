@@ -2,7 +2,7 @@
 // no main-thread task that keeps the thread busy for over 50 ms (its own CPU time in Chromium's
 // trace, so load from other processes on the machine does not count as the page's), and
 // requestAnimationFrame keeps firing. The page as a person sees it during the paper's 1000 × 100
-// run, the population view (issue 23) drawing each generation's thousand dots among it.
+// run, the population view drawing each generation's thousand dots among it.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openSite, status, waitForState, type Site } from '../support/browser';
 

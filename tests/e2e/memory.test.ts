@@ -1,4 +1,4 @@
-// Nothing a run does per generation stays behind on the page (issue 6, point 5, as a test): the
+// Nothing a run does per generation stays behind on the page (held by a test): the
 // page's heap is counted, object by object, at two pauses 100 generations apart of one run
 // (with the gallery the same size at both), and no kind of object that a generation makes (promises and their reactions, plain objects,
 // arrays, closures, boxed numbers) has grown by anything like one per generation. Counts, not

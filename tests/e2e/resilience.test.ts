@@ -1,4 +1,4 @@
-// Issue 6 in real Chromium: a worker killed mid-generation is replaced and the run still ends on
+// Faults and bad input in real Chromium: a worker killed mid-generation is replaced and the run still ends on
 // the native genome; a reload mid-run resumes to the same genome; saved gaits survive reloads;
 // without IndexedDB the app says so and runs; values in the URL are clamped with a notice; and
 // over a run, a shared link and the embed page there is no CSP violation and no request to

@@ -1,4 +1,4 @@
-// Screenshot tests (issue 17): the page on a desktop and a phone, in English and in Japanese (with
+// Screenshot tests: the page on a desktop and a phone, in English and in Japanese (with
 // the CJK font set-up installs), shows the walker at least 40% of its view's height with both legs
 // in their colours, and no text is cut, spills out of its box or makes the page scroll sideways.
 // The embed at 320×240 and 640×480 is checked alike in embed.test.ts. The screenshots are kept in

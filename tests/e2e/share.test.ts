@@ -154,7 +154,7 @@ describe('share links and embedding in Chromium', () => {
       metrics: Record<string, number>;
       gallery: { link: string; metrics: Record<string, number> }[];
     };
-    // The run's distinct walks travel with it (issue 8); a run this small may have none yet.
+    // The run's distinct walks travel with it; a run this small may have none yet.
     expect(Array.isArray(done.gallery)).toBe(true);
     for (const walk of done.gallery) {
       expect(walk.link).toContain('#g=');

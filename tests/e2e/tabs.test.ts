@@ -1,4 +1,4 @@
-// Issue 25 in Chromium, tabs of one profile: each tab's run is its own and both resume to the
+// Tabs of one profile in Chromium: each tab's run is its own and both resume to the
 // native genome after both tabs closed; saved gaits follow across tabs at once; 50 saves racing
 // from two tabs leave 50 gaits; 200 saved gaits go to one file and come back the same collection
 // through the page's Export all and Import buttons. The paths are tests/support/tabs.ts, shared

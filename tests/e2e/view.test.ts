@@ -1,4 +1,4 @@
-// The walker view a person judges a walk by (issue 17): a side view that frames the figure,
+// The walker view a person judges a walk by: a side view that frames the figure,
 // both legs in their own colours, orbit and zoom with a way back (by pointer and by keyboard),
 // step labels readable on a phone, slow motion, and a scrubber over the stride that the
 // gait-cycle chart follows. Everything waits on the page's own state

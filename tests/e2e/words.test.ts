@@ -1,4 +1,4 @@
-// Words for people (issue 17): the outcome says "Walks ✓" for a walk the kernel says walks, each
+// Words for people: the outcome says "Walks ✓" for a walk the kernel says walks, each
 // number says what it means on hover, and the language chosen is remembered across a reload.
 import fs from 'node:fs';
 import path from 'node:path';

@@ -35,7 +35,7 @@ export function layoutProblems(page: Page, options: LayoutOptions): Promise<stri
   }, options);
 }
 
-/** Text that leaves its card (issue 23): every shown element with text of its own lies inside the
+/** Text that leaves its card: every shown element with text of its own lies inside the
  *  nearest card around it (`.card`, a gallery walk's `.gallery-walk`), or inside the scrolling or
  *  clipping box it is in, to the pixel. One line per element that does not. */
 export function textOutsideCards(page: Page): Promise<string[]> {

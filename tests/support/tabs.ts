@@ -1,4 +1,4 @@
-// Issue 25's user paths with several tabs of one browser profile, written once and run in
+// The user paths with several tabs of one browser profile, written once and run in
 // Chromium (playwright-core) and Firefox (puppeteer-core over WebDriver BiDi) through a small
 // `Tab` each browser's test adapts its pages to: two tabs running two runs, both closed, both runs
 // resumed to the native genome; a gait saved in one tab listed in the other; saves racing from two

@@ -1,4 +1,4 @@
-// The collection file (issue 25) on an in-memory IndexedDB: 200 saved gaits go to one file and
+// The collection file on an in-memory IndexedDB: 200 saved gaits go to one file and
 // come back the same collection, merging recognises genome codes already there, and damaged or
 // foreign files are refused whole with a message saying why and the collection untouched, while
 // a file with some bad entries keeps the good ones and names the others.

@@ -1,4 +1,4 @@
-// The network seen working and selection seen working (issue 23), through the bindings the page
+// The network seen working and selection seen working, through the bindings the page
 // uses: `networkTrace` equals `sanwalk replay CODE --network` frame for frame for three genomes,
 // its weights are the mirror-expanded genome, and `populationFates` names each individual's fate
 // by the kernel's exclusions.

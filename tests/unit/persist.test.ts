@@ -1,4 +1,4 @@
-// Asking the browser to keep the site's data (issue 25): asked once, at the first save, never
+// Asking the browser to keep the site's data: asked once, at the first save, never
 // waited on; the panel is told each state (asking, then the browser's answer), and a browser that
 // already granted it is said so without asking; one without the API says it cannot be asked.
 import { afterEach, describe, expect, it } from 'vitest';

@@ -97,7 +97,7 @@ describe('settings', () => {
   });
 });
 
-describe('settings bounds of issue 6', () => {
+describe('settings bounds', () => {
   beforeAll(() => setTargetBounds(k.targetRange()));
 
   it.each([

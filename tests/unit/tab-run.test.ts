@@ -1,4 +1,4 @@
-// This tab's run among others (issue 25) in Node: two "tabs" (two connections to one in-memory
+// This tab's run among others in Node: two "tabs" (two connections to one in-memory
 // IndexedDB, a lock manager standing in for the browser's Web Locks) each keep their own run; a
 // run another tab holds is neither taken up nor discarded; one gone meanwhile says so; a run taken
 // up and given back keeps its checkpoint; the other tab hears each change (BroadcastChannel).

@@ -44,7 +44,7 @@ export async function startApp(): Promise<void> {
   let gallery: GalleryPanel | null = null;
   const share = mountSharing(parts, () => gallery);
   gallery = mountWalks(parts, walkLink);
-  // Issue 23: the network and population views; with no genome in the URL, the example walk.
+  // The course page's parts: the network and population views; with no genome in the URL, the example walk.
   void mountCourse(parts).openExample();
 
   langSelect.addEventListener('change', () => {

@@ -1,4 +1,4 @@
-// A course page can teach with it (issue 23): the network view beside the walker (the shown
+// A course page can teach with it: the network view beside the walker (the shown
 // gait's nodes lit in step with the view, its parts marked on the walker), the population view
 // under the fitness chart (fed each generation, stepped by the chart's cursor), `?show=network`
 // for embeds, and the example walk the page opens on when its URL names no genome.

@@ -1,4 +1,4 @@
-// The sensor-actuator network seen working (issue 23), drawn as in the paper's figure 1: each leg's
+// The sensor-actuator network seen working, drawn as in the paper's figure 1: each leg's
 // 4 sensors, 4 hidden nodes and 2 actuators, the right leg the left's mirror image about the
 // middle, so mirror-symmetric pairs sit face to face; each connection by its weight (green solid
 // positive, red dashed negative, thicker for ±2, zero weights left out). A node is lit while the

@@ -161,7 +161,7 @@ const EMBED_KINDS: readonly { value: EmbedKind; label: MessageKey }[] = [
   { value: 'paper', label: 'embedPaper' },
 ];
 
-/** What the embed shows (issue 23): the player, the player with its network, the evolver, or the
+/** What the embed shows: the player, the player with its network, the evolver, or the
  *  paper's experiment (the evolver at the paper's budget). */
 function embedKindList(): { kindLabel: HTMLLabelElement; kind: HTMLSelectElement } {
   const kindLabel = el('label', 'share-size');
@@ -390,7 +390,7 @@ class ShareCard {
     const target = host.controller.runSettings?.target ?? host.settings()?.target ?? 0.5;
     try {
       const metrics = shareMetrics(await (await service()).replayMetrics(event.bestGenome.slice(), target));
-      // The run's distinct walks (issue 8), as links with their metrics.
+      // The run's distinct walks, as links with their metrics.
       const gallery = await host.doneGallery();
       this.post({ type: 'sanwalk:done', generation: event.generation, best: event.best, link: this.fullGaitLink(event.bestCode), metrics, gallery });
     } catch (error) {

@@ -1,4 +1,4 @@
-// The saved-gaits panel's collection row (issue 25): "Export all" writes every saved gait to one
+// The saved-gaits panel's collection row: "Export all" writes every saved gait to one
 // file, "Import…" reads one back (collection.ts says what is refused and why), and a line says
 // whether the browser promised to keep the site's data (persist.ts).
 import { t, onLangChange, type MessageKey } from '../lib/i18n';

@@ -1,4 +1,4 @@
-// A collection file (issue 25): every saved gait in one JSON file ("Export all"), read back by
+// A collection file: every saved gait in one JSON file ("Export all"), read back by
 // "Import" into any browser's collection. Reading it trusts nothing: a file too large, cut short,
 // from another program or a newer version is refused whole, with nothing changed; entries that
 // are not gaits are left out one by one and named, the good ones kept; a gait whose genome code is

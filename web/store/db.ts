@@ -1,5 +1,5 @@
 // The user's work in IndexedDB: saved gaits (those saved by hand and the best of every finished
-// run) and the checkpoints of unfinished runs, one per run (each tab runs its own: issue 25). IndexedDB may be missing or refuse to open
+// run) and the checkpoints of unfinished runs, one per run (each tab runs its own). IndexedDB may be missing or refuse to open
 // (private mode, a blocked profile) or be full (the `idb` library wraps its requests in promises): every failure becomes a StoreError saying which,
 // so the page can say so and keep running without storage.
 import { type DBSchema, type IDBPDatabase, wrap } from 'idb';
@@ -10,7 +10,7 @@ const DB_NAME = 'sanwalk';
 const DB_VERSION = 1;
 const GAITS = 'gaits' as const;
 const RUN = 'run' as const;
-/** The key the RUN store's one checkpoint had before each run kept its own (issue 25): such a
+/** The key the RUN store's one checkpoint had before each run kept its own: such a
  *  record is read as one more unfinished run, whose id is this key. */
 export const LEGACY_RUN = 'current';
 
@@ -300,7 +300,7 @@ export function upgradeCheckpoint(value: unknown): unknown {
     settings = { ...rest, target: stepLength };
     upgraded = { ...upgraded, settings };
   }
-  // Runs saved before the style targets and picks (issue 13) asked for neither.
+  // Runs saved before the style targets and picks asked for neither.
   if (!('cadence' in (settings as object)) || !('kneeLift' in (settings as object))) {
     upgraded = { ...upgraded, settings: { cadence: null, kneeLift: null, ...(settings as object) } };
   }

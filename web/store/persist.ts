@@ -1,4 +1,4 @@
-// Asking the browser to keep the site's data (issue 25): IndexedDB is "best effort" storage that a
+// Asking the browser to keep the site's data: IndexedDB is "best effort" storage that a
 // browser may clear under storage pressure; `navigator.storage.persist()` asks it not to. Asked at
 // the first save of a page (a person who saves wants it kept), never at load; Firefox may ask the
 // person, so nothing waits on the answer: the panel says "asking" until it comes.

@@ -1,4 +1,4 @@
-// The unfinished runs this tab may resume (issue 25): every stored run no open tab is running,
+// The unfinished runs this tab may resume: every stored run no open tab is running,
 // newest first, each said with its settings and the generation it stopped after, with Resume and
 // Discard. The list follows the other tabs: a run they start, end, resume or discard ('runs' on
 // TabSync), and a tab closed or crashed (its run's lock let go: run-locks.ts `whenRunFree`). It

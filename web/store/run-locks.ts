@@ -1,4 +1,4 @@
-// Which unfinished runs are alive in an open tab (issue 25). A tab holds a Web Lock named after
+// Which unfinished runs are alive in an open tab. A tab holds a Web Lock named after
 // its run from the run's start to its end (or the tab's close or crash, when the browser lets go
 // of it), so "is its lock held" is "is some tab running it", asked of the browser, not guessed
 // from how old a checkpoint is (a paused run writes none). Without Web Locks (a page served over

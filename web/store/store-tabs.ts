@@ -1,4 +1,4 @@
-// This tab among the others (issue 25), wired once the store is open: its own run (tab-run.ts),
+// This tab among the others, wired once the store is open: its own run (tab-run.ts),
 // the runs it may resume (resume-offers.ts), the other tabs' changes (tab-sync.ts), and the
 // read-only `window.__sanwalkStore` the e2e tests wait on.
 import type { RunController } from '../evolve/page/run-controller';

@@ -1,4 +1,4 @@
-// This tab's run in the store (issue 25): its own checkpoint record under its own id, and the
+// This tab's run in the store: its own checkpoint record under its own id, and the
 // Web Lock on that id held from the run's start to its end, so no other tab offers to resume it
 // while it is alive here. A new run in this tab replaces this tab's previous one (as Evolve always
 // did); the runs of other tabs, open or closed, are never touched. Every change is told to the

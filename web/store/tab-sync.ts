@@ -1,4 +1,4 @@
-// Tabs of the page tell each other when the stored work changed (issue 25), on a BroadcastChannel:
+// Tabs of the page tell each other when the stored work changed, on a BroadcastChannel:
 // a gait saved, renamed, deleted or imported ('gaits'), a run started, resumed, discarded or ended
 // ('runs'). The message carries no data: each tab reads the store again, so what it shows is what
 // IndexedDB holds, never a copy that another tab's write could have overtaken.

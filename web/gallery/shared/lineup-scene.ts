@@ -35,7 +35,7 @@ export class LineupScene {
   private readonly renderer: THREE.WebGLRenderer;
   private readonly scene = new THREE.Scene();
   private readonly camera = new THREE.PerspectiveCamera(30, 16 / 9, 0.05, 100);
-  // The main view's figure (issue 23, one look): the left leg blue, the right orange, the upper
+  // The main view's figure (one look): the left leg blue, the right orange, the upper
   // body grey.
   private readonly near = new THREE.MeshLambertMaterial({ color: LEFT_LEG_COLOR });
   private readonly far = new THREE.MeshLambertMaterial({ color: RIGHT_LEG_COLOR });

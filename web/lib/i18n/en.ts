@@ -333,7 +333,7 @@ export const en = {
   persistGranted: 'The browser keeps this site’s data: it will not clear the saved gaits when space runs low.',
   persistDenied: 'The browser did not promise to keep this site’s data: it may clear the saved gaits when space runs low. “Export all” keeps a copy in a file.',
   persistUnsupported: 'This browser cannot be asked to keep this site’s data: it may clear the saved gaits when space runs low. “Export all” keeps a copy in a file.',
-  // Issue 23, a course page: the network and population views, the example walk, embeds.
+  // A course page: the network and population views, the example walk, embeds.
   networkTitle: 'Sensor-actuator network',
   networkLabel: 'The walker’s 8-8-4 sensor-actuator network: each leg’s sensors, hidden nodes and actuators, lit while their output is 1',
   networkLeftLeg: 'left leg',

@@ -325,7 +325,7 @@ export const ja: Record<MessageKey, string> = {
   persistGranted: 'ブラウザはこのサイトのデータを残します。空き容量が減っても保存した歩行は消されません。',
   persistDenied: 'ブラウザはこのサイトのデータを残すと約束しませんでした。空き容量が減ると保存した歩行が消されることがあります。「すべて書き出し」でファイルに写しを残せます。',
   persistUnsupported: 'このブラウザにはサイトのデータを残すよう求められません。空き容量が減ると保存した歩行が消されることがあります。「すべて書き出し」でファイルに写しを残せます。',
-  // Issue 23, a course page.
+  // A course page.
   networkTitle: 'センサ・アクチュエータ・ネットワーク',
   networkLabel: '歩行者の 8-8-4 センサ・アクチュエータ・ネットワーク: 各脚のセンサ・中間ノード・アクチュエータ。出力が 1 の間は点灯',
   networkLeftLeg: '左脚',

@@ -1,4 +1,4 @@
-// The population view on the page (issue 23, selection seen working): each generation's
+// The population view on the page (selection seen working): each generation's
 // individuals as dots, step length against fitness, coloured by what became of them in their
 // trial, elites and the person's picks marked. The kernel says each one's fate (`population` on
 // the service instance); the dots are drawn by the population worker through OffscreenCanvas (on
