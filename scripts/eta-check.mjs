@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// The time left's figures from the kernel (web/engine/eta.ts, TREND_FADE's comment and
+// The time left's figures from the kernel (web/evolve/page/eta.ts, BENCHMARKS.md "The time left" and
 // docs/web.md): runs the page's GA in Node for each run below, counts each generation's physics
 // work and simulated seconds, costs each generation in proportion to its work (as Chromium's
 // running time is, `tests/e2e/eta.test.ts` prints that line), and prints, for the estimate

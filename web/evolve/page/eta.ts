@@ -1,8 +1,9 @@
 // The time a run has left, from what its recent generations cost. Evaluations stop when a walker
-// falls, so as walkers live longer a generation takes longer (half as long again at the end of
-// a run as at its start is usual): the estimate extends the recent trend of the generations'
+// falls, so as walkers live longer a generation takes longer: the estimate extends the recent trend of the generations'
 // physics work, fading (`TREND_FADE`), capped at every walker living the whole trial, and
-// prices it at the recent running time per unit of that work.
+// prices it at the recent running time per unit of that work. The figures behind its choices are
+// measured, not written here: BENCHMARKS.md, "The time left" (`node scripts/eta-check.mjs`, and
+// `tests/e2e/eta.test.ts`, which prints the running time's lines in Chromium).
 import { Metric } from '../../lib/kernel-facts';
 
 /** One evaluated generation: its duration (ms, running time only), its physics work (`work`:
@@ -18,15 +19,13 @@ export interface GenerationCost {
  *  a busy machine), recent enough to follow the run. */
 export const ETA_WINDOW = 10;
 
-/** The result's pick at the end of a run, in generations' work: measured in Node, 38 ms after a
- *  325 ms generation of population 3000, and in Chromium the last generation of such a run takes
- *  no longer than the others within their jitter. */
+/** The result's pick at the end of a run, in generations' work: a small share of a generation
+ *  (its measure is in BENCHMARKS.md, "The time left"). */
 export const PICK_GENERATIONS = 0.1;
 
 /** How much of the work's recent growth each further generation keeps: a GA's gains come fast and
- *  then slow, so a straight trend read from the first generations runs ahead of the run. The
- *  figures behind 0.85 (and what no trend foresees) are in BENCHMARKS.md, "The time left", from
- *  `node scripts/eta-check.mjs`. */
+ *  then slow, so a straight trend read from the first generations runs ahead of the run. Why this
+ *  fade (and what no trend foresees): BENCHMARKS.md, "The time left". */
 export const TREND_FADE = 0.85;
 
 /** The RK4 integrations one walker's trial took, from its metrics: one per physics step of the
@@ -35,13 +34,11 @@ export const TREND_FADE = 0.85;
  *  Landings are the steps and the faults: stumbles, scuffs, stutters and replants.
  *
  *  Why not the simulated seconds: a walker that stumbles and replants costs more per simulated
- *  second than one that walks. A generation's integrations per simulated second fall from about
- *  590 to 360 as the walkers learn to walk (pop 6000 × 12, seed 1: `node scripts/eta-check.mjs`),
- *  and the running time follows the integrations: in Chromium a least-squares line of it in them
- *  meets zero work within a quarter of a generation's time (-101, 9 and -55 ms of about 390 ms in
- *  three runs), where a line in the simulated seconds leaves about half of it as a fixed part
- *  (176-211 ms) that the jitter of a few generations cannot pin down (`tests/e2e/eta.test.ts`
- *  prints both lines). */
+ *  second than one that walks, so a generation's integrations per simulated second fall as the
+ *  walkers learn to walk, and the running time follows the integrations, not the seconds: a line
+ *  of it in the integrations has almost no fixed part, a line in the simulated seconds a large one
+ *  that a few generations' jitter cannot pin down (the measures: BENCHMARKS.md, "The time left";
+ *  `tests/e2e/eta.test.ts` prints both lines). */
 export function integrations(time: number, landings: number, rateHz: number): number {
   return time * rateHz + 2 * landings;
 }
