@@ -4,14 +4,15 @@
 // page text; the panels are canvases drawn by the chart worker (chart-worker.ts) through
 // OffscreenCanvas, or on the page where the browser has no OffscreenCanvas. The page only
 // passes each generation's five numbers on.
-import * as Comlink from 'comlink';
+import type * as Comlink from 'comlink';
 import { el } from '../../lib/dom';
 import { onLangChange, t } from '../../lib/i18n';
-import { startCanvasWorker } from '../../lib/canvas-worker';
+import { startCanvasView } from '../../lib/canvas-worker';
 import { PANELS, panelHeight, type ChartLabels, type ChartPoint, type PanelName, type Readout } from '../shared/draw';
 import type { ChartWorkerApi } from '../worker/chart-worker';
 import type { ChartSize, ChartStatus, CursorMove } from '../shared/renderer';
 import { errorMessage } from '../../lib/errors';
+import { followWidth } from './follow-width';
 
 export type { ChartPoint } from '../shared/draw';
 
@@ -40,9 +41,7 @@ function labels(): ChartLabels {
   };
 }
 
-async function workerBackend(canvases: HTMLCanvasElement[], size: ChartSize): Promise<ChartBackend> {
-  const worker = new Worker(new URL('../worker/chart-worker.ts', import.meta.url), { type: 'module', name: 'sanwalk-chart' });
-  const api = await startCanvasWorker<ChartWorkerApi>(worker, canvases, size.width, size.height, 'chart', labels());
+function workerBackend(api: Comlink.Remote<ChartWorkerApi>, stop: () => void): ChartBackend {
   return {
     reset: (target, capacity) => api.reset(target, capacity),
     push: (points) => api.push(points),
@@ -51,10 +50,7 @@ async function workerBackend(canvases: HTMLCanvasElement[], size: ChartSize): Pr
     cursor: (panel, move) => api.cursor(panel, move),
     status: () => api.status(),
     png: () => api.png(),
-    dispose: () => {
-      api[Comlink.releaseProxy]();
-      worker.terminate();
-    },
+    dispose: stop,
   };
 }
 
@@ -98,8 +94,7 @@ export class FitnessChart {
   /** Points not yet passed on: sent together once per task, however many arrived. */
   private pending: ChartPoint[] = [];
   private flushQueued = false;
-  private width = 0;
-  private readonly resizeObserver: ResizeObserver;
+  private readonly stopFollowing: () => void;
   private cursorFrame = 0;
   private cursorAt: { panel: Panel; move: CursorMove | null } | null = null;
   private readonly cursorListeners = new Set<(generation: number | null) => void>();
@@ -109,10 +104,15 @@ export class FitnessChart {
     container.append(...this.panels.map((p) => p.root));
     this.relabel();
     const size = this.size();
-    this.width = size.width;
     this.ready = this.start(size);
-    this.resizeObserver = new ResizeObserver(() => this.resize());
-    this.resizeObserver.observe(container);
+    this.stopFollowing = followWidth(
+      container,
+      () => this.size(),
+      (s) => {
+        this.place(s);
+        void this.ready.then((b) => b?.resize(s));
+      },
+    );
     onLangChange(() => {
       this.relabel();
       void this.ready.then((b) => b?.setLabels(labels()));
@@ -155,7 +155,7 @@ export class FitnessChart {
   }
 
   dispose(): void {
-    this.resizeObserver.disconnect();
+    this.stopFollowing();
     cancelAnimationFrame(this.cursorFrame);
     void this.ready.then((b) => b?.dispose());
   }
@@ -234,42 +234,29 @@ export class FitnessChart {
 
   private async start(size: ChartSize): Promise<ChartBackend | null> {
     this.place(size);
-    const canvases = this.panels.map((p) => p.canvas);
     try {
-      const offscreen = 'transferControlToOffscreen' in HTMLCanvasElement.prototype && typeof OffscreenCanvas !== 'undefined';
-      if (offscreen) {
-        try {
-          this.backend = await workerBackend(canvases, size);
-          return this.backend;
-        } catch {
-          // The worker could not start: draw on the page, on fresh canvases (these were handed over).
-          for (const p of this.panels) {
-            const fresh = p.canvas.cloneNode() as HTMLCanvasElement;
-            p.canvas.replaceWith(fresh);
-            p.canvas = fresh;
+      this.backend = await startCanvasView<ChartWorkerApi, ChartBackend>({
+        what: 'chart',
+        canvases: this.panels.map((p) => p.canvas),
+        width: size.width,
+        height: size.height,
+        worker: () => new Worker(new URL('../worker/chart-worker.ts', import.meta.url), { type: 'module', name: 'sanwalk-chart' }),
+        rest: [labels()],
+        inWorker: workerBackend,
+        onPage: (canvases) => pageBackend(canvases, size),
+        // The worker could not start: draw on the page, on fresh canvases (these were handed over).
+        fallBack: (fresh) =>
+          this.panels.forEach((p, i) => {
+            p.canvas = fresh[i]!;
             this.listen(p);
-          }
-        }
-      }
-      this.backend = await pageBackend(
-        this.panels.map((p) => p.canvas),
-        size,
-      );
+          }),
+      });
       return this.backend;
     } catch (error) {
       this.failure = errorMessage(error);
       for (const p of this.panels) p.readout.textContent = this.failure;
       return null;
     }
-  }
-
-  private resize(): void {
-    const size = this.size();
-    // Only a change of width matters: the height is the chart's own.
-    if (size.width === this.width) return;
-    this.width = size.width;
-    this.place(size);
-    void this.ready.then((b) => b?.resize(size));
   }
 
   /** Moves the cursor and reads the values there, once a frame however often it is asked. */

@@ -3,15 +3,9 @@
 // over OffscreenCanvases; without OffscreenCanvas the page runs one itself.
 import { drawPanel, drawPicture, pictureSize } from './panel-draw';
 import { ChartColumns, generationAt, panelHeight, panelLayout, readoutAt, type Area, type ChartLabels, type ChartPoint, type Context2D, type PanelName, type Readout } from './draw';
+import { ChartDrawing, type ChartSize } from './drawing';
 
-/** However many points arrive, the panels redraw at most this often (ms). */
-const MIN_REDRAW_MS = 250;
-
-export interface ChartSize {
-  width: number;
-  height: number;
-  pixelRatio: number;
-}
+export type { ChartSize } from './drawing';
 
 /** Where the cursor goes: under a pointer at CSS x, some generations on, or to an end. */
 export type CursorMove = { x: number } | { by: number } | { to: 'first' | 'last' };
@@ -26,20 +20,19 @@ export interface ChartStatus {
 /** A canvas for the exported picture: OffscreenCanvas in a worker, either kind on the page. */
 export type PictureCanvas = { width: number; height: number; getContext(kind: '2d'): Context2D | null };
 
-export class ChartRenderer {
+export class ChartRenderer extends ChartDrawing {
   private readonly data = new ChartColumns();
   /** The generation the cursor is at (from 1), or 0 for none. */
   private at = 0;
-  private timer: ReturnType<typeof setTimeout> | null = null;
-  private lastDraw = -Infinity;
-  /** Panels drawn, for tests: how many times, and with how many points the last time. */
-  private drawn = { count: 0, points: 0 };
+  /** Points in the last drawing, for tests. */
+  private drawnPoints = 0;
 
   constructor(
     private readonly panels: Record<PanelName, { canvas: PictureCanvas; ctx: Context2D }>,
-    private size: ChartSize,
+    size: ChartSize,
     private labels: ChartLabels,
   ) {
+    super(size);
     this.applySize();
     this.draw();
   }
@@ -54,12 +47,6 @@ export class ChartRenderer {
   push(points: readonly ChartPoint[]): void {
     for (const p of points) this.data.push(p);
     this.schedule();
-  }
-
-  resize(size: ChartSize): void {
-    this.size = size;
-    this.applySize();
-    this.draw();
   }
 
   setLabels(labels: ChartLabels): void {
@@ -89,7 +76,7 @@ export class ChartRenderer {
   status(): ChartStatus {
     const { width, height } = this.size;
     const layout = (panel: PanelName) => panelLayout(panel, width, height);
-    return { ...this.drawn, layout: { fitness: layout('fitness'), step: layout('step') } };
+    return { count: this.draws, points: this.drawnPoints, layout: { fitness: layout('fitness'), step: layout('step') } };
   }
 
   /** Both panels with titles and legends in one picture, in device pixels. */
@@ -104,7 +91,7 @@ export class ChartRenderer {
     return canvas;
   }
 
-  private applySize(): void {
+  protected applySize(): void {
     const { width, height, pixelRatio } = this.size;
     for (const [panel, { canvas }] of Object.entries(this.panels) as [PanelName, { canvas: PictureCanvas }][]) {
       canvas.width = Math.round(width * pixelRatio);
@@ -112,24 +99,13 @@ export class ChartRenderer {
     }
   }
 
-  /** Draws soon: at once if the last draw was long enough ago, else when it will be. */
-  private schedule(): void {
-    if (this.timer !== null) return;
-    const wait = Math.max(0, this.lastDraw + MIN_REDRAW_MS - performance.now());
-    this.timer = setTimeout(() => {
-      this.timer = null;
-      this.draw();
-    }, wait);
-  }
-
-  private draw(): void {
-    this.lastDraw = performance.now();
+  protected paint(): void {
     const { width, height, pixelRatio } = this.size;
     for (const [panel, { ctx }] of Object.entries(this.panels) as [PanelName, { ctx: Context2D }][]) {
       ctx.setTransform(pixelRatio, 0, 0, pixelRatio, 0, 0);
       ctx.clearRect(0, 0, width, panelHeight(panel, height));
       drawPanel(ctx, panel, width, height, this.data, this.labels, this.at);
     }
-    this.drawn = { count: this.drawn.count + 1, points: this.data.length };
+    this.drawnPoints = this.data.length;
   }
 }

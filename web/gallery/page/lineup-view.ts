@@ -3,7 +3,7 @@
 // It draws only while on screen, so a gallery below the fold costs the GA nothing.
 import * as Comlink from 'comlink';
 import type { LineupWorkerApi } from '../worker/lineup-worker';
-import { startCanvasWorker } from '../../lib/canvas-worker';
+import { startCanvasView } from '../../lib/canvas-worker';
 import { kernelFacts, type FrameLayout } from '../../lib/kernel-facts';
 
 export interface LineupWalk {
@@ -21,9 +21,7 @@ interface Backend {
   dispose(): void;
 }
 
-async function workerBackend(canvas: HTMLCanvasElement, width: number, height: number): Promise<Backend> {
-  const worker = new Worker(new URL('../worker/lineup-worker.ts', import.meta.url), { type: 'module', name: 'sanwalk-lineup' });
-  const api = await startCanvasWorker<LineupWorkerApi>(worker, canvas, width, height, 'lineup');
+function workerBackend(api: Comlink.Remote<LineupWorkerApi>, stop: () => void): Backend {
   return {
     resize: (w, h, r) => api.resize(w, h, r),
     show: (walks, layout) =>
@@ -37,10 +35,7 @@ async function workerBackend(canvas: HTMLCanvasElement, width: number, height: n
     pick: (i) => api.pick(i),
     setPlaying: (p) => api.setPlaying(p),
     setVisible: (v) => api.setVisible(v),
-    dispose: () => {
-      api[Comlink.releaseProxy]();
-      worker.terminate();
-    },
+    dispose: stop,
   };
 }
 
@@ -87,7 +82,15 @@ export class LineupView {
     const height = Math.max(1, container.clientHeight);
     let backend: Backend;
     try {
-      backend = 'transferControlToOffscreen' in canvas && typeof OffscreenCanvas !== 'undefined' ? await workerBackend(canvas, width, height) : await pageBackend(canvas, width, height);
+      backend = await startCanvasView<LineupWorkerApi, Backend>({
+        what: 'lineup',
+        canvases: [canvas],
+        width,
+        height,
+        worker: () => new Worker(new URL('../worker/lineup-worker.ts', import.meta.url), { type: 'module', name: 'sanwalk-lineup' }),
+        inWorker: workerBackend,
+        onPage: () => pageBackend(canvas, width, height),
+      });
     } catch (error) {
       canvas.remove();
       throw error;

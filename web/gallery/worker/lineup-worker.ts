@@ -1,15 +1,9 @@
 // A module worker drawing the lineup (several walks side by side) into an OffscreenCanvas, so
-// its WebGL work stays off the page's main thread, like view/render-worker.ts for the main view.
+// its WebGL work stays off the page's main thread, like walker/worker/render-worker.ts for the main view.
 import * as Comlink from 'comlink';
 import { LineupScene } from '../shared/lineup-scene';
 import type { FrameLayout } from '../../lib/kernel-facts';
-
-type FrameCallback = (time: number) => void;
-const scope = self as unknown as { requestAnimationFrame?: (cb: FrameCallback) => number };
-const nextFrame = (cb: FrameCallback): void => {
-  if (scope.requestAnimationFrame) scope.requestAnimationFrame(cb);
-  else setTimeout(() => cb(performance.now()), 16);
-};
+import { nextFrame } from '../../walker/shared/next-frame';
 
 let scene: LineupScene | null = null;
 let last = 0;

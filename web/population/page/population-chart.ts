@@ -10,9 +10,11 @@ import { service } from '../../evolve/page/service';
 import { el } from '../../lib/dom';
 import { errorMessage } from '../../lib/errors';
 import { onLangChange, t, type MessageKey } from '../../lib/i18n';
-import { startCanvasWorker } from '../../lib/canvas-worker';
+import { startCanvasView } from '../../lib/canvas-worker';
+import { followWidth } from '../../chart/page/follow-width';
 import { FATE_COLORS, FATE_COUNT, type PopulationGeneration, type PopulationLabels } from '../shared/population-draw';
-import type { PopulationSize, PopulationStatus } from '../shared/population-renderer';
+import type { ChartSize } from '../../chart/shared/drawing';
+import type { PopulationStatus } from '../shared/population-renderer';
 import type { PopulationWorkerApi } from '../worker/population-worker';
 
 /** The page's words for the kernel's fates, in its code order (`fateName`: walks, not yet a walk,
@@ -23,7 +25,7 @@ interface Backend {
   reset(target: number): unknown;
   push(g: PopulationGeneration): Promise<PopulationStatus> | PopulationStatus;
   show(generation: number): Promise<PopulationStatus> | PopulationStatus;
-  resize(size: PopulationSize): unknown;
+  resize(size: ChartSize): unknown;
   setLabels(labels: PopulationLabels): unknown;
 }
 
@@ -31,9 +33,7 @@ function labels(): PopulationLabels {
   return { x: t('populationAxisX'), y: t('populationAxisY'), target: t('target'), empty: t('populationEmpty') };
 }
 
-async function workerBackend(canvas: HTMLCanvasElement, size: PopulationSize): Promise<Backend> {
-  const worker = new Worker(new URL('../worker/population-worker.ts', import.meta.url), { type: 'module', name: 'sanwalk-population' });
-  const api = await startCanvasWorker<PopulationWorkerApi>(worker, canvas, size.width, size.height, 'population', labels());
+function workerBackend(api: Comlink.Remote<PopulationWorkerApi>): Backend {
   return {
     reset: (target) => api.reset(target),
     push: (g) => api.push(Comlink.transfer(g, [g.xy.buffer as ArrayBuffer, g.fates.buffer as ArrayBuffer])),
@@ -43,7 +43,7 @@ async function workerBackend(canvas: HTMLCanvasElement, size: PopulationSize): P
   };
 }
 
-async function pageBackend(canvas: HTMLCanvasElement, size: PopulationSize): Promise<Backend> {
+async function pageBackend(canvas: HTMLCanvasElement, size: ChartSize): Promise<Backend> {
   const { PopulationRenderer } = await import('../shared/population-renderer');
   const ctx = canvas.getContext('2d');
   if (!ctx) throw new Error('this browser gives no 2D canvas for the population view');
@@ -60,11 +60,9 @@ export class PopulationChart {
   private readonly ready: Promise<Backend | null>;
   private current: PopulationStatus = { generation: 0, generations: 0, individuals: 0, counts: new Array<number>(FATE_COUNT).fill(0), elites: 0, picks: 0, draws: 0 };
   private failure = '';
-  private width = 0;
   /** Generations pushed and not yet in the view: they go in order, one request at a time. */
   private queue: Promise<unknown> = Promise.resolve();
   private runId = 0;
-  private readonly resizeObserver: ResizeObserver;
 
   constructor(parent: HTMLElement) {
     this.root = el('section', 'population-card', parent);
@@ -75,7 +73,6 @@ export class PopulationChart {
     this.legend = el('ul', 'population-legend', this.root);
     this.hint = el('p', 'population-hint', this.root);
     const size = this.size();
-    this.width = size.width;
     this.place(size);
     this.ready = this.start(size);
     this.relabel();
@@ -83,8 +80,14 @@ export class PopulationChart {
       this.relabel();
       void this.ready.then((b) => b?.setLabels(labels()));
     });
-    this.resizeObserver = new ResizeObserver(() => this.resize());
-    this.resizeObserver.observe(this.root);
+    followWidth(
+      this.root,
+      () => this.size(),
+      (s) => {
+        this.place(s);
+        void this.ready.then((b) => b?.resize(s));
+      },
+    );
   }
 
   /** A new run at `target`: no generations yet. */
@@ -163,36 +166,29 @@ export class PopulationChart {
     this.hint.textContent = this.failure ? t('errorGeneric', { message: this.failure }) : t('populationHint');
   }
 
-  private size(): PopulationSize {
+  private size(): ChartSize {
     const width = Math.max(200, Math.floor(this.root.clientWidth || 320));
     return { width, height: width < 500 ? 190 : 230, pixelRatio: devicePixelRatio || 1 };
   }
 
-  private place(size: PopulationSize): void {
+  private place(size: ChartSize): void {
     this.canvas.style.width = `${size.width}px`;
     this.canvas.style.height = `${size.height}px`;
   }
 
-  private resize(): void {
-    const size = this.size();
-    if (size.width === this.width) return;
-    this.width = size.width;
-    this.place(size);
-    void this.ready.then((b) => b?.resize(size));
-  }
-
-  private async start(size: PopulationSize): Promise<Backend | null> {
+  private async start(size: ChartSize): Promise<Backend | null> {
     try {
-      if ('transferControlToOffscreen' in HTMLCanvasElement.prototype && typeof OffscreenCanvas !== 'undefined') {
-        try {
-          return await workerBackend(this.canvas, size);
-        } catch {
-          const fresh = this.canvas.cloneNode() as HTMLCanvasElement;
-          this.canvas.replaceWith(fresh);
-          this.canvas = fresh;
-        }
-      }
-      return await pageBackend(this.canvas, size);
+      return await startCanvasView<PopulationWorkerApi, Backend>({
+        what: 'population',
+        canvases: [this.canvas],
+        width: size.width,
+        height: size.height,
+        worker: () => new Worker(new URL('../worker/population-worker.ts', import.meta.url), { type: 'module', name: 'sanwalk-population' }),
+        rest: [labels()],
+        inWorker: (api) => workerBackend(api),
+        onPage: ([canvas]) => pageBackend(canvas!, size),
+        fallBack: ([fresh]) => (this.canvas = fresh!),
+      });
     } catch (error) {
       this.failure = errorMessage(error);
       this.relabel();

@@ -3,15 +3,8 @@
 // stay put over the run so dots can be compared between generations, and a drawing at most a
 // few times a second however fast generations arrive.
 import type { Context2D } from '../../chart/shared/draw';
+import { ChartDrawing, type ChartSize } from '../../chart/shared/drawing';
 import { drawPopulation, fateCounts, type Bounds, type PopulationGeneration, type PopulationLabels } from './population-draw';
-
-const MIN_REDRAW_MS = 250;
-
-export interface PopulationSize {
-  width: number;
-  height: number;
-  pixelRatio: number;
-}
 
 /** What the page shows beside the plot and tests read: the generation on show and its counts. */
 export interface PopulationStatus {
@@ -26,22 +19,20 @@ export interface PopulationStatus {
 
 type Canvas = { width: number; height: number };
 
-export class PopulationRenderer {
+export class PopulationRenderer extends ChartDrawing {
   private readonly gens: PopulationGeneration[] = [];
   private target = 0.5;
   /** The generation on show (from 1), or 0 to follow the latest. */
   private at = 0;
   private bounds: Bounds = { xMax: 1, yMin: -1, yMax: 1 };
-  private timer: ReturnType<typeof setTimeout> | null = null;
-  private lastDraw = -Infinity;
-  private draws = 0;
 
   constructor(
     private readonly canvas: Canvas,
     private readonly ctx: Context2D,
-    private size: PopulationSize,
+    size: ChartSize,
     private labels: PopulationLabels,
   ) {
+    super(size);
     this.applySize();
     this.draw();
   }
@@ -79,12 +70,6 @@ export class PopulationRenderer {
     return this.status();
   }
 
-  resize(size: PopulationSize): void {
-    this.size = size;
-    this.applySize();
-    this.draw();
-  }
-
   setLabels(labels: PopulationLabels): void {
     this.labels = labels;
     this.draw();
@@ -99,25 +84,14 @@ export class PopulationRenderer {
     return (this.at === 0 ? this.gens[this.gens.length - 1] : this.gens[this.at - 1]) ?? null;
   }
 
-  private applySize(): void {
+  protected applySize(): void {
     this.canvas.width = Math.round(this.size.width * this.size.pixelRatio);
     this.canvas.height = Math.round(this.size.height * this.size.pixelRatio);
   }
 
-  private schedule(): void {
-    if (this.timer !== null) return;
-    const wait = Math.max(0, this.lastDraw + MIN_REDRAW_MS - performance.now());
-    this.timer = setTimeout(() => {
-      this.timer = null;
-      this.draw();
-    }, wait);
-  }
-
-  private draw(): void {
-    this.lastDraw = performance.now();
+  protected paint(): void {
     const { width, height, pixelRatio } = this.size;
     this.ctx.setTransform(pixelRatio, 0, 0, pixelRatio, 0, 0);
     drawPopulation(this.ctx, width, height, this.shown(), this.target, this.bounds, this.labels);
-    this.draws++;
   }
 }

@@ -2,7 +2,8 @@
 // generation never cost the page's main thread. Typed comlink API.
 import * as Comlink from 'comlink';
 import type { PopulationGeneration, PopulationLabels } from '../shared/population-draw';
-import { PopulationRenderer, type PopulationSize, type PopulationStatus } from '../shared/population-renderer';
+import type { ChartSize } from '../../chart/shared/drawing';
+import { PopulationRenderer, type PopulationStatus } from '../shared/population-renderer';
 
 let view: PopulationRenderer | null = null;
 
@@ -26,7 +27,7 @@ const api = {
   show(generation: number): PopulationStatus {
     return need().show(generation);
   },
-  resize(size: PopulationSize): void {
+  resize(size: ChartSize): void {
     need().resize(size);
   },
   setLabels(labels: PopulationLabels): void {

@@ -6,7 +6,7 @@ import { onLangChange, t } from '../../lib/i18n';
 import type { RenderWorkerApi } from '../worker/render-worker';
 import { kernelFacts, type FrameLayout } from '../../lib/kernel-facts';
 import type { Playback, ViewReport } from '../shared/scene';
-import { startCanvasWorker } from '../../lib/canvas-worker';
+import { startCanvasView } from '../../lib/canvas-worker';
 import { forwardPointerEvents } from '../shared/pointer-proxy';
 import { mountViewBar, type ViewBar } from './view-bar';
 import { listenViewKeys, type ViewMove } from '../shared/view-keys';
@@ -39,9 +39,7 @@ interface SceneBackend {
   dispose(): void;
 }
 
-async function workerBackend(canvas: HTMLCanvasElement, width: number, height: number): Promise<SceneBackend> {
-  const worker = new Worker(new URL('../worker/render-worker.ts', import.meta.url), { type: 'module', name: 'sanwalk-render' });
-  const api = await startCanvasWorker<RenderWorkerApi>(worker, canvas, width, height, 'render');
+function workerBackend(canvas: HTMLCanvasElement, api: Comlink.Remote<RenderWorkerApi>, stop: () => void): SceneBackend {
   const stopForwarding = forwardPointerEvents(canvas, (event) => void api.pointer(event));
   return {
     resize: (w, h, r) => api.resize(w, h, r),
@@ -58,8 +56,7 @@ async function workerBackend(canvas: HTMLCanvasElement, width: number, height: n
     setMark: (part) => api.setMark(part),
     dispose: () => {
       stopForwarding();
-      api[Comlink.releaseProxy]();
-      worker.terminate();
+      stop();
     },
   };
 }
@@ -145,7 +142,15 @@ export class WalkerView {
     const height = Math.max(1, container.clientHeight);
     let backend: SceneBackend;
     try {
-      backend = 'transferControlToOffscreen' in canvas && typeof OffscreenCanvas !== 'undefined' ? await workerBackend(canvas, width, height) : await pageBackend(canvas, width, height);
+      backend = await startCanvasView<RenderWorkerApi, SceneBackend>({
+        what: 'render',
+        canvases: [canvas],
+        width,
+        height,
+        worker: () => new Worker(new URL('../worker/render-worker.ts', import.meta.url), { type: 'module', name: 'sanwalk-render' }),
+        inWorker: (api, stop) => workerBackend(canvas, api, stop),
+        onPage: () => pageBackend(canvas, width, height),
+      });
     } catch (error) {
       canvas.remove();
       keysHint.remove();

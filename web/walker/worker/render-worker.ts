@@ -5,14 +5,7 @@ import type { FrameLayout } from '../../lib/kernel-facts';
 import { WalkerScene, type Playback } from '../shared/scene';
 import { ElementProxy, type ForwardedEvent } from '../shared/pointer-proxy';
 import type { ViewMove } from '../shared/view-keys';
-
-type FrameCallback = (time: number) => void;
-const scope = self as unknown as { requestAnimationFrame?: (cb: FrameCallback) => number };
-// Dedicated workers have requestAnimationFrame where OffscreenCanvas is supported; else a timer.
-const nextFrame = (cb: FrameCallback): void => {
-  if (scope.requestAnimationFrame) scope.requestAnimationFrame(cb);
-  else setTimeout(() => cb(performance.now()), 16);
-};
+import { nextFrame } from '../shared/next-frame';
 
 let scene: WalkerScene | null = null;
 /** What the orbit controls listen on: the page forwards the canvas's pointer events to it. */
