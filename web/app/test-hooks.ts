@@ -5,7 +5,7 @@
 import type { FitnessChart } from '../chart/page/fitness-chart';
 import type { RunController, RunStatus } from '../evolve/page/run-controller';
 import { service } from '../evolve/page/service';
-import type { Playback } from '../walker/shared/scene';
+import type { Playback } from '../walker/shared/playback';
 import type { GaitOnShow, ShownStatus } from './shown';
 
 declare global {

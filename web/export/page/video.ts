@@ -3,7 +3,7 @@
 // worker commits, so its captureStream() records exactly what is shown, with no second
 // renderer competing for the CPU. The walk is replayed from its start and recorded until its
 // end (at the speed chosen in the view), plus a moment for the last footprints.
-import type { Playback } from '../../walker/shared/scene';
+import type { Playback } from '../../walker/shared/playback';
 
 const TYPES = ['video/webm;codecs=vp9', 'video/webm;codecs=vp8', 'video/webm'] as const;
 /** Frames per second asked of the canvas stream (the view draws at most ~30 under software WebGL). */

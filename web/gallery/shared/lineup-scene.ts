@@ -7,7 +7,7 @@ import * as THREE from 'three';
 import type { FrameLayout } from '../../lib/kernel-facts';
 import { BODY_COLOR, LEFT_LEG_COLOR, RIGHT_LEG_COLOR } from '../../walker/shared/colors';
 import { buildUpperBody, upperBody } from '../../walker/shared/figure';
-import { disposeSprite, labelSprite, lightScene, makeRenderer, placeSegment, sampleTrace, setFrameLayout, type AnyCanvas, type Leg } from '../../walker/shared/scene';
+import { disposeSprite, labelSprite, lightScene, makeRenderer, placeSegment, sampleTrace, setFrameLayout, type AnyCanvas, type Leg } from '../../walker/shared/scene-parts';
 
 const PICKED_COLOR = 0x1f6feb;
 const LEG_DEPTH = 0.09;

@@ -5,7 +5,7 @@
 import { el } from '../../lib/dom';
 import { onLangChange, t } from '../../lib/i18n';
 import { LEFT_LEG_COLOR, RIGHT_LEG_COLOR, BODY_COLOR } from '../shared/colors';
-import type { Playback } from '../shared/scene';
+import type { Playback } from '../shared/playback';
 
 export interface ViewBar {
   /** Follows the playback clock (the scrubber moves with the walk while it plays). */

@@ -5,7 +5,7 @@ import * as Comlink from 'comlink';
 import { onLangChange, t } from '../../lib/i18n';
 import type { RenderWorkerApi } from '../worker/render-worker';
 import { kernelFacts, type FrameLayout } from '../../lib/kernel-facts';
-import type { Playback, ViewReport } from '../shared/scene';
+import type { Playback, ViewReport } from '../shared/playback';
 import { startCanvasView } from '../../lib/canvas-worker';
 import { forwardPointerEvents } from '../shared/pointer-proxy';
 import { mountViewBar, type ViewBar } from './view-bar';

@@ -11,68 +11,16 @@ import { BODY_COLOR, LEFT_LEG_COLOR, RIGHT_LEG_COLOR } from './colors';
 import { LegTrail, STEP_LABEL_TEXT_SHARE, buildUpperBody, sizeStepLabel, stepLabel, stepLabelWidth, upperBody } from './figure';
 import type { ElementProxy } from './pointer-proxy';
 import type { ViewMove } from './view-keys';
+import type { Playback, ViewReport } from './playback';
+import { currentLayout, disposeSprite, labelSprite, layout, makeTextCanvas, lightScene, makeRenderer, placeSegment, sampleTrace, setFrameLayout, type AnyCanvas, type Leg } from './scene-parts';
+
+export { currentLayout, setFrameLayout } from './scene-parts';
+export type { Playback, ViewReport } from './playback';
 
 /** A faulty landing's mark (stumble, scuff, stutter): not a step, but not hidden either. */
 export const FAULT_COLOR = 0xd0342c;
-const BACKGROUND = 0xeef3f8;
-
-let frameLayout: FrameLayout | null = null;
-
-/** The kernel's frame columns and body (kernel.ts `FrameLayout`): given by the page, which has
- *  it from its kernel workers, before the first walker is drawn (a render worker has no kernel). */
-export function setFrameLayout(layout: FrameLayout): void {
-  frameLayout = layout;
-}
-
-/** The layout set, or null before the page gave it. */
-export function currentLayout(): FrameLayout | null {
-  return frameLayout;
-}
-
-function layout(): FrameLayout {
-  if (!frameLayout) throw new Error('the frame layout is not known yet (setFrameLayout first)');
-  return frameLayout;
-}
 /** Pause at the end of a walk before it loops, so the last footprints can be read. */
 const LOOP_HOLD_S = 1.5;
-
-export type AnyCanvas = HTMLCanvasElement | OffscreenCanvas;
-
-/** What the page shows over the view (time, stance foot), sent back from the scene. */
-export interface Playback {
-  hasGait: boolean;
-  time: number;
-  duration: number;
-  stance: 'L' | 'R';
-  playing: boolean;
-  /** Playback speed (1: real time; 0.25: slow motion). */
-  speed: number;
-  /** The shown walk's footprints in all (the kernel's steps and faults), and how many are down. */
-  footprints: { steps: number; faults: number; shown: number };
-  /** Where playback is in the left leg's stride (0..1 from its heel strike), null outside one. */
-  phase: number | null;
-  view: ViewReport;
-}
-
-/** What the camera shows: the walker's projected height over the view's, and the camera's
- *  distance and angles about its target (the e2e tests check framing, orbit and zoom). */
-export interface ViewReport {
-  walkerHeightFraction: number;
-  distance: number;
-  /** Angle about the vertical axis from the side view (rad), and height above the ground plane. */
-  azimuth: number;
-  elevation: number;
-  /** Whether the camera is where Reset view puts it. */
-  isDefault: boolean;
-  /** The smallest step-length label in view: its text's height on screen (CSS px, the font's
-   *  size), null while none is (the e2e test holds a phone's to a readable size). */
-  stepLabelPx: number | null;
-  /** How many step-length labels in view overlap the walker's outline on screen (its bounding
-   *  box's projection): 0, or labels cover the walker. */
-  stepLabelsOverWalker: number;
-  /** The joint or foot marked for the network view's node pointed at ("0:foot": left foot), or null. */
-  mark: string | null;
-}
 
 /** The default camera: side-on (looking along -z at the model's x-y plane), a little above the
  *  hips' plane so the footprints read, the whole figure at this share of the view's height. */
@@ -90,81 +38,6 @@ const STEP_LABEL_HEIGHT = 0.13;
 /** The labels' text at the default framing, at the least (CSS px): in a small view (a phone's) the
  *  labels grow to it, in a large one they keep STEP_LABEL_HEIGHT. */
 const STEP_LABEL_MIN_PX = 12;
-
-function makeTextCanvas(width: number, height: number): HTMLCanvasElement | OffscreenCanvas {
-  if (typeof OffscreenCanvas !== 'undefined') return new OffscreenCanvas(width, height);
-  const c = document.createElement('canvas');
-  c.width = width;
-  c.height = height;
-  return c;
-}
-
-/** A text label as a sprite (also the gallery's lineup labels). */
-export function labelSprite(text: string, color: string, scale: number): THREE.Sprite {
-  const canvas = makeTextCanvas(256, 96);
-  const ctx = canvas.getContext('2d') as CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D | null;
-  if (ctx) {
-    ctx.font = '600 52px system-ui, -apple-system, "Segoe UI", sans-serif';
-    ctx.textAlign = 'center';
-    ctx.textBaseline = 'middle';
-    ctx.fillStyle = color;
-    ctx.fillText(text, 128, 50);
-  }
-  const texture = new THREE.CanvasTexture(canvas as OffscreenCanvas);
-  texture.colorSpace = THREE.SRGBColorSpace;
-  const sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: texture, transparent: true, depthWrite: false }));
-  sprite.scale.set(scale * 2.67, scale, 1);
-  return sprite;
-}
-
-export function disposeSprite(sprite: THREE.Sprite): void {
-  sprite.material.map?.dispose();
-  sprite.material.dispose();
-}
-
-/** One leg's meshes, placed each frame from the pose (also the gallery lineup's). */
-export interface Leg {
-  thigh: THREE.Mesh;
-  shin: THREE.Mesh;
-  knee: THREE.Mesh;
-  foot: THREE.Mesh;
-  z: number;
-}
-
-/** Column c of trajectory frames (at fps) at time s, interpolated between frames. */
-export function sampleTrace(frames: Float64Array, fps: number, s: number, c: number): number {
-  const columns = layout().columns;
-  const n = Math.floor(frames.length / columns);
-  if (n === 0) return 0;
-  const f = Math.min(Math.max(s * fps, 0), n - 1);
-  const i = Math.floor(f);
-  const j = Math.min(i + 1, n - 1);
-  const a = frames[i * columns + c]!;
-  return a + (frames[j * columns + c]! - a) * (f - i);
-}
-
-/** Lays a thigh or shin mesh (modelled along y) from joint a to joint b in the x-y plane. */
-export function placeSegment(mesh: THREE.Mesh, ax: number, ay: number, bx: number, by: number, z: number): void {
-  mesh.position.set((ax + bx) / 2, (ay + by) / 2, z);
-  mesh.rotation.set(0, 0, Math.atan2(by - ay, bx - ax) - Math.PI / 2);
-}
-
-/** The renderer every sanwalk scene uses. Throws if WebGL cannot start; the page shows that as
- *  a message and keeps working. */
-export function makeRenderer(canvas: AnyCanvas): THREE.WebGLRenderer {
-  const renderer = new THREE.WebGLRenderer({ canvas: canvas as HTMLCanvasElement, antialias: true, powerPreference: 'low-power' });
-  renderer.outputColorSpace = THREE.SRGBColorSpace;
-  return renderer;
-}
-
-/** Background and lights shared by the main view and the gallery lineup. */
-export function lightScene(scene: THREE.Scene): void {
-  scene.background = new THREE.Color(BACKGROUND);
-  scene.add(new THREE.HemisphereLight(0xffffff, 0x8a96a8, 1.6));
-  const sun = new THREE.DirectionalLight(0xffffff, 2.2);
-  sun.position.set(2, 4, 3);
-  scene.add(sun);
-}
 
 export class WalkerScene {
   private readonly renderer: THREE.WebGLRenderer;
@@ -301,7 +174,8 @@ export class WalkerScene {
   /** The figure's height (m) and the default camera distance that frames it at FRAME_SHARE of
    *  the view's height, or of its width when the view is taller than wide (a phone). */
   private framing(): { height: number; distance: number } {
-    const height = frameLayout ? upperBody(frameLayout).height : 1.75;
+    const known = currentLayout();
+    const height = known ? upperBody(known).height : 1.75;
     const halfTan = Math.tan(THREE.MathUtils.degToRad(FOV / 2));
     const byHeight = height / (FRAME_SHARE * 2 * halfTan);
     // A stride (about the figure's height) must also fit across a narrow view.
@@ -650,8 +524,9 @@ export class WalkerScene {
 
   /** Poses the body at the current time of the shown walk, or standing when there is none. */
   private pose(): void {
-    if (!frameLayout || this.legs.length === 0) return;
-    const { thigh, shin } = frameLayout;
+    const known = currentLayout();
+    if (!known || this.legs.length === 0) return;
+    const { thigh, shin } = known;
     const frames = this.frames;
     this.legs.forEach((leg, side) => {
       const [hipX, hipY, kneeX, kneeY, footX, footY] = frames ? this.legAt(this.time, side) : [0, thigh + shin, side === 0 ? 0.02 : -0.02, shin, side === 0 ? 0.03 : -0.03, 0];
