@@ -10,6 +10,7 @@ import type { NetworkWalk } from '../evolve/worker/facade';
 import { el } from '../lib/dom';
 import { onLangChange, t, type MessageKey } from '../lib/i18n';
 import { LEFT_LEG_COLOR, RIGHT_LEG_COLOR } from '../walker/shared/colors';
+import type { WalkerPart } from '../walker/shared/playback';
 import './network.css';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
@@ -35,12 +36,6 @@ const PNG_SCALE = 3;
 /** A node's place in a leg: 0 touch, 1 hip-front, 2 hip-back, 3 knee-back, 4..8 hidden, 8 hip
  *  actuator, 9 knee actuator (the kernel's numbering, kernel::network). */
 type Kind = 'touch' | 'hipFront' | 'hipBack' | 'kneeBack' | 'hidden' | 'hipActuator' | 'kneeActuator';
-
-/** The part of the walker a node belongs to, marked there while the node is pointed at. */
-export interface WalkerPart {
-  leg: 0 | 1;
-  joint: 'hip' | 'knee' | 'foot';
-}
 
 /** What tests read: the frame on show, the lit nodes as a 20-character 0/1 string in node order,
  *  and the four targets (rad) as drawn. */

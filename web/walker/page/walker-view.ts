@@ -5,12 +5,11 @@ import * as Comlink from 'comlink';
 import { onLangChange, t } from '../../lib/i18n';
 import type { RenderWorkerApi } from '../worker/render-worker';
 import { kernelFacts, type FrameLayout } from '../../lib/kernel-facts';
-import type { Playback, ViewReport } from '../shared/playback';
+import type { Playback, ViewReport, WalkerPart } from '../shared/playback';
 import { startCanvasView } from '../../lib/canvas-worker';
 import { forwardPointerEvents } from '../shared/pointer-proxy';
 import { mountViewBar, type ViewBar } from './view-bar';
 import { listenViewKeys, type ViewMove } from '../shared/view-keys';
-import type { WalkerPart } from '../../network/network-view';
 import './view.css';
 
 declare global {

@@ -1,6 +1,7 @@
 // What the walker's scene reports of itself: its playback clock (the view bar, the export's
 // recording, the tests) and its camera and framing (the tests). Apart from the scene so the page
-// reads these without three.js.
+// reads these without three.js; and the parts of the walker a view marks (the network view's
+// node pointed at).
 
 /** What the page shows over the view (time, stance foot), sent back from the scene. */
 export interface Playback {
@@ -36,4 +37,11 @@ export interface ViewReport {
   stepLabelsOverWalker: number;
   /** The joint or foot marked for the network view's node pointed at ("0:foot": left foot), or null. */
   mark: string | null;
+}
+
+/** A part of the walker: a joint or the foot of one leg (0 left, 1 right), marked on the walker
+ *  while the network view's node of it is pointed at. */
+export interface WalkerPart {
+  leg: 0 | 1;
+  joint: 'hip' | 'knee' | 'foot';
 }

@@ -11,7 +11,7 @@ import { BODY_COLOR, LEFT_LEG_COLOR, RIGHT_LEG_COLOR } from './colors';
 import { LegTrail, STEP_LABEL_TEXT_SHARE, buildUpperBody, sizeStepLabel, stepLabel, stepLabelWidth, upperBody } from './figure';
 import type { ElementProxy } from './pointer-proxy';
 import type { ViewMove } from './view-keys';
-import type { Playback, ViewReport } from './playback';
+import type { Playback, ViewReport, WalkerPart } from './playback';
 import { currentLayout, disposeSprite, labelSprite, layout, makeTextCanvas, lightScene, makeRenderer, placeSegment, sampleTrace, setFrameLayout, type AnyCanvas, type Leg } from './scene-parts';
 
 export { currentLayout, setFrameLayout } from './scene-parts';
@@ -267,7 +267,7 @@ export class WalkerScene {
   }
 
   /** Marks one leg's hip, knee or foot (the network view's node pointed at), or nothing. */
-  setMark(part: { leg: 0 | 1; joint: 'hip' | 'knee' | 'foot' } | null): void {
+  setMark(part: WalkerPart | null): void {
     this.markPart = part;
     this.marker.visible = part !== null;
     this.dirty = true;

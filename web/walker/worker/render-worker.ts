@@ -5,6 +5,7 @@ import type { FrameLayout } from '../../lib/kernel-facts';
 import { WalkerScene, type Playback } from '../shared/scene';
 import { ElementProxy, type ForwardedEvent } from '../shared/pointer-proxy';
 import type { ViewMove } from '../shared/view-keys';
+import type { WalkerPart } from '../shared/playback';
 import { nextFrame } from '../shared/next-frame';
 
 let scene: WalkerScene | null = null;
@@ -54,7 +55,7 @@ const api = {
   seekPhase(phase: number): void {
     need().seekPhase(phase);
   },
-  setMark(part: { leg: 0 | 1; joint: 'hip' | 'knee' | 'foot' } | null): void {
+  setMark(part: WalkerPart | null): void {
     need().setMark(part);
   },
   setTrail(on: boolean): void {
