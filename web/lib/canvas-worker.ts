@@ -52,6 +52,7 @@ export async function startCanvasWorker<T extends CanvasWorkerApi>(
 export interface CanvasStart<T extends CanvasWorkerApi, B> {
   /** The worker's name in messages ("render", "chart"). */
   what: string;
+  /** The view's canvases: one is handed to the worker's `init` as itself, several as a list. */
   canvases: HTMLCanvasElement[];
   width: number;
   height: number;
@@ -73,7 +74,8 @@ export async function startCanvasView<T extends CanvasWorkerApi, B>(start: Canva
   if (!canDrawOffscreen()) return start.onPage(start.canvases);
   const worker = start.worker();
   try {
-    const api = await startCanvasWorker<T>(worker, start.canvases, start.width, start.height, start.what, ...(start.rest ?? []));
+    const handed = start.canvases.length === 1 ? start.canvases[0]! : start.canvases;
+    const api = await startCanvasWorker<T>(worker, handed, start.width, start.height, start.what, ...(start.rest ?? []));
     return start.inWorker(api, () => {
       api[Comlink.releaseProxy]();
       worker.terminate();
