@@ -68,20 +68,22 @@ export function mountCourse(parts: PageParts): Course {
 
   const population = new PopulationChart($('chart').closest<HTMLElement>('.chart-card')!);
   parts.chart.onCursor((g) => population.follow(g));
-  const target = (): number => parts.run.settings?.target ?? parts.defaults.target;
+  // The step length the dots are drawn against is the run's own (its trial, as the kernel made
+  // it); before any run, the settings' default.
   let last = -1;
   controller.listen({
     generation(event) {
-      // A generation at or before the last one is a new run (or a restart): the view starts over.
-      if (event.generation <= last) population.reset(target());
+      // A run's first generation, or one at or before the last (a new run, a restart): the view
+      // starts over at the run's step length.
+      if (last < 0 || event.generation <= last) population.reset(event.trial.target);
       last = event.generation;
       const size = Math.round(event.metrics.length / (event.bestMetricsRaw.length || 1));
-      population.push(event.generation, event.metrics, size, target(), event.picked);
+      population.push(event.generation, event.metrics, size, event.trial.target, event.picked);
     },
     state(state) {
       if (state !== 'ready') return;
       last = -1;
-      population.reset(target());
+      population.reset(parts.defaults.target);
     },
   });
 

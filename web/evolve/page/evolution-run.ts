@@ -64,7 +64,7 @@ export class EvolutionRun {
     private readonly id: number,
     readonly settings: RunSettings,
     /** The run's trial as the kernel made it: each generation is evaluated at it, untouched. */
-    private readonly trial: Trial,
+    private readonly trial_: Trial,
     private population: Uint8Array | null,
     private archived_: number,
     generation: number,
@@ -83,6 +83,11 @@ export class EvolutionRun {
   static async start(service: RunService, settings: RunSettings, start?: RunStart, picks: readonly RunPick[] = []): Promise<EvolutionRun> {
     const first = await service.runStart(settings, start);
     return new EvolutionRun(service, first.id, { ...settings }, first.trial, first.population, first.archived, first.generation, first.generations, picks);
+  }
+
+  /** The run's trial as the kernel made it (a copy): what its generations are evaluated at. */
+  get trial(): Trial {
+    return { ...this.trial_ };
   }
 
   /** The run's generations now: the asked number, plus `moreGenerations()` for each pick at an
@@ -211,7 +216,7 @@ export class EvolutionRun {
       let metrics: Float64Array;
       try {
         // The run's trial goes out with the generation and comes back with its metrics.
-        const evaluated = await evaluator.evaluate(this.population, this.trial);
+        const evaluated = await evaluator.evaluate(this.population, this.trial_);
         metrics = evaluated.metrics;
         g = await this.service.runAdvance(this.id, evaluated);
       } finally {

@@ -4,7 +4,7 @@
 import { asError, isWorkerFault } from '../../lib/errors';
 import type { ArchiveParts } from '../worker/facade';
 import { EvolutionRun, type GaStart, type GenerationResult } from './evolution-run';
-import { Metric, kernelFacts, metricsAt, type GaitMetrics } from '../../lib/kernel-facts';
+import { Metric, kernelFacts, metricsAt, type GaitMetrics, type Trial } from '../../lib/kernel-facts';
 import { WorkerPool, type WorkerFault } from './pool';
 import { service } from './service';
 import { ETA_WINDOW, generationWork, remainingSeconds, type GenerationCost } from './eta';
@@ -60,6 +60,8 @@ export interface GenerationEvent {
   /** How many of this generation's first individuals are the person's picks (it was bred from
    *  them; 0 otherwise). */
   picked: number;
+  /** The run's trial as the kernel made it (its step length is what every view draws against). */
+  trial: Trial;
   /** Where to resume if the page goes away now (null once the last generation is done). */
   checkpoint: RunCheckpoint | null;
 }
@@ -303,7 +305,7 @@ export class RunController {
           return;
         }
         if (next.done) break;
-        await this.report(pool, next.value, settings, id);
+        await this.report(pool, next.value, settings, id, evolution.trial);
         if (id !== this.runId) return;
         if (this.pauseRequested) {
           this.pauseRequested = false;
@@ -432,7 +434,7 @@ export class RunController {
     this.pool?.evaluationsPerWorker.fill(0);
   }
 
-  private async report(pool: WorkerPool, result: GenerationResult, settings: Settings, id: number): Promise<void> {
+  private async report(pool: WorkerPool, result: GenerationResult, settings: Settings, id: number, trial: Trial): Promise<void> {
     const stride = pool.metricsLen;
     const excluded = result.bestMetrics[Metric.excluded]!;
     const reason = excluded === 0 ? '' : (kernelFacts().exclusionReasons[excluded] ?? '');
@@ -506,6 +508,7 @@ export class RunController {
       metrics: result.metrics,
       // Generation K + 1 is bred from a pick at K, which leads it unchanged (kernel::ga).
       picked: this.evolution?.picks.find((p) => p.generation === result.generation - 1)?.codes.length ?? 0,
+      trial,
       checkpoint: result.next ? checkpointOf(settings, { generation: result.generation + 1, population: result.next }, this.history, bestCode, this.evolution, generations) : null,
     };
     this.lastCheckpoint = event.checkpoint;
