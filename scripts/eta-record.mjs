@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // Records what a real run's generations cost in the browser, for the time left's deterministic
-// test (tests/unit/eta.test.ts judges web/engine/eta.ts against these timings, so its verdict no
+// test (tests/unit/eta.test.ts judges web/evolve/page/eta.ts against these timings, so its verdict no
 // longer rides the machine's load on the day the suite runs). Opens the built app in headless
 // Chromium, runs `?pop=6000&gens=12&seed=1&workers=2` (after a short warm-up run) and writes each
 // generation's running time (ms), physics work and simulated seconds, as the page measured them

@@ -1,5 +1,5 @@
 // The time left in a real run in the browser, judged on what the code controls: every
-// generation's prediction is the estimator (web/engine/eta.ts) applied to the costs the page
+// generation's prediction is the estimator (web/evolve/page/eta.ts) applied to the costs the page
 // itself measured, the physics work it prices is the kernel's (the same numbers as the run in
 // Node), and it falls to 0 at the end. How close a prediction comes to the time the rest of the
 // run then took depends on the machine's other work too, so it is printed here, and judged

@@ -249,7 +249,7 @@ describe('the walker view', () => {
     await expect.poll(() => page.locator('.view-phase').textContent(), { timeout: 10_000 }).toBe('25%');
     await expect.poll(() => page.locator('button.view-play').textContent(), { timeout: 10_000 }).toBe('Play');
     // The cursor is drawn on the chart: a dark vertical line at a quarter of the plot's width
-    // (the plot spans x = 44 to width - 10 and y = 8 to height - 34, web/chart/draw.ts).
+    // (the plot spans x = 44 to width - 10 and y = 8 to height - 34, web/chart/shared/draw.ts).
     await page.locator('#cycle').scrollIntoViewIfNeeded();
     const knee = (await page.locator('#cycle-knee').boundingBox())!;
     const at = 44 + 0.25 * (knee.width - 54);

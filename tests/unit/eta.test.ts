@@ -1,4 +1,4 @@
-// The time left (web/engine/eta.ts) is within 25% of what the run really took from generation 5
+// The time left (web/evolve/page/eta.ts) is within 25% of what the run really took from generation 5
 // on: over a real run's growth of physics work (the kernel in Node, its walkers living longer
 // generation by generation) costed as a browser spends it, and over a synthetic run whose cost
 // rises and saturates and whose timings jitter, one generation twice as slow. The old estimate

@@ -1,4 +1,4 @@
-// The run's history (web/engine/history.ts): every generation it is given, as points, in columns
+// The run's history (web/evolve/page/history.ts): every generation it is given, as points, in columns
 // sized once for the run; exclusion counts by code; a saved run restored and continued.
 import { describe, expect, it } from 'vitest';
 import { EXCLUSION_CODES, RunHistory, type HistoryPoint } from '../../web/evolve/page/history';

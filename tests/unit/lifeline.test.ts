@@ -1,5 +1,5 @@
 // A worker's calls fail together when the worker dies, and a settled call leaves nothing behind
-// (web/engine/lifeline.ts; the page's heap grew by one reaction per call before it).
+// (web/evolve/page/lifeline.ts; the page's heap grew by one reaction per call before it).
 import { describe, expect, it } from 'vitest';
 import { Lifeline } from '../../web/evolve/page/lifeline';
 

@@ -1,4 +1,4 @@
-// The walker view's keys (web/view/view-keys.ts): which key does what, and which are left to the
+// The walker view's keys (web/walker/shared/view-keys.ts): which key does what, and which are left to the
 // page and the browser (the e2e view test presses them on the page).
 import { describe, expect, it } from 'vitest';
 import { viewKeyAction } from '../../web/walker/shared/view-keys';

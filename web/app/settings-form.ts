@@ -1,6 +1,6 @@
-// The settings form: the run's settings (engine/settings.ts) in their fields, from the URL first
+// The settings form: the run's settings (evolve/shared/settings.ts) in their fields, from the URL first
 // (a number out of bounds clamped, with a notice), checked as they are typed with a message at
-// each field, the step slider and the paper's presets. The rules are engine/settings.ts's; this
+// each field, the step slider and the paper's presets. The rules are evolve/shared/settings.ts's; this
 // file only moves text between them and the page.
 import {
   SPECS,

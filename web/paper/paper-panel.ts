@@ -22,7 +22,7 @@ export interface PaperHooks {
   lineup(box: HTMLElement, message: (text: string) => void): PaperLineup;
 }
 
-/** What paper mode shows its walks with: the gallery's lineup (web/gallery/lineup-show.ts). */
+/** What paper mode shows its walks with: the gallery's lineup (web/gallery/page/lineup-show.ts). */
 export interface PaperLineup {
   /** Shows `genomes` with their labels, unless `current()` says a newer request took over. */
   show(genomes: Uint8Array[], labels: string[], current: () => boolean): Promise<void>;

@@ -1,5 +1,5 @@
 // A "Share run" link's `?picks=` text, read as `sanwalk evolve --picks K:CODE,CODE;K2:CODE` reads
-// it (the run writes it: engine/picks.ts `picksText`). Reading never throws: a damaged one is an
+// it (the run writes it: evolve/page/picks.ts `picksText`). Reading never throws: a damaged one is an
 // error saying what is wrong, and the genome codes in it are checked by the kernel when the run
 // starts (link-picks.ts).
 import { MAX_FAVOURITES, type RunPick } from '../evolve/page/picks';

@@ -17,13 +17,13 @@ export interface ExportHooks {
   history(): readonly HistoryRow[];
   /** Both chart panels with their titles and legends as one PNG (web/chart). */
   chartPng(): Promise<Blob>;
-  /** The gait-cycle chart of the gait shown as one PNG (web/chart/cycle-chart.ts). */
+  /** The gait-cycle chart of the gait shown as one PNG (web/chart/page/cycle-chart.ts). */
   cyclePng(): Promise<Blob>;
   /** Whether the gait-cycle chart has a walk on it. */
   hasCycle(): boolean;
   /** The walker view, or null when WebGL could not start. */
   view(): RecordableView | null;
-  /** The stick-figure strip of the gait shown (web/view/strip.ts): its SVG (null: none yet). */
+  /** The stick-figure strip of the gait shown (web/walker/page/strip.ts): its SVG (null: none yet). */
   strip(): { svg(): string | null; png(): Promise<Blob> };
 }
 

@@ -7,7 +7,7 @@
 import * as THREE from 'three';
 import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
 import type { FrameLayout } from '../../lib/kernel-facts';
-/** The view's walker colours (web/view/scene.ts), so the export looks like the page. */
+/** The view's walker colours (web/walker/shared/scene.ts), so the export looks like the page. */
 const NEAR_COLOR = 0xff5a1f;
 const FAR_COLOR = 0xe0450f;
 const JOINT_COLOR = 0x2b3442;

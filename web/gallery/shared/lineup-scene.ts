@@ -1,7 +1,7 @@
 // Several walks side by side in one three.js scene: the gallery's walks of one run, or paper
 // mode's five step lengths. Each walker walks on its own treadmill (the scene follows each hip,
 // and the ground marks under it slide by at its speed) so gaits of different speeds stay next
-// to each other and can be compared stride for stride. Free of the DOM like view/scene.ts, so
+// to each other and can be compared stride for stride. Free of the DOM like walker/shared/scene.ts, so
 // it renders into an OffscreenCanvas in a worker (lineup-worker.ts) or on the page.
 import * as THREE from 'three';
 import type { FrameLayout } from '../../lib/kernel-facts';

@@ -100,7 +100,7 @@ export const en = {
   excludedNone: 'No individual excluded',
   excludedSummary: 'Left out in generation {g}: {fell} fell, {blew} broke the simulation, {sank} put a foot into the ground',
   settingClamped: '{field} {value} from the link is outside {min}–{max}; using {used}.',
-  // Export menu (web/export/menu.ts)
+  // Export menu (web/export/page/menu.ts)
   export: 'Export',
   exportForGait: 'The gait shown, for animation tools.',
   exportNoGait: 'No gait yet: evolve one or open a genome link.',
