@@ -26,7 +26,13 @@ export class StripCard {
   private readonly note: HTMLElement;
   private readonly caption: HTMLElement;
   private readonly image: HTMLImageElement;
+  /** The blob URL of the strip now (the one `png()` reads). */
   private url = '';
+  /** The blob URL the image shows or is loading, and the latest one waiting for that load to end:
+   *  an image's load is never cut off (a new `src`, or revoking the URL it is still reading,
+   *  aborts the request), and a URL is revoked once no image needs it. */
+  private shownUrl = '';
+  private nextUrl: string | null = null;
   private current: StripStatus = Object.freeze({ code: '', figures: 0, error: '' });
 
   /** A card after `after` (the gait-cycle card). */
@@ -40,6 +46,9 @@ export class StripCard {
     const box = el('div', 'strip-box', root);
     this.image = el('img', 'strip-image', box);
     this.image.hidden = true;
+    const loaded = (): void => this.loaded();
+    this.image.addEventListener('load', loaded);
+    this.image.addEventListener('error', loaded);
     this.caption = el('p', 'strip-caption', root);
     this.relabel();
     onLangChange(() => this.relabel());
@@ -87,12 +96,33 @@ export class StripCard {
   private set(svg: string | null, status: StripStatus): void {
     this.svgText = svg;
     this.current = status;
-    if (this.url) URL.revokeObjectURL(this.url);
     this.url = svg ? URL.createObjectURL(new Blob([svg], { type: 'image/svg+xml' })) : '';
     this.image.hidden = svg === null;
-    if (svg) this.image.src = this.url;
-    else this.image.removeAttribute('src');
+    this.display(this.url);
     this.relabel();
+  }
+
+  /** Puts `url` ('' for none) in the image at once if it is not loading, else after its load. */
+  private display(url: string): void {
+    const loading = this.shownUrl !== '' && !this.image.complete;
+    if (loading) {
+      if (this.nextUrl) URL.revokeObjectURL(this.nextUrl);
+      this.nextUrl = url;
+      return;
+    }
+    const old = this.shownUrl;
+    this.shownUrl = url;
+    if (url) this.image.src = url;
+    else this.image.removeAttribute('src');
+    if (old) URL.revokeObjectURL(old);
+  }
+
+  /** The image's load ended: the strip that came meanwhile goes in. */
+  private loaded(): void {
+    if (this.nextUrl === null) return;
+    const next = this.nextUrl;
+    this.nextUrl = null;
+    this.display(next);
   }
 
   private relabel(): void {
