@@ -221,7 +221,7 @@ export const en = {
   exportCyclePngHint: 'The hip and knee gait-cycle chart as an image',
   exportCycleCsv: 'Gait cycle CSV',
   exportCycleCsvHint: 'Hip and knee angles over one stride with the normal band, as `sanwalk replay CODE --cycle FILE.csv` writes them',
-  // The walker view (web/view/).
+  // The walker view (web/walker/).
   viewReset: 'Reset view',
   viewResetHint: 'Back to the side view that follows the walker (on the view: 0 or Home). Drag or the arrow keys to orbit, scroll, pinch or + and - to zoom, right-drag or two fingers to pan.',
   viewCanvasLabel: 'The walker seen from the side: left leg blue, right leg orange. Drag to orbit, scroll to zoom.',
