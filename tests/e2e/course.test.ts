@@ -206,6 +206,8 @@ describe('the network view', () => {
     await page.mouse.move(0, 0);
     await page.waitForFunction(() => (window as unknown as { __sanwalkView: { mark: string | null } }).__sanwalkView.mark === null, undefined, { timeout: 10_000 });
     await page.locator('#lang').selectOption('ja');
+    // The Japanese words are fetched when first chosen: the page switches once they are in.
+    await page.waitForFunction(() => document.documentElement.lang === 'ja', undefined, { timeout: 10_000 });
     await page.locator('.network-node[data-node="19"]').focus();
     await expect(page.locator('.network-caption').textContent()).resolves.toMatch(/^膝アクチュエータ \(右\): オ[ンフ] \(出力 [01]\); 目標角度 -?\d+°$/);
     expect(await page.locator('.network-node[data-node="19"]').getAttribute('aria-label')).toMatch(/^膝アクチュエータ \(右\)/);
