@@ -1,4 +1,4 @@
-// The time left (web/engine/eta.ts) is within 25% of what the run really took from generation 5
+// The time left (web/evolve/page/eta.ts) is within 25% of what the run really took from generation 5
 // on: over a real run's growth of physics work (the kernel in Node, its walkers living longer
 // generation by generation) costed as a browser spends it, and over a synthetic run whose cost
 // rises and saturates and whose timings jitter, one generation twice as slow. The old estimate
@@ -66,7 +66,7 @@ describe('the time left', () => {
     const { rateHz } = kernelFacts();
     const costs: GenerationCost[] = [];
     const stride = metricsLen();
-    for await (const g of evolveInNode(1, { target: 0.5, population, generations: 20, seed: 1, seconds })) {
+    for await (const g of evolveInNode(1, { target: 0.5, population, generations: 20, seed: 1 })) {
       const { work, simulated } = generationWork(g.metrics, stride, rateHz);
       // As in Chromium: in proportion to the integrations, about 0.3 µs each on two workers.
       costs.push({ ms: 0.0003 * work, work, simulated });

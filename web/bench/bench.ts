@@ -5,7 +5,7 @@
 // Every run goes through the app's own worker pool and GA loop, so it measures what users get.
 import wasmUrl from '../../wasm/pkg/sanwalk_wasm_bg.wasm?url';
 import { facade } from '../evolve/worker/facade';
-import { EvolutionRun, type GaSettings, type GenerationResult } from '../evolve/page/evolution-run';
+import { EvolutionRun, type RunSettings, type GenerationResult } from '../evolve/page/evolution-run';
 import { decodeCode, genomeBytes, initKernel, initialPopulation, trial, walks } from '../evolve/worker/kernel';
 import { Metric, kernelFacts } from '../lib/kernel-facts';
 import { type PoolUsage, WorkerPool } from '../evolve/page/pool';
@@ -170,7 +170,7 @@ function poolSizes(cores: number): number[] {
 
 /** A run as the page drives it: the kernel's Evolution (here on this page's own kernel, as the
  *  service instance would hold it), its generations evaluated on `pool`. */
-async function* evolve(pool: WorkerPool, settings: GaSettings): AsyncGenerator<GenerationResult, void, void> {
+async function* evolve(pool: WorkerPool, settings: RunSettings): AsyncGenerator<GenerationResult, void, void> {
   const run = await EvolutionRun.start(facade, settings);
   try {
     yield* run.generations(pool);
@@ -182,7 +182,7 @@ async function* evolve(pool: WorkerPool, settings: GaSettings): AsyncGenerator<G
 /** Seconds until the first generation whose best walks, or null within `generations`. */
 async function timeToWalk(pool: WorkerPool, seed: number, generations: number): Promise<{ seconds: number | null; generation: number | null }> {
   const t0 = performance.now();
-  for await (const g of evolve(pool, { target: 0.5, population: 1000, generations, seed, seconds: kernelFacts().evaluationSeconds })) {
+  for await (const g of evolve(pool, { target: 0.5, population: 1000, generations, seed })) {
     if (g.bestMetrics[Metric.distance]! > 0 && walks(g.bestGenome, 0.5)) {
       return { seconds: (performance.now() - t0) / 1000, generation: g.generation };
     }
@@ -202,7 +202,7 @@ async function paperRun(pool: WorkerPool, paper: { population: number; generatio
   let firstWalk = null as null | { seconds: number; generation: number };
   let [waitingMs, evaluatingMs, busyMs, worst, worstGeneration] = [0, 0, 0, 0, 0];
   pool.lastUsage = null;
-  for await (const g of evolve(pool, { target: 0.5, ...paper, seed: 1, seconds: kernelFacts().evaluationSeconds })) {
+  for await (const g of evolve(pool, { target: 0.5, ...paper, seed: 1 })) {
     last = g;
     const use = pool.lastUsage as PoolUsage | null;
     pool.lastUsage = null;
