@@ -2,6 +2,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { defineConfig, type Plugin } from 'vite';
+import { VitePWA } from 'vite-plugin-pwa';
 import { exampleWalk } from './scripts/example-walk.mjs';
 import { withoutNames } from './scripts/wasm-names.mjs';
 
@@ -39,9 +40,60 @@ function kernelWithoutNames(): Plugin {
   };
 }
 
+/** Offline after a first visit, and installable: Workbox's service worker (`sw.js`) precaches the
+ *  built site (the page, its scripts and styles, the kernel's wasm, the workers, the icons and the
+ *  Japanese words) and answers every navigation with the precached page, so a reload with no
+ *  network shows the app and runs it. The page registers it after load (web/lib/offline.ts), so
+ *  the first screen loads nothing more; a new deployment's worker waits until the person takes
+ *  it ("a new version: reload"). Everything is relative to the worker's own folder, so the site
+ *  works offline under any sub-path. */
+function offline(): Plugin[] {
+  return VitePWA({
+    strategies: 'generateSW',
+    registerType: 'prompt',
+    // web/lib/offline.ts registers it (after load, with the update offer in the page's words).
+    injectRegister: false,
+    filename: 'sw.js',
+    manifestFilename: 'manifest.webmanifest',
+    // The icons are in public/ and so in the precache's glob already.
+    includeManifestIcons: false,
+    manifest: {
+      id: './',
+      name: 'sanwalk — evolving human walking',
+      short_name: 'sanwalk',
+      description: 'Human walking gaits evolved by a genetic algorithm, in your browser.',
+      lang: 'en',
+      start_url: './',
+      scope: './',
+      display: 'standalone',
+      background_color: '#f4f6fa',
+      theme_color: '#1c2533',
+      icons: [
+        { src: 'icon-192.png', sizes: '192x192', type: 'image/png' },
+        { src: 'icon-512.png', sizes: '512x512', type: 'image/png' },
+        { src: 'icon-maskable-512.png', sizes: '512x512', type: 'image/png', purpose: 'maskable' },
+        { src: 'favicon.svg', sizes: 'any', type: 'image/svg+xml' },
+      ],
+    },
+    workbox: {
+      globPatterns: ['**/*.{html,js,css,wasm,svg,png,woff,woff2,ttf,webmanifest}'],
+      // The benchmark page is a tool, not the app: not cached for offline use.
+      globIgnores: ['bench.html', 'assets/bench-*'],
+      // The kernel's wasm and three.js are well over Workbox's 2 MiB default for one file.
+      maximumFileSizeToCacheInBytes: 16 * 1024 * 1024,
+      // A link's query (?embed=1, ?step=0.3, ?show=network) is the same page.
+      ignoreURLParametersMatching: [/.*/],
+      navigateFallback: 'index.html',
+      navigateFallbackDenylist: [/bench\.html$/],
+      cleanupOutdatedCaches: true,
+      clientsClaim: true,
+    },
+  });
+}
+
 export default defineConfig({
   base: './',
-  plugins: [exampleWalkModule(), kernelWithoutNames()],
+  plugins: [exampleWalkModule(), kernelWithoutNames(), ...offline()],
   publicDir: 'public',
   build: {
     outDir: 'dist',

@@ -1,7 +1,9 @@
 // The sensor-actuator network seen working (issue 23), drawn as in the paper's figure 1: each leg's
 // 4 sensors, 4 hidden nodes and 2 actuators, the right leg the left's mirror image about the
 // middle, so mirror-symmetric pairs sit face to face; each connection by its weight (green solid
-// positive, red dashed negative, thicker for ±2, zero weights left out). A node is lit while the
+// positive, red dashed negative, ±2 thick and strong, ±1 thin and faint, zero weights left out;
+// a node pointed at or focused brings out its own connections, each with its weight written on
+// it, and lists them under the figure; every label sits above the lines). A node is lit while the
 // kernel says its binary output is 1 (`networkTrace`, the frames of `sanwalk replay --network`),
 // at the frame the walker view shows; each actuator shows its current target angle. SVG, one
 // <circle> a node, drawn with attributes only (no stylesheet), so the same markup prints,
@@ -27,8 +29,12 @@ const LIT = '#ffc21a';
 const UNLIT = '#ffffff';
 const POSITIVE = '#1f8a4c';
 const NEGATIVE = '#c8362f';
-/** A connection's opacity while its source is off, on, and when its node is pointed at. */
-const EDGE_OPACITY = { off: 0.12, on: 0.5, focus: 0.95, dim: 0.04 } as const;
+/** A source's connections' opacity while it is off and on (the group's `opacity`), and each
+ *  connection's own by its weight's strength, when its node is pointed at, and when another is. */
+const GROUP_OPACITY = { off: 0.3, on: 0.85 } as const;
+const EDGE_OPACITY = { weak: 0.3, strong: 0.8, focus: 0.95, dim: 0.04 } as const;
+/** A white outline behind every label, so a label reads over the lines it sits on. */
+const HALO = { stroke: '#ffffff', 'stroke-width': 3, 'stroke-linejoin': 'round', 'paint-order': 'stroke' } as const;
 /** The PNG's pixels per SVG unit. */
 const PNG_SCALE = 3;
 
@@ -53,6 +59,8 @@ export interface NetworkStatus {
   readonly circles: number;
   readonly connections: number;
   readonly focused: string;
+  /** The weights written on the connections of the node pointed at, in drawing order. */
+  readonly weights: readonly string[];
 }
 
 function kindOf(k: number): Kind {
@@ -108,12 +116,13 @@ function targetNode(t: number): number {
 
 /** The path of a connection from node a to node b: a loop for a self-connection, a curve
  *  otherwise, bent to the left of its direction so a -> b and b -> a stay apart. */
-function edgePath(a: number, b: number): string {
+/** A connection's path and the point halfway along it, where its weight is written. */
+function edgeGeometry(a: number, b: number): { d: string; mid: { x: number; y: number } } {
   const p = nodePosition(a);
   const q = nodePosition(b);
   if (a === b) {
     // A loop above the node (below it for the sensors' row, which has none).
-    return `M${p.x - 5} ${p.y - R + 1} C${p.x - 16} ${p.y - R - 20} ${p.x + 16} ${p.y - R - 20} ${p.x + 5} ${p.y - R + 1}`;
+    return { d: `M${p.x - 5} ${p.y - R + 1} C${p.x - 16} ${p.y - R - 20} ${p.x + 16} ${p.y - R - 20} ${p.x + 5} ${p.y - R + 1}`, mid: { x: p.x, y: p.y - R - 14 } };
   }
   const dx = q.x - p.x;
   const dy = q.y - p.y;
@@ -123,7 +132,14 @@ function edgePath(a: number, b: number): string {
   // End on the target's rim, where the arrowhead goes.
   const ex = q.x - ((q.x - cx) / Math.hypot(q.x - cx, q.y - cy)) * (R + 1);
   const ey = q.y - ((q.y - cy) / Math.hypot(q.x - cx, q.y - cy)) * (R + 1);
-  return `M${p.x.toFixed(1)} ${p.y.toFixed(1)} Q${cx.toFixed(1)} ${cy.toFixed(1)} ${ex.toFixed(1)} ${ey.toFixed(1)}`;
+  const d = `M${p.x.toFixed(1)} ${p.y.toFixed(1)} Q${cx.toFixed(1)} ${cy.toFixed(1)} ${ex.toFixed(1)} ${ey.toFixed(1)}`;
+  // The quadratic at t = 1/2.
+  return { d, mid: { x: 0.25 * p.x + 0.5 * cx + 0.25 * ex, y: 0.25 * p.y + 0.5 * cy + 0.25 * ey } };
+}
+
+/** A weight as written on its connection: +2, +1, −1, −2. */
+export function weightText(w: number): string {
+  return `${w > 0 ? '+' : '\u2212'}${Math.abs(w)}`;
 }
 
 function svg<K extends keyof SVGElementTagNameMap>(tag: K, attrs: Record<string, string | number>, parent?: Element): SVGElementTagNameMap[K] {
@@ -135,6 +151,9 @@ function svg<K extends keyof SVGElementTagNameMap>(tag: K, attrs: Record<string,
 
 const hex = (color: number): string => `#${color.toString(16).padStart(6, '0')}`;
 
+/** A connection's own opacity when no node is pointed at: a weak one (±1) faint. */
+const strength = (w: number): number => (Math.abs(w) >= 2 ? EDGE_OPACITY.strong : EDGE_OPACITY.weak);
+
 /** The network card: the SVG, a line naming the node pointed at, the SVG and PNG buttons. */
 export class NetworkView {
   readonly root: HTMLElement;
@@ -142,6 +161,12 @@ export class NetworkView {
   private readonly nodes: { g: SVGGElement; circle: SVGCircleElement; label: SVGTextElement }[] = [];
   private readonly edgeGroups: SVGGElement[] = [];
   private readonly targetTexts: SVGTextElement[] = [];
+  /** Labels drawn last, over the connections: the headings, the rows' names, the targets, and
+   *  the weights of the node pointed at. */
+  private weightLayer!: SVGGElement;
+  private readonly weightList: HTMLElement;
+  /** Every connection drawn: its ends and weight. */
+  private connectionList: { source: number; target: number; weight: number; path: SVGPathElement }[] = [];
   private readonly texts: { el: SVGTextElement | HTMLElement; key: MessageKey; values?: () => Record<string, string | number> }[] = [];
   private readonly caption: HTMLElement;
   private readonly note: HTMLElement;
@@ -177,6 +202,9 @@ export class NetworkView {
     this.root.append(this.svgRoot);
     this.caption = el('p', 'network-caption', this.root);
     this.caption.setAttribute('aria-live', 'polite');
+    this.weightList = el('p', 'network-weights', this.root);
+    this.weightList.id = 'network-weights';
+    this.weightList.hidden = true;
     this.note = el('p', 'network-note', this.root);
     this.build();
     this.relabel();
@@ -195,29 +223,12 @@ export class NetworkView {
       const m = svg('marker', { id: `network-${id}`, viewBox: '0 0 6 6', refX: 5, refY: 3, markerWidth: 5, markerHeight: 5, orient: 'auto' }, defs);
       svg('path', { d: 'M0 0 L6 3 L0 6 z', fill: color }, m);
     }
-    // The mirror axis and each half's leg.
+    // The mirror axis.
     svg('line', { x1: MID, y1: 22, x2: MID, y2: 226, stroke: '#9aa3b2', 'stroke-dasharray': '4 4', 'stroke-width': 1 }, s);
-    const heading = (x: number, key: MessageKey, color: string): void => {
-      const text = svg('text', { x, y: 16, 'text-anchor': 'middle', 'font-size': 12, 'font-weight': 600, fill: color }, s);
-      this.texts.push({ el: text, key });
-    };
-    heading(MID / 2, 'networkLeftLeg', hex(LEFT_LEG_COLOR));
-    heading(MID + MID / 2, 'networkRightLeg', '#c2410c');
-    const mirror = svg('text', { x: MID, y: 238, 'text-anchor': 'middle', 'font-size': 10, fill: '#5b6472' }, s);
-    this.texts.push({ el: mirror, key: 'networkMirror' });
-    // Row names, in the middle where the mirror leaves room.
-    for (const [row, key] of [
-      ['actuator', 'networkActuators'],
-      ['hidden', 'networkHidden'],
-      ['sensor', 'networkSensors'],
-    ] as const) {
-      const text = svg('text', { x: MID, y: ROW_Y[row] - 18, 'text-anchor': 'middle', 'font-size': 9, fill: '#5b6472' }, s);
-      this.texts.push({ el: text, key });
-    }
     // Connections under the nodes, one group per source so a lit source lights its own.
     const edgeLayer = svg('g', { 'aria-hidden': 'true', fill: 'none' }, s);
     for (let source = 0; source < 2 * NODES_PER_LEG; source++) {
-      this.edgeGroups.push(svg('g', { 'data-source': source, 'stroke-opacity': EDGE_OPACITY.off }, edgeLayer));
+      this.edgeGroups.push(svg('g', { 'data-source': source, opacity: GROUP_OPACITY.off }, edgeLayer));
     }
     // Nodes.
     for (let node = 0; node < 2 * NODES_PER_LEG; node++) {
@@ -227,7 +238,7 @@ export class NetworkView {
       const g = svg('g', { tabindex: 0, role: 'img', 'data-node': node, class: 'network-node' }, s);
       const circle = svg('circle', { cx: x, cy: y, r: R, fill: UNLIT, stroke: leg === 0 ? hex(LEFT_LEG_COLOR) : hex(RIGHT_LEG_COLOR), 'stroke-width': kind === 'hidden' ? 1.5 : 2.5 }, g);
       const below = y === ROW_Y.sensor;
-      const label = svg('text', { x, y: below ? y + R + 11 : y + 4, 'text-anchor': 'middle', 'font-size': below ? 9 : 9, fill: '#1d2430', 'pointer-events': 'none' }, g);
+      const label = svg('text', { x, y: below ? y + R + 11 : y + 4, 'text-anchor': 'middle', 'font-size': 9, fill: '#1d2430', 'pointer-events': 'none', ...(below ? HALO : {}) }, g);
       this.nodes.push({ g, circle, label });
       const focus = (): void => this.focus(node);
       g.addEventListener('pointerenter', focus);
@@ -235,12 +246,37 @@ export class NetworkView {
       g.addEventListener('pointerleave', () => this.focus(-1));
       g.addEventListener('blur', () => this.focus(-1));
     }
+    this.buildLabels();
+  }
+
+  /** The labels, after the connections and nodes in the SVG's order, so they are drawn over them. */
+  private buildLabels(): void {
+    const layer = svg('g', { 'pointer-events': 'none', 'data-layer': 'labels' }, this.svgRoot);
+    const heading = (x: number, key: MessageKey, color: string): void => {
+      const text = svg('text', { x, y: 16, 'text-anchor': 'middle', 'font-size': 12, 'font-weight': 600, fill: color, ...HALO }, layer);
+      this.texts.push({ el: text, key });
+    };
+    heading(MID / 2, 'networkLeftLeg', hex(LEFT_LEG_COLOR));
+    heading(MID + MID / 2, 'networkRightLeg', '#c2410c');
+    const mirror = svg('text', { x: MID, y: 238, 'text-anchor': 'middle', 'font-size': 10, fill: '#5b6472', ...HALO }, layer);
+    this.texts.push({ el: mirror, key: 'networkMirror' });
+    // Row names, in the middle where the mirror leaves room.
+    for (const [row, key] of [
+      ['actuator', 'networkActuators'],
+      ['hidden', 'networkHidden'],
+      ['sensor', 'networkSensors'],
+    ] as const) {
+      const text = svg('text', { x: MID, y: ROW_Y[row] - 18, 'text-anchor': 'middle', 'font-size': 9, fill: '#5b6472', ...HALO }, layer);
+      this.texts.push({ el: text, key });
+    }
     // The actuators' target angles, above each actuator.
     for (let a = 0; a < 4; a++) {
       const node = Math.floor(a / 2) * NODES_PER_LEG + 8 + (a % 2);
       const { x, y } = nodePosition(node);
-      this.targetTexts.push(svg('text', { x, y: y - R - 6, 'text-anchor': 'middle', 'font-size': 10, fill: '#1d2430', 'font-variant-numeric': 'tabular-nums' }, s));
+      this.targetTexts.push(svg('text', { x, y: y - R - 6, 'text-anchor': 'middle', 'font-size': 10, fill: '#1d2430', 'font-variant-numeric': 'tabular-nums', ...HALO }, layer));
     }
+    // (Said in words by the list under the figure.)
+    this.weightLayer = svg('g', { 'data-layer': 'weights', 'aria-hidden': 'true', 'font-size': 9, 'font-weight': 700, 'text-anchor': 'middle', 'font-variant-numeric': 'tabular-nums' }, layer);
   }
 
   /** Shows the network of a walk (null: none), from its first frame. */
@@ -249,24 +285,28 @@ export class NetworkView {
     this.frame = -1;
     for (const g of this.edgeGroups) g.replaceChildren();
     this.edges = 0;
+    this.connectionList = [];
     if (walk) {
       for (let source = 0; source < 2 * NODES_PER_LEG; source++) {
         for (let target = 0; target < TARGETS; target++) {
           const w = walk.weights[source * TARGETS + target]!;
           if (w === 0) continue;
           const to = targetNode(target);
-          svg(
+          const path = svg(
             'path',
             {
-              d: edgePath(source, to),
+              d: edgeGeometry(source, to).d,
               stroke: w > 0 ? POSITIVE : NEGATIVE,
               'stroke-width': Math.abs(w) === 2 ? 2.2 : 1,
+              'stroke-opacity': strength(w),
               'stroke-dasharray': w > 0 ? 'none' : '3 2',
               'marker-end': `url(#network-arrow-${w > 0 ? 'pos' : 'neg'})`,
               'data-target': to,
+              'data-weight': w,
             },
             this.edgeGroups[source],
           );
+          this.connectionList.push({ source, target: to, weight: w, path });
           this.edges++;
         }
       }
@@ -275,7 +315,10 @@ export class NetworkView {
       this.clock = { ...this.clock, time: 0, duration: (frames - 1) / fps, at: performance.now() };
     }
     this.root.dataset.ready = walk ? 'yes' : 'no';
+    const focused = this.focused;
+    this.focused = -1;
     this.paint(0);
+    this.focus(focused);
     this.relabel();
   }
 
@@ -302,6 +345,7 @@ export class NetworkView {
       circles: this.svgRoot.querySelectorAll('circle').length,
       connections: this.edges,
       focused: this.focused >= 0 ? this.nodeName(this.focused) : '',
+      weights: Array.from(this.weightLayer.children, (e) => e.textContent ?? ''),
     });
   }
 
@@ -398,7 +442,7 @@ export class NetworkView {
       const on = ((word >>> s) & 1) === 1;
       this.nodes[s]!.circle.setAttribute('fill', on ? LIT : UNLIT);
       this.nodes[s]!.g.dataset.lit = on ? '1' : '0';
-      this.edgeGroups[s]!.setAttribute('stroke-opacity', String(this.edgeOpacity(s, on)));
+      this.edgeGroups[s]!.setAttribute('opacity', String(this.edgeOpacity(s, on)));
       this.nodes[s]!.g.setAttribute('aria-label', this.nodeLabel(s));
     }
     const targets = this.targetsAt(frame);
@@ -413,7 +457,7 @@ export class NetworkView {
    *  connection then has its own). */
   private edgeOpacity(_source: number, on: boolean): number {
     if (this.focused >= 0) return 1;
-    return on ? EDGE_OPACITY.on : EDGE_OPACITY.off;
+    return on ? GROUP_OPACITY.on : GROUP_OPACITY.off;
   }
 
   /** Points at node s (-1: none): names it, brings out its connections in and out, and marks its
@@ -422,18 +466,43 @@ export class NetworkView {
     if (s === this.focused) return;
     this.focused = s;
     for (let source = 0; source < this.edgeGroups.length; source++) {
-      const g = this.edgeGroups[source]!;
-      g.setAttribute('stroke-opacity', String(this.edgeOpacity(source, ((this.litWord >>> source) & 1) === 1)));
-      // The node's connections out and in stand out; the others fade.
-      for (const path of g.children) {
-        if (s < 0) path.removeAttribute('stroke-opacity');
-        else path.setAttribute('stroke-opacity', String(source === s || Number(path.getAttribute('data-target')) === s ? EDGE_OPACITY.focus : EDGE_OPACITY.dim));
-      }
+      this.edgeGroups[source]!.setAttribute('opacity', String(this.edgeOpacity(source, ((this.litWord >>> source) & 1) === 1)));
+    }
+    // The node's connections out and in stand out, their weights written on them; the others fade.
+    this.weightLayer.replaceChildren();
+    for (const c of this.connectionList) {
+      const own = c.source === s || c.target === s;
+      c.path.setAttribute('stroke-opacity', String(s < 0 ? strength(c.weight) : own ? EDGE_OPACITY.focus : EDGE_OPACITY.dim));
+      if (!own) continue;
+      const { x, y } = edgeGeometry(c.source, c.target).mid;
+      const label = svg('text', { x: x.toFixed(1), y: (y + 3).toFixed(1), fill: c.weight > 0 ? POSITIVE : NEGATIVE, ...HALO }, this.weightLayer);
+      label.textContent = weightText(c.weight);
     }
     for (const [i, n] of this.nodes.entries()) n.circle.setAttribute('stroke-opacity', s < 0 || i === s ? '1' : '0.55');
     this.caption.textContent = s >= 0 ? this.nodeLabel(s) : t('networkPoint');
+    this.listWeights(s);
     const joint = s >= 0 ? PART[kindOf(s % NODES_PER_LEG)] : null;
     this.mark(s >= 0 && joint ? { leg: Math.floor(s / NODES_PER_LEG) as 0 | 1, joint } : null);
+  }
+
+  /** The node's connections in words under the figure, strongest first: what it drives and what
+   *  drives it, each with its weight. */
+  private listWeights(s: number): void {
+    const own = s >= 0 ? this.connectionList.filter((c) => c.source === s || c.target === s) : [];
+    this.weightList.hidden = own.length === 0 && s < 0;
+    if (s < 0) {
+      this.weightList.textContent = '';
+      return;
+    }
+    const list = (cs: typeof own, end: (c: (typeof own)[number]) => number): string =>
+      cs
+        .slice()
+        .sort((a, b) => Math.abs(b.weight) - Math.abs(a.weight))
+        .map((c) => `${this.nodeName(end(c))} ${weightText(c.weight)}`)
+        .join(', ') || t('networkWeightsNone');
+    const out = own.filter((c) => c.source === s);
+    const into = own.filter((c) => c.target === s);
+    this.weightList.textContent = `${t('networkWeightsOut', { list: list(out, (c) => c.target) })} ${t('networkWeightsIn', { list: list(into, (c) => c.source) })}`;
   }
 
   private nodeName(s: number): string {
@@ -472,6 +541,7 @@ export class NetworkView {
     pngButton!.setAttribute('aria-label', t('networkPngHint'));
     for (const b of this.buttons) b.disabled = !this.walk;
     this.caption.textContent = this.focused >= 0 ? this.nodeLabel(this.focused) : t('networkPoint');
+    this.listWeights(this.focused);
     this.note.textContent = this.walk ? t('networkKey') : t('networkNone');
   }
 

@@ -1,0 +1,77 @@
+// Offline after a first visit: registers the build's service worker (Workbox's `sw.js`, made by
+// vite-plugin-pwa, vite.config.ts) once the page has loaded, so its precaching never competes
+// with the first screen, and offers a new deployment when its worker is waiting ("a new
+// version: reload"); the page reloads only when the person takes it, so a run in progress is
+// never cut short by an update. Nothing here is needed for the page to work: where service
+// workers are off (a private window, a frame whose storage is blocked, the dev server) the page
+// simply is not cached.
+
+/** What the page is told. `offer(apply)`: a new version is ready, `apply()` reloads into it.
+ *  `ready()`: this visit's files are cached, so the next one works with no network. */
+export interface OfflineHooks {
+  offer(apply: () => void): void;
+  ready?(): void;
+}
+
+/** Where tests read the worker's state: 'off' (none), 'installing', 'ready' (cached), 'failed'. */
+export type OfflineState = 'off' | 'installing' | 'ready' | 'failed';
+
+let state: OfflineState = 'off';
+
+export function offlineState(): OfflineState {
+  return state;
+}
+
+/** Registers `./sw.js` after the page's load event (at once if it has loaded). */
+export function registerOffline(hooks: OfflineHooks): void {
+  if (import.meta.env.DEV || !('serviceWorker' in navigator)) return;
+  const start = (): void => void register(hooks);
+  if (document.readyState === 'complete') start();
+  else window.addEventListener('load', start, { once: true });
+}
+
+async function register(hooks: OfflineHooks): Promise<void> {
+  const container = navigator.serviceWorker;
+  state = 'installing';
+  let registration: ServiceWorkerRegistration;
+  try {
+    registration = await container.register('./sw.js');
+  } catch {
+    // Refused (storage blocked in a frame, an insecure origin): the page works as before.
+    state = 'failed';
+    return;
+  }
+  let applying = false;
+  container.addEventListener('controllerchange', () => {
+    // The first worker takes this page over (clientsClaim) with nothing to reload; a waiting one
+    // takes over because the person asked for the new version.
+    if (applying) location.reload();
+  });
+  const offer = (worker: ServiceWorker): void =>
+    hooks.offer(() => {
+      applying = true;
+      worker.postMessage({ type: 'SKIP_WAITING' });
+    });
+  // A worker that is installed while another controls this page is a new deployment.
+  const watch = (worker: ServiceWorker): void => {
+    const settle = (): void => {
+      if (worker.state === 'installed' && container.controller) offer(worker);
+      if (worker.state === 'activated' && !container.controller) state = 'ready';
+    };
+    worker.addEventListener('statechange', settle);
+    settle();
+  };
+  if (registration.waiting && container.controller) offer(registration.waiting);
+  if (registration.installing) watch(registration.installing);
+  registration.addEventListener('updatefound', () => {
+    if (registration.installing) watch(registration.installing);
+  });
+  void container.ready.then(() => {
+    state = 'ready';
+    hooks.ready?.();
+  });
+  // A page left open for a lesson still hears of a new deployment when it is looked at again.
+  document.addEventListener('visibilitychange', () => {
+    if (document.visibilityState === 'visible') registration.update().catch(() => {});
+  });
+}
