@@ -5,6 +5,8 @@
 // never cut short by an update. Nothing here is needed for the page to work: where service
 // workers are off (a private window, a frame whose storage is blocked, the dev server) the page
 // simply is not cached.
+import { el } from './dom';
+import { onLangChange, t } from './i18n';
 
 /** What the page is told. `offer(apply)`: a new version is ready, `apply()` reloads into it.
  *  `ready()`: this visit's files are cached, so the next one works with no network. */
@@ -23,7 +25,8 @@ export function offlineState(): OfflineState {
 }
 
 /** Registers `./sw.js` after the page's load event (at once if it has loaded). */
-export function registerOffline(hooks: OfflineHooks): void {
+export function registerOffline(hooks: OfflineHooks = { offer: offerUpdate }): void {
+  Object.defineProperty(window, '__sanwalkOffline', { value: offlineState, configurable: true });
   if (import.meta.env.DEV || !('serviceWorker' in navigator)) return;
   const start = (): void => void register(hooks);
   if (document.readyState === 'complete') start();
@@ -74,4 +77,30 @@ async function register(hooks: OfflineHooks): Promise<void> {
   document.addEventListener('visibilitychange', () => {
     if (document.visibilityState === 'visible') registration.update().catch(() => {});
   });
+}
+
+/** The offer in the page's message area: "A new version of sanwalk is ready", Reload, dismiss. */
+export function offerUpdate(apply: () => void, area: HTMLElement | null = document.getElementById('messages')): void {
+  if (!area || document.getElementById('update-offer')) return;
+  const item = el('div', 'message notice update-offer', area);
+  item.id = 'update-offer';
+  item.setAttribute('role', 'status');
+  const text = el('span', '', item);
+  const reload = el('button', 'update-reload', item);
+  reload.type = 'button';
+  reload.addEventListener('click', () => {
+    reload.disabled = true;
+    apply();
+  });
+  const close = el('button', 'dismiss', item);
+  close.type = 'button';
+  close.textContent = '\u00d7';
+  close.addEventListener('click', () => item.remove());
+  const relabel = (): void => {
+    text.textContent = t('updateReady');
+    reload.textContent = t('updateReload');
+    close.setAttribute('aria-label', t('dismiss'));
+  };
+  relabel();
+  onLangChange(relabel);
 }
