@@ -3,6 +3,7 @@
 import './app/style.css';
 import { startApp } from './app/app';
 import { errorMessage } from './lib/errors';
+import { registerOffline } from './lib/offline';
 
 startApp().catch((error: unknown) => {
   const box = document.getElementById('messages') ?? document.body;
@@ -12,3 +13,6 @@ startApp().catch((error: unknown) => {
   box.append(message);
   throw error;
 });
+// Offline after this visit: the service worker is registered once the page has loaded and gone
+// idle, so its caching never competes with the first screen.
+registerOffline();

@@ -62,10 +62,12 @@ describe('the network, read', () => {
         textsUnderLines: texts.filter((t) => !(lastPath.compareDocumentPosition(t) & Node.DOCUMENT_POSITION_FOLLOWING)).map((t) => t.textContent),
         weak: paths.filter((p) => Math.abs(Number(p.getAttribute('data-weight'))) === 1).map((p) => Number(p.getAttribute('stroke-opacity'))),
         strong: paths.filter((p) => Math.abs(Number(p.getAttribute('data-weight'))) === 2).map((p) => Number(p.getAttribute('stroke-opacity'))),
-        labels: texts.filter((t) => (t.textContent ?? '') !== '').map((t) => {
-          const r = t.getBoundingClientRect();
-          return { text: t.textContent, x: r.x, y: r.y, w: r.width, h: r.height };
-        }),
+        labels: texts
+          .filter((t) => (t.textContent ?? '') !== '')
+          .map((t) => {
+            const r = t.getBoundingClientRect();
+            return { text: t.textContent, x: r.x, y: r.y, w: r.width, h: r.height };
+          }),
       };
     });
     expect(drawn.paths).toBe(WEIGHTS.filter((w) => w !== 0).length);
@@ -94,10 +96,12 @@ describe('the network, read', () => {
     expect(await weightsShown(page)).toEqual(connectionsOf(8));
     const list = (await page.locator('#network-weights').textContent()) ?? '';
     expect(list).toMatch(/^Drives: .+ Driven by: /);
-    // Each connection in words, with its weight.
-    const into = WEIGHTS.flatMap((w, i) => (w !== 0 && targetNode(i % 12) === 8 ? [w] : []));
-    expect(list.match(/[+\u2212][12]/g)?.length).toBe(connectionsOf(8).length);
-    expect(into.length).toBeGreaterThan(0);
+    // Each connection in words, with its weight: what it drives, then what drives it (a
+    // connection to itself is in both).
+    const out = WEIGHTS.filter((w, i) => w !== 0 && Math.floor(i / 12) === 8).length;
+    const into = WEIGHTS.filter((w, i) => w !== 0 && targetNode(i % 12) === 8).length;
+    expect(into).toBeGreaterThan(0);
+    expect(list.match(/[+\u2212][12]/g)?.length).toBe(out + into);
     // The others fade, the node's own stand out.
     const opacity = await page.evaluate(() => {
       const paths = [...document.querySelectorAll<SVGPathElement>('.network-svg path[data-weight]')];

@@ -2,13 +2,16 @@
 // has cached the built site; with the server gone and the browser offline, a reload shows the
 // app, a 100 x 5 run completes, a share link replays and the saved gaits are listed. The manifest
 // and the worker make the page installable (Chromium's own check). A new deployment is noticed
-// and offered, and taken only when asked. Inside a frame on another origin the player still walks.
+// and offered, and taken only when asked (Chromium and Firefox). Inside a frame on another origin
+// the player still walks.
 import fs from 'node:fs';
 import http from 'node:http';
 import os from 'node:os';
 import path from 'node:path';
 import { chromium, type BrowserContext, type Page } from 'playwright-core';
+import puppeteer, { type Browser } from 'puppeteer-core';
 import { afterAll, describe, expect, it } from 'vitest';
+import { firefoxPath } from '../../scripts/browsers.mjs';
 import { serveStatic, type StaticServer } from '../../scripts/static-server.mjs';
 import { CHROMIUM, SUB_PATH, waitForShared, waitForShown, waitForState, watchProblems } from '../support/browser';
 import { ROOT } from '../support/kernel-node';
@@ -113,42 +116,63 @@ describe('offline after a first visit', () => {
   });
 });
 
-describe('a new deployment', () => {
-  it('is noticed and offered, and taken only when asked', async () => {
-    const { context, server, dist } = await fresh();
-    const page = await context.newPage();
-    await page.goto(`${server.url}?lang=en`);
-    await waitForApp(page);
-    await waitForCached(page);
-    await page.waitForFunction(() => navigator.serviceWorker.controller !== null, undefined, { timeout: 20_000 });
-    // The next deployment: a worker whose precache list differs (one revision changed).
-    const sw = path.join(dist, 'sw.js');
-    fs.writeFileSync(sw, fs.readFileSync(sw, 'utf8').replace(/url:"index\.html",revision:"[0-9a-f]+"/, 'url:"index.html",revision:"0000"'));
-    expect(fs.readFileSync(sw, 'utf8')).toContain('revision:"0000"');
-    await page.reload();
-    await waitForApp(page);
-    const offer = page.locator('#update-offer');
-    await offer.waitFor({ state: 'visible', timeout: 30_000 });
-    await expect(offer.textContent()).resolves.toContain('A new version of sanwalk is ready');
-    // Not taken until asked: the old worker still controls the page, the new one waits.
-    const before = await page.evaluate(async () => {
-      const r = await navigator.serviceWorker.getRegistration();
-      return { waiting: r?.waiting !== null && r?.waiting !== undefined };
-    });
-    expect(before.waiting).toBe(true);
-    await page.evaluate(() => {
-      (window as unknown as { __beforeUpdate: boolean }).__beforeUpdate = true;
-    });
-    await Promise.all([page.waitForEvent('load', { timeout: 30_000 }), offer.locator('button.update-reload').click()]);
-    await waitForApp(page);
-    const after = await page.evaluate(async () => {
-      const r = await navigator.serviceWorker.getRegistration();
-      return { reloaded: !(window as unknown as { __beforeUpdate?: boolean }).__beforeUpdate, waiting: r?.waiting ?? null };
-    });
-    expect(after).toEqual({ reloaded: true, waiting: null });
-    await expect(page.locator('#update-offer').count()).resolves.toBe(0);
-    await page.close();
+/** A copy of dist/ served under the sub-path, to be changed as a new deployment would be. */
+async function deployment(): Promise<{ server: StaticServer; dist: string }> {
+  const dist = fs.mkdtempSync(path.join(os.tmpdir(), 'sanwalk-dist-'));
+  fs.cpSync(path.join(ROOT, 'dist'), dist, { recursive: true });
+  const server = await serveStatic(dist, { prefix: SUB_PATH });
+  cleanups.push(async () => {
+    await server.close();
+    fs.rmSync(dist, { recursive: true, force: true });
   });
+  return { server, dist };
+}
+
+// Driven through puppeteer-core: under Playwright, Chromium's update check of a registered worker
+// waits on the test's own hold on service workers and never runs, which is not what a person's
+// browser does.
+describe('a new deployment', () => {
+  for (const name of ['chromium', 'firefox'] as const) {
+    it(`is noticed and offered, and taken only when asked (${name})`, async () => {
+      const { server, dist } = await deployment();
+      const browser: Browser =
+        name === 'chromium'
+          ? await puppeteer.launch({ executablePath: CHROMIUM, headless: true, args: ['--no-sandbox', '--disable-gpu'] })
+          : await puppeteer.launch({ browser: 'firefox', executablePath: firefoxPath(), headless: true });
+      cleanups.push(() => browser.close());
+      const page = await browser.newPage();
+      const ready = async (): Promise<void> => {
+        await page.waitForFunction(() => (window as unknown as { __sanwalk?: { state: string } }).__sanwalk?.state === 'ready', { timeout: 60_000 });
+      };
+      await page.goto(`${server.url}?lang=en`);
+      await ready();
+      await page.evaluate(async () => {
+        await navigator.serviceWorker.ready;
+      });
+      await page.waitForFunction(() => navigator.serviceWorker.controller !== null, { timeout: 20_000 });
+      // The next deployment: a worker whose precache list differs (one revision changed).
+      const sw = path.join(dist, 'sw.js');
+      fs.writeFileSync(sw, fs.readFileSync(sw, 'utf8').replace(/url:"index\.html",revision:"[0-9a-f]+"/, 'url:"index.html",revision:"0000"'));
+      expect(fs.readFileSync(sw, 'utf8')).toContain('revision:"0000"');
+      await page.reload();
+      await ready();
+      await page.waitForSelector('#update-offer', { visible: true, timeout: 30_000 });
+      expect(await page.$eval('#update-offer', (e) => e.textContent)).toContain('A new version of sanwalk is ready.');
+      // Not taken until asked: the new worker waits.
+      expect(await page.evaluate(async () => (await navigator.serviceWorker.getRegistration())?.waiting != null)).toBe(true);
+      await page.evaluate(() => {
+        (window as unknown as { __beforeUpdate: boolean }).__beforeUpdate = true;
+      });
+      await Promise.all([page.waitForNavigation({ timeout: 30_000 }), page.click('#update-offer button.update-reload')]);
+      await ready();
+      const after = await page.evaluate(async () => {
+        const r = await navigator.serviceWorker.getRegistration();
+        return { reloaded: !(window as unknown as { __beforeUpdate?: boolean }).__beforeUpdate, waiting: r?.waiting ?? null, offer: document.getElementById('update-offer') !== null };
+      });
+      expect(after).toEqual({ reloaded: true, waiting: null, offer: false });
+      await page.close();
+    });
+  }
 });
 
 describe('inside a frame on another origin', () => {
@@ -161,7 +185,13 @@ describe('inside a frame on another origin', () => {
       res.end(`<!doctype html><title>course</title><iframe src="${embed}" width="640" height="480" title="sanwalk"></iframe>`);
     });
     await new Promise<void>((resolve) => course.listen(0, '127.0.0.1', resolve));
-    cleanups.push(() => new Promise((resolve) => course.close(() => resolve())));
+    cleanups.push(
+      () =>
+        new Promise((resolve) => {
+          course.closeAllConnections();
+          course.close(() => resolve());
+        }),
+    );
     const port = (course.address() as { port: number }).port;
     const page = await context.newPage();
     const problems = watchProblems(page);

@@ -24,11 +24,15 @@ export function offlineState(): OfflineState {
   return state;
 }
 
-/** Registers `./sw.js` after the page's load event (at once if it has loaded). */
+/** Registers `./sw.js` once the page has loaded and the main thread is idle. */
 export function registerOffline(hooks: OfflineHooks = { offer: offerUpdate }): void {
   Object.defineProperty(window, '__sanwalkOffline', { value: offlineState, configurable: true });
   if (import.meta.env.DEV || !('serviceWorker' in navigator)) return;
-  const start = (): void => void register(hooks);
+  const start = (): void => {
+    const go = (): void => void register(hooks);
+    if ('requestIdleCallback' in window) requestIdleCallback(go, { timeout: 3000 });
+    else setTimeout(go, 200);
+  };
   if (document.readyState === 'complete') start();
   else window.addEventListener('load', start, { once: true });
 }
@@ -38,7 +42,9 @@ async function register(hooks: OfflineHooks): Promise<void> {
   state = 'installing';
   let registration: ServiceWorkerRegistration;
   try {
-    registration = await container.register('./sw.js');
+    // A returning visit takes the registration it has (in Chromium, registering the same worker
+    // again can wait on the worker that is serving this very page); a first one registers.
+    registration = (await container.getRegistration('./')) ?? (await container.register('./sw.js'));
   } catch {
     // Refused (storage blocked in a frame, an insecure origin): the page works as before.
     state = 'failed';
@@ -73,9 +79,13 @@ async function register(hooks: OfflineHooks): Promise<void> {
     state = 'ready';
     hooks.ready?.();
   });
-  // A page left open for a lesson still hears of a new deployment when it is looked at again.
+  // A new deployment is looked for at each visit (registering again does not look: the script's
+  // URL is the same), and when a page left open for a lesson is looked at again. Offline the
+  // look fails quietly: the cached version goes on.
+  const look = (): void => void registration.update().catch(() => {});
+  if (container.controller) look();
   document.addEventListener('visibilitychange', () => {
-    if (document.visibilityState === 'visible') registration.update().catch(() => {});
+    if (document.visibilityState === 'visible') look();
   });
 }
 
