@@ -48,47 +48,58 @@ function kernelWithoutNames(): Plugin {
  *  it ("a new version: reload"). Everything is relative to the worker's own folder, so the site
  *  works offline under any sub-path. */
 function offline(): Plugin[] {
-  return VitePWA({
-    strategies: 'generateSW',
-    registerType: 'prompt',
-    // web/lib/offline.ts registers it (after load, with the update offer in the page's words).
-    injectRegister: false,
-    filename: 'sw.js',
-    manifestFilename: 'manifest.webmanifest',
-    // The icons are in public/ and so in the precache's glob already.
-    includeManifestIcons: false,
-    manifest: {
-      id: './',
-      name: 'sanwalk — evolving human walking',
-      short_name: 'sanwalk',
-      description: 'Human walking gaits evolved by a genetic algorithm, in your browser.',
-      lang: 'en',
-      start_url: './',
-      scope: './',
-      display: 'standalone',
-      background_color: '#f4f6fa',
-      theme_color: '#1c2533',
-      icons: [
-        { src: 'icon-192.png', sizes: '192x192', type: 'image/png' },
-        { src: 'icon-512.png', sizes: '512x512', type: 'image/png' },
-        { src: 'icon-maskable-512.png', sizes: '512x512', type: 'image/png', purpose: 'maskable' },
-        { src: 'favicon.svg', sizes: 'any', type: 'image/svg+xml' },
-      ],
-    },
-    workbox: {
-      globPatterns: ['**/*.{html,js,css,wasm,svg,png,woff,woff2,ttf,webmanifest}'],
-      // The benchmark page is a tool, not the app: not cached for offline use.
-      globIgnores: ['bench.html', 'assets/bench-*'],
-      // The kernel's wasm and three.js are well over Workbox's 2 MiB default for one file.
-      maximumFileSizeToCacheInBytes: 16 * 1024 * 1024,
-      // A link's query (?embed=1, ?step=0.3, ?show=network) is the same page.
-      ignoreURLParametersMatching: [/.*/],
-      navigateFallback: 'index.html',
-      navigateFallbackDenylist: [/bench\.html$/],
-      cleanupOutdatedCaches: true,
-      clientsClaim: true,
-    },
-  });
+  // The page adds the manifest's link itself when it registers the worker (web/lib/offline.ts):
+  // the first screen does not fetch it.
+  const noManifestLink: Plugin = {
+    name: 'sanwalk-manifest-link-later',
+    apply: 'build',
+    enforce: 'post',
+    transformIndexHtml: { order: 'post', handler: (html) => html.replace(/<link rel="manifest"[^>]*>/, '') },
+  };
+  return [
+    ...VitePWA({
+      strategies: 'generateSW',
+      registerType: 'prompt',
+      // web/lib/offline.ts registers it (after load, with the update offer in the page's words).
+      injectRegister: false,
+      filename: 'sw.js',
+      manifestFilename: 'manifest.webmanifest',
+      // The icons are in public/ and so in the precache's glob already.
+      includeManifestIcons: false,
+      manifest: {
+        id: './',
+        name: 'sanwalk — evolving human walking',
+        short_name: 'sanwalk',
+        description: 'Human walking gaits evolved by a genetic algorithm, in your browser.',
+        lang: 'en',
+        start_url: './',
+        scope: './',
+        display: 'standalone',
+        background_color: '#f4f6fa',
+        theme_color: '#1c2533',
+        icons: [
+          { src: 'icon-192.png', sizes: '192x192', type: 'image/png' },
+          { src: 'icon-512.png', sizes: '512x512', type: 'image/png' },
+          { src: 'icon-maskable-512.png', sizes: '512x512', type: 'image/png', purpose: 'maskable' },
+          { src: 'favicon.svg', sizes: 'any', type: 'image/svg+xml' },
+        ],
+      },
+      workbox: {
+        globPatterns: ['**/*.{html,js,css,wasm,svg,png,woff,woff2,ttf,webmanifest}'],
+        // The benchmark page is a tool, not the app: not cached for offline use.
+        globIgnores: ['bench.html', 'assets/bench-*'],
+        // The kernel's wasm and three.js are well over Workbox's 2 MiB default for one file.
+        maximumFileSizeToCacheInBytes: 16 * 1024 * 1024,
+        // A link's query (?embed=1, ?step=0.3, ?show=network) is the same page.
+        ignoreURLParametersMatching: [/.*/],
+        navigateFallback: 'index.html',
+        navigateFallbackDenylist: [/bench\.html$/],
+        cleanupOutdatedCaches: true,
+        clientsClaim: true,
+      },
+    }),
+    noManifestLink,
+  ];
 }
 
 export default defineConfig({

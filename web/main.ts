@@ -3,7 +3,6 @@
 import './app/style.css';
 import { startApp } from './app/app';
 import { errorMessage } from './lib/errors';
-import { registerOffline } from './lib/offline';
 
 startApp().catch((error: unknown) => {
   const box = document.getElementById('messages') ?? document.body;
@@ -13,6 +12,16 @@ startApp().catch((error: unknown) => {
   box.append(message);
   throw error;
 });
-// Offline after this visit: the service worker is registered once the page has loaded and gone
-// idle, so its caching never competes with the first screen.
-registerOffline();
+// Offline after this visit: the service worker's part of the page is loaded and registers the
+// worker a few seconds after load, when the page is idle, so neither its code nor its caching
+// is part of the first screen.
+window.addEventListener(
+  'load',
+  () =>
+    setTimeout(() => {
+      const go = (): void => void import('./lib/offline').then((m) => m.registerOffline());
+      if ('requestIdleCallback' in window) requestIdleCallback(go, { timeout: 3000 });
+      else go();
+    }, 8000),
+  { once: true },
+);

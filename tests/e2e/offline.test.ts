@@ -209,8 +209,8 @@ describe('inside a frame on another origin', () => {
     expect(new URL(frame.url()).origin).not.toBe(new URL(page.url()).origin);
     // Its worker registered in the frame's own (partitioned) storage, or was refused; either way
     // the player works and nothing failed.
-    const state = await frame.evaluate(() => (window as unknown as { __sanwalkOffline?: () => string }).__sanwalkOffline?.());
-    expect(['installing', 'ready', 'failed']).toContain(state);
+    await frame.waitForFunction(() => ['ready', 'failed'].includes((window as unknown as { __sanwalkOffline?: () => string }).__sanwalkOffline?.() ?? ''), undefined, { timeout: 60_000 });
+    await expect(frame.evaluate(() => (window as unknown as { __sanwalkShown: { code: string } }).__sanwalkShown.code)).resolves.toBe(CODE);
     expect(problems).toEqual({ console: [], pageErrors: [], failedRequests: [] });
     await page.close();
   });

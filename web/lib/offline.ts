@@ -1,6 +1,6 @@
 // Offline after a first visit: registers the build's service worker (Workbox's `sw.js`, made by
-// vite-plugin-pwa, vite.config.ts) once the page has loaded, so its precaching never competes
-// with the first screen, and offers a new deployment when its worker is waiting ("a new
+// vite-plugin-pwa, vite.config.ts) once the first screen is up (main.ts loads this module a few
+// seconds after load), so its precaching never competes with the first screen, and offers a new deployment when its worker is waiting ("a new
 // version: reload"); the page reloads only when the person takes it, so a run in progress is
 // never cut short by an update. Nothing here is needed for the page to work: where service
 // workers are off (a private window, a frame whose storage is blocked, the dev server) the page
@@ -24,17 +24,18 @@ export function offlineState(): OfflineState {
   return state;
 }
 
-/** Registers `./sw.js` once the page has loaded and the main thread is idle. */
+/** Registers `./sw.js` and links the web app manifest (main.ts calls it once the first screen
+ *  is up). */
 export function registerOffline(hooks: OfflineHooks = { offer: offerUpdate }): void {
   Object.defineProperty(window, '__sanwalkOffline', { value: offlineState, configurable: true });
   if (import.meta.env.DEV || !('serviceWorker' in navigator)) return;
-  const start = (): void => {
-    const go = (): void => void register(hooks);
-    if ('requestIdleCallback' in window) requestIdleCallback(go, { timeout: 3000 });
-    else setTimeout(go, 200);
-  };
-  if (document.readyState === 'complete') start();
-  else window.addEventListener('load', start, { once: true });
+  if (!document.querySelector('link[rel="manifest"]')) {
+    const link = document.createElement('link');
+    link.rel = 'manifest';
+    link.href = './manifest.webmanifest';
+    document.head.append(link);
+  }
+  void register(hooks);
 }
 
 async function register(hooks: OfflineHooks): Promise<void> {
