@@ -17,6 +17,7 @@ import { LinkPicks } from '../share/link-picks';
 import { Messages } from './messages';
 import { MetricsPanel } from './metrics-panel';
 import { PageRun } from './page-run';
+import { mountPhoneFirst } from './phone-first';
 import { Progress } from './progress';
 import { RunControls } from './run-controls';
 import { SettingsForm } from './settings-form';
@@ -44,6 +45,7 @@ export async function startApp(): Promise<void> {
   let gallery: GalleryPanel | null = null;
   const share = mountSharing(parts, () => gallery);
   gallery = mountWalks(parts, walkLink);
+  mountPhoneFirst(parts.shown.viewSettled);
   // Issue 23: the network and population views; with no genome in the URL, the example walk.
   void mountCourse(parts).openExample();
 

@@ -1,0 +1,99 @@
+// A classroom's first look, in Chromium: on a phone (390x844) the walker and Evolve are on the
+// first screen; on a wide screen (1440x900) the walker and the network are on screen together
+// while the walk plays; from the keyboard, Evolve is within the first 10 Tab stops and the skip
+// links lead to the run's controls and to the walker.
+import type { Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { openSite, waitForState, type Site } from '../support/browser';
+
+let site: Site;
+
+beforeAll(async () => {
+  site = await openSite();
+});
+
+afterAll(async () => {
+  await site?.close();
+});
+
+type Box = { top: number; bottom: number; left: number; right: number };
+
+function box(page: Page, selector: string): Promise<Box> {
+  return page.locator(selector).evaluate((e) => {
+    const r = e.getBoundingClientRect();
+    return { top: r.top + scrollY, bottom: r.bottom + scrollY, left: r.left, right: r.right };
+  });
+}
+
+async function openAt(width: number, height: number): Promise<Page> {
+  const page = await site.context.newPage();
+  await page.setViewportSize({ width, height });
+  await page.goto(`${site.server.url}?lang=en`);
+  await waitForState(page, ['ready'], 60_000);
+  await page.waitForFunction(() => (window as unknown as { __sanwalkCourse?: { network: { frames: number } } }).__sanwalkCourse?.network.frames, undefined, { timeout: 60_000 });
+  return page;
+}
+
+describe('the first screen', () => {
+  it('on a phone (390x844): the walker, its numbers and Evolve are inside the first 844 px', async () => {
+    const page = await openAt(390, 844);
+    const canvas = await box(page, '#view canvas');
+    const metrics = await box(page, '#metrics');
+    const evolve = await box(page, '#b-evolve');
+    const network = await box(page, '.network-wrap');
+    console.log(`390x844: walker ${Math.round(canvas.top)}-${Math.round(canvas.bottom)} px, numbers to ${Math.round(metrics.bottom)} px, Evolve ${Math.round(evolve.top)}-${Math.round(evolve.bottom)} px, network from ${Math.round(network.top)} px`);
+    expect(canvas.bottom).toBeLessThanOrEqual(844);
+    expect(metrics.bottom).toBeLessThanOrEqual(844);
+    expect(evolve.bottom).toBeLessThanOrEqual(844);
+    // The network comes after the walker and the run's controls.
+    expect(network.top).toBeGreaterThan(evolve.bottom);
+    await page.close();
+  });
+
+  it('on a wide screen (1440x900): the walker and the network are on screen together while the walk plays', async () => {
+    const page = await openAt(1440, 900);
+    const playing = await page.evaluate(() => (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<{ playing: boolean } | null> } }).__sanwalkTest.viewPlayback());
+    expect(playing?.playing).toBe(true);
+    const canvas = await box(page, '#view canvas');
+    const network = await box(page, '.network-svg');
+    console.log(`1440x900: walker ${Math.round(canvas.top)}-${Math.round(canvas.bottom)} px, network ${Math.round(network.top)}-${Math.round(network.bottom)} px`);
+    for (const b of [canvas, network]) {
+      expect(b.top).toBeGreaterThanOrEqual(0);
+      expect(b.bottom).toBeLessThanOrEqual(900);
+      expect(b.right).toBeLessThanOrEqual(1440);
+    }
+    await page.close();
+  });
+});
+
+describe('the keyboard', () => {
+  it('reaches Evolve within the first 10 Tab stops; the skip links lead to the run’s controls and to the walker', async () => {
+    const page = await openAt(1280, 800);
+    await page.waitForFunction(() => !(document.querySelector('#b-evolve') as HTMLButtonElement).disabled, undefined, { timeout: 60_000 });
+    const stops: string[] = [];
+    for (let i = 0; i < 10; i++) {
+      await page.keyboard.press('Tab');
+      const id = await page.evaluate(() => document.activeElement?.id || document.activeElement?.textContent?.trim() || '');
+      stops.push(id);
+      if (id === 'b-evolve') break;
+    }
+    console.log(`Tab stops to Evolve: ${stops.length} (${stops.join(', ')})`);
+    expect(stops).toContain('b-evolve');
+    // From the top again: the first stop is the skip link to the run's controls.
+    await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+    await page.goto(`${site.server.url}?lang=en`);
+    await waitForState(page, ['ready'], 60_000);
+    await page.keyboard.press('Tab');
+    await expect(page.evaluate(() => document.activeElement?.textContent)).resolves.toBe('Skip to the run controls');
+    await expect(page.locator('.skip-links a').first().isVisible()).resolves.toBe(true);
+    await page.keyboard.press('Enter');
+    await expect(page.evaluate(() => document.activeElement?.id)).resolves.toBe('run-controls');
+    await page.keyboard.press('Tab');
+    await expect(page.evaluate(() => document.activeElement?.id)).resolves.toBe('b-evolve');
+    // The second leads to the walker's card, whose view is the next stop.
+    await page.locator('.skip-links a').nth(1).focus();
+    await page.keyboard.press('Enter');
+    await expect(page.evaluate(() => document.activeElement?.id)).resolves.toBe('view-card');
+    await page.close();
+  });
+});
