@@ -41,7 +41,9 @@ describe('the first screen', () => {
     const metrics = await box(page, '#metrics');
     const evolve = await box(page, '#b-evolve');
     const network = await box(page, '.network-wrap');
-    console.log(`390x844: walker ${Math.round(canvas.top)}-${Math.round(canvas.bottom)} px, numbers to ${Math.round(metrics.bottom)} px, Evolve ${Math.round(evolve.top)}-${Math.round(evolve.bottom)} px, network from ${Math.round(network.top)} px`);
+    console.log(
+      `390x844: walker ${Math.round(canvas.top)}-${Math.round(canvas.bottom)} px, numbers to ${Math.round(metrics.bottom)} px, Evolve ${Math.round(evolve.top)}-${Math.round(evolve.bottom)} px, network from ${Math.round(network.top)} px`,
+    );
     expect(canvas.bottom).toBeLessThanOrEqual(844);
     expect(metrics.bottom).toBeLessThanOrEqual(844);
     expect(evolve.bottom).toBeLessThanOrEqual(844);
@@ -52,8 +54,11 @@ describe('the first screen', () => {
 
   it('on a wide screen (1440x900): the walker and the network are on screen together while the walk plays', async () => {
     const page = await openAt(1440, 900);
-    const playing = await page.evaluate(() => (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<{ playing: boolean } | null> } }).__sanwalkTest.viewPlayback());
-    expect(playing?.playing).toBe(true);
+    await page.waitForFunction(
+      async () => (await (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<{ playing: boolean } | null> } }).__sanwalkTest.viewPlayback())?.playing === true,
+      undefined,
+      { timeout: 60_000, polling: 100 },
+    );
     const canvas = await box(page, '#view canvas');
     const network = await box(page, '.network-svg');
     console.log(`1440x900: walker ${Math.round(canvas.top)}-${Math.round(canvas.bottom)} px, network ${Math.round(network.top)}-${Math.round(network.bottom)} px`);
