@@ -4,7 +4,11 @@
 // links lead to the run's controls and to the walker.
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { exampleWalk } from '../../scripts/example-walk.mjs';
 import { openSite, waitForState, type Site } from '../support/browser';
+import { ROOT } from '../support/kernel-node';
+
+const EXAMPLE = exampleWalk(ROOT).example!;
 
 let site: Site;
 
@@ -67,6 +71,43 @@ describe('the first screen', () => {
       expect(b.bottom).toBeLessThanOrEqual(900);
       expect(b.right).toBeLessThanOrEqual(1440);
     }
+    await page.close();
+  });
+});
+
+describe('one truth on the first screen', () => {
+  it('the example’s step length is the form’s, the selected preset’s, the chart’s target and the links’', async () => {
+    const page = await openAt(1280, 800);
+    await page.waitForFunction((code) => (window as unknown as { __sanwalkCourse: { example: string } }).__sanwalkCourse.example === code, EXAMPLE.code, { timeout: 60_000 });
+    await page.waitForFunction(() => document.querySelector('#presets .preset.active') !== null, undefined, { timeout: 30_000 });
+    const step = EXAMPLE.target.toFixed(2);
+    const seen = await page.evaluate(async () => {
+      const chart = await (window as unknown as { __sanwalkTest: { chartDrawn(): Promise<{ target: number } | null> } }).__sanwalkTest.chartDrawn();
+      const code = new URL((document.querySelector('#m-code') as HTMLAnchorElement).href);
+      return {
+        note: document.querySelector('#example-note')?.textContent ?? '',
+        form: (document.querySelector('#f-step') as HTMLInputElement).value,
+        slider: (document.querySelector('#f-step-range') as HTMLInputElement).value,
+        preset: (document.querySelector('#presets .preset.active') as HTMLElement).dataset.step,
+        chart: chart?.target,
+        link: new URLSearchParams(code.hash.slice(1) || code.search).get('step') ?? new URLSearchParams(code.search).get('step'),
+      };
+    });
+    console.log(`first screen: example ${step} m; note "${seen.note}"; form ${seen.form}, preset ${seen.preset}, chart target ${seen.chart}, link step=${seen.link}`);
+    expect(seen.note).toContain(`${step} m`);
+    expect(seen.form).toBe(step);
+    expect(Number(seen.slider)).toBeCloseTo(EXAMPLE.target, 9);
+    expect(Number(seen.preset)).toBeCloseTo(EXAMPLE.target, 9);
+    expect(seen.chart).toBeCloseTo(EXAMPLE.target, 9);
+    expect(Number(seen.link)).toBeCloseTo(EXAMPLE.target, 9);
+    await page.close();
+  });
+
+  it('a link’s own step length stays the form’s', async () => {
+    const page = await site.context.newPage();
+    await page.goto(`${site.server.url}?lang=en&step=0.7`);
+    await page.waitForFunction((code) => (window as unknown as { __sanwalkCourse?: { example: string } }).__sanwalkCourse?.example === code, EXAMPLE.code, { timeout: 60_000 });
+    expect(Number(await page.locator('#f-step').inputValue())).toBe(0.7);
     await page.close();
   });
 });

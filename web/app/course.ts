@@ -124,6 +124,7 @@ export function mountCourse(parts: PageParts): Course {
         if (onShow() === ex.code && controller.currentGeneration < 0) {
           exampleOn = true;
           note.hidden = false;
+          takeExampleSettings(parts, ex.target);
         }
       } catch {
         // The kernel could not start: the pool's start says so, in its own words; the example
@@ -131,6 +132,20 @@ export function mountCourse(parts: PageParts): Course {
       }
     },
   };
+}
+
+/** One truth on the first screen: with no step length in its URL, the page takes the example's
+ *  (its other settings are the paper's budget, the form's defaults), so the form, the selected
+ *  preset, the chart's target line and every link carry the step the example was evolved at, and
+ *  Evolve grows it again. */
+function takeExampleSettings(parts: PageParts, target: number): void {
+  if (new URLSearchParams(location.search).has('step')) return;
+  parts.run.settings = parts.form.apply({ target: target.toFixed(2) });
+  parts.chart.reset(target);
+  parts.controls.updateButtons();
+  parts.progress.update();
+  parts.metrics.update();
+  $('settings').dispatchEvent(new Event('change'));
 }
 
 /** The example's note, in the view card under its heading. */

@@ -21,6 +21,8 @@ const MOVING: readonly Moving[] = [
 
 /** `later` resolves once the walker view has built its bar (its legend moves too). */
 export function mountPhoneFirst(later: Promise<unknown>): void {
+  // An embed lays its frame out itself (share/embed.css): nothing moves there.
+  if (document.documentElement.dataset.embed) return;
   const viewCard = byId('view-card');
   const more = el('article', 'card view-more');
   more.id = 'view-more';

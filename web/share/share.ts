@@ -213,6 +213,8 @@ class ShareCard {
         this.post({ type: 'sanwalk:generation', generation: event.generation, best: event.best, mean: event.mean, evaluationsPerSecond: event.evaluationsPerSecond });
       },
     });
+    // A setting changed (typed, or the example's taken): the way out carries the new one.
+    document.getElementById('settings')?.addEventListener('change', () => this.refresh());
     window.addEventListener('message', (event: MessageEvent) => this.fromParent(event));
     window.addEventListener('hashchange', () => {
       if (new URLSearchParams(location.hash.slice(1)).has('g')) void this.open(location.hash, true);

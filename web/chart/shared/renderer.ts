@@ -21,6 +21,8 @@ export interface ChartStatus {
   count: number;
   points: number;
   layout: Record<PanelName, { height: number; plot: Area; strip: Area | null }>;
+  /** The step length the target line is drawn at. */
+  target: number;
 }
 
 /** A canvas for the exported picture: OffscreenCanvas in a worker, either kind on the page. */
@@ -89,7 +91,7 @@ export class ChartRenderer {
   status(): ChartStatus {
     const { width, height } = this.size;
     const layout = (panel: PanelName) => panelLayout(panel, width, height);
-    return { ...this.drawn, layout: { fitness: layout('fitness'), step: layout('step') } };
+    return { ...this.drawn, layout: { fitness: layout('fitness'), step: layout('step') }, target: this.data.target };
   }
 
   /** Both panels with titles and legends in one picture, in device pixels. */

@@ -32,6 +32,7 @@ export const en = {
   metres: 'm',
   bestGait: 'Best gait',
   noGaitYet: 'The best gait walks here once the first generation is evaluated.',
+  loadingSharedWalk: 'Loading the shared walk…',
   play: 'Play',
   pauseView: 'Pause',
   replay: 'Replay',

@@ -34,6 +34,7 @@ export const ja: Record<MessageKey, string> = {
   metres: 'm',
   bestGait: '最良の歩行',
   noGaitYet: '第 0 世代の評価が終わると、ここで最良の歩行が歩きます。',
+  loadingSharedWalk: '共有された歩容を読み込み中…',
   play: '再生',
   pauseView: '停止',
   replay: '最初から',

@@ -257,7 +257,10 @@ export class WalkerView {
     const p = await this.backend.playback();
     this.last = p;
     for (const listener of this.playbackListeners) listener(p);
-    this.hud.textContent = p.hasGait ? `${this.title}  ·  t = ${p.time.toFixed(1)} s  ·  ${t('stance')} ${p.stance}` : t('noGaitYet');
+    // Before any gait: a shared link's walk is on its way (the page was opened with one), else
+    // the run's best will walk here.
+    const linked = new URLSearchParams(location.hash.slice(1)).has('g') || new URLSearchParams(location.search).has('code');
+    this.hud.textContent = p.hasGait ? `${this.title}  ·  t = ${p.time.toFixed(1)} s  ·  ${t('stance')} ${p.stance}` : t(linked ? 'loadingSharedWalk' : 'noGaitYet');
   }
 
   dispose(): void {
