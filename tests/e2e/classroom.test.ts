@@ -143,3 +143,29 @@ describe('the keyboard', () => {
     await page.close();
   });
 });
+
+describe('a slip is undone', () => {
+  it('Delete, then Undo on its message in the card, restores the gait as it was', async () => {
+    const page = await site.context.newPage();
+    await page.goto(`${site.server.url}?lang=en`);
+    await waitForState(page, ['ready'], 60_000);
+    await page.waitForFunction(() => !(document.querySelector('#b-save-gait') as HTMLButtonElement | null)?.disabled, undefined, { timeout: 60_000 });
+    const before = await page.locator('#saved-list .saved-item').count();
+    await page.locator('#b-save-gait').click();
+    await page.waitForFunction((n) => document.querySelectorAll('#saved-list .saved-item').length === n + 1, before, { timeout: 10_000 });
+    const item = page.locator('#saved-list .saved-item').first();
+    const saved = { code: await item.getAttribute('data-code'), name: await item.locator('.saved-name').textContent() };
+    await item.locator('button[data-action="delete"]').click();
+    await page.waitForFunction((n) => document.querySelectorAll('#saved-list .saved-item').length === n, before, { timeout: 10_000 });
+    // The message sits in the Saved gaits card and names what went.
+    const undo = page.locator('.saved .saved-undo');
+    await expect(undo.isVisible()).resolves.toBe(true);
+    await expect(undo.textContent()).resolves.toContain(`Deleted “${saved.name}”.`);
+    await page.locator('#b-saved-undo').click();
+    await page.waitForFunction((n) => document.querySelectorAll('#saved-list .saved-item').length === n + 1, before, { timeout: 10_000 });
+    const back = page.locator('#saved-list .saved-item').first();
+    expect({ code: await back.getAttribute('data-code'), name: await back.locator('.saved-name').textContent() }).toEqual(saved);
+    await expect(undo.isHidden()).resolves.toBe(true);
+    await page.close();
+  });
+});

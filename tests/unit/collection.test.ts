@@ -121,22 +121,26 @@ describe('damaged and foreign files', () => {
 
   /** Each refused file: the message it gets. The collection must stay as it was. */
   const refused: [string, () => Pick<Blob, 'size' | 'text'>, RegExp][] = [
-    ['cut short half-way', () => file(goodText.slice(0, goodText.length / 2)), /not whole JSON \(cut short or damaged: .+\)\. Nothing was changed\.$/],
-    ['cut short by its last bracket', () => file(goodText.trimEnd().slice(0, -1)), /not whole JSON/],
+    [
+      'cut short half-way',
+      () => file(goodText.slice(0, goodText.length / 2)),
+      /^“gaits\.json” was not imported: it is not a whole collection file; it may have been cut short while saving or changed by another program\. Nothing was changed\.$/,
+    ],
+    ['cut short by its last bracket', () => file(goodText.trimEnd().slice(0, -1)), /it is not a whole collection file/],
     ['empty', () => file(''), /“gaits\.json” was not imported: it is empty\. Nothing was changed\./],
     ['only blank lines', () => file('\n\n  \n'), /it is empty/],
     ['of a newer version', () => file(json({ ...parsed(), version: 2 })), /a version 2 collection, made by a newer sanwalk; this page reads version 1\. Nothing was changed\./],
     ['with its version as text', () => file(json({ ...parsed(), version: '1' })), /its version \("1"\) is not a version number, so the file is damaged/],
     ['of version 0', () => file(json({ ...parsed(), version: 0 })), /its version \(0\) is not a version number/],
     ['without a version', () => file(json({ ...parsed(), version: undefined })), /its version \(none\) is not a version number/],
-    ['a picture', () => new Blob([new Uint8Array([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0, 0, 0, 13])]), /not whole JSON/],
-    ['gzip-compressed', () => new Blob([new Uint8Array([0x1f, 0x8b, 8, 0, 0, 0, 0, 0, 0, 3])]), /not whole JSON/],
+    ['a picture', () => new Blob([new Uint8Array([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0, 0, 0, 13])]), /it is not a whole collection file/],
+    ['gzip-compressed', () => new Blob([new Uint8Array([0x1f, 0x8b, 8, 0, 0, 0, 0, 0, 0, 3])]), /it is not a whole collection file/],
     ['a JSON list', () => file(json(parsed().gaits)), /it is not a collection of sanwalk saved gaits \(made with “Export all”\)\. Nothing was changed\./],
     ['another program’s JSON', () => file(json({ name: 'settings', theme: 'dark' })), /not a collection of sanwalk saved gaits/],
     ['one gait’s export', () => file(oneGait), /it is one gait’s export \(a saved gait’s Export, or `sanwalk evolve --out`\), not a collection made with “Export all”/],
     ['50 MB', () => file('x'.repeat(50 * 1024 * 1024)), /it is 50\.0 MB, more than the 10 MB a collection file may be\. Nothing was changed\./],
     ['edited: an entry taken out, its count left', () => file(json({ ...parsed(), gaits: parsed().gaits.slice(1) })), /it says it holds 6 gaits but holds 5, so it was cut short or edited/],
-    ['without its list of gaits', () => file(json({ ...parsed(), gaits: 'none' })), /not whole JSON \(cut short or damaged: no list of gaits\)/],
+    ['without its list of gaits', () => file(json({ ...parsed(), gaits: 'none' })), /it holds no list of saved gaits, so it was damaged or edited/],
     [
       'with no entry that is a gait',
       () => file(withEntries([null, { code: 'AA' }, 7])),
@@ -147,6 +151,25 @@ describe('damaged and foreign files', () => {
 
   beforeAll(async () => {
     oneGait = await exportJson({ ...good[0]!, id: 1 }, k.metricsJson);
+  });
+
+  it('says a damaged file is damaged in plain words, in English and Japanese, never in the parser’s', async () => {
+    const store = await filled(collection(2, 1));
+    // A control character inside a string: the parser would say "Bad control character … position N".
+    const damaged = file(`${goodText.slice(0, 40)}\u0001${goodText.slice(40)}`);
+    try {
+      for (const [language, words] of [
+        ['en', /^“gaits\.json” was not imported: it is not a whole collection file/],
+        ['ja', /^「gaits\.json」は読み込みませんでした: コレクションのファイルとして完全ではありません/],
+      ] as const) {
+        setLang(language);
+        const { text } = await load(store, damaged);
+        expect(text).toMatch(words);
+        expect(text).not.toMatch(/position|control character|Unexpected token|in JSON/i);
+      }
+    } finally {
+      setLang('en');
+    }
   });
 
   it.each(refused)('refuses a file %s, says why, and changes nothing', async (_, make, message) => {

@@ -128,7 +128,7 @@ export function problemText(file: string, p: FileProblem): string {
     case 'empty':
       return t('importEmpty', { file });
     case 'damaged':
-      return t('importDamaged', { file, message: p.message });
+      return t(p.what === 'noList' ? 'importNoList' : 'importDamaged', { file });
     case 'oneGait':
       return t('importOneGait', { file });
     case 'foreign':

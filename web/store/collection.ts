@@ -38,7 +38,7 @@ export function collectionText(gaits: readonly SavedGait[], now = new Date()): s
 export type FileProblem =
   | { kind: 'tooLarge'; bytes: number }
   | { kind: 'empty' }
-  | { kind: 'damaged'; message: string }
+  | { kind: 'damaged'; what: 'notJson' | 'noList' }
   | { kind: 'oneGait' }
   | { kind: 'foreign' }
   | { kind: 'badVersion'; version: string }
@@ -67,8 +67,10 @@ export async function readCollection(text: string, bytes: number, checkCode: Cod
   let value: unknown;
   try {
     value = JSON.parse(text);
-  } catch (error) {
-    return { ok: false, problem: { kind: 'damaged', message: error instanceof Error ? error.message : String(error) } };
+  } catch {
+    // The parser's own words ("Bad control character … position 33") mean nothing to a person:
+    // the message says in plain words what is wrong.
+    return { ok: false, problem: { kind: 'damaged', what: 'notJson' } };
   }
   const problem = fileProblem(value);
   if (problem) return { ok: false, problem };
@@ -95,7 +97,7 @@ function fileProblem(value: unknown): FileProblem | null {
   const version = file.version;
   if (typeof version !== 'number' || !Number.isInteger(version) || version < 1) return { kind: 'badVersion', version: JSON.stringify(version) ?? 'none' };
   if (version > COLLECTION_VERSION) return { kind: 'newer', version };
-  if (!Array.isArray(file.gaits)) return { kind: 'damaged', message: 'no list of gaits' };
+  if (!Array.isArray(file.gaits)) return { kind: 'damaged', what: 'noList' };
   if (typeof file.count !== 'number' || file.count !== file.gaits.length) return { kind: 'count', said: typeof file.count === 'number' ? file.count : Number.NaN, held: file.gaits.length };
   return null;
 }

@@ -222,6 +222,15 @@ export class GaitStore {
     });
   }
 
+  /** Puts a deleted gait back as it was, under its own id (Undo after Delete). */
+  async restore(gait: SavedGait): Promise<void> {
+    await this.guard(async () => {
+      const tx = this.db.transaction(GAITS, 'readwrite');
+      await tx.store.put({ ...gait, metrics: [...gait.metrics] });
+      await tx.done;
+    });
+  }
+
   async remove(id: number): Promise<void> {
     await this.guard(async () => {
       const tx = this.db.transaction(GAITS, 'readwrite');

@@ -96,6 +96,9 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
   await card.open();
 }
 
+/** How long a Delete can be undone. */
+const UNDO_MS = 30_000;
+
 /** The card: the list of saved gaits (show, rename, share, export, delete) and the Save button.
  *  A storage failure is said once, in the card and in the messages; the app goes on. */
 class SavedGaitsCard {
@@ -108,6 +111,9 @@ class SavedGaitsCard {
   storeProblem = '';
   private readonly title = el('h2');
   private readonly note = el('p', 'saved-note');
+  /** The Undo of the last Delete, in this card. */
+  private readonly undoLine = el('p', 'saved-undo');
+  private undoTimer = 0;
   private readonly list = el('ul', 'saved-list');
   private readonly empty = el('p', 'saved-empty');
   private readonly saveButton = el('button', 'save-gait');
@@ -135,7 +141,9 @@ class SavedGaitsCard {
     this.note.id = 'saved-note';
     this.note.hidden = true;
     this.list.id = 'saved-list';
-    section.append(this.title, this.note, this.collection.persistNote, this.empty, this.list, this.collection.row);
+    this.undoLine.hidden = true;
+    this.undoLine.setAttribute('role', 'status');
+    section.append(this.title, this.note, this.undoLine, this.collection.persistNote, this.empty, this.list, this.collection.row);
     panel.append(section);
     this.saveButton.type = 'button';
     this.saveButton.id = 'b-save-gait';
@@ -265,11 +273,36 @@ class SavedGaitsCard {
       button('savedExport', 'export', () => this.download(gait)),
       button('savedDelete', 'delete', async () => {
         await this.store?.remove(gait.id);
+        this.offerUndo(gait);
         await this.changed();
       }),
     );
     li.append(name, meta, actions);
     return li;
+  }
+
+  /** After a Delete: one line in this card says what went, with Undo, for a while (a newer
+   *  Delete replaces it; × or the time's end dismisses it). */
+  private offerUndo(gait: SavedGait): void {
+    window.clearTimeout(this.undoTimer);
+    const line = this.undoLine;
+    const text = el('span', '', t('savedDeleted', { name: gaitTitle(gait) }));
+    const undo = el('button', 'saved-undo-button', t('savedUndo'));
+    undo.type = 'button';
+    undo.id = 'b-saved-undo';
+    undo.addEventListener('click', () => {
+      line.hidden = true;
+      Promise.resolve(this.store?.restore(gait))
+        .then(() => this.changed())
+        .catch((e: unknown) => this.storageFailed(e));
+    });
+    const close = el('button', 'dismiss', '\u00d7');
+    close.type = 'button';
+    close.setAttribute('aria-label', t('dismiss'));
+    close.addEventListener('click', () => (line.hidden = true));
+    line.replaceChildren(text, undo, close);
+    line.hidden = false;
+    this.undoTimer = window.setTimeout(() => (line.hidden = true), UNDO_MS);
   }
 
   private startRename(li: HTMLLIElement, name: HTMLSpanElement, gait: SavedGait): void {

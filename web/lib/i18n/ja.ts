@@ -34,6 +34,8 @@ export const ja: Record<MessageKey, string> = {
   metres: 'm',
   bestGait: '最良の歩行',
   noGaitYet: '第 0 世代の評価が終わると、ここで最良の歩行が歩きます。',
+  savedDeleted: '「{name}」を削除しました。',
+  savedUndo: '元に戻す',
   loadingSharedWalk: '共有された歩容を読み込み中…',
   play: '再生',
   pauseView: '停止',
@@ -304,7 +306,8 @@ export const ja: Record<MessageKey, string> = {
   collectionExported: '保存した歩行 {n} 件を「{file}」に書き出しました。ここか別のブラウザで読み込むと元に戻せます。',
   importTooLarge: '「{file}」は読み込みませんでした: {size} MB あり、コレクションのファイルの上限 {max} MB を超えています。何も変更していません。',
   importEmpty: '「{file}」は読み込みませんでした: 空のファイルです。何も変更していません。',
-  importDamaged: '「{file}」は読み込みませんでした: 完全な JSON ではありません (途中で切れているか壊れています: {message})。何も変更していません。',
+  importDamaged: '「{file}」は読み込みませんでした: コレクションのファイルとして完全ではありません。保存の途中で切れたか、別のプログラムで変更された可能性があります。何も変更していません。',
+  importNoList: '「{file}」は読み込みませんでした: 保存した歩容の一覧がないため、壊れているか編集されています。何も変更していません。',
   importOneGait:
     '「{file}」は読み込みませんでした: 一つの歩行の書き出し (保存した歩行の「書き出し」か `sanwalk evolve --out`) で、「すべて書き出し」で作ったコレクションではありません。何も変更していません。',
   importForeign: '「{file}」は読み込みませんでした: sanwalk の保存した歩行のコレクション (「すべて書き出し」で作成) ではありません。何も変更していません。',
