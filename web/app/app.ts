@@ -5,7 +5,7 @@
 import { FitnessChart } from '../chart/page/fitness-chart';
 import { kernelFacts } from '../lib/kernel-facts';
 import { RunController } from '../evolve/page/run-controller';
-import { defaultSettings, readQuery } from '../evolve/page/settings';
+import { defaultSettings, readQuery } from '../evolve/shared/settings';
 import { byId as $ } from '../lib/dom';
 import { detectLang, lang, loadLanguage, onLangChange, rememberLang, rememberedLang, setLang, translateTree, type Lang } from '../lib/i18n';
 import type { GalleryPanel } from '../gallery/page/gallery-panel';
@@ -46,7 +46,7 @@ export async function startApp(): Promise<void> {
   const share = mountSharing(parts, () => gallery);
   gallery = mountWalks(parts, walkLink);
   mountPhoneFirst(parts.shown.viewSettled);
-  // Issue 23: the network and population views; with no genome in the URL, the example walk.
+  // The course page's parts: the network and population views; with no genome in the URL, the example walk.
   void mountCourse(parts).openExample();
 
   langSelect.addEventListener('change', () => {

@@ -4,19 +4,19 @@
 import { asError, isWorkerFault } from '../../lib/errors';
 import type { ArchiveParts } from '../worker/facade';
 import { EvolutionRun, type GaStart, type GenerationResult } from './evolution-run';
-import { Metric, kernelFacts, metricsAt, type GaitMetrics } from '../../lib/kernel-facts';
+import { Metric, kernelFacts, metricsAt, type GaitMetrics, type Trial } from '../../lib/kernel-facts';
 import { WorkerPool, type WorkerFault } from './pool';
 import { service } from './service';
 import { ETA_WINDOW, generationWork, remainingSeconds, type GenerationCost } from './eta';
 import { EXCLUSION_CODES, RunHistory, type HistoryPoint } from './history';
 import { picksText, type RunPick } from './picks';
-import type { Settings } from './settings';
+import type { Settings } from '../shared/settings';
 
 export type { HistoryPoint } from './history';
 
 export type RunState = 'loading' | 'ready' | 'running' | 'paused' | 'done' | 'error';
 
-export type { Settings } from './settings';
+export type { Settings } from '../shared/settings';
 
 /** An unfinished run as saved: resuming evaluates `start` and continues to the same result. */
 export interface RunCheckpoint {
@@ -60,6 +60,8 @@ export interface GenerationEvent {
   /** How many of this generation's first individuals are the person's picks (it was bred from
    *  them; 0 otherwise). */
   picked: number;
+  /** The run's trial as the kernel made it (its step length is what every view draws against). */
+  trial: Trial;
   /** Where to resume if the page goes away now (null once the last generation is done). */
   checkpoint: RunCheckpoint | null;
 }
@@ -273,17 +275,8 @@ export class RunController {
     this.evolution = null;
     let evolution: EvolutionRun;
     try {
-      const ga = {
-        target: settings.target,
-        cadence: settings.cadence,
-        kneeLift: settings.kneeLift,
-        population: settings.population,
-        generations,
-        seed: settings.seed,
-        seconds: kernelFacts().evaluationSeconds,
-      };
       const start = from ? { ...from.start, archive: from.archive, asked: settings.generations } : undefined;
-      evolution = await EvolutionRun.start(await service(), ga, start, from?.picks ?? picks);
+      evolution = await EvolutionRun.start(await service(), { ...settings, generations }, start, from?.picks ?? picks);
     } catch (error) {
       if (id === this.runId) this.fail(error);
       return;
@@ -312,7 +305,7 @@ export class RunController {
           return;
         }
         if (next.done) break;
-        await this.report(pool, next.value, settings, id);
+        await this.report(pool, next.value, settings, id, evolution.trial);
         if (id !== this.runId) return;
         if (this.pauseRequested) {
           this.pauseRequested = false;
@@ -441,7 +434,7 @@ export class RunController {
     this.pool?.evaluationsPerWorker.fill(0);
   }
 
-  private async report(pool: WorkerPool, result: GenerationResult, settings: Settings, id: number): Promise<void> {
+  private async report(pool: WorkerPool, result: GenerationResult, settings: Settings, id: number, trial: Trial): Promise<void> {
     const stride = pool.metricsLen;
     const excluded = result.bestMetrics[Metric.excluded]!;
     const reason = excluded === 0 ? '' : (kernelFacts().exclusionReasons[excluded] ?? '');
@@ -515,6 +508,7 @@ export class RunController {
       metrics: result.metrics,
       // Generation K + 1 is bred from a pick at K, which leads it unchanged (kernel::ga).
       picked: this.evolution?.picks.find((p) => p.generation === result.generation - 1)?.codes.length ?? 0,
+      trial,
       checkpoint: result.next ? checkpointOf(settings, { generation: result.generation + 1, population: result.next }, this.history, bestCode, this.evolution, generations) : null,
     };
     this.lastCheckpoint = event.checkpoint;

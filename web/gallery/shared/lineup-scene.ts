@@ -1,13 +1,13 @@
 // Several walks side by side in one three.js scene: the gallery's walks of one run, or paper
 // mode's five step lengths. Each walker walks on its own treadmill (the scene follows each hip,
 // and the ground marks under it slide by at its speed) so gaits of different speeds stay next
-// to each other and can be compared stride for stride. Free of the DOM like view/scene.ts, so
+// to each other and can be compared stride for stride. Free of the DOM like walker/shared/scene.ts, so
 // it renders into an OffscreenCanvas in a worker (lineup-worker.ts) or on the page.
 import * as THREE from 'three';
 import type { FrameLayout } from '../../lib/kernel-facts';
 import { BODY_COLOR, LEFT_LEG_COLOR, RIGHT_LEG_COLOR } from '../../walker/shared/colors';
 import { buildUpperBody, upperBody } from '../../walker/shared/figure';
-import { disposeSprite, labelSprite, lightScene, makeRenderer, placeSegment, sampleTrace, setFrameLayout, type AnyCanvas, type Leg } from '../../walker/shared/scene';
+import { disposeSprite, labelSprite, lightScene, makeRenderer, placeSegment, sampleTrace, setFrameLayout, type AnyCanvas, type Leg } from '../../walker/shared/scene-parts';
 
 const PICKED_COLOR = 0x1f6feb;
 const LEG_DEPTH = 0.09;
@@ -35,7 +35,7 @@ export class LineupScene {
   private readonly renderer: THREE.WebGLRenderer;
   private readonly scene = new THREE.Scene();
   private readonly camera = new THREE.PerspectiveCamera(30, 16 / 9, 0.05, 100);
-  // The main view's figure (issue 23, one look): the left leg blue, the right orange, the upper
+  // The main view's figure (one look): the left leg blue, the right orange, the upper
   // body grey.
   private readonly near = new THREE.MeshLambertMaterial({ color: LEFT_LEG_COLOR });
   private readonly far = new THREE.MeshLambertMaterial({ color: RIGHT_LEG_COLOR });

@@ -103,7 +103,7 @@ export const en = {
   excludedNone: 'No individual excluded',
   excludedSummary: 'Left out in generation {g}: {fell} fell, {blew} broke the simulation, {sank} put a foot into the ground',
   settingClamped: '{field} {value} from the link is outside {min}–{max}; using {used}.',
-  // Export menu (web/export/menu.ts)
+  // Export menu (web/export/page/menu.ts)
   export: 'Export',
   exportForGait: 'The gait shown, for animation tools.',
   exportNoGait: 'No gait yet: evolve one or open a genome link.',
@@ -224,7 +224,7 @@ export const en = {
   exportCyclePngHint: 'The hip and knee gait-cycle chart as an image',
   exportCycleCsv: 'Gait cycle CSV',
   exportCycleCsvHint: 'Hip and knee angles over one stride with the normal band, as `sanwalk replay CODE --cycle FILE.csv` writes them',
-  // The walker view (web/view/).
+  // The walker view (web/walker/).
   viewReset: 'Reset view',
   viewResetHint: 'Back to the side view that follows the walker (on the view: 0 or Home). Drag or the arrow keys to orbit, scroll, pinch or + and - to zoom, right-drag or two fingers to pan.',
   viewCanvasLabel: 'The walker seen from the side: left leg blue, right leg orange. Drag to orbit, scroll to zoom.',
@@ -337,7 +337,7 @@ export const en = {
   persistGranted: 'The browser keeps this site’s data: it will not clear the saved gaits when space runs low.',
   persistDenied: 'The browser did not promise to keep this site’s data: it may clear the saved gaits when space runs low. “Export all” keeps a copy in a file.',
   persistUnsupported: 'This browser cannot be asked to keep this site’s data: it may clear the saved gaits when space runs low. “Export all” keeps a copy in a file.',
-  // Issue 23, a course page: the network and population views, the example walk, embeds.
+  // A course page: the network and population views, the example walk, embeds.
   networkTitle: 'Sensor-actuator network',
   networkLabel: 'The walker’s 8-8-4 sensor-actuator network: each leg’s sensors, hidden nodes and actuators, lit while their output is 1',
   networkLeftLeg: 'left leg',

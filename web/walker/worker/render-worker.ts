@@ -5,14 +5,8 @@ import type { FrameLayout } from '../../lib/kernel-facts';
 import { WalkerScene, type Playback } from '../shared/scene';
 import { ElementProxy, type ForwardedEvent } from '../shared/pointer-proxy';
 import type { ViewMove } from '../shared/view-keys';
-
-type FrameCallback = (time: number) => void;
-const scope = self as unknown as { requestAnimationFrame?: (cb: FrameCallback) => number };
-// Dedicated workers have requestAnimationFrame where OffscreenCanvas is supported; else a timer.
-const nextFrame = (cb: FrameCallback): void => {
-  if (scope.requestAnimationFrame) scope.requestAnimationFrame(cb);
-  else setTimeout(() => cb(performance.now()), 16);
-};
+import type { WalkerPart } from '../shared/playback';
+import { nextFrame } from '../shared/next-frame';
 
 let scene: WalkerScene | null = null;
 /** What the orbit controls listen on: the page forwards the canvas's pointer events to it. */
@@ -61,7 +55,7 @@ const api = {
   seekPhase(phase: number): void {
     need().seekPhase(phase);
   },
-  setMark(part: { leg: 0 | 1; joint: 'hip' | 'knee' | 'foot' } | null): void {
+  setMark(part: WalkerPart | null): void {
     need().setMark(part);
   },
   setTrail(on: boolean): void {
