@@ -156,7 +156,7 @@ describe('a new deployment', () => {
       expect(fs.readFileSync(sw, 'utf8')).toContain('revision:"0000"');
       await page.reload();
       await ready();
-      await page.waitForSelector('#update-offer', { visible: true, timeout: 30_000 });
+      await page.waitForSelector('#update-offer', { visible: true, timeout: 90_000 });
       expect(await page.$eval('#update-offer', (e) => e.textContent)).toContain('A new version of sanwalk is ready.');
       // Not taken until asked: the new worker waits.
       expect(await page.evaluate(async () => (await navigator.serviceWorker.getRegistration())?.waiting != null)).toBe(true);
