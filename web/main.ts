@@ -12,3 +12,16 @@ startApp().catch((error: unknown) => {
   box.append(message);
   throw error;
 });
+// Offline after this visit: the service worker's part of the page is loaded and registers the
+// worker a few seconds after load, when the page is idle, so neither its code nor its caching
+// is part of the first screen.
+window.addEventListener(
+  'load',
+  () =>
+    setTimeout(() => {
+      const go = (): void => void import('./lib/offline').then((m) => m.registerOffline());
+      if ('requestIdleCallback' in window) requestIdleCallback(go, { timeout: 3000 });
+      else go();
+    }, 8000),
+  { once: true },
+);

@@ -15,6 +15,8 @@ export interface ChartStatus {
   count: number;
   points: number;
   layout: Record<PanelName, { height: number; plot: Area; strip: Area | null }>;
+  /** The step length the target line is drawn at. */
+  target: number;
 }
 
 /** A canvas for the exported picture: OffscreenCanvas in a worker, either kind on the page. */
@@ -76,7 +78,7 @@ export class ChartRenderer extends ChartDrawing {
   status(): ChartStatus {
     const { width, height } = this.size;
     const layout = (panel: PanelName) => panelLayout(panel, width, height);
-    return { count: this.draws, points: this.drawnPoints, layout: { fitness: layout('fitness'), step: layout('step') } };
+    return { count: this.draws, points: this.drawnPoints, layout: { fitness: layout('fitness'), step: layout('step') }, target: this.data.target };
   }
 
   /** Both panels with titles and legends in one picture, in device pixels. */
