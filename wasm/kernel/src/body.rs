@@ -1,6 +1,36 @@
 //! Body parameters of the planar lower-body model [paper 3.1]: data, not constants in code.
 //! Defaults follow Winter's anthropometric table for a 70 kg, 1.75 m adult.
 
+/// Which body a genome drives: the paper's, or the one with feet and ankles.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum BodyKind {
+    /// As in the paper [3.1, 3.2]: point feet, one foot on the ground at a time.
+    #[default]
+    Paper = 0,
+    /// Shins ending in an ankle and a foot with a heel and a toe: double support, a push-off.
+    Feet = 1,
+}
+
+impl BodyKind {
+    pub const ALL: [BodyKind; 2] = [BodyKind::Paper, BodyKind::Feet];
+
+    /// The name `sanwalk --body` and links use.
+    pub fn name(self) -> &'static str {
+        match self {
+            BodyKind::Paper => "paper",
+            BodyKind::Feet => "feet",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<BodyKind> {
+        BodyKind::ALL.into_iter().find(|b| b.name() == name)
+    }
+
+    pub fn from_code(code: u32) -> Option<BodyKind> {
+        BodyKind::ALL.get(code as usize).copied()
+    }
+}
+
 /// One leg segment: thigh or shin (the shin carries the foot's mass).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Segment {

@@ -269,12 +269,16 @@ pub const STANCE_THIGH: usize = 1;
 pub const SWING_THIGH: usize = 2;
 pub const SWING_SHIN: usize = 3;
 
-/// Points of the body in the plane (x forward, y up).
+/// Points of the body in the plane (x forward, y up), indexed by side. `foot` is the ankle
+/// (the shin's end); `heel` and `toe` are the foot's contact points, both at the ankle on the
+/// paper's point feet.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Pose {
     pub hip: [f64; 2],
     pub knee: [[f64; 2]; 2],
     pub foot: [[f64; 2]; 2],
+    pub heel: [[f64; 2]; 2],
+    pub toe: [[f64; 2]; 2],
 }
 
 /// The mechanical state of the walker: the stance foot's pin and the chain's angles.
@@ -360,6 +364,8 @@ impl Walker {
         pose.foot[st] = stance_foot;
         pose.knee[1 - st] = swing_knee;
         pose.foot[1 - st] = swing_foot;
+        pose.heel = pose.foot;
+        pose.toe = pose.foot;
         pose
     }
 

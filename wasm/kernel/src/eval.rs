@@ -467,7 +467,7 @@ impl Tally {
         }
         if track_knees {
             for side in [Side::Left, Side::Right] {
-                let knee = sim.walker.joint_angles(side).0[1];
+                let knee = sim.joint_angles(side).0[1];
                 self.knee_min = self.knee_min.min(knee);
                 self.knee_max = self.knee_max.max(knee);
             }
@@ -567,9 +567,9 @@ pub struct Frame {
 
 impl Frame {
     pub fn of(sim: &Sim) -> Frame {
-        let ([hl, kl], _) = sim.walker.joint_angles(Side::Left);
-        let ([hr, kr], _) = sim.walker.joint_angles(Side::Right);
-        Frame { time: sim.time(), stance: sim.walker.stance, pose: sim.walker.pose(), angles: [hl, kl, hr, kr] }
+        let ([hl, kl], _) = sim.joint_angles(Side::Left);
+        let ([hr, kr], _) = sim.joint_angles(Side::Right);
+        Frame { time: sim.time(), stance: sim.stance(), pose: sim.pose(), angles: [hl, kl, hr, kr] }
     }
 
     pub const COLUMNS: [&'static str; 16] = [

@@ -309,7 +309,6 @@ impl GaitTally {
     pub fn record(&mut self, sim: &Sim, strike: Option<Strike>) {
         let time = sim.time();
         let settled = time > SETTLE_SECONDS;
-        let w = &sim.walker;
         // Count every landing of this physics step (several may happen in one).
         for (k, (now, before)) in sim.landings.iter().zip(self.landings.iter_mut()).enumerate() {
             if settled && Landing::ALL[k].is_fault() {
@@ -317,14 +316,14 @@ impl GaitTally {
             }
             *before = *now;
         }
-        self.leg = w.thigh + w.shin;
+        self.leg = sim.leg_length();
         if settled {
             self.pelvis_sum += sim.pelvis_torque.abs();
             self.pelvis_samples += 1;
         }
         let mut angles = [[0.0; 2]; 2];
         for side in [Side::Left, Side::Right] {
-            angles[side as usize] = w.joint_angles(side).0;
+            angles[side as usize] = sim.joint_angles(side).0;
         }
         if let Some(s) = strike.filter(|s| s.kind == Landing::Step) {
             self.step(s, angles, settled);

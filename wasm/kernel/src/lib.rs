@@ -22,7 +22,7 @@ pub mod run;
 pub mod sim;
 pub mod trial;
 
-pub use body::Body;
+pub use body::{Body, BodyKind};
 pub use eval::{evaluate, trajectory, Frame, Outcome, Settings, METRICS_LEN, METRIC_NAMES};
 pub use genome::{DecodeError, Genome, GENOME_BYTES};
 pub use sim::{Exclusion, Sim};

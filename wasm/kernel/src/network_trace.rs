@@ -57,7 +57,7 @@ impl NetworkFrame {
     pub fn of(sim: &Sim) -> NetworkFrame {
         NetworkFrame {
             time: sim.time(),
-            stance: sim.walker.stance,
+            stance: sim.stance(),
             outputs: sim.network().outputs(),
             targets: sim.actuator_targets(),
         }

@@ -191,6 +191,21 @@ pub struct Strike {
     pub kind: Landing,
 }
 
+/// Which of a foot's contact points are on the ground. On the paper's point feet both are the
+/// one point at the shin's end.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct FootContact {
+    pub heel: bool,
+    pub toe: bool,
+}
+
+impl FootContact {
+    /// Any point of the foot is down: the leg is in stance.
+    pub fn down(self) -> bool {
+        self.heel || self.toe
+    }
+}
+
 /// The walker, its network and controller, and the bookkeeping of one simulated walk.
 #[derive(Clone, Debug)]
 pub struct Sim {
@@ -527,6 +542,42 @@ impl Sim {
         } else if self.ground && w.foot[1].min(self.swing_foot_y) < -GROUND_TOLERANCE {
             self.excluded = Exclusion::Sank;
         }
+    }
+
+    /// The body this walker is.
+    pub fn body_kind(&self) -> crate::body::BodyKind {
+        crate::body::BodyKind::Paper
+    }
+
+    /// Hip to ankle with the knee straight (m).
+    pub fn leg_length(&self) -> f64 {
+        self.walker.thigh + self.walker.shin
+    }
+
+    /// The stance leg: the one whose foot carries the body (on two feet, the leading one, which
+    /// landed last).
+    pub fn stance(&self) -> Side {
+        self.walker.stance
+    }
+
+    /// Hip and knee angles of one leg and their rates (`Walker::joint_angles`).
+    pub fn joint_angles(&self, side: Side) -> ([f64; 2], [f64; 2]) {
+        self.walker.joint_angles(side)
+    }
+
+    /// Ankle angles by side (rad, dorsiflexion positive: the foot turned up from square to the
+    /// shin). The paper's point feet have no ankle: 0.
+    pub fn ankle_angles(&self) -> [f64; 2] {
+        [0.0; 2]
+    }
+
+    /// Which contact points of each foot (by side) are on the ground after this step.
+    pub fn contacts(&self) -> [FootContact; 2] {
+        let mut c = [FootContact::default(); 2];
+        if self.ground {
+            c[self.walker.stance as usize] = FootContact { heel: true, toe: true };
+        }
+        c
     }
 
     /// Node values of the network (for inspection and tests).
