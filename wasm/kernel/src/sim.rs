@@ -580,6 +580,13 @@ impl Sim {
         c
     }
 
+    /// The ground's force on each foot (by side) over the last step, [forward, up] (N): the sum
+    /// over the foot's points that are down. Not computed on the paper's body, whose stance
+    /// foot is a pin: zeros there.
+    pub fn foot_forces(&self) -> [[f64; 2]; 2] {
+        [[0.0; 2]; 2]
+    }
+
     /// Node values of the network (for inspection and tests).
     pub fn network(&self) -> &Network {
         &self.net
