@@ -387,6 +387,7 @@ impl RunConfig {
         }
         Ok(RunConfig {
             inner: kernel::run::Config {
+                body: kernel::BodyKind::Paper,
                 seed: seed as u64,
                 size: pop as usize,
                 generations: generations as u64,

@@ -162,6 +162,7 @@ struct RunSpec {
     from: Option<Genome>,
     style: kernel::eval::Style,
     picks: Vec<(u64, Vec<Genome>)>,
+    body: kernel::BodyKind,
 }
 
 impl RunSpec {
@@ -186,6 +187,17 @@ fn style(a: &Args) -> Result<kernel::eval::Style, String> {
     match s.check() {
         Some(e) => Err(e),
         None => Ok(s),
+    }
+}
+
+/// `--body paper|feet`: the paper's body (point feet, one foot down at a time; the default) or
+/// the body with feet and ankles.
+fn body(a: &Args) -> Result<kernel::BodyKind, String> {
+    match a.text("body") {
+        None if a.has("body") => Err("--body needs paper or feet".into()),
+        None => Ok(kernel::BodyKind::Paper),
+        Some(name) => kernel::BodyKind::from_name(name)
+            .ok_or(format!("--body {name}: the bodies are paper (point feet, one foot down at a time) and feet")),
     }
 }
 
@@ -218,6 +230,7 @@ fn run_one(spec: &RunSpec, verbose: bool) -> Result<(run::Evolved, Option<u64>, 
         trial: Trial::new(spec.target, EVAL_SECONDS, spec.style)?,
         ops: spec.ops.clone(),
         from: spec.from.clone(),
+        body: spec.body,
     };
     let mut run = run::Evolution::new(config);
     let mut picked = 0;
@@ -286,6 +299,7 @@ fn evolve_cmd(a: &Args) -> Result<(), String> {
         from: a.text("from").map(load_genome).transpose()?,
         style: style(a)?,
         picks: picks(a)?,
+        body: body(a)?,
     };
     let (mut evolved, first_walk, generations_run) = run_one(&spec, true)?;
     let best = evolved.population[evolved.best].clone();
@@ -344,6 +358,7 @@ fn paper_cmd(a: &Args) -> Result<(), String> {
             from: None,
             style: style(a)?,
             picks: Vec::new(),
+            body: body(a)?,
         };
         let (mut evolved, first_walk, _) = run_one(&spec, false)?;
         if let Some(dir) = a.text("figures") {

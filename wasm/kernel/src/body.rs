@@ -93,6 +93,74 @@ pub struct Body {
     /// swing). The stance hip's eq. 1 torque T becomes (1 - b) T - b x (swing hip torque), and
     /// the holding torque left is measured (`Measures::pelvis_torque`).
     pub pelvis_balance: f64,
+    /// The body with feet's own parts (`BodyKind::Feet`); the paper's body ignores them.
+    pub feet: Feet,
+}
+
+/// What the body with feet has that the paper's does not: shins that end in an ankle and a
+/// rigid foot with a heel and a toe point [beyond the paper; model 2 readings]. Sizes from
+/// Winter's anthropometric table (Biomechanics and Motor Control of Human Movement, table 4.1),
+/// as fractions of stature scaled to this body's 0.86 m leg (hip to sole: Winter's 0.530 of
+/// stature, so a stature of 1.62 m): ankle height 0.039, foot length 0.152 of stature; foot
+/// mass 0.0145 of the body's, taken from the paper's shin, which carries the foot lumped. The
+/// hip-to-sole length stays the paper's, so both bodies stand equally tall.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Feet {
+    /// Knee to ankle: the paper's shin less the ankle's height above the sole.
+    pub shin: Segment,
+    pub foot_mass: f64,
+    /// Ankle above the sole (m).
+    pub ankle_height: f64,
+    /// Heel behind and toe ahead of the ankle, along the sole (m): 0.23 and 0.77 of the foot's
+    /// length (the ankle over the back of the arch).
+    pub heel: f64,
+    pub toe: f64,
+    /// The foot's centre of mass from the ankle, in the foot's frame (forward, up; m): Winter's
+    /// 0.5 of the heel-to-toe line, at half the ankle's height.
+    pub foot_com: [f64; 2],
+    /// The foot's radius of gyration about its centre of mass (m): Winter's 0.475 of its length.
+    pub foot_gyration: f64,
+    /// Peak ankle torque (N m): people's plantarflexors reach about 1.5-2 N m/kg in walking.
+    pub ankle_torque_max: f64,
+    /// The ankle's range (rad, dorsiflexion positive; people: about 20° up, 30-50° down): a
+    /// one-sided spring-damper past either end (N m/rad, N m s/rad), as the knee's stop, but
+    /// soft enough for the foot's small inertia at the physics step (about 0.02 kg m² about the
+    /// ankle: the knee's 3000 and 30 would ring at 390 rad/s and damp at 1500/s, past what RK4
+    /// at 240 Hz holds).
+    pub ankle_range: [f64; 2],
+    pub ankle_stop: [f64; 2],
+    /// The ankle's eq. 1 damping as a share of its stiffness (s): the foot's own motion damped
+    /// in about a step, not slowed for a whole stance.
+    pub ankle_damping_time: f64,
+    /// Friction coefficient between sole and ground (a reading: rubber on a dry floor, 0.8);
+    /// a stance needing more is a slip, counted as a fault.
+    pub friction: f64,
+    /// Baumgarte stabilisation of the contacts (1/s): drift is pulled back at this rate.
+    pub contact_stabilisation: f64,
+}
+
+impl Default for Feet {
+    fn default() -> Self {
+        let stature = 0.86 / 0.530;
+        let ankle_height = 0.039 * stature;
+        let length = 0.152 * stature;
+        let mass = 0.0145 * 70.0;
+        Feet {
+            shin: Segment { length: 0.43 - ankle_height, mass: 4.3 - mass, com: 0.433, gyration: 0.302 },
+            foot_mass: mass,
+            ankle_height,
+            heel: 0.23 * length,
+            toe: 0.77 * length,
+            foot_com: [0.27 * length, -0.5 * ankle_height],
+            foot_gyration: 0.475 * length,
+            ankle_torque_max: 150.0,
+            ankle_range: [-0.7, 0.35],
+            ankle_stop: [300.0, 3.0],
+            ankle_damping_time: 0.02,
+            friction: 0.8,
+            contact_stabilisation: 30.0,
+        }
+    }
 }
 
 impl Default for Body {
@@ -114,6 +182,7 @@ impl Default for Body {
             terminal_swing_stiffness: 80.0,
             terminal_swing_damping: 8.0,
             pelvis_balance: 0.5,
+            feet: Feet::default(),
         }
     }
 }

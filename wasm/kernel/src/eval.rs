@@ -7,7 +7,8 @@ use crate::body::Body;
 use crate::dynamics::{Pose, Side};
 use crate::gait::{Cycle, GaitTally, Measures, PATTERN_POINTS, SETTLE_SECONDS};
 use crate::genome::Genome;
-use crate::sim::{Exclusion, Landing, Sim, Strike, DEFAULT_RATE_HZ};
+use crate::sim::{Exclusion, Landing, Strike, DEFAULT_RATE_HZ};
+use crate::walk::Walk;
 
 /// What an evaluation needs besides the genome.
 #[derive(Clone, Debug)]
@@ -428,9 +429,9 @@ struct Tally {
 }
 
 impl Tally {
-    fn new(sim: &Sim) -> Tally {
+    fn new(sim: &Walk) -> Tally {
         Tally {
-            start_x: sim.hip_x,
+            start_x: sim.hip_x(),
             steps: 0,
             length_sum: 0.0,
             knee_min: f64::INFINITY,
@@ -446,7 +447,7 @@ impl Tally {
     }
 
     #[inline]
-    fn record(&mut self, sim: &Sim, strike: Option<Strike>, track_knees: bool) {
+    fn record(&mut self, sim: &Walk, strike: Option<Strike>, track_knees: bool) {
         if let Some(s) = strike.filter(|s| s.kind == Landing::Step) {
             if self.steps > 0 {
                 self.length_sum += s.length;
@@ -463,7 +464,7 @@ impl Tally {
             self.clearance_sum += self.swing_peak;
             self.swing_peak = 0.0;
         } else {
-            self.swing_peak = self.swing_peak.max(sim.swing_foot_y);
+            self.swing_peak = self.swing_peak.max(sim.swing_foot_y());
         }
         if track_knees {
             for side in [Side::Left, Side::Right] {
@@ -502,15 +503,15 @@ impl Tally {
         }
     }
 
-    fn outcome(&self, sim: &Sim, settings: &Settings) -> Outcome {
+    fn outcome(&self, sim: &Walk, settings: &Settings) -> Outcome {
         let time = sim.time();
-        let distance = sim.hip_x - self.start_x;
+        let distance = sim.hip_x() - self.start_x;
         let mut o = Outcome {
             fitness: 0.0,
             distance,
             steps: self.steps,
             step_length: self.step_length(),
-            excluded: sim.excluded,
+            excluded: sim.excluded(),
             time,
             cadence: self.cadence(time),
             knee_range: if self.knee_max >= self.knee_min { self.knee_max - self.knee_min } else { 0.0 },
@@ -525,18 +526,18 @@ impl Tally {
 
 /// Simulate `genome` for `settings.seconds` (or until excluded), calling `watch` after every
 /// step with the landing it made, if any.
-pub fn simulate(genome: &Genome, settings: &Settings, watch: impl FnMut(&Sim, Option<Strike>)) -> Outcome {
+pub fn simulate(genome: &Genome, settings: &Settings, watch: impl FnMut(&Walk, Option<Strike>)) -> Outcome {
     run_tally(genome, settings, watch).1
 }
 
-fn run_tally(genome: &Genome, settings: &Settings, mut watch: impl FnMut(&Sim, Option<Strike>)) -> (Tally, Outcome) {
-    let mut sim = Sim::new(&settings.body, genome, settings.rate_hz);
+fn run_tally(genome: &Genome, settings: &Settings, mut watch: impl FnMut(&Walk, Option<Strike>)) -> (Tally, Outcome) {
+    let mut sim = Walk::new(&settings.body, genome, settings.rate_hz);
     let mut tally = Tally::new(&sim);
     let total = (settings.seconds * settings.rate_hz as f64).round() as u64;
     let settle = settings.rate_hz as u64;
-    while sim.step_index < total && sim.excluded == Exclusion::None {
+    while sim.step_index() < total && sim.excluded() == Exclusion::None {
         let strike = sim.step();
-        tally.record(&sim, strike, sim.step_index > settle);
+        tally.record(&sim, strike, sim.step_index() > settle);
         watch(&sim, strike);
     }
     let outcome = tally.outcome(&sim, settings);
@@ -566,7 +567,7 @@ pub struct Frame {
 }
 
 impl Frame {
-    pub fn of(sim: &Sim) -> Frame {
+    pub fn of(sim: &Walk) -> Frame {
         let ([hl, kl], _) = sim.joint_angles(Side::Left);
         let ([hr, kr], _) = sim.joint_angles(Side::Right);
         Frame { time: sim.time(), stance: sim.stance(), pose: sim.pose(), angles: [hl, kl, hr, kr] }
@@ -609,9 +610,9 @@ pub fn trajectory(genome: &Genome, settings: &Settings, fps: u32) -> Result<(Vec
     }
     let every = (settings.rate_hz / fps) as u64;
     let mut frames = Vec::with_capacity((settings.seconds * fps as f64) as usize + 2);
-    frames.push(Frame::of(&Sim::new(&settings.body, genome, settings.rate_hz)));
+    frames.push(Frame::of(&Walk::new(&settings.body, genome, settings.rate_hz)));
     let outcome = simulate(genome, settings, |sim, _| {
-        if sim.step_index % every == 0 || sim.excluded != Exclusion::None {
+        if sim.step_index() % every == 0 || sim.excluded() != Exclusion::None {
             frames.push(Frame::of(sim));
         }
     });

@@ -281,7 +281,7 @@ mod tests {
                 .unwrap();
         let at = text.find("\"target\": 0.5").unwrap();
         let from = text[..at].rfind("\"code\": \"").unwrap() + 9;
-        text[from..from + crate::genome::CODE_CHARS].to_string()
+        text[from..from + crate::genome::PAPER_CODE_CHARS].to_string()
     }
     use super::*;
     use crate::rng::SplitMix64;

@@ -8,7 +8,8 @@
 //! Child i of generation g+1 draws only from the stream (seed, g + 1, i), and generation 0's
 //! individual i from (seed, 0, i): who computes what cannot change the run.
 
-use crate::genome::{Genome, FREE_WEIGHTS, REAL_COUNT};
+use crate::body::BodyKind;
+use crate::genome::{Genome, ANKLE_COUNT, FREE_WEIGHTS, REAL_COUNT};
 use crate::rng::SplitMix64;
 
 #[derive(Clone, Debug)]
@@ -38,9 +39,14 @@ impl Default for Operators {
     }
 }
 
-/// Generation 0: random genomes.
+/// Generation 0: random genomes, on the paper's body.
 pub fn initial_population(seed: u64, size: usize) -> Vec<Genome> {
-    (0..size).map(|i| Genome::random(&mut SplitMix64::stream(seed, 0, i as u64))).collect()
+    initial_population_for(BodyKind::Paper, seed, size)
+}
+
+/// Generation 0: random genomes for `body`.
+pub fn initial_population_for(body: BodyKind, seed: u64, size: usize) -> Vec<Genome> {
+    (0..size).map(|i| Genome::random_for(body, &mut SplitMix64::stream(seed, 0, i as u64))).collect()
 }
 
 /// Fitness with NaN as the worst, so that ordering is total.
@@ -143,6 +149,15 @@ fn uniform_crossover(g: &mut Genome, b: &Genome, rng: &mut SplitMix64) {
             g.weights[i] = b.weights[i];
         }
     }
+    // The ankle's genes last, and only where they are read: the paper's body draws the same
+    // stream as before there were feet.
+    if g.body == BodyKind::Feet {
+        for i in 0..ANKLE_COUNT {
+            if rng.chance(0.5) {
+                g.ankle[i] = b.ankle[i];
+            }
+        }
+    }
 }
 
 fn tournament(rng: &mut SplitMix64, fitness: &[f64], size: u32) -> usize {
@@ -165,7 +180,9 @@ pub fn mutate(g: &mut Genome, rng: &mut SplitMix64, ops: &Operators) {
             *w = (*w + 2 + shift) % 5 - 2;
         }
     }
-    for r in g.reals.iter_mut() {
+    let reals = g.reals.iter_mut();
+    let ankle = if g.body == BodyKind::Feet { &mut g.ankle[..] } else { &mut [][..] };
+    for r in reals.chain(ankle.iter_mut()) {
         if rng.chance(ops.real_mutation) {
             let step = rng.normalish() * ops.real_step * 65535.0;
             *r = (*r as f64 + step).round().clamp(0.0, 65535.0) as u16;

@@ -8,7 +8,8 @@
 
 use crate::dynamics::Side;
 use crate::reference::{SpeedGroup, GROUPS};
-use crate::sim::{Landing, Sim, Strike, CLEARANCE};
+use crate::sim::{Landing, Strike, CLEARANCE};
+use crate::walk::Walk;
 
 /// Points of a gait-cycle curve: 0, 2, ..., 98% of the stride (100% is the next 0%).
 pub const CYCLE_POINTS: usize = 50;
@@ -306,11 +307,11 @@ impl GaitTally {
     }
 
     /// Record the state after one physics step, and its landing if it had one.
-    pub fn record(&mut self, sim: &Sim, strike: Option<Strike>) {
+    pub fn record(&mut self, sim: &Walk, strike: Option<Strike>) {
         let time = sim.time();
         let settled = time > SETTLE_SECONDS;
         // Count every landing of this physics step (several may happen in one).
-        for (k, (now, before)) in sim.landings.iter().zip(self.landings.iter_mut()).enumerate() {
+        for (k, (now, before)) in sim.landings().iter().zip(self.landings.iter_mut()).enumerate() {
             if settled && Landing::ALL[k].is_fault() {
                 self.late_faults += now - *before;
             }
@@ -318,7 +319,7 @@ impl GaitTally {
         }
         self.leg = sim.leg_length();
         if settled {
-            self.pelvis_sum += sim.pelvis_torque.abs();
+            self.pelvis_sum += sim.pelvis_torque().abs();
             self.pelvis_samples += 1;
         }
         let mut angles = [[0.0; 2]; 2];

@@ -4,6 +4,7 @@
 //! Real parameters are stored as 16-bit levels across documented bounds, so a genome and its
 //! decoded link are the same genome bit for bit: nothing is rounded on the way through a URL.
 
+use crate::body::BodyKind;
 use crate::rng::SplitMix64;
 use std::fmt;
 
@@ -62,11 +63,39 @@ genes! {
 pub const REAL_COUNT: usize = REAL_GENES.len();
 const LEVELS: f64 = 65535.0;
 
-/// A genome: real genes as 16-bit levels, free weights as integers in -2..=2.
+/// The ankle's genes, which only the body with feet reads (`BodyKind::Feet`): the stance
+/// ankle's controller with a push-off assist in late stance [3.3.3's assists; SIMBICON and
+/// Kuo's walking models push off at the trailing ankle], and the swing ankle's target that
+/// lifts the toe for clearance.
+#[allow(clippy::upper_case_acronyms)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(usize)]
+pub enum AnkleGene {
+    Stiffness,
+    StanceTarget,
+    SwingTarget,
+    PushOff,
+    PushOffHip,
+}
+
+/// Bounds of the ankle's genes, in `AnkleGene` order.
+pub const ANKLE_GENES: [RealGene; 5] = [
+    RealGene { name: "ankle stiffness", min: 10.0, max: 300.0, unit: "N m/rad" },
+    RealGene { name: "stance ankle target", min: -0.3, max: 0.3, unit: "rad" },
+    RealGene { name: "swing ankle target", min: -0.2, max: 0.4, unit: "rad" },
+    RealGene { name: "push-off", min: 0.0, max: 1.0, unit: "of body weight at the toe" },
+    RealGene { name: "push-off hip angle", min: -0.6, max: 0.1, unit: "rad" },
+];
+pub const ANKLE_COUNT: usize = ANKLE_GENES.len();
+
+/// A genome: the body it drives, real genes as 16-bit levels, free weights as integers in
+/// -2..=2, and the ankle's genes (read only by the body with feet).
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct Genome {
+    pub body: BodyKind,
     pub reals: [u16; REAL_COUNT],
     pub weights: [i8; FREE_WEIGHTS],
+    pub ankle: [u16; ANKLE_COUNT],
 }
 
 impl Genome {
@@ -77,6 +106,33 @@ impl Genome {
         spec.min + (spec.max - spec.min) * (self.reals[g as usize] as f64 / LEVELS)
     }
 
+    /// The value of ankle gene `g` within its bounds.
+    #[inline]
+    pub fn ankle(&self, g: AnkleGene) -> f64 {
+        let spec = &ANKLE_GENES[g as usize];
+        spec.min + (spec.max - spec.min) * (self.ankle[g as usize] as f64 / LEVELS)
+    }
+
+    /// Set ankle gene `g` to the level nearest `value` (clamped to the bounds).
+    pub fn set_ankle(&mut self, g: AnkleGene, value: f64) {
+        let spec = &ANKLE_GENES[g as usize];
+        let t = ((value - spec.min) / (spec.max - spec.min)).clamp(0.0, 1.0);
+        self.ankle[g as usize] = (t * LEVELS + 0.5) as u16;
+    }
+
+    /// A uniformly random genome for `body`: the paper's draws first, so the paper's body draws
+    /// the same genomes from the same stream as before there were feet; the ankle's after.
+    pub fn random_for(body: BodyKind, rng: &mut SplitMix64) -> Genome {
+        let mut g = Genome::random(rng);
+        g.body = body;
+        if body == BodyKind::Feet {
+            for a in g.ankle.iter_mut() {
+                *a = (rng.next_u64() >> 48) as u16;
+            }
+        }
+        g
+    }
+
     /// Set real gene `g` to the level nearest `value` (clamped to the bounds).
     pub fn set_real(&mut self, g: Gene, value: f64) {
         let spec = &REAL_GENES[g as usize];
@@ -84,9 +140,14 @@ impl Genome {
         self.reals[g as usize] = (t * LEVELS + 0.5) as u16;
     }
 
-    /// A uniformly random genome from `rng`.
+    /// Every gene at its lower bound, every weight 0, on the paper's body.
+    pub fn zero() -> Genome {
+        Genome { body: BodyKind::Paper, reals: [0; REAL_COUNT], weights: [0; FREE_WEIGHTS], ankle: [0; ANKLE_COUNT] }
+    }
+
+    /// A uniformly random genome from `rng`, on the paper's body.
     pub fn random(rng: &mut SplitMix64) -> Genome {
-        let mut g = Genome { reals: [0; REAL_COUNT], weights: [0; FREE_WEIGHTS] };
+        let mut g = Genome::zero();
         for r in g.reals.iter_mut() {
             *r = (rng.next_u64() >> 48) as u16;
         }
@@ -98,7 +159,7 @@ impl Genome {
 
     /// Every real at one bound and every weight at -2 or 2 (for sweeps of extreme genomes).
     pub fn extreme(rng: &mut SplitMix64) -> Genome {
-        let mut g = Genome { reals: [0; REAL_COUNT], weights: [0; FREE_WEIGHTS] };
+        let mut g = Genome::zero();
         for r in g.reals.iter_mut() {
             *r = if rng.chance(0.5) { 0 } else { u16::MAX };
         }
@@ -110,23 +171,90 @@ impl Genome {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Binary codec, version 3 (versions 1 and 2 had the same layout, but their genomes walked the
-// model before the compliant swing knee (1), and before the terminal-swing extension and the
-// pelvis balanced by the hips (2): they are refused by name rather than replayed as another walk):
-//   byte 0            version (3)
-//   bytes 1..43       21 real genes, u16 little-endian each
-//   bytes 43..88      120 weights, 3 bits each (w + 2, in 0..=4), little-endian bit order
-//   bytes 88..90      CRC-16/CCITT-FALSE of bytes 0..88, big-endian
-// 90 bytes; as base64url without padding, 120 characters.
+// Binary codec. Version 4, the wire and the body with feet's link:
+//   byte 0            version (4)
+//   byte 1            body (`BodyKind`: 0 the paper's, 1 with feet)
+//   bytes 2..44       21 real genes, u16 little-endian each
+//   bytes 44..89      120 weights, 3 bits each (w + 2, in 0..=4), little-endian bit order
+//   bytes 89..99      5 ankle genes, u16 little-endian each
+//   bytes 99..101     CRC-16/CCITT-FALSE of bytes 0..99, big-endian
+// 101 bytes; as base64url without padding, 135 characters.
+// Version 3, the paper's body (what every link made before the body with feet holds, and what
+// a paper's-body genome's link still is, so those links and their text stay as they were):
+//   byte 0 version (3), bytes 1..43 the reals, 43..88 the weights, 88..90 the CRC: 90 bytes,
+//   120 characters.
+// Versions 1 and 2 had version 3's layout, but their genomes walked the model before the
+// compliant swing knee (1), and before the terminal-swing extension and the pelvis balanced by
+// the hips (2): they are refused by name rather than replayed as another walk.
 
-pub const CODEC_VERSION: u8 = 3;
-const REALS_AT: usize = 1;
-const WEIGHTS_AT: usize = REALS_AT + 2 * REAL_COUNT;
-const CRC_AT: usize = WEIGHTS_AT + (FREE_WEIGHTS * 3).div_ceil(8);
-/// Bytes of one encoded genome.
-pub const GENOME_BYTES: usize = CRC_AT + 2;
-/// Characters of one genome's text form.
-pub const CODE_CHARS: usize = (GENOME_BYTES * 8).div_ceil(6);
+/// The newest codec version.
+pub const CODEC_VERSION: u8 = 4;
+/// The paper's body's links.
+pub const PAPER_CODEC_VERSION: u8 = 3;
+
+/// Where each part of a genome sits in one codec version.
+#[derive(Clone, Copy)]
+struct Layout {
+    version: u8,
+    body_at: Option<usize>,
+    reals_at: usize,
+    weights_at: usize,
+    ankle_at: Option<usize>,
+    crc_at: usize,
+}
+
+impl Layout {
+    const fn v4() -> Layout {
+        let reals_at = 2;
+        let weights_at = reals_at + 2 * REAL_COUNT;
+        let ankle_at = weights_at + (FREE_WEIGHTS * 3).div_ceil(8);
+        Layout {
+            version: CODEC_VERSION,
+            body_at: Some(1),
+            reals_at,
+            weights_at,
+            ankle_at: Some(ankle_at),
+            crc_at: ankle_at + 2 * ANKLE_COUNT,
+        }
+    }
+
+    const fn v3() -> Layout {
+        let reals_at = 1;
+        let weights_at = reals_at + 2 * REAL_COUNT;
+        Layout {
+            version: PAPER_CODEC_VERSION,
+            body_at: None,
+            reals_at,
+            weights_at,
+            ankle_at: None,
+            crc_at: weights_at + (FREE_WEIGHTS * 3).div_ceil(8),
+        }
+    }
+
+    const fn bytes(&self) -> usize {
+        self.crc_at + 2
+    }
+
+    const fn chars(&self) -> usize {
+        (self.bytes() * 8).div_ceil(6)
+    }
+
+    fn of(version: u8) -> Option<Layout> {
+        match version {
+            CODEC_VERSION => Some(Layout::v4()),
+            PAPER_CODEC_VERSION => Some(Layout::v3()),
+            _ => None,
+        }
+    }
+}
+
+/// Bytes of one genome on the wire (version 4): populations cross the WASM boundary in it.
+pub const GENOME_BYTES: usize = Layout::v4().bytes();
+/// Characters of one genome's text form in version 4.
+pub const CODE_CHARS: usize = Layout::v4().chars();
+/// Bytes and characters of a paper's-body link (version 3).
+pub const PAPER_GENOME_BYTES: usize = Layout::v3().bytes();
+pub const PAPER_CODE_CHARS: usize = Layout::v3().chars();
 
 /// Why bytes or text are not a genome. Every malformed input ends here, never in a panic.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -150,6 +278,9 @@ pub enum DecodeError {
         index: usize,
         level: u8,
     },
+    Body {
+        got: u8,
+    },
 }
 
 impl fmt::Display for DecodeError {
@@ -168,7 +299,7 @@ impl fmt::Display for DecodeError {
             DecodeError::Padding => write!(f, "the gait code's last character is damaged"),
             DecodeError::Version { got } => write!(
                 f,
-                "the gait code is from another version of sanwalk (format {got}; this one reads format {CODEC_VERSION})"
+                "the gait code is from another version of sanwalk (format {got}; this one reads formats {PAPER_CODEC_VERSION} and {CODEC_VERSION})"
             ),
             DecodeError::Checksum => {
                 write!(f, "the gait code is damaged (its checksum does not match)")
@@ -177,6 +308,7 @@ impl fmt::Display for DecodeError {
                 f,
                 "the gait code is damaged (weight {index} has the impossible value {level})"
             ),
+            DecodeError::Body { got } => write!(f, "the gait code is damaged (it names body {got}, which sanwalk does not have)"),
         }
     }
 }
@@ -197,70 +329,97 @@ pub fn crc16(bytes: &[u8]) -> u16 {
 }
 
 impl Genome {
-    /// The genome's bytes in codec version `CODEC_VERSION`.
+    /// The genome's bytes on the wire (codec version 4).
     pub fn to_bytes(&self) -> [u8; GENOME_BYTES] {
         let mut out = [0u8; GENOME_BYTES];
         self.write_bytes(&mut out);
         out
     }
 
-    /// Write the genome into `out` (exactly `GENOME_BYTES` long).
+    /// Write the genome's wire bytes into `out` (exactly `GENOME_BYTES` long).
     pub fn write_bytes(&self, out: &mut [u8]) {
-        assert_eq!(out.len(), GENOME_BYTES);
+        self.write_layout(Layout::v4(), out);
+    }
+
+    /// The bytes of the genome's link: version 3 for the paper's body (as every such link was
+    /// made), version 4 with feet.
+    pub fn link_bytes(&self) -> Vec<u8> {
+        let layout = if self.body == BodyKind::Paper { Layout::v3() } else { Layout::v4() };
+        let mut out = vec![0u8; layout.bytes()];
+        self.write_layout(layout, &mut out);
+        out
+    }
+
+    fn write_layout(&self, layout: Layout, out: &mut [u8]) {
+        assert_eq!(out.len(), layout.bytes());
         out.fill(0);
-        out[0] = CODEC_VERSION;
+        out[0] = layout.version;
+        if let Some(at) = layout.body_at {
+            out[at] = self.body as u8;
+        }
         for (i, r) in self.reals.iter().enumerate() {
-            out[REALS_AT + 2 * i..REALS_AT + 2 * i + 2].copy_from_slice(&r.to_le_bytes());
+            out[layout.reals_at + 2 * i..layout.reals_at + 2 * i + 2].copy_from_slice(&r.to_le_bytes());
         }
         for (i, &w) in self.weights.iter().enumerate() {
             let level = (w + 2) as u32;
             let bit = i * 3;
             let word = (level << (bit % 8)) as u16;
-            out[WEIGHTS_AT + bit / 8] |= word as u8;
+            out[layout.weights_at + bit / 8] |= word as u8;
             if bit % 8 > 5 {
-                out[WEIGHTS_AT + bit / 8 + 1] |= (word >> 8) as u8;
+                out[layout.weights_at + bit / 8 + 1] |= (word >> 8) as u8;
             }
         }
-        let crc = crc16(&out[..CRC_AT]);
-        out[CRC_AT..].copy_from_slice(&crc.to_be_bytes());
+        if let Some(at) = layout.ankle_at {
+            for (i, a) in self.ankle.iter().enumerate() {
+                out[at + 2 * i..at + 2 * i + 2].copy_from_slice(&a.to_le_bytes());
+            }
+        }
+        let crc = crc16(&out[..layout.crc_at]);
+        out[layout.crc_at..].copy_from_slice(&crc.to_be_bytes());
     }
 
-    /// Decode bytes; any damage gives an error.
+    /// Decode bytes of either version; any damage gives an error.
     pub fn from_bytes(bytes: &[u8]) -> Result<Genome, DecodeError> {
         if bytes.is_empty() {
             return Err(DecodeError::Empty);
         }
         // Version first: a code from another version may legitimately have another length.
-        if bytes[0] != CODEC_VERSION {
-            return Err(DecodeError::Version { got: bytes[0] });
+        let layout = Layout::of(bytes[0]).ok_or(DecodeError::Version { got: bytes[0] })?;
+        if bytes.len() != layout.bytes() {
+            return Err(DecodeError::Length { got: bytes.len(), want: layout.bytes(), unit: "bytes" });
         }
-        if bytes.len() != GENOME_BYTES {
-            return Err(DecodeError::Length { got: bytes.len(), want: GENOME_BYTES, unit: "bytes" });
-        }
-        let crc = u16::from_be_bytes([bytes[CRC_AT], bytes[CRC_AT + 1]]);
-        if crc16(&bytes[..CRC_AT]) != crc {
+        let crc = u16::from_be_bytes([bytes[layout.crc_at], bytes[layout.crc_at + 1]]);
+        if crc16(&bytes[..layout.crc_at]) != crc {
             return Err(DecodeError::Checksum);
         }
-        let mut g = Genome { reals: [0; REAL_COUNT], weights: [0; FREE_WEIGHTS] };
+        let mut g = Genome::zero();
+        if let Some(at) = layout.body_at {
+            g.body = BodyKind::from_code(bytes[at] as u32).ok_or(DecodeError::Body { got: bytes[at] })?;
+        }
         for (i, r) in g.reals.iter_mut().enumerate() {
-            *r = u16::from_le_bytes([bytes[REALS_AT + 2 * i], bytes[REALS_AT + 2 * i + 1]]);
+            *r = u16::from_le_bytes([bytes[layout.reals_at + 2 * i], bytes[layout.reals_at + 2 * i + 1]]);
         }
         for (i, w) in g.weights.iter_mut().enumerate() {
             let bit = i * 3;
-            let lo = bytes[WEIGHTS_AT + bit / 8] as u16;
-            let hi = if bit % 8 > 5 { bytes[WEIGHTS_AT + bit / 8 + 1] as u16 } else { 0 };
+            let lo = bytes[layout.weights_at + bit / 8] as u16;
+            let hi = if bit % 8 > 5 { bytes[layout.weights_at + bit / 8 + 1] as u16 } else { 0 };
             let level = (((hi << 8) | lo) >> (bit % 8)) as u8 & 0b111;
             if level > 4 {
                 return Err(DecodeError::Weight { index: i, level });
             }
             *w = level as i8 - 2;
         }
+        if let Some(at) = layout.ankle_at {
+            for (i, a) in g.ankle.iter_mut().enumerate() {
+                *a = u16::from_le_bytes([bytes[at + 2 * i], bytes[at + 2 * i + 1]]);
+            }
+        }
         Ok(g)
     }
 
-    /// The text form: base64url without padding.
+    /// The text form (the link's): base64url without padding.
     pub fn to_code(&self) -> String {
-        base64url_encode(&self.to_bytes())
+        base64url_encode(&self.link_bytes())
     }
 
     /// Parse the text form; surrounding white space is forgiven, nothing else.
@@ -269,12 +428,15 @@ impl Genome {
         if code.is_empty() {
             return Err(DecodeError::Empty);
         }
-        let bytes = base64url_decode(code)?;
-        // The text's own length, in characters, once the version says which length it needs.
-        if bytes.first() == Some(&CODEC_VERSION) && code.len() != CODE_CHARS {
-            return Err(DecodeError::Length { got: code.len(), want: CODE_CHARS, unit: "characters" });
+        // The text's own length, in characters, once the version (its first byte, in its first
+        // four characters) says which length it needs.
+        let version = code.get(..4).and_then(|head| base64url_decode(head).ok()).and_then(|b| b.first().copied());
+        if let Some(layout) = version.and_then(Layout::of) {
+            if code.len() != layout.chars() {
+                return Err(DecodeError::Length { got: code.len(), want: layout.chars(), unit: "characters" });
+            }
         }
-        Genome::from_bytes(&bytes)
+        Genome::from_bytes(&base64url_decode(code)?)
     }
 }
 
@@ -333,20 +495,32 @@ mod tests {
         (0..n).map(|i| Genome::random(&mut SplitMix64::stream(seed, 0, i as u64))).collect()
     }
 
+    /// Genomes of both bodies, alternating.
+    fn both_bodies(n: usize, seed: u64) -> Vec<Genome> {
+        (0..n)
+            .map(|i| {
+                let body = BodyKind::ALL[i % 2];
+                Genome::random_for(body, &mut SplitMix64::stream(seed, 0, i as u64))
+            })
+            .collect()
+    }
+
     #[test]
     fn a_genome_is_small_enough_for_a_link() {
-        assert_eq!(GENOME_BYTES, 90);
-        assert_eq!(CODE_CHARS, 120);
-        let g = &random_genomes(1, 1)[0];
-        assert_eq!(g.to_code().len(), CODE_CHARS);
+        assert_eq!((PAPER_GENOME_BYTES, PAPER_CODE_CHARS), (90, 120));
+        assert_eq!((GENOME_BYTES, CODE_CHARS), (101, 135));
+        let [paper, feet] = [0, 1].map(|i| both_bodies(2, 1)[i].clone());
+        assert_eq!(paper.to_code().len(), PAPER_CODE_CHARS);
+        assert_eq!(feet.to_code().len(), CODE_CHARS);
     }
 
     #[test]
     fn round_trip_over_ten_thousand_random_genomes() {
-        for g in random_genomes(10_000, 7) {
+        for g in both_bodies(10_000, 7) {
             let code = g.to_code();
             assert_eq!(Genome::from_code(&code).unwrap(), g);
             assert_eq!(Genome::from_bytes(&g.to_bytes()).unwrap(), g);
+            assert_eq!(Genome::from_bytes(&g.link_bytes()).unwrap(), g);
         }
         // And the extremes, where weights are all ±2 and reals at their bounds.
         let mut rng = SplitMix64::new(3);
@@ -356,9 +530,32 @@ mod tests {
         }
     }
 
+    /// A link made before the body with feet (format 3) is the paper's body's genome, and
+    /// writing that genome's link again gives the same text: old links replay as they were.
+    #[test]
+    fn a_link_made_before_the_feet_replays_as_the_papers_body() {
+        let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/runs/paper-seed1.json"))
+            .expect("the committed paper run");
+        let mut seen = 0;
+        for (at, _) in text.match_indices("\"code\": \"") {
+            let code = &text[at + 9..at + 9 + PAPER_CODE_CHARS];
+            let g = Genome::from_code(code).unwrap();
+            assert_eq!(g.body, BodyKind::Paper);
+            assert_eq!(g.to_code(), code);
+            seen += 1;
+        }
+        assert!(seen >= 5, "{seen}");
+        // The paper's body draws its genomes from the same stream as before there were feet.
+        let mut a = SplitMix64::new(8);
+        let mut b = SplitMix64::new(8);
+        let (paper, feet) = (Genome::random(&mut a), Genome::random_for(BodyKind::Feet, &mut b));
+        assert_eq!((paper.reals, paper.weights), (feet.reals, feet.weights));
+        assert_eq!(paper.ankle, [0; ANKLE_COUNT]);
+    }
+
     #[test]
     fn real_genes_stay_in_bounds_and_set_real_is_nearest() {
-        let mut g = random_genomes(1, 2)[0].clone();
+        let mut g = both_bodies(2, 2)[1].clone();
         for (i, spec) in REAL_GENES.iter().enumerate() {
             let gene = Gene::ALL[i];
             let v = g.real(gene);
@@ -368,51 +565,79 @@ mod tests {
             g.set_real(gene, spec.min - 10.0);
             assert_eq!(g.real(gene), spec.min);
         }
+        for (i, gene) in [
+            AnkleGene::Stiffness,
+            AnkleGene::StanceTarget,
+            AnkleGene::SwingTarget,
+            AnkleGene::PushOff,
+            AnkleGene::PushOffHip,
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let spec = &ANKLE_GENES[i];
+            let v = g.ankle(gene);
+            assert!(v >= spec.min && v <= spec.max, "{} = {v}", spec.name);
+            g.set_ankle(gene, spec.max + 10.0);
+            assert!((g.ankle(gene) - spec.max).abs() < 1e-12);
+        }
     }
 
-    /// Damaged inputs of every kind: each must give an error, never a panic and never a genome.
+    /// Damaged inputs of every kind, in both formats: each must give an error, never a panic
+    /// and never a genome.
     #[test]
     fn damaged_codes_are_errors_never_panics() {
-        let genomes = random_genomes(500, 11);
+        let genomes = both_bodies(500, 11);
         let mut rng = SplitMix64::new(99);
         let mut cases = 0;
         for g in &genomes {
-            let bytes = g.to_bytes();
-            let code = g.to_code();
-            // Truncated (bytes and text).
-            for cut in [0, 1, GENOME_BYTES / 2, GENOME_BYTES - 1] {
-                assert!(Genome::from_bytes(&bytes[..cut]).is_err());
-                cases += 1;
+            for bytes in [g.to_bytes().to_vec(), g.link_bytes()] {
+                let len = bytes.len();
+                // Truncated and extended.
+                for cut in [0, 1, len / 2, len - 1] {
+                    assert!(Genome::from_bytes(&bytes[..cut]).is_err());
+                    cases += 1;
+                }
+                let mut longer = bytes.clone();
+                longer.push(rng.next_u64() as u8);
+                assert!(Genome::from_bytes(&longer).is_err());
+                // Every single bit flipped, one at a time, is caught.
+                for bit in 0..len * 8 {
+                    let mut b = bytes.clone();
+                    b[bit / 8] ^= 1 << (bit % 8);
+                    assert!(Genome::from_bytes(&b).is_err(), "bit {bit} of {len} flipped went unnoticed");
+                    cases += 1;
+                }
+                // Wrong version.
+                let mut b = bytes.clone();
+                b[0] = loop {
+                    let v = rng.next_u64() as u8;
+                    if v != CODEC_VERSION && v != PAPER_CODEC_VERSION {
+                        break v;
+                    }
+                };
+                assert!(matches!(Genome::from_bytes(&b), Err(DecodeError::Version { .. })));
+                cases += 2;
             }
-            let cut = 1 + rng.below(CODE_CHARS as u32 - 1) as usize;
+            let code = g.to_code();
+            let chars = code.len();
+            let cut = 1 + rng.below(chars as u32 - 1) as usize;
             assert!(Genome::from_code(&code[..cut]).is_err(), "cut at {cut}");
-            cases += 1;
-            // Extended.
-            let mut longer = bytes.to_vec();
-            longer.push(rng.next_u64() as u8);
-            assert!(Genome::from_bytes(&longer).is_err());
             assert!(Genome::from_code(&format!("{code}A")).is_err());
             assert!(Genome::from_code(&format!("{code}AAAA")).is_err());
-            cases += 3;
-            // Every single bit flipped, one at a time, is caught.
-            for bit in 0..GENOME_BYTES * 8 {
-                let mut b = bytes;
-                b[bit / 8] ^= 1 << (bit % 8);
-                assert!(Genome::from_bytes(&b).is_err(), "bit {bit} flipped went unnoticed");
-                cases += 1;
-            }
             // A flipped character in the text.
-            let at = rng.below(CODE_CHARS as u32) as usize;
-            let mut chars: Vec<u8> = code.clone().into_bytes();
-            chars[at] = if chars[at] == b'A' { b'B' } else { b'A' };
-            assert!(Genome::from_code(std::str::from_utf8(&chars).unwrap()).is_err());
-            cases += 1;
-            // Wrong version.
-            let mut b = bytes;
-            b[0] = CODEC_VERSION.wrapping_add(1 + rng.below(255) as u8);
-            assert!(matches!(Genome::from_bytes(&b), Err(DecodeError::Version { .. })));
-            cases += 1;
+            let at = rng.below(chars as u32) as usize;
+            let mut text: Vec<u8> = code.clone().into_bytes();
+            text[at] = if text[at] == b'A' { b'B' } else { b'A' };
+            assert!(Genome::from_code(std::str::from_utf8(&text).unwrap()).is_err());
+            cases += 4;
         }
+        // A body sanwalk does not have, with its checksum made right.
+        let mut b = both_bodies(2, 4)[1].to_bytes();
+        b[1] = 7;
+        let crc = crc16(&b[..GENOME_BYTES - 2]);
+        b[GENOME_BYTES - 2..].copy_from_slice(&crc.to_be_bytes());
+        assert_eq!(Genome::from_bytes(&b), Err(DecodeError::Body { got: 7 }));
         // Random bytes and random text of random lengths.
         for _ in 0..20_000 {
             let n = rng.below(200) as usize;
@@ -420,9 +645,11 @@ mod tests {
             assert!(Genome::from_bytes(&bytes).is_err());
             let text: String = (0..n).map(|_| (32 + rng.below(95) as u8) as char).collect();
             assert!(Genome::from_code(&text).is_err());
-            let b64: String = (0..CODE_CHARS).map(|_| ALPHABET[rng.below(64) as usize] as char).collect();
-            assert!(Genome::from_code(&b64).is_err());
-            cases += 3;
+            for chars in [PAPER_CODE_CHARS, CODE_CHARS] {
+                let b64: String = (0..chars).map(|_| ALPHABET[rng.below(64) as usize] as char).collect();
+                assert!(Genome::from_code(&b64).is_err());
+            }
+            cases += 4;
         }
         // Non-ASCII text must not panic on char boundaries.
         assert!(Genome::from_code("ü".repeat(60).as_str()).is_err());
@@ -441,13 +668,16 @@ mod tests {
         let long = Genome::from_code(&format!("{code}AAAA")).unwrap_err().to_string();
         assert!(long.contains("124 characters instead of 120"), "{long}");
         let bytes = Genome::from_bytes(&g.to_bytes()[..50]).unwrap_err().to_string();
-        assert!(bytes.contains("50 bytes instead of 90"), "{bytes}");
+        assert!(bytes.contains("50 bytes instead of 101"), "{bytes}");
+        let feet = Genome::random_for(BodyKind::Feet, &mut SplitMix64::new(5)).to_code();
+        let cut = Genome::from_code(&feet[..130]).unwrap_err().to_string();
+        assert!(cut.contains("130 characters instead of 135"), "{cut}");
         let bad = Genome::from_code(&format!("{}*{}", &code[..10], &code[11..])).unwrap_err();
         assert_eq!(bad, DecodeError::Character { at: 10 });
         let mut b = g.to_bytes();
         b[0] = 9;
         let other = Genome::from_bytes(&b).unwrap_err().to_string();
-        assert!(other.contains("another version"), "{other}");
+        assert!(other.contains("another version") && other.contains("formats 3 and 4"), "{other}");
     }
 
     #[test]

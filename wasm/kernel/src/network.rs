@@ -194,7 +194,7 @@ mod tests {
     #[test]
     fn node_values_lag_at_k1_rising_and_k2_falling() {
         // A net whose only weight is touch -> hip actuator (same leg) = 2.
-        let mut g = Genome { reals: [0; crate::genome::REAL_COUNT], weights: [0; FREE_WEIGHTS] };
+        let mut g = Genome::zero();
         g.weights[HIP_ACTUATOR * SOURCES + TOUCH] = 2;
         let (k1, k2, dt) = (10.0, 2.0, 0.001);
         let mut net = Network::new(&g, k1, k2);

@@ -7,7 +7,8 @@
 use crate::eval::{simulate, Outcome, Settings};
 use crate::genome::Genome;
 use crate::network::SOURCES;
-use crate::sim::{Exclusion, Sim};
+use crate::sim::Exclusion;
+use crate::walk::Walk;
 use core::fmt::Write;
 
 /// One frame: the time, the stance foot, the node outputs and the actuator targets.
@@ -54,7 +55,7 @@ pub const TARGET_NAMES: [&str; 4] = ["hip_target_l", "knee_target_l", "hip_targe
 pub const FRAME_LEN: usize = 7;
 
 impl NetworkFrame {
-    pub fn of(sim: &Sim) -> NetworkFrame {
+    pub fn of(sim: &Walk) -> NetworkFrame {
         NetworkFrame {
             time: sim.time(),
             stance: sim.stance(),
@@ -84,9 +85,9 @@ pub fn network_frames(genome: &Genome, settings: &Settings, fps: u32) -> Result<
     }
     let every = (settings.rate_hz / fps) as u64;
     let mut frames = Vec::with_capacity((settings.seconds * fps as f64) as usize + 2);
-    frames.push(NetworkFrame::of(&Sim::new(&settings.body, genome, settings.rate_hz)));
+    frames.push(NetworkFrame::of(&Walk::new(&settings.body, genome, settings.rate_hz)));
     let outcome = simulate(genome, settings, |sim, _| {
-        if sim.step_index % every == 0 || sim.excluded != Exclusion::None {
+        if sim.step_index() % every == 0 || sim.excluded() != Exclusion::None {
             frames.push(NetworkFrame::of(sim));
         }
     });

@@ -125,7 +125,7 @@ mod tests {
         let at = text.find("\"target\": 0.5").unwrap();
         // Each run's "code" follows its "target".
         let from = at + text[at..].find("\"code\": \"").unwrap() + 9;
-        let g = crate::Genome::from_code(&text[from..from + crate::genome::CODE_CHARS]).unwrap();
+        let g = crate::Genome::from_code(&text[from..from + crate::genome::PAPER_CODE_CHARS]).unwrap();
         let o = evaluate(&g, &Settings::new(0.5, EVALUATION_SECONDS));
         assert_eq!(fate(&o, 0.5, EVALUATION_SECONDS), Fate::Walks);
         assert_eq!(fate(&o, 0.8, EVALUATION_SECONDS), Fate::NotYet, "not at a step length it was not evolved for");

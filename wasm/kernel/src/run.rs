@@ -3,8 +3,9 @@
 //! natively, Web Workers in the browser); results are placed by index, so it cannot matter.
 
 use crate::archive::Archive;
+use crate::body::BodyKind;
 use crate::eval::{Outcome, Settings, REPLAY_MIN_STEPS};
-use crate::ga::{best_index, initial_population, next_generation, next_generation_from_picks, ranking, Operators};
+use crate::ga::{best_index, initial_population_for, next_generation, next_generation_from_picks, ranking, Operators};
 use crate::genome::Genome;
 use crate::trial::{replay, stable, Trial};
 
@@ -50,6 +51,9 @@ pub struct Config {
     /// "Evolve from here": generation 0 is the usual random one with individual 0 replaced by
     /// this genome (as the page's "evolve from here" does).
     pub from: Option<Genome>,
+    /// The body the run's genomes drive: the paper's (point feet, one foot down at a time) or
+    /// the one with feet.
+    pub body: BodyKind,
 }
 
 /// One run of the GA, a generation at a time: the one GA loop of the command (`evolve`,
@@ -132,7 +136,7 @@ pub fn picks_reach(asked: u64, pick_generations: &[u64]) -> Reach {
 impl Evolution {
     /// Generation 0: random genomes from the seed, individual 0 replaced by `config.from`.
     pub fn new(config: Config) -> Evolution {
-        let mut population = initial_population(config.seed, config.size);
+        let mut population = initial_population_for(config.body, config.seed, config.size);
         if let Some(g) = &config.from {
             population[0] = g.clone();
         }
@@ -384,6 +388,7 @@ pub fn pick(population: &[Genome], fitness: &[f64], settings: &Settings, candida
 mod tests {
     use super::*;
     use crate::eval::Style;
+    use crate::ga::initial_population;
 
     fn config() -> Config {
         Config {
@@ -393,6 +398,7 @@ mod tests {
             trial: Trial::new(0.5, 2.0, Style::default()).unwrap(),
             ops: Operators { archive_share: 0.1, ..Operators::default() },
             from: None,
+            body: BodyKind::Paper,
         }
     }
 

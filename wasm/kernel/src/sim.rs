@@ -60,8 +60,8 @@ impl Exclusion {
 }
 
 /// Stance and swing roles index the role-dependent genes.
-const STANCE: usize = 0;
-const SWING: usize = 1;
+pub(crate) const STANCE: usize = 0;
+pub(crate) const SWING: usize = 1;
 
 /// The controller's real parameters, read once from the genome.
 #[derive(Clone, Debug)]
@@ -104,7 +104,7 @@ impl Controller {
 
 /// Actuator [2.3]: the node value, clamped to [-2, 2], maps linearly onto the target range.
 #[inline]
-fn target_angle(value: f64, range: [f64; 2]) -> f64 {
+pub(crate) fn target_angle(value: f64, range: [f64; 2]) -> f64 {
     let u = (value.clamp(-2.0, 2.0) + 2.0) * 0.25;
     range[0] + (range[1] - range[0]) * u
 }
@@ -113,7 +113,7 @@ fn target_angle(value: f64, range: [f64; 2]) -> f64 {
 /// the swing thigh is forward of the angle and retracting, the knee torque that extends it to
 /// land; None before then (eq. 1 drives the knee).
 #[inline]
-fn terminal_swing(
+pub(crate) fn terminal_swing(
     [thigh, knee, stiffness, damping]: [f64; 4],
     [hip, swing_knee]: [f64; 2],
     [hip_rate, knee_rate]: [f64; 2],
@@ -124,7 +124,7 @@ fn terminal_swing(
 /// The stance hip's torque when it balances `balance` of the swing hip's (`Body::pelvis_balance`):
 /// the pelvis is then held by (1 - balance) of the two hips' sum.
 #[inline]
-fn balanced_stance_hip(stance: f64, swing: f64, balance: f64) -> f64 {
+pub(crate) fn balanced_stance_hip(stance: f64, swing: f64, balance: f64) -> f64 {
     (1.0 - balance) * stance - balance * swing
 }
 

@@ -21,6 +21,7 @@ fn evolved() -> &'static run::Evolved {
             trial: Trial::new(0.5, 10.0, Style::default()).unwrap(),
             ops: Operators::default(),
             from: None,
+            body: kernel::BodyKind::Paper,
         };
         run::evolve(&config, |trial, pop| pop.iter().map(|g| trial.evaluate(g)).collect(), |_, _| {})
     })
@@ -74,22 +75,22 @@ fn the_stance_foot_never_moves_while_it_is_the_stance_foot() {
         let settings = Settings::new(0.5, 20.0);
         let mut last: Option<(kernel::dynamics::Side, [f64; 2])> = None;
         simulate(&g, &settings, |sim, _| {
-            let w = &sim.walker;
-            let pose = w.pose();
-            let foot = pose.foot[w.stance as usize];
+            let pose = sim.pose();
+            let stance = sim.stance();
+            let foot = pose.foot[stance as usize];
             if let Some((side, at)) = last {
-                if side == w.stance {
+                if side == stance {
                     assert_eq!(
                         foot,
                         at,
                         "stance foot moved at t={} step {} genome {}",
                         sim.time(),
-                        sim.step_index,
+                        sim.step_index(),
                         g.to_code()
                     );
                 }
             }
-            last = Some((w.stance, foot));
+            last = Some((stance, foot));
         });
     }
 }
@@ -105,8 +106,8 @@ fn no_foot_goes_more_than_a_millimetre_below_the_ground() {
     for g in &all {
         let settings = Settings::new(0.5, 20.0);
         let o = simulate(g, &settings, |sim, _| {
-            if sim.excluded == Exclusion::None {
-                for foot in sim.walker.pose().foot {
+            if sim.excluded() == Exclusion::None {
+                for foot in sim.pose().foot {
                     lowest = lowest.min(foot[1]);
                 }
             }
@@ -129,7 +130,7 @@ fn at_heel_strike_no_point_jumps() {
     let (mut worst_strike, mut worst_plain): (f64, f64) = (0.0, 0.0);
     let mut strikes = 0;
     simulate(g, &settings, |sim, strike| {
-        let pose = sim.walker.pose();
+        let pose = sim.pose();
         if let Some(p) = prev {
             let mut moved: f64 = dist(p.hip, pose.hip);
             for s in 0..2 {
@@ -310,8 +311,8 @@ fn the_step_length_is_hip_travel_per_step() {
         let (mut first, mut last, mut counted) = (None, 0.0, 0u32);
         let o = simulate(g, &settings, |sim, strike| {
             if strike.is_some_and(|s| s.kind == Landing::Step && s.time >= kernel::gait::SETTLE_SECONDS) {
-                first.get_or_insert(sim.hip_x);
-                last = sim.hip_x;
+                first.get_or_insert(sim.hip_x());
+                last = sim.hip_x();
                 counted += 1;
             }
         });
@@ -356,6 +357,7 @@ fn an_end_picked_before_it_is_evaluated_reports_the_runs_pick() {
         trial: trial.clone(),
         ops: Operators::default(),
         from: Some(walker().clone()),
+        body: kernel::BodyKind::Paper,
     };
     #[derive(PartialEq)]
     enum Pick {
