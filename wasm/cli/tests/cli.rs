@@ -65,7 +65,20 @@ fn replay_prints_metrics_and_writes_a_trace_at_60_frames_a_second() {
     let r = sanwalk(&["replay", &code, "--seconds", "3", "--trace", trace.to_str().unwrap()]);
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
     let m: serde_json::Value = serde_json::from_slice(&r.stdout).unwrap();
-    for key in ["distance", "steps", "step_length", "walked", "excluded_reason"] {
+    for key in [
+        "distance",
+        "steps",
+        "step_length",
+        "walked",
+        "excluded_reason",
+        "human_rms",
+        "human_shape_rms",
+        "ankle_rms",
+        "stance_share",
+        "double_support_share",
+        "knee_at_toe_off",
+        "push_off_plantarflexion",
+    ] {
         assert!(m.get(key).is_some(), "replay output lacks {key}: {m}");
     }
     // The file form gives the same numbers as the code.
@@ -76,10 +89,17 @@ fn replay_prints_metrics_and_writes_a_trace_at_60_frames_a_second() {
     let mut lines = csv.lines();
     assert_eq!(
         lines.next().unwrap(),
-        "t,stance,hip_x,hip_y,knee_l_x,knee_l_y,foot_l_x,foot_l_y,knee_r_x,knee_r_y,foot_r_x,foot_r_y,hip_l,knee_l,hip_r,knee_r"
+        "t,stance,hip_x,hip_y,knee_l_x,knee_l_y,foot_l_x,foot_l_y,knee_r_x,knee_r_y,foot_r_x,foot_r_y,hip_l,knee_l,hip_r,knee_r,\
+         heel_l_x,heel_l_y,toe_l_x,toe_l_y,heel_r_x,heel_r_y,toe_r_x,toe_r_y,ankle_l,ankle_r"
     );
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
-    assert!(rows.iter().all(|r| r.len() == 16 && (r[1] == "L" || r[1] == "R")));
+    assert!(rows.iter().all(|r| r.len() == 26 && (r[1] == "L" || r[1] == "R")));
+    // The paper's point feet: heel and toe at the ankle (foot_*), the ankle never turning.
+    for r in &rows {
+        assert_eq!((r[16], r[17], r[18], r[19]), (r[6], r[7], r[6], r[7]), "left foot");
+        assert_eq!((r[20], r[21], r[22], r[23]), (r[10], r[11], r[10], r[11]), "right foot");
+        assert_eq!((r[24], r[25]), ("0.000000", "0.000000"));
+    }
     let t_end: f64 = rows.last().unwrap()[0].parse().unwrap();
     assert!(rows.len() as f64 >= 60.0 * t_end, "{} frames over {t_end} s", rows.len());
     // BVH from the command: 30 frames a second over the replay, a skeleton named as tools expect.

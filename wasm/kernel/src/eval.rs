@@ -4,9 +4,11 @@
 //! step length close to the one asked for earns more.
 
 use crate::body::Body;
-use crate::dynamics::{Pose, Side};
-use crate::gait::{Cycle, GaitTally, Measures, PATTERN_POINTS, SETTLE_SECONDS};
+use crate::cycle::Cycle;
+use crate::dynamics::Side;
+use crate::gait::{GaitTally, SETTLE_SECONDS};
 use crate::genome::Genome;
+pub use crate::outcome::{metrics_json, Frame, Outcome, COUNT_METRICS, METRICS_LEN, METRIC_NAMES};
 use crate::sim::{Exclusion, Landing, Sim, Strike, DEFAULT_RATE_HZ};
 
 /// What an evaluation needs besides the genome.
@@ -65,202 +67,7 @@ impl Style {
     }
 }
 
-/// The numbers of one simulated walk.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Outcome {
-    pub fitness: f64,
-    /// Forward travel of the hip (m).
-    pub distance: f64,
-    /// Landings that were steps (`Landing::Step`).
-    pub steps: u32,
-    /// Mean step length over the steps after the start's `SETTLE_SECONDS` (m; with fewer than
-    /// two such steps, over the steps after the first; 0 with fewer than two steps). A step's
-    /// length is the forward distance from the stance foot's footprint to the landing foot.
-    pub step_length: f64,
-    pub excluded: Exclusion,
-    /// Simulated time before the end or the exclusion (s).
-    pub time: f64,
-    /// Steps per minute, over the steps after the start's `SETTLE_SECONDS`: (steps - 1) over
-    /// the time from the first of them to the last (with fewer than three, steps over `time`).
-    pub cadence: f64,
-    /// Range of knee flexion over both legs after the first second (rad).
-    pub knee_range: f64,
-    /// Mean over steps of the swing foot's highest point (m).
-    pub clearance: f64,
-    /// Mean forward speed of the hip (m/s).
-    pub speed: f64,
-    /// The gait measures (`gait.rs`).
-    pub gait: Measures,
-}
-
-/// Number of f64s per outcome in flat arrays (the WASM boundary, the CLI's JSON).
-pub const METRICS_LEN: usize = 29 + 2 * PATTERN_POINTS;
-
-/// The name of each number of `Outcome::to_array`, in order: the CLI's JSON keys and the page's
-/// metric names (docs/interface.md). Angles in degrees, lengths in metres, shares in 0..1.
-pub const METRIC_NAMES: [&str; METRICS_LEN] = [
-    "fitness",
-    "distance",
-    "steps",
-    "step_length",
-    "excluded",
-    "time",
-    "cadence",
-    "knee_range",
-    "clearance",
-    "speed",
-    "swing_knee_peak",
-    "knee_at_strike",
-    "stance_knee",
-    "mid_swing_clearance",
-    "cleared_share",
-    "scuff_share",
-    "stumbles",
-    "scuffs",
-    "stutters",
-    "replants",
-    "late_faults",
-    "asymmetry",
-    "step_cv",
-    "stance_share",
-    "hip_rms",
-    "knee_rms",
-    "human_rms",
-    "strides",
-    "pelvis_torque",
-    "hip_cycle_0",
-    "hip_cycle_10",
-    "hip_cycle_20",
-    "hip_cycle_30",
-    "hip_cycle_40",
-    "hip_cycle_50",
-    "hip_cycle_60",
-    "hip_cycle_70",
-    "hip_cycle_80",
-    "hip_cycle_90",
-    "knee_cycle_0",
-    "knee_cycle_10",
-    "knee_cycle_20",
-    "knee_cycle_30",
-    "knee_cycle_40",
-    "knee_cycle_50",
-    "knee_cycle_60",
-    "knee_cycle_70",
-    "knee_cycle_80",
-    "knee_cycle_90",
-];
-
-/// An outcome as a JSON object: every metric under its `METRIC_NAMES` name, in order, with the
-/// exclusion as `walked` (bool) and `excluded_reason` (its name, or null) in place of its code,
-/// and counts as whole numbers. The command's JSON and the page's saved gaits write this.
-pub fn metrics_json(o: &Outcome) -> String {
-    let mut out = String::from("{");
-    for (i, (name, value)) in METRIC_NAMES.iter().zip(o.to_array()).enumerate() {
-        if i > 0 {
-            out.push(',');
-        }
-        if *name == "excluded" {
-            let reason =
-                if o.excluded == Exclusion::None { "null".to_string() } else { format!("\"{}\"", o.excluded.name()) };
-            out.push_str(&format!("\"walked\":{},\"excluded_reason\":{reason}", o.excluded == Exclusion::None));
-        } else if COUNT_METRICS.contains(name) {
-            out.push_str(&format!("\"{name}\":{}", value as u64));
-        } else {
-            // Rust prints the shortest text that reads back as the same f64 (finite always).
-            out.push_str(&format!("\"{name}\":{value:?}"));
-        }
-    }
-    out.push('}');
-    out
-}
-
-/// The metrics that are counts (whole numbers).
-pub const COUNT_METRICS: [&str; 7] = ["steps", "stumbles", "scuffs", "stutters", "replants", "late_faults", "strides"];
-
 impl Outcome {
-    pub fn to_array(&self) -> [f64; METRICS_LEN] {
-        let g = &self.gait;
-        let mut out = [0.0; METRICS_LEN];
-        let head = [
-            self.fitness,
-            self.distance,
-            self.steps as f64,
-            self.step_length,
-            self.excluded as u32 as f64,
-            self.time,
-            self.cadence,
-            self.knee_range,
-            self.clearance,
-            self.speed,
-            g.swing_knee_peak,
-            g.knee_at_strike,
-            g.stance_knee,
-            g.mid_swing_clearance,
-            g.cleared_share,
-            g.scuff_share,
-            g.stumbles as f64,
-            g.scuffs as f64,
-            g.stutters as f64,
-            g.replants as f64,
-            g.late_faults as f64,
-            g.asymmetry,
-            g.step_cv,
-            g.stance_share,
-            g.hip_rms,
-            g.knee_rms,
-            g.human_rms,
-            g.strides as f64,
-            g.pelvis_torque,
-        ];
-        out[..head.len()].copy_from_slice(&head);
-        out[head.len()..head.len() + PATTERN_POINTS].copy_from_slice(&g.hip_cycle);
-        out[head.len() + PATTERN_POINTS..].copy_from_slice(&g.knee_cycle);
-        out
-    }
-
-    /// The inverse of `to_array`; None if the numbers cannot be an outcome.
-    pub fn from_array(m: &[f64]) -> Option<Outcome> {
-        if m.len() != METRICS_LEN || m.iter().any(|x| !x.is_finite()) || m[2] < 0.0 {
-            return None;
-        }
-        let count = |x: f64| if x >= 0.0 { Some(x as u32) } else { None };
-        Some(Outcome {
-            fitness: m[0],
-            distance: m[1],
-            steps: m[2] as u32,
-            step_length: m[3],
-            excluded: Exclusion::from_code(m[4] as u32)?,
-            time: m[5],
-            cadence: m[6],
-            knee_range: m[7],
-            clearance: m[8],
-            speed: m[9],
-            gait: Measures {
-                swing_knee_peak: m[10],
-                knee_at_strike: m[11],
-                stance_knee: m[12],
-                mid_swing_clearance: m[13],
-                cleared_share: m[14],
-                scuff_share: m[15],
-                stumbles: count(m[16])?,
-                scuffs: count(m[17])?,
-                stutters: count(m[18])?,
-                replants: count(m[19])?,
-                late_faults: count(m[20])?,
-                asymmetry: m[21],
-                step_cv: m[22],
-                stance_share: m[23],
-                hip_rms: m[24],
-                knee_rms: m[25],
-                human_rms: m[26],
-                strides: count(m[27])?,
-                pelvis_torque: m[28],
-                hip_cycle: m[29..29 + PATTERN_POINTS].try_into().ok()?,
-                knee_cycle: m[29 + PATTERN_POINTS..].try_into().ok()?,
-            },
-        })
-    }
-
     /// Whether this walk, simulated for the replay time, walks honestly at `target`: not
     /// excluded, at least `min_steps` steps, mean step length within `STEP_TOLERANCE` of the
     /// target, and no faulty landing (stumble, scuff, stutter) after the start.
@@ -555,52 +362,6 @@ pub fn evaluate(genome: &Genome, settings: &Settings) -> Outcome {
     simulate(genome, settings, |_, _| {})
 }
 
-/// One frame of a trajectory: the `replay --trace` row.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Frame {
-    pub time: f64,
-    pub stance: Side,
-    pub pose: Pose,
-    /// hip_l, knee_l, hip_r, knee_r (rad).
-    pub angles: [f64; 4],
-}
-
-impl Frame {
-    pub fn of(sim: &Sim) -> Frame {
-        let ([hl, kl], _) = sim.joint_angles(Side::Left);
-        let ([hr, kr], _) = sim.joint_angles(Side::Right);
-        Frame { time: sim.time(), stance: sim.stance(), pose: sim.pose(), angles: [hl, kl, hr, kr] }
-    }
-
-    pub const COLUMNS: [&'static str; 16] = [
-        "t", "stance", "hip_x", "hip_y", "knee_l_x", "knee_l_y", "foot_l_x", "foot_l_y", "knee_r_x", "knee_r_y",
-        "foot_r_x", "foot_r_y", "hip_l", "knee_l", "hip_r", "knee_r",
-    ];
-
-    /// The frame as 16 numbers in `COLUMNS` order (stance 0 = left, 1 = right).
-    pub fn to_array(&self) -> [f64; 16] {
-        let p = &self.pose;
-        [
-            self.time,
-            self.stance as u32 as f64,
-            p.hip[0],
-            p.hip[1],
-            p.knee[0][0],
-            p.knee[0][1],
-            p.foot[0][0],
-            p.foot[0][1],
-            p.knee[1][0],
-            p.knee[1][1],
-            p.foot[1][0],
-            p.foot[1][1],
-            self.angles[0],
-            self.angles[1],
-            self.angles[2],
-            self.angles[3],
-        ]
-    }
-}
-
 /// Frames at `fps` (which must divide the physics rate) from t = 0, and the outcome.
 /// Stops at the end or at an exclusion (the last frame then shows where it fell).
 pub fn trajectory(genome: &Genome, settings: &Settings, fps: u32) -> Result<(Vec<Frame>, Outcome), String> {
@@ -629,6 +390,7 @@ pub fn steps(genome: &Genome, settings: &Settings) -> (Vec<Strike>, Outcome) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::gait::Measures;
 
     /// A walk at 0.5 m as a person would walk it: 15 steps in 10 s, no fault.
     fn walk() -> Outcome {

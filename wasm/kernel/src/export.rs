@@ -6,8 +6,10 @@
 //! most tools expect of BVH); rotations in degrees. The gait is planar, so every joint turns
 //! about the body's lateral axis X: hip flexion (thigh forward) is a negative X rotation,
 //! knee flexion a positive one, as the right-hand rule about +X gives. The pelvis never tilts
-//! [3.1], so the root's rotation is zero. The model's feet are points; the foot bones carry
-//! a short visual toe so tools do not get zero-length bones.
+//! [3.1], so the root's rotation is zero. The foot joint turns with the ankle: dorsiflexion
+//! (the toe up) is a negative X rotation. A body with feet gives the foot bone its own toe
+//! (the End Site, where the simulated toe is); the paper's feet are points, and their foot
+//! bones carry a short visual toe so tools do not get zero-length bones.
 
 use crate::dynamics::Side;
 use crate::eval::{steps, trajectory, Frame, Settings, REPLAY_SECONDS};
@@ -80,9 +82,31 @@ pub fn bvh(genome: &Genome, settings: &Settings, fps: u32, length: Length) -> Re
         return Err(format!("frame rate {fps} is not one of 24, 30, 60, 120"));
     }
     let frames = clip(genome, settings, fps, length)?;
-    let body = &settings.body;
+    Ok(bvh_of(&frames, &settings.body, fps))
+}
+
+/// The foot bone's rest offset from the ankle, [up, forward] (m): where the toe is with the
+/// ankle square and the shin upright, read from the first frame (the foot is rigid); the
+/// visual `TOE` where the foot is a point.
+pub fn foot_offset(frames: &[Frame]) -> [f64; 2] {
+    let Some(f) = frames.first() else { return [0.0, TOE] };
+    let p = &f.pose;
+    let (up, forward) = (p.toe[0][1] - p.foot[0][1], p.toe[0][0] - p.foot[0][0]);
+    if libm::hypot(up, forward) < 1e-9 {
+        return [0.0, TOE];
+    }
+    // The foot's turn from rest about +X: the thigh's, the knee's and the ankle's (a positive
+    // X rotation takes forward towards down).
+    let turn = -f.angles[0] + f.angles[1] - f.ankles[0];
+    let (s, c) = libm::sincos(-turn);
+    [up * c - forward * s, up * s + forward * c]
+}
+
+/// The BVH text of these frames of a walker with this body's legs.
+pub fn bvh_of(frames: &[Frame], body: &crate::body::Body, fps: u32) -> String {
     let (thigh, shin) = (body.thigh.length * CM, body.shin.length * CM);
-    let mut out = String::with_capacity(64 * frames.len() + 2048);
+    let [foot_up, foot_forward] = foot_offset(frames).map(|x| x * CM);
+    let mut out = String::with_capacity(80 * frames.len() + 2048);
     out.push_str("HIERARCHY\nROOT Hips\n{\n\tOFFSET 0.0000 0.0000 0.0000\n");
     out.push_str("\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n");
     for (name, side) in [("Left", 1.0), ("Right", -1.0)] {
@@ -91,32 +115,38 @@ pub fn bvh(genome: &Genome, settings: &Settings, fps: u32, length: Length) -> Re
             "\tJOINT {name}UpLeg\n\t{{\n\t\tOFFSET {:.4} 0.0000 0.0000\n\t\tCHANNELS 3 Zrotation Xrotation Yrotation\n\
              \t\tJOINT {name}Leg\n\t\t{{\n\t\t\tOFFSET 0.0000 {:.4} 0.0000\n\t\t\tCHANNELS 3 Zrotation Xrotation Yrotation\n\
              \t\t\tJOINT {name}Foot\n\t\t\t{{\n\t\t\t\tOFFSET 0.0000 {:.4} 0.0000\n\t\t\t\tCHANNELS 3 Zrotation Xrotation Yrotation\n\
-             \t\t\t\tEnd Site\n\t\t\t\t{{\n\t\t\t\t\tOFFSET 0.0000 0.0000 {:.4}\n\t\t\t\t}}\n\t\t\t}}\n\t\t}}\n\t}}\n",
+             \t\t\t\tEnd Site\n\t\t\t\t{{\n\t\t\t\t\tOFFSET 0.0000 {:.4} {:.4}\n\t\t\t\t}}\n\t\t\t}}\n\t\t}}\n\t}}\n",
             side * HIP_HALF_WIDTH * CM,
             -thigh,
             -shin,
-            TOE * CM
+            foot_up,
+            foot_forward
         );
     }
     out.push_str("}\nMOTION\n");
     let _ = writeln!(out, "Frames: {}", frames.len());
     let _ = writeln!(out, "Frame Time: {:.8}", 1.0 / fps as f64);
     let z0 = frames.first().map_or(0.0, |f| f.pose.hip[0]);
-    for f in &frames {
+    for f in frames {
         let [hip_l, knee_l, hip_r, knee_r] = f.angles.map(f64::to_degrees);
+        let [ankle_l, ankle_r] = f.ankles.map(f64::to_degrees);
+        // A zero rotation is written as 0.0000, never -0.0000 (the paper's ankles never turn).
+        let foot = |a: f64| if a == 0.0 { 0.0 } else { -a };
         let _ = writeln!(
             out,
-            "0.0000 {:.4} {:.4} 0.0000 0.0000 0.0000 0.0000 {:.4} 0.0000 0.0000 {:.4} 0.0000 0.0000 0.0000 0.0000 \
-             0.0000 {:.4} 0.0000 0.0000 {:.4} 0.0000 0.0000 0.0000 0.0000",
+            "0.0000 {:.4} {:.4} 0.0000 0.0000 0.0000 0.0000 {:.4} 0.0000 0.0000 {:.4} 0.0000 0.0000 {:.4} 0.0000 \
+             0.0000 {:.4} 0.0000 0.0000 {:.4} 0.0000 0.0000 {:.4} 0.0000",
             f.pose.hip[1] * CM,
             (f.pose.hip[0] - z0) * CM,
             -hip_l,
             knee_l,
+            foot(ankle_l),
             -hip_r,
-            knee_r
+            knee_r,
+            foot(ankle_r)
         );
     }
-    Ok(out)
+    out
 }
 
 /// A stick-figure strip of one stride, as the paper's figure 4 draws its walking patterns: the
@@ -184,6 +214,11 @@ fn strip_parts(
     title: &str,
 ) -> Result<(f64, f64, String), String> {
     let frames = clip(genome, settings, 60, Length::Cycles(1))?;
+    Ok(strip_of(&frames, figures, title))
+}
+
+/// A strip of `figures` poses evenly spaced over these frames: (width, height, SVG body).
+fn strip_of(frames: &[Frame], figures: usize, title: &str) -> (f64, f64, String) {
     let figures = figures.clamp(2, 24);
     let picked: Vec<&Frame> = (0..figures).map(|i| &frames[i * (frames.len() - 1) / (figures - 1)]).collect();
     const SCALE: f64 = 200.0; // pixels per metre
@@ -219,21 +254,16 @@ fn strip_parts(
             px(p.hip[0]),
             py(p.hip[1] + 0.36)
         );
+        // Each leg hip, knee, ankle, and its foot from the ankle to the heel, along the sole to
+        // the toe and back to the ankle (on the paper's point feet all at the ankle).
         for (side, colour) in [(1usize, "#e8823a"), (0usize, "#2f6fd0")] {
-            let _ = writeln!(
-                svg,
-                "<polyline points=\"{:.1},{:.1} {:.1},{:.1} {:.1},{:.1}\" stroke=\"{colour}\" stroke-width=\"4\"/>",
-                px(p.hip[0]),
-                py(p.hip[1]),
-                px(p.knee[side][0]),
-                py(p.knee[side][1]),
-                px(p.foot[side][0]),
-                py(p.foot[side][1])
-            );
+            let points = [p.hip, p.knee[side], p.foot[side], p.heel[side], p.toe[side], p.foot[side]];
+            let points: Vec<String> = points.iter().map(|q| format!("{:.1},{:.1}", px(q[0]), py(q[1]))).collect();
+            let _ = writeln!(svg, "<polyline points=\"{}\" stroke=\"{colour}\" stroke-width=\"4\"/>", points.join(" "));
         }
         let _ = writeln!(svg, "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"5\" fill=\"#444\"/>\n<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"9\" fill=\"#444\"/>\n</g>", px(p.hip[0]), py(p.hip[1]), px(p.hip[0]), py(p.hip[1] + 0.45));
     }
-    Ok((width, height, svg))
+    (width, height, svg)
 }
 
 fn xml_escape(s: &str) -> String {
@@ -274,6 +304,92 @@ mod tests {
         assert_eq!(two.matches("<polyline").count(), 20);
     }
 
+    /// Frames of a walker with feet (a heel 5 cm behind the ankle, a toe 18 cm ahead, the sole
+    /// 7 cm below it), its hip, knee and ankle turning, from the joints' angles alone.
+    fn footed_frames() -> Vec<Frame> {
+        let body = crate::body::Body::default();
+        let (thigh, shin) = (body.thigh.length, body.shin.length);
+        let ccw = |v: [f64; 2], a: f64| [v[0] * a.cos() - v[1] * a.sin(), v[0] * a.sin() + v[1] * a.cos()];
+        let add = |a: [f64; 2], b: [f64; 2]| [a[0] + b[0], a[1] + b[1]];
+        (0..40)
+            .map(|i| {
+                let t = i as f64 / 40.0;
+                let mut pose = Pose { hip: [0.8 * t, 0.82], ..Pose::default() };
+                let mut angles = [0.0; 4];
+                let mut ankles = [0.0; 2];
+                for leg in 0..2 {
+                    let phase = 2.0 * core::f64::consts::PI * (t + 0.5 * leg as f64);
+                    let (hip, knee, ankle) = (0.4 * phase.sin(), 0.5 + 0.4 * phase.cos(), 0.3 * (2.0 * phase).sin());
+                    pose.knee[leg] = add(pose.hip, ccw([0.0, -thigh], hip));
+                    pose.foot[leg] = add(pose.knee[leg], ccw([0.0, -shin], hip - knee));
+                    pose.heel[leg] = add(pose.foot[leg], ccw([-0.05, -0.07], hip - knee + ankle));
+                    pose.toe[leg] = add(pose.foot[leg], ccw([0.18, -0.07], hip - knee + ankle));
+                    angles[2 * leg] = hip;
+                    angles[2 * leg + 1] = knee;
+                    ankles[leg] = ankle;
+                }
+                Frame { time: t, stance: Side::Left, pose, angles, ankles }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_strip_draws_the_foot_from_heel_to_toe() {
+        let frames = footed_frames();
+        let (_, _, svg) = strip_of(&frames, 2, "feet");
+        // The first figure's left leg: hip, knee, ankle, heel, toe, back to the ankle, drawn
+        // about its hip (at 24 + 100 px, 200 px a metre, 18 px under the title).
+        let f = &frames[0];
+        let px =
+            |q: [f64; 2]| format!("{:.1},{:.1}", 124.0 + (q[0] - f.pose.hip[0]) * 200.0, 42.0 + (1.4 - q[1]) * 200.0);
+        let p = &f.pose;
+        let left = [p.hip, p.knee[0], p.foot[0], p.heel[0], p.toe[0], p.foot[0]].map(px).join(" ");
+        assert!(svg.contains(&format!("<polyline points=\"{left}\" stroke=\"#2f6fd0\"")), "{left}\n{svg}");
+    }
+
+    /// The BVH foot joint turns with the ankle: its End Site, carried through the hip, knee and
+    /// ankle rotations written for each frame, lands on the simulated toe.
+    #[test]
+    fn the_foot_bone_turns_with_the_ankle_to_the_toe() {
+        let frames = footed_frames();
+        let body = crate::body::Body::default();
+        let text = bvh_of(&frames, &body, 60);
+        let site: Vec<f64> = text
+            .lines()
+            .skip_while(|l| !l.contains("End Site"))
+            .nth(2)
+            .unwrap()
+            .split_whitespace()
+            .skip(1)
+            .map(|x| x.parse().unwrap())
+            .collect();
+        assert!((site[1] + 7.0).abs() < 1e-3 && (site[2] - 18.0).abs() < 1e-3, "{site:?}");
+        let motion: Vec<Vec<f64>> = text
+            .lines()
+            .skip_while(|l| !l.starts_with("Frame Time"))
+            .skip(1)
+            .map(|l| l.split(' ').map(|x| x.parse().unwrap()).collect())
+            .collect();
+        let z0 = frames[0].pose.hip[0];
+        // A rotation by a about +X takes (up, forward) to (up cos a - forward sin a, up sin a +
+        // forward cos a).
+        let rot = |[y, z]: [f64; 2], a: f64| [y * a.cos() - z * a.sin(), y * a.sin() + z * a.cos()];
+        for (row, f) in motion.iter().zip(&frames) {
+            for (leg, (up, low, foot)) in [(0, (7, 10, 13)), (1, (16, 19, 22))] {
+                let a1 = row[up].to_radians();
+                let a2 = a1 + row[low].to_radians();
+                let a3 = a2 + row[foot].to_radians();
+                let hip = [row[1] / CM, row[2] / CM + z0];
+                let knee = rot([-body.thigh.length, 0.0], a1);
+                let ankle = rot([-body.shin.length, 0.0], a2);
+                let toe = rot([site[1] / CM, site[2] / CM], a3);
+                let got = [hip[1] + knee[1] + ankle[1] + toe[1], hip[0] + knee[0] + ankle[0] + toe[0]];
+                let want = f.pose.toe[leg];
+                assert!((got[0] - want[0]).abs() < 1e-4 && (got[1] - want[1]).abs() < 1e-4, "{got:?} vs {want:?}");
+            }
+        }
+    }
+
     /// The committed 0.5 m walk of the paper run (docs/runs).
     fn walking_code() -> String {
         let text =
@@ -284,6 +400,7 @@ mod tests {
         text[from..from + crate::genome::CODE_CHARS].to_string()
     }
     use super::*;
+    use crate::dynamics::Pose;
     use crate::rng::SplitMix64;
 
     /// Forward kinematics of the BVH skeleton (rotations about X only) against the simulated

@@ -7,6 +7,7 @@
 
 pub mod archive;
 pub mod body;
+pub mod cycle;
 pub mod dynamics;
 pub mod eval;
 pub mod export;
@@ -15,11 +16,13 @@ pub mod gait;
 pub mod genome;
 pub mod network;
 pub mod network_trace;
+pub mod outcome;
 pub mod population;
 pub mod reference;
 pub mod rng;
 pub mod run;
 pub mod sim;
+pub mod stride;
 pub mod trial;
 
 pub use body::{Body, BodyKind};
