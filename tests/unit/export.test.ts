@@ -226,7 +226,9 @@ describe('the page and the command write the same bytes', () => {
   it('trajectory CSV: byte-identical to `replay --trace`', () => {
     const cliText = fs.readFileSync(path.join(dir, 'trace.csv'), 'utf8');
     const page = k.trajectoryCsv(genome, TRACE_FPS, 7.5, 0);
-    expect(page.split('\n')[0]).toBe('t,stance,hip_x,hip_y,knee_l_x,knee_l_y,foot_l_x,foot_l_y,knee_r_x,knee_r_y,foot_r_x,foot_r_y,hip_l,knee_l,hip_r,knee_r');
+    expect(page.split('\n')[0]).toBe(
+      't,stance,hip_x,hip_y,knee_l_x,knee_l_y,foot_l_x,foot_l_y,knee_r_x,knee_r_y,foot_r_x,foot_r_y,hip_l,knee_l,hip_r,knee_r,heel_l_x,heel_l_y,toe_l_x,toe_l_y,heel_r_x,heel_r_y,toe_r_x,toe_r_y,ankle_l,ankle_r',
+    );
     expect(page.split('\n')[1]).toMatch(/^0\.000000,[LR],/);
     expect(page).toBe(cliText);
   });

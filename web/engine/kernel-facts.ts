@@ -40,6 +40,21 @@ export const METRIC_KERNEL_NAMES = {
   humanRms: 'human_rms',
   // The torque holding the never-tilting pelvis upright that the hips did not balance (N m).
   pelvisTorque: 'pelvis_torque',
+  // Shape only: people's stance stretched over the walk's (humanRms is timed as people are).
+  humanShapeRms: 'human_shape_rms',
+  ankleRms: 'ankle_rms',
+  // People's toe-off at this walk's step (share of the stride), beside stanceShare.
+  peopleToeOff: 'people_toe_off',
+  doubleSupportShare: 'double_support_share',
+  doubleSupportStrideShare: 'double_support_stride_share',
+  kneeAtToeOff: 'knee_at_toe_off',
+  loadingResponseFlexion: 'loading_response_flexion',
+  heelFirstShare: 'heel_first_share',
+  toeLastShare: 'toe_last_share',
+  heelToeShare: 'heel_toe_share',
+  requiredFrictionMax: 'required_friction_max',
+  requiredFrictionMedian: 'required_friction_median',
+  pushOffPlantarflexion: 'push_off_plantarflexion',
   // The walk's pattern (the gallery's "different"): hip and knee at every 10% of the stride.
   strides: 'strides',
   hipCycle0: 'hip_cycle_0',
