@@ -275,9 +275,10 @@ pub fn metric_names() -> Vec<String> {
 }
 
 /// A walk's gait cycle over `seconds`: [points, stance share, band half-width (degrees),
-/// hip_l, knee_l, hip_r, knee_r, normal hip, normal knee] with `points` values each
-/// (degrees at 0, 100/points, ... % of the stride from heel strike), NaN for a leg without a
-/// stride. See kernel::gait::Cycle.
+/// hip_l, knee_l, hip_r, knee_r, normal hip, normal knee, people's toe-off, ankle_l, ankle_r,
+/// normal ankle] with `points` values for each curve (degrees at 0, 100/points, ... % of the
+/// stride from heel strike, people's on the same clock), NaN for a leg without a stride. See
+/// kernel::cycle::Cycle.
 #[wasm_bindgen(js_name = gaitCycle)]
 pub fn gait_cycle(genome: &[u8], target: f64, seconds: f64) -> Result<Vec<f64>, JsError> {
     let settings = walk_at(target, seconds)?;
@@ -285,7 +286,7 @@ pub fn gait_cycle(genome: &[u8], target: f64, seconds: f64) -> Result<Vec<f64>, 
     Ok(eval::gait_cycle(&g, &settings).0.to_flat())
 }
 
-/// The gait cycle as CSV (the `replay --cycle` file): kernel::gait::Cycle::to_csv.
+/// The gait cycle as CSV (the `replay --cycle` file): kernel::cycle::Cycle::to_csv.
 #[wasm_bindgen(js_name = gaitCycleCsv)]
 pub fn gait_cycle_csv(genome: &[u8], target: f64, seconds: f64) -> Result<String, JsError> {
     let settings = walk_at(target, seconds)?;
