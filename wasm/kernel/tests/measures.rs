@@ -1,8 +1,8 @@
 //! The gait measures on the paper's body, where their answers are known: point feet, one foot
 //! down at a time [3.2], so stance is half the stride, nothing is down twice, no heel lands
 //! before its toe and the ankle never turns; and the human-likeness figures are the distances of
-//! the gait cycle the page draws from people's curves on the walk's own clock. Over the
-//! committed walks of `sanwalk paper` (docs/runs), each in its 20 s replay.
+//! the gait cycle the page draws from people's curves on the walk's own clock. Over walks of
+//! `sanwalk paper` on the paper's body, each in its 20 s replay.
 
 use kernel::cycle::Cycle;
 use kernel::eval::{gait_cycle, simulate, Outcome, Settings, REPLAY_MIN_STEPS, REPLAY_SECONDS};
@@ -10,7 +10,30 @@ use kernel::gait::SETTLE_SECONDS;
 use kernel::genome::Genome;
 use kernel::reference::{People, CYCLE_POINTS};
 use kernel::sim::Landing;
-use kernel::Body;
+use kernel::{Body, BodyKind, Sim};
+
+/// Walks of the paper's body evolved before the body with feet (`sanwalk paper --pop 300 --gens
+/// 60 --seed 1` of that build, 0.3-0.7 m): their links replay as they did.
+const PAPER_WALKS: [(f64, &str); 5] = [
+    (0.3, "AzXLlEXv5f__KPwni6ezF4FVXLeHL9xveEZ3AADBD9eaGawZYEE7UI6nJQGCYeSAiADCRRFAioAibgOYMGTEkMgERqOAaAJHbgEQLgxCRCIIKhNACGIgkS51"),
+    (0.4, "AwsojanV8Iv-XsmtS2p01FF8IahvJkj1e1BzSYBNCBSeS7F6XLljWjFbVsgWSiOkhRI0RRSXkECSTOOIYVsyMcmEIaGmEGMiREwmDESojQtEkCMVQRwYkC6I"),
+    (0.5, "A1rCNOSt90B0Lt91PM_alHjL1YF86Zk8xGhDVDGIE163kqyBchti6aHuVeMgaqMQjCMFZYKoRVoCRYO4iCMRbsqEJCG3MYMGSBlJacgYahKVSdnECaGIiTWm"),
+    (0.6, "A_nZaCmRpiuIbhvl2wAACh1HsBctEHrBE5FI1kqSIuDCYbQzfaZcHtO2VcsyAgBBUQCoBRiJSQKZUeAAEtsmjCMEhdI0ESMmigIibdi0bOLIiOHGMRInjY3Z"),
+    (0.7, "A7vEYAbegeV2BZlFsWv7GZCWMv___M7IJtsivTcEKhCqZ8bLppR7rxR5LJpEYGNECGNCJgskKZG0LFE2IqQ0bgBFBQQoAhEGKWQiJuM4UCLESNG4MFI2jBbU"),
+];
+
+/// Those walks, and the committed runs' walks and their galleries' (docs/runs) on the paper's
+/// body: step length asked, genome.
+fn paper_walks() -> Vec<(f64, Genome)> {
+    let mut out: Vec<(f64, Genome)> =
+        PAPER_WALKS.iter().map(|&(target, code)| (target, Genome::from_code(code).unwrap())).collect();
+    let on_paper_body = |target: f64, g: &Genome| {
+        let settings = Settings::new(target, REPLAY_SECONDS);
+        Sim::new(&settings.body, g, settings.rate_hz).body_kind() == BodyKind::Paper
+    };
+    out.extend(committed_walks().into_iter().filter(|(target, g)| on_paper_body(*target, g)));
+    out
+}
 
 /// The committed runs' walks and their galleries' (docs/runs): step length asked, genome.
 fn committed_walks() -> Vec<(f64, Genome)> {
@@ -82,7 +105,7 @@ fn on_the_paper_s_body_stance_is_half_the_stride_with_no_double_support() {
     let leg = Body::default().leg_length();
     eprintln!("target  stance  people  knee@toe-off  loading  timed  shape  ankle");
     let mut honest = 0;
-    for (target, g) in committed_walks() {
+    for (target, g) in paper_walks() {
         let settings = Settings::new(target, REPLAY_SECONDS);
         let (cycle, o): (Cycle, Outcome) = gait_cycle(&g, &settings);
         if !o.walks(target, REPLAY_MIN_STEPS) {
@@ -143,5 +166,5 @@ fn on_the_paper_s_body_stance_is_half_the_stride_with_no_double_support() {
             m.ankle_rms
         );
     }
-    assert!(honest >= 100, "{honest} honest committed walks");
+    assert!(honest >= 5, "{honest} honest walks of the paper's body");
 }
