@@ -3,7 +3,7 @@
 //! finite (the walk stops there). Distance above a threshold earns a high score, and a mean
 //! step length close to the one asked for earns more.
 
-use crate::body::Body;
+use crate::body::{Body, BodyKind};
 use crate::cycle::Cycle;
 use crate::dynamics::Side;
 use crate::gait::{GaitTally, SETTLE_SECONDS};
@@ -180,16 +180,33 @@ pub fn fitness(o: &Outcome, settings: &Settings) -> f64 {
         };
         // The foot lands on a nearly straight knee (about 5°): a slope all the way from 30°.
         let landing = (1.0 - g.knee_at_strike / 30.0).clamp(0.0, 1.0);
-        // The whole cycle: the hip and knee curves near people's at this step (`human_rms`,
-        // 0 is people's mean walk; 10° RMS earns a third).
-        let h = g.human_rms / 10.0;
+        // The whole cycle: the hip and knee curves near people's at this step (0 is people's
+        // mean walk; 10° RMS earns a third). The body with feet is held to people's curves on
+        // the walk's own clock with people's toe-off (`human_rms`), and to people's stance share
+        // at the step (their toe-off, within about 4 points). The paper's body, one foot down
+        // at a time, cannot stand for more than half its stride [3.2]: it keeps the distance of
+        // the curves' shapes with its stance stretched over people's (`human_shape_rms`), so its
+        // walks, and every link to them, stay what they were.
+        let feet = g.body == BodyKind::Feet;
+        let h = if feet { g.human_rms } else { g.human_shape_rms } / 10.0;
         let human = libm::exp(-h * h);
-        (8.0 * natural + 4.0 * knee_lift + 8.0 * landing + 0.5 * g.cleared_share + 8.0 * human) * (matching / 3.0)
+        let style = 8.0 * natural + 4.0 * knee_lift + 8.0 * landing + 0.5 * g.cleared_share + 8.0 * human;
+        let style = if feet {
+            let t = (g.stance_share - g.people_toe_off) / STANCE_WIDTH;
+            style + 6.0 * libm::exp(-t * t)
+        } else {
+            style
+        };
+        style * (matching / 3.0)
     } else {
         0.0
     };
     alive + progress + 0.5 * stepping + honest * (alive * matching * weight + walking as u32 as f64 + style)
 }
+
+/// How far (share of the stride) the body with feet's stance share may be from people's toe-off
+/// at its step to earn most of its timing term.
+pub const STANCE_WIDTH: f64 = 0.04;
 
 /// A walk above this many steps a minute is a hurried shuffle, not a walk [model 6b: people
 /// walk at 100-120 a minute; the reference's fastest walkers at about 150].
@@ -457,8 +474,9 @@ mod tests {
         };
         for o in [walk(), dead] {
             let f = score(o);
-            // At most 1 + 1 + 0.5 + 3.5 + 1 + (8 + 4 + 8 + 0.5 + 8) x 3.5 / 3 = 40.25.
-            assert!(f.is_finite() && (-1.0..40.5).contains(&f), "{f}");
+            // At most 1 + 1 + 0.5 + 3.5 + 1 + (8 + 4 + 8 + 0.5 + 8 + 6) x 3.5 / 3 = 47.25 (the
+            // stance share's 6 on the body with feet only).
+            assert!(f.is_finite() && (-1.0..47.5).contains(&f), "{f}");
         }
     }
 }

@@ -92,6 +92,12 @@ pub struct Measures {
     /// Mean over strides of the ankle's largest plantarflexion within a tenth of the stride of
     /// toe-off (degrees, plantarflexion positive; people: 4-22 by speed).
     pub push_off_plantarflexion: f64,
+    /// Slips of a foot of the body with feet: times a foot needed more friction than the sole
+    /// has (`Feet::friction`) or a pull from the ground (each counted as it starts; those after
+    /// `SETTLE_SECONDS` are faults, in `late_faults`).
+    pub slips: u32,
+    /// The body the walk was on.
+    pub body: crate::body::BodyKind,
     /// The walk's pattern: its mean hip and knee curves (both legs) at 0, 10, ..., 90% of the
     /// stride (degrees); two walks differ in pattern by the RMS distance of these.
     pub hip_cycle: [f64; PATTERN_POINTS],
@@ -194,6 +200,7 @@ pub struct GaitTally {
     length_sq_sum: f64,
     landings: [u32; 5],
     late_faults: u32,
+    slips: u32,
     /// Each foot's x as of the last physics step.
     foot_x: [f64; 2],
     /// The pelvis's holding torque summed in magnitude over the settled physics steps.
@@ -204,6 +211,7 @@ pub struct GaitTally {
     settled_length_sum: f64,
     settled_steps: u32,
     leg: f64,
+    body: crate::body::BodyKind,
     /// The foot of the last step.
     planted: Option<Side>,
 }
@@ -235,12 +243,14 @@ impl GaitTally {
             length_sq_sum: 0.0,
             landings: [0; 5],
             late_faults: 0,
+            slips: 0,
             foot_x: [f64::NAN; 2],
             pelvis_sum: 0.0,
             pelvis_samples: 0,
             settled_length_sum: 0.0,
             settled_steps: 0,
             leg: 0.0,
+            body: crate::body::BodyKind::Paper,
             planted: None,
         }
     }
@@ -256,7 +266,14 @@ impl GaitTally {
             }
             *before = *now;
         }
+        // A slip is a fault too, once the walk has settled.
+        let slips = sim.slips();
+        if settled {
+            self.late_faults += slips - self.slips;
+        }
+        self.slips = slips;
         self.leg = sim.leg_length();
+        self.body = sim.body_kind();
         if settled {
             self.pelvis_sum += sim.pelvis_torque().abs();
             self.pelvis_samples += 1;
@@ -438,6 +455,8 @@ impl GaitTally {
             stutters: self.landings[Landing::Stutter as usize],
             replants: self.landings[Landing::Replant as usize],
             late_faults: self.late_faults,
+            slips: self.slips,
+            body: self.body,
             asymmetry,
             step_cv,
             stance_share: mean(stance_sum, strides),

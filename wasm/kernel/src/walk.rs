@@ -123,6 +123,15 @@ impl Walk {
         both!(self, s => s.leg_length())
     }
 
+    /// Slips so far (the body with feet's; the paper's pinned feet never slip).
+    #[inline]
+    pub fn slips(&self) -> u32 {
+        match self {
+            Walk::Paper(_) => 0,
+            Walk::Feet(s) => s.slips,
+        }
+    }
+
     pub fn network(&self) -> &Network {
         both!(self, s => s.network())
     }
