@@ -19,7 +19,7 @@
 //! the pelvis (two 3x3 inverses and one 2x2 a step).
 
 use crate::body::Body;
-use crate::dynamics::{solve_spd, Side};
+use crate::dynamics::Side;
 
 /// Degrees of freedom: the pelvis's x and y, three angles per leg.
 pub const DOF: usize = 8;
@@ -75,6 +75,8 @@ pub struct Feet {
     pub force: [[[f64; 2]; 2]; 2],
     /// Baumgarte rate (1/s).
     pub alpha: f64,
+    /// The foot sliding this step (its points held up, not forward; 2: both), if any.
+    pub sliding: Option<usize>,
 }
 
 /// One constraint row: a point's x or y.
@@ -190,6 +192,7 @@ impl Feet {
             down: [[None; 2]; 2],
             force: [[[0.0; 2]; 2]; 2],
             alpha: f.contact_stabilisation,
+            sliding: None,
         }
     }
 
@@ -446,19 +449,9 @@ impl Feet {
         (g, gdot)
     }
 
-    /// Accelerations at (q, qd) under joint-space forces `torque` with the points down held,
-    /// and the ground's force on each row.
-    fn accelerations(
-        &self,
-        q: &[f64; DOF],
-        qd: &[f64; DOF],
-        torque: &[f64; 6],
-    ) -> ([f64; DOF], [f64; MAX_ROWS], ([Row; MAX_ROWS], usize)) {
-        self.accelerations_with(q, qd, torque, &self.down_mask(), None)
-    }
-
-    /// `accelerations` with only the points of `mask` held (each must be down), and with the
-    /// joints' damping taken at the step's end (`Damping`) if given.
+    /// Accelerations at (q, qd) under joint-space forces `torque` with the points of `mask` held
+    /// (each must be down), with the joints' damping taken at the step's end (`Damping`) if
+    /// given, and the ground's force on each row.
     fn accelerations_with(
         &self,
         q: &[f64; DOF],
@@ -468,6 +461,22 @@ impl Feet {
         damping: Option<&Damping>,
     ) -> ([f64; DOF], [f64; MAX_ROWS], ([Row; MAX_ROWS], usize)) {
         let (s, c) = Self::trig(q);
+        self.accelerations_at(q, qd, &s, &c, torque, mask, damping)
+    }
+
+    /// `accelerations_with` with the angles' sines and cosines already known.
+    #[allow(clippy::too_many_arguments)]
+    fn accelerations_at(
+        &self,
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        s: &[f64; 6],
+        c: &[f64; 6],
+        torque: &[f64; 6],
+        mask: &Mask,
+        damping: Option<&Damping>,
+    ) -> ([f64; DOF], [f64; MAX_ROWS], ([Row; MAX_ROWS], usize)) {
+        let (s, c) = (*s, *c);
         let f = self.factor_damped(&s, &c, damping);
         let mut forces = self.free_forces(&s, &c, qd, torque);
         if let Some(d) = damping {
@@ -479,7 +488,7 @@ impl Feet {
             }
         }
         let x0 = Self::solve(&f, &forces);
-        let (rows, n) = Self::rows_of(mask, None);
+        let (rows, n) = Self::rows_of(mask, self.sliding);
         if n == 0 {
             return (x0, [0.0; MAX_ROWS], (rows, 0));
         }
@@ -511,35 +520,48 @@ impl Feet {
     /// push and whose points let go would not be driven into the ground. That is the contact
     /// problem's answer, found deterministically; letting go one point at a time instead can
     /// cycle. Records the forces of the points held; returns how many let go, or None where no
-    /// subset holds without a pull (the feet would have to slide): then every point stays held,
-    /// the pull recorded. The accelerations are those under `torque` with the joints' damping
-    /// at the step's end (`Damping`): returned, so the step's torques can be held at them.
+    /// subset holds without a pull and a foot slides this step (`sliding`; a slip). The
+    /// accelerations are those under `torque` with the joints' damping at the step's end
+    /// (`Damping`): returned, so the step's torques can be held at them.
     pub fn settle(&mut self, torque: &[f64; 6], damping: &Damping) -> (Option<u32>, [f64; DOF]) {
+        // A foot that slid last step catches where it is: a plastic impact stops it (it may
+        // slide again below, from rest).
+        if self.sliding.take().is_some() {
+            self.impact(None);
+        }
         let all = self.down_mask();
         let (s, c) = Self::trig(&self.q);
-        for mask in subsets(&all) {
-            let (qdd, lambda, (rows, n)) = self.accelerations_with(&self.q, &self.qd, torque, &mask, Some(damping));
-            let pushes = (0..n).all(|r| rows[r].axis == 1 && lambda[r] >= -PULL_TOLERANCE || rows[r].axis == 0);
-            let clear = POINTS.iter().all(|&(side, point)| {
-                !all[side][point as usize]
-                    || mask[side][point as usize]
-                    || self.point_acceleration(&s, &c, &qdd, side, point) >= -PULL_TOLERANCE
-            });
-            if pushes && clear {
-                self.force = [[[0.0; 2]; 2]; 2];
-                for r in 0..n {
-                    self.force[rows[r].side][rows[r].point as usize][rows[r].axis] = lambda[r];
-                }
-                let mut released = 0;
-                for (side, point) in POINTS {
-                    if all[side][point as usize] && !mask[side][point as usize] {
-                        self.down[side][point as usize] = None;
-                        released += 1;
+        // Stick first; where no set of points holds without a pull, a foot slides (no forward
+        // row), the left first, then the right, then both (frictionless, which always has an
+        // answer).
+        for slip in [None, Some(0), Some(1), Some(2)] {
+            self.sliding = slip;
+            for mask in subsets(&all) {
+                let (qdd, lambda, (rows, n)) = self.accelerations_with(&self.q, &self.qd, torque, &mask, Some(damping));
+                let pushes = (0..n).all(|r| rows[r].axis == 0 || lambda[r] >= -PULL_TOLERANCE);
+                let clear = POINTS.iter().all(|&(side, point)| {
+                    !all[side][point as usize]
+                        || mask[side][point as usize]
+                        || self.point_acceleration(&s, &c, &qdd, side, point) >= -PULL_TOLERANCE
+                });
+                if pushes && clear {
+                    self.force = [[[0.0; 2]; 2]; 2];
+                    for r in 0..n {
+                        self.force[rows[r].side][rows[r].point as usize][rows[r].axis] = lambda[r];
                     }
+                    let mut released = 0;
+                    for (side, point) in POINTS {
+                        if all[side][point as usize] && !mask[side][point as usize] {
+                            self.down[side][point as usize] = None;
+                            released += 1;
+                        }
+                    }
+                    return (slip.is_none().then_some(released), qdd);
                 }
-                return (Some(released), qdd);
             }
         }
+        // Rounding at a point just touching can leave even that without an answer: hold all.
+        self.sliding = None;
         let (qdd, lambda, (rows, n)) = self.accelerations_with(&self.q, &self.qd, torque, &all, Some(damping));
         self.force = [[[0.0; 2]; 2]; 2];
         for r in 0..n {
@@ -548,26 +570,55 @@ impl Feet {
         (None, qdd)
     }
 
-    /// A point's upward acceleration under accelerations `qdd`.
+    /// After a step: a sliding foot's points are held where they have slid to, and the toe of a
+    /// foot held flat by its heel's forward row is held where it is (its forward place follows
+    /// from the heel's), so that when the heel lifts, the toe holds from where it stands.
+    pub fn follow_slide(&mut self) {
+        let (s, c) = Self::trig(&self.q);
+        for (side, point) in POINTS {
+            let slid = self.sliding.is_some_and(|slip| slip == side || slip == 2);
+            let follows = point == Point::Toe && self.down[side][Point::Heel as usize].is_some();
+            if !slid && !follows {
+                continue;
+            }
+            let x = self.point_state(&self.q, &self.qd, &s, &c, side, point).0[0];
+            if let Some(pin) = self.down[side][point as usize].as_mut() {
+                pin[0] = x;
+            }
+        }
+    }
+
+    /// A point's upward acceleration under accelerations `qdd`, with the stabilisation the
+    /// rows of the points held have (so a point let go is judged as a held one is: its drift
+    /// from its pin, and its velocity, count as they would count held).
     fn point_acceleration(&self, s: &[f64; 6], c: &[f64; 6], qdd: &[f64; DOF], side: usize, point: Point) -> f64 {
         let (g, gdot) = self.row_jacobian(Row { side, point, axis: 1 }, s, c, &self.qd);
-        dot(&g, qdd) + gdot
+        let (p, v) = self.point_state(&self.q, &self.qd, s, c, side, point);
+        let pin = self.down[side][point as usize].map_or(0.0, |pin| pin[1]);
+        dot(&g, qdd) + gdot + 2.0 * self.alpha * v[1] + self.alpha * self.alpha * (p[1] - pin)
     }
 
     /// One classical Runge-Kutta step of `dt` with the points down held and the torques held.
     pub fn rk4(&mut self, torque: &[f64; 6], dt: f64) {
         let (q, v) = (self.q, self.qd);
-        let acc = |q: &[f64; DOF], v: &[f64; DOF]| self.accelerations(q, v, torque).0;
-        let a1 = acc(&q, &v);
+        let mask = self.down_mask();
+        let (s0, c0) = Self::trig(&q);
+        // Each later stage's angles are q + h w: their sines and cosines by angle addition from
+        // those of q, as the paper's body does (`Chain::rk4_from`).
+        let acc = |h: f64, w: &[f64; DOF], at: &[f64; DOF], vel: &[f64; DOF]| {
+            let (s, c) = if h == 0.0 { (s0, c0) } else { stage_trig(&s0, &c0, h, w, at) };
+            self.accelerations_at(at, vel, &s, &c, torque, &mask, None).0
+        };
+        let a1 = acc(0.0, &v, &q, &v);
         let q2: [f64; DOF] = std::array::from_fn(|i| q[i] + 0.5 * dt * v[i]);
         let v2: [f64; DOF] = std::array::from_fn(|i| v[i] + 0.5 * dt * a1[i]);
-        let a2 = acc(&q2, &v2);
+        let a2 = acc(0.5 * dt, &v, &q2, &v2);
         let q3: [f64; DOF] = std::array::from_fn(|i| q[i] + 0.5 * dt * v2[i]);
         let v3: [f64; DOF] = std::array::from_fn(|i| v[i] + 0.5 * dt * a2[i]);
-        let a3 = acc(&q3, &v3);
+        let a3 = acc(0.5 * dt, &v2, &q3, &v3);
         let q4: [f64; DOF] = std::array::from_fn(|i| q[i] + dt * v3[i]);
         let v4: [f64; DOF] = std::array::from_fn(|i| v[i] + dt * a3[i]);
-        let a4 = acc(&q4, &v4);
+        let a4 = acc(dt, &v3, &q4, &v4);
         for i in 0..DOF {
             self.q[i] += dt / 6.0 * (v[i] + 2.0 * v2[i] + 2.0 * v3[i] + v4[i]);
             self.qd[i] += dt / 6.0 * (a1[i] + 2.0 * a2[i] + 2.0 * a3[i] + a4[i]);
@@ -585,9 +636,10 @@ impl Feet {
         let all = self.down_mask();
         let (s, c) = Self::trig(&self.q);
         let f = self.factor(&s, &c);
-        // Stick; the landing foot sliding; both sliding (frictionless, which always has an answer).
+        // Stick; the landing foot sliding; both sliding (frictionless, which always has an
+        // answer); first with a landing point held unless it really leaves, then without.
         let slips = [None, landing.map(|(side, _)| side), Some(2)];
-        for slip in slips {
+        for (slip, rest) in [true, false].into_iter().flat_map(|rest| slips.map(|slip| (slip, rest))) {
             for mask in subsets(&all) {
                 let (rows, n) = Self::rows_of(&mask, slip);
                 let mut gs = [[0.0; DOF]; MAX_ROWS];
@@ -614,7 +666,7 @@ impl Feet {
                         let (g, _) = self.row_jacobian(Row { side, point, axis: 1 }, &s, &c, &v);
                         // The landing point leaves only if it really moves away; at rest on the
                         // ground it stays down, and the forces decide (`settle`).
-                        let least = if landing == Some((side, point)) { REST_SPEED } else { -PULL_TOLERANCE };
+                        let least = if rest && landing == Some((side, point)) { REST_SPEED } else { -PULL_TOLERANCE };
                         dot(&g, &v) >= least
                     }
                 });
@@ -661,6 +713,21 @@ impl Feet {
             }
         }
         kinetic + potential
+    }
+
+    /// The centre of mass of the whole body.
+    pub fn centre_of_mass(&self) -> [f64; 2] {
+        let (s, c) = Self::trig(&self.q);
+        let mut m = [self.total_mass * self.q[0], self.total_mass * self.q[1]];
+        for leg in 0..2 {
+            for i in 0..3 {
+                let k = 3 * leg + i;
+                let r = rot(s[k], c[k], self.s[i]);
+                m[0] += r[0];
+                m[1] += r[1];
+            }
+        }
+        [m[0] / self.total_mass, m[1] / self.total_mass]
     }
 
     /// The whole mass matrix (for the energy and tests; the step solves by blocks).
@@ -719,6 +786,33 @@ fn dot(a: &[f64; DOF], b: &[f64; DOF]) -> f64 {
     s
 }
 
+/// Sines and cosines of the stage's angles q + h w from those of q: angle addition, with sin and
+/// cos of h w by their Taylor series (through the ninth power) while every |h w| is at most 0.1,
+/// as the paper's body's RK4 does (`Chain::rk4_from`: truncation under 1e-18); libm beyond.
+#[inline]
+fn stage_trig(s0: &[f64; 6], c0: &[f64; 6], h: f64, w: &[f64; DOF], at: &[f64; DOF]) -> ([f64; 6], [f64; 6]) {
+    let d: [f64; 6] = std::array::from_fn(|i| h * w[2 + i]);
+    let (mut s, mut c) = ([0.0; 6], [0.0; 6]);
+    if d.iter().all(|x| x.abs() <= 0.1) {
+        for i in 0..6 {
+            let x2 = d[i] * d[i];
+            let sd = d[i]
+                * (1.0
+                    - x2 * (1.0 / 6.0)
+                        * (1.0 - x2 * (1.0 / 20.0) * (1.0 - x2 * (1.0 / 42.0) * (1.0 - x2 * (1.0 / 72.0)))));
+            let cd = 1.0
+                - x2 * (1.0 / 2.0) * (1.0 - x2 * (1.0 / 12.0) * (1.0 - x2 * (1.0 / 30.0) * (1.0 - x2 * (1.0 / 56.0))));
+            s[i] = s0[i] * cd + c0[i] * sd;
+            c[i] = c0[i] * cd - s0[i] * sd;
+        }
+    } else {
+        for i in 0..6 {
+            (s[i], c[i]) = libm::sincos(at[2 + i]);
+        }
+    }
+    (s, c)
+}
+
 /// Solve (G M^-1 G^T) lambda = rhs for the first `n` rows, with z_r = M^-1 g_r known.
 fn solve_rows(
     g: &[[f64; DOF]; MAX_ROWS],
@@ -726,21 +820,49 @@ fn solve_rows(
     rhs: &[f64; MAX_ROWS],
     n: usize,
 ) -> [f64; MAX_ROWS] {
-    // An n x n system padded to MAX_ROWS with the identity, so one fixed-size LDL^T serves.
     let mut a = [[0.0; MAX_ROWS]; MAX_ROWS];
-    let mut b = [0.0; MAX_ROWS];
-    for r in 0..MAX_ROWS {
-        if r < n {
-            for k in 0..=r {
-                a[r][k] = dot(&g[r], &z[k]);
-                a[k][r] = a[r][k];
-            }
-            b[r] = rhs[r];
-        } else {
-            a[r][r] = 1.0;
+    for r in 0..n {
+        for k in 0..=r {
+            a[r][k] = dot(&g[r], &z[k]);
         }
     }
-    solve_spd(a, b)
+    // LDL^T of the n x n lower triangle, no square roots (as `solve_spd`, sized to the rows).
+    let mut l = [[0.0; MAX_ROWS]; MAX_ROWS];
+    let mut d = [0.0; MAX_ROWS];
+    let mut inv_d = [0.0; MAX_ROWS];
+    for j in 0..n {
+        let mut dj = a[j][j];
+        for k in 0..j {
+            dj -= l[j][k] * l[j][k] * d[k];
+        }
+        d[j] = dj;
+        inv_d[j] = 1.0 / dj;
+        for i in j + 1..n {
+            let mut x = a[i][j];
+            for k in 0..j {
+                x -= l[i][k] * l[j][k] * d[k];
+            }
+            l[i][j] = x * inv_d[j];
+        }
+    }
+    let mut x = *rhs;
+    for i in 0..n {
+        for k in 0..i {
+            x[i] -= l[i][k] * x[k];
+        }
+    }
+    for i in 0..n {
+        x[i] *= inv_d[i];
+    }
+    for i in (0..n).rev() {
+        for k in i + 1..n {
+            x[i] -= l[k][i] * x[k];
+        }
+    }
+    for v in x.iter_mut().skip(n) {
+        *v = 0.0;
+    }
+    x
 }
 
 /// Inverse of a symmetric positive definite 3x3 matrix by its adjugate.
@@ -761,6 +883,33 @@ fn inverse3(m: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
 mod tests {
     use super::*;
 
+    /// A standing pose: each leg's ankle above a flat foot at `x`, the hip at height `h` over
+    /// `hip_x`, knee forward (angles from the foot up, so the feet sit on the ground).
+    fn standing(m: &mut Feet, feet_x: [f64; 2], hip: [f64; 2]) {
+        m.q[0] = hip[0];
+        m.q[1] = hip[1];
+        for (side, &x) in feet_x.iter().enumerate() {
+            let ankle = [x, m.ankle_height];
+            let (dx, dy) = (hip[0] - ankle[0], hip[1] - ankle[1]);
+            let d = (dx * dx + dy * dy).sqrt();
+            let (lt, ls) = (m.thigh_length, m.shin_length);
+            // The knee from the two lengths (law of cosines), on the forward side.
+            let along = (ls * ls + d * d - lt * lt) / (2.0 * d);
+            let up = (ls * ls - along * along).sqrt();
+            let (ux, uy) = (dx / d, dy / d);
+            let (mut px, mut py) = (-uy, ux);
+            if px < 0.0 {
+                px = -px;
+                py = -py;
+            }
+            let knee = [ankle[0] + along * ux + up * px, ankle[1] + along * uy + up * py];
+            // A part at angle t points along (sin t, -cos t) from its upper end.
+            m.q[angle(side, THIGH)] = (knee[0] - hip[0]).atan2(-(knee[1] - hip[1]));
+            m.q[angle(side, SHIN)] = (ankle[0] - knee[0]).atan2(-(ankle[1] - knee[1]));
+            m.q[angle(side, FOOT)] = 0.0;
+        }
+    }
+
     #[test]
     fn the_block_solve_inverts_the_mass_matrix() {
         let m = Feet::new(&Body::default());
@@ -777,5 +926,118 @@ mod tests {
                 assert!((r - v[i]).abs() < 1e-9 * (1.0 + v[i].abs()), "row {i}: {r} vs {}", v[i]);
             }
         }
+    }
+
+    /// In flight, torques off: the centre of mass follows its parabola and the energy holds,
+    /// to RK4's error at the step (measured: 1.3e-7 J of 1.5 kJ over a tumbling second).
+    #[test]
+    fn a_body_in_flight_follows_its_parabola_and_keeps_its_energy() {
+        let mut m = Feet::new(&Body::default());
+        m.q = [0.0, 2.0, 0.3, -0.2, 0.1, -0.4, -0.9, -0.5];
+        m.qd = [1.0, 2.0, 3.0, -2.0, 1.0, 2.0, 4.0, -3.0];
+        let e0 = m.energy();
+        let com0 = m.centre_of_mass();
+        // The centre of mass's velocity: by finite difference over a tiny free step.
+        let mut probe = m.clone();
+        probe.gravity = 0.0;
+        probe.rk4(&[0.0; 6], 1e-6);
+        let c1 = probe.centre_of_mass();
+        let v0 = [(c1[0] - com0[0]) / 1e-6, (c1[1] - com0[1]) / 1e-6];
+        let dt = 1.0 / 240.0;
+        let mut worst: f64 = 0.0;
+        for _ in 0..240 {
+            m.rk4(&[0.0; 6], dt);
+            worst = worst.max((m.energy() - e0).abs());
+        }
+        let com = m.centre_of_mass();
+        let g = Body::default().gravity;
+        let want = [com0[0] + v0[0], com0[1] + v0[1] - 0.5 * g];
+        assert!((com[0] - want[0]).abs() < 1e-5 && (com[1] - want[1]).abs() < 1e-5, "{com:?} vs {want:?}");
+        assert!(worst < 1e-6 * e0.abs(), "energy moved {worst:.3e} J of {e0:.1}");
+    }
+
+    /// Standing on both flat feet with the torques off, the body folds: every force the ground
+    /// gives pushes (points whose force would pull let go), the held points stay put within the
+    /// stabilisation's drift (measured: a few micrometres), and no energy appears.
+    #[test]
+    fn a_passive_body_on_two_feet_never_pulls_drifts_little_and_gains_no_energy() {
+        let mut m = Feet::new(&Body::default());
+        standing(&mut m, [0.0, 0.45], [0.2, 0.8]);
+        for side in [Side::Left, Side::Right] {
+            m.put_down(side, Point::Heel);
+            m.put_down(side, Point::Toe);
+        }
+        let damping = Damping { joints: [[0.0; 3]; 2], dt: 1.0 / 240.0 };
+        let e0 = m.energy();
+        let (mut drift, mut gained, mut held_steps): (f64, f64, u32) = (0.0, 0.0, 0);
+        let (mut sliding, mut unsolved) = (0, 0);
+        for _ in 0..120 {
+            let settled = m.settle(&[0.0; 6], &damping).0;
+            sliding += m.sliding.is_some() as u32;
+            if settled.is_none() && m.sliding.is_none() {
+                unsolved += 1;
+            } else {
+                for side in 0..2 {
+                    for p in 0..2 {
+                        assert!(m.force[side][p][1] >= -PULL_TOLERANCE, "a pull of {} N", m.force[side][p][1]);
+                    }
+                }
+            }
+            m.rk4(&[0.0; 6], 1.0 / 240.0);
+            m.follow_slide();
+            for (side, point) in POINTS {
+                if let Some(pin) = m.down[side][point as usize] {
+                    let at = m.point(if side == 0 { Side::Left } else { Side::Right }, point);
+                    let d = ((at[0] - pin[0]).powi(2) + (at[1] - pin[1]).powi(2)).sqrt();
+                    drift = drift.max(d);
+                    held_steps += 1;
+                }
+            }
+            gained = gained.max(m.energy() - e0);
+        }
+        assert_eq!(unsolved, 0, "every step's contact problem has an answer");
+        assert!(held_steps > 100, "the feet stayed down ({held_steps} point-steps)");
+        assert!(drift < 1e-4, "held points drifted {drift:.2e} m");
+        assert!(gained < 1e-3 * e0.abs(), "{gained:.3e} J appeared of {e0:.1}");
+        println!("passive on two feet, 0.5 s: drift {drift:.2e} m, energy gained at most {gained:.2e} J, {sliding} of 120 steps sliding");
+    }
+
+    /// A landing is a plastic impact: whatever point lands, from whatever motion, the energy
+    /// after is no more than before (to rounding), positions do not move, and every point held
+    /// afterwards has stopped.
+    #[test]
+    fn a_landing_never_adds_energy_or_moves_the_body() {
+        let mut rng = crate::rng::SplitMix64::new(11);
+        let mut landed = 0;
+        for _ in 0..2000 {
+            let mut m = Feet::new(&Body::default());
+            let apart = 0.2 + 0.2 * rng.next_f64();
+            standing(&mut m, [0.0, apart], [0.5 * apart, 0.7 + 0.05 * rng.next_f64()]);
+            m.qd = std::array::from_fn(|_| (rng.next_f64() - 0.5) * 3.0);
+            m.qd[1] = -0.3 - rng.next_f64();
+            let side = rng.below(2) as usize;
+            let point = if rng.chance(0.5) { Point::Heel } else { Point::Toe };
+            // Some other points already down.
+            for (s, p) in POINTS {
+                if (s, p) != (side, point) && rng.chance(0.3) {
+                    m.put_down(if s == 0 { Side::Left } else { Side::Right }, p);
+                }
+            }
+            m.put_down(if side == 0 { Side::Left } else { Side::Right }, point);
+            let (q, e) = (m.q, m.energy());
+            m.impact(Some((side, point)));
+            assert_eq!(m.q, q, "positions do not change");
+            assert!(m.energy() <= e + 1e-9 * e.abs(), "{} -> {}", e, m.energy());
+            let heights = m.heights();
+            for (i, (s, p)) in POINTS.iter().enumerate() {
+                if m.down[*s][*p as usize].is_some() {
+                    // Stopped; or the landing point, rising slower than it can leave, resting.
+                    let resting = (*s, *p) == (side, point) && (0.0..REST_SPEED).contains(&heights[i].1);
+                    assert!(heights[i].1.abs() < 1e-9 || resting, "a held point still moves at {} m/s", heights[i].1);
+                }
+            }
+            landed += m.down[side][point as usize].is_some() as u32;
+        }
+        assert!(landed > 1000, "most landings stay down ({landed})");
     }
 }

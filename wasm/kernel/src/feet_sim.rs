@@ -431,6 +431,7 @@ impl FeetSim {
         let _ = swing_hip_torque;
         let force = Feet::joint_forces(torques);
         let strike = self.integrate(&force);
+        self.mech.follow_slide();
         self.step_index += 1;
         self.check_exclusion();
         strike
