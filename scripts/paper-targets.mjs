@@ -7,6 +7,16 @@
 //   node scripts/paper-targets.mjs          read docs/runs
 //   node scripts/paper-targets.mjs --run    re-run the four paper runs first (a few minutes) and
 //                                           write their JSON to docs/runs (and docs/figures)
+//   node scripts/paper-targets.mjs --replays    replay every committed walk of docs/runs again
+//                                           (`sanwalk replay CODE --step T`) and write its
+//                                           measures back: for when the measures changed and
+//                                           the walks did not (the runs' genomes stay)
+//   node scripts/paper-targets.mjs --run-feet   re-run the body with feet's three small-budget
+//                                           runs (`--body feet`; about ten minutes each here)
+//
+// Then the targets of standing on two feet, for both bodies side by side: the paper's (point
+// feet, one foot down at a time; docs/runs/paper-small-seed*.json) and the one with feet
+// (docs/runs/feet-small-seed*.json, when they have been run).
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -29,6 +39,37 @@ if (process.argv.includes('--run')) {
     const out = execFileSync(bin, ['paper', ...run.args, '--json'], { cwd: root, encoding: 'utf8', maxBuffer: 1 << 26 });
     fs.writeFileSync(path.join(runs, run.file), out);
     console.log(`sanwalk paper ${run.args.join(' ')}: ${((Date.now() - t0) / 1000).toFixed(0)} s`);
+  }
+}
+
+if (process.argv.includes('--replays')) {
+  execFileSync('cargo', ['build', '--release', '--quiet', '--manifest-path', 'wasm/Cargo.toml', '-p', 'sanwalk-cli'], { cwd: root, stdio: 'inherit' });
+  const bin = path.join(root, 'wasm', 'target', 'release', 'sanwalk');
+  const replay = (code, target) => {
+    const m = JSON.parse(execFileSync(bin, ['replay', code, '--step', String(target)], { cwd: root, encoding: 'utf8' }));
+    delete m.code;
+    delete m.seconds;
+    return m;
+  };
+  for (const file of fs.readdirSync(runs).filter((f) => /^(paper|feet)-.*\.json$/.test(f))) {
+    const rows = JSON.parse(fs.readFileSync(path.join(runs, file), 'utf8'));
+    for (const r of rows) {
+      r.replay = replay(r.code, r.target);
+      for (const g of r.gallery ?? []) g.replay = replay(g.code, r.target);
+    }
+    fs.writeFileSync(path.join(runs, file), `${JSON.stringify(rows, null, 2)}\n`);
+    console.log(`${file}: ${rows.length} walks replayed`);
+  }
+}
+
+if (process.argv.includes('--run-feet')) {
+  execFileSync('cargo', ['build', '--release', '--quiet', '--manifest-path', 'wasm/Cargo.toml', '-p', 'sanwalk-cli'], { cwd: root, stdio: 'inherit' });
+  const bin = path.join(root, 'wasm', 'target', 'release', 'sanwalk');
+  for (const s of [1, 2, 3]) {
+    const t0 = Date.now();
+    const out = execFileSync(bin, ['paper', '--body', 'feet', '--pop', '300', '--gens', '60', '--seed', String(s), '--json'], { cwd: root, encoding: 'utf8', maxBuffer: 1 << 26 });
+    fs.writeFileSync(path.join(runs, `feet-small-seed${s}.json`), out);
+    console.log(`sanwalk paper --body feet --pop 300 --gens 60 --seed ${s}: ${((Date.now() - t0) / 1000).toFixed(0)} s`);
   }
 }
 
@@ -105,3 +146,53 @@ const row = (budget, r) => {
 };
 for (const r of smallRows) row('300 × 60', r);
 for (const r of fullRows) row('1000 × 100', r);
+
+// Standing on two feet: the targets for both bodies, each over its own 15 small-budget walks.
+const feetFiles = [1, 2, 3].map((s) => `feet-small-seed${s}.json`);
+if (feetFiles.every((f) => fs.existsSync(path.join(runs, f)))) {
+  const feetRows = feetFiles.flatMap((f, i) => read(f).map((row) => ({ ...row, seed: i + 1 })));
+  /** Stance within 4 points of people's toe-off at the walk's step. */
+  const timed = (r) => Math.abs(r.replay.stance_share - r.replay.people_toe_off) <= 0.04;
+  const measures = (rows) => {
+    const k = (f) => rows.filter(f).length;
+    const md = (f) => median(rows.map(f));
+    const mx = (f) => Math.max(...rows.map(f));
+    const m = (r) => r.replay;
+    return [
+      ['honest (step within 5%, 15+ steps, no fault after 2 s)', 'at least 14 of 15', `${k(honest)} of ${rows.length}`, k(honest) >= 14],
+      ['keeps walking for 120 s', 'at least 14 of 15', `${k(stable)} of ${rows.length}`, k(stable) >= 14],
+      ["stance share within 4 points of people's toe-off at the step", 'at least 13 of 15', `${k(timed)} of ${rows.length}`, k(timed) >= 13],
+      ['both feet down in 90% of the strides, every walk', 'all', `${k((r) => m(r).double_support_stride_share >= 0.9)} of ${rows.length}`, rows.every((r) => m(r).double_support_stride_share >= 0.9)],
+      ['heel lands first and toe leaves last in 90% of the steps, every walk', 'all', `${k((r) => m(r).heel_toe_share >= 0.9)} of ${rows.length}`, rows.every((r) => m(r).heel_toe_share >= 0.9)],
+      ['timed human-likeness (no warping), median', '≤ 6°', `${md((r) => m(r).human_rms).toFixed(1)}°`, md((r) => m(r).human_rms) <= 6],
+      ['timed human-likeness, worst walk', '≤ 9°', `${mx((r) => m(r).human_rms).toFixed(1)}°`, mx((r) => m(r).human_rms) <= 9],
+      ['median knee at toe-off', '≥ 30°', `${md((r) => m(r).knee_at_toe_off).toFixed(1)}°`, md((r) => m(r).knee_at_toe_off) >= 30],
+      ['median knee at heel strike', '≤ 8°', `${md((r) => m(r).knee_at_strike).toFixed(1)}°`, md((r) => m(r).knee_at_strike) <= 8],
+      ['median swing knee peak', '≥ 55°', `${md((r) => m(r).swing_knee_peak).toFixed(1)}°`, md((r) => m(r).swing_knee_peak) >= 55],
+      ['loading-response bend of 8-25°', 'at least 12 of 15', `${k((r) => m(r).loading_response_flexion >= 8 && m(r).loading_response_flexion <= 25)} of ${rows.length}`, k((r) => m(r).loading_response_flexion >= 8 && m(r).loading_response_flexion <= 25) >= 12],
+      ["cadence within 15% of people's at the step", 'at least 12 of 15', `${k((r) => peoplesTempo(r, m(r)))} of ${rows.length}`, k((r) => peoplesTempo(r, m(r))) >= 12],
+      ['above 150 steps/min', 'none', `${k((r) => hurried(m(r)))}`, k((r) => hurried(m(r))) === 0],
+      ['ankle against people\'s ankle, median', '(its own figure)', `${md((r) => m(r).ankle_rms).toFixed(1)}°`, true],
+      ['shape-only human-likeness (stance stretched over people\'s), median', '(as before)', `${md((r) => m(r).human_shape_rms).toFixed(1)}°`, true],
+      ['friction needed, largest over the walks', `≤ the sole's 0.8`, `${mx((r) => m(r).required_friction_max).toFixed(2)}`, mx((r) => m(r).required_friction_max) <= 0.8],
+    ];
+  };
+  const paper = measures(smallRows);
+  const feet = measures(feetRows);
+  console.log('\nStanding on two feet: the targets over each body\'s `sanwalk paper --pop 300 --gens 60 --seed S`, S = 1, 2, 3 (15 walks each, their 20 s replays):\n');
+  console.log('| target | wanted | as in the paper (point feet) | with feet |');
+  console.log('| --- | --- | --- | --- |');
+  paper.forEach(([what, wanted, p, pm], i) => {
+    const [, , f, fm] = feet[i];
+    console.log(`| ${what} | ${wanted} | ${p}${pm ? '' : ' (not met)'} | ${f}${fm ? '' : ' (not met)'} |`);
+  });
+  console.log('\nEach walk with feet (20 s replay; angles in degrees):\n');
+  console.log("| seed | target (m) | step length (m) | steps | faults after 2 s | stance | people's toe-off | double support | knee at toe-off | knee at strike | loading bend | swing knee peak | cadence (/min) | people's (/min) | timed human (° RMS) | ankle (° RMS) | friction | 120 s |");
+  console.log('| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |');
+  for (const r of feetRows) {
+    const m = r.replay;
+    console.log(
+      `| ${r.seed} | ${r.target.toFixed(2)} | ${m.step_length.toFixed(3)} | ${m.steps} | ${m.late_faults} | ${m.stance_share.toFixed(2)} | ${m.people_toe_off.toFixed(2)} | ${m.double_support_share.toFixed(2)} | ${deg(m.knee_at_toe_off)} | ${deg(m.knee_at_strike)} | ${deg(m.loading_response_flexion)} | ${deg(m.swing_knee_peak)} | ${m.cadence.toFixed(0)} | ${r.natural_cadence.toFixed(0)} | ${m.human_rms.toFixed(1)} | ${m.ankle_rms.toFixed(1)} | ${m.required_friction_max.toFixed(2)} | ${stable(r) ? 'yes' : 'no'} |`,
+    );
+  }
+}
