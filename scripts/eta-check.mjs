@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// The time left's figures from the kernel (web/engine/eta.ts, TREND_FADE's comment and
+// The time left's figures from the kernel (web/evolve/page/eta.ts, BENCHMARKS.md "The time left" and
 // docs/web.md): runs the page's GA in Node for each run below, counts each generation's physics
 // work and simulated seconds, costs each generation in proportion to its work (as Chromium's
 // running time is, `tests/e2e/eta.test.ts` prints that line), and prints, for the estimate
@@ -25,7 +25,7 @@ const runs = (args.length > 0 ? args : ['200x20:1', '6000x12:1', '6000x12:2', '6
 
 // The page's own modules (TypeScript), loaded through Vite.
 const server = await createServer({ root, server: { middlewareMode: true }, appType: 'custom', logLevel: 'silent' });
-const eta = await server.ssrLoadModule('/web/engine/eta.ts');
+const eta = await server.ssrLoadModule('/web/evolve/page/eta.ts');
 const node = await server.ssrLoadModule('/tests/support/kernel-node.ts');
 const kernel = node.loadKernel();
 const facts = kernel.kernelFacts();

@@ -5,7 +5,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openSite, status, waitForShown, waitForState, watchProblems, type Site } from '../support/browser';
 import { cliEvolveCode } from '../support/cli';
 import { countColourPixels, countWalkerPixels } from '../support/pixels';
-import type { Area } from '../../web/chart/draw';
+import type { Area } from '../../web/chart/shared/draw';
 
 let site: Site;
 
@@ -173,7 +173,7 @@ describe('sanwalk in Chromium', () => {
     await waitForState(page, ['ready'], 60_000);
     await expect(page.locator('#e-population').isVisible()).resolves.toBe(true);
     await expect(page.locator('#e-population').textContent()).resolves.toMatch(/number/);
-    // A number out of range in the link is clamped, with a notice, not refused (issue 6).
+    // A number out of range in the link is clamped, with a notice, not refused.
     await expect(page.locator('#f-step').inputValue()).resolves.toBe('0.90');
     await expect(page.locator('#messages').textContent()).resolves.toMatch(/1\.5.*0\.2.*0\.9/);
     await expect(page.locator('#b-evolve').isDisabled()).resolves.toBe(true);

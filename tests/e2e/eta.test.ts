@@ -1,13 +1,13 @@
 // The time left in a real run in the browser, judged on what the code controls: every
-// generation's prediction is the estimator (web/engine/eta.ts) applied to the costs the page
+// generation's prediction is the estimator (web/evolve/page/eta.ts) applied to the costs the page
 // itself measured, the physics work it prices is the kernel's (the same numbers as the run in
 // Node), and it falls to 0 at the end. How close a prediction comes to the time the rest of the
 // run then took depends on the machine's other work too, so it is printed here, and judged
 // against recorded Chromium timings in tests/unit/eta.test.ts, where the load cannot move it.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { generationWork, remainingSeconds, type GenerationCost } from '../../web/engine/eta';
-import { metricsLen } from '../../web/engine/kernel';
-import { kernelFacts } from '../../web/engine/kernel-facts';
+import { generationWork, remainingSeconds, type GenerationCost } from '../../web/evolve/page/eta';
+import { metricsLen } from '../../web/evolve/worker/kernel';
+import { kernelFacts } from '../../web/lib/kernel-facts';
 import { openSite, waitForState, type Site } from '../support/browser';
 import { evolveInNode, loadKernel } from '../support/kernel-node';
 
@@ -38,7 +38,7 @@ describe('the time left', () => {
     loadKernel();
     const { rateHz, evaluationSeconds } = kernelFacts();
     const inNode: { work: number; simulated: number }[] = [];
-    for await (const g of evolveInNode(1, { ...RUN, seconds: evaluationSeconds })) inNode.push(generationWork(g.metrics, metricsLen(), rateHz));
+    for await (const g of evolveInNode(1, RUN)) inNode.push(generationWork(g.metrics, metricsLen(), rateHz));
     expect(timing.map((t) => ({ work: t.work, simulated: t.simulated }))).toEqual(inNode);
 
     // Each prediction is the estimator over the page's own costs up to it (their running times

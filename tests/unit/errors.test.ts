@@ -1,8 +1,8 @@
 // Errors said once: the pool retries only a worker's faults (death, timeout, trap); the kernel
 // saying no to its input (a bad target) reaches the user as the kernel's own message.
 import { describe, expect, it } from 'vitest';
-import { WorkerError } from '../../web/engine/pool';
-import { EvolutionRun } from '../../web/engine/evolution-run';
+import { WorkerError } from '../../web/evolve/page/pool';
+import { EvolutionRun } from '../../web/evolve/page/evolution-run';
 import { asError, errorMessage, isWorkerFault, KERNEL_TRAP } from '../../web/lib/errors';
 import { loadKernel, nodeGaKernel, nodeService } from '../support/kernel-node';
 
@@ -25,14 +25,14 @@ describe('errors', () => {
   });
 
   it('a bad target is the kernel’s message, from the run and from an evaluation', async () => {
-    const settings = { target: 5, population: 10, generations: 2, seed: 1, seconds: 10 };
+    const settings = { target: 5, population: 10, generations: 2, seed: 1 };
     const run = EvolutionRun.start(nodeService(), settings);
     await expect(run).rejects.toThrow(/is outside 0.2-0.9 m/);
     const error = await run.catch((e: unknown) => e);
     expect(isWorkerFault(error)).toBe(false);
     // A trial is checked when the kernel makes it, and again where its numbers arrive.
     expect(() => loadKernel().trial(5, 10)).toThrow(/is outside 0.2-0.9 m/);
-    const evaluation = nodeGaKernel(1).evaluate(new Uint8Array(0), Float64Array.of(5, 10, Number.NaN, Number.NaN));
+    const evaluation = nodeGaKernel(1).evaluate(new Uint8Array(0), { target: 5, seconds: 10, cadence: null, kneeLift: null });
     await expect(evaluation).rejects.toThrow(/is outside 0.2-0.9 m/);
   });
 });

@@ -11,8 +11,8 @@ import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 // @ts-expect-error the validator ships no types; its one call is typed where it is used.
 import * as validator from 'gltf-validator';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { exportGlb, segmentLengths } from '../../web/engine/gltf';
-import { historyCsv, TRACE_FPS } from '../../web/export/formats';
+import { exportGlb, segmentLengths } from '../../web/export/worker/gltf';
+import { historyCsv, TRACE_FPS } from '../../web/export/page/formats';
 import { loadKernel, ROOT } from '../support/kernel-node';
 
 const k = loadKernel();
@@ -53,7 +53,7 @@ function walkingGenome(): Uint8Array {
  *  `Evolution`, plain elitism), so its last frame is off the grid. */
 function stoppingGenome(): Uint8Array {
   const gb = k.genomeBytes();
-  const run = k.newEvolution({ seed: 7, population: 60, generations: 4, target: 0.5, seconds: 10, archiveShare: 0 });
+  const run = k.Evolution.start({ seed: 7, population: 60, generations: 4 }, k.trial(0.5, 10));
   try {
     for (let g = 0; g < 3; g++) run.advance(run.trial(), k.evaluate(run.population(), run.trial()));
     const pop = run.population();

@@ -1,11 +1,11 @@
-// The network seen working and selection seen working (issue 23), through the bindings the page
+// The network seen working and selection seen working, through the bindings the page
 // uses: `networkTrace` equals `sanwalk replay CODE --network` frame for frame for three genomes,
 // its weights are the mirror-expanded genome, and `populationFates` names each individual's fate
 // by the kernel's exclusions.
 import fs from 'node:fs';
 import path from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { Metric } from '../../web/engine/kernel';
+import { Metric } from '../../web/evolve/worker/kernel';
 import { cliNetwork } from '../support/cli-replay';
 import { ROOT, loadKernel } from '../support/kernel-node';
 

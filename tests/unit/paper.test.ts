@@ -1,8 +1,7 @@
 // Paper mode's experiment in TypeScript (what the page runs, over the kernel in Node here)
 // gives the table of the native `sanwalk paper --json` for the same budget.
 import { describe, expect, it } from 'vitest';
-import { EvolutionRun } from '../../web/engine/evolution-run';
-import { kernelFacts } from '../../web/engine/kernel-facts';
+import { EvolutionRun } from '../../web/evolve/page/evolution-run';
 import { FIGURE_GALLERY, paperCsv, paperSteps, runPaper, type PaperRow } from '../../web/paper/paper';
 import { cliGallery, cliPaper } from '../support/gallery-cli';
 import { nodeGaKernel, nodeService } from '../support/kernel-node';
@@ -51,7 +50,7 @@ describe('paper mode', () => {
 describe("the paper's figure 4", () => {
   it('is the two most different gallery walks of a run, drawn by the kernel with their replays', async () => {
     const service = nodeService();
-    const settings = { target: 0.5, population: 300, generations: 30, seed: 1, seconds: kernelFacts().evaluationSeconds };
+    const settings = { target: 0.5, population: 300, generations: 30, seed: 1 };
     const run = await EvolutionRun.start(service, settings);
     try {
       for await (const _ of run.generations(nodeGaKernel(2))) {

@@ -7,9 +7,9 @@ import { cliEvolveCode } from '../support/cli';
 import { cliReplay } from '../support/cli-replay';
 import { EMBED_SIZES, MAX_LINK_CHARS, MAX_SHARE_URL, decodeLink, embedSnippet, gaitUrl, isLocalHost, readLink } from '../../web/share/link';
 import { loadLink } from '../../web/share/load-link';
-import { facade } from '../../web/engine/facade';
+import { facade } from '../../web/evolve/worker/facade';
 import { parseInbound } from '../../web/share/api';
-import { seededPopulation } from '../../web/engine/seeded';
+import { seededPopulation } from '../../web/evolve/worker/seeded';
 import { t } from '../../web/lib/i18n';
 
 const k = loadKernel();
@@ -248,7 +248,7 @@ describe('evolve from here', () => {
       const population = seededPopulation(k.initialPopulation(2, 30), genome, gb);
       const best: number[] = [];
       let last: Uint8Array | null = null;
-      for await (const g of evolveInNode(1, { target: 0.5, population: 30, generations: 3, seed: 2, seconds: 10 }, { generation: 0, population })) {
+      for await (const g of evolveInNode(1, { target: 0.5, population: 30, generations: 3, seed: 2 }, { generation: 0, population })) {
         best.push(g.best);
         last = g.bestGenome;
       }
@@ -261,7 +261,7 @@ describe('evolve from here', () => {
     expect(a.best[0]).toBeGreaterThanOrEqual(own);
     // Seeding changes the run: the unseeded run of the same settings differs.
     const plain: number[] = [];
-    for await (const g of evolveInNode(1, { target: 0.5, population: 30, generations: 3, seed: 2, seconds: 10 })) plain.push(g.best);
+    for await (const g of evolveInNode(1, { target: 0.5, population: 30, generations: 3, seed: 2 })) plain.push(g.best);
     expect(plain).not.toEqual(a.best);
   });
 });

@@ -1,16 +1,16 @@
-// A course page can teach with it (issue 23): the network view beside the walker (the shown
+// A course page can teach with it: the network view beside the walker (the shown
 // gait's nodes lit in step with the view, its parts marked on the walker), the population view
 // under the fitness chart (fed each generation, stepped by the chart's cursor), `?show=network`
 // for embeds, and the example walk the page opens on when its URL names no genome.
 import example from 'virtual:sanwalk-example';
-import { PopulationChart } from '../chart/population-chart';
-import type { PopulationStatus } from '../chart/population-renderer';
-import { kernelFacts } from '../engine/kernel-facts';
-import { service } from '../engine/service';
+import { PopulationChart } from '../population/page/population-chart';
+import type { PopulationStatus } from '../population/shared/population-renderer';
+import { kernelFacts } from '../lib/kernel-facts';
+import { service } from '../evolve/page/service';
 import { byId as $, el } from '../lib/dom';
 import { onLangChange, t } from '../lib/i18n';
-import { NetworkView, type NetworkStatus } from '../view/network-view';
-import type { WalkerView } from '../view/walker-view';
+import { NetworkView, type NetworkStatus } from '../network/network-view';
+import type { WalkerView } from '../walker/page/walker-view';
 import type { PageParts } from './capabilities';
 import { VIEW_FPS } from './shown';
 
@@ -68,20 +68,22 @@ export function mountCourse(parts: PageParts): Course {
 
   const population = new PopulationChart($('chart').closest<HTMLElement>('.chart-card')!);
   parts.chart.onCursor((g) => population.follow(g));
-  const target = (): number => parts.run.settings?.target ?? parts.defaults.target;
+  // The step length the dots are drawn against is the run's own (its trial, as the kernel made
+  // it); before any run, the settings' default.
   let last = -1;
   controller.listen({
     generation(event) {
-      // A generation at or before the last one is a new run (or a restart): the view starts over.
-      if (event.generation <= last) population.reset(target());
+      // A run's first generation, or one at or before the last (a new run, a restart): the view
+      // starts over at the run's step length.
+      if (last < 0 || event.generation <= last) population.reset(event.trial.target);
       last = event.generation;
       const size = Math.round(event.metrics.length / (event.bestMetricsRaw.length || 1));
-      population.push(event.generation, event.metrics, size, target(), event.picked);
+      population.push(event.generation, event.metrics, size, event.trial.target, event.picked);
     },
     state(state) {
       if (state !== 'ready') return;
       last = -1;
-      population.reset(target());
+      population.reset(parts.defaults.target);
     },
   });
 

@@ -3,15 +3,15 @@
 // `?embed=1` page, and the message API to the page around an <iframe> (api.ts, README.md).
 // Everything from a link or a message is data: it is decoded by the kernel and shown with
 // textContent, never run or inserted as HTML.
-import type { GaitMetrics } from '../engine/kernel-facts';
-import type { GenerationEvent, RunCheckpoint, RunController } from '../engine/run-controller';
+import type { GaitMetrics } from '../lib/kernel-facts';
+import type { GenerationEvent, RunCheckpoint, RunController } from '../evolve/page/run-controller';
 import { onLangChange, t, type MessageKey } from '../lib/i18n';
-import { defaultSettings, type SettingName, type Settings } from '../engine/settings';
+import { defaultSettings, type SettingName, type Settings } from '../evolve/shared/settings';
 import { API_VERSION, parseInbound, type Outbound, type ShareMetrics } from './api';
 import { DEFAULT_EMBED_SIZE, EMBED_SIZES, MAX_SHARE_URL, appBase, embedSnippet, gaitUrl, isLocalHost, runUrl, type LinkError, type RunKey } from './link';
 import { loadLink, type LoadedLink } from './load-link';
-import { picksText } from '../engine/picks';
-import { service } from '../engine/service';
+import { picksText } from '../evolve/page/picks';
+import { service } from '../evolve/page/service';
 import './share.css';
 import './embed.css';
 import { errorMessage } from '../lib/errors';
@@ -161,7 +161,7 @@ const EMBED_KINDS: readonly { value: EmbedKind; label: MessageKey }[] = [
   { value: 'paper', label: 'embedPaper' },
 ];
 
-/** What the embed shows (issue 23): the player, the player with its network, the evolver, or the
+/** What the embed shows: the player, the player with its network, the evolver, or the
  *  paper's experiment (the evolver at the paper's budget). */
 function embedKindList(): { kindLabel: HTMLLabelElement; kind: HTMLSelectElement } {
   const kindLabel = el('label', 'share-size');
@@ -390,7 +390,7 @@ class ShareCard {
     const target = host.controller.runSettings?.target ?? host.settings()?.target ?? 0.5;
     try {
       const metrics = shareMetrics(await (await service()).replayMetrics(event.bestGenome.slice(), target));
-      // The run's distinct walks (issue 8), as links with their metrics.
+      // The run's distinct walks, as links with their metrics.
       const gallery = await host.doneGallery();
       this.post({ type: 'sanwalk:done', generation: event.generation, best: event.best, link: this.fullGaitLink(event.bestCode), metrics, gallery });
     } catch (error) {
