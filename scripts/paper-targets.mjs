@@ -103,7 +103,7 @@ const max = (f) => Math.max(...smallRows.map(f));
 const targets = [
   ['step within 5% of the target, 15+ steps in 20 s, no stumble after 2 s', `${count(honest)} of ${n}`, count(honest) >= 14, 'at least 14 of 15'],
   ['keeps walking for 120 s', `${count(stable)} of ${n}`, count(stable) >= 13, 'at least 13 of 15'],
-  ['human-likeness (hip and knee RMS from the speed-matched reference), median', `${med(humanRms).toFixed(1)}°`, med(humanRms) <= 8, '≤ 8°'],
+  ['timed human-likeness (hip and knee RMS from people at the step, on the walk\'s own clock), median', `${med(humanRms).toFixed(1)}°`, med(humanRms) <= 8, '≤ 8°'],
   ['human-likeness, worst walk', `${max(humanRms).toFixed(1)}°`, max(humanRms) <= 12, '≤ 12°'],
   ['median knee at heel strike', `${med((r) => r.replay.knee_at_strike).toFixed(1)}°`, med((r) => r.replay.knee_at_strike) <= 10, '≤ 10°'],
   ['median swing knee peak', `${med((r) => r.replay.swing_knee_peak).toFixed(1)}°`, med((r) => r.replay.swing_knee_peak) >= 50, '≥ 50°'],

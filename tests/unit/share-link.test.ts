@@ -140,12 +140,14 @@ function badLinks(): Bad[] {
       bad.push({ kind: 'bit-flipped text', link: wrap(text.slice(0, i) + c + text.slice(i + 1), i + b) });
     }
   }
-  // From another version: every other format byte.
+  // From another version: every format byte this build does not read (it reads 3, the paper's
+  // body's links, and 4); a wire genome relabelled 3 has the wrong length for format 3.
   for (let v = 0; v < 256; v++) {
     if (v === genomes[5]![0]) continue;
     const other = genomes[5]!.slice();
     other[0] = v;
-    bad.push({ kind: 'other version', link: wrap(Buffer.from(other).toString('base64url'), v), says: new RegExp(`another version of sanwalk \\(format ${v};`) });
+    const says = v === 3 ? /wrong length/ : new RegExp(`another version of sanwalk \\(format ${v};`);
+    bad.push({ kind: 'other version', link: wrap(Buffer.from(other).toString('base64url'), v), says });
   }
   // Random text, including markup, URL syntax, white space and non-ASCII.
   const noise = randomBytes(5, 200 * 64);

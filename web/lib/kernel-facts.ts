@@ -55,6 +55,7 @@ export const METRIC_KERNEL_NAMES = {
   requiredFrictionMax: 'required_friction_max',
   requiredFrictionMedian: 'required_friction_median',
   pushOffPlantarflexion: 'push_off_plantarflexion',
+  slips: 'slips',
   // The walk's pattern (the gallery's "different"): hip and knee at every 10% of the stride.
   strides: 'strides',
   hipCycle0: 'hip_cycle_0',

@@ -79,8 +79,9 @@ pub struct FeetSim {
     /// A foot needs more friction than the sole has, or a pull from the ground, this step: the
     /// contact holds it all the same (as the paper's pinned foot), and the slip is counted.
     pub slipping: bool,
-    /// Slips so far (each counted as it starts).
+    /// Slips so far (at most one a step).
     pub slips: u32,
+    slipped_this_step: bool,
 }
 
 /// A joint's torque as its rest part and its damping: `rest - damping x rate`.
@@ -184,6 +185,7 @@ impl FeetSim {
             impacts: 0,
             slipping: false,
             slips: 0,
+            slipped_this_step: false,
         };
         sim.check_exclusion();
         sim
@@ -402,9 +404,12 @@ impl FeetSim {
             for [fx, fy] in self.foot_forces() {
                 slipping |= fx.abs() > self.friction * fy + FRICTION_SLACK;
             }
-            // A slip is counted once, when it starts: a fault, as a stumble is.
-            if slipping && !self.slipping {
+            // A slip is a fault, as a stumble is: counted at most once a step (between one
+            // landing and the next), so a foot's contact chattering at the edge of its friction
+            // is one slip, not dozens.
+            if slipping && !self.slipped_this_step {
                 self.slips += 1;
+                self.slipped_this_step = true;
             }
             self.slipping = slipping;
             qdd
@@ -531,6 +536,7 @@ impl FeetSim {
             self.last_step = Some(landed);
         }
         self.cleared[i] = false;
+        self.slipped_this_step = false;
         Strike { side: landed, time, length, at, kind }
     }
 

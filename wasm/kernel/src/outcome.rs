@@ -36,7 +36,7 @@ pub struct Outcome {
 }
 
 /// Metrics before the walk's pattern (`hip_cycle_*`, `knee_cycle_*`), which ends the list.
-const HEAD_LEN: usize = 44;
+const HEAD_LEN: usize = 43;
 
 /// Number of f64s per outcome in flat arrays (the WASM boundary, the CLI's JSON).
 pub const METRICS_LEN: usize = HEAD_LEN + 2 * PATTERN_POINTS;
@@ -87,7 +87,6 @@ pub const METRIC_NAMES: [&str; METRICS_LEN] = [
     "required_friction_median",
     "push_off_plantarflexion",
     "slips",
-    "body",
     "hip_cycle_0",
     "hip_cycle_10",
     "hip_cycle_20",
@@ -135,8 +134,8 @@ pub fn metrics_json(o: &Outcome) -> String {
 }
 
 /// The metrics that are counts (whole numbers).
-pub const COUNT_METRICS: [&str; 9] =
-    ["steps", "stumbles", "scuffs", "stutters", "replants", "late_faults", "strides", "slips", "body"];
+pub const COUNT_METRICS: [&str; 8] =
+    ["steps", "stumbles", "scuffs", "stutters", "replants", "late_faults", "strides", "slips"];
 
 impl Outcome {
     pub fn to_array(&self) -> [f64; METRICS_LEN] {
@@ -186,7 +185,6 @@ impl Outcome {
             g.required_friction_median,
             g.push_off_plantarflexion,
             g.slips as f64,
-            g.body as u32 as f64,
         ];
         out[..HEAD_LEN].copy_from_slice(&head);
         out[HEAD_LEN..HEAD_LEN + PATTERN_POINTS].copy_from_slice(&g.hip_cycle);
@@ -245,7 +243,8 @@ impl Outcome {
                 required_friction_median: m[40],
                 push_off_plantarflexion: m[41],
                 slips: count(m[42])?,
-                body: crate::body::BodyKind::from_code(m[43] as u32)?,
+                // The body is the genome's: the metrics do not carry it.
+                body: crate::body::BodyKind::Paper,
                 hip_cycle: m[HEAD_LEN..HEAD_LEN + PATTERN_POINTS].try_into().ok()?,
                 knee_cycle: m[HEAD_LEN + PATTERN_POINTS..].try_into().ok()?,
             },
@@ -333,7 +332,6 @@ mod tests {
             let i = METRIC_NAMES.iter().position(|n| *n == name).unwrap();
             m[i] = i as f64;
         }
-        m[METRIC_NAMES.iter().position(|n| *n == "body").unwrap()] = 1.0; // the body with feet
         Outcome::from_array(&m).expect("an outcome")
     }
 
