@@ -103,7 +103,7 @@ const max = (f) => Math.max(...smallRows.map(f));
 const targets = [
   ['step within 5% of the target, 15+ steps in 20 s, no stumble after 2 s', `${count(honest)} of ${n}`, count(honest) >= 14, 'at least 14 of 15'],
   ['keeps walking for 120 s', `${count(stable)} of ${n}`, count(stable) >= 13, 'at least 13 of 15'],
-  ['timed human-likeness (hip and knee RMS from people at the step, on the walk\'s own clock), median', `${med(humanRms).toFixed(1)}°`, med(humanRms) <= 8, '≤ 8°'],
+  ["timed human-likeness (hip and knee RMS from people at the step, on the walk's own clock), median", `${med(humanRms).toFixed(1)}°`, med(humanRms) <= 8, '≤ 8°'],
   ['human-likeness, worst walk', `${max(humanRms).toFixed(1)}°`, max(humanRms) <= 12, '≤ 12°'],
   ['median knee at heel strike', `${med((r) => r.replay.knee_at_strike).toFixed(1)}°`, med((r) => r.replay.knee_at_strike) <= 10, '≤ 10°'],
   ['median swing knee peak', `${med((r) => r.replay.swing_knee_peak).toFixed(1)}°`, med((r) => r.replay.swing_knee_peak) >= 50, '≥ 50°'],
@@ -169,17 +169,22 @@ if (feetFiles.every((f) => fs.existsSync(path.join(runs, f)))) {
       ['median knee at toe-off', '≥ 30°', `${md((r) => m(r).knee_at_toe_off).toFixed(1)}°`, md((r) => m(r).knee_at_toe_off) >= 30],
       ['median knee at heel strike', '≤ 8°', `${md((r) => m(r).knee_at_strike).toFixed(1)}°`, md((r) => m(r).knee_at_strike) <= 8],
       ['median swing knee peak', '≥ 55°', `${md((r) => m(r).swing_knee_peak).toFixed(1)}°`, md((r) => m(r).swing_knee_peak) >= 55],
-      ['loading-response bend of 8-25°', 'at least 12 of 15', `${k((r) => m(r).loading_response_flexion >= 8 && m(r).loading_response_flexion <= 25)} of ${rows.length}`, k((r) => m(r).loading_response_flexion >= 8 && m(r).loading_response_flexion <= 25) >= 12],
+      [
+        'loading-response bend of 8-25°',
+        'at least 12 of 15',
+        `${k((r) => m(r).loading_response_flexion >= 8 && m(r).loading_response_flexion <= 25)} of ${rows.length}`,
+        k((r) => m(r).loading_response_flexion >= 8 && m(r).loading_response_flexion <= 25) >= 12,
+      ],
       ["cadence within 15% of people's at the step", 'at least 12 of 15', `${k((r) => peoplesTempo(r, m(r)))} of ${rows.length}`, k((r) => peoplesTempo(r, m(r))) >= 12],
       ['above 150 steps/min', 'none', `${k((r) => hurried(m(r)))}`, k((r) => hurried(m(r))) === 0],
-      ['ankle against people\'s ankle, median', '(its own figure)', `${md((r) => m(r).ankle_rms).toFixed(1)}°`, true],
-      ['shape-only human-likeness (stance stretched over people\'s), median', '(as before)', `${md((r) => m(r).human_shape_rms).toFixed(1)}°`, true],
+      ["ankle against people's ankle, median", '(its own figure)', `${md((r) => m(r).ankle_rms).toFixed(1)}°`, true],
+      ["shape-only human-likeness (stance stretched over people's), median", '(as before)', `${md((r) => m(r).human_shape_rms).toFixed(1)}°`, true],
       ['friction needed, largest over the walks', `≤ the sole's 0.8`, `${mx((r) => m(r).required_friction_max).toFixed(2)}`, mx((r) => m(r).required_friction_max) <= 0.8],
     ];
   };
   const paper = measures(smallRows);
   const feet = measures(feetRows);
-  console.log('\nStanding on two feet: the targets over each body\'s `sanwalk paper --pop 300 --gens 60 --seed S`, S = 1, 2, 3 (15 walks each, their 20 s replays):\n');
+  console.log("\nStanding on two feet: the targets over each body's `sanwalk paper --pop 300 --gens 60 --seed S`, S = 1, 2, 3 (15 walks each, their 20 s replays):\n");
   console.log('| target | wanted | as in the paper (point feet) | with feet |');
   console.log('| --- | --- | --- | --- |');
   paper.forEach(([what, wanted, p, pm], i) => {
@@ -187,7 +192,9 @@ if (feetFiles.every((f) => fs.existsSync(path.join(runs, f)))) {
     console.log(`| ${what} | ${wanted} | ${p}${pm ? '' : ' (not met)'} | ${f}${fm ? '' : ' (not met)'} |`);
   });
   console.log('\nEach walk with feet (20 s replay; angles in degrees):\n');
-  console.log("| seed | target (m) | step length (m) | steps | faults after 2 s | stance | people's toe-off | double support | knee at toe-off | knee at strike | loading bend | swing knee peak | cadence (/min) | people's (/min) | timed human (° RMS) | ankle (° RMS) | friction | 120 s |");
+  console.log(
+    "| seed | target (m) | step length (m) | steps | faults after 2 s | stance | people's toe-off | double support | knee at toe-off | knee at strike | loading bend | swing knee peak | cadence (/min) | people's (/min) | timed human (° RMS) | ankle (° RMS) | friction | 120 s |",
+  );
   console.log('| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |');
   for (const r of feetRows) {
     const m = r.replay;
