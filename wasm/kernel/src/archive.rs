@@ -187,17 +187,19 @@ impl Archive {
     /// each other (`differs`): of such lineups the largest, and of those the one whose walks
     /// rank first (`largest_lineup`). The rank puts human walks first: those at a human tempo
     /// for the step length (`eval::human_tempo`, with the run's settings), most human
-    /// (`human_rms`) first, then the rest, fittest first. Picking greedily found 3 walks where
+    /// (`eval::human_distance`) first, then the rest, fittest first. Picking greedily found 3 walks where
     /// a 0.7 m run held 4; the first-ranked honest walk may be left out for a walk like it.
     pub fn gallery(&mut self, max: usize, settings: &Settings) -> Vec<&Entry> {
         let target = settings.target;
         let mut order: Vec<Cell> = self.cells.keys().copied().collect();
         let human = |o: &Outcome| crate::eval::human_tempo(o.cadence, settings);
+        let distance = |e: &Entry| crate::eval::human_distance(&e.outcome.gait, e.genome.body);
         order.sort_by(|a, b| {
-            let (a, b) = (&self.cells[a].outcome, &self.cells[b].outcome);
+            let (ea, eb) = (&self.cells[a], &self.cells[b]);
+            let (a, b) = (&ea.outcome, &eb.outcome);
             human(b).cmp(&human(a)).then_with(|| {
                 if human(a) {
-                    a.gait.human_rms.total_cmp(&b.gait.human_rms)
+                    distance(ea).total_cmp(&distance(eb))
                 } else {
                     b.fitness.total_cmp(&a.fitness)
                 }

@@ -188,7 +188,7 @@ pub fn fitness(o: &Outcome, settings: &Settings) -> f64 {
         // the curves' shapes with its stance stretched over people's (`human_shape_rms`), so its
         // walks, and every link to them, stay what they were.
         let feet = g.body == BodyKind::Feet;
-        let h = if feet { g.human_rms } else { g.human_shape_rms } / 10.0;
+        let h = human_distance(g, g.body) / 10.0;
         let human = libm::exp(-h * h);
         let style = 8.0 * natural + 4.0 * knee_lift + 8.0 * landing + 0.5 * g.cleared_share + 8.0 * human;
         let style = if feet {
@@ -202,6 +202,17 @@ pub fn fitness(o: &Outcome, settings: &Settings) -> f64 {
         0.0
     };
     alive + progress + 0.5 * stepping + honest * (alive * matching * weight + walking as u32 as f64 + style)
+}
+
+/// How far a walk is from people's, as its body is held to them (degrees RMS): on the walk's own
+/// clock for the body with feet (`human_rms`), by shape for the paper's body, which stands on
+/// one foot at a time (`human_shape_rms`, what its walks evolved on). The fitness, the run's
+/// pick and the gallery's order all read this one, so a body's walks are chosen as they evolve.
+pub fn human_distance(g: &crate::gait::Measures, body: BodyKind) -> f64 {
+    match body {
+        BodyKind::Feet => g.human_rms,
+        BodyKind::Paper => g.human_shape_rms,
+    }
 }
 
 /// How far (share of the stride) the body with feet's stance share may be from people's toe-off

@@ -361,7 +361,7 @@ pub fn evolve(
 
 /// The person picks the gait in the end [paper 5]; the run picks for them: among the
 /// `candidates` fittest of the final generation, the walks (in their 20 s replay) that keep
-/// walking for 120 s, and of those the most human (`human_rms`) at a human tempo for the step
+/// walking for 120 s, and of those the most human (`eval::human_distance`) at a human tempo for the step
 /// length (`eval::human_tempo`); else the fittest such walk at any tempo; else the fittest that
 /// walks; else the fittest of all.
 pub fn pick(population: &[Genome], fitness: &[f64], settings: &Settings, candidates: usize) -> usize {
@@ -374,7 +374,8 @@ pub fn pick(population: &[Genome], fitness: &[f64], settings: &Settings, candida
         .collect();
     let mut human: Vec<&(usize, Outcome)> =
         walking.iter().filter(|(_, o)| crate::eval::human_tempo(o.cadence, settings)).collect();
-    human.sort_by(|a, b| a.1.gait.human_rms.total_cmp(&b.1.gait.human_rms));
+    let distance = |(i, o): &(usize, Outcome)| crate::eval::human_distance(&o.gait, population[*i].body);
+    human.sort_by(|a, b| distance(a).total_cmp(&distance(b)));
     human
         .iter()
         .map(|(i, _)| *i)
