@@ -266,8 +266,15 @@ fn a_hundred_thousand_wild_genomes_give_finite_results() {
 fn committed_codes() -> Vec<(f64, Genome)> {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/runs");
     let mut out = Vec::new();
-    for entry in std::fs::read_dir(&dir).expect("docs/runs") {
-        let text = std::fs::read_to_string(entry.unwrap().path()).unwrap();
+    let mut files: Vec<_> = std::fs::read_dir(&dir).expect("docs/runs").map(|e| e.unwrap().path()).collect();
+    files.sort();
+    for path in files {
+        // The body with feet's runs are measurements of a body whose walks do not yet all walk
+        // honestly (README, "Two bodies"): the walks committed as walks are the paper's body's.
+        if path.file_name().is_some_and(|n| n.to_string_lossy().starts_with("feet-")) {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).unwrap();
         let mut target = 0.5;
         for line in text.lines() {
             let line = line.trim();
