@@ -7,12 +7,13 @@ import { footprintCounts, footprintsOf } from '../../web/walker/shared/footprint
 import { Landing, STEP_COLUMNS, metricsAt } from '../../web/lib/kernel-facts';
 import { ROOT, loadKernel } from '../support/kernel-node';
 
-/** Genome codes of the committed runs (docs/runs): gaits that walk, whatever they measure now. */
+/** Genome codes of the committed runs (docs/runs): gaits that walk, whatever they measure now.
+ *  The body with feet's runs (`feet-*`) are measurements of walks that do not yet all walk. */
 function committedCodes(): string[] {
   const dir = path.join(ROOT, 'docs', 'runs');
   const text = fs
     .readdirSync(dir)
-    .filter((f) => f.endsWith('.json'))
+    .filter((f) => f.endsWith('.json') && !f.startsWith('feet-'))
     .map((f) => fs.readFileSync(path.join(dir, f), 'utf8'))
     .join('\n');
   return [...new Set([...text.matchAll(/"code":\s*"([A-Za-z0-9_-]{40,})"/g)].map((m) => m[1]!))];
