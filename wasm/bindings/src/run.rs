@@ -30,6 +30,8 @@ impl RunConfig {
         }
         Ok(RunConfig {
             inner: kernel::run::Config {
+                // The page evolves the paper's body; a link to a walk with feet replays on its own.
+                body: kernel::BodyKind::Paper,
                 seed: seed as u64,
                 size: pop as usize,
                 generations: generations as u64,

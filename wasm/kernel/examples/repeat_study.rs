@@ -34,8 +34,15 @@ fn main() {
         std::process::exit(2);
     };
     let trial = Trial::new(0.5, 10.0, Style::default()).expect("the paper's trial");
-    let config =
-        Config { seed, size: size as usize, generations, trial: trial.clone(), ops: Operators::default(), from: None };
+    let config = Config {
+        seed,
+        size: size as usize,
+        generations,
+        trial: trial.clone(),
+        ops: Operators::default(),
+        from: None,
+        body: kernel::BodyKind::Paper,
+    };
     let (mut known, mut whole) = (Evolution::new(config.clone()), Evolution::new(config));
     let mut last_seen: BTreeMap<[u8; GENOME_BYTES], u64> = BTreeMap::new();
     let (mut in_generation, mut previous, mut older) = (0u64, 0u64, 0u64);

@@ -192,16 +192,18 @@ impl Archive {
     /// each other (`differs`): of such lineups the largest, and of those the one whose walks
     /// rank first (`largest_lineup`). The rank puts human walks first: those at a human tempo
     /// for the step length (`eval::human_tempo`, with the run's settings), most human
-    /// (`human_rms`) first, then the rest, fittest first. Picking greedily found 3 walks where
+    /// (`eval::human_distance`) first, then the rest, fittest first. Picking greedily found 3 walks where
     /// a 0.7 m run held 4; the first-ranked honest walk may be left out for a walk like it.
     pub fn gallery(&mut self, max: usize, settings: &Settings) -> Vec<&Entry> {
         let target = settings.target;
         let human = |o: &Outcome| crate::eval::human_tempo(o.cadence, settings);
+        let distance = |e: &Entry| crate::eval::human_distance(&e.outcome.gait, e.genome.body);
         let order: Vec<usize> = crate::ga::stable_order(self.cells.len(), &|a, b| {
-            let (a, b) = (&self.cells[a].1.outcome, &self.cells[b].1.outcome);
+            let (ea, eb) = (&self.cells[a].1, &self.cells[b].1);
+            let (a, b) = (&ea.outcome, &eb.outcome);
             human(b).cmp(&human(a)).then_with(|| {
                 if human(a) {
-                    a.gait.human_rms.total_cmp(&b.gait.human_rms)
+                    distance(ea).total_cmp(&distance(eb))
                 } else {
                     b.fitness.total_cmp(&a.fitness)
                 }

@@ -3,8 +3,9 @@
 //! natively, Web Workers in the browser); results are placed by index, so it cannot matter.
 
 use crate::archive::Archive;
+use crate::body::BodyKind;
 use crate::eval::{Outcome, Settings, REPLAY_MIN_STEPS};
-use crate::ga::{best_index, initial_population, next_generation, next_generation_from_picks, ranking, Operators};
+use crate::ga::{best_index, initial_population_for, next_generation, next_generation_from_picks, ranking, Operators};
 use crate::genome::{Genome, GENOME_BYTES};
 use crate::trial::{replay, stable, Trial};
 
@@ -50,6 +51,9 @@ pub struct Config {
     /// "Evolve from here": generation 0 is the usual random one with individual 0 replaced by
     /// this genome (as the page's "evolve from here" does).
     pub from: Option<Genome>,
+    /// The body the run's genomes drive: the paper's (point feet, one foot down at a time) or
+    /// the one with feet.
+    pub body: BodyKind,
 }
 
 /// One run of the GA, a generation at a time: the one GA loop of the command (`evolve`,
@@ -249,7 +253,7 @@ pub fn picks_reach(asked: u64, pick_generations: &[u64]) -> Reach {
 impl Evolution {
     /// Generation 0: random genomes from the seed, individual 0 replaced by `config.from`.
     pub fn new(config: Config) -> Evolution {
-        let mut population = initial_population(config.seed, config.size);
+        let mut population = initial_population_for(config.body, config.seed, config.size);
         if let Some(g) = &config.from {
             population[0] = g.clone();
         }
@@ -540,7 +544,7 @@ pub fn evolve(
 
 /// The person picks the gait in the end [paper 5]; the run picks for them: among the
 /// `candidates` fittest of the final generation, the walks (in their 20 s replay) that keep
-/// walking for 120 s, and of those the most human (`human_rms`) at a human tempo for the step
+/// walking for 120 s, and of those the most human (`eval::human_distance`) at a human tempo for the step
 /// length (`eval::human_tempo`); else the fittest such walk at any tempo; else the fittest that
 /// walks; else the fittest of all.
 pub fn pick(population: &[Genome], fitness: &[f64], settings: &Settings, candidates: usize) -> usize {
@@ -553,7 +557,8 @@ pub fn pick(population: &[Genome], fitness: &[f64], settings: &Settings, candida
         .collect();
     let human: Vec<&(usize, Outcome)> =
         walking.iter().filter(|(_, o)| crate::eval::human_tempo(o.cadence, settings)).collect();
-    crate::ga::stable_order(human.len(), &|a, b| human[a].1.gait.human_rms.total_cmp(&human[b].1.gait.human_rms))
+    let distance = |(i, o): &(usize, Outcome)| crate::eval::human_distance(&o.gait, population[*i].body);
+    crate::ga::stable_order(human.len(), &|a, b| distance(human[a]).total_cmp(&distance(human[b])))
         .into_iter()
         .map(|k| human[k].0)
         .find(|&i| stable(&population[i], target))
@@ -566,6 +571,7 @@ pub fn pick(population: &[Genome], fitness: &[f64], settings: &Settings, candida
 mod tests {
     use super::*;
     use crate::eval::Style;
+    use crate::ga::initial_population;
 
     fn config() -> Config {
         Config {
@@ -575,6 +581,7 @@ mod tests {
             trial: Trial::new(0.5, 2.0, Style::default()).unwrap(),
             ops: Operators { archive_share: 0.1, ..Operators::default() },
             from: None,
+            body: BodyKind::Paper,
         }
     }
 

@@ -60,8 +60,8 @@ impl Exclusion {
 }
 
 /// Stance and swing roles index the role-dependent genes.
-const STANCE: usize = 0;
-const SWING: usize = 1;
+pub(crate) const STANCE: usize = 0;
+pub(crate) const SWING: usize = 1;
 
 /// The controller's real parameters, read once from the genome.
 #[derive(Clone, Debug)]
@@ -104,7 +104,7 @@ impl Controller {
 
 /// Actuator [2.3]: the node value, clamped to [-2, 2], maps linearly onto the target range.
 #[inline]
-fn target_angle(value: f64, range: [f64; 2]) -> f64 {
+pub(crate) fn target_angle(value: f64, range: [f64; 2]) -> f64 {
     let u = (value.clamp(-2.0, 2.0) + 2.0) * 0.25;
     range[0] + (range[1] - range[0]) * u
 }
@@ -113,7 +113,7 @@ fn target_angle(value: f64, range: [f64; 2]) -> f64 {
 /// the swing thigh is forward of the angle and retracting, the knee torque that extends it to
 /// land; None before then (eq. 1 drives the knee).
 #[inline]
-fn terminal_swing(
+pub(crate) fn terminal_swing(
     [thigh, knee, stiffness, damping]: [f64; 4],
     [hip, swing_knee]: [f64; 2],
     [hip_rate, knee_rate]: [f64; 2],
@@ -124,7 +124,7 @@ fn terminal_swing(
 /// The stance hip's torque when it balances `balance` of the swing hip's (`Body::pelvis_balance`):
 /// the pelvis is then held by (1 - balance) of the two hips' sum.
 #[inline]
-fn balanced_stance_hip(stance: f64, swing: f64, balance: f64) -> f64 {
+pub(crate) fn balanced_stance_hip(stance: f64, swing: f64, balance: f64) -> f64 {
     (1.0 - balance) * stance - balance * swing
 }
 
@@ -189,6 +189,21 @@ pub struct Strike {
     pub length: f64,
     pub at: [f64; 2],
     pub kind: Landing,
+}
+
+/// Which of a foot's contact points are on the ground. On the paper's point feet both are the
+/// one point at the shin's end.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct FootContact {
+    pub heel: bool,
+    pub toe: bool,
+}
+
+impl FootContact {
+    /// Any point of the foot is down: the leg is in stance.
+    pub fn down(self) -> bool {
+        self.heel || self.toe
+    }
 }
 
 /// The walker, its network and controller, and the bookkeeping of one simulated walk.
@@ -527,6 +542,49 @@ impl Sim {
         } else if self.ground && w.foot[1].min(self.swing_foot_y) < -GROUND_TOLERANCE {
             self.excluded = Exclusion::Sank;
         }
+    }
+
+    /// The body this walker is.
+    pub fn body_kind(&self) -> crate::body::BodyKind {
+        crate::body::BodyKind::Paper
+    }
+
+    /// Hip to ankle with the knee straight (m).
+    pub fn leg_length(&self) -> f64 {
+        self.walker.thigh + self.walker.shin
+    }
+
+    /// The stance leg: the one whose foot carries the body (on two feet, the leading one, which
+    /// landed last).
+    pub fn stance(&self) -> Side {
+        self.walker.stance
+    }
+
+    /// Hip and knee angles of one leg and their rates (`Walker::joint_angles`).
+    pub fn joint_angles(&self, side: Side) -> ([f64; 2], [f64; 2]) {
+        self.walker.joint_angles(side)
+    }
+
+    /// Ankle angles by side (rad, dorsiflexion positive: the foot turned up from square to the
+    /// shin). The paper's point feet have no ankle: 0.
+    pub fn ankle_angles(&self) -> [f64; 2] {
+        [0.0; 2]
+    }
+
+    /// Which contact points of each foot (by side) are on the ground after this step.
+    pub fn contacts(&self) -> [FootContact; 2] {
+        let mut c = [FootContact::default(); 2];
+        if self.ground {
+            c[self.walker.stance as usize] = FootContact { heel: true, toe: true };
+        }
+        c
+    }
+
+    /// The ground's force on each foot (by side) over the last step, [forward, up] (N): the sum
+    /// over the foot's points that are down. Not computed on the paper's body, whose stance
+    /// foot is a pin: zeros there.
+    pub fn foot_forces(&self) -> [[f64; 2]; 2] {
+        [[0.0; 2]; 2]
     }
 
     /// Node values of the network (for inspection and tests).
