@@ -534,7 +534,7 @@ fn machine() -> String {
     format!("{cpu}, {cores} cores, {} {}", std::env::consts::OS, std::env::consts::ARCH)
 }
 
-/// The bench's walking set (issue 16): genomes from late generations that walk the whole trial,
+/// The bench's walking set: genomes from late generations that walk the whole trial,
 /// one code a line; made by `scripts/walking-set.mjs`, which says how in the file's header.
 const WALKING_SET: &str = include_str!("../../../web/bench/walking-set.txt");
 

@@ -1,4 +1,4 @@
-//! Which terms bound the physics step, and how accurate a coarser step is (issue 24, point 1).
+//! Which terms bound the physics step, and how accurate a coarser step is.
 //!
 //! `cargo run --release --manifest-path wasm/Cargo.toml -p sanwalk-kernel --example step_study`
 //! (add `-- --rates 0,240,160,120` to choose the rates compared against the 1920 Hz reference;
@@ -6,7 +6,7 @@
 //! `--accuracy-only` skips point 2; `--time` prints each rate's cost instead; `--chain` prints
 //! only the hanging chain's errors, as JSON). Figures and what
 //! they say: docs/model.md, "Dynamics"; the numerics tried against them are in the commit
-//! before the one that added this paragraph (issue 24).
+//! before the one that added this paragraph.
 //!
 //! Prints, over the walking set (web/bench/walking-set.txt, 10 s at 0.5 m):
 //! 1. the hanging chain's energy error over 10 s at each rate (the kernel test's set-up);

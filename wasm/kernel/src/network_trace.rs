@@ -1,4 +1,4 @@
-//! The network seen working (issue 23): frame by frame through a replay, each of the 20 nodes'
+//! The network seen working: frame by frame through a replay, each of the 20 nodes'
 //! binary outputs (8 sensors, 8 hidden, 4 actuators) and each actuator's target angle. The
 //! page's network view and `sanwalk replay CODE --network FILE.csv` both read these frames, at
 //! the trajectory's frame times (`eval::trajectory`), so frame i lights the nodes of the pose

@@ -1,4 +1,4 @@
-//! Selection seen working (issue 23): what became of each individual of a generation, in the
+//! Selection seen working: what became of each individual of a generation, in the
 //! words a population view colours its dots by, and which of the next generation are the
 //! elites the GA carried over unchanged.
 
