@@ -117,24 +117,15 @@ impl<const N: usize> Chain<N> {
         dt: f64,
     ) {
         // Each later stage's angles are q + h v: their sines and cosines by angle addition
-        // from those of q, with sin(h v) and cos(h v) by their Taylor series (Horner, through
-        // the ninth power, multiplying by reciprocal constants: a division there costs more
-        // than libm) while every |h v| is at most 0.1, truncation under 1e-18 and results
-        // within 3.4e-16 of libm's; libm for larger steps.
+        // from those of q, with sin(h v) and cos(h v) by `small_sincos` while every |h v| is
+        // at most 0.1; libm for larger steps.
         let deriv = |h: f64, v: &[f64; N], qd: &[f64; N]| {
             let d: [f64; N] = std::array::from_fn(|i| h * v[i]);
             let mut s = [0.0; N];
             let mut c = [0.0; N];
             if d.iter().all(|x| x.abs() <= 0.1) {
                 for i in 0..N {
-                    let x2 = d[i] * d[i];
-                    let sd = d[i]
-                        * (1.0
-                            - x2 * (1.0 / 6.0)
-                                * (1.0 - x2 * (1.0 / 20.0) * (1.0 - x2 * (1.0 / 42.0) * (1.0 - x2 * (1.0 / 72.0)))));
-                    let cd = 1.0
-                        - x2 * (1.0 / 2.0)
-                            * (1.0 - x2 * (1.0 / 12.0) * (1.0 - x2 * (1.0 / 30.0) * (1.0 - x2 * (1.0 / 56.0))));
+                    let (sd, cd) = small_sincos(d[i]);
                     s[i] = sin[i] * cd + cos[i] * sd;
                     c[i] = cos[i] * cd - sin[i] * sd;
                 }
@@ -158,6 +149,19 @@ impl<const N: usize> Chain<N> {
             qd[i] += dt / 6.0 * (a1[i] + 2.0 * a2[i] + 2.0 * a3[i] + a4[i]);
         }
     }
+}
+
+/// sin and cos of an angle of at most 0.1 rad by their Taylor series (Horner, through the ninth
+/// power, multiplying by reciprocal constants: a division there costs more than libm):
+/// truncation under 1e-18, within 3.4e-16 of libm's. Both bodies' RK4 stages take their angles'
+/// sines and cosines by angle addition with these.
+#[inline(always)]
+pub(crate) fn small_sincos(d: f64) -> (f64, f64) {
+    let x2 = d * d;
+    let sd = d
+        * (1.0 - x2 * (1.0 / 6.0) * (1.0 - x2 * (1.0 / 20.0) * (1.0 - x2 * (1.0 / 42.0) * (1.0 - x2 * (1.0 / 72.0)))));
+    let cd = 1.0 - x2 * (1.0 / 2.0) * (1.0 - x2 * (1.0 / 12.0) * (1.0 - x2 * (1.0 / 30.0) * (1.0 - x2 * (1.0 / 56.0))));
+    (sd, cd)
 }
 
 /// The chain's solve: the walker's 4x4 in closed form, any other size by `solve_spd`.

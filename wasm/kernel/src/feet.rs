@@ -787,21 +787,15 @@ fn dot(a: &[f64; DOF], b: &[f64; DOF]) -> f64 {
 }
 
 /// Sines and cosines of the stage's angles q + h w from those of q: angle addition, with sin and
-/// cos of h w by their Taylor series (through the ninth power) while every |h w| is at most 0.1,
-/// as the paper's body's RK4 does (`Chain::rk4_from`: truncation under 1e-18); libm beyond.
+/// cos of h w by `small_sincos` while every |h w| is at most 0.1, as the paper's body's RK4
+/// does (`Chain::rk4_from`); libm beyond.
 #[inline]
 fn stage_trig(s0: &[f64; 6], c0: &[f64; 6], h: f64, w: &[f64; DOF], at: &[f64; DOF]) -> ([f64; 6], [f64; 6]) {
     let d: [f64; 6] = std::array::from_fn(|i| h * w[2 + i]);
     let (mut s, mut c) = ([0.0; 6], [0.0; 6]);
     if d.iter().all(|x| x.abs() <= 0.1) {
         for i in 0..6 {
-            let x2 = d[i] * d[i];
-            let sd = d[i]
-                * (1.0
-                    - x2 * (1.0 / 6.0)
-                        * (1.0 - x2 * (1.0 / 20.0) * (1.0 - x2 * (1.0 / 42.0) * (1.0 - x2 * (1.0 / 72.0)))));
-            let cd = 1.0
-                - x2 * (1.0 / 2.0) * (1.0 - x2 * (1.0 / 12.0) * (1.0 - x2 * (1.0 / 30.0) * (1.0 - x2 * (1.0 / 56.0))));
+            let (sd, cd) = crate::dynamics::small_sincos(d[i]);
             s[i] = s0[i] * cd + c0[i] * sd;
             c[i] = c0[i] * cd - s0[i] * sd;
         }
