@@ -390,7 +390,7 @@ export async function collectionRoundTrip(browser: TabBrowser, n: number): Promi
   const cut = path.join(dir, 'cut.json');
   fs.writeFileSync(cut, saved.text.slice(0, saved.text.length / 3));
   await tab.upload('#f-import', cut);
-  await tab.waitFor(() => /“cut\.json” was not imported: it is not whole JSON/.test(document.querySelector('#messages')?.textContent ?? ''), undefined, 10_000);
+  await tab.waitFor(() => /“cut\.json” was not imported: it is not a whole collection file/.test(document.querySelector('#messages')?.textContent ?? ''), undefined, 10_000);
   expect(await gaitsInStore(tab, null)).toEqual(original);
   expect(await listed(tab)).toHaveLength(n);
   await tab.close();
