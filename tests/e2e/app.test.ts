@@ -2,12 +2,17 @@
 // in two workers, charts it (drawn by the chart's worker, read by the cursor), draws the walker,
 // and ends with the native CLI's genome.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { exampleWalk } from '../../scripts/example-walk.mjs';
 import { openSite, status, waitForShown, waitForState, watchProblems, type Site } from '../support/browser';
 import { cliEvolveCode } from '../support/cli';
+import { ROOT } from '../support/kernel-node';
 import { countColourPixels, countWalkerPixels } from '../support/pixels';
 import type { Area } from '../../web/chart/shared/draw';
 
 let site: Site;
+/** The walk the build opens on (scripts/example-walk.mjs's pick from docs/runs, as vite.config.ts
+ *  makes it): with no step length in the URL, the form takes its step length. */
+const EXAMPLE = exampleWalk(ROOT).example!;
 
 beforeAll(async () => {
   site = await openSite();
@@ -26,7 +31,9 @@ describe('sanwalk in Chromium', () => {
     expect(s.state).toBe('ready');
     expect(s.history).toEqual([]);
     await expect(page.locator('#b-evolve').isEnabled()).resolves.toBe(true);
-    await expect(page.locator('#f-step').inputValue()).resolves.toBe('0.50');
+    // The example opens once the kernel has replayed it, and the form then carries its step length.
+    await page.waitForFunction((code) => (window as unknown as { __sanwalkCourse?: { example: string } }).__sanwalkCourse?.example === code, EXAMPLE.code, { timeout: 60_000 });
+    await expect(page.locator('#f-step').inputValue()).resolves.toBe(EXAMPLE.target.toFixed(2));
     await expect(page.locator('#f-pop').inputValue()).resolves.toBe('1000');
     await expect(page.locator('canvas.walker-canvas').count()).resolves.toBe(1);
     await page.waitForTimeout(500);
@@ -199,13 +206,22 @@ describe('sanwalk in Chromium', () => {
   });
 
   it('shows a visible message, not a blank page, when the kernel cannot load', async () => {
-    const page = await site.context.newPage();
-    await page.route('**/*.wasm', (route) => route.fulfill({ status: 404, body: 'gone' }));
-    await page.goto(site.server.url);
+    // A profile of its own with no service worker: the other tests' visits installed the site's,
+    // which would serve the kernel from its cache where the route below cannot reach.
+    const bare = await openSite(undefined, { serviceWorkers: 'block' });
+    const page = await bare.context.newPage();
+    let refused = 0;
+    await page.route('**/*.wasm', (route) => {
+      refused += 1;
+      return route.fulfill({ status: 404, body: 'gone' });
+    });
+    await page.goto(bare.server.url);
+    await expect(page.evaluate(() => navigator.serviceWorker?.controller ?? null)).resolves.toBeNull();
     const s = await waitForState(page, ['error'], 60_000);
     expect(s.state).toBe('error');
     await expect(page.locator('#messages .message').first().textContent()).resolves.toMatch(/WebAssembly/);
     await expect(page.locator('#settings').isVisible()).resolves.toBe(true);
-    await page.close();
+    expect(refused).toBeGreaterThan(0);
+    await bare.close();
   });
 });

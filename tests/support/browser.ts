@@ -16,7 +16,10 @@ export interface Site {
   close(): Promise<void>;
 }
 
-export async function openSite(viewport = { width: 1280, height: 800 }): Promise<Site> {
+/** The built site in a fresh Chromium profile. `serviceWorkers: 'block'` for a test that routes
+ *  the page's own requests: once the site's service worker controls a page, it answers from its
+ *  cache and `page.route` never sees those requests. */
+export async function openSite(viewport = { width: 1280, height: 800 }, options: { serviceWorkers?: 'allow' | 'block' } = {}): Promise<Site> {
   const dist = path.join(ROOT, 'dist');
   if (!fs.existsSync(path.join(dist, 'index.html'))) throw new Error('dist/index.html is missing: run `npx vite build` first');
   const server = await serveStatic(dist, { prefix: SUB_PATH });
@@ -25,6 +28,7 @@ export async function openSite(viewport = { width: 1280, height: 800 }): Promise
     executablePath: CHROMIUM,
     headless: true,
     viewport,
+    serviceWorkers: options.serviceWorkers ?? 'allow',
     args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
   });
   return {
