@@ -5,7 +5,7 @@
 // another origin.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { openSite, waitForShared, waitForShown, waitForState, watchProblems, type Site } from '../support/browser';
+import { openSite, waitForShared, waitForShown, waitForState, waitForStrip, watchProblems, type Site } from '../support/browser';
 import { cliEvolveCode } from '../support/cli';
 import { loadKernel } from '../support/kernel-node';
 
@@ -227,14 +227,18 @@ describe('strict Content-Security-Policy, nothing from elsewhere', () => {
     // Everything a finished run does: its best shown (replay, footprints, gait cycle), its gallery.
     await waitForShown(page, s.bestCode);
     await page.waitForFunction(() => !(window as unknown as { __sanwalkGallery: { busy: boolean } }).__sanwalkGallery.busy, undefined, { timeout: 60_000 });
+    await waitForStrip(page, s.bestCode);
 
-    // A shared link of the result, then the embed page: each until the page shows the gait.
+    // A shared link of the result, then the embed page: each until the page shows the gait and
+    // its strip has loaded (leaving sooner would abort that load).
     await page.goto(`${site.server.url}#g=${s.bestCode}`);
     await waitForShared(page, s.bestCode);
     await waitForShown(page, s.bestCode);
+    await waitForStrip(page, s.bestCode);
     await page.goto(`${site.server.url}?code=${s.bestCode}`);
     await waitForShared(page, s.bestCode);
     await waitForShown(page, s.bestCode);
+    await waitForStrip(page, s.bestCode);
     await page.goto(`${site.server.url}?embed=1#g=${s.bestCode}`);
     await waitForShared(page, s.bestCode);
     await expect(page.evaluate(() => (window as unknown as { __sanwalkShare: { embed: string } }).__sanwalkShare.embed)).resolves.toBe('player');

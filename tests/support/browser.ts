@@ -104,6 +104,20 @@ export async function waitForShown(page: Page, code: string, timeout = 60_000): 
   );
 }
 
+/** Waits until the stride strip of `code` is drawn and every image on the page has finished
+ *  loading: a test that navigates away before then cuts off the strip's blob: load itself
+ *  (net::ERR_ABORTED), which is the test's doing, not the page's. */
+export async function waitForStrip(page: Page, code: string, timeout = 60_000): Promise<void> {
+  await page.waitForFunction(
+    (c) => {
+      const s = (window as unknown as { __sanwalkShown?: { strip: { code: string } } }).__sanwalkShown;
+      return s !== undefined && s.strip.code === c && [...document.images].every((i) => i.complete);
+    },
+    code,
+    { timeout, polling: 50 },
+  );
+}
+
 /** Waits until a shared link's gait is open (`window.__sanwalkShare` has its code and numbers). */
 export async function waitForShared(page: Page, code: string, timeout = 60_000): Promise<void> {
   await page.waitForFunction(
