@@ -210,18 +210,26 @@ pub fn solve4(m: [[f64; 4]; 4], r: [f64; 4]) -> [f64; 4] {
 /// Solve M x = rhs for a symmetric positive definite M (LDL^T, no square roots; only the
 /// lower triangle of M is read).
 #[inline]
-pub fn solve_spd<const N: usize>(m: [[f64; N]; N], mut rhs: [f64; N]) -> [f64; N] {
+pub fn solve_spd<const N: usize>(m: [[f64; N]; N], rhs: [f64; N]) -> [f64; N] {
+    solve_spd_leading(&m, rhs, N)
+}
+
+/// `solve_spd` of the leading `n` x `n` block of M and the first `n` numbers of `rhs` (the rest
+/// of `rhs` is returned as given): one fixed-size store for systems whose size varies, as the
+/// body with feet's contact rows do.
+#[inline]
+pub fn solve_spd_leading<const N: usize>(m: &[[f64; N]; N], mut rhs: [f64; N], n: usize) -> [f64; N] {
     let mut l = [[0.0; N]; N];
     let mut inv_d = [0.0; N];
     let mut d = [0.0; N];
-    for j in 0..N {
+    for j in 0..n {
         let mut dj = m[j][j];
         for k in 0..j {
             dj -= l[j][k] * l[j][k] * d[k];
         }
         d[j] = dj;
         inv_d[j] = 1.0 / dj;
-        for i in j + 1..N {
+        for i in j + 1..n {
             let mut x = m[i][j];
             for k in 0..j {
                 x -= l[i][k] * l[j][k] * d[k];
@@ -229,16 +237,16 @@ pub fn solve_spd<const N: usize>(m: [[f64; N]; N], mut rhs: [f64; N]) -> [f64; N
             l[i][j] = x * inv_d[j];
         }
     }
-    for i in 0..N {
+    for i in 0..n {
         for k in 0..i {
             rhs[i] -= l[i][k] * rhs[k];
         }
     }
-    for i in 0..N {
+    for i in 0..n {
         rhs[i] *= inv_d[i];
     }
-    for i in (0..N).rev() {
-        for k in i + 1..N {
+    for i in (0..n).rev() {
+        for k in i + 1..n {
             rhs[i] -= l[k][i] * rhs[k];
         }
     }

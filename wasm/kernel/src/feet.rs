@@ -820,39 +820,7 @@ fn solve_rows(
             a[r][k] = dot(&g[r], &z[k]);
         }
     }
-    // LDL^T of the n x n lower triangle, no square roots (as `solve_spd`, sized to the rows).
-    let mut l = [[0.0; MAX_ROWS]; MAX_ROWS];
-    let mut d = [0.0; MAX_ROWS];
-    let mut inv_d = [0.0; MAX_ROWS];
-    for j in 0..n {
-        let mut dj = a[j][j];
-        for k in 0..j {
-            dj -= l[j][k] * l[j][k] * d[k];
-        }
-        d[j] = dj;
-        inv_d[j] = 1.0 / dj;
-        for i in j + 1..n {
-            let mut x = a[i][j];
-            for k in 0..j {
-                x -= l[i][k] * l[j][k] * d[k];
-            }
-            l[i][j] = x * inv_d[j];
-        }
-    }
-    let mut x = *rhs;
-    for i in 0..n {
-        for k in 0..i {
-            x[i] -= l[i][k] * x[k];
-        }
-    }
-    for i in 0..n {
-        x[i] *= inv_d[i];
-    }
-    for i in (0..n).rev() {
-        for k in i + 1..n {
-            x[i] -= l[k][i] * x[k];
-        }
-    }
+    let mut x = crate::dynamics::solve_spd_leading(&a, *rhs, n);
     for v in x.iter_mut().skip(n) {
         *v = 0.0;
     }
