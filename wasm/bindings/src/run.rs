@@ -164,14 +164,7 @@ impl Evolution {
     /// last generation the best is the run's result (the kernel's pick).
     pub fn advance(&mut self, trial: &Trial, metrics: &[f64]) -> Result<Generation, JsError> {
         let outcomes = outcomes(metrics, self.inner.population().len())?;
-        let g = self.inner.advance(&trial.inner, outcomes).map_err(js)?;
-        Ok(Generation {
-            generation: g.index as u32,
-            best_index: g.best as u32,
-            best: g.best_outcome.fitness,
-            mean: g.mean_fitness,
-            archived: g.archived as u32,
-        })
+        Ok(self.inner.advance(&trial.inner, outcomes).map_err(js)?.into())
     }
 
     /// The individuals of `population()` whose outcome the run does not know yet, in order
@@ -188,14 +181,7 @@ impl Evolution {
     #[wasm_bindgen(js_name = advancePending)]
     pub fn advance_pending(&mut self, trial: &Trial, metrics: &[f64]) -> Result<Generation, JsError> {
         let outcomes = outcomes(metrics, self.inner.pending().len())?;
-        let g = self.inner.advance_pending(&trial.inner, outcomes).map_err(js)?;
-        Ok(Generation {
-            generation: g.index as u32,
-            best_index: g.best as u32,
-            best: g.best_outcome.fitness,
-            mean: g.mean_fitness,
-            archived: g.archived as u32,
-        })
+        Ok(self.inner.advance_pending(&trial.inner, outcomes).map_err(js)?.into())
     }
 
     /// The metrics of the whole generation `advance` last took (`metricsLen()` each, in order).
@@ -277,5 +263,18 @@ impl Evolution {
     #[wasm_bindgen(js_name = archiveSize)]
     pub fn archive_size(&self) -> usize {
         self.inner.archive().len()
+    }
+}
+
+/// A generation's summary as the page reads it.
+impl From<kernel::run::Generation> for Generation {
+    fn from(g: kernel::run::Generation) -> Generation {
+        Generation {
+            generation: g.index as u32,
+            best_index: g.best as u32,
+            best: g.best_outcome.fitness,
+            mean: g.mean_fitness,
+            archived: g.archived as u32,
+        }
     }
 }

@@ -355,7 +355,6 @@ impl FeetSim {
         let swing = stance.other();
         // Per leg: hip, knee, ankle; then the actuators' limits, and whether a stop is engaged.
         let mut joints = [[Joint::default(); 3]; 2];
-        let mut swing_hip_torque = 0.0;
         if self.actuated {
             let sensors = self.sensors(Side::Left) | self.sensors(Side::Right) << NODES_PER_LEG;
             self.net.update(sensors, self.dt);
@@ -368,7 +367,7 @@ impl FeetSim {
                 sw_knee = Joint { rest: ts[2] * (ts[1] - angles[1]), damping: ts[3] };
             }
             // The stance hip balances a share of the swing hip's torque (as it is now).
-            swing_hip_torque = sw_hip.now(rates[0]);
+            let swing_hip_torque = sw_hip.now(rates[0]);
             let b = self.pelvis_balance;
             let st_hip =
                 Joint { rest: (1.0 - b) * st_hip.rest - b * swing_hip_torque, damping: (1.0 - b) * st_hip.damping };
@@ -433,7 +432,6 @@ impl FeetSim {
             }
         }
         self.pelvis_torque = torques[0][0] + torques[1][0];
-        let _ = swing_hip_torque;
         let force = Feet::joint_forces(torques);
         let strike = self.integrate(&force);
         self.mech.follow_slide();
