@@ -1,6 +1,6 @@
 // sanwalk's page entry: styles, then the app. If start-up itself fails, say so on the page
 // instead of leaving it blank.
-import './app/style.css';
+import './lib/page.css';
 import { startApp } from './app/app';
 import { errorMessage } from './lib/errors';
 

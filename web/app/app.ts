@@ -2,6 +2,8 @@
 // gait on show and where it came from: shown.ts, progress.ts, metrics-panel.ts, the run's
 // controls: run-controls.ts, the capabilities: capabilities.ts, the tests' hooks: test-hooks.ts),
 // then warms the kernel up and opens the page's own link.
+// The layout first: the rooms' own styles come after it and refine it.
+import './layout.css';
 import { FitnessChart } from '../chart/page/fitness-chart';
 import { kernelFacts } from '../lib/kernel-facts';
 import { RunController } from '../evolve/page/run-controller';

@@ -10,6 +10,7 @@ import { renderMeasures } from '../walker/page/measures';
 import type { FrameBatch } from './frame';
 import type { PageRun } from './page-run';
 import type { GaitOnShow } from './shown';
+import './metrics-panel.css';
 
 function formatNumber(value: number, digits: number): string {
   return Number.isFinite(value) ? value.toFixed(digits) : '–';

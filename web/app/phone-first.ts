@@ -1,6 +1,6 @@
 // Below 700 px the walker, its numbers and the run's controls share the first screen: the view's
 // colour legend, the genome code, the gait measures and the share bar leave the walker's card for
-// a card of their own under the controls (style.css orders the cards: walker, controls and
+// a card of their own under the controls (layout.css orders the cards: walker, controls and
 // progress, these, the network, the charts); wider, each goes back where it was.
 import { byId, el } from '../lib/dom';
 

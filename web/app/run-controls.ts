@@ -15,6 +15,7 @@ import type { PageRun } from './page-run';
 import type { Progress } from './progress';
 import type { SettingsForm } from './settings-form';
 import type { GaitOnShow } from './shown';
+import './run-panel.css';
 
 export interface RunControlParts {
   controller: RunController;

@@ -3,6 +3,7 @@
 // named "What is <label>?", that shows the hint in a line under its list. One line per list,
 // so a grid of narrow cells stays as it is; it closes on Escape, a tap elsewhere or the button.
 import { t } from './i18n';
+import './info.css';
 
 const OPEN = 'info-open';
 let listening = false;

@@ -8,6 +8,7 @@ import { kernelFactsKnown } from '../lib/kernel-facts';
 import { paperCsv, paperSteps, runPaper, type PaperBudget, type PaperFigure, type PaperRow } from './paper';
 import { el } from '../lib/dom';
 import { errorMessage } from '../lib/errors';
+import './paper.css';
 
 export interface PaperHooks {
   controller: RunController;

@@ -9,6 +9,7 @@ import { el } from '../lib/dom';
 import type { GaitStore, StoredCheckpoint, UnfinishedRun } from './db';
 import { liveRuns, whenRunFree } from './run-locks';
 import type { TabRun } from './tab-run';
+import './store.css';
 
 export interface OfferHooks {
   store: GaitStore;

@@ -16,6 +16,7 @@ import { Persistence } from './persist';
 import { service } from '../evolve/page/service';
 import { writeClipboard } from '../lib/clipboard';
 import { el } from '../lib/dom';
+import './store.css';
 
 /** Dispatched on `window` by the page when the gait on show changes (the Save button follows). */
 export const SHOWN_GAIT_EVENT = 'sanwalk:shown-gait';

@@ -7,6 +7,7 @@ import { parseGaitCycle, type GaitCycle } from '../../lib/kernel-facts';
 import { el } from '../../lib/dom';
 import { onLangChange, t } from '../../lib/i18n';
 import { CYCLE_COLORS, cyclePictureSize, cyclePlotArea, drawCyclePanel, drawCyclePicture, type CycleData, type CycleJoint, type CycleLabels } from '../shared/draw';
+import './cycle.css';
 
 function labels(): CycleLabels {
   return {

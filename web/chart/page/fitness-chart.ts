@@ -13,6 +13,7 @@ import type { ChartWorkerApi } from '../worker/chart-worker';
 import type { ChartSize, ChartStatus, CursorMove } from '../shared/renderer';
 import { errorMessage } from '../../lib/errors';
 import { followWidth } from './follow-width';
+import './chart.css';
 
 export type { ChartPoint } from '../shared/draw';
 

@@ -9,6 +9,7 @@ import { recordWalk, videoUnavailable, type RecordableView, type Recording } fro
 import { el, saveBlob } from '../../lib/dom';
 import { kernelFacts } from '../../lib/kernel-facts';
 import { errorMessage } from '../../lib/errors';
+import './menu.css';
 
 export interface ExportHooks {
   /** The gait the view shows (and the step length it is measured at), or null before there is one. */

@@ -15,6 +15,7 @@ import { errorMessage } from '../../lib/errors';
 import { copyText } from '../../lib/clipboard';
 import { MAX_FAVOURITES } from '../../evolve/page/picks';
 import { kernelFacts, kernelFactsKnown } from '../../lib/kernel-facts';
+import './gallery.css';
 
 /** The lineup replays each walk for this long, at this frame rate (loops on its own length). */
 

@@ -7,6 +7,7 @@ import { kernelFacts } from '../../lib/kernel-facts';
 import { service } from '../../evolve/page/service';
 import { LineupView } from './lineup-view';
 import { errorMessage } from '../../lib/errors';
+import './lineup.css';
 
 const LINEUP_FPS = 30;
 

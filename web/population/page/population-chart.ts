@@ -16,6 +16,7 @@ import { FATE_COLORS, FATE_COUNT, type PopulationGeneration, type PopulationLabe
 import type { ChartSize } from '../../chart/shared/drawing';
 import type { PopulationStatus } from '../shared/population-renderer';
 import type { PopulationWorkerApi } from '../worker/population-worker';
+import './population.css';
 
 /** The page's words for the kernel's fates, in its code order (`fateName`: walks, not yet a walk,
  *  fell, knee buckled, foot in the ground, broke the simulation; a unit test holds the order). */

@@ -4,6 +4,7 @@
 import { METRIC_KEYS, type GaitMetrics } from '../../lib/kernel-facts';
 import { t, type MessageKey } from '../../lib/i18n';
 import { closeInfo, setInfo } from '../../lib/info';
+import './measures.css';
 
 /** One row: its label, the value as text, and a hint (what people do, what it means). */
 export interface MeasureRow {
