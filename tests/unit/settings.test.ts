@@ -1,7 +1,7 @@
 // Checking of settings typed or given in the URL: bounds (the step length's from the kernel's
 // targetRange()), parsing, clamping, and the URL query.
 import { beforeAll, describe, expect, it } from 'vitest';
-import { SPECS, boundsKnown, clampSetting, defaultSettings, isSettingError, parseSetting, readQuery, setStyleBounds, setTargetBounds, toQuery } from '../../web/evolve/shared/settings';
+import { SPECS, boundsKnown, clampSetting, defaultSettings, isSettingError, parseSetting, autostartAsked, setStyleBounds, setTargetBounds, toQuery } from '../../web/evolve/shared/settings';
 import { loadKernel } from '../support/kernel-node';
 
 const k = loadKernel();
@@ -64,14 +64,21 @@ describe('settings', () => {
     if (isSettingError(r)) expect(r.key).toBe(key);
   });
 
-  it('reads the URL query keys step, pop, gens, seed, workers and autostart', () => {
-    const q = readQuery(new URLSearchParams('?pop=60&gens=5&seed=3&autostart=1&workers=2&step=0.4'));
-    expect(q.text).toEqual({ population: '60', generations: '5', seed: '3', workers: '2', target: '0.4' });
-    expect(q.autostart).toBe(true);
-    expect(readQuery(new URLSearchParams('')).autostart).toBe(false);
+  it('reads and writes the URL query keys step, cadence, knee, pop, gens, seed, workers and autostart', () => {
+    expect(Object.fromEntries(Object.values(SPECS).map((s) => [s.name, s.query]))).toEqual({
+      target: 'step',
+      cadence: 'cadence',
+      kneeLift: 'knee',
+      population: 'pop',
+      generations: 'gens',
+      seed: 'seed',
+      workers: 'workers',
+    });
+    expect(autostartAsked(new URLSearchParams('?pop=60&gens=5&seed=3&autostart=1&workers=2&step=0.4'))).toBe(true);
+    expect(autostartAsked(new URLSearchParams('?autostart=true'))).toBe(true);
+    expect(autostartAsked(new URLSearchParams(''))).toBe(false);
     expect(toQuery({ target: 0.5, cadence: null, kneeLift: null, population: 60, generations: 5, seed: 3, workers: 2 })).toBe('step=0.5&pop=60&gens=5&seed=3&workers=2');
     expect(toQuery({ target: 0.5, cadence: 110, kneeLift: 60, population: 60, generations: 5, seed: 3, workers: 2 })).toBe('step=0.5&cadence=110&knee=60&pop=60&gens=5&seed=3&workers=2');
-    expect(readQuery(new URLSearchParams('?cadence=110&knee=55')).text).toEqual({ cadence: '110', kneeLift: '55' });
   });
 
   it('takes the style targets as optional, within the kernel ranges (styleRanges())', () => {

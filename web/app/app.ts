@@ -7,7 +7,7 @@ import './layout.css';
 import { FitnessChart } from '../chart/page/fitness-chart';
 import { kernelFacts } from '../lib/kernel-facts';
 import { RunController } from '../evolve/page/run-controller';
-import { defaultSettings, readQuery } from '../evolve/shared/settings';
+import { autostartAsked, defaultSettings } from '../evolve/shared/settings';
 import { byId as $ } from '../lib/dom';
 import { detectLang, lang, loadLanguage, onLangChange, rememberLang, rememberedLang, setLang, translateTree, type Lang } from '../lib/i18n';
 import type { GalleryPanel } from '../gallery/page/gallery-panel';
@@ -86,10 +86,9 @@ function compose(query: URLSearchParams, messages: Messages): PageParts {
   const controller = new RunController();
   // Settings: defaults, then whatever the URL says (checked like typed input).
   const defaults = defaultSettings(navigator.hardwareConcurrency);
-  const fromQuery = readQuery(query);
   let controls: RunControls | null = null;
   const form = new SettingsForm(
-    fromQuery,
+    query,
     defaults,
     (text) => messages.notice(text),
     () => controls?.updateButtons(),
@@ -105,7 +104,7 @@ function compose(query: URLSearchParams, messages: Messages): PageParts {
   controls = new RunControls({ controller, form, linkPicks, run, shown, chart, progress, metrics, messages, query, defaultTarget: defaults.target });
   run.settings = form.validate();
   progress.update();
-  return { controller, form, run, shown, chart, controls, progress, metrics, messages, defaults, autostart: fromQuery.autostart };
+  return { controller, form, run, shown, chart, controls, progress, metrics, messages, defaults, autostart: autostartAsked(query) };
 }
 
 /** Loads the kernel at once so the default run is ready when Evolve is pressed: the kernel's

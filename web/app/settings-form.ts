@@ -2,19 +2,7 @@
 // (a number out of bounds clamped, with a notice), checked as they are typed with a message at
 // each field, the step slider and the paper's presets. The rules are evolve/shared/settings.ts's; this
 // file only moves text between them and the page.
-import {
-  SPECS,
-  boundsKnown,
-  clampSetting,
-  isSettingError,
-  parseSetting,
-  setStyleBounds,
-  setTargetBounds,
-  type QuerySettings,
-  type SettingError,
-  type SettingName,
-  type Settings,
-} from '../evolve/shared/settings';
+import { SPECS, boundsKnown, clampSetting, isSettingError, parseSetting, setStyleBounds, setTargetBounds, type SettingError, type SettingName, type Settings } from '../evolve/shared/settings';
 import { byId } from '../lib/dom';
 import { t } from '../lib/i18n';
 
@@ -46,19 +34,26 @@ export class SettingsForm {
   private readonly stepRange = byId('f-step-range') as HTMLInputElement;
   private readonly presets = byId('presets');
 
-  /** `notice` shows news (not an error) in the message area; `changed` runs after each check. */
+  /** The text of each setting the URL gives (only keys present there), read once. */
+  private readonly fromQuery: Partial<Record<SettingName, string>> = {};
+
+  /** `query` is the page's URL query, read here straight into the fields (a setting's text goes
+   *  from the URL to its field and is checked there like typed input); `notice` shows news (not
+   *  an error) in the message area; `changed` runs after each check. */
   constructor(
-    private readonly fromQuery: QuerySettings,
+    query: URLSearchParams,
     defaults: Settings,
     private readonly notice: (text: string) => void,
     private readonly changed: () => void,
   ) {
     for (const spec of Object.values(SPECS)) {
-      let text = fromQuery.text[spec.name] ?? shown(spec.name, defaults[spec.name]);
+      const asked = query.get(spec.query);
+      if (asked !== null) this.fromQuery[spec.name] = asked;
+      let text = asked ?? shown(spec.name, defaults[spec.name]);
       // A number out of bounds in the link is clamped (with a notice); a non-number stays, and
       // its field says why. The target's bounds come from the kernel (applyTargetBounds). A style
       // target out of its range is not clamped but said at its field: it changes the walk asked for.
-      const clamped = fromQuery.text[spec.name] !== undefined && !spec.optional && boundsKnown(spec) ? clampSetting(spec, text) : null;
+      const clamped = asked !== null && !spec.optional && boundsKnown(spec) ? clampSetting(spec, text) : null;
       if (clamped?.clamped) {
         this.clampNotices.push(t('settingClamped', { field: t(spec.label), value: text.trim(), min: spec.min, max: spec.max, used: clamped.text }));
         text = clamped.text;
@@ -145,7 +140,7 @@ export class SettingsForm {
     setTargetBounds(range);
     this.stepRange.min = spec.min.toFixed(2);
     this.stepRange.max = spec.max.toFixed(2);
-    const text = this.fromQuery.text.target;
+    const text = this.fromQuery.target;
     const clamped = text === undefined ? null : clampSetting(spec, text);
     if (text !== undefined && clamped?.clamped) {
       this.notice(t('settingClamped', { field: t(spec.label), value: text.trim(), min: spec.min, max: spec.max, used: clamped.text }));

@@ -13,7 +13,6 @@ import { loadLink, type LoadedLink } from './load-link';
 import { picksText } from '../evolve/page/picks';
 import { service } from '../evolve/page/service';
 import './share.css';
-import './embed.css';
 import { errorMessage } from '../lib/errors';
 import { writeClipboard } from '../lib/clipboard';
 import { el } from '../lib/dom';
@@ -93,6 +92,8 @@ export function mountShare(host: ShareHost): Share {
 function embedMode(query: URLSearchParams, hasGait: boolean): ShareStatus['embed'] {
   const embed: ShareStatus['embed'] = query.get('embed') === '1' ? (hasGait ? 'player' : 'evolver') : '';
   if (embed) {
+    // The frame's layout is only an embed's: the full page never loads it.
+    void import('./embed.css');
     document.documentElement.dataset.embed = embed;
     // The page's header (and its h1) is hidden in a frame: the frame's page still has a title.
     const heading = el('h1', 'visually-hidden');

@@ -8,6 +8,7 @@ import type * as Comlink from 'comlink';
 import { el } from '../../lib/dom';
 import { onLangChange, t } from '../../lib/i18n';
 import { startCanvasView } from '../../lib/canvas-worker';
+import { whenNear } from '../../lib/when-near';
 import { PANELS, panelHeight, type ChartLabels, type ChartPoint, type PanelName, type Readout } from '../shared/draw';
 import type { ChartWorkerApi } from '../worker/chart-worker';
 import type { ChartSize, ChartStatus, CursorMove } from '../shared/renderer';
@@ -92,6 +93,8 @@ export class FitnessChart {
   /** Why the chart could not start, once that is known ('' while it starts or once it has). */
   private failure = '';
   private readonly ready: Promise<ChartBackend | null>;
+  /** Starts the chart's worker: once the card nears the viewport or is first asked to draw. */
+  private readonly needed: { near: Promise<void>; now: () => void };
   /** Points not yet passed on: sent together once per task, however many arrived. */
   private pending: ChartPoint[] = [];
   private flushQueued = false;
@@ -104,8 +107,9 @@ export class FitnessChart {
     this.panels = (['fitness', 'step'] as const).map((name) => this.makePanel(name));
     container.append(...this.panels.map((p) => p.root));
     this.relabel();
-    const size = this.size();
-    this.ready = this.start(size);
+    this.place(this.size());
+    this.needed = whenNear(container);
+    this.ready = this.needed.near.then(() => this.start(this.size()));
     this.stopFollowing = followWidth(
       container,
       () => this.size(),
@@ -138,18 +142,22 @@ export class FitnessChart {
       this.flushQueued = false;
       const points = this.pending;
       this.pending = [];
-      if (points.length > 0) void this.ready.then((b) => b?.push(points));
+      if (points.length === 0) return;
+      this.needed.now();
+      void this.ready.then((b) => b?.push(points));
     }, 0);
   }
 
   /** How often the panels were drawn, with how many points, and their layout; null if the chart failed. */
   async drawn(): Promise<ChartStatus | null> {
+    this.needed.now();
     const b = await this.ready;
     return b ? b.status() : null;
   }
 
   /** Both panels with their titles and legends as one PNG. */
   async png(): Promise<Blob> {
+    this.needed.now();
     const b = await this.ready;
     if (!b) throw new Error(this.failure || t('exportNoChart'));
     return b.png();

@@ -105,22 +105,11 @@ export function isSettingError(v: number | null | SettingError): v is SettingErr
   return typeof v === 'object' && v !== null;
 }
 
-export interface QuerySettings {
-  /** Raw text per setting taken from the URL (only keys present there). */
-  text: Partial<Record<SettingName, string>>;
-  autostart: boolean;
-  /** A genome code to show (?code=), if any. */
-  code: string | null;
-}
-
-export function readQuery(query: URLSearchParams): QuerySettings {
-  const text: Partial<Record<SettingName, string>> = {};
-  for (const spec of Object.values(SPECS)) {
-    const v = query.get(spec.query);
-    if (v !== null) text[spec.name] = v;
-  }
+/** Whether the URL asks for a run at once (`?autostart=1`). The settings themselves are read
+ *  from the URL by the form, each field its own key (`SettingSpec.query`). */
+export function autostartAsked(query: URLSearchParams): boolean {
   const auto = query.get('autostart');
-  return { text, autostart: auto === '1' || auto === 'true', code: query.get('code') };
+  return auto === '1' || auto === 'true';
 }
 
 /**

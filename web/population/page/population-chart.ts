@@ -11,6 +11,7 @@ import { el } from '../../lib/dom';
 import { errorMessage } from '../../lib/errors';
 import { onLangChange, t, type MessageKey } from '../../lib/i18n';
 import { startCanvasView } from '../../lib/canvas-worker';
+import { whenNear } from '../../lib/when-near';
 import { followWidth } from '../../chart/page/follow-width';
 import { FATE_COLORS, FATE_COUNT, type PopulationGeneration, type PopulationLabels } from '../shared/population-draw';
 import type { ChartSize } from '../../chart/shared/drawing';
@@ -59,6 +60,8 @@ export class PopulationChart {
   private readonly hint: HTMLElement;
   private readonly legend: HTMLElement;
   private readonly ready: Promise<Backend | null>;
+  /** Starts the view's worker: once the card nears the viewport or is given a generation. */
+  private readonly needed: { near: Promise<void>; now: () => void };
   private current: PopulationStatus = { generation: 0, generations: 0, individuals: 0, counts: new Array<number>(FATE_COUNT).fill(0), elites: 0, picks: 0, draws: 0 };
   private failure = '';
   /** Generations pushed and not yet in the view: they go in order, one request at a time. */
@@ -73,9 +76,9 @@ export class PopulationChart {
     this.canvas.setAttribute('role', 'img');
     this.legend = el('ul', 'population-legend', this.root);
     this.hint = el('p', 'population-hint', this.root);
-    const size = this.size();
-    this.place(size);
-    this.ready = this.start(size);
+    this.place(this.size());
+    this.needed = whenNear(this.root);
+    this.ready = this.needed.near.then(() => this.start(this.size()));
     this.relabel();
     onLangChange(() => {
       this.relabel();
@@ -110,6 +113,7 @@ export class PopulationChart {
       xy[2 * i + 1] = metrics[i * stride + Metric.fitness]!;
     }
     const copy = metrics.slice();
+    this.needed.now();
     this.queue = this.queue
       .then(async () => {
         const [{ fates, elites }, backend] = await Promise.all([(await service()).population(copy, target, size), this.ready]);
@@ -126,6 +130,7 @@ export class PopulationChart {
 
   /** Shows generation `generation` (from 1; the fitness chart's cursor), or the latest (null). */
   follow(generation: number | null): void {
+    this.needed.now();
     this.queue = this.queue.then(async () => {
       const b = await this.ready;
       if (b) this.show(await b.show(generation ?? 0));

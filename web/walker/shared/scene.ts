@@ -4,12 +4,12 @@
 // the two legs offset in depth. Footprints are the kernel's landings: each step with its step
 // length, each fault (stumble, scuff, stutter) as a small red mark.
 import * as THREE from 'three';
-import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { FrameLayout } from '../../lib/kernel-facts';
 import { footprintCounts, footprintsOf, type Footprint } from './footprints';
 import { BODY_COLOR, LEFT_LEG_COLOR, RIGHT_LEG_COLOR } from './colors';
 import { LegTrail, STEP_LABEL_TEXT_SHARE, buildUpperBody, sizeStepLabel, stepLabel, stepLabelWidth, upperBody } from './figure';
 import type { ElementProxy } from './pointer-proxy';
+import { Orbit } from './orbit';
 import type { ViewMove } from './view-keys';
 import type { Playback, ViewReport, WalkerPart } from './playback';
 import { currentLayout, disposeSprite, labelSprite, layout, makeTextCanvas, lightScene, makeRenderer, placeSegment, sampleTrace, setFrameLayout, type AnyCanvas, type Leg } from './scene-parts';
@@ -43,7 +43,7 @@ export class WalkerScene {
   private readonly renderer: THREE.WebGLRenderer;
   private readonly scene = new THREE.Scene();
   private readonly camera = new THREE.PerspectiveCamera(FOV, 16 / 9, 0.05, 200);
-  private readonly controls: OrbitControls;
+  private readonly orbit: Orbit;
   private readonly walker = new THREE.Group();
   private upper: THREE.Group | null = null;
   private legs: Leg[] = [];
@@ -105,12 +105,7 @@ export class WalkerScene {
     this.shadow.position.y = 0.002;
     this.shadow.scale.set(1.2, 0.5, 1);
     this.scene.add(this.shadow);
-    this.controls = new OrbitControls(this.camera, (events ?? null) as HTMLElement | null);
-    this.controls.enabled = events !== undefined;
-    this.controls.minDistance = 0.8;
-    this.controls.maxDistance = 30;
-    this.controls.maxPolarAngle = Math.PI / 2 - 0.02;
-    this.controls.addEventListener('change', () => (this.dirty = true));
+    this.orbit = new Orbit(this.camera, new THREE.Vector3(), events, () => (this.dirty = true));
     this.resetView();
     this.pose();
     // Compile shaders now, at load, rather than in the middle of a run.
@@ -187,10 +182,10 @@ export class WalkerScene {
   resetView(): void {
     const { height, distance } = this.framing();
     const target = new THREE.Vector3(this.cameraX, height / 2, 0);
-    this.controls.target.copy(target);
+    this.orbit.target.copy(target);
     this.camera.position.set(target.x, target.y + distance * Math.sin(DEFAULT_ELEVATION), distance * Math.cos(DEFAULT_ELEVATION));
     this.camera.lookAt(target);
-    this.controls.update();
+    this.orbit.update();
     this.dirty = true;
   }
 
@@ -198,20 +193,21 @@ export class WalkerScene {
    *  through the orbit controls, so the pointer's limits hold for the keys too (the polar angles
    *  that keep the camera above the ground, the nearest and farthest distance). */
   nudge(move: ViewMove): void {
-    const controls = this.controls;
-    if (move === 'orbitLeft' || move === 'orbitRight') {
-      // OrbitControls' own keys turn this way: left moves the camera to its left (azimuth down).
-      controls.rotateLeft(move === 'orbitLeft' ? ORBIT_STEP : -ORBIT_STEP);
-    } else if (move === 'orbitUp' || move === 'orbitDown') {
-      controls.rotateUp(move === 'orbitUp' ? ORBIT_STEP : -ORBIT_STEP);
-    } else {
-      // Along the line to the target, as the wheel does; update() clamps the distance.
-      const offset = this.camera.position.clone().sub(controls.target);
-      offset.multiplyScalar(move === 'zoomIn' ? 1 / ZOOM_STEP : ZOOM_STEP);
-      this.camera.position.copy(controls.target).add(offset);
-      controls.update();
-    }
-    this.dirty = true;
+    this.orbit.use((controls) => {
+      if (move === 'orbitLeft' || move === 'orbitRight') {
+        // OrbitControls' own keys turn this way: left moves the camera to its left (azimuth down).
+        controls.rotateLeft(move === 'orbitLeft' ? ORBIT_STEP : -ORBIT_STEP);
+      } else if (move === 'orbitUp' || move === 'orbitDown') {
+        controls.rotateUp(move === 'orbitUp' ? ORBIT_STEP : -ORBIT_STEP);
+      } else {
+        // Along the line to the target, as the wheel does; update() clamps the distance.
+        const offset = this.camera.position.clone().sub(controls.target);
+        offset.multiplyScalar(move === 'zoomIn' ? 1 / ZOOM_STEP : ZOOM_STEP);
+        this.camera.position.copy(controls.target).add(offset);
+        controls.update();
+      }
+      this.dirty = true;
+    });
   }
 
   /** The kernel's frame layout and body: the walker's legs are cut to it (once). */
@@ -367,7 +363,7 @@ export class WalkerScene {
 
   private viewReport(): ViewReport {
     this.camera.updateMatrixWorld();
-    const offset = this.camera.position.clone().sub(this.controls.target);
+    const offset = this.camera.position.clone().sub(this.orbit.target);
     const distance = offset.length();
     const azimuth = Math.atan2(offset.x, offset.z);
     const elevation = Math.asin(Math.min(1, Math.max(-1, offset.y / Math.max(1e-9, distance))));
@@ -376,8 +372,8 @@ export class WalkerScene {
       Math.abs(distance - frame.distance) < 1e-3 &&
       Math.abs(azimuth) < 1e-3 &&
       Math.abs(elevation - DEFAULT_ELEVATION) < 1e-3 &&
-      Math.abs(this.controls.target.x - this.cameraX) < 1e-3 &&
-      Math.abs(this.controls.target.y - frame.height / 2) < 1e-3;
+      Math.abs(this.orbit.target.x - this.cameraX) < 1e-3 &&
+      Math.abs(this.orbit.target.y - frame.height / 2) < 1e-3;
     return {
       walkerHeightFraction: this.walkerHeightFraction(),
       distance,
@@ -558,14 +554,14 @@ export class WalkerScene {
     this.cameraX = next;
     if (dx !== 0) {
       this.camera.position.x += dx;
-      this.controls.target.x += dx;
-      this.controls.update();
+      this.orbit.target.x += dx;
+      this.orbit.update();
     }
   }
 
   dispose(): void {
     this.clearFootprints();
-    this.controls.dispose();
+    this.orbit.dispose();
     this.renderer.dispose();
   }
 }
