@@ -383,14 +383,14 @@ export async function collectionRoundTrip(browser: TabBrowser, n: number): Promi
   await offered(tab);
   await tab.upload('#f-import', file);
   await tab.waitFor((k) => document.querySelectorAll('#saved-list .saved-item').length === k, n, 60_000);
-  expect(await tab.evaluate(() => document.querySelector('#messages')?.textContent ?? '', undefined)).toContain(`From “${saved.name}”: ${n} gaits added to the saved gaits.`);
+  expect(await tab.evaluate(() => document.querySelector('#saved-message')?.textContent ?? '', undefined)).toContain(`From “${saved.name}”: ${n} gaits added to the saved gaits.`);
   expect(await gaitsInStore(tab, null)).toEqual(original);
 
   // A file cut short: refused with its message, the collection as it was.
   const cut = path.join(dir, 'cut.json');
   fs.writeFileSync(cut, saved.text.slice(0, saved.text.length / 3));
   await tab.upload('#f-import', cut);
-  await tab.waitFor(() => /“cut\.json” was not imported: it is not a whole collection file/.test(document.querySelector('#messages')?.textContent ?? ''), undefined, 10_000);
+  await tab.waitFor(() => /“cut\.json” was not imported: it is not a whole collection file/.test(document.querySelector('#saved-message')?.textContent ?? ''), undefined, 10_000);
   expect(await gaitsInStore(tab, null)).toEqual(original);
   expect(await listed(tab)).toHaveLength(n);
   await tab.close();

@@ -1,16 +1,12 @@
-// Per generation, how many individuals were excluded and why (the `excluded` metric, by code):
-// "hip too low" and "knee too low" are walkers that fell, "unstable simulation" ones that blew
-// up numerically, "foot sank into the ground" a foot that sank. The reasons are the kernel's
-// (its names by code, kernelFacts().exclusionReasons), shown translated by name (i18n.ts
-// reasonText); the summary words are the page's, in both languages.
+// Per generation, how many individuals were excluded and why (the `excluded` metric, by code).
+// The summary counts them by fate in the population view's words (lib/fates.ts: fell, knee
+// buckled, foot in the ground, broke the simulation), so the two never tell a generation
+// differently; the list below it gives the kernel's reasons (its names by code,
+// kernelFacts().exclusionReasons), shown translated by name (i18n.ts reasonText).
 import type { RunController } from '../evolve/page/run-controller';
 import { kernelFacts } from '../lib/kernel-facts';
 import { onLangChange, reasonText, t } from '../lib/i18n';
-
-/** The kernel's reasons by what happened to the walker. */
-const FELL = ['hip too low', 'knee too low'];
-const BLEW_UP = ['unstable simulation'];
-const SANK = ['foot sank into the ground'];
+import { EXCLUDED_FATES, FATE_KEYS, REASON_FATE } from '../lib/fates';
 
 export function mountExclusions(section: HTMLElement, controller: RunController): void {
   const line = document.createElement('p');
@@ -24,7 +20,8 @@ export function mountExclusions(section: HTMLElement, controller: RunController)
   let generation = -1;
   let frame = 0;
 
-  const sum = (reasons: string[]): number => kernelFacts().exclusionReasons.reduce((a, name, c) => a + (reasons.includes(name) ? (counts?.[c] ?? 0) : 0), 0);
+  /** How many of the generation met `fate`. */
+  const ofFate = (fate: number): number => kernelFacts().exclusionReasons.reduce((a, name, c) => a + (REASON_FATE[name] === fate ? (counts?.[c] ?? 0) : 0), 0);
 
   function draw(): void {
     frame = 0;
@@ -34,7 +31,8 @@ export function mountExclusions(section: HTMLElement, controller: RunController)
       return;
     }
     const excluded = counts.reduce((a, n, c) => a + (c === 0 ? 0 : n), 0);
-    line.textContent = excluded === 0 ? t('excludedNone') : t('excludedSummary', { g: generation + 1, fell: sum(FELL), blew: sum(BLEW_UP), sank: sum(SANK) });
+    const list = EXCLUDED_FATES.map((fate) => t('fateCount', { fate: t(FATE_KEYS[fate]!), n: ofFate(fate) })).join(t('fateListSeparator'));
+    line.textContent = excluded === 0 ? t('excludedNone') : t('excludedSummary', { g: generation + 1, list });
     const items: HTMLLIElement[] = [];
     counts.forEach((n, code) => {
       if (code === 0 || n === 0) return;

@@ -1,12 +1,15 @@
 // The run's controls: Evolve (a new run, one from a checkpoint or from "Evolve from here"),
 // Pause, Resume, Reset, the buttons' state, and what each generation changes on the page (the
 // chart, the progress, the gait on show following the run's best). Errors and worker faults of
-// the run are said in the messages.
+// the run are said in the messages; Reset is said in the run's card, with an Undo that takes the
+// run up again where it was.
 import type { FitnessChart } from '../chart/page/fitness-chart';
 import { WorkerError } from '../evolve/page/pool';
 import type { GenerationEvent, RunCheckpoint, RunController, RunState } from '../evolve/page/run-controller';
 import { toQuery, type Settings } from '../evolve/shared/settings';
 import { byId as $ } from '../lib/dom';
+import { CardMessage } from '../lib/card-message';
+import { service } from '../evolve/page/service';
 import { lang, t, type MessageKey } from '../lib/i18n';
 import type { LinkPicks } from '../share/link-picks';
 import type { Messages } from './messages';
@@ -35,8 +38,13 @@ export interface RunControlParts {
 export class RunControls {
   /** Worker faults are said once per run. */
   private workerNoticeShown = false;
+  /** The run card's message line (Reset and its Undo). */
+  private readonly message: CardMessage;
 
   constructor(private readonly p: RunControlParts) {
+    const buttons = $('run-controls');
+    this.message = new CardMessage(buttons.parentElement!, 'run-message');
+    buttons.after(this.message.element);
     p.controller.listen({
       state: (state, error) => this.stateChanged(state, error),
       generation: (event) => this.generation(event),
@@ -69,6 +77,8 @@ export class RunControls {
     if (!settings) return;
     p.shown.shared = null;
     p.messages.clear();
+    // A Reset's Undo would stop this run: it is no longer offered.
+    this.message.dismiss();
     // Said once more at the run the link asked for, then done with.
     for (const text of p.form.takeClampNotices()) p.messages.notice(text);
     this.workerNoticeShown = false;
@@ -89,12 +99,18 @@ export class RunControls {
     if (p.controller.state === 'running' || p.controller.state === 'paused' || p.controller.state === 'loading') return null;
     const settings = p.form.fill(c.settings);
     if (!settings) return null;
+    this.continueFrom(c, settings, false);
+    return settings;
+  }
+
+  /** The run from checkpoint `c` (its chart so far drawn again), paused at once if `paused`. */
+  private continueFrom(c: RunCheckpoint, settings: Settings, paused: boolean): void {
+    const { p } = this;
     this.begin(settings, c.generations ?? settings.generations);
     p.shown.followRun();
     for (const h of c.history) p.chart.push({ generation: h.generation + 1, best: h.best, mean: h.mean, stepLength: h.stepLength, archived: h.archived });
-    void p.controller.evolve({ ...settings }, c).then(() => p.progress.update());
+    void p.controller.evolve({ ...settings }, c, [], paused).then(() => p.progress.update());
     p.progress.update();
-    return settings;
   }
 
   /** Stops the run and shows nothing of it (a link's gait is about to be shown). */
@@ -116,12 +132,42 @@ export class RunControls {
 
   private reset(): void {
     const { p } = this;
+    // What the Undo takes up again: the run's latest checkpoint with the archive of its distinct
+    // walks (asked for now, before the run is let go; breeding reads it, so the run goes on
+    // as it would have, to the bit).
+    const point = p.controller.resumePoint();
+    const run = p.controller.evolution;
+    const archive = point && run ? run.archive().catch(() => undefined) : undefined;
+    const generation = p.controller.currentGeneration + 1;
+    const generations = p.controller.totalGenerations;
     p.controller.reset();
     p.run.last = null;
     p.shown.clear();
     p.chart.reset(p.run.settings?.target ?? p.defaultTarget);
     p.metrics.update();
     p.progress.update();
+    if (!point) return;
+    this.message.show(t('runResetDone', { g: generation, n: generations }), {
+      undo: async () => {
+        const { checkpoint, paused } = point;
+        const parts = await archive;
+        this.takeUp(parts ? { ...checkpoint, archive: parts } : checkpoint, paused);
+      },
+    });
+  }
+
+  /** Undo of a Reset: the run from its checkpoint, paused if it was, the gait it had on show. */
+  private takeUp(c: RunCheckpoint, paused: boolean): void {
+    const { p } = this;
+    if (p.controller.state === 'running' || p.controller.state === 'paused' || p.controller.state === 'loading') return;
+    const settings = p.form.fill(c.settings);
+    if (!settings) return;
+    this.continueFrom(c, settings, paused);
+    if (!c.bestCode) return;
+    void service()
+      .then((kernel) => kernel.decodeCode(c.bestCode))
+      .then((genome) => p.shown.showRestored(genome, c.bestCode, settings, c.start.generation))
+      .catch((e: unknown) => p.messages.error(e));
   }
 
   private stateChanged(state: RunState, error?: Error): void {

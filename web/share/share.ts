@@ -131,6 +131,11 @@ function shareBar(card: HTMLElement) {
   out.readOnly = true;
   out.hidden = true;
   out.setAttribute('aria-labelledby', 'share-status');
+  // Why a share button is greyed (the example walk is no run's gait; a run going): said under
+  // the buttons, and to screen readers as the greyed buttons' description.
+  const why = el('p', 'share-why');
+  why.id = 'share-why';
+  why.hidden = true;
   const note = el('p', 'share-status');
   note.id = 'share-status';
   note.setAttribute('aria-live', 'polite');
@@ -140,7 +145,7 @@ function shareBar(card: HTMLElement) {
   previewSummary.dataset.i18n = 'embedPreview';
   previewSummary.textContent = t('embedPreview');
   const previewBox = el('div', 'share-preview-box', preview);
-  bar.append(buttons, out, note, preview);
+  bar.append(buttons, why, out, note, preview);
   card.append(bar);
   // In an embed, a way out to the full app.
   const full = el('a', 'share-full') as HTMLAnchorElement;
@@ -150,7 +155,7 @@ function shareBar(card: HTMLElement) {
   full.dataset.i18n = 'openFullApp';
   full.textContent = t('openFullApp');
   card.querySelector('.card-head')?.append(full);
-  return { gait, run, embed, from, size, kind, preview, previewBox, out, note, full };
+  return { gait, run, embed, from, size, kind, preview, previewBox, out, note, why, full };
 }
 
 type EmbedKind = 'player' | 'playerNetwork' | 'evolver' | 'paper';
@@ -249,6 +254,19 @@ class ShareCard {
     b.gait.disabled = !current;
     b.from.disabled = !current || running || !host.settings();
     b.run.disabled = !host.settings();
+    // The reason, first of those that apply: no gait of a run or a link, a run going, settings to fix.
+    const why: MessageKey | null = !current ? 'shareWhyNoGait' : running ? 'shareWhyRunning' : !host.settings() ? 'errorFixInputs' : null;
+    b.why.hidden = why === null;
+    b.why.textContent = why ? t(why) : '';
+    for (const button of [b.gait, b.from, b.run]) {
+      if (button.disabled && why) {
+        button.setAttribute('aria-describedby', b.why.id);
+        button.title = t(why);
+      } else {
+        button.removeAttribute('aria-describedby');
+        button.removeAttribute('title');
+      }
+    }
     b.full.href = current ? this.fullGaitLink(current.code) : runUrl(this.base, runKeys(host.settings()) ?? {});
   }
 
@@ -299,6 +317,7 @@ class ShareCard {
     b.kind.addEventListener('change', preview);
     b.size.addEventListener('change', preview);
     onLangChange(() => {
+      this.refresh();
       const frame = b.previewBox.querySelector('iframe');
       if (frame) frame.title = t('embedPreviewTitle');
     });

@@ -12,8 +12,8 @@ import type { PersistState } from './persist';
 export interface CollectionHooks {
   store(): GaitStore | null;
   gaits(): readonly SavedGait[];
-  /** Says an outcome in the page's message area. */
-  notify(text: string): void;
+  /** Says an outcome in the card's message line (`error`: a file refused or unread). */
+  notify(text: string, error?: boolean): void;
   /** The collection changed here: read it again and tell the other tabs. */
   changed(): Promise<void>;
 }
@@ -95,13 +95,13 @@ export class CollectionRow {
           (e: unknown) => errorMessage(e),
         );
       const result = await importCollection(store, file, checkCode);
-      if ('problem' in result) this.hooks.notify(problemText(file.name, result.problem));
+      if ('problem' in result) this.hooks.notify(problemText(file.name, result.problem), true);
       else {
         if (result.added > 0) await this.hooks.changed();
         this.hooks.notify(importedText(file.name, result));
       }
     } catch (error) {
-      this.hooks.notify(t('importFailed', { file: file.name, message: errorMessage(error) }));
+      this.hooks.notify(t('importFailed', { file: file.name, message: errorMessage(error) }), true);
     } finally {
       this.update();
     }

@@ -16,6 +16,7 @@ import { Persistence } from './persist';
 import { service } from '../evolve/page/service';
 import { writeClipboard } from '../lib/clipboard';
 import { el } from '../lib/dom';
+import { CardMessage } from '../lib/card-message';
 
 /** Dispatched on `window` by the page when the gait on show changes (the Save button follows). */
 export const SHOWN_GAIT_EVENT = 'sanwalk:shown-gait';
@@ -96,11 +97,10 @@ export async function mountSavedGaits(panel: HTMLElement, saveAnchor: HTMLElemen
   await card.open();
 }
 
-/** How long a Delete can be undone. */
-const UNDO_MS = 30_000;
-
 /** The card: the list of saved gaits (show, rename, share, export, delete) and the Save button.
- *  A storage failure is said once, in the card and in the messages; the app goes on. */
+ *  What its actions come to (a save, an import, an export, a copied link, a Delete or a rename
+ *  with its Undo) is said in the card's own message line. A storage failure is said once, in the
+ *  card and in the page's messages; the app goes on. */
 class SavedGaitsCard {
   store: GaitStore | null = null;
   /** This tab's run in the store, the runs to offer, the other tabs. */
@@ -111,22 +111,21 @@ class SavedGaitsCard {
   storeProblem = '';
   private readonly title = el('h2');
   private readonly note = el('p', 'saved-note');
-  /** The Undo of the last Delete, in this card. */
-  private readonly undoLine = el('p', 'saved-undo');
-  private undoTimer = 0;
   private readonly list = el('ul', 'saved-list');
   private readonly empty = el('p', 'saved-empty');
   private readonly saveButton = el('button', 'save-gait');
   private readonly collection = new CollectionRow({
     store: () => this.store,
     gaits: () => this.gaits,
-    notify: (text) => this.hooks.notify(text),
+    notify: (text, error) => this.message.show(text, { error }),
     changed: () => {
       // An import is a save too: the first asks the browser to keep the site's data.
       this.persistence.askOnce();
       return this.changed();
     },
   });
+  /** The card's message line (its actions' outcomes, one at a time). */
+  private readonly message: CardMessage;
   /** The browser's promise to keep the site's data, asked at the first save. */
   private readonly persistence = new Persistence((state) => this.collection.showPersist(state));
 
@@ -141,9 +140,8 @@ class SavedGaitsCard {
     this.note.id = 'saved-note';
     this.note.hidden = true;
     this.list.id = 'saved-list';
-    this.undoLine.hidden = true;
-    this.undoLine.setAttribute('role', 'status');
-    section.append(this.title, this.note, this.undoLine, this.collection.persistNote, this.empty, this.list, this.collection.row);
+    this.message = new CardMessage(section, 'saved-message');
+    section.append(this.title, this.note, this.message.element, this.collection.persistNote, this.empty, this.list, this.collection.row);
     panel.append(section);
     this.saveButton.type = 'button';
     this.saveButton.id = 'b-save-gait';
@@ -273,7 +271,7 @@ class SavedGaitsCard {
       button('savedExport', 'export', () => this.download(gait)),
       button('savedDelete', 'delete', async () => {
         await this.store?.remove(gait.id);
-        this.offerUndo(gait);
+        this.offerUndo(t('savedDeleted', { name: gaitTitle(gait) }), gait);
         await this.changed();
       }),
     );
@@ -281,28 +279,15 @@ class SavedGaitsCard {
     return li;
   }
 
-  /** After a Delete: one line in this card says what went, with Undo, for a while (a newer
-   *  Delete replaces it; × or the time's end dismisses it). */
-  private offerUndo(gait: SavedGait): void {
-    window.clearTimeout(this.undoTimer);
-    const line = this.undoLine;
-    const text = el('span', '', t('savedDeleted', { name: gaitTitle(gait) }));
-    const undo = el('button', 'saved-undo-button', t('savedUndo'));
-    undo.type = 'button';
-    undo.id = 'b-saved-undo';
-    undo.addEventListener('click', () => {
-      line.hidden = true;
-      Promise.resolve(this.store?.restore(gait))
-        .then(() => this.changed())
-        .catch((e: unknown) => this.storageFailed(e));
+  /** After a Delete or a rename: the card's message says what changed, with an Undo that puts
+   *  the gait back as it was before (its record whole, under its own id). */
+  private offerUndo(text: string, before: SavedGait): void {
+    this.message.show(text, {
+      undo: async () => {
+        await this.store?.restore(before);
+        await this.changed();
+      },
     });
-    const close = el('button', 'dismiss', '\u00d7');
-    close.type = 'button';
-    close.setAttribute('aria-label', t('dismiss'));
-    close.addEventListener('click', () => (line.hidden = true));
-    line.replaceChildren(text, undo, close);
-    line.hidden = false;
-    this.undoTimer = window.setTimeout(() => (line.hidden = true), UNDO_MS);
   }
 
   private startRename(li: HTMLLIElement, name: HTMLSpanElement, gait: SavedGait): void {
@@ -319,7 +304,10 @@ class SavedGaitsCard {
       this.renaming = false;
       const next = field.value.trim();
       // Left as shown, a default title stays one (and follows the language).
-      if (keep && next && next !== shownTitle) await this.store?.rename(gait.id, next);
+      if (keep && next && next !== shownTitle && this.store) {
+        await this.store.rename(gait.id, next);
+        this.offerUndo(t('savedRenamed', { from: shownTitle, to: next }), gait);
+      }
       await this.changed();
     };
     field.addEventListener('keydown', (e) => {
@@ -337,7 +325,7 @@ class SavedGaitsCard {
   private async share(gait: SavedGait): Promise<void> {
     const link = this.hooks.gaitLink(gait);
     // Without clipboard permission (or in an old browser): the link itself, to copy by hand.
-    this.hooks.notify(t((await writeClipboard(link)) ? 'savedLinkCopied' : 'savedLinkManual', { link }));
+    this.message.show(t((await writeClipboard(link)) ? 'savedLinkCopied' : 'savedLinkManual', { link }));
   }
 
   private async download(saved: SavedGait): Promise<void> {
@@ -399,7 +387,7 @@ class SavedGaitsCard {
         kind: 'saved',
         savedAt: Date.now(),
       });
-      hooks.notify(t('savedDone'));
+      this.message.show(t('savedDone'));
     })()
       .catch(this.storageFailed)
       .finally(() => this.render());

@@ -146,6 +146,9 @@ export class RunController {
   private settings: Settings | null = null;
   /** The last generation's checkpoint (what a pick while paused saves again, with the pick). */
   private lastCheckpoint: RunCheckpoint | null = null;
+  /** The latest checkpoint there is: at a run's end (which has none of its own) the one before
+   *  its last generation, so a run Reset at its end can be had again (the same, bit for bit). */
+  private lastResumable: RunCheckpoint | null = null;
   /** The run that has ended, while "Breed from these" can take it on past its end. */
   private ended: DrivenRun | null = null;
 
@@ -166,6 +169,15 @@ export class RunController {
   /** The run's history as points, generation 0 first. */
   historyPoints(): HistoryPoint[] {
     return this.history.points();
+  }
+
+  /** Where the run could be taken up again as it is now (Undo of a Reset): its latest checkpoint
+   *  (at its end, the one before its last generation, which is evaluated again), with whether it
+   *  was paused; null before its first generation. */
+  resumePoint(): { checkpoint: RunCheckpoint; paused: boolean } | null {
+    const c = this.lastResumable;
+    if (!c || !this.settings) return null;
+    return { checkpoint: c, paused: this._state === 'paused' || this.pauseRequested };
   }
 
   /** The last completed generation (from 0; -1 before the first). */
@@ -250,10 +262,12 @@ export class RunController {
    * Starts a new run with these settings (stopping any run in progress), or continues a saved
    * one from its checkpoint (a reloaded page): same generations, same result.
    */
-  async evolve(settings: Settings, from?: RunCheckpoint, picks: readonly RunPick[] = []): Promise<void> {
+  async evolve(settings: Settings, from?: RunCheckpoint, picks: readonly RunPick[] = [], paused = false): Promise<void> {
     const id = ++this.runId;
     this.releasePause();
     this.clear();
+    // `paused`: a run taken up again as it was (Undo of a Reset while paused) waits at once.
+    this.pauseRequested = paused;
     // A saved run that went on past an end resumes with its generations then (the kernel's
     // `resume` refuses a generation past the asked number).
     const generations = Math.max(settings.generations, from?.generations ?? settings.generations);
@@ -304,15 +318,7 @@ export class RunController {
     const generations = evolution.generations(pool);
     try {
       for (;;) {
-        const next = await generations.next();
-        if (id !== this.runId) {
-          await generations.return();
-          return;
-        }
-        if (next.done) break;
-        this.evaluationsSaved = next.value.saved;
-        await this.report(pool, next.value, settings, id, evolution.trial);
-        if (id !== this.runId) return;
+        // A pause asked for during the generation in flight (or before the first) waits here.
         if (this.pauseRequested) {
           this.pauseRequested = false;
           this.activeMs += performance.now() - this.activeSince;
@@ -322,6 +328,15 @@ export class RunController {
           this.activeSince = performance.now();
           this.setState('running');
         }
+        const next = await generations.next();
+        if (id !== this.runId) {
+          await generations.return();
+          return;
+        }
+        if (next.done) break;
+        this.evaluationsSaved = next.value.saved;
+        await this.report(pool, next.value, settings, id, evolution.trial);
+        if (id !== this.runId) return;
       }
       this.activeMs += performance.now() - this.activeSince;
       this.ended = run;
@@ -426,6 +441,7 @@ export class RunController {
     this.pauseRequested = false;
     this.ended = null;
     this.lastCheckpoint = null;
+    this.lastResumable = null;
     this.history = new RunHistory(0);
     this.bestCode = '';
     this.bestMetrics = null;
@@ -519,6 +535,7 @@ export class RunController {
       checkpoint: result.next ? checkpointOf(settings, { generation: result.generation + 1, population: result.next }, this.history, bestCode, this.evolution, generations) : null,
     };
     this.lastCheckpoint = event.checkpoint;
+    if (event.checkpoint) this.lastResumable = event.checkpoint;
     for (const l of this.listeners) l.generation?.(event);
   }
 

@@ -5,6 +5,7 @@ import * as Comlink from 'comlink';
 import type { LineupWorkerApi } from '../worker/lineup-worker';
 import { startCanvasView } from '../../lib/canvas-worker';
 import { kernelFacts, type FrameLayout } from '../../lib/kernel-facts';
+import { frameSeconds } from '../../walker/shared/next-frame';
 
 export interface LineupWalk {
   frames: Float64Array;
@@ -47,7 +48,7 @@ async function pageBackend(canvas: HTMLCanvasElement, width: number, height: num
   let last = performance.now();
   let raf = 0;
   const loop = (now: number): void => {
-    if (visible) scene.advance(Math.min(0.1, Math.max(0, (now - last) / 1000)));
+    if (visible) scene.advance(frameSeconds(now, last));
     last = now;
     raf = requestAnimationFrame(loop);
   };

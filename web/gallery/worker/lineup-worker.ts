@@ -3,7 +3,7 @@
 import * as Comlink from 'comlink';
 import { LineupScene } from '../shared/lineup-scene';
 import type { FrameLayout } from '../../lib/kernel-facts';
-import { nextFrame } from '../../walker/shared/next-frame';
+import { frameSeconds, nextFrame } from '../../walker/shared/next-frame';
 
 let scene: LineupScene | null = null;
 let last = 0;
@@ -14,7 +14,7 @@ let visible = true;
 function loop(now: number): void {
   if (!scene) return;
   if (visible && now - last >= minFrameMs) {
-    scene.advance(Math.min(0.1, Math.max(0, (now - last) / 1000)));
+    scene.advance(frameSeconds(now, last));
     last = now;
   } else if (!visible) {
     last = now;

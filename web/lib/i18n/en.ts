@@ -101,7 +101,7 @@ export const en = {
   discardRun: 'Discard',
   workerRedone: 'A worker stopped; its work was redone (the result is unchanged).',
   excludedNone: 'No individual excluded',
-  excludedSummary: 'Left out in generation {g}: {fell} fell, {blew} broke the simulation, {sank} put a foot into the ground',
+  excludedSummary: 'Left out in generation {g}: {list}',
   settingClamped: '{field} {value} from the link is outside {min}–{max}; using {used}.',
   // Export menu (web/export/page/menu.ts)
   export: 'Export',
@@ -408,6 +408,15 @@ export const en = {
   embedSizeLabel: 'Size',
   embedPreview: 'Preview',
   embedPreviewTitle: 'Preview of the embedded sanwalk',
+  // The cards' own messages: a rename and a Reset, each with its Undo.
+  savedRenamed: 'Renamed “{from}” to “{to}”.',
+  runResetDone: 'The run was reset at generation {g} of {n}.',
+  // One vocabulary for the fates (the population view's legend and Progress's left-out line).
+  fateCount: '{n} {fate}',
+  fateListSeparator: ', ',
+  // Why the share bar's buttons are greyed.
+  shareWhyNoGait: 'Share gait and Evolve from here need a gait from a run or a shared link; the example walk is the page’s own. Press Evolve to grow one.',
+  shareWhyRunning: 'Evolve from here waits for the run to be paused or to end.',
 } as const;
 
 export type MessageKey = keyof typeof en;

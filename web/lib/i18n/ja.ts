@@ -100,7 +100,7 @@ export const ja: Record<MessageKey, string> = {
   discardRun: '破棄',
   workerRedone: 'ワーカーが停止したため、その計算をやり直しました (結果は変わりません)。',
   excludedNone: '除外された個体はありません',
-  excludedSummary: '第 {g} 世代の除外: 転倒 {fell}・シミュレーション破綻 {blew}・足が地面にめり込んだ {sank}',
+  excludedSummary: '第 {g} 世代の除外: {list}',
   settingClamped: 'リンクの{field} {value} は {min}–{max} の範囲外のため、{used} を使います。',
   export: '書き出し',
   exportForGait: '表示中の歩行をアニメーションツール用に書き出します。',
@@ -400,4 +400,13 @@ export const ja: Record<MessageKey, string> = {
   embedSizeLabel: '大きさ',
   embedPreview: 'プレビュー',
   embedPreviewTitle: '埋め込んだ sanwalk のプレビュー',
+  // カード内のメッセージ: 名前の変更とリセット（どちらも元に戻せる）。
+  savedRenamed: '「{from}」の名前を「{to}」に変えました。',
+  runResetDone: '第 {g} / {n} 世代で実行をリセットしました。',
+  // 運命の言葉をひとつに（個体群の凡例と進行状況の除外の行）。
+  fateCount: '{fate} {n}',
+  fateListSeparator: '・',
+  // 共有バーのボタンが灰色の理由。
+  shareWhyNoGait: '「歩行を共有」と「ここから進化」には、実行か共有リンクの歩行が必要です。例の歩行はページに付属のものです。「進化開始」を押して歩行を育ててください。',
+  shareWhyRunning: '「ここから進化」は、実行を一時停止するか終わるまで待ちます。',
 };

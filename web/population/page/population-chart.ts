@@ -9,17 +9,15 @@ import { Metric } from '../../lib/kernel-facts';
 import { service } from '../../evolve/page/service';
 import { el } from '../../lib/dom';
 import { errorMessage } from '../../lib/errors';
-import { onLangChange, t, type MessageKey } from '../../lib/i18n';
+import { onLangChange, t } from '../../lib/i18n';
 import { startCanvasView } from '../../lib/canvas-worker';
 import { followWidth } from '../../chart/page/follow-width';
-import { FATE_COLORS, FATE_COUNT, type PopulationGeneration, type PopulationLabels } from '../shared/population-draw';
+import { FATE_COLORS, FATE_COUNT, FATE_KEYS, FATE_SHAPES, shapePath } from '../../lib/fates';
+import type { PopulationGeneration, PopulationLabels } from '../shared/population-draw';
 import type { ChartSize } from '../../chart/shared/drawing';
 import type { PopulationStatus } from '../shared/population-renderer';
 import type { PopulationWorkerApi } from '../worker/population-worker';
-
-/** The page's words for the kernel's fates, in its code order (`fateName`: walks, not yet a walk,
- *  fell, knee buckled, foot in the ground, broke the simulation; a unit test holds the order). */
-const FATE_KEYS: readonly MessageKey[] = ['fateWalks', 'fateNotYet', 'fateFell', 'fateKnee', 'fateSank', 'fateBroke'];
+import './population.css';
 
 interface Backend {
   reset(target: number): unknown;
@@ -151,9 +149,9 @@ export class PopulationChart {
     );
     const items = FATE_KEYS.map((key, fate) => {
       const li = el('li', '');
-      const swatch = el('span', 'population-swatch', li);
-      swatch.style.background = FATE_COLORS[fate]!;
-      li.append(s.generation > 0 ? `${t(key)} ${c[fate] ?? 0}` : t(key));
+      li.dataset.fate = String(fate);
+      li.append(fateMarker(fate));
+      li.append(s.generation > 0 ? t('fateCount', { fate: t(key), n: c[fate] ?? 0 }) : t(key));
       return li;
     });
     const elites = el('li', '');
@@ -195,4 +193,28 @@ export class PopulationChart {
       return null;
     }
   }
+}
+
+const SVG = 'http://www.w3.org/2000/svg';
+
+/** A fate's marker in the legend: its shape in its colour, as the dots are drawn. */
+function fateMarker(fate: number): SVGSVGElement {
+  const svg = document.createElementNS(SVG, 'svg');
+  svg.setAttribute('class', 'population-marker');
+  svg.setAttribute('viewBox', '0 0 12 12');
+  svg.setAttribute('width', '12');
+  svg.setAttribute('height', '12');
+  svg.setAttribute('aria-hidden', 'true');
+  const shape = FATE_SHAPES[fate]!;
+  svg.dataset.shape = shape;
+  const path = document.createElementNS(SVG, 'path');
+  path.setAttribute('d', shapePath(shape, 6, 6, 5));
+  const color = FATE_COLORS[fate]!;
+  if (shape === 'ring') {
+    path.setAttribute('fill', 'none');
+    path.setAttribute('stroke', color);
+    path.setAttribute('stroke-width', '1.8');
+  } else path.setAttribute('fill', color);
+  svg.append(path);
+  return svg;
 }

@@ -1,13 +1,14 @@
 // The population view's drawing, the same in its worker and on the page: one generation's
-// individuals as dots, step length (x) against fitness (y), coloured by what became of them in
-// their trial (the kernel's fate), elites ringed, the person's picks drawn as diamonds, the target
+// individuals as dots, step length (x) against fitness (y), coloured and shaped by what became of
+// them in their trial (the kernel's fate, lib/fates.ts), elites ringed, the person's picks drawn as diamonds, the target
 // step length as a dashed line. Pure canvas calls; the words come from the page.
 import type { Context2D } from '../../chart/shared/draw';
+import { FATE_COLORS, FATE_COUNT, FATE_SHAPES, shapeCorners } from '../../lib/fates';
 
-/** The kernel's fate codes in order (kernel::population::Fate): their colours, colour-blind safe
- *  (Okabe-Ito), and each one's marker shape so the legend does not rest on colour alone. */
-export const FATE_COLORS = ['#009e73', '#0072b2', '#e69f00', '#d55e00', '#8c6d31', '#cc79a7'] as const;
-export const FATE_COUNT = FATE_COLORS.length;
+export { FATE_COLORS, FATE_COUNT } from '../../lib/fates';
+
+/** A dot's radius (px). */
+const MARKER_R = 3;
 
 /** One generation as the view holds it. */
 export interface PopulationGeneration {
@@ -111,19 +112,34 @@ export function drawPopulation(ctx: Context2D, width: number, height: number, g:
     return;
   }
   const n = g.fates.length;
-  // The fallen first, the walks last, so the few that walk are never hidden under the many.
-  ctx.globalAlpha = 0.7;
+  // The fallen first, the walks last, so the few that walk are never hidden under the many. One
+  // path per fate: a thousand dots are a few fills.
+  ctx.globalAlpha = 0.75;
+  ctx.lineWidth = 1.3;
   for (let fate = FATE_COUNT - 1; fate >= 0; fate--) {
-    if (fate === 1) continue;
-    ctx.fillStyle = FATE_COLORS[fate]!;
-    for (let i = 0; i < n; i++) if (g.fates[i] === fate) ctx.fillRect(sx(g.xy[2 * i]!) - 2, sy(g.xy[2 * i + 1]!) - 2, 4, 4);
-  }
-  for (const fate of [1, 0]) {
-    ctx.fillStyle = FATE_COLORS[fate]!;
+    const shape = FATE_SHAPES[fate]!;
+    const corners = shapeCorners(shape);
+    ctx.beginPath();
     for (let i = 0; i < n; i++) {
       if (g.fates[i] !== fate) continue;
-      ctx.beginPath();
-      ctx.arc(sx(g.xy[2 * i]!), sy(g.xy[2 * i + 1]!), 2.6, 0, 2 * Math.PI);
+      const x = sx(g.xy[2 * i]!);
+      const y = sy(g.xy[2 * i + 1]!);
+      if (corners) {
+        const [first, ...rest] = corners;
+        ctx.moveTo(x + MARKER_R * first![0], y + MARKER_R * first![1]);
+        for (const [cx, cy] of rest) ctx.lineTo(x + MARKER_R * cx, y + MARKER_R * cy);
+        ctx.closePath();
+      } else {
+        const r = shape === 'ring' ? MARKER_R * 0.8 : MARKER_R;
+        ctx.moveTo(x + r, y);
+        ctx.arc(x, y, r, 0, 2 * Math.PI);
+      }
+    }
+    if (shape === 'ring') {
+      ctx.strokeStyle = FATE_COLORS[fate]!;
+      ctx.stroke();
+    } else {
+      ctx.fillStyle = FATE_COLORS[fate]!;
       ctx.fill();
     }
   }

@@ -8,6 +8,7 @@ import { kernelFacts, type FrameLayout } from '../../lib/kernel-facts';
 import type { Playback, ViewReport, WalkerPart } from '../shared/playback';
 import { startCanvasView } from '../../lib/canvas-worker';
 import { forwardPointerEvents } from '../shared/pointer-proxy';
+import { frameSeconds } from '../shared/next-frame';
 import { mountViewBar, type ViewBar } from './view-bar';
 import { listenViewKeys, type ViewMove } from '../shared/view-keys';
 import './view.css';
@@ -69,7 +70,7 @@ async function pageBackend(canvas: HTMLCanvasElement, width: number, height: num
   let last = performance.now();
   let raf = 0;
   const loop = (now: number): void => {
-    scene.advance(Math.min(0.1, Math.max(0, (now - last) / 1000)));
+    scene.advance(frameSeconds(now, last));
     last = now;
     raf = requestAnimationFrame(loop);
   };

@@ -6,7 +6,7 @@ import { WalkerScene, type Playback } from '../shared/scene';
 import { ElementProxy, type ForwardedEvent } from '../shared/pointer-proxy';
 import type { ViewMove } from '../shared/view-keys';
 import type { WalkerPart } from '../shared/playback';
-import { nextFrame } from '../shared/next-frame';
+import { frameSeconds, nextFrame } from '../shared/next-frame';
 
 let scene: WalkerScene | null = null;
 /** What the orbit controls listen on: the page forwards the canvas's pointer events to it. */
@@ -18,7 +18,7 @@ let minFrameMs = 0;
 function loop(now: number): void {
   if (!scene) return;
   if (now - last >= minFrameMs) {
-    const dt = Math.min(0.1, Math.max(0, (now - last) / 1000));
+    const dt = frameSeconds(now, last);
     last = now;
     scene.advance(dt);
   }
