@@ -158,14 +158,14 @@ describe('a slip is undone', () => {
     await item.locator('button[data-action="delete"]').click();
     await page.waitForFunction((n) => document.querySelectorAll('#saved-list .saved-item').length === n, before, { timeout: 10_000 });
     // The message sits in the Saved gaits card and names what went.
-    const undo = page.locator('.saved .saved-undo');
+    const undo = page.locator('.saved #saved-message .card-message-line');
     await expect(undo.isVisible()).resolves.toBe(true);
     await expect(undo.textContent()).resolves.toContain(`Deleted “${saved.name}”.`);
-    await page.locator('#b-saved-undo').click();
+    await undo.locator('.card-message-undo').click();
     await page.waitForFunction((n) => document.querySelectorAll('#saved-list .saved-item').length === n + 1, before, { timeout: 10_000 });
     const back = page.locator('#saved-list .saved-item').first();
     expect({ code: await back.getAttribute('data-code'), name: await back.locator('.saved-name').textContent() }).toEqual(saved);
-    await expect(undo.isHidden()).resolves.toBe(true);
+    await expect(undo.count()).resolves.toBe(0);
     await page.close();
   });
 });
