@@ -1,0 +1,236 @@
+// The smaller things a class trips on, in Chromium: playback follows the clock on a slow
+// renderer; Progress and the population view tell a generation's fates in the same words (EN
+// and JA), each fate with its own marker shape and colour; the paper's Run button is styled as
+// the page's; greyed share buttons say why; a shared link's view says it is loading the walk.
+import type { Page, Worker } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { exampleWalk } from '../../scripts/example-walk.mjs';
+import { openSite, status, waitForShared, waitForState, type Site } from '../support/browser';
+import { ROOT } from '../support/kernel-node';
+
+const EXAMPLE = exampleWalk(ROOT).example!;
+
+let site: Site;
+
+beforeAll(async () => {
+  site = await openSite();
+});
+
+afterAll(async () => {
+  await site?.close();
+});
+
+type Played = { hasGait: boolean; playing: boolean; time: number; duration: number; speed: number };
+
+function playback(page: Page): Promise<Played | null> {
+  return page.evaluate(() => (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<Played | null> } }).__sanwalkTest.viewPlayback());
+}
+
+describe('playback by the clock', () => {
+  it('at a forced 10 frames/s, 10 s of clock play 10 s of walk (within 2%)', async () => {
+    const page = await site.context.newPage();
+    // A small view, so the software renderer keeps up with ten frames a second on a busy machine.
+    await page.setViewportSize({ width: 640, height: 480 });
+    // The walker's scene draws in its worker: its frame clock is held to ten frames a second
+    // (the next frame a tenth of a second after the last, or later), counting the frames it
+    // gives and keeping the clock of the last.
+    const render = new Promise<Worker>((resolve) => page.on('worker', (w) => w.url().includes('render-worker') && resolve(w)));
+    await page.goto(`${site.server.url}?lang=en`);
+    await waitForState(page, ['ready'], 60_000);
+    const worker = await render;
+    await worker.evaluate(() => {
+      const scope = self as unknown as { requestAnimationFrame: (cb: (t: number) => void) => number; __frames: number; __lastNow: number };
+      scope.__frames = 0;
+      scope.__lastNow = performance.now();
+      scope.requestAnimationFrame = (cb) =>
+        setTimeout(
+          () => {
+            scope.__frames++;
+            scope.__lastNow = performance.now();
+            cb(scope.__lastNow);
+          },
+          Math.max(0, scope.__lastNow + 100 - performance.now()),
+        ) as unknown as number;
+    });
+    await page.waitForFunction(
+      async () => {
+        const p = await (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<Played | null> } }).__sanwalkTest.viewPlayback();
+        // A window of 10 s that the walk's end (and its loop back) does not cut.
+        return p !== null && p.hasGait && p.playing && p.time > 0.2 && p.time + 11 < p.duration;
+      },
+      undefined,
+      { timeout: 90_000, polling: 200 },
+    );
+    // The walk's time and the clock of the frame that set it: read between two looks at the
+    // frame count that agree (no frame came between).
+    const frameNow = () => worker.evaluate(() => [(self as unknown as { __frames: number }).__frames, (self as unknown as { __lastNow: number }).__lastNow] as const);
+    const atFrame = async (): Promise<{ walk: number; clock: number; frame: number }> => {
+      for (;;) {
+        const [frame, now] = await frameNow();
+        const p = (await playback(page))!;
+        const [after] = await frameNow();
+        if (after === frame) return { walk: p.time, clock: now, frame };
+      }
+    };
+    const start = await atFrame();
+    await page.waitForTimeout(10_000);
+    const end = await atFrame();
+    const frames = end.frame - start.frame;
+    const clockSeconds = (end.clock - start.clock) / 1000;
+    const walkSeconds = end.walk - start.walk;
+    console.log(`10 frames/s forced: ${frames} frames in ${clockSeconds.toFixed(2)} s of clock (${(frames / clockSeconds).toFixed(1)} frames/s); walk advanced ${walkSeconds.toFixed(2)} s (${((walkSeconds / clockSeconds - 1) * 100).toFixed(2)}%)`);
+    // No more than ten frames a second (fewer when the machine is busy: the walk keeps time).
+    expect(frames / clockSeconds).toBeLessThan(10.5);
+    expect(frames).toBeGreaterThan(30);
+    expect(Math.abs(walkSeconds / clockSeconds - 1)).toBeLessThan(0.02);
+    await page.close();
+  });
+});
+
+describe('one vocabulary for fates', () => {
+  async function seen(page: Page): Promise<{ progress: string; legend: Record<string, string> }> {
+    return page.evaluate(() => ({
+      progress: document.querySelector('#p-excluded')?.textContent ?? '',
+      legend: Object.fromEntries([...document.querySelectorAll<HTMLElement>('.population-legend li[data-fate]')].map((li) => [li.dataset.fate!, li.textContent ?? ''])),
+    }));
+  }
+
+  it('Progress and the population view count a run’s left-out walkers alike, in the same words, in EN and JA', async () => {
+    const page = await site.context.newPage();
+    await page.goto(`${site.server.url}?lang=en&step=0.5&pop=40&gens=2&seed=3&workers=1&autostart=1`);
+    const s = await waitForState(page, ['done'], 240_000);
+    await page.waitForFunction(() => (window as unknown as { __sanwalkCourse: { population: { generation: number } } }).__sanwalkCourse.population.generation === 2, undefined, { timeout: 30_000 });
+    await page.waitForFunction(() => document.querySelector('#p-excluded')?.textContent?.includes('generation 2'), undefined, { timeout: 10_000 });
+    const excluded = (s.history[s.history.length - 1] as unknown as { excluded: number[] }).excluded.slice(1).reduce((a, b) => a + b, 0);
+    expect(excluded).toBeGreaterThan(0);
+    for (const lang of ['en', 'ja']) {
+      await page.selectOption('#lang', lang);
+      await page.waitForFunction((l) => document.documentElement.lang === l, lang, { timeout: 10_000 });
+      await page.waitForTimeout(200);
+      const { progress, legend } = await seen(page);
+      console.log(`${lang}: Progress "${progress}"; population legend ${JSON.stringify(legend)}`);
+      // Each left-out fate (fell, knee buckled, foot in the ground, broke the simulation) is in
+      // Progress exactly as the legend gives it, with the same count.
+      let counted = 0;
+      for (const fate of ['2', '3', '4', '5']) {
+        const item = legend[fate]!.trim();
+        expect(item).toMatch(/\d/);
+        expect(progress).toContain(item);
+        counted += Number(/\d+/.exec(item)![0]);
+      }
+      expect(counted).toBe(excluded);
+    }
+    await page.close();
+  });
+
+  it('the legend’s fate markers differ in shape and in colour', async () => {
+    const page = await site.context.newPage();
+    await page.goto(`${site.server.url}?lang=en`);
+    await waitForState(page, ['ready'], 60_000);
+    await page.waitForFunction(() => document.querySelectorAll('.population-legend li[data-fate] svg').length === 6, undefined, { timeout: 30_000 });
+    const markers = await page.evaluate(() =>
+      [...document.querySelectorAll('.population-legend li[data-fate] svg')].map((svg) => {
+        const path = svg.querySelector('path')!;
+        const box = svg.getBoundingClientRect();
+        return { shape: (svg as SVGElement).dataset.shape ?? '', d: path.getAttribute('d') ?? '', color: path.getAttribute('fill') === 'none' ? path.getAttribute('stroke') : path.getAttribute('fill'), width: box.width };
+      }),
+    );
+    console.log(`legend markers: ${markers.map((m) => `${m.shape} ${m.color}`).join(', ')}`);
+    expect(new Set(markers.map((m) => m.shape)).size).toBe(6);
+    expect(new Set(markers.map((m) => m.d)).size).toBe(6);
+    expect(new Set(markers.map((m) => m.color)).size).toBe(6);
+    for (const m of markers) expect(m.width).toBeGreaterThan(6);
+    await page.close();
+  });
+});
+
+describe('buttons', () => {
+  it('“Run all five step lengths” is styled as the page’s buttons (the Evolve button’s look), not the browser’s', async () => {
+    const page = await site.context.newPage();
+    await page.goto(`${site.server.url}?lang=en`);
+    await waitForState(page, ['ready'], 60_000);
+    await page.waitForSelector('#b-paper', { state: 'attached', timeout: 30_000 });
+    const style = await page.evaluate(() => {
+      // The look, not the width: Evolve's side padding is its row's (four buttons in a grid).
+      const props = ['background-color', 'color', 'border-top-color', 'border-top-width', 'border-top-left-radius', 'font-weight', 'font-family', 'font-size', 'padding-top', 'cursor'];
+      const read = (e: Element) => Object.fromEntries(props.map((p) => [p, getComputedStyle(e).getPropertyValue(p)]));
+      // A button as the browser draws it, with none of the page's rules.
+      const frame = document.createElement('iframe');
+      document.body.append(frame);
+      const plain = frame.contentDocument!.createElement('button');
+      frame.contentDocument!.body.append(plain);
+      const out = { paper: read(document.querySelector('#b-paper')!), evolve: read(document.querySelector('#b-evolve')!), plain: read(plain), text: document.querySelector('#b-paper')!.textContent };
+      frame.remove();
+      return out;
+    });
+    console.log(`paper Run: ${JSON.stringify(style.paper)}; Evolve: ${JSON.stringify(style.evolve)}`);
+    expect(style.text).toBe('Run all five step lengths');
+    expect(style.paper).toEqual(style.evolve);
+    expect(style.paper['background-color']).not.toBe(style.plain['background-color']);
+    expect(style.paper['border-top-left-radius']).not.toBe(style.plain['border-top-left-radius']);
+    await page.close();
+  });
+
+  it('greyed Share gait and Evolve from here say why, as text and as their description', async () => {
+    const page = await site.context.newPage();
+    await page.goto(`${site.server.url}?lang=en`);
+    await waitForState(page, ['ready'], 60_000);
+    await page.waitForFunction((code) => (window as unknown as { __sanwalkCourse?: { example: string } }).__sanwalkCourse?.example === code, EXAMPLE.code, { timeout: 60_000 });
+    const greyed = async () =>
+      page.evaluate(() =>
+        ['#b-share-gait', '#b-evolve-from'].map((sel) => {
+          const b = document.querySelector<HTMLButtonElement>(sel)!;
+          const by = b.getAttribute('aria-describedby');
+          const why = by ? document.getElementById(by) : null;
+          return { disabled: b.disabled, title: b.title, why: why?.textContent ?? '', visible: why !== null && why.offsetParent !== null };
+        }),
+      );
+    for (const b of await greyed()) {
+      expect(b.disabled).toBe(true);
+      expect(b.why).toMatch(/need a gait from a run or a shared link; the example walk is the page’s own/);
+      expect(b.visible).toBe(true);
+      expect(b.title).toBe(b.why);
+    }
+    await page.selectOption('#lang', 'ja');
+    await page.waitForFunction(() => document.documentElement.lang === 'ja', undefined, { timeout: 10_000 });
+    for (const b of await greyed()) expect(b.why).toMatch(/例の歩行/);
+    await page.selectOption('#lang', 'en');
+    // With a run's gait, Share gait is no longer greyed, and says no reason.
+    await page.locator('#f-pop').fill('20');
+    await page.locator('#f-gens').fill('1');
+    await page.locator('#b-evolve').click();
+    await waitForState(page, ['done'], 240_000);
+    await page.waitForFunction(() => !(document.querySelector('#b-share-gait') as HTMLButtonElement).disabled, undefined, { timeout: 10_000 });
+    const [gait, from] = await greyed();
+    expect(gait!.why).toBe('');
+    expect(gait!.title).toBe('');
+    expect(from!.disabled).toBe(false);
+    await expect(page.locator('#share-why').isHidden()).resolves.toBe(true);
+    await page.close();
+  });
+});
+
+describe('a shared link', () => {
+  it('says it is loading the shared walk until the walk is there, never that a run’s best will walk', async () => {
+    const page = await site.context.newPage();
+    // Every text the view's line shows, from the page's first moment.
+    await page.addInitScript(() => {
+      const seen: string[] = [];
+      (window as unknown as { __hudSeen: string[] }).__hudSeen = seen;
+      new MutationObserver(() => {
+        const text = document.querySelector('.view-hud')?.textContent ?? '';
+        if (text && seen[seen.length - 1] !== text) seen.push(text);
+      }).observe(document, { subtree: true, childList: true, characterData: true });
+    });
+    await page.goto(`${site.server.url}?lang=en#g=${EXAMPLE.code}`);
+    await waitForShared(page, EXAMPLE.code);
+    await page.waitForFunction(async () => (await (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<Played | null> } }).__sanwalkTest.viewPlayback())?.hasGait === true, undefined, { timeout: 60_000 });
+    await page.waitForFunction(() => /t = /.test(document.querySelector('.view-hud')?.textContent ?? ''), undefined, { timeout: 10_000 });
+    const texts = await page.evaluate(() => (window as unknown as { __hudSeen: string[] }).__hudSeen);
+    console.log(`the view's line said: ${texts.slice(0, 3).join(' | ')} …`);
+    expect(texts[0]).toBe('Loading the shared walk…');
+    expect(texts.some((x) => /first generation is evaluated/.test(x))).toBe(false);
+    expect((await status(page)).state).toBe('ready');
+    await page.close();
+  });
+});
