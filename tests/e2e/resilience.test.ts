@@ -62,12 +62,10 @@ describe('nothing lost, nothing crashes', () => {
     const history = s.history as unknown as { excluded: number[] }[];
     for (const h of history) expect(h.excluded.reduce((a, b) => a + b, 0)).toBe(40);
     const last = history[history.length - 1]!.excluded;
-    const fell = (last[1] ?? 0) + (last[2] ?? 0);
-    const blew = last[3] ?? 0;
     await page.waitForFunction(() => document.querySelector('#p-excluded')?.textContent?.includes('generation 2'), undefined, { timeout: 10_000 });
     const line = await page.locator('#p-excluded').textContent();
-    expect(line).toContain(`${fell} fell`);
-    expect(line).toContain(`${blew} broke the simulation`);
+    // By fate, in the population view's words: hip too low fell, knee too low knee buckled.
+    expect(line).toContain(`${last[1] ?? 0} fell, ${last[2] ?? 0} knee buckled, ${last[4] ?? 0} foot in the ground, ${last[3] ?? 0} broke the simulation`);
     // The kernel's reasons in plain words (fetched from a worker, so they may follow the counts
     // by a frame), with their counts.
     await page.waitForFunction(() => [...document.querySelectorAll('#p-excluded-detail li')].every((li) => !li.textContent?.startsWith('#')), undefined, { timeout: 10_000 });
