@@ -104,7 +104,9 @@ describe('undo for rename and Reset', () => {
       generation: s.generation,
       history: s.history.map((h) => [h.generation, h.best, h.mean, h.stepLength]),
       bestCode: s.bestCode,
-      chartPoints: await page.evaluate(async () => ((await (window as unknown as { __sanwalkTest: { chartDrawn(): Promise<{ points: number } | null> } }).__sanwalkTest.chartDrawn()) as { points?: number } | null)?.points ?? null),
+      chartPoints: await page.evaluate(
+        async () => ((await (window as unknown as { __sanwalkTest: { chartDrawn(): Promise<{ points: number } | null> } }).__sanwalkTest.chartDrawn()) as { points?: number } | null)?.points ?? null,
+      ),
       shown: await page.evaluate(() => (window as unknown as { __sanwalkShown: { code: string } }).__sanwalkShown.code),
       step: Number(await page.locator('#f-step').inputValue()),
     };
@@ -114,7 +116,11 @@ describe('undo for rename and Reset', () => {
     const page = await site.context.newPage();
     await page.goto(`${site.server.url}?lang=en&step=0.5&pop=30&gens=3&seed=5&workers=1&autostart=1`);
     await waitForState(page, ['done'], 240_000);
-    await page.waitForFunction(() => (window as unknown as { __sanwalkShown: { code: string } }).__sanwalkShown.code === (window as unknown as { __sanwalk: { bestCode: string } }).__sanwalk.bestCode, undefined, { timeout: 60_000 });
+    await page.waitForFunction(
+      () => (window as unknown as { __sanwalkShown: { code: string } }).__sanwalkShown.code === (window as unknown as { __sanwalk: { bestCode: string } }).__sanwalk.bestCode,
+      undefined,
+      { timeout: 60_000 },
+    );
     const before = await runSeen(page);
     expect(before.history).toHaveLength(3);
     await page.locator('#b-reset').click();

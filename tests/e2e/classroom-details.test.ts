@@ -56,7 +56,7 @@ describe('playback by the clock', () => {
       async () => {
         const p = await (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<Played | null> } }).__sanwalkTest.viewPlayback();
         // A window of 10 s that the walk's end (and its loop back) does not cut.
-        return p !== null && p.hasGait && p.playing && p.time > 0.2 && p.time + 11 < p.duration;
+        return p?.hasGait === true && p.playing && p.time > 0.2 && p.time + 11 < p.duration;
       },
       undefined,
       { timeout: 90_000, polling: 200 },
@@ -78,7 +78,9 @@ describe('playback by the clock', () => {
     const frames = end.frame - start.frame;
     const clockSeconds = (end.clock - start.clock) / 1000;
     const walkSeconds = end.walk - start.walk;
-    console.log(`10 frames/s forced: ${frames} frames in ${clockSeconds.toFixed(2)} s of clock (${(frames / clockSeconds).toFixed(1)} frames/s); walk advanced ${walkSeconds.toFixed(2)} s (${((walkSeconds / clockSeconds - 1) * 100).toFixed(2)}%)`);
+    console.log(
+      `10 frames/s forced: ${frames} frames in ${clockSeconds.toFixed(2)} s of clock (${(frames / clockSeconds).toFixed(1)} frames/s); walk advanced ${walkSeconds.toFixed(2)} s (${((walkSeconds / clockSeconds - 1) * 100).toFixed(2)}%)`,
+    );
     // No more than ten frames a second (fewer when the machine is busy: the walk keeps time).
     expect(frames / clockSeconds).toBeLessThan(10.5);
     expect(frames).toBeGreaterThan(30);
@@ -132,7 +134,12 @@ describe('one vocabulary for fates', () => {
       [...document.querySelectorAll('.population-legend li[data-fate] svg')].map((svg) => {
         const path = svg.querySelector('path')!;
         const box = svg.getBoundingClientRect();
-        return { shape: (svg as SVGElement).dataset.shape ?? '', d: path.getAttribute('d') ?? '', color: path.getAttribute('fill') === 'none' ? path.getAttribute('stroke') : path.getAttribute('fill'), width: box.width };
+        return {
+          shape: (svg as SVGElement).dataset.shape ?? '',
+          d: path.getAttribute('d') ?? '',
+          color: path.getAttribute('fill') === 'none' ? path.getAttribute('stroke') : path.getAttribute('fill'),
+          width: box.width,
+        };
       }),
     );
     console.log(`legend markers: ${markers.map((m) => `${m.shape} ${m.color}`).join(', ')}`);
@@ -224,7 +231,9 @@ describe('a shared link', () => {
     });
     await page.goto(`${site.server.url}?lang=en#g=${EXAMPLE.code}`);
     await waitForShared(page, EXAMPLE.code);
-    await page.waitForFunction(async () => (await (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<Played | null> } }).__sanwalkTest.viewPlayback())?.hasGait === true, undefined, { timeout: 60_000 });
+    await page.waitForFunction(async () => (await (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<Played | null> } }).__sanwalkTest.viewPlayback())?.hasGait === true, undefined, {
+      timeout: 60_000,
+    });
     await page.waitForFunction(() => /t = /.test(document.querySelector('.view-hud')?.textContent ?? ''), undefined, { timeout: 10_000 });
     const texts = await page.evaluate(() => (window as unknown as { __hudSeen: string[] }).__hudSeen);
     console.log(`the view's line said: ${texts.slice(0, 3).join(' | ')} …`);
