@@ -178,6 +178,26 @@ describe('buttons', () => {
     await page.close();
   });
 
+  it('“Run all five step lengths” with a setting to fix says so in its own card, not at the page’s top', async () => {
+    const page = await site.context.newPage();
+    await page.goto(`${site.server.url}?lang=en`);
+    await waitForState(page, ['ready'], 60_000);
+    await page.locator('#f-pop').fill('5');
+    await page.locator('#b-paper').click();
+    const message = page.locator('.paper-card #paper-message .card-message-line');
+    await expect(message.textContent()).resolves.toContain('Fix the highlighted settings to evolve.');
+    await expect(message.isVisible()).resolves.toBe(true);
+    await expect(page.locator('#messages').textContent()).resolves.not.toContain('Fix the highlighted');
+    // The Run button keeps the focus: Escape there closes the card's message; × does too.
+    await page.keyboard.press('Escape');
+    await expect(message.count()).resolves.toBe(0);
+    await page.locator('#b-paper').click();
+    await expect(message.count()).resolves.toBe(1);
+    await page.locator('#paper-message .dismiss').click();
+    await expect(message.count()).resolves.toBe(0);
+    await page.close();
+  });
+
   it('greyed Share gait and Evolve from here say why, as text and as their description', async () => {
     const page = await site.context.newPage();
     await page.goto(`${site.server.url}?lang=en`);

@@ -118,13 +118,12 @@ export function mountSharing(parts: PageParts, gallery: () => GalleryPanel | nul
 }
 
 /** The gallery of distinct walks and paper mode, below the chart (web/gallery, web/paper). */
-export function mountWalks({ controller, form, run, shown, messages }: PageParts, walkLink: ManyWalksHooks['walkLink']): GalleryPanel {
+export function mountWalks({ controller, form, run, shown }: PageParts, walkLink: ManyWalksHooks['walkLink']): GalleryPanel {
   return mountManyWalks($('chart').closest<HTMLElement>('.stage')!, {
     controller,
     run: () => run.settings,
     walkLink,
     budget: () => form.validate(),
     showLarge: (genome, title, code, target) => shown.showPinned(genome, code, title, target),
-    message: (text) => messages.show(text),
   });
 }

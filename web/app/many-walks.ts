@@ -8,6 +8,7 @@ import { service } from '../evolve/page/service';
 import type { RunOfGallery } from '../gallery/page/links';
 import { drawCycleThumb } from '../chart/page/cycle-chart';
 import { walkLineup } from '../gallery/page/lineup-show';
+import { CardMessage } from '../lib/card-message';
 
 export interface ManyWalksHooks {
   controller: RunController;
@@ -19,7 +20,23 @@ export interface ManyWalksHooks {
   budget(): (PaperBudget & { workers: number; target: number }) | null;
   /** Shows a genome in the main view (it becomes the gait Save and Export act on). */
   showLarge(genome: Uint8Array, title: string, code: string, target: number): Promise<void>;
-  message(text: string): void;
+}
+
+/** A card's message line, under its title: what went wrong in that card is said there. */
+function cardMessage(host: HTMLElement, id: string): (text: string) => void {
+  const message = new CardMessage(host, id);
+  let placed = false;
+  return (text) => {
+    if (!placed) {
+      // After the card's head (its title's row), or first in the card.
+      const title = host.querySelector('h2');
+      const head = title && title.parentElement !== host ? title.parentElement : title;
+      if (head) head.after(message.element);
+      else host.prepend(message.element);
+      placed = true;
+    }
+    message.show(text, { error: true });
+  };
 }
 
 /** Returns the gallery card (share reads the finished run's walks from it, through the app). */
@@ -27,12 +44,14 @@ export function mountManyWalks(stage: HTMLElement, hooks: ManyWalksHooks): Galle
   const galleryHost = document.createElement('article');
   const paperHost = document.createElement('article');
   stage.append(galleryHost, paperHost);
+  const galleryMessage = cardMessage(galleryHost, 'gallery-message');
+  const paperMessage = cardMessage(paperHost, 'paper-message');
   const gallery = mountGallery(galleryHost, {
     controller: hooks.controller,
     run: hooks.run,
     walkLink: hooks.walkLink,
     showLarge: (genome, title, code) => hooks.showLarge(genome, title, code, hooks.run()?.target ?? hooks.budget()?.target ?? 0.5),
-    message: hooks.message,
+    message: galleryMessage,
     // Each walk's gait cycle is drawn by the chart's code (capabilities meet only here).
     drawCycle: (canvas, cycle, label) => drawCycleThumb(canvas, cycle, label),
   });
@@ -45,7 +64,7 @@ export function mountManyWalks(stage: HTMLElement, hooks: ManyWalksHooks): Galle
     controller: hooks.controller,
     budget: hooks.budget,
     showLarge: hooks.showLarge,
-    message: hooks.message,
+    message: paperMessage,
     drawCycle: (canvas, cycle, label) => drawCycleThumb(canvas, cycle, label),
     // The gallery's lineup shows the paper's walkers too.
     lineup: walkLineup,
