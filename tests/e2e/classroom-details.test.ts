@@ -262,4 +262,13 @@ describe('a shared link', () => {
     expect((await status(page)).state).toBe('ready');
     await page.close();
   });
+
+  it('a damaged link’s view stops saying it is loading once the link is refused', async () => {
+    const page = await site.context.newPage();
+    await page.goto(`${site.server.url}?lang=en#g=${EXAMPLE.code.slice(0, 30)}`);
+    await page.waitForFunction(() => (window as unknown as { __sanwalkShare?: { error: string } }).__sanwalkShare?.error, undefined, { timeout: 60_000 });
+    await page.waitForFunction(() => document.querySelector('.view-hud')?.textContent === 'The best gait walks here once the first generation is evaluated.', undefined, { timeout: 10_000 });
+    await expect(page.locator('#messages .message').first().textContent()).resolves.toMatch(/wrong length/);
+    await page.close();
+  });
 });

@@ -113,6 +113,7 @@ export function mountSharing(parts: PageParts, gallery: () => GalleryPanel | nul
     },
     evolve: (from) => controls.evolve(from),
     message: (text) => messages.show(text),
+    linkFailed: () => shown.linkFailedToLoad(),
     doneGallery: () => gallery()?.doneGallery() ?? Promise.resolve([]),
   });
 }

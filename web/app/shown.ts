@@ -48,6 +48,8 @@ export interface ShownWalk {
 
 export class GaitOnShow {
   view: WalkerView | null = null;
+  /** A shared link failed to load: no walk is on its way from it (the view says so once made). */
+  private linkFailed = false;
   viewState: ShownStatus['view'] = 'starting';
   /** Resolves once the view started or could not. */
   readonly viewSettled: Promise<void>;
@@ -81,6 +83,7 @@ export class GaitOnShow {
       (v) => {
         this.view = v;
         this.viewState = 'shown';
+        if (this.linkFailed) v.linkPending = false;
         v.onPlayback((p) => this.cycleChart.cursor(p.phase));
         const p = this.pending;
         if (p) v.show(p.frames, VIEW_FPS, p.steps, p.title);
@@ -91,6 +94,12 @@ export class GaitOnShow {
         noViewNote(viewHost);
       },
     );
+  }
+
+  /** The page's shared link could not be opened: the view no longer says its walk is loading. */
+  linkFailedToLoad(): void {
+    this.linkFailed = true;
+    if (this.view) this.view.linkPending = false;
   }
 
   /** Forgets the shown walk's numbers (a new run, Reset, another gait coming); a run's next best

@@ -30,6 +30,8 @@ export interface ShareHost {
   /** Starts a run with the form's settings; `from` gives its generation 0. */
   evolve(from?: RunCheckpoint): void;
   message(text: string): void;
+  /** A link (the page's or a message's) could not be opened: no walk is on its way from it. */
+  linkFailed(): void;
   /** The finished run's distinct walks for `sanwalk:done` (`[{link, metrics}]`, fittest first),
    *  from the gallery card: the app passes it in, so share never reaches into the gallery. It is
    *  called on the 'done' state and waits for the gallery that state starts loading. */
@@ -388,6 +390,7 @@ class ShareCard {
       // What the form holds now: the link's own settings, if it had any, else the defaults.
       const linkSettings = [...new URLSearchParams(location.search).keys()].some((k) => k in KEY_TO_SETTING);
       host.message(fromPage ? `${message} ${t(linkSettings ? 'linkKeptSettings' : 'linkDefaults')}` : message);
+      host.linkFailed();
       this.status = Object.freeze({ ...this.status, error: message });
       this.post({ type: 'sanwalk:error', message });
       return;

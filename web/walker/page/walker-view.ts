@@ -104,6 +104,9 @@ export class WalkerView {
   private readonly playbackListeners = new Set<(p: Playback) => void>();
   private readonly stopKeys: () => void;
   bar: ViewBar | null = null;
+  /** Whether a shared link's walk is on its way (the page was opened with one, and it has not
+   *  failed to load): the line over the empty view says so rather than promise a run's best. */
+  linkPending = new URLSearchParams(location.hash.slice(1)).has('g') || new URLSearchParams(location.search).has('code');
 
   private constructor(
     private readonly container: HTMLElement,
@@ -262,10 +265,8 @@ export class WalkerView {
     const p = await this.backend.playback();
     this.last = p;
     for (const listener of this.playbackListeners) listener(p);
-    // Before any gait: a shared link's walk is on its way (the page was opened with one), else
-    // the run's best will walk here.
-    const linked = new URLSearchParams(location.hash.slice(1)).has('g') || new URLSearchParams(location.search).has('code');
-    this.hud.textContent = p.hasGait ? `${this.title}  ·  t = ${p.time.toFixed(1)} s  ·  ${t('stance')} ${p.stance}` : t(linked ? 'loadingSharedWalk' : 'noGaitYet');
+    // Before any gait: a shared link's walk is on its way, else the run's best will walk here.
+    this.hud.textContent = p.hasGait ? `${this.title}  ·  t = ${p.time.toFixed(1)} s  ·  ${t('stance')} ${p.stance}` : t(this.linkPending ? 'loadingSharedWalk' : 'noGaitYet');
   }
 
   dispose(): void {
