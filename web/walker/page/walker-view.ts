@@ -8,6 +8,7 @@ import { kernelFacts, type FrameLayout } from '../../lib/kernel-facts';
 import type { Playback, ViewReport, WalkerPart } from '../shared/playback';
 import { startCanvasView } from '../../lib/canvas-worker';
 import { forwardPointerEvents } from '../shared/pointer-proxy';
+import { frameSeconds } from '../shared/next-frame';
 import { mountViewBar, type ViewBar } from './view-bar';
 import { listenViewKeys, type ViewMove } from '../shared/view-keys';
 import './view.css';
@@ -69,7 +70,7 @@ async function pageBackend(canvas: HTMLCanvasElement, width: number, height: num
   let last = performance.now();
   let raf = 0;
   const loop = (now: number): void => {
-    scene.advance(Math.min(0.1, Math.max(0, (now - last) / 1000)));
+    scene.advance(frameSeconds(now, last));
     last = now;
     raf = requestAnimationFrame(loop);
   };
@@ -103,6 +104,9 @@ export class WalkerView {
   private readonly playbackListeners = new Set<(p: Playback) => void>();
   private readonly stopKeys: () => void;
   bar: ViewBar | null = null;
+  /** Whether a shared link's walk is on its way (the page was opened with one, and it has not
+   *  failed to load): the line over the empty view says so rather than promise a run's best. */
+  linkPending = new URLSearchParams(location.hash.slice(1)).has('g') || new URLSearchParams(location.search).has('code');
 
   private constructor(
     private readonly container: HTMLElement,
@@ -261,10 +265,8 @@ export class WalkerView {
     const p = await this.backend.playback();
     this.last = p;
     for (const listener of this.playbackListeners) listener(p);
-    // Before any gait: a shared link's walk is on its way (the page was opened with one), else
-    // the run's best will walk here.
-    const linked = new URLSearchParams(location.hash.slice(1)).has('g') || new URLSearchParams(location.search).has('code');
-    this.hud.textContent = p.hasGait ? `${this.title}  ·  t = ${p.time.toFixed(1)} s  ·  ${t('stance')} ${p.stance}` : t(linked ? 'loadingSharedWalk' : 'noGaitYet');
+    // Before any gait: a shared link's walk is on its way, else the run's best will walk here.
+    this.hud.textContent = p.hasGait ? `${this.title}  ·  t = ${p.time.toFixed(1)} s  ·  ${t('stance')} ${p.stance}` : t(this.linkPending ? 'loadingSharedWalk' : 'noGaitYet');
   }
 
   dispose(): void {
