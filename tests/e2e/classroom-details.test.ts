@@ -20,7 +20,7 @@ afterAll(async () => {
   await site?.close();
 });
 
-type Played = { hasGait: boolean; playing: boolean; time: number; duration: number; speed: number };
+type Played = { hasGait: boolean; playing: boolean; time: number; clock: number; duration: number; speed: number };
 
 function playback(page: Page): Promise<Played | null> {
   return page.evaluate(() => (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<Played | null> } }).__sanwalkTest.viewPlayback());
@@ -39,14 +39,14 @@ describe('playback by the clock', () => {
     await waitForState(page, ['ready'], 60_000);
     const worker = await render;
     await worker.evaluate(() => {
-      const scope = self as unknown as { requestAnimationFrame: (cb: (t: number) => void) => number; __frames: number; __lastNow: number };
-      scope.__frames = 0;
+      const scope = self as unknown as { requestAnimationFrame: (cb: (t: number) => void) => number; __clocks: number[]; __lastNow: number };
+      scope.__clocks = [];
       scope.__lastNow = performance.now();
       scope.requestAnimationFrame = (cb) =>
         setTimeout(
           () => {
-            scope.__frames++;
             scope.__lastNow = performance.now();
+            scope.__clocks.push(scope.__lastNow);
             cb(scope.__lastNow);
           },
           Math.max(0, scope.__lastNow + 100 - performance.now()),
@@ -55,27 +55,23 @@ describe('playback by the clock', () => {
     await page.waitForFunction(
       async () => {
         const p = await (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<Played | null> } }).__sanwalkTest.viewPlayback();
-        // A window of 10 s that the walk's end (and its loop back) does not cut.
-        return p?.hasGait === true && p.playing && p.time > 0.2 && p.time + 11 < p.duration;
+        // A window of 10 s, and the time the reports take on a busy machine, that the walk's end (and its loop back) does not cut.
+        return p?.hasGait === true && p.playing && p.time > 0.2 && p.time + 14 < p.duration;
       },
       undefined,
       { timeout: 90_000, polling: 200 },
     );
-    // The walk's time and the clock of the frame that set it: read between two looks at the
-    // frame count that agree (no frame came between).
-    const frameNow = () => worker.evaluate(() => [(self as unknown as { __frames: number }).__frames, (self as unknown as { __lastNow: number }).__lastNow] as const);
-    const atFrame = async (): Promise<{ walk: number; clock: number; frame: number }> => {
-      for (;;) {
-        const [frame, now] = await frameNow();
-        const p = (await playback(page))!;
-        const [after] = await frameNow();
-        if (after === frame) return { walk: p.time, clock: now, frame };
-      }
+    // The walk's time and the clock of the frame that set it, in one report (Playback.clock), so
+    // however slowly a busy machine answers, the two belong together.
+    const atFrame = async (): Promise<{ walk: number; clock: number }> => {
+      const p = (await playback(page))!;
+      return { walk: p.time, clock: p.clock };
     };
     const start = await atFrame();
     await page.waitForTimeout(10_000);
     const end = await atFrame();
-    const frames = end.frame - start.frame;
+    // The frames drawn between the two reports, by their clocks.
+    const frames = await worker.evaluate(([from, to]) => (self as unknown as { __clocks: number[] }).__clocks.filter((t) => t > from && t <= to).length, [start.clock, end.clock] as const);
     const clockSeconds = (end.clock - start.clock) / 1000;
     const walkSeconds = end.walk - start.walk;
     console.log(

@@ -70,7 +70,7 @@ async function pageBackend(canvas: HTMLCanvasElement, width: number, height: num
   let last = performance.now();
   let raf = 0;
   const loop = (now: number): void => {
-    scene.advance(frameSeconds(now, last));
+    scene.advance(frameSeconds(now, last), now);
     last = now;
     raf = requestAnimationFrame(loop);
   };

@@ -7,6 +7,9 @@
 export interface Playback {
   hasGait: boolean;
   time: number;
+  /** The frame clock (ms, the drawing thread's `performance.now()`) of the frame that put the
+   *  walk at `time`: read with it in one report, so the two always belong together. */
+  clock: number;
   duration: number;
   stance: 'L' | 'R';
   playing: boolean;

@@ -69,6 +69,8 @@ export class WalkerScene {
   private cameraX = 0;
   /** Real seconds since the last frame, for frame-rate independent camera smoothing. */
   private lastDt = 1 / 60;
+  /** The clock (ms) of the frame drawn last: what `playback()` says the walk's time belongs to. */
+  private clock = 0;
   /** Set when something changed that the next frame must draw. */
   private dirty = true;
   /** The network view's node pointed at: a bright ring round that joint or foot. */
@@ -297,6 +299,7 @@ export class WalkerScene {
     return {
       hasGait: this.frames !== null,
       time: this.time,
+      clock: this.clock,
       duration: this.duration,
       stance: this.frames && this.sample(this.time, layout().at.stance) >= 0.5 ? 'R' : 'L',
       playing: this.playing,
@@ -308,8 +311,9 @@ export class WalkerScene {
   }
 
   /** Advances the clock by dt real seconds and draws if anything moved. */
-  advance(dt: number): void {
+  advance(dt: number, now = performance.now()): void {
     this.lastDt = dt;
+    this.clock = now;
     if (this.frames && this.playing) {
       const end = this.duration;
       if (this.time >= end) {

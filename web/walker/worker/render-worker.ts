@@ -20,7 +20,7 @@ function loop(now: number): void {
   if (now - last >= minFrameMs) {
     const dt = frameSeconds(now, last);
     last = now;
-    scene.advance(dt);
+    scene.advance(dt, now);
   }
   nextFrame(loop);
 }
