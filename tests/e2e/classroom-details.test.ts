@@ -7,6 +7,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { exampleWalk } from '../../scripts/example-walk.mjs';
 import { openSite, status, waitForShared, waitForState, type Site } from '../support/browser';
 import { ROOT } from '../support/kernel-node';
+import { MAX_FRAME_SECONDS } from '../../web/walker/shared/next-frame';
 
 const EXAMPLE = exampleWalk(ROOT).example!;
 
@@ -70,17 +71,23 @@ describe('playback by the clock', () => {
     const start = await atFrame();
     await page.waitForTimeout(10_000);
     const end = await atFrame();
-    // The frames drawn between the two reports, by their clocks.
-    const frames = await worker.evaluate(([from, to]) => (self as unknown as { __clocks: number[] }).__clocks.filter((t) => t > from && t <= to).length, [start.clock, end.clock] as const);
+    // The frames drawn between the two reports, by their clocks (the first report's frame first).
+    const clocks = await worker.evaluate(([from, to]) => (self as unknown as { __clocks: number[] }).__clocks.filter((t) => t >= from && t <= to), [start.clock, end.clock] as const);
+    const frames = clocks.length - 1;
     const clockSeconds = (end.clock - start.clock) / 1000;
     const walkSeconds = end.walk - start.walk;
+    // Each frame steps the walk by its clock, up to MAX_FRAME_SECONDS: where a machine so busy
+    // held a frame back longer, the walk is behind by the excess and by no more.
+    let stepped = 0;
+    for (let i = 1; i < clocks.length; i++) stepped += Math.min(MAX_FRAME_SECONDS, (clocks[i]! - clocks[i - 1]!) / 1000);
     console.log(
-      `10 frames/s forced: ${frames} frames in ${clockSeconds.toFixed(2)} s of clock (${(frames / clockSeconds).toFixed(1)} frames/s); walk advanced ${walkSeconds.toFixed(2)} s (${((walkSeconds / clockSeconds - 1) * 100).toFixed(2)}%)`,
+      `10 frames/s forced: ${frames} frames in ${clockSeconds.toFixed(2)} s of clock (${(frames / clockSeconds).toFixed(1)} frames/s, ${stepped.toFixed(2)} s of it within ${MAX_FRAME_SECONDS} s a frame); walk advanced ${walkSeconds.toFixed(2)} s (${((walkSeconds / stepped - 1) * 100).toFixed(2)}%)`,
     );
+    expect(clocks[0]).toBe(start.clock);
     // No more than ten frames a second (fewer when the machine is busy: the walk keeps time).
     expect(frames / clockSeconds).toBeLessThan(10.5);
     expect(frames).toBeGreaterThan(30);
-    expect(Math.abs(walkSeconds / clockSeconds - 1)).toBeLessThan(0.02);
+    expect(Math.abs(walkSeconds / stepped - 1)).toBeLessThan(0.02);
     await page.close();
   });
 });
