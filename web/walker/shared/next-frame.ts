@@ -2,7 +2,7 @@
 // dedicated workers have requestAnimationFrame where OffscreenCanvas is supported; else a timer.
 
 type FrameCallback = (time: number) => void;
-const scope = self as unknown as { requestAnimationFrame?: (cb: FrameCallback) => number };
+const scope = globalThis as unknown as { requestAnimationFrame?: (cb: FrameCallback) => number };
 
 /** Calls `cb` at the next frame with its time (ms). */
 export function nextFrame(cb: FrameCallback): void {
