@@ -81,6 +81,50 @@ pub fn picks_reach(asked: u32, generations: &[u32]) -> Result<PicksReach, JsErro
     Ok(PicksReach { generations: total, kept: reach.kept.iter().map(|&kept| kept as u8).collect() })
 }
 
+/// How the generation a run evaluates next was bred (kernel::run::Breeding), child by child, in
+/// flat arrays: `origin` (0 elite, 1 bred, 2 immigrant, 3 pick), `parents` two per child (-1:
+/// none; indices into the parents' generation, or into the picks when `fromPicks`), `contests`
+/// `tournament` entrants per parent per child (-1 padded), `genes` `geneCount` per child (bit 0:
+/// from the second parent, bit 1: changed by mutation).
+#[wasm_bindgen(getter_with_clone)]
+pub struct Breeding {
+    #[wasm_bindgen(js_name = parentsGeneration)]
+    pub parents_generation: u32,
+    #[wasm_bindgen(js_name = fromPicks)]
+    pub from_picks: bool,
+    pub tournament: u32,
+    #[wasm_bindgen(js_name = geneCount)]
+    pub gene_count: u32,
+    pub origin: Vec<u8>,
+    pub parents: Vec<i32>,
+    pub contests: Vec<i32>,
+    pub genes: Vec<u8>,
+}
+
+fn breeding(b: &kernel::run::Breeding, tournament: usize) -> Breeding {
+    let index = |i: Option<usize>| i.map_or(-1, |i| i as i32);
+    let gene_count = b.children.first().map_or(0, |l| l.from_b.len());
+    let mut out = Breeding {
+        parents_generation: b.parents as u32,
+        from_picks: b.from_picks,
+        tournament: tournament as u32,
+        gene_count: gene_count as u32,
+        origin: Vec::with_capacity(b.children.len()),
+        parents: Vec::with_capacity(2 * b.children.len()),
+        contests: Vec::with_capacity(2 * tournament * b.children.len()),
+        genes: Vec::with_capacity(gene_count * b.children.len()),
+    };
+    for l in &b.children {
+        out.origin.push(l.origin as u8);
+        out.parents.extend([index(l.a), index(l.b)]);
+        for c in [&l.contest_a, &l.contest_b] {
+            out.contests.extend((0..tournament).map(|k| index(c.get(k).copied())));
+        }
+        out.genes.extend(l.from_b.iter().zip(&l.mutated).map(|(&b, &m)| u8::from(b) | (u8::from(m) << 1)));
+    }
+    out
+}
+
 fn outcomes(metrics: &[f64], count: usize) -> Result<Vec<Outcome>, JsError> {
     if metrics.len() != count * METRICS_LEN {
         return Err(JsError::new(&format!("{count} genomes but {} metric values", metrics.len())));
@@ -202,6 +246,12 @@ impl Evolution {
     /// evaluated) go on past the end, for `moreGenerations()` more.
     pub fn pick(&mut self, favourites: &[u8]) -> Result<(), JsError> {
         self.inner.pick(genomes(favourites)?).map_err(js)
+    }
+
+    /// How the generation to evaluate next was bred from the one `advance` last took (or from
+    /// the picks); undefined for generation 0 and a resumed run's first.
+    pub fn breeding(&self) -> Option<Breeding> {
+        self.inner.breeding().map(|b| breeding(b, self.inner.config().ops.tournament as usize))
     }
 
     /// The genome at `index` of the generation `advance` last took.

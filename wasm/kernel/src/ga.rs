@@ -105,6 +105,58 @@ pub fn stable_order(n: usize, cmp: &dyn Fn(usize, usize) -> std::cmp::Ordering) 
     from
 }
 
+/// How one child of a generation came to be, as the breeding made it: the kernel's own record
+/// of its operators at work (what a guided look at one generation shows), not a retelling.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Lineage {
+    pub origin: Origin,
+    /// The first parent (the genome the child starts as): an index into the parents'
+    /// generation, or into the picks for a generation bred from picks. None for an immigrant.
+    pub a: Option<usize>,
+    /// The second parent, when crossover happened.
+    pub b: Option<usize>,
+    /// The tournaments' entrants that chose `a` and `b`, in the order drawn (the winner is the
+    /// fittest of each, ties to the lower index); empty for picks, elites and immigrants.
+    pub contest_a: Vec<usize>,
+    pub contest_b: Vec<usize>,
+    /// Gene by gene, in genome order (reals, weights, then the ankle's genes on the body with
+    /// feet): whether the gene came from `b`, and whether mutation changed it after.
+    pub from_b: Vec<bool>,
+    pub mutated: Vec<bool>,
+}
+
+/// Where a child of a generation comes from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Origin {
+    /// One of the fittest, passed unchanged.
+    Elite = 0,
+    /// Selected, crossed (or copied) and mutated.
+    Bred = 1,
+    /// Taken from the archive's walks.
+    Immigrant = 2,
+    /// A favourite the person picked, passed unchanged.
+    Pick = 3,
+}
+
+impl Lineage {
+    fn carried(origin: Origin, a: Option<usize>, genes: usize) -> Lineage {
+        Lineage {
+            origin,
+            a,
+            b: None,
+            contest_a: Vec::new(),
+            contest_b: Vec::new(),
+            from_b: vec![false; genes],
+            mutated: vec![false; genes],
+        }
+    }
+}
+
+/// How many genes a genome of `body` has in genome order (reals, weights, ankle).
+pub fn gene_count(body: BodyKind) -> usize {
+    REAL_COUNT + FREE_WEIGHTS + if body == BodyKind::Feet { ANKLE_COUNT } else { 0 }
+}
+
 /// Breed generation `generation + 1` from `population` (generation `generation`) and its
 /// fitness. The new population has the same size.
 pub fn next_generation(
@@ -115,30 +167,53 @@ pub fn next_generation(
     ops: &Operators,
     immigrants: &[Genome],
 ) -> Vec<Genome> {
+    breed(seed, generation, population, fitness, ops, immigrants).0
+}
+
+/// `next_generation` with each child's lineage: the one breeding, so the record is of what the
+/// GA did.
+pub fn breed(
+    seed: u64,
+    generation: u64,
+    population: &[Genome],
+    fitness: &[f64],
+    ops: &Operators,
+    immigrants: &[Genome],
+) -> (Vec<Genome>, Vec<Lineage>) {
     assert_eq!(population.len(), fitness.len());
     let n = population.len();
     if n == 0 {
-        return Vec::new();
+        return (Vec::new(), Vec::new());
     }
     let order = ranking(fitness);
     let elites = ((n as f64 * ops.elite_fraction) as usize).clamp(1, n);
     let mut next: Vec<Genome> = order[..elites].iter().map(|&i| population[i].clone()).collect();
+    let mut lineage: Vec<Lineage> = order[..elites]
+        .iter()
+        .map(|&i| Lineage::carried(Origin::Elite, Some(i), gene_count(population[i].body)))
+        .collect();
     for child in elites..n {
         let mut rng = SplitMix64::stream(seed, generation + 1, child as u64);
-        let a = tournament(&mut rng, fitness, ops.tournament);
+        let mut contest_a = Vec::with_capacity(ops.tournament as usize);
+        let a = tournament(&mut rng, fitness, ops.tournament, &mut contest_a);
         let mut g = population[a].clone();
+        let mut l = Lineage { contest_a, ..Lineage::carried(Origin::Bred, Some(a), gene_count(g.body)) };
         if rng.chance(ops.crossover) {
-            let b = &population[tournament(&mut rng, fitness, ops.tournament)];
-            uniform_crossover(&mut g, b, &mut rng);
+            let b = tournament(&mut rng, fitness, ops.tournament, &mut l.contest_b);
+            uniform_crossover(&mut g, &population[b], &mut rng, &mut l.from_b);
+            l.b = Some(b);
         }
-        mutate(&mut g, &mut rng, ops);
+        mutate_marking(&mut g, &mut rng, ops, &mut l.mutated);
         next.push(g);
+        lineage.push(l);
     }
     let room = n - elites;
-    for (slot, g) in next[n - immigrants.len().min(room)..].iter_mut().zip(immigrants) {
+    let first = n - immigrants.len().min(room);
+    for ((slot, l), g) in next[first..].iter_mut().zip(&mut lineage[first..]).zip(immigrants) {
         *slot = g.clone();
+        *l = Lineage::carried(Origin::Immigrant, None, gene_count(g.body));
     }
-    next
+    (next, lineage)
 }
 
 /// Breed generation `generation + 1` from the person's favourites [paper 5: "a person looks and
@@ -152,29 +227,48 @@ pub fn next_generation_from_picks(
     picks: &[Genome],
     ops: &Operators,
 ) -> Vec<Genome> {
-    assert!(!picks.is_empty() && picks.len() <= size);
-    let mut next: Vec<Genome> = picks.to_vec();
-    for child in picks.len()..size {
-        let mut rng = SplitMix64::stream(seed, generation + 1, child as u64);
-        let mut g = picks[rng.below(picks.len() as u32) as usize].clone();
-        let b = &picks[rng.below(picks.len() as u32) as usize];
-        uniform_crossover(&mut g, b, &mut rng);
-        mutate(&mut g, &mut rng, ops);
-        next.push(g);
-    }
-    next
+    breed_from_picks(seed, generation, size, picks, ops).0
 }
 
-/// Uniform crossover: each gene of `g` becomes `b`'s with probability 1/2 (reals, then weights).
-fn uniform_crossover(g: &mut Genome, b: &Genome, rng: &mut SplitMix64) {
+/// `next_generation_from_picks` with each child's lineage (parents index the picks).
+pub fn breed_from_picks(
+    seed: u64,
+    generation: u64,
+    size: usize,
+    picks: &[Genome],
+    ops: &Operators,
+) -> (Vec<Genome>, Vec<Lineage>) {
+    assert!(!picks.is_empty() && picks.len() <= size);
+    let mut next: Vec<Genome> = picks.to_vec();
+    let mut lineage: Vec<Lineage> =
+        picks.iter().enumerate().map(|(i, g)| Lineage::carried(Origin::Pick, Some(i), gene_count(g.body))).collect();
+    for child in picks.len()..size {
+        let mut rng = SplitMix64::stream(seed, generation + 1, child as u64);
+        let a = rng.below(picks.len() as u32) as usize;
+        let mut g = picks[a].clone();
+        let b = rng.below(picks.len() as u32) as usize;
+        let mut l = Lineage { b: Some(b), ..Lineage::carried(Origin::Bred, Some(a), gene_count(g.body)) };
+        uniform_crossover(&mut g, &picks[b], &mut rng, &mut l.from_b);
+        mutate_marking(&mut g, &mut rng, ops, &mut l.mutated);
+        next.push(g);
+        lineage.push(l);
+    }
+    (next, lineage)
+}
+
+/// Uniform crossover: each gene of `g` becomes `b`'s with probability 1/2 (reals, then weights),
+/// marked in `from_b` (genome order).
+fn uniform_crossover(g: &mut Genome, b: &Genome, rng: &mut SplitMix64, from_b: &mut [bool]) {
     for i in 0..REAL_COUNT {
         if rng.chance(0.5) {
             g.reals[i] = b.reals[i];
+            from_b[i] = true;
         }
     }
     for i in 0..FREE_WEIGHTS {
         if rng.chance(0.5) {
             g.weights[i] = b.weights[i];
+            from_b[REAL_COUNT + i] = true;
         }
     }
     // The ankle's genes last, and only where they are read: the paper's body draws the same
@@ -183,15 +277,20 @@ fn uniform_crossover(g: &mut Genome, b: &Genome, rng: &mut SplitMix64) {
         for i in 0..ANKLE_COUNT {
             if rng.chance(0.5) {
                 g.ankle[i] = b.ankle[i];
+                from_b[REAL_COUNT + FREE_WEIGHTS + i] = true;
             }
         }
     }
 }
 
-fn tournament(rng: &mut SplitMix64, fitness: &[f64], size: u32) -> usize {
+/// A tournament of `size`: the entrants drawn go into `entrants`, the fittest wins (ties to the
+/// lower index).
+fn tournament(rng: &mut SplitMix64, fitness: &[f64], size: u32, entrants: &mut Vec<usize>) -> usize {
     let mut best = rng.below(fitness.len() as u32) as usize;
+    entrants.push(best);
     for _ in 1..size {
         let other = rng.below(fitness.len() as u32) as usize;
+        entrants.push(other);
         let (fo, fb) = (key(fitness[other]), key(fitness[best]));
         if fo > fb || (fo == fb && other < best) {
             best = other;
@@ -201,19 +300,30 @@ fn tournament(rng: &mut SplitMix64, fitness: &[f64], size: u32) -> usize {
 }
 
 pub fn mutate(g: &mut Genome, rng: &mut SplitMix64, ops: &Operators) {
-    for w in g.weights.iter_mut() {
+    let mut marks = vec![false; gene_count(g.body)];
+    mutate_marking(g, rng, ops, &mut marks);
+}
+
+/// `mutate`, marking in `mutated` (genome order) each gene the operator changed.
+fn mutate_marking(g: &mut Genome, rng: &mut SplitMix64, ops: &Operators, mutated: &mut [bool]) {
+    for (i, w) in g.weights.iter_mut().enumerate() {
         if rng.chance(ops.weight_mutation) {
             // Another of the five values, uniformly.
             let shift = 1 + rng.below(4) as i8;
             *w = (*w + 2 + shift) % 5 - 2;
+            mutated[REAL_COUNT + i] = true;
         }
     }
-    let reals = g.reals.iter_mut();
+    let reals = g.reals.iter_mut().enumerate();
     let ankle = if g.body == BodyKind::Feet { &mut g.ankle[..] } else { &mut [][..] };
-    for r in reals.chain(ankle.iter_mut()) {
+    let ankle = ankle.iter_mut().enumerate().map(|(i, r)| (REAL_COUNT + FREE_WEIGHTS + i, r));
+    for (i, r) in reals.chain(ankle) {
         if rng.chance(ops.real_mutation) {
             let step = rng.normalish() * ops.real_step * 65535.0;
+            let before = *r;
             *r = (*r as f64 + step).round().clamp(0.0, 65535.0) as u16;
+            // A step that rounds to nothing, or pushes a gene at its bound further out, leaves it.
+            mutated[i] = *r != before;
         }
     }
 }
@@ -267,7 +377,8 @@ mod tests {
         // With fitness equal to the index, tournaments of three pick from the top on average.
         let fitness: Vec<f64> = (0..1000).map(|i| i as f64).collect();
         let mut rng = SplitMix64::new(1);
-        let mean: f64 = (0..10_000).map(|_| tournament(&mut rng, &fitness, 3) as f64).sum::<f64>() / 10_000.0;
+        let mean: f64 =
+            (0..10_000).map(|_| tournament(&mut rng, &fitness, 3, &mut Vec::new()) as f64).sum::<f64>() / 10_000.0;
         // The expected maximum of three uniform draws is 3/4 of the range.
         assert!((mean - 750.0).abs() < 15.0, "{mean}");
     }

@@ -5,7 +5,7 @@
 use crate::archive::Archive;
 use crate::body::BodyKind;
 use crate::eval::{Outcome, Settings, REPLAY_MIN_STEPS};
-use crate::ga::{best_index, initial_population_for, next_generation, next_generation_from_picks, ranking, Operators};
+use crate::ga::{best_index, breed, breed_from_picks, initial_population_for, ranking, Lineage, Operators};
 use crate::genome::{Genome, GENOME_BYTES};
 use crate::trial::{replay, stable, Trial};
 
@@ -18,6 +18,17 @@ pub struct Generation {
     pub mean_fitness: f64,
     /// Distinct walks in the archive so far (the run's diversity).
     pub archived: usize,
+}
+
+/// How the generation `Evolution::population()` was bred: from `evaluated()` (generation
+/// `parents`), or from the person's picks, each child's lineage in order.
+#[derive(Clone, Debug)]
+pub struct Breeding {
+    /// The parents' generation.
+    pub parents: u64,
+    /// The parents are the picks (the lineages index them), not `evaluated()`.
+    pub from_picks: bool,
+    pub children: Vec<Lineage>,
 }
 
 /// The final population and its outcomes; `best` is the run's result (`pick`).
@@ -83,6 +94,8 @@ pub struct Evolution {
     known: Known,
     /// Evaluations the run did not make because it knew their outcome (`saved`).
     saved: u64,
+    /// How the population was bred (`breeding`); None for generation 0 and a resumed run's first.
+    bred: Option<Breeding>,
 }
 
 /// The outcomes a run knows already, by the genome's bytes: those of the generation it last
@@ -301,6 +314,7 @@ impl Evolution {
             asked,
             known: Known::default(),
             saved: 0,
+            bred: None,
         })
     }
 
@@ -433,7 +447,7 @@ impl Evolution {
         let next = if last {
             None
         } else if !self.picks.is_empty() {
-            Some(next_generation_from_picks(seed, self.generation, size, &std::mem::take(&mut self.picks), ops))
+            Some((true, breed_from_picks(seed, self.generation, size, &std::mem::take(&mut self.picks), ops)))
         } else {
             let mut immigrants = self.archive.elites(immigrant_count(size, ops));
             if self.generation + 2 == generations {
@@ -451,12 +465,13 @@ impl Evolution {
                     }
                 }
             }
-            Some(next_generation(seed, self.generation, &self.population, &fitness, ops, &immigrants))
+            Some((false, breed(seed, self.generation, &self.population, &fitness, ops, &immigrants)))
         };
         self.best = best;
         self.outcomes = outcomes;
         match next {
-            Some(next) => {
+            Some((from_picks, (next, children))) => {
+                self.bred = Some(Breeding { parents: self.generation, from_picks, children });
                 self.evaluated = std::mem::replace(&mut self.population, next);
                 self.generation += 1;
             }
@@ -492,7 +507,9 @@ impl Evolution {
         }
         if self.done {
             let Config { seed, size, ref ops, .. } = self.config;
-            self.population = next_generation_from_picks(seed, self.generation, size, &favourites, ops);
+            let (next, children) = breed_from_picks(seed, self.generation, size, &favourites, ops);
+            self.population = next;
+            self.bred = Some(Breeding { parents: self.generation, from_picks: true, children });
             self.generation += 1;
             self.done = false;
         } else {
@@ -506,6 +523,12 @@ impl Evolution {
     fn was_an_end(&self, generation: u64) -> bool {
         let after = generation + 1;
         after >= self.asked && after < self.config.generations && (after - self.asked).is_multiple_of(MORE_GENERATIONS)
+    }
+
+    /// How the population to evaluate next was bred, child by child (None for generation 0 and
+    /// the first generation of a resumed run).
+    pub fn breeding(&self) -> Option<&Breeding> {
+        self.bred.as_ref()
     }
 
     /// The generation `advance` last took (what its report is of).
@@ -594,6 +617,84 @@ mod tests {
     fn step(run: &mut Evolution) -> Result<Generation, String> {
         let outcomes = evaluate_all(run.population());
         run.advance(&config().trial, outcomes)
+    }
+
+    /// A gene of a genome in genome order (reals, weights, ankle), as a number.
+    fn gene(g: &Genome, i: usize) -> i64 {
+        use crate::genome::{FREE_WEIGHTS, REAL_COUNT};
+        if i < REAL_COUNT {
+            g.reals[i] as i64
+        } else if i < REAL_COUNT + FREE_WEIGHTS {
+            g.weights[i - REAL_COUNT] as i64
+        } else {
+            g.ankle[i - REAL_COUNT - FREE_WEIGHTS] as i64
+        }
+    }
+
+    /// The breeding's record is what the GA did: each child is its parents' genes where it says
+    /// so, changed exactly where it says mutation changed them; the tournaments' winners are their
+    /// fittest entrants; elites are the fittest, unchanged; the last slots the archive's walks;
+    /// and a generation bred from picks has them as parents. On both bodies.
+    #[test]
+    fn the_breeding_record_is_what_the_ga_did() {
+        use crate::ga::{gene_count, Origin};
+        for body in [BodyKind::Paper, BodyKind::Feet] {
+            let config = Config { body, ..config() };
+            let mut run = Evolution::new(config.clone());
+            assert!(run.breeding().is_none());
+            let (mut bred, mut crossed, mut mutated) = (0, 0, 0);
+            let mut favourites = Vec::new();
+            while !run.is_done() {
+                if run.generation() == 3 {
+                    favourites = vec![run.population()[2].clone(), run.population()[5].clone()];
+                    run.pick(favourites.clone()).unwrap();
+                }
+                let outcomes = evaluate_all(run.population());
+                run.advance(&config.trial, outcomes).unwrap();
+                let Some(breeding) = run.breeding() else { break };
+                assert_eq!(breeding.parents + 1, run.generation());
+                assert_eq!(breeding.from_picks, breeding.parents == 3);
+                let fitness: Vec<f64> = run.outcomes().iter().map(|o| o.fitness).collect();
+                let parents: Vec<Genome> =
+                    if breeding.from_picks { favourites.clone() } else { run.evaluated().to_vec() };
+                assert_eq!(breeding.children.len(), run.population().len());
+                let order = ranking(&fitness);
+                for (i, (l, child)) in breeding.children.iter().zip(run.population()).enumerate() {
+                    assert_eq!(l.from_b.len(), gene_count(body));
+                    match l.origin {
+                        Origin::Elite => assert_eq!((l.a, child), (Some(order[i]), &parents[order[i]])),
+                        Origin::Pick => assert_eq!(child, &parents[l.a.unwrap()]),
+                        Origin::Immigrant => assert!(run.archive().ranked().iter().any(|e| e.genome == *child)),
+                        Origin::Bred => {
+                            bred += 1;
+                            let a = &parents[l.a.unwrap()];
+                            if !breeding.from_picks {
+                                // The winner of each tournament is its fittest entrant.
+                                let best = |c: &[usize]| {
+                                    *c.iter()
+                                        .max_by(|&&x, &&y| fitness[x].total_cmp(&fitness[y]).then(y.cmp(&x)))
+                                        .unwrap()
+                                };
+                                assert_eq!(l.a, Some(best(&l.contest_a)));
+                                assert_eq!(l.b, (!l.contest_b.is_empty()).then(|| best(&l.contest_b)));
+                            }
+                            crossed += usize::from(l.b.is_some());
+                            for k in 0..gene_count(body) {
+                                let from = if l.from_b[k] { &parents[l.b.expect("a gene from b has a b")] } else { a };
+                                if l.mutated[k] {
+                                    mutated += 1;
+                                    assert_ne!(gene(child, k), gene(from, k), "child {i} gene {k}");
+                                } else {
+                                    assert_eq!(gene(child, k), gene(from, k), "child {i} gene {k}");
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+            // The record saw every operator at work.
+            assert!(bred > 50 && crossed > 0 && mutated > 0, "{bred} {crossed} {mutated}");
+        }
     }
 
     #[test]

@@ -21,6 +21,7 @@ export interface Evaluator {
 export type RunService = Pick<KernelApi, 'runStart' | 'runAdvancePending' | 'runGallery' | 'runArchive' | 'runFree' | 'runPick' | 'runFigure' | 'decodeCode'>;
 
 export type { RunSettings } from '../worker/facade';
+import type { Breeding } from '../worker/kernel/run';
 
 /** What one evaluated generation reports. */
 export interface GenerationResult {
@@ -42,6 +43,8 @@ export interface GenerationResult {
   /** The bred population of generation + 1 (null after the last generation): what a saved
    *  run resumes from, so resuming re-evaluates exactly what an uninterrupted run would. */
   next: Uint8Array | null;
+  /** How `next` was bred from this generation (the kernel's record), or null. */
+  breeding: Breeding | null;
 }
 
 export type { RunStart as GaStart } from '../worker/facade';
@@ -246,6 +249,7 @@ export class EvolutionRun {
         archived: g.archived,
         saved: g.saved,
         next: this.population ? this.population.slice() : null,
+        breeding: g.breeding,
       };
     }
   }

@@ -3,6 +3,7 @@
 // second, time left). Pausing happens between generations: a generation in flight finishes.
 import { asError, isWorkerFault } from '../../lib/errors';
 import type { ArchiveParts } from '../worker/facade';
+import type { Breeding } from '../worker/kernel/run';
 import { EvolutionRun, type GaStart, type GenerationResult } from './evolution-run';
 import { Metric, kernelFacts, metricsAt, type GaitMetrics, type Trial } from '../../lib/kernel-facts';
 import { WorkerPool, type WorkerFault } from './pool';
@@ -62,6 +63,9 @@ export interface GenerationEvent {
   picked: number;
   /** The run's trial as the kernel made it (its step length is what every view draws against). */
   trial: Trial;
+  /** How the next generation was bred from this one (the kernel's record of its selection,
+   *  crossover and mutation), or null after the last. */
+  breeding: Breeding | null;
   /** Where to resume if the page goes away now (null once the last generation is done). */
   checkpoint: RunCheckpoint | null;
 }
@@ -516,6 +520,7 @@ export class RunController {
       // Generation K + 1 is bred from a pick at K, which leads it unchanged (kernel::ga).
       picked: this.evolution?.picks.find((p) => p.generation === result.generation - 1)?.codes.length ?? 0,
       trial,
+      breeding: result.breeding,
       checkpoint: result.next ? checkpointOf(settings, { generation: result.generation + 1, population: result.next }, this.history, bestCode, this.evolution, generations) : null,
     };
     this.lastCheckpoint = event.checkpoint;

@@ -93,6 +93,8 @@ export interface RunAdvance {
   saved: number;
   /** The next generation to evaluate, or null after the last. */
   next: RunStep | null;
+  /** How the next generation was bred from this one (selection, crossover, mutation), or null. */
+  breeding: kernel.Breeding | null;
 }
 
 /** A gallery as it crosses a worker boundary: genomes, their metrics and codes, fittest first. */
@@ -131,7 +133,7 @@ function step(r: kernel.Evolution): RunStep | null {
 function advanced(r: kernel.Evolution, g: kernel.Generation): RunAdvance {
   const next = step(r);
   if (next) bytes(next.population);
-  return { ...g, generations: r.generations(), bestGenome: bytes(r.evaluatedGenome(g.bestIndex)), metrics: floats(r.evaluatedMetrics()), saved: r.saved(), next };
+  return { ...g, generations: r.generations(), bestGenome: bytes(r.evaluatedGenome(g.bestIndex)), metrics: floats(r.evaluatedMetrics()), saved: r.saved(), next, breeding: next ? r.breeding() : null };
 }
 
 /** Every call into one kernel instance (which must be initialised first: worker.ts does it). */

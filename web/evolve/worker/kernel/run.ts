@@ -22,6 +22,28 @@ export interface Generation {
   archived: number;
 }
 
+/** How the generation a run evaluates next was bred (kernel::run::Breeding), child by child:
+ *  the kernel's own record of its selection, crossover and mutation. */
+export interface Breeding {
+  /** The parents' generation (the one `advance` last took). */
+  parentsGeneration: number;
+  /** Bred from the person's picks: `parents` index the picks, not the parents' generation. */
+  fromPicks: boolean;
+  /** Entrants per tournament. */
+  tournament: number;
+  /** Genes per genome, in genome order (reals, weights, the ankle's). */
+  geneCount: number;
+  /** Per child: 0 elite (passed unchanged), 1 bred, 2 from the archive, 3 a pick. */
+  origin: Uint8Array;
+  /** Two per child: the first parent (the genome it starts as) and the second (crossover), -1
+   *  for none. */
+  parents: Int32Array;
+  /** `tournament` entrants per parent per child, in the order drawn (-1: none). */
+  contests: Int32Array;
+  /** `geneCount` per child: bit 0 the gene came from the second parent, bit 1 mutation changed it. */
+  genes: Uint8Array;
+}
+
 function said<T>(call: () => T): T {
   try {
     return call();
@@ -132,6 +154,26 @@ export class Evolution {
   /** The metrics of the whole generation `advance` last took (`metricsLen()` each, in order). */
   evaluatedMetrics(): Float64Array {
     return this.inner.evaluatedMetrics();
+  }
+
+  /** How the generation to evaluate next was bred, or null (generation 0, a resumed run's first). */
+  breeding(): Breeding | null {
+    const b = this.inner.breeding();
+    if (!b) return null;
+    try {
+      return {
+        parentsGeneration: b.parentsGeneration,
+        fromPicks: b.fromPicks,
+        tournament: b.tournament,
+        geneCount: b.geneCount,
+        origin: b.origin,
+        parents: b.parents,
+        contests: b.contests,
+        genes: b.genes,
+      };
+    } finally {
+      b.free();
+    }
   }
 
   /** Evaluations the run has not made because it knew their outcome, in all. */
