@@ -29,7 +29,8 @@ const ALLOWED: Record<string, readonly string[]> = {
   share: VIEWS,
   export: VIEWS,
   store: VIEWS,
-  app: ['walker', 'chart', 'network', 'population', 'gallery', 'paper', 'share', 'export', 'store', 'evolve', 'lib'],
+  tour: VIEWS,
+  app: ['walker', 'chart', 'network', 'population', 'gallery', 'paper', 'share', 'export', 'store', 'tour', 'evolve', 'lib'],
   bench: ['evolve', 'lib'],
   'main.ts': ['app', 'lib'],
 };

@@ -12,6 +12,7 @@ import { onLangChange, t } from '../lib/i18n';
 import { NetworkView, type NetworkStatus } from '../network/network-view';
 import type { WalkerView } from '../walker/page/walker-view';
 import type { PageParts } from './capabilities';
+import { mountLesson } from './lesson';
 import { VIEW_FPS } from './shown';
 
 /** The example walk (chosen from the committed paper run at build time), or null if none walks. */
@@ -68,6 +69,7 @@ export function mountCourse(parts: PageParts): Course {
 
   const population = new PopulationChart($('chart').closest<HTMLElement>('.chart-card')!);
   parts.chart.onCursor((g) => population.follow(g));
+  mountLesson(parts, { viewCard, networkCard, network, population, view: () => view });
   // The step length the dots are drawn against is the run's own (its trial, as the kernel made
   // it); before any run, the settings' default.
   let last = -1;

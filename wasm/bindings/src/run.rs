@@ -95,6 +95,11 @@ pub struct Breeding {
     pub tournament: u32,
     #[wasm_bindgen(js_name = geneCount)]
     pub gene_count: u32,
+    /// Of them the real genes first, then the weights (then the ankle's).
+    #[wasm_bindgen(js_name = realCount)]
+    pub real_count: u32,
+    #[wasm_bindgen(js_name = weightCount)]
+    pub weight_count: u32,
     pub origin: Vec<u8>,
     pub parents: Vec<i32>,
     pub contests: Vec<i32>,
@@ -109,6 +114,8 @@ fn breeding(b: &kernel::run::Breeding, tournament: usize) -> Breeding {
         from_picks: b.from_picks,
         tournament: tournament as u32,
         gene_count: gene_count as u32,
+        real_count: kernel::genome::REAL_COUNT as u32,
+        weight_count: kernel::genome::FREE_WEIGHTS as u32,
         origin: Vec::with_capacity(b.children.len()),
         parents: Vec::with_capacity(2 * b.children.len()),
         contests: Vec::with_capacity(2 * tournament * b.children.len()),

@@ -12,7 +12,7 @@ import { errorMessage } from '../../lib/errors';
 import { onLangChange, t, type MessageKey } from '../../lib/i18n';
 import { startCanvasView } from '../../lib/canvas-worker';
 import { followWidth } from '../../chart/page/follow-width';
-import { FATE_COLORS, FATE_COUNT, type PopulationGeneration, type PopulationLabels } from '../shared/population-draw';
+import { FATE_COLORS, FATE_COUNT, type PopulationGeneration, type PopulationLabels, type PopulationMarks } from '../shared/population-draw';
 import type { ChartSize } from '../../chart/shared/drawing';
 import type { PopulationStatus } from '../shared/population-renderer';
 import type { PopulationWorkerApi } from '../worker/population-worker';
@@ -25,6 +25,7 @@ interface Backend {
   reset(target: number): unknown;
   push(g: PopulationGeneration): Promise<PopulationStatus> | PopulationStatus;
   show(generation: number): Promise<PopulationStatus> | PopulationStatus;
+  mark(marks: PopulationMarks | null): Promise<PopulationStatus> | PopulationStatus;
   resize(size: ChartSize): unknown;
   setLabels(labels: PopulationLabels): unknown;
 }
@@ -38,6 +39,7 @@ function workerBackend(api: Comlink.Remote<PopulationWorkerApi>): Backend {
     reset: (target) => api.reset(target),
     push: (g) => api.push(Comlink.transfer(g, [g.xy.buffer as ArrayBuffer, g.fates.buffer as ArrayBuffer])),
     show: (generation) => api.show(generation),
+    mark: (marks) => api.mark(marks),
     resize: (s) => api.resize(s),
     setLabels: (l) => api.setLabels(l),
   };
@@ -128,6 +130,15 @@ export class PopulationChart {
     this.queue = this.queue.then(async () => {
       const b = await this.ready;
       if (b) this.show(await b.show(generation ?? 0));
+    });
+  }
+
+  /** Marks a child's tournaments' entrants and parents on their generation, which goes on show
+   *  (a lesson's look at one breeding); null takes the marks away. */
+  mark(marks: PopulationMarks | null): void {
+    this.queue = this.queue.then(async () => {
+      const b = await this.ready;
+      if (b) this.show(await b.mark(marks));
     });
   }
 

@@ -22,6 +22,20 @@ export interface PopulationGeneration {
   picks: number;
 }
 
+/** A lesson's marks on one generation: a child's tournaments' entrants and the parents they
+ *  chose (indices into the generation), as the kernel's breeding record says. */
+export interface PopulationMarks {
+  /** From 1, the generation the marks are on (the parents'). */
+  generation: number;
+  entrants: number[];
+  /** The first parent, and the second (crossover), -1 for none. */
+  a: number;
+  b: number;
+}
+
+/** The parents' rings: the first parent blue, the second orange (the gene strip's colours). */
+export const PARENT_COLORS = ['#0b63c5', '#d55e00'] as const;
+
 export interface PopulationLabels {
   x: string;
   y: string;
@@ -51,7 +65,16 @@ function ticks(lo: number, hi: number, count: number): number[] {
   return out;
 }
 
-export function drawPopulation(ctx: Context2D, width: number, height: number, g: PopulationGeneration | null, target: number, bounds: Bounds, labels: PopulationLabels): void {
+export function drawPopulation(
+  ctx: Context2D,
+  width: number,
+  height: number,
+  g: PopulationGeneration | null,
+  target: number,
+  bounds: Bounds,
+  labels: PopulationLabels,
+  marks: PopulationMarks | null = null,
+): void {
   ctx.fillStyle = '#ffffff';
   ctx.fillRect(0, 0, width, height);
   const a = plotOf(width, height);
@@ -149,6 +172,38 @@ export function drawPopulation(ctx: Context2D, width: number, height: number, g:
     ctx.closePath();
     ctx.stroke();
   }
+  if (marks && marks.generation === g.generation) drawMarks(ctx, g, marks, sx, sy);
+}
+
+/** The tournaments' entrants dashed, the parents they chose in thick rings lettered A and B. */
+function drawMarks(ctx: Context2D, g: PopulationGeneration, marks: PopulationMarks, sx: (x: number) => number, sy: (y: number) => number): void {
+  const n = g.fates.length;
+  const at = (i: number): [number, number] => [sx(g.xy[2 * i]!), sy(g.xy[2 * i + 1]!)];
+  ctx.strokeStyle = '#1d2430';
+  ctx.lineWidth = 1.2;
+  ctx.setLineDash([2, 2]);
+  for (const i of marks.entrants) {
+    if (i < 0 || i >= n) continue;
+    const [x, y] = at(i);
+    ctx.beginPath();
+    ctx.arc(x, y, 8, 0, 2 * Math.PI);
+    ctx.stroke();
+  }
+  ctx.setLineDash([]);
+  ctx.lineWidth = 3;
+  ctx.font = 'bold 12px system-ui, sans-serif';
+  ctx.textAlign = 'left';
+  ctx.textBaseline = 'bottom';
+  [marks.a, marks.b].forEach((i, k) => {
+    if (i < 0 || i >= n) return;
+    const [x, y] = at(i);
+    ctx.strokeStyle = PARENT_COLORS[k]!;
+    ctx.fillStyle = PARENT_COLORS[k]!;
+    ctx.beginPath();
+    ctx.arc(x, y, 10, 0, 2 * Math.PI);
+    ctx.stroke();
+    ctx.fillText(k === 0 ? 'A' : 'B', x + 10, y - 8 + k * 22);
+  });
 }
 
 /** How many individuals of each fate a generation has. */

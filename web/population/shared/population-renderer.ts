@@ -4,7 +4,7 @@
 // few times a second however fast generations arrive.
 import type { Context2D } from '../../chart/shared/draw';
 import { ChartDrawing, type ChartSize } from '../../chart/shared/drawing';
-import { drawPopulation, fateCounts, type Bounds, type PopulationGeneration, type PopulationLabels } from './population-draw';
+import { drawPopulation, fateCounts, type Bounds, type PopulationGeneration, type PopulationLabels, type PopulationMarks } from './population-draw';
 
 /** What the page shows beside the plot and tests read: the generation on show and its counts. */
 export interface PopulationStatus {
@@ -25,6 +25,7 @@ export class PopulationRenderer extends ChartDrawing {
   /** The generation on show (from 1), or 0 to follow the latest. */
   private at = 0;
   private bounds: Bounds = { xMax: 1, yMin: -1, yMax: 1 };
+  private marks: PopulationMarks | null = null;
 
   constructor(
     private readonly canvas: Canvas,
@@ -41,6 +42,7 @@ export class PopulationRenderer extends ChartDrawing {
     this.gens.length = 0;
     this.target = target;
     this.at = 0;
+    this.marks = null;
     this.bounds = { xMax: Math.max(1, Math.ceil(target * 2 * 10) / 10), yMin: -1, yMax: 1 };
     this.schedule();
   }
@@ -70,6 +72,14 @@ export class PopulationRenderer extends ChartDrawing {
     return this.status();
   }
 
+  /** Marks a child's parents and tournaments on their generation (shown), or none (null). */
+  mark(marks: PopulationMarks | null): PopulationStatus {
+    this.marks = marks;
+    if (marks) this.at = Math.max(0, Math.min(this.gens.length, marks.generation));
+    this.draw();
+    return this.status();
+  }
+
   setLabels(labels: PopulationLabels): void {
     this.labels = labels;
     this.draw();
@@ -92,6 +102,6 @@ export class PopulationRenderer extends ChartDrawing {
   protected paint(): void {
     const { width, height, pixelRatio } = this.size;
     this.ctx.setTransform(pixelRatio, 0, 0, pixelRatio, 0, 0);
-    drawPopulation(this.ctx, width, height, this.shown(), this.target, this.bounds, this.labels);
+    drawPopulation(this.ctx, width, height, this.shown(), this.target, this.bounds, this.labels, this.marks);
   }
 }

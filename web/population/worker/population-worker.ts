@@ -1,7 +1,7 @@
 // A module worker that draws the population view into an OffscreenCanvas, so a thousand dots a
 // generation never cost the page's main thread. Typed comlink API.
 import * as Comlink from 'comlink';
-import type { PopulationGeneration, PopulationLabels } from '../shared/population-draw';
+import type { PopulationGeneration, PopulationLabels, PopulationMarks } from '../shared/population-draw';
 import type { ChartSize } from '../../chart/shared/drawing';
 import { PopulationRenderer, type PopulationStatus } from '../shared/population-renderer';
 
@@ -26,6 +26,9 @@ const api = {
   },
   show(generation: number): PopulationStatus {
     return need().show(generation);
+  },
+  mark(marks: PopulationMarks | null): PopulationStatus {
+    return need().mark(marks);
   },
   resize(size: ChartSize): void {
     need().resize(size);

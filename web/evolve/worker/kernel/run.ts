@@ -33,6 +33,9 @@ export interface Breeding {
   tournament: number;
   /** Genes per genome, in genome order (reals, weights, the ankle's). */
   geneCount: number;
+  /** Of them the real genes first, then the network's weights (then the ankle's genes). */
+  realCount: number;
+  weightCount: number;
   /** Per child: 0 elite (passed unchanged), 1 bred, 2 from the archive, 3 a pick. */
   origin: Uint8Array;
   /** Two per child: the first parent (the genome it starts as) and the second (crossover), -1
@@ -166,6 +169,8 @@ export class Evolution {
         fromPicks: b.fromPicks,
         tournament: b.tournament,
         geneCount: b.geneCount,
+        realCount: b.realCount,
+        weightCount: b.weightCount,
         origin: b.origin,
         parents: b.parents,
         contests: b.contests,
