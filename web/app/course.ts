@@ -69,7 +69,6 @@ export function mountCourse(parts: PageParts): Course {
 
   const population = new PopulationChart($('chart').closest<HTMLElement>('.chart-card')!);
   parts.chart.onCursor((g) => population.follow(g));
-  mountLesson(parts, { viewCard, networkCard, network, population, view: () => view });
   // The step length the dots are drawn against is the run's own (its trial, as the kernel made
   // it); before any run, the settings' default.
   let last = -1;
@@ -88,6 +87,9 @@ export function mountCourse(parts: PageParts): Course {
       population.reset(parts.defaults.target);
     },
   });
+
+  // After the population view's own listener, so the tour's marks go on the generation it holds.
+  mountLesson(parts, { viewCard, networkCard, network, population, view: () => view });
 
   const note = mountExampleNote(viewCard);
   let exampleOn = false;
