@@ -42,7 +42,7 @@ interface Tour {
 let site: Site;
 
 beforeAll(async () => {
-  site = await openSite({ width: 1440, height: 900 }, { serviceWorkers: 'block' });
+  site = await openSite({ width: 1440, height: 900 });
 });
 
 afterAll(async () => {

@@ -40,6 +40,8 @@ export function publishTestHooks({ controller, shown, chart, workers }: TestedPa
         });
       },
       chartDrawn: () => chart.drawn(),
+      /** The stride strip's SVG on show (the kernel's), or null. */
+      stripSvg: (): string | null => shown.strip.svg(),
       /** The view's playback state, with the footprints it was given (the kernel's landings). */
       viewPlayback: (): Promise<Playback | null> => (shown.view ? shown.view.playback() : Promise.resolve(null)),
       /** Generation 0 of `seed` evaluated by the page's worker pool (`WorkerPool.evaluate`, split

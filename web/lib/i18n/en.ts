@@ -452,6 +452,10 @@ export const en = {
   tourGenesReal: 'real genes',
   tourGenesWeights: 'network weights',
   tourGenesAnkle: 'ankle genes',
+  // The player's numbers in a small frame (320x240): short names.
+  stepLengthShort: 'step',
+  distanceShort: 'distance',
+  stepsShort: 'steps',
 } as const;
 
 export type MessageKey = keyof typeof en;

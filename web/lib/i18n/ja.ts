@@ -444,4 +444,8 @@ export const ja: Record<MessageKey, string> = {
   tourGenesReal: '実数遺伝子',
   tourGenesWeights: 'ネットワークの重み',
   tourGenesAnkle: '足首の遺伝子',
+  // 小さな枠 (320x240) のプレーヤーの数値: 短い名前。
+  stepLengthShort: '歩幅',
+  distanceShort: '距離',
+  stepsShort: '歩数',
 };

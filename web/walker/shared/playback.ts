@@ -35,6 +35,9 @@ export interface ViewReport {
   /** How many step-length labels in view overlap the walker's outline on screen (its bounding
    *  box's projection): 0, or labels cover the walker. */
   stepLabelsOverWalker: number;
+  /** Every text label drawn in the view (metre marks, the step lengths shown): its box in CSS
+   *  px from the view's top left, as last drawn (the e2e test holds them apart). */
+  labels: readonly { text: string; x: number; y: number; width: number; height: number }[];
   /** The joint or foot marked for the network view's node pointed at ("0:foot": left foot), or null. */
   mark: string | null;
 }

@@ -8,6 +8,7 @@ import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { FrameLayout } from '../../lib/kernel-facts';
 import { footprintCounts, footprintsOf, type Footprint } from './footprints';
 import { BODY_COLOR, LEFT_LEG_COLOR, RIGHT_LEG_COLOR } from './colors';
+import { thinLabels, type LabelBox, type LabelInfo } from './label-layout';
 import { LegTrail, STEP_LABEL_TEXT_SHARE, buildUpperBody, sizeStepLabel, stepLabel, stepLabelWidth, upperBody } from './figure';
 import type { ElementProxy } from './pointer-proxy';
 import type { ViewMove } from './view-keys';
@@ -76,6 +77,9 @@ export class WalkerScene {
   private readonly marker = new THREE.Mesh(new THREE.TorusGeometry(0.075, 0.014, 8, 32), new THREE.MeshBasicMaterial({ color: 0xffc21a, depthTest: false }));
   /** The step-length labels' height in the world (m), for this view's size (stepLabelHeight). */
   private labelHeight = STEP_LABEL_HEIGHT;
+  /** The metre marks' labels, and every label's box on screen as last drawn (thinLabels). */
+  private readonly metreLabels: THREE.Sprite[] = [];
+  private labelBoxes: LabelBox[] = [];
 
   /** `events`: the element OrbitControls listens on (the canvas on the page, a stand-in fed
    *  with the page's events in a worker); none, no orbit. */
@@ -328,6 +332,8 @@ export class WalkerScene {
     if (!this.dirty) return;
     this.dirty = false;
     this.pose();
+    const size = this.renderer.getSize(new THREE.Vector2());
+    this.labelBoxes = thinLabels(this.metreLabels, this.footprints.children.filter((c): c is THREE.Sprite => c instanceof THREE.Sprite), this.camera, size.x, size.y);
     this.renderer.render(this.scene, this.camera);
   }
 
@@ -386,6 +392,7 @@ export class WalkerScene {
       isDefault,
       stepLabelPx: this.stepLabelPx(),
       stepLabelsOverWalker: this.stepLabelsOverWalker(),
+      labels: this.labelBoxes,
       mark: this.markPart ? `${this.markPart.leg}:${this.markPart.joint}` : null,
     };
   }
@@ -478,6 +485,9 @@ export class WalkerScene {
     this.scene.add(lines(metre, 0x5b6b80, 0.9), lines(tick, 0x5b6b80, 0.5));
     for (let x = -2; x <= 80; x++) {
       const label = labelSprite(`${x} m`, '#4a5870', 0.12);
+      // The text's share of its 256 x 96 canvas (52 px type, about 0.6 em a character).
+      label.userData.label = { text: `${x} m`, widthShare: Math.min(1, (`${x} m`.length * 32) / 256), heightShare: 0.6 } satisfies LabelInfo;
+      this.metreLabels.push(label);
       label.position.set(x, 0.02, 0.62);
       this.scene.add(label);
     }
@@ -503,6 +513,8 @@ export class WalkerScene {
       // Readable at the default framing (stepLabelHeight), just above the ground at the print,
       // rimmed in the leg's colour.
       const label = stepLabel(`${strike.length.toFixed(2)} m`, strike.side === 0 ? LEFT_LEG_COLOR : RIGHT_LEG_COLOR, this.labelHeight, makeTextCanvas);
+      // The rimmed box's share of its 176 x 64 canvas.
+      label.userData.label = { text: `${strike.length.toFixed(2)} m`, widthShare: 170 / 176, heightShare: 58 / 64 } satisfies LabelInfo;
       label.position.x = strike.x;
       label.position.z = z;
       this.footprints.add(label);
