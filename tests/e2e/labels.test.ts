@@ -200,7 +200,11 @@ describe('no two text labels overlap', () => {
       const box = (await dd.boundingBox())!;
       expect(box.y + box.height).toBeLessThanOrEqual(240);
       expect(await dd.evaluate((e) => Number.parseFloat(getComputedStyle(e).fontSize))).toBeGreaterThanOrEqual(12);
-      const name = await dd.evaluate((e) => (e.previousElementSibling as HTMLElement).innerText.trim());
+      // Named beside it by its short name (the long one is the full page's).
+      const name = await dd.evaluate((e) => {
+        const short = e.previousElementSibling?.querySelector('.metric-short');
+        return short?.checkVisibility() ? (short.textContent ?? '').trim() : '';
+      });
       expect(name.length).toBeGreaterThan(2);
     }
     // The walker: at least 80 px of the 240 (it was about 50 with the numbers hidden).

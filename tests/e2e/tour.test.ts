@@ -78,7 +78,13 @@ async function nodeBreeding() {
 }
 
 const WORDS = {
-  en: { lit: /Lit now: \d+ of 20 nodes/, targets: /left hip -?\d+°, left knee -?\d+°/, ring: /touch sensor/, fitness: /step length [\d.]+ m against the target [\d.]+ m/, escapeTitle: 'The body and its sensors' },
+  en: {
+    lit: /Lit now: \d+ of 20 nodes/,
+    targets: /left hip -?\d+°, left knee -?\d+°/,
+    ring: /touch sensor/,
+    fitness: /step length [\d.]+ m against the target [\d.]+ m/,
+    escapeTitle: 'The body and its sensors',
+  },
   ja: { lit: /いま光っているノード: 20 個中 \d+ 個/, targets: /左股関節 -?\d+°、左膝 -?\d+°/, ring: /接地センサー/, fitness: /歩幅 [\d.]+ m \(目標 [\d.]+ m\)/, escapeTitle: '体とセンサー' },
 };
 

@@ -333,7 +333,13 @@ export class WalkerScene {
     this.dirty = false;
     this.pose();
     const size = this.renderer.getSize(new THREE.Vector2());
-    this.labelBoxes = thinLabels(this.metreLabels, this.footprints.children.filter((c): c is THREE.Sprite => c instanceof THREE.Sprite), this.camera, size.x, size.y);
+    this.labelBoxes = thinLabels(
+      this.metreLabels,
+      this.footprints.children.filter((c): c is THREE.Sprite => c instanceof THREE.Sprite),
+      this.camera,
+      size.x,
+      size.y,
+    );
     this.renderer.render(this.scene, this.camera);
   }
 
