@@ -411,7 +411,8 @@ export class WalkerScene {
     const v = new THREE.Vector3();
     let least: number | null = null;
     for (const child of this.footprints.children) {
-      if (!(child instanceof THREE.Sprite)) continue;
+      // Only the labels shown (thinLabels leaves out those that do not fit).
+      if (!(child instanceof THREE.Sprite) || !child.visible) continue;
       const depth = -v.copy(child.position).applyMatrix4(this.camera.matrixWorldInverse).z;
       v.copy(child.position).project(this.camera);
       if (depth <= this.camera.near || Math.abs(v.x) > 1 || Math.abs(v.y) > 1) continue;
@@ -439,7 +440,7 @@ export class WalkerScene {
     }
     let over = 0;
     for (const child of this.footprints.children) {
-      if (!(child instanceof THREE.Sprite)) continue;
+      if (!(child instanceof THREE.Sprite) || !child.visible) continue;
       // A sprite faces the camera: its corners are its centre's projection plus its half size.
       const c = v.copy(child.position).project(this.camera);
       if (Math.abs(c.x) > 1 || Math.abs(c.y) > 1) continue;
