@@ -268,8 +268,19 @@ describe('?embed=1&show=network', () => {
         await page.locator('.network-wrap .network-toggle').click();
         await expect(view.isVisible()).resolves.toBe(true);
       }
-      // The step labels never cover the walker: looked at over two seconds of the walk.
-      await page.waitForFunction(() => ((window as unknown as { __sanwalkView?: { stepLabelPx: number | null } | null }).__sanwalkView?.stepLabelPx ?? null) !== null, undefined, { timeout: 30_000 });
+      // The step labels never cover the walker: looked at over two seconds of the walk, once it
+      // has stepped (a frame too low for a label under the ground shows none).
+      await expect
+        .poll(
+          () =>
+            page.evaluate(
+              async () => (await (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<{ footprints: { shown: number } } | null> } }).__sanwalkTest.viewPlayback())?.footprints.shown ?? 0,
+            ),
+          {
+            timeout: 30_000,
+          },
+        )
+        .toBeGreaterThanOrEqual(3);
       for (let i = 0; i < 5; i++) {
         expect(await page.evaluate(() => (window as unknown as { __sanwalkView: { stepLabelsOverWalker: number } }).__sanwalkView.stepLabelsOverWalker)).toBe(0);
         await page.waitForTimeout(400);

@@ -82,10 +82,20 @@ const WORDS = {
     lit: /Lit now: \d+ of 20 nodes/,
     targets: /left hip -?\d+°, left knee -?\d+°/,
     ring: /touch sensor/,
+    hip: /hip’s angle sensors/,
+    knee: /knee’s angle sensor/,
     fitness: /step length [\d.]+ m against the target [\d.]+ m/,
     escapeTitle: 'The body and its sensors',
   },
-  ja: { lit: /いま光っているノード: 20 個中 \d+ 個/, targets: /左股関節 -?\d+°、左膝 -?\d+°/, ring: /接地センサー/, fitness: /歩幅 [\d.]+ m \(目標 [\d.]+ m\)/, escapeTitle: '体とセンサー' },
+  ja: {
+    lit: /いま光っているノード: 20 個中 \d+ 個/,
+    targets: /左股関節 -?\d+°、左膝 -?\d+°/,
+    ring: /接地センサー/,
+    hip: /股関節の角度センサー/,
+    knee: /膝の角度センサー/,
+    fitness: /歩幅 [\d.]+ m \(目標 [\d.]+ m\)/,
+    escapeTitle: '体とセンサー',
+  },
 };
 
 const CASES = [
@@ -133,8 +143,23 @@ describe('How it works', () => {
         expect(await focusedId(page)).toBe('tour-title');
         expect((await page.locator('#tour-title').innerText()).length).toBeGreaterThan(1);
         if (s.key === 'body') {
-          await expect.poll(() => page.evaluate(() => (window as unknown as { __sanwalkView: { mark: string | null } }).__sanwalkView.mark), { timeout: 10_000 }).toBe('0:foot');
-          expect(await liveText(page)).toMatch(words.ring);
+          // The ring goes round the touch sensor and the angle sensors in turn, on the walker
+          // (the view's mark) as the step's line names it.
+          for (const [mark, words_] of [
+            ['0:foot', words.ring],
+            ['0:hip', words.hip],
+            ['0:knee', words.knee],
+          ] as const) {
+            await expect
+              .poll(
+                async () => {
+                  const shown = await page.evaluate(() => (window as unknown as { __sanwalkView: { mark: string | null } }).__sanwalkView.mark);
+                  return shown === mark && words_.test(await liveText(page));
+                },
+                { timeout: 15_000, interval: 100 },
+              )
+              .toBe(true);
+          }
         }
         if (s.key === 'network') await expect.poll(() => liveText(page), { timeout: 10_000 }).toMatch(words.lit);
         if (s.key === 'actuators') await expect.poll(() => liveText(page), { timeout: 10_000 }).toMatch(words.targets);

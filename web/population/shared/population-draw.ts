@@ -167,6 +167,13 @@ export function drawPopulation(
     }
   }
   ctx.globalAlpha = 1;
+  drawCarriedOver(ctx, g, sx, sy);
+  if (marks && marks.generation === g.generation) drawMarks(ctx, g, marks, sx, sy);
+}
+
+/** Elites ringed; the person's picks as diamonds. */
+function drawCarriedOver(ctx: Context2D, g: PopulationGeneration, sx: (x: number) => number, sy: (y: number) => number): void {
+  const n = g.fates.length;
   // Elites ringed; picks as diamonds.
   ctx.strokeStyle = '#1d2430';
   ctx.lineWidth = 1.4;
@@ -188,7 +195,6 @@ export function drawPopulation(
     ctx.closePath();
     ctx.stroke();
   }
-  if (marks && marks.generation === g.generation) drawMarks(ctx, g, marks, sx, sy);
 }
 
 /** The tournaments' entrants dashed, the parents they chose in thick rings lettered A and B. */
