@@ -41,7 +41,7 @@ export function registerOffline(hooks: OfflineHooks = { offer: offerUpdate }): v
 async function register(hooks: OfflineHooks): Promise<void> {
   const container = navigator.serviceWorker;
   state = 'installing';
-  let registration: ServiceWorkerRegistration;
+  let registration: ServiceWorkerRegistration | undefined;
   try {
     // A returning visit takes the registration it has (in Chromium, registering the same worker
     // again can wait on the worker that is serving this very page); a first one registers.
@@ -51,6 +51,13 @@ async function register(hooks: OfflineHooks): Promise<void> {
     state = 'failed';
     return;
   }
+  // A browser that blocks service workers without refusing (an automation switch, some
+  // privacy settings) may hand back no registration at all: the page is simply not cached.
+  if (!registration) {
+    state = 'off';
+    return;
+  }
+  const held = registration;
   let applying = false;
   container.addEventListener('controllerchange', () => {
     // The first worker takes this page over (clientsClaim) with nothing to reload; a waiting one
@@ -71,10 +78,10 @@ async function register(hooks: OfflineHooks): Promise<void> {
     worker.addEventListener('statechange', settle);
     settle();
   };
-  if (registration.waiting && container.controller) offer(registration.waiting);
-  if (registration.installing) watch(registration.installing);
-  registration.addEventListener('updatefound', () => {
-    if (registration.installing) watch(registration.installing);
+  if (held.waiting && container.controller) offer(held.waiting);
+  if (held.installing) watch(held.installing);
+  held.addEventListener('updatefound', () => {
+    if (held.installing) watch(held.installing);
   });
   void container.ready.then(() => {
     state = 'ready';
@@ -83,7 +90,7 @@ async function register(hooks: OfflineHooks): Promise<void> {
   // A new deployment is looked for at each visit (registering again does not look: the script's
   // URL is the same), and when a page left open for a lesson is looked at again. Offline the
   // look fails quietly: the cached version goes on.
-  const look = (): void => void registration.update().catch(() => {});
+  const look = (): void => void held.update().catch(() => {});
   if (container.controller) look();
   document.addEventListener('visibilitychange', () => {
     if (document.visibilityState === 'visible') look();
