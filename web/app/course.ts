@@ -12,6 +12,7 @@ import { onLangChange, t } from '../lib/i18n';
 import { NetworkView, type NetworkStatus } from '../network/network-view';
 import type { WalkerView } from '../walker/page/walker-view';
 import type { PageParts } from './capabilities';
+import { mountLesson } from './lesson';
 import { VIEW_FPS } from './shown';
 
 /** The example walk (chosen from the committed paper run at build time), or null if none walks. */
@@ -86,6 +87,9 @@ export function mountCourse(parts: PageParts): Course {
       population.reset(parts.defaults.target);
     },
   });
+
+  // After the population view's own listener, so the tour's marks go on the generation it holds.
+  mountLesson(parts, { viewCard, networkCard, network, population, view: () => view });
 
   const note = mountExampleNote(viewCard);
   let exampleOn = false;
