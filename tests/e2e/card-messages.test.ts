@@ -99,14 +99,25 @@ describe('undo for rename and Reset', () => {
   /** What Reset clears and its Undo must give back: the run, its chart and the gait on show. */
   async function runSeen(page: Page) {
     const s = await status(page);
+    // The chart draws in its worker, a little after the points reach it: it is read once it has
+    // drawn the same number of points for a second (or after 15 s, whatever it shows then).
+    const chartPoints = async (): Promise<number | null> =>
+      page.evaluate(
+        async () => ((await (window as unknown as { __sanwalkTest: { chartDrawn(): Promise<{ points: number } | null> } }).__sanwalkTest.chartDrawn()) as { points?: number } | null)?.points ?? null,
+      );
+    let points = await chartPoints();
+    for (let same = 0, tries = 0; same < 5 && tries < 75; tries++) {
+      await page.waitForTimeout(200);
+      const now = await chartPoints();
+      same = now === points ? same + 1 : 0;
+      points = now;
+    }
     return {
       state: s.state,
       generation: s.generation,
       history: s.history.map((h) => [h.generation, h.best, h.mean, h.stepLength]),
       bestCode: s.bestCode,
-      chartPoints: await page.evaluate(
-        async () => ((await (window as unknown as { __sanwalkTest: { chartDrawn(): Promise<{ points: number } | null> } }).__sanwalkTest.chartDrawn()) as { points?: number } | null)?.points ?? null,
-      ),
+      chartPoints: points,
       shown: await page.evaluate(() => (window as unknown as { __sanwalkShown: { code: string } }).__sanwalkShown.code),
       step: Number(await page.locator('#f-step').inputValue()),
     };

@@ -64,9 +64,15 @@ describe('playback by the clock', () => {
     );
     // The walk's time and the clock of the frame that set it, in one report (Playback.clock), so
     // however slowly a busy machine answers, the two belong together.
+    // Only a report from a frame the held clock gave counts (one drawn before the clock was held
+    // may still be the latest when the first report is read).
     const atFrame = async (): Promise<{ walk: number; clock: number }> => {
-      const p = (await playback(page))!;
-      return { walk: p.time, clock: p.clock };
+      for (let tries = 0; ; tries++) {
+        const p = (await playback(page))!;
+        const held = await worker.evaluate((c) => (self as unknown as { __clocks: number[] }).__clocks.includes(c), p.clock);
+        if (held || tries >= 50) return { walk: p.time, clock: p.clock };
+        await page.waitForTimeout(50);
+      }
     };
     const start = await atFrame();
     await page.waitForTimeout(10_000);
