@@ -4,6 +4,8 @@
 //! the gait cycle the page draws from people's curves on the walk's own clock. Over walks of
 //! `sanwalk paper` on the paper's body, each in its 20 s replay.
 
+mod common;
+
 use kernel::cycle::Cycle;
 use kernel::eval::{gait_cycle, simulate, Outcome, Settings, REPLAY_MIN_STEPS, REPLAY_SECONDS};
 use kernel::gait::SETTLE_SECONDS;
@@ -37,24 +39,7 @@ fn paper_walks() -> Vec<(f64, Genome)> {
 
 /// The committed runs' walks and their galleries' (docs/runs): step length asked, genome.
 fn committed_walks() -> Vec<(f64, Genome)> {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/runs");
-    let mut out = Vec::new();
-    let mut paths: Vec<_> = std::fs::read_dir(&dir).expect("docs/runs").map(|e| e.unwrap().path()).collect();
-    paths.sort();
-    for path in paths.iter().filter(|p| p.file_name().unwrap().to_str().unwrap().starts_with("paper")) {
-        let text = std::fs::read_to_string(path).unwrap();
-        let mut target = 0.5;
-        for line in text.lines() {
-            let line = line.trim();
-            if let Some(t) = line.strip_prefix("\"target\": ") {
-                target = t.trim_end_matches(',').parse().unwrap();
-            }
-            if let Some(c) = line.strip_prefix("\"code\": \"") {
-                out.push((target, Genome::from_code(c.trim_end_matches(['"', ','])).unwrap()));
-            }
-        }
-    }
-    out
+    common::committed_runs(|name| name.starts_with("paper"))
 }
 
 /// RMS over both legs' cycle points of a leg curve's difference from a reference.

@@ -1,5 +1,7 @@
 //! The gait walks, and the physics holds while it does: tests over a gait evolved here.
 
+mod common;
+
 use kernel::eval::{simulate, Settings, Style, REPLAY_MIN_STEPS};
 use kernel::ga::Operators;
 use kernel::genome::Genome;
@@ -262,31 +264,11 @@ fn a_hundred_thousand_wild_genomes_give_finite_results() {
     eprintln!("exclusions over {n} wild genomes (none, hip, knee, unstable, sank): {counts:?}");
 }
 
-/// The committed runs' genome codes (docs/runs), evolved by `sanwalk paper`.
+/// The committed runs' genome codes (docs/runs), evolved by `sanwalk paper`. The body with
+/// feet's runs are measurements of a body whose walks do not yet all walk honestly (README, "Two
+/// bodies"): the walks committed as walks are the paper's body's.
 fn committed_codes() -> Vec<(f64, Genome)> {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/runs");
-    let mut out = Vec::new();
-    let mut files: Vec<_> = std::fs::read_dir(&dir).expect("docs/runs").map(|e| e.unwrap().path()).collect();
-    files.sort();
-    for path in files {
-        // The body with feet's runs are measurements of a body whose walks do not yet all walk
-        // honestly (README, "Two bodies"): the walks committed as walks are the paper's body's.
-        if path.file_name().is_some_and(|n| n.to_string_lossy().starts_with("feet-")) {
-            continue;
-        }
-        let text = std::fs::read_to_string(&path).unwrap();
-        let mut target = 0.5;
-        for line in text.lines() {
-            let line = line.trim();
-            if let Some(t) = line.strip_prefix("\"target\": ") {
-                target = t.trim_end_matches(',').parse().unwrap();
-            }
-            if let Some(c) = line.strip_prefix("\"code\": \"") {
-                out.push((target, Genome::from_code(c.trim_end_matches(['"', ','])).unwrap()));
-            }
-        }
-    }
-    out
+    common::committed_runs(|name| !name.starts_with("feet-"))
 }
 
 /// A step is what a viewer counts [model 6]: over any 20 s replay the reported step length
