@@ -4,7 +4,7 @@ import type { FitnessChart } from '../chart/page/fitness-chart';
 import { Metric, kernelFacts } from '../lib/kernel-facts';
 import type { RunController } from '../evolve/page/run-controller';
 import { service } from '../evolve/page/service';
-import { mountExportMenu } from '../export/page/menu';
+import { mountExportButton } from '../export/page/export-button';
 import type { GalleryPanel } from '../gallery/page/gallery-panel';
 import { byId as $ } from '../lib/dom';
 import { t } from '../lib/i18n';
@@ -41,7 +41,7 @@ export interface PageParts {
 const gaitCardHead = (): HTMLElement => $('gait-tag').parentElement!;
 
 export function mountExport({ controller, shown, chart }: PageParts): void {
-  mountExportMenu(gaitCardHead(), {
+  mountExportButton(gaitCardHead(), {
     gait: () => shown.exported,
     history: () => controller.historyPoints(),
     chartPng: () => chart.png(),

@@ -84,3 +84,18 @@ export class CardMessage {
     }
   }
 }
+
+/** A card's error line under its title, made in the card the first time something goes wrong
+ *  there: after the card's head (its title's row), or first in the card. */
+export function errorLine(host: HTMLElement, id: string): (text: string) => void {
+  const message = new CardMessage(host, id);
+  return (text) => {
+    if (!message.element.isConnected) {
+      const title = host.querySelector('h2');
+      const head = title && title.parentElement !== host ? title.parentElement : title;
+      if (head) head.after(message.element);
+      else host.prepend(message.element);
+    }
+    message.show(text, { error: true });
+  };
+}

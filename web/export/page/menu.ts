@@ -61,9 +61,17 @@ export function parseLength(unit: 'seconds' | 'cycles', text: string): Length | 
   return { unit, value };
 }
 
-/** Builds the menu into `host` (the view card's header). */
-export function mountExportMenu(host: HTMLElement, hooks: ExportHooks): void {
-  new ExportMenu(host, hooks);
+/** The Export button's parts (export-button.ts makes them on the first screen). */
+export interface ExportButton {
+  menu: HTMLDetailsElement;
+  summary: HTMLElement;
+  /** The panel the menu fills. */
+  panel: HTMLElement;
+}
+
+/** Fills the Export button's panel with the menu. */
+export function mountExportMenu(button: ExportButton, hooks: ExportHooks): void {
+  new ExportMenu(button, hooks);
 }
 
 /** The length fields: frame rate, a number of seconds or of walk cycles, and what is wrong with it. */
@@ -129,13 +137,11 @@ class ExportMenu {
   private statusKey: { key: MessageKey; values: Record<string, string | number>; error: boolean } | null = null;
 
   constructor(
-    host: HTMLElement,
+    { menu, summary, panel }: ExportButton,
     private readonly hooks: ExportHooks,
   ) {
-    this.menu = el('details', 'export-menu', host);
-    this.menu.id = 'export-menu';
-    this.summary = el('summary', 'export-summary', this.menu);
-    const panel = el('div', 'export-panel', this.menu);
+    this.menu = menu;
+    this.summary = summary;
     this.forGait = el('p', 'export-for', panel);
     this.videoNote = el('p', 'export-video-note', panel);
     this.videoNote.id = 'export-video-note';
@@ -168,11 +174,14 @@ class ExportMenu {
     });
     // While open, follow the gait shown and the run (a new best, a reset) a few times a second.
     let openTimer = 0;
-    menu.addEventListener('toggle', () => {
+    const toggled = (): void => {
       window.clearInterval(openTimer);
       if (menu.open) openTimer = window.setInterval(() => this.refresh(), 500);
       this.refresh();
-    });
+    };
+    menu.addEventListener('toggle', toggled);
+    // Its code may have come after the menu was opened (a press before it had loaded).
+    if (menu.open) toggled();
     // Close on a click outside, like other menus.
     document.addEventListener('click', (e) => {
       // Only a person's click: the download links' synthetic clicks must not close it.

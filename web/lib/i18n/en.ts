@@ -62,6 +62,7 @@ export const en = {
   viewNoWebgl:
     'The 3D view needs WebGL, which this browser could not start. Everything else works: evolving, the charts and numbers, share links and the exports (video records the 3D view, so it is off).',
   errorGeneric: 'Something went wrong: {message}',
+  partLoadFailed: 'This part of the page could not load (no network, or the site is incomplete). Reload the page to try again.',
   dismiss: 'Dismiss',
   sharedGait: 'Genome from the link',
   // Share links and embedding (web/share/).
@@ -105,6 +106,7 @@ export const en = {
   settingClamped: '{field} {value} from the link is outside {min}–{max}; using {used}.',
   // Export menu (web/export/page/menu.ts)
   export: 'Export',
+  exportLoading: 'Loading the export menu…',
   exportForGait: 'The gait shown, for animation tools.',
   exportNoGait: 'No gait yet: evolve one or open a genome link.',
   exportMotion: 'Motion (BVH, glTF, trajectory)',
