@@ -2,7 +2,8 @@
 // lights and targets, the walk on show, the run's generations with the kernel's record of how
 // each next one was bred, the population view's marks, and Evolve/Pause.
 import type { BredGeneration } from '../tour/lesson';
-import { mountTour } from '../tour/tour';
+import { mountTourEntry } from '../tour/tour-entry';
+import { errorLine } from '../lib/card-message';
 import type { NetworkView } from '../network/network-view';
 import type { PopulationChart } from '../population/page/population-chart';
 import type { WalkerView } from '../walker/page/walker-view';
@@ -31,7 +32,7 @@ export function mountLesson(parts: PageParts, l: LessonParts): void {
       if (state === 'ready') bred = null;
     },
   });
-  const tour = mountTour(
+  const tour = mountTourEntry(
     {
       viewCard: l.viewCard,
       networkCard: l.networkCard,
@@ -53,6 +54,7 @@ export function mountLesson(parts: PageParts, l: LessonParts): void {
       markPopulation: (marks) => l.population.mark(marks),
     },
     l.viewCard.querySelector<HTMLElement>('.card-head')!,
+    errorLine(l.viewCard, 'view-message'),
   );
   if (new URLSearchParams(location.search).get('show') === 'lesson') {
     document.documentElement.dataset.show = 'lesson';

@@ -42,7 +42,6 @@ function button(className: string, parent: HTMLElement): HTMLButtonElement {
 }
 
 export class Tour {
-  readonly entry: HTMLButtonElement;
   private readonly dialog: HTMLElement;
   private readonly count: HTMLElement;
   private readonly title: HTMLElement;
@@ -61,12 +60,11 @@ export class Tour {
   /** The tour started a run and pauses it at its first bred generation. */
   private pauseAtBred = false;
 
+  /** `entry`: the "How it works" button (tour-entry.ts), which opens the tour. */
   constructor(
     private readonly hooks: TourHooks,
-    entryHost: HTMLElement,
+    readonly entry: HTMLButtonElement,
   ) {
-    this.entry = button('tour-entry', entryHost);
-    this.entry.id = 'b-tour';
     this.dialog = el('section', 'tour');
     this.dialog.id = 'tour';
     this.dialog.setAttribute('role', 'dialog');
@@ -137,7 +135,6 @@ export class Tour {
   }
 
   private listen(): void {
-    this.entry.addEventListener('click', () => this.open());
     this.back.addEventListener('click', () => this.go(this.at - 1));
     this.next.addEventListener('click', () => (this.at === this.steps.length - 1 ? this.shut() : this.go(this.at + 1)));
     this.close.addEventListener('click', () => this.shut());
@@ -205,14 +202,13 @@ export class Tour {
   }
 
   private relabel(): void {
-    this.entry.textContent = t('tourEntry');
     this.render();
   }
 }
 
-/** The tour and its entry button (in `entryHost`), with its status for tests. */
-export function mountTour(hooks: TourHooks, entryHost: HTMLElement): Tour {
-  const tour = new Tour(hooks, entryHost);
+/** The tour opened from `entry`, with its status for tests. */
+export function mountTour(hooks: TourHooks, entry: HTMLButtonElement): Tour {
+  const tour = new Tour(hooks, entry);
   Object.defineProperty(window, '__sanwalkTour', { get: () => tour.status(), configurable: false, enumerable: true });
   return tour;
 }
