@@ -10,7 +10,7 @@ import { RunController } from '../evolve/page/run-controller';
 import { autostartAsked, defaultSettings } from '../evolve/shared/settings';
 import { byId as $ } from '../lib/dom';
 import { detectLang, lang, loadLanguage, onLangChange, rememberLang, rememberedLang, setLang, translateTree, type Lang } from '../lib/i18n';
-import type { GalleryPanel } from '../gallery/page/gallery-panel';
+import type { ManyWalks } from './many-walks';
 import { mountExport, mountSaved, mountSharing, mountWalks, type PageParts } from './capabilities';
 import { mountCourse } from './course';
 import { mountExclusions } from './exclusions';
@@ -44,7 +44,7 @@ export async function startApp(): Promise<void> {
   mountExport(parts);
   mountExclusions($('progress-title').parentElement!, controller);
   mountSaved(parts, savedGaitLink);
-  let gallery: GalleryPanel | null = null;
+  let gallery: ManyWalks | null = null;
   const share = mountSharing(parts, () => gallery);
   gallery = mountWalks(parts, walkLink);
   mountPhoneFirst(parts.shown.viewSettled);

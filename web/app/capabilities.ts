@@ -5,13 +5,12 @@ import { Metric, kernelFacts } from '../lib/kernel-facts';
 import type { RunController } from '../evolve/page/run-controller';
 import { service } from '../evolve/page/service';
 import { mountExportButton } from '../export/page/export-button';
-import type { GalleryPanel } from '../gallery/page/gallery-panel';
 import { byId as $ } from '../lib/dom';
 import { t } from '../lib/i18n';
 import { mountShare, type Share } from '../share/share';
 import { mountSavedGaits, type SavedGaitsHooks } from '../store/saved-gaits';
 import type { Messages } from './messages';
-import { mountManyWalks, type ManyWalksHooks } from './many-walks';
+import { mountManyWalks, type ManyWalks, type ManyWalksHooks } from './many-walks';
 import type { MetricsPanel } from './metrics-panel';
 import type { PageRun } from './page-run';
 import type { Progress } from './progress';
@@ -91,7 +90,7 @@ export function mountSaved(parts: PageParts, gaitLink: SavedGaitsHooks['gaitLink
 
 /** Share links, embedding and the message API (web/share); `gallery` gives the finished run's
  *  walks for `sanwalk:done`. */
-export function mountSharing(parts: PageParts, gallery: () => GalleryPanel | null): Share {
+export function mountSharing(parts: PageParts, gallery: () => ManyWalks | null): Share {
   const { controller, form, run, shown, controls, progress, metrics, messages } = parts;
   return mountShare({
     controller,
@@ -119,7 +118,7 @@ export function mountSharing(parts: PageParts, gallery: () => GalleryPanel | nul
 }
 
 /** The gallery of distinct walks and paper mode, below the chart (web/gallery, web/paper). */
-export function mountWalks({ controller, form, run, shown }: PageParts, walkLink: ManyWalksHooks['walkLink']): GalleryPanel {
+export function mountWalks({ controller, form, run, shown }: PageParts, walkLink: ManyWalksHooks['walkLink']): ManyWalks {
   return mountManyWalks($('chart').closest<HTMLElement>('.stage')!, {
     controller,
     run: () => run.settings,

@@ -1,14 +1,16 @@
 // Mounts the gallery and paper mode cards under the main view and chart (two capabilities side
-// by side, neither mounting the other): the one call app.ts makes.
+// by side, neither mounting the other): the one call app.ts makes. Both cards are far below the
+// first screen, so their code loads when first needed (lib/lazy-part.ts): as a card nears the
+// viewport or a pointer or the focus comes to it; the gallery's also as a run starts (it fills
+// when the run pauses or ends), paper mode's lineup with the first walks it shows.
 import type { RunController } from '../evolve/page/run-controller';
 import type { PaperBudget } from '../paper/paper';
-import { mountPaper } from '../paper/paper-panel';
-import { mountGallery, type GalleryPanel } from '../gallery/page/gallery-panel';
+import type { PaperLineup } from '../paper/paper-panel';
 import { service } from '../evolve/page/service';
-import type { RunOfGallery } from '../gallery/page/links';
+import type { DoneGalleryItem, RunOfGallery } from '../gallery/page/links';
 import { drawCycleThumb } from '../chart/page/cycle-chart';
-import { walkLineup } from '../gallery/page/lineup-show';
-import { CardMessage } from '../lib/card-message';
+import { errorLine } from '../lib/card-message';
+import { lazyCard } from '../lib/lazy-part';
 
 export interface ManyWalksHooks {
   controller: RunController;
@@ -22,52 +24,77 @@ export interface ManyWalksHooks {
   showLarge(genome: Uint8Array, title: string, code: string, target: number): Promise<void>;
 }
 
-/** A card's message line, under its title: what went wrong in that card is said there. */
-function cardMessage(host: HTMLElement, id: string): (text: string) => void {
-  const message = new CardMessage(host, id);
-  let placed = false;
-  return (text) => {
-    if (!placed) {
-      // After the card's head (its title's row), or first in the card.
-      const title = host.querySelector('h2');
-      const head = title && title.parentElement !== host ? title.parentElement : title;
-      if (head) head.after(message.element);
-      else host.prepend(message.element);
-      placed = true;
-    }
-    message.show(text, { error: true });
-  };
+/** What the page reads from the gallery (share, for `sanwalk:done`). */
+export interface ManyWalks {
+  /** The finished run's gallery, its code loaded first if it is not yet. */
+  doneGallery(): Promise<DoneGalleryItem[]>;
 }
 
-/** Returns the gallery card (share reads the finished run's walks from it, through the app). */
-export function mountManyWalks(stage: HTMLElement, hooks: ManyWalksHooks): GalleryPanel {
+export function mountManyWalks(stage: HTMLElement, hooks: ManyWalksHooks): ManyWalks {
   const galleryHost = document.createElement('article');
   const paperHost = document.createElement('article');
+  galleryHost.className = 'card gallery-card';
+  galleryHost.id = 'gallery';
+  paperHost.className = 'card paper-card';
+  paperHost.id = 'paper-mode';
   stage.append(galleryHost, paperHost);
-  const galleryMessage = cardMessage(galleryHost, 'gallery-message');
-  const paperMessage = cardMessage(paperHost, 'paper-message');
-  const gallery = mountGallery(galleryHost, {
-    controller: hooks.controller,
-    run: hooks.run,
-    walkLink: hooks.walkLink,
-    showLarge: (genome, title, code) => hooks.showLarge(genome, title, code, hooks.run()?.target ?? hooks.budget()?.target ?? 0.5),
-    message: galleryMessage,
-    // Each walk's gait cycle is drawn by the chart's code (capabilities meet only here).
-    drawCycle: (canvas, cycle, label) => drawCycleThumb(canvas, cycle, label),
+  const galleryMessage = errorLine(galleryHost, 'gallery-message');
+  const paperMessage = errorLine(paperHost, 'paper-message');
+  const gallery = lazyCard(
+    galleryHost,
+    'galleryTitle',
+    () => import('../gallery/page/gallery-panel'),
+    (m) =>
+      m.mountGallery(galleryHost, {
+        controller: hooks.controller,
+        run: hooks.run,
+        walkLink: hooks.walkLink,
+        showLarge: (genome, title, code) => hooks.showLarge(genome, title, code, hooks.run()?.target ?? hooks.budget()?.target ?? 0.5),
+        message: galleryMessage,
+        // Each walk's gait cycle is drawn by the chart's code (capabilities meet only here).
+        drawCycle: (canvas, cycle, label) => drawCycleThumb(canvas, cycle, label),
+      }),
+    galleryMessage,
+  );
+  hooks.controller.listen({
+    state: (state) => {
+      if (state !== 'ready' && state !== 'loading') void gallery.get().catch(() => undefined);
+    },
   });
   // Start the kernel's service instance (the runs, the archive) while the page is idle, not as a run starts,
   // when its start-up would share the main thread with the run's first generations.
   const warm = (): void => void service().catch(() => undefined);
   if ('requestIdleCallback' in window) requestIdleCallback(warm, { timeout: 2000 });
   else setTimeout(warm, 500);
-  mountPaper(paperHost, {
-    controller: hooks.controller,
-    budget: hooks.budget,
-    showLarge: hooks.showLarge,
-    message: paperMessage,
-    drawCycle: (canvas, cycle, label) => drawCycleThumb(canvas, cycle, label),
-    // The gallery's lineup shows the paper's walkers too.
-    lineup: walkLineup,
-  });
-  return gallery;
+  lazyCard(
+    paperHost,
+    'paperTitle',
+    () => import('../paper/paper-panel'),
+    (m) =>
+      m.mountPaper(paperHost, {
+        controller: hooks.controller,
+        budget: hooks.budget,
+        showLarge: hooks.showLarge,
+        message: paperMessage,
+        drawCycle: (canvas, cycle, label) => drawCycleThumb(canvas, cycle, label),
+        // The gallery's lineup shows the paper's walkers too, its code loaded with the first walks.
+        lineup: (box, message) => {
+          let lineup: Promise<PaperLineup> | null = null;
+          return {
+            show(genomes, labels, current) {
+              lineup ??= import('../gallery/page/lineup-show').then((l) => l.walkLineup(box, message));
+              return lineup.then((l) => l.show(genomes, labels, current));
+            },
+          };
+        },
+      }),
+    paperMessage,
+  );
+  return {
+    doneGallery: () =>
+      gallery.get().then(
+        (g) => g.doneGallery(),
+        () => [],
+      ),
+  };
 }

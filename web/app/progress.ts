@@ -2,7 +2,7 @@
 import type { RunController } from '../evolve/page/run-controller';
 import { byId as $ } from '../lib/dom';
 import { formatDuration, t } from '../lib/i18n';
-import { PAPER_STATE_EVENT } from '../paper/paper-panel';
+import { PAPER_STATE_EVENT } from '../paper/paper-state';
 import type { FrameBatch } from './frame';
 import type { PageRun } from './page-run';
 

@@ -8,6 +8,7 @@ import { kernelFactsKnown } from '../lib/kernel-facts';
 import { paperCsv, paperSteps, runPaper, type PaperBudget, type PaperFigure, type PaperRow } from './paper';
 import { el } from '../lib/dom';
 import { errorMessage } from '../lib/errors';
+import { PAPER_STATE_EVENT } from './paper-state';
 import './paper.css';
 
 export interface PaperHooks {
@@ -30,9 +31,6 @@ export interface PaperLineup {
 }
 
 type PaperState = 'idle' | 'running' | 'done' | 'stopped' | 'error';
-
-/** Dispatched on `document` when paper mode starts or stops (detail: its state). */
-export const PAPER_STATE_EVENT = 'sanwalk:paper-state';
 
 /** What tests read on `window.__sanwalkPaper`. */
 export interface PaperStatus {

@@ -121,6 +121,9 @@ export class GalleryPanel {
     hooks.controller.listen({ state: (s) => this.onState(s), generation: () => this.renderTools() });
     onLangChange(() => this.render());
     this.render();
+    // Its code may come after the run paused or ended: the gallery of that run, as it would have been.
+    const state = hooks.controller.state;
+    if (state === 'paused' || state === 'done') this.onState(state);
   }
 
   status(): GalleryStatus {
