@@ -7,7 +7,7 @@ import { IDBFactory as FakeIDBFactory } from 'fake-indexeddb';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { GaitStore, type NewGait, type SavedGait } from '../../web/store/db';
 import { MAX_COLLECTION_BYTES, collectionText, importCollection, type CodeCheck, type ImportResult } from '../../web/store/collection';
-import { importedText, problemText } from '../../web/store/collection-panel';
+import { importedText, problemText } from '../../web/store/collection-files';
 import { exportJson } from '../../web/store/saved-gaits';
 import { loadLanguage, setLang } from '../../web/lib/i18n';
 import { loadKernel } from '../support/kernel-node';

@@ -1,12 +1,12 @@
 // The saved-gaits panel's collection row: "Export all" writes every saved gait to one
 // file, "Import…" reads one back (collection.ts says what is refused and why), and a line says
-// whether the browser promised to keep the site's data (persist.ts).
+// whether the browser promised to keep the site's data (persist.ts). Writing and reading the file
+// (collection-files.ts, collection.ts) loads when first needed: as a pointer or the focus comes
+// to the row, or on a press.
 import { t, onLangChange, type MessageKey } from '../lib/i18n';
-import { el, saveBlob } from '../lib/dom';
-import { service } from '../evolve/page/service';
-import { errorMessage } from '../lib/errors';
+import { el } from '../lib/dom';
+import { lazyPart } from '../lib/lazy-part';
 import type { GaitStore, SavedGait } from './db';
-import { COLLECTION_VERSION, MAX_COLLECTION_BYTES, collectionText, importCollection, type EntryProblem, type FileProblem, type ImportResult } from './collection';
 import type { PersistState } from './persist';
 
 export interface CollectionHooks {
@@ -18,9 +18,6 @@ export interface CollectionHooks {
   changed(): Promise<void>;
 }
 
-/** At most this many entries left out are named one by one. */
-const NAMED = 5;
-
 export class CollectionRow {
   readonly row = el('div', 'saved-collection');
   private readonly exportAll = el('button', 'saved-export-all');
@@ -28,6 +25,7 @@ export class CollectionRow {
   private readonly file = el('input');
   readonly persistNote = el('p', 'saved-persist');
   private persist: PersistState = 'unknown';
+  private readonly files = lazyPart(() => import('./collection-files'), { hint: this.row, failed: (text) => this.hooks.notify(text, true) });
 
   constructor(private readonly hooks: CollectionHooks) {
     this.exportAll.type = 'button';
@@ -76,11 +74,10 @@ export class CollectionRow {
   }
 
   private download(): void {
-    const gaits = this.hooks.gaits();
-    const now = new Date();
-    const name = `sanwalk-gaits-${now.toISOString().slice(0, 10)}.json`;
-    saveBlob(new Blob([collectionText(gaits, now)], { type: 'application/json' }), name);
-    this.hooks.notify(t('collectionExported', { n: gaits.length, file: name }));
+    void this.files.get().then(
+      (f) => f.saveCollection(this.hooks.gaits(), (text) => this.hooks.notify(text)),
+      () => undefined,
+    );
   }
 
   private async read(file: File): Promise<void> {
@@ -88,66 +85,11 @@ export class CollectionRow {
     if (!store) return;
     this.importButton.disabled = true;
     try {
-      const kernel = await service();
-      const checkCode = (code: string): Promise<string | null> =>
-        kernel.decodeCode(code).then(
-          () => null,
-          (e: unknown) => errorMessage(e),
-        );
-      const result = await importCollection(store, file, checkCode);
-      if ('problem' in result) this.hooks.notify(problemText(file.name, result.problem), true);
-      else {
-        if (result.added > 0) await this.hooks.changed();
-        this.hooks.notify(importedText(file.name, result));
-      }
-    } catch (error) {
-      this.hooks.notify(t('importFailed', { file: file.name, message: errorMessage(error) }), true);
+      await (await this.files.get()).readCollection(store, file, this.hooks);
+    } catch {
+      // The card has said that the file's code could not load.
     } finally {
       this.update();
     }
   }
-}
-
-/** Entries left out, in words: the first few by place and reason, then how many more. */
-function entriesText(bad: readonly EntryProblem[]): string {
-  const why = (p: EntryProblem): string => {
-    if (p.field === 'notObject') return t('entryNotObject');
-    if (p.field === 'code') return p.message ? t('entryCodeWhy', { message: p.message }) : t('entryCode');
-    return t('entryField', { field: p.field });
-  };
-  const named = bad.slice(0, NAMED).map((p) => t('importEntry', { i: p.entry, why: why(p) }));
-  if (bad.length > NAMED) named.push(t('importMore', { n: bad.length - NAMED }));
-  return named.join(', ');
-}
-
-/** Why a whole file was refused (nothing was changed). */
-export function problemText(file: string, p: FileProblem): string {
-  switch (p.kind) {
-    case 'tooLarge':
-      return t('importTooLarge', { file, size: (p.bytes / 1024 / 1024).toFixed(1), max: MAX_COLLECTION_BYTES / 1024 / 1024 });
-    case 'empty':
-      return t('importEmpty', { file });
-    case 'damaged':
-      return t(p.what === 'noList' ? 'importNoList' : 'importDamaged', { file });
-    case 'oneGait':
-      return t('importOneGait', { file });
-    case 'foreign':
-      return t('importForeign', { file });
-    case 'badVersion':
-      return t('importBadVersion', { file, version: p.version });
-    case 'newer':
-      return t('importNewer', { file, version: p.version, known: COLLECTION_VERSION });
-    case 'count':
-      return t('importCount', { file, said: Number.isNaN(p.said) ? '?' : p.said, held: p.held });
-    case 'noGaits':
-      return t('importNoGaits', { file, n: p.entries, list: entriesText(p.bad) });
-  }
-}
-
-/** What an import kept and what it did not. */
-export function importedText(file: string, r: ImportResult): string {
-  const parts = [t('importDone', { file, added: r.added })];
-  if (r.duplicates > 0) parts.push(t('importDuplicates', { n: r.duplicates }));
-  if (r.bad.length > 0) parts.push(t('importLeftOut', { n: r.bad.length, list: entriesText(r.bad) }));
-  return parts.join(' ');
 }
