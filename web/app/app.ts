@@ -9,6 +9,7 @@ import { kernelFacts } from '../lib/kernel-facts';
 import { RunController } from '../evolve/page/run-controller';
 import { autostartAsked, defaultSettings } from '../evolve/shared/settings';
 import { byId as $ } from '../lib/dom';
+import { holdNearUntil } from '../lib/when-near';
 import { detectLang, lang, loadLanguage, onLangChange, rememberLang, rememberedLang, setLang, translateTree, type Lang } from '../lib/i18n';
 import type { ManyWalks } from './many-walks';
 import { mountExport, mountSaved, mountSharing, mountWalks, type PageParts } from './capabilities';
@@ -98,6 +99,9 @@ function compose(query: URLSearchParams, messages: Messages): PageParts {
   const progress = new Progress(controller, run, frames);
   let metrics: MetricsPanel | null = null;
   const shown = new GaitOnShow($('view'), $('cycle'), messages, () => metrics?.update());
+  // The cards made from here on (the charts, the population view, the gallery, paper mode, the
+  // network) measure how near they are on the layout the page has once its view has started.
+  holdNearUntil(shown.viewSettled);
   metrics = new MetricsPanel(shown, run, frames);
   const chart = new FitnessChart($('chart'));
   const linkPicks = new LinkPicks(query, (text) => messages.show(text));

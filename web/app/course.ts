@@ -9,11 +9,14 @@ import { kernelFacts } from '../lib/kernel-facts';
 import { service } from '../evolve/page/service';
 import { byId as $, el } from '../lib/dom';
 import { onLangChange, t } from '../lib/i18n';
-import { NetworkView, type NetworkStatus } from '../network/network-view';
+import { mountNetworkCard } from '../network/network-card';
+import type { NetworkStatus } from '../network/network-view';
+import { errorLine } from '../lib/card-message';
 import type { WalkerView } from '../walker/page/walker-view';
 import type { PageParts } from './capabilities';
 import { mountLesson } from './lesson';
 import { VIEW_FPS } from './shown';
+import './course.css';
 
 /** The example walk (chosen from the committed paper run at build time), or null if none walks. */
 export const EXAMPLE = example;
@@ -45,7 +48,7 @@ export function mountCourse(parts: PageParts): Course {
   viewCard.after(networkCard);
   mountNetworkToggle(viewCard, networkCard);
   let view: WalkerView | null = null;
-  const network = new NetworkView(networkCard, (part) => view?.mark(part));
+  const network = mountNetworkCard(networkCard, (part) => view?.mark(part), errorLine(networkCard, 'network-message'));
   void shown.viewSettled.then(() => {
     view = shown.view;
     if (view) view.onPlayback((p) => network.follow(p));
@@ -106,8 +109,8 @@ export function mountCourse(parts: PageParts): Course {
   // For the e2e tests: the network view driven frame by frame, as its clock drives it.
   Object.defineProperty(window, '__sanwalkCourseTest', {
     value: Object.freeze({
-      networkAt: (time: number) => network.paintAt(time),
-      networkTimes: () => network.frameTimes(),
+      networkAt: (time: number) => network.loaded?.paintAt(time) ?? { frame: -1, lit: '', targets: [] },
+      networkTimes: () => network.loaded?.frameTimes() ?? [],
     }),
   });
 

@@ -4,7 +4,7 @@
 import type { BredGeneration } from '../tour/lesson';
 import { mountTourEntry } from '../tour/tour-entry';
 import { errorLine } from '../lib/card-message';
-import type { NetworkView } from '../network/network-view';
+import type { NetworkCard } from '../network/network-card';
 import type { PopulationChart } from '../population/page/population-chart';
 import type { WalkerView } from '../walker/page/walker-view';
 import type { PageParts } from './capabilities';
@@ -12,7 +12,7 @@ import type { PageParts } from './capabilities';
 export interface LessonParts {
   viewCard: HTMLElement;
   networkCard: HTMLElement;
-  network: NetworkView;
+  network: NetworkCard;
   population: PopulationChart;
   view(): WalkerView | null;
 }
