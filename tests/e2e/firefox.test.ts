@@ -120,6 +120,8 @@ describe('sanwalk in Firefox', () => {
     await page.goto(`${site.server.url}?lang=en&code=${bestCode}`);
     await waitForShare(page, bestCode);
     await page.click('#export-menu summary');
+    // The menu's code loads as the button is first reached: its fields come once it is in.
+    await page.waitForSelector('#export-fps', { timeout: 30_000 });
     await page.select('#export-fps', '30');
     await page.$eval('#export-length', (e) => {
       const input = e as HTMLInputElement;

@@ -134,6 +134,8 @@ describe('How it works', () => {
         await expect(page.locator('#b-tour').isVisible()).resolves.toBe(true);
         await tabTo(page, '#b-tour');
         await page.keyboard.press('Enter');
+        // The tour's code loads as the button is first reached: it opens once it is in.
+        await page.waitForFunction(() => (window as unknown as { __sanwalkTour: Tour }).__sanwalkTour.open, undefined, { timeout: 30_000 });
       }
       const steps = (await tour(page)).steps;
       expect(steps).toBe(7);

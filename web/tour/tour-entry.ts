@@ -7,7 +7,11 @@ import { el } from '../lib/dom';
 import { onLangChange, t } from '../lib/i18n';
 import { lazyPart } from '../lib/lazy-part';
 import type { TourHooks } from './steps';
+import type { TourStatus } from './tour';
 import './tour-entry.css';
+
+/** The tour's status (for tests) before its code is in: closed, with no steps yet. */
+const NOT_LOADED: TourStatus = Object.freeze({ open: false, step: -1, steps: 0, key: '', lesson: null });
 
 export interface TourEntry {
   /** Opens the tour (its code loaded first if it is not yet). */
@@ -24,6 +28,7 @@ export function mountTourEntry(hooks: TourHooks, entryHost: HTMLElement, failed:
   relabel();
   onLangChange(relabel);
   const tour = lazyPart(() => import('./tour').then((m) => m.mountTour(hooks, entry)), { hint: entry, failed });
+  Object.defineProperty(window, '__sanwalkTour', { get: (): TourStatus => tour.loaded?.status() ?? NOT_LOADED, configurable: false, enumerable: true });
   const open = (): void =>
     void tour.get().then(
       (part) => part.open(),

@@ -206,9 +206,7 @@ export class Tour {
   }
 }
 
-/** The tour opened from `entry`, with its status for tests. */
+/** The tour opened from `entry` (its status for tests is published by tour-entry.ts). */
 export function mountTour(hooks: TourHooks, entry: HTMLButtonElement): Tour {
-  const tour = new Tour(hooks, entry);
-  Object.defineProperty(window, '__sanwalkTour', { get: () => tour.status(), configurable: false, enumerable: true });
-  return tour;
+  return new Tour(hooks, entry);
 }
