@@ -7,7 +7,14 @@ import { service } from '../evolve/page/service';
 import { errorMessage } from '../lib/errors';
 import type { GaitStore, SavedGait } from './db';
 import { COLLECTION_VERSION, MAX_COLLECTION_BYTES, collectionText, importCollection, type EntryProblem, type FileProblem, type ImportResult } from './collection';
-import type { CollectionHooks } from './collection-panel';
+
+/** Where an import's outcome goes (collection-panel.ts's hooks). */
+export interface CollectionOutcome {
+  /** Says an outcome in the card's message line (`error`: a file refused or unread). */
+  notify(text: string, error?: boolean): void;
+  /** The collection changed here: read it again and tell the other tabs. */
+  changed(): Promise<void>;
+}
 
 /** At most this many entries left out are named one by one. */
 const NAMED = 5;
@@ -21,7 +28,7 @@ export function saveCollection(gaits: readonly SavedGait[], notify: (text: strin
 }
 
 /** Reads a collection file into `store`, each code checked by the kernel, and says what came of it. */
-export async function readCollection(store: GaitStore, file: File, hooks: Pick<CollectionHooks, 'notify' | 'changed'>): Promise<void> {
+export async function readCollection(store: GaitStore, file: File, hooks: CollectionOutcome): Promise<void> {
   try {
     const kernel = await service();
     const checkCode = (code: string): Promise<string | null> =>

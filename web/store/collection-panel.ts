@@ -8,14 +8,11 @@ import { el } from '../lib/dom';
 import { lazyPart } from '../lib/lazy-part';
 import type { GaitStore, SavedGait } from './db';
 import type { PersistState } from './persist';
+import type { CollectionOutcome } from './collection-files';
 
-export interface CollectionHooks {
+export interface CollectionHooks extends CollectionOutcome {
   store(): GaitStore | null;
   gaits(): readonly SavedGait[];
-  /** Says an outcome in the card's message line (`error`: a file refused or unread). */
-  notify(text: string, error?: boolean): void;
-  /** The collection changed here: read it again and tell the other tabs. */
-  changed(): Promise<void>;
 }
 
 export class CollectionRow {
