@@ -165,6 +165,8 @@ describe('buttons', () => {
     const page = await site.context.newPage();
     await page.goto(`${site.server.url}?lang=en`);
     await waitForState(page, ['ready'], 60_000);
+    // Paper mode's code loads as its card nears the viewport.
+    await page.locator('#paper-mode').scrollIntoViewIfNeeded();
     await page.waitForSelector('#b-paper', { state: 'attached', timeout: 30_000 });
     const style = await page.evaluate(() => {
       // The look, not the width: Evolve's side padding is its row's (four buttons in a grid).
@@ -192,6 +194,8 @@ describe('buttons', () => {
     await page.goto(`${site.server.url}?lang=en`);
     await waitForState(page, ['ready'], 60_000);
     await page.locator('#f-pop').fill('5');
+    // Paper mode's code loads as its card nears the viewport.
+    await page.locator('#paper-mode').scrollIntoViewIfNeeded();
     await page.locator('#b-paper').click();
     const message = page.locator('.paper-card #paper-message .card-message-line');
     await expect(message.textContent()).resolves.toContain('Fix the highlighted settings to evolve.');

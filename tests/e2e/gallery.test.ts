@@ -110,6 +110,8 @@ describe('gallery and paper mode in Chromium', () => {
     const problems = watchProblems(page);
     await page.goto(`${site.server.url}?pop=60&gens=10&seed=1&workers=2`);
     await waitForState(page, ['ready'], 60_000);
+    // Paper mode's code loads as its card nears the viewport.
+    await page.locator('#paper-mode').scrollIntoViewIfNeeded();
     await page.locator('#b-paper').click();
     await page.waitForFunction(() => ['done', 'error'].includes((window as unknown as { __sanwalkPaper: PaperStatus }).__sanwalkPaper.state), undefined, { timeout: 240_000, polling: 200 });
     const paper = await page.evaluate(() => JSON.parse(JSON.stringify((window as unknown as { __sanwalkPaper: PaperStatus }).__sanwalkPaper)) as PaperStatus);

@@ -98,7 +98,7 @@ describe('parts that load later', () => {
     for (const name of ['menu', 'tour', 'gallery-panel']) await page.route(chunk(name), (route) => route.abort('internetdisconnected'));
     await open(page);
     await page.locator('#export-menu summary').click();
-    await expect(page.locator('.export-panel').innerText()).resolves.toBe(FAILED);
+    await expect.poll(() => page.locator('.export-panel').innerText(), { timeout: 10_000 }).toBe(FAILED);
     await page.locator('#export-menu summary').click();
     await page.locator('#b-tour').click();
     await page.locator('#view-message').getByText(FAILED).waitFor({ timeout: 10_000 });

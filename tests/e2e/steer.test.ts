@@ -322,6 +322,8 @@ describe('style targets and breeding from favourites in Chromium', () => {
     const problems = watchProblems(page);
     await page.goto(`${site.server.url}?pop=300&gens=30&seed=1&workers=2`);
     await waitForState(page, ['ready'], 60_000);
+    // Paper mode's code loads as its card nears the viewport.
+    await page.locator('#paper-mode').scrollIntoViewIfNeeded();
     await page.locator('#b-paper').click();
     type Paper = { state: string; error: string; figures: { target: number; pair: number[]; codes: string[]; svgBytes: number }[] };
     await page.waitForFunction(() => ['done', 'error'].includes((window as unknown as { __sanwalkPaper: Paper }).__sanwalkPaper.state), undefined, { timeout: 280_000, polling: 200 });
