@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // Installs only what is missing for building, serving and testing sanwalk, then builds the wasm
-// kernel if wasm/pkg is missing or older than its sources. Idempotent: fast when all is there.
+// kernel if wasm/pkg or wasm/pkg-replay is missing or older than its sources. Idempotent: fast when all is there.
 // Deterministic: npm packages come from package-lock.json by `npm ci` (never a lock rewrite),
 // cargo tools at pinned versions. Uses Node built-ins only, because it runs before `npm ci`.
 //
@@ -179,25 +179,41 @@ function ensureCjkFont() {
   aptInstall(['fonts-noto-cjk'], 'about 60 MB, usually ~15 s');
 }
 
+/** The newest of `files` in `dir`'s build, or 0 if one is missing. */
+function builtAt(dir, files) {
+  return fs.existsSync(dir) ? Math.min(...files.map((f) => mtime(path.join(dir, f)))) : 0;
+}
+
+/**
+ * The kernel's two wasm builds from wasm/bindings: the whole kernel (wasm/pkg, with its JS glue
+ * and types) and the replay kernel (wasm/pkg-replay, built without the `evolve` feature: what the
+ * first screen shows a walk with). The replay kernel's imports are a subset of the whole one's,
+ * so the same glue drives both (web/evolve/worker/worker.ts; tests/unit/replay-kernel.test.ts).
+ */
 function ensureKernel() {
   const wasmDir = path.join(root, 'wasm');
-  const pkgDir = path.join(wasmDir, 'pkg');
   if (!fs.existsSync(path.join(wasmDir, 'bindings', 'Cargo.toml'))) {
     throw new Error('wasm/bindings/Cargo.toml not found: the kernel crate is missing');
   }
-  const built = fs.existsSync(pkgDir) ? Math.min(...['sanwalk_wasm.js', 'sanwalk_wasm_bg.wasm'].map((f) => mtime(path.join(pkgDir, f)))) : 0;
-  const sources = newestUnder(wasmDir, new Set([pkgDir, path.join(wasmDir, 'target')]));
-  if (built > 0 && built >= sources) {
-    log('kernel wasm/pkg: up to date');
-    return;
+  const builds = [
+    { dir: 'pkg', files: ['sanwalk_wasm.js', 'sanwalk_wasm_bg.wasm'], extra: [] },
+    { dir: 'pkg-replay', files: ['sanwalk_wasm_bg.wasm'], extra: ['--', '--no-default-features'] },
+  ];
+  const sources = newestUnder(wasmDir, new Set([...builds.map((b) => path.join(wasmDir, b.dir)), path.join(wasmDir, 'target')]));
+  for (const { dir, files, extra } of builds) {
+    const built = builtAt(path.join(wasmDir, dir), files);
+    if (built > 0 && built >= sources) {
+      log(`kernel wasm/${dir}: up to date`);
+      continue;
+    }
+    log(built === 0 ? `kernel wasm/${dir}: missing, building` : `kernel wasm/${dir}: older than wasm/ sources, rebuilding`);
+    run(
+      'wasm-pack',
+      ['build', 'wasm/bindings', '--target', 'web', '--mode', 'no-install', '--release', '--out-dir', `../${dir}`, ...extra],
+      {},
+      built === 0 ? 'first kernel build, usually ~1 min (later ones ~10 s)' : 'usually ~10-30 s',
+    );
   }
-  log(built === 0 ? 'kernel wasm/pkg: missing, building' : 'kernel wasm/pkg: older than wasm/ sources, rebuilding');
-  run(
-    'wasm-pack',
-    ['build', 'wasm/bindings', '--target', 'web', '--mode', 'no-install', '--release', '--out-dir', '../pkg'],
-    {},
-    built === 0 ? 'first kernel build, usually ~1 min (later ones ~10 s)' : 'usually ~10-30 s',
-  );
 }
 
 try {

@@ -1,7 +1,7 @@
 // Errors said once: the pool retries only a worker's faults (death, timeout, trap); the kernel
 // saying no to its input (a bad target) reaches the user as the kernel's own message.
 import { describe, expect, it } from 'vitest';
-import { WorkerError } from '../../web/evolve/page/pool';
+import { WorkerError } from '../../web/evolve/page/kernel-worker';
 import { EvolutionRun } from '../../web/evolve/page/evolution-run';
 import { asError, errorMessage, isWorkerFault, KERNEL_TRAP } from '../../web/lib/errors';
 import { loadKernel, nodeGaKernel, nodeService } from '../support/kernel-node';

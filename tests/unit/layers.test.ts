@@ -34,7 +34,8 @@ const ALLOWED: Record<string, readonly string[]> = {
   bench: ['evolve', 'lib'],
   'main.ts': ['app', 'lib'],
 };
-/** The only rooms that may reach the built kernel (wasm/pkg) directly. */
+/** The only rooms that may reach the built kernel (wasm/pkg, and the replay kernel's wasm in
+ *  wasm/pkg-replay) directly. */
 const KERNEL_IMPORTERS = ['evolve', 'bench'];
 /** The bench page also runs a kernel on its own thread (one worker's throughput, measured beside
  *  the pool's): its page code may use the kernel worker's code. */
@@ -85,7 +86,7 @@ function violations(files: Record<string, string>): string[] {
     for (const { spec, typeOnly, workerStart } of importsOf(text)) {
       const target = path.posix.normalize(path.posix.join(path.posix.dirname(file), spec));
       if (target.startsWith('../')) {
-        if (target.startsWith('../wasm/pkg/') && KERNEL_IMPORTERS.includes(from)) continue;
+        if ((target.startsWith('../wasm/pkg/') || target.startsWith('../wasm/pkg-replay/')) && KERNEL_IMPORTERS.includes(from)) continue;
         found.push(`${file} -> ${spec} (outside web/: only ${KERNEL_IMPORTERS.join(' and ')} import the kernel)`);
         continue;
       }

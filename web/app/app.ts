@@ -1,12 +1,13 @@
 // The page's start: composes the parts, each with one job (messages.ts, the settings form, the
 // gait on show and where it came from: shown.ts, progress.ts, metrics-panel.ts, the run's
 // controls: run-controls.ts, the capabilities: capabilities.ts, the tests' hooks: test-hooks.ts),
-// then warms the kernel up and opens the page's own link.
+// then reads the kernel's bounds from the replay kernel and opens the page's own link.
 // The layout first: the rooms' own styles come after it and refine it.
 import './layout.css';
 import { FitnessChart } from '../chart/page/fitness-chart';
 import { kernelFacts } from '../lib/kernel-facts';
 import { RunController } from '../evolve/page/run-controller';
+import { service, warmService } from '../evolve/page/service';
 import { autostartAsked, defaultSettings } from '../evolve/shared/settings';
 import { byId as $ } from '../lib/dom';
 import { detectLang, lang, loadLanguage, onLangChange, rememberLang, rememberedLang, setLang, translateTree, type Lang } from '../lib/i18n';
@@ -107,21 +108,42 @@ function compose(query: URLSearchParams, messages: Messages): PageParts {
   return { controller, form, run, shown, chart, controls, progress, metrics, messages, defaults, autostart: autostartAsked(query) };
 }
 
-/** Loads the kernel at once so the default run is ready when Evolve is pressed: the kernel's
- *  bounds and paper step lengths go into the form, its frame layout to the view. */
+/** The kernel's bounds and paper step lengths into the form, its frame layout to the view, from
+ *  the replay kernel the first screen loads anyway to show its walk. The pool and the whole
+ *  kernel start when a run is first reached for (`prepareRuns`), so the first screen loads
+ *  neither. A kernel that cannot load puts the page in its error state, with the reason. */
 function warmUp(parts: PageParts): Promise<boolean> {
   const { controller, form, run, shown } = parts;
-  return controller.ensurePool(run.settings?.workers ?? parts.defaults.workers).then(
-    (pool) => {
-      form.applyTargetBounds(pool.targetRange);
-      form.applyStyleBounds(pool.styleRanges);
-      form.showPresets(kernelFacts().paperSteps);
-      void shown.viewSettled.then(() => shown.view?.setLayout(kernelFacts().layout));
-      run.settings = form.validate();
-      parts.controls.updateButtons();
-      parts.progress.update();
-      return true;
-    },
-    () => false,
-  );
+  return service()
+    .then((kernel) => kernel.init())
+    .then(
+      (sizes) => {
+        form.applyTargetBounds(sizes.targetRange);
+        form.applyStyleBounds(sizes.styleRanges);
+        form.showPresets(kernelFacts().paperSteps);
+        void shown.viewSettled.then(() => shown.view?.setLayout(kernelFacts().layout));
+        run.settings = form.validate();
+        parts.controls.updateButtons();
+        parts.progress.update();
+        prepareRuns(parts);
+        return true;
+      },
+      (error: unknown) => {
+        controller.kernelFailed(error);
+        return false;
+      },
+    );
+}
+
+/** Starts the pool and the whole kernel's service once a run is first reached for (the pointer
+ *  over, or the focus in, the run's controls or settings), so Evolve finds them up. */
+function prepareRuns(parts: PageParts): void {
+  const cards = [$('b-evolve'), $('settings')].map((e) => e.closest('.card') ?? e);
+  const kinds = ['pointerover', 'pointerdown', 'focusin'] as const;
+  const prepare = (): void => {
+    for (const card of cards) for (const kind of kinds) card.removeEventListener(kind, prepare);
+    void parts.controller.ensurePool(parts.run.settings?.workers ?? parts.defaults.workers, true).catch(() => undefined);
+    void warmService().catch(() => undefined);
+  };
+  for (const card of cards) for (const kind of kinds) card.addEventListener(kind, prepare);
 }

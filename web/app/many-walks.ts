@@ -4,7 +4,6 @@ import type { RunController } from '../evolve/page/run-controller';
 import type { PaperBudget } from '../paper/paper';
 import { mountPaper } from '../paper/paper-panel';
 import { mountGallery, type GalleryPanel } from '../gallery/page/gallery-panel';
-import { service } from '../evolve/page/service';
 import type { RunOfGallery } from '../gallery/page/links';
 import { drawCycleThumb } from '../chart/page/cycle-chart';
 import { walkLineup } from '../gallery/page/lineup-show';
@@ -55,11 +54,6 @@ export function mountManyWalks(stage: HTMLElement, hooks: ManyWalksHooks): Galle
     // Each walk's gait cycle is drawn by the chart's code (capabilities meet only here).
     drawCycle: (canvas, cycle, label) => drawCycleThumb(canvas, cycle, label),
   });
-  // Start the kernel's service instance (the runs, the archive) while the page is idle, not as a run starts,
-  // when its start-up would share the main thread with the run's first generations.
-  const warm = (): void => void service().catch(() => undefined);
-  if ('requestIdleCallback' in window) requestIdleCallback(warm, { timeout: 2000 });
-  else setTimeout(warm, 500);
   mountPaper(paperHost, {
     controller: hooks.controller,
     budget: hooks.budget,

@@ -4,7 +4,7 @@
 // the run are said in the messages; Reset is said in the run's card, with an Undo that takes the
 // run up again where it was.
 import type { FitnessChart } from '../chart/page/fitness-chart';
-import { WorkerError } from '../evolve/page/pool';
+import { WorkerError } from '../evolve/page/kernel-worker';
 import type { GenerationEvent, RunCheckpoint, RunController, RunState } from '../evolve/page/run-controller';
 import { toQuery, type Settings } from '../evolve/shared/settings';
 import { byId as $ } from '../lib/dom';

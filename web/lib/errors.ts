@@ -18,6 +18,9 @@ export const WORKER_FAULT = 'WorkerError';
 /** The kernel trapped (a panic): its instance is not to be trusted again, so it is replaced. */
 export const KERNEL_TRAP = 'KernelTrap';
 
+/** The replay kernel was asked for a walk on a body it does not have: the whole kernel answers. */
+export const NEEDS_WHOLE_KERNEL = 'NeedsWholeKernel';
+
 /** Whether `error` is a fault of the worker (death, timeout, trap) rather than the kernel saying
  *  no to its input (a bad target, a damaged code), which fails the same way anywhere. */
 export function isWorkerFault(error: unknown): boolean {

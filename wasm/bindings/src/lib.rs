@@ -5,18 +5,24 @@
 //! network), `export` (the files) and `run` (`Evolution`, a run a generation at a time). Typed
 //! handles (`Trial`, `RunConfig`, `Evolution`) and named results (`Generation`, `PicksReach`)
 //! cross it; the bulk data is flat byte and float arrays, as docs/interface.md says. All
-//! behaviour lives in the kernel. `web/evolve/worker/kernel/` mirrors these files.
+//! behaviour lives in the kernel. `web/evolve/worker/kernel/` mirrors these files. Built without
+//! the `evolve` feature, the same files make the replay kernel: no `run`, no `population`, no
+//! run's `Trial` and no export files, the rest as here (Cargo.toml says why).
 
 mod export;
 mod facts;
 mod genome;
+#[cfg(feature = "evolve")]
 mod population;
 mod replay;
+#[cfg(feature = "evolve")]
 mod run;
 mod trial;
 
 use kernel::eval::{Settings, Style};
-use kernel::genome::{Genome, GENOME_BYTES};
+use kernel::genome::Genome;
+#[cfg(feature = "evolve")]
+use kernel::genome::GENOME_BYTES;
 use wasm_bindgen::prelude::*;
 
 /// The message of the last kernel panic: a panic ends in a trap ("RuntimeError: unreachable"),
@@ -58,6 +64,7 @@ fn genome(bytes: &[u8]) -> Result<Genome, JsError> {
 }
 
 /// A population from its genomes' bytes, one after another.
+#[cfg(feature = "evolve")]
 fn genomes(bytes: &[u8]) -> Result<Vec<Genome>, JsError> {
     if !bytes.len().is_multiple_of(GENOME_BYTES) {
         return Err(JsError::new(&format!(
@@ -72,6 +79,7 @@ fn genomes(bytes: &[u8]) -> Result<Vec<Genome>, JsError> {
         .collect()
 }
 
+#[cfg(feature = "evolve")]
 fn to_bytes(population: &[Genome]) -> Vec<u8> {
     let mut out = vec![0u8; population.len() * GENOME_BYTES];
     for (g, chunk) in population.iter().zip(out.chunks_mut(GENOME_BYTES)) {

@@ -2,19 +2,24 @@
 //! once. A worker that evaluates a run's generations makes its `Trial` once from the run's
 //! numbers and evaluates every chunk in it.
 
-use crate::{genome, genomes, js};
-use kernel::eval::{self, Style};
-use kernel::METRICS_LEN;
+use crate::genome;
+#[cfg(feature = "evolve")]
+use crate::{genomes, js};
+use kernel::eval;
+#[cfg(feature = "evolve")]
+use kernel::{eval::Style, METRICS_LEN};
 use wasm_bindgen::prelude::*;
 
 /// A run's trial (kernel::trial::Trial): the asked step length (m), each evaluation's simulated
 /// seconds, and the style targets `cadence` (steps/min) and `kneeLift` (degrees), absent where
 /// not asked (`sanwalk evolve --step --cadence --knee-lift`). Checked when made.
+#[cfg(feature = "evolve")]
 #[wasm_bindgen]
 pub struct Trial {
     pub(crate) inner: kernel::trial::Trial,
 }
 
+#[cfg(feature = "evolve")]
 #[wasm_bindgen]
 impl Trial {
     #[wasm_bindgen(constructor)]
@@ -58,6 +63,7 @@ impl Trial {
     }
 }
 
+#[cfg(feature = "evolve")]
 impl Trial {
     pub(crate) fn from_kernel(inner: kernel::trial::Trial) -> Trial {
         Trial { inner }

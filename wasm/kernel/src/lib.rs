@@ -11,7 +11,9 @@ pub mod cycle;
 pub mod dynamics;
 pub mod eval;
 pub mod export;
+#[cfg(feature = "feet")]
 pub mod feet;
+#[cfg(feature = "feet")]
 pub mod feet_sim;
 pub mod ga;
 pub mod gait;

@@ -4,6 +4,7 @@
 
 use crate::body::{Body, BodyKind};
 use crate::dynamics::{Pose, Side};
+#[cfg(feature = "feet")]
 use crate::feet_sim::FeetSim;
 use crate::genome::Genome;
 use crate::network::Network;
@@ -13,6 +14,7 @@ use crate::sim::{Exclusion, FootContact, Sim, Strike};
 #[derive(Clone, Debug)]
 pub enum Walk {
     Paper(Sim),
+    #[cfg(feature = "feet")]
     Feet(FeetSim),
 }
 
@@ -20,6 +22,7 @@ macro_rules! both {
     ($self:ident, $s:ident => $e:expr) => {
         match $self {
             Walk::Paper($s) => $e,
+            #[cfg(feature = "feet")]
             Walk::Feet($s) => $e,
         }
     };
@@ -30,7 +33,12 @@ impl Walk {
     pub fn new(body: &Body, genome: &Genome, rate_hz: u32) -> Walk {
         match genome.body {
             BodyKind::Paper => Walk::Paper(Sim::new(body, genome, rate_hz)),
+            #[cfg(feature = "feet")]
             BodyKind::Feet => Walk::Feet(FeetSim::new(body, genome, rate_hz)),
+            // Built without the body with feet (the page's replay kernel), whose bindings refuse
+            // such a genome before it gets here.
+            #[cfg(not(feature = "feet"))]
+            BodyKind::Feet => panic!("this kernel was built without the body with feet"),
         }
     }
 
@@ -128,6 +136,7 @@ impl Walk {
     pub fn slips(&self) -> u32 {
         match self {
             Walk::Paper(_) => 0,
+            #[cfg(feature = "feet")]
             Walk::Feet(s) => s.slips,
         }
     }
@@ -144,11 +153,13 @@ impl Walk {
     pub fn paper(&self) -> Option<&Sim> {
         match self {
             Walk::Paper(s) => Some(s),
+            #[cfg(feature = "feet")]
             Walk::Feet(_) => None,
         }
     }
 
     /// The body with feet's walk, for its own tests and studies.
+    #[cfg(feature = "feet")]
     pub fn feet(&self) -> Option<&FeetSim> {
         match self {
             Walk::Feet(s) => Some(s),

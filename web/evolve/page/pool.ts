@@ -4,13 +4,15 @@
 // Buffers are transferred (Comlink.transfer), never shared: no shared memory, so the site
 // needs no cross-origin-isolation headers.
 import * as Comlink from 'comlink';
-import { errorMessage, isWorkerFault, WORKER_FAULT } from '../../lib/errors';
+import { errorMessage, isWorkerFault } from '../../lib/errors';
+import { WorkerError, startKernelWorker } from './kernel-worker';
 import type { Evaluator } from './evolution-run';
 import type { KernelApi, KernelSizes } from '../worker/facade';
 import { setKernelFacts, setMetricNames, type Evaluated, type Trial } from '../../lib/kernel-facts';
 import { Lifeline } from './lifeline';
 
 export type { KernelSizes } from '../worker/facade';
+export { WorkerError } from './kernel-worker';
 
 interface PoolWorker {
   worker: Worker;
@@ -59,10 +61,6 @@ export function deadlineMs(genomes: number, msPerGenome: number | null): number 
 const CHUNK_SHARE = 0.5;
 /** The fewest genomes worth a message. */
 const MIN_CHUNK = 8;
-
-export class WorkerError extends Error {
-  override name = WORKER_FAULT;
-}
 
 /** Contiguous chunks of `count` individuals for `parts` workers, sizes differing by at most one. */
 export function chunkRanges(count: number, parts: number): { start: number; size: number }[] {
@@ -346,9 +344,4 @@ function startPoolWorker(index: number): PoolWorker {
   });
   worker.addEventListener('messageerror', () => w.kill(`kernel worker ${index}: a message could not be decoded`));
   return w;
-}
-
-/** One kernel worker (worker.ts): a pool worker or the service instance. */
-export function startKernelWorker(name: string): Worker {
-  return new Worker(new URL('../worker/worker.ts', import.meta.url), { type: 'module', name });
 }

@@ -4,9 +4,9 @@
 import { asError, isWorkerFault } from '../../lib/errors';
 import type { ArchiveParts } from '../worker/facade';
 import type { Breeding } from '../worker/kernel/run';
-import { EvolutionRun, type GaStart, type GenerationResult } from './evolution-run';
+import type { EvolutionRun, GaStart, GenerationResult } from './evolution-run';
 import { Metric, kernelFacts, metricsAt, type GaitMetrics, type Trial } from '../../lib/kernel-facts';
-import { WorkerPool, type WorkerFault } from './pool';
+import type { WorkerFault, WorkerPool } from './pool';
 import { service } from './service';
 import { ETA_WINDOW, generationWork, remainingSeconds, type GenerationCost } from './eta';
 import { EXCLUSION_CODES, RunHistory, type HistoryPoint } from './history';
@@ -200,35 +200,43 @@ export class RunController {
     return () => this.listeners.delete(listener);
   }
 
-  /** The worker pool, started on first use and restarted when its size changes. */
-  ensurePool(workers: number): Promise<WorkerPool> {
-    if (this.poolPromise && this.poolSize === workers) return this.poolPromise;
+  /** The worker pool, started on first use and restarted when its size changes. `quiet` starts
+   *  it ahead of a run (a run reached for) without the page saying it is loading: Evolve stays
+   *  pressable, and a run asked for before the pool is up says so then. */
+  ensurePool(workers: number, quiet = false): Promise<WorkerPool> {
+    if (this.poolPromise && this.poolSize === workers) {
+      if (!quiet && !this.pool && this._state === 'ready') this.setState('loading');
+      return this.poolPromise;
+    }
     this.pool?.terminate();
     this.pool = null;
     this.poolSize = workers;
-    this.setState('loading');
-    const pending = WorkerPool.create(workers).then(
-      (pool) => {
-        if (this.poolPromise !== pending) {
-          pool.terminate();
-          throw new Error('superseded by a pool of another size');
-        }
-        this.pool = pool;
-        pool.onFault = (fault) => {
-          this.workerFaults++;
-          for (const l of this.listeners) l.fault?.(fault);
-        };
-        if (this._state === 'loading') this.setState('ready');
-        return pool;
-      },
-      (error: unknown) => {
-        if (this.poolPromise === pending) {
-          this.poolPromise = null;
-          this.fail(error);
-        }
-        throw error;
-      },
-    );
+    if (!quiet) this.setState('loading');
+    // The pool's code loads with it: the first screen, which runs nothing, does not load it.
+    const pending = import('./pool')
+      .then(({ WorkerPool }) => WorkerPool.create(workers))
+      .then(
+        (pool) => {
+          if (this.poolPromise !== pending) {
+            pool.terminate();
+            throw new Error('superseded by a pool of another size');
+          }
+          this.pool = pool;
+          pool.onFault = (fault) => {
+            this.workerFaults++;
+            for (const l of this.listeners) l.fault?.(fault);
+          };
+          if (this._state === 'loading') this.setState('ready');
+          return pool;
+        },
+        (error: unknown) => {
+          if (this.poolPromise === pending) {
+            this.poolPromise = null;
+            this.fail(error);
+          }
+          throw error;
+        },
+      );
     this.poolPromise = pending;
     return pending;
   }
@@ -299,6 +307,7 @@ export class RunController {
     let evolution: EvolutionRun;
     try {
       const start = from ? { ...from.start, archive: from.archive, asked: settings.generations } : undefined;
+      const { EvolutionRun } = await import('./evolution-run');
       evolution = await EvolutionRun.start(await service(), { ...settings, generations }, start, from?.picks ?? picks);
     } catch (error) {
       if (id === this.runId) this.fail(error);
@@ -542,6 +551,11 @@ export class RunController {
     this.lastCheckpoint = event.checkpoint;
     if (event.checkpoint) this.lastResumable = event.checkpoint;
     for (const l of this.listeners) l.generation?.(event);
+  }
+
+  /** The kernel could not start (its wasm did not load): the page says why and runs nothing. */
+  kernelFailed(error: unknown): void {
+    this.fail(error);
   }
 
   private fail(error: unknown): void {

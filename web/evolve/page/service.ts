@@ -1,13 +1,15 @@
-// The page's one service instance of the kernel worker (worker.ts): the runs' `Evolution`s (and
-// so the gallery's archive), replays, exports, links and paper mode's checks, apart from the
-// pool, so a replaced pool worker cannot lose a run and opening a link never waits behind a
-// generation. Started on first use; every call also fails, rather than waits for ever, if the
+// The page's service instances of the kernel worker (worker.ts), apart from the pool, so a
+// replaced pool worker cannot lose a run and opening a link never waits behind a generation:
+// the replay kernel's (a walk seen: the example, links, saved gaits; the first screen's only
+// kernel) and the whole kernel's (the runs' `Evolution`s and so the gallery's archive, exports,
+// paper mode's checks). Each is started on first use; every call also fails, rather than waits for ever, if the
 // worker dies. A kernel that trapped is not trusted again (its memory may be half-written): the
 // call fails with the panic's message and the next request starts a fresh worker.
 import * as Comlink from 'comlink';
-import { KERNEL_TRAP } from '../../lib/errors';
-import { WorkerError, startKernelWorker } from './pool';
+import { KERNEL_TRAP, NEEDS_WHOLE_KERNEL } from '../../lib/errors';
+import { WorkerError, startKernelWorker } from './kernel-worker';
 import type { KernelApi } from '../worker/facade';
+import { REPLAY_CALLS, REPLAY_WORKER } from '../shared/replay-kernel';
 import { setKernelFacts, setMetricNames } from '../../lib/kernel-facts';
 import { Lifeline } from './lifeline';
 
@@ -80,9 +82,38 @@ export class KernelService {
   }
 }
 
-const instance = new KernelService(() => startKernelWorker('sanwalk-service'));
+/** The whole kernel's service instance: the runs, their archives, exports, seeded populations. */
+const whole = new KernelService(() => startKernelWorker('sanwalk-service'));
+/** The replay kernel's (shared/replay-kernel.ts): a walk seen, and the facts. */
+const replaying = new KernelService(() => startKernelWorker(REPLAY_WORKER));
 
-/** The service instance; rejects with the reason if the worker or its wasm fails. */
+/** Every facade call by its name, made on the instance that has it: a walk's replay on the
+ *  replay kernel (the first screen loads only that), the rest on the whole kernel, started when
+ *  first asked. Each call rejects with the reason if its worker or wasm fails. */
+const router = new Proxy({} as KernelApi, {
+  get: (_, name) =>
+    typeof name !== 'string' || name === 'then'
+      ? undefined
+      : async (...args: unknown[]) => {
+          const on = async (instance: KernelService): Promise<unknown> => ((await instance.get())[name as keyof KernelApi] as (...a: unknown[]) => Promise<unknown>)(...args);
+          if (!REPLAY_CALLS.has(name as keyof KernelApi)) return on(whole);
+          try {
+            return await on(replaying);
+          } catch (error) {
+            // A walk on the body with feet, which only the whole kernel has.
+            if (error instanceof Error && error.name === NEEDS_WHOLE_KERNEL) return on(whole);
+            throw error;
+          }
+        },
+});
+
+/** The kernel's service: its calls go to the replay kernel or the whole kernel, as above. */
 export function service(): Promise<KernelApi> {
-  return instance.get();
+  return Promise.resolve(router);
+}
+
+/** Starts the whole kernel's service instance ahead of its first call (a run reached for), so a
+ *  run's start does not wait for its wasm; resolves once it is up, rejects if it fails. */
+export function warmService(): Promise<void> {
+  return whole.get().then(() => undefined);
 }

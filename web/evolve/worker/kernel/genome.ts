@@ -1,4 +1,5 @@
-// Genomes (wasm/bindings/src/genome.rs): generation 0 of a run and a genome's link text.
+// Genomes (wasm/bindings/src/genome.rs): generation 0 of a run, a genome's link text, and whether
+// this kernel walks its body.
 import * as raw from '../../../../wasm/pkg/sanwalk_wasm.js';
 import { asError } from '../../../lib/errors';
 import { assertReady } from './ready';
@@ -22,6 +23,17 @@ export function decodeCode(code: string): Uint8Array {
     return raw.decodeCode(code);
   } catch (error) {
     // wasm-bindgen may throw a plain string (JsValue); callers always get an Error.
+    throw asError(error);
+  }
+}
+
+/** Whether this kernel walks the genome's body: the whole kernel every body, the replay kernel
+ *  the paper's (it is built without the body with feet). */
+export function walksHere(genome: Uint8Array): boolean {
+  assertReady();
+  try {
+    return raw.walksHere(genome);
+  } catch (error) {
     throw asError(error);
   }
 }
