@@ -12,6 +12,8 @@ export const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '
 export const RATE_HZ = 240;
 export const WALKING_SET_FILE = path.join(root, 'web', 'bench', 'walking-set.txt');
 export const wasmFile = path.join(root, 'wasm', 'pkg', 'sanwalk_wasm_bg.wasm');
+/** The replay kernel, the first screen's (the bindings built without `evolve`). */
+export const replayWasmFile = path.join(root, 'wasm', 'pkg-replay', 'sanwalk_wasm_bg.wasm');
 export const sanwalkBin = path.join(root, 'wasm', 'target', 'release', 'sanwalk');
 export const log = (m) => process.stderr.write(`[bench] ${m}\n`);
 

@@ -18,7 +18,7 @@ import os from 'node:os';
 import path from 'node:path';
 import zlib from 'node:zlib';
 import { chromium } from 'playwright-core';
-import { RATE_HZ, bestWasm, genomeSets, log, nativeBench, root, run, wasmFile, wasmKernel, writeBenchmarks } from './bench-sets.mjs';
+import { RATE_HZ, bestWasm, genomeSets, log, nativeBench, replayWasmFile, root, run, wasmFile, wasmKernel, writeBenchmarks } from './bench-sets.mjs';
 import { chromiumPath } from './browsers.mjs';
 import { measureFirstScreen } from './first-screen.mjs';
 import { loadMujoco, mujocoRig } from './peer-biped.mjs';
@@ -59,10 +59,16 @@ if (sizesOnly) {
     const sizes = await firstScreenOf(context, server.url);
     const wasm = fs.readFileSync(wasmFile);
     const kb = (x) => `${(x / 1000).toFixed(1)} KB (${(x / 1024).toFixed(1)} KiB)`;
-    const result = { machine: machine(), wasm_pkg_gzip_bytes: zlib.gzipSync(wasm, { level: 9 }).length, ...sizes };
+    const result = {
+      machine: machine(),
+      wasm_pkg_gzip_bytes: zlib.gzipSync(wasm, { level: 9 }).length,
+      replay_wasm_pkg_gzip_bytes: zlib.gzipSync(fs.readFileSync(replayWasmFile), { level: 9 }).length,
+      ...sizes,
+    };
     if (asJson) console.log(JSON.stringify(result, null, 2));
     else {
       console.log(`kernel .wasm (wasm/pkg): ${kb(result.wasm_pkg_gzip_bytes)} gzip`);
+      console.log(`replay kernel .wasm (wasm/pkg-replay, the first screen's): ${kb(result.replay_wasm_pkg_gzip_bytes)} gzip`);
       for (const [kind, bytes] of Object.entries(result.first_screen_by_kind_gzip_bytes)) console.log(`first screen ${kind}: ${kb(bytes)} gzip`);
       console.log(`first screen: ${kb(result.first_screen_gzip_bytes)} gzip (target under 300 KB: ${result.first_screen_gzip_bytes < 300_000 ? 'met' : 'not met'})`);
       console.log(`three.js copies: ${threeCopies(result.first_screen_threads)}`);
@@ -214,6 +220,7 @@ try {
 const gz = (buf) => zlib.gzipSync(buf, { level: 9 }).length;
 const wasmRaw = fs.statSync(wasmFile).size;
 const wasmGzip = gz(fs.readFileSync(wasmFile));
+const replayWasmGzip = gz(fs.readFileSync(replayWasmFile));
 const assets = path.join(root, 'dist', 'assets');
 const jsFiles = fs.readdirSync(assets).filter((f) => f.endsWith('.js'));
 const jsGzip = jsFiles.reduce((sum, f) => sum + gz(fs.readFileSync(path.join(assets, f))), 0);
@@ -278,6 +285,7 @@ const result = {
   mujoco_rk4_steps_per_s: mujocoRk4,
   wasm_bytes: wasmRaw,
   wasm_gzip_bytes: wasmGzip,
+  replay_wasm_gzip_bytes: replayWasmGzip,
   js_gzip_bytes: jsGzip,
   page_js_gzip_bytes: pageJsGzip,
   ...firstFrame,
@@ -335,6 +343,7 @@ const rows = [
     `WASM walking set in Node is ${f2(targets.mujoco_wasm_rk4_ratio.value)}x it (${aim('mujoco_wasm_rk4_ratio', '120x')}); \`npm run bench:peer\` for native against native and equal accuracy`,
   ],
   ['kernel .wasm', `${kb(result.wasm_bytes)}, ${kb(result.wasm_gzip_bytes)} gzip`, aim('wasm_gzip_kib', '100 KiB gzip')],
+  ["replay kernel .wasm (the first screen's)", `${kb(result.replay_wasm_gzip_bytes)} gzip`, 'the bindings without the GA, the runs, the export files and the body with feet'],
   ['JavaScript (gzip)', `${kb(result.page_js_gzip_bytes)} page, ${kb(result.js_gzip_bytes)} with workers`, ''],
   [
     'first screen (JS, CSS, WASM, HTML it loads; gzip -9)',

@@ -1,6 +1,7 @@
 #!/usr/bin/env node
 // What the first screen loads (its size target: under 300 KB gzip): the app opened in
-// headless Chromium until its kernel workers are ready and its 3D view is shown, every file it
+// headless Chromium until it is ready to evolve and its 3D view shows the walk (the page's kernel
+// then is the replay kernel; the pool and the whole kernel start when a run is reached for), every file it
 // fetched from the build counted at gzip -9 (JavaScript, CSS, WASM, HTML, fonts), and how many
 // copies of three.js each thread loads (a thread's files followed from its entry through their
 // static imports; three.js is one file that holds its core). `npm run bench` reports the same;

@@ -122,6 +122,8 @@ const started = Date.now();
 if (want('rust')) {
   await check('cargo fmt --check', 'cargo', ['fmt', '--all', '--check', ...manifest]);
   await check('cargo clippy', 'cargo', ['clippy', '--workspace', '--all-targets', ...manifest, '--', '-D', 'warnings']);
+  // The replay kernel's build (the bindings without `evolve`, the kernel without `feet`).
+  await check('cargo clippy (replay kernel)', 'cargo', ['clippy', '-p', 'sanwalk-wasm', '--no-default-features', '--lib', ...manifest, '--', '-D', 'warnings']);
   await cargoTest();
 }
 if (want('lint')) {
