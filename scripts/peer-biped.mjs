@@ -59,7 +59,7 @@ export function bipedXml(integrator, timestep) {
 `;
 }
 
-/** The kernel's hanging-chain test (wasm/kernel/src/dynamics.rs,
+/** The kernel's hanging-chain test (wasm/kernel/src/dynamics/tests.rs,
  *  `energy_drift_without_torques_or_contact_is_bounded`) as MJCF: the walker's four segments
  *  hanging from a pin at the stance foot (shin, thigh carrying the pelvis mass at its far end,
  *  thigh, shin), no actuators, no contacts, energy on. `CHAIN_QPOS` is the test's start (its

@@ -9,14 +9,12 @@
 //! (pre-swing, as people's). The touch sensors read whether any point of the foot is down.
 
 use crate::body::{Body, BodyKind};
+use crate::controller::{terminal_swing, Actuators, STANCE, SWING};
 use crate::dynamics::{Pose, Side};
 use crate::feet::{Damping, Feet, Point, DOF, POINTS};
 use crate::genome::{AnkleGene, Gene, Genome};
-use crate::network::{Network, HIP_ACTUATOR, HIP_BACK, HIP_FRONT, KNEE_ACTUATOR, KNEE_BACK, NODES_PER_LEG, TOUCH};
-use crate::sim::{
-    target_angle, terminal_swing, Controller, Exclusion, FootContact, Landing, Strike, CLEARANCE, GROUND_TOLERANCE,
-    IN_PLACE, MAX_JOINT_RATE, STANCE, STEP_MIN, SWING,
-};
+use crate::network::{Network, NODES_PER_LEG, TOUCH};
+use crate::sim::{Exclusion, FootContact, Landing, Strike, CLEARANCE, GROUND_TOLERANCE, MAX_JOINT_RATE};
 
 /// The ankle's controller, read once from the genome's ankle genes.
 #[derive(Clone, Debug)]
@@ -36,21 +34,11 @@ struct Ankle {
 pub struct FeetSim {
     pub mech: Feet,
     net: Network,
-    ctrl: Controller,
+    act: Actuators,
     ankle: Ankle,
-    hip_torque_max: f64,
-    knee_torque_max: f64,
     ankle_torque_max: f64,
-    knee_stop: [f64; 2],
     ankle_range: [f64; 2],
     ankle_stop: [f64; 2],
-    knee_weak: [f64; 2],
-    swing_knee_compliance: f64,
-    terminal_swing: [f64; 4],
-    pelvis_balance: f64,
-    swing_hip_moment: [f64; 2],
-    swing_knee_moment: f64,
-    stance_knee_moment: f64,
     hip_min: f64,
     knee_min: f64,
     leg: f64,
@@ -132,7 +120,16 @@ impl FeetSim {
         let total_mass = mech.total_mass;
         let mut sim = FeetSim {
             net: Network::new(genome, genome.real(Gene::K1), genome.real(Gene::K2)),
-            ctrl: Controller::new(genome),
+            act: Actuators::new(
+                genome,
+                body,
+                [
+                    g * (t.mass * t.com * t.length + below_knee * t.length),
+                    g * (s.mass * s.com * s.length + f.foot_mass * s.length),
+                ],
+                g * (s.mass * s.com * s.length + f.foot_mass * s.length),
+                g * (t.mass * (1.0 - t.com) * t.length + above_knee * t.length),
+            ),
             ankle: Ankle {
                 stiffness,
                 damping: stiffness * f.ankle_damping_time,
@@ -141,27 +138,9 @@ impl FeetSim {
                 push_off: ankle_gene(AnkleGene::PushOff) * total_mass * g * f.toe,
                 push_off_hip: ankle_gene(AnkleGene::PushOffHip),
             },
-            hip_torque_max: body.hip_torque_max,
-            knee_torque_max: body.knee_torque_max,
             ankle_torque_max: f.ankle_torque_max,
-            knee_stop: [body.knee_stop_stiffness, body.knee_stop_damping],
             ankle_range: f.ankle_range,
             ankle_stop: f.ankle_stop,
-            knee_weak: [body.knee_weak_floor, body.knee_weak_angle],
-            swing_knee_compliance: body.swing_knee_compliance,
-            terminal_swing: [
-                body.terminal_swing_thigh,
-                body.terminal_swing_knee,
-                body.terminal_swing_stiffness,
-                body.terminal_swing_damping,
-            ],
-            pelvis_balance: body.pelvis_balance,
-            swing_hip_moment: [
-                g * (t.mass * t.com * t.length + below_knee * t.length),
-                g * (s.mass * s.com * s.length + f.foot_mass * s.length),
-            ],
-            swing_knee_moment: g * (s.mass * s.com * s.length + f.foot_mass * s.length),
-            stance_knee_moment: g * (t.mass * (1.0 - t.com) * t.length + above_knee * t.length),
             hip_min: 0.7 * body.leg_length(),
             knee_min: 0.3 * body.leg_length(),
             leg: body.leg_length(),
@@ -254,59 +233,41 @@ impl FeetSim {
     /// knee-back with the role's thresholds.
     fn sensors(&self, side: Side) -> u32 {
         let ([hip, knee], _) = self.joint_angles(side);
-        let th = &self.ctrl.thresholds[self.role(side)];
-        (self.foot_down(side) as u32) << TOUCH
-            | ((hip > th[0]) as u32) << HIP_FRONT
-            | ((hip < th[1]) as u32) << HIP_BACK
-            | ((knee > th[2]) as u32) << KNEE_BACK
+        (self.foot_down(side) as u32) << TOUCH | self.act.angle_sensors(self.role(side), hip, knee)
     }
 
     /// Each actuator's target angle now (rad), [hip_l, knee_l, hip_r, knee_r].
     pub fn actuator_targets(&self) -> [f64; 4] {
-        let mut targets = [0.0; 4];
-        for side in [Side::Left, Side::Right] {
-            let role = self.role(side);
-            let leg = side as usize;
-            targets[2 * leg] = target_angle(self.net.actuator(leg, HIP_ACTUATOR), self.ctrl.hip_target[role]);
-            targets[2 * leg + 1] = target_angle(self.net.actuator(leg, KNEE_ACTUATOR), self.ctrl.knee_target[role]);
-        }
-        targets
+        self.act.all_targets(&self.net, self.stance)
     }
 
     /// Hip and knee torques of one leg, each as (rest, damping): the torque is rest - damping x
     /// rate. The paper's eq. 1 with the stance factor, the weak straight knee and the assists,
-    /// as on the paper's body (`Sim::leg_torques`); the limits are applied once the damping's
-    /// share is known (`step`).
+    /// from the controller both bodies share (`Actuators`), as on the paper's body
+    /// (`Sim::leg_torques`); the limits are applied once the damping's share is known (`step`).
     fn leg_torques(&self, side: Side, hip_falling: bool) -> [Joint; 2] {
         let role = self.role(side);
         let stance = role == STANCE;
         let ([hip, knee], _) = self.joint_angles(side);
-        let c = &self.ctrl;
+        let a = &self.act;
         let leg = side as usize;
-        let hip_target = target_angle(self.net.actuator(leg, HIP_ACTUATOR), c.hip_target[role]);
-        let knee_target = target_angle(self.net.actuator(leg, KNEE_ACTUATOR), c.knee_target[role]);
-        let factor = if stance { c.stance_factor } else { 1.0 };
-        let (ks, kd) = (c.ks * factor, c.kd * factor);
+        let [hip_target, knee_target] = a.targets(&self.net, leg, role);
+        let (ks, kd) = a.gains(role);
         let mut hip_torque = Joint { rest: ks * (hip_target - hip), damping: kd };
-        let weak = self.knee_weak[0] + (1.0 - self.knee_weak[0]) * (knee / self.knee_weak[1]).clamp(0.0, 1.0);
-        let compliance = if stance { 1.0 } else { self.swing_knee_compliance };
-        let gain = compliance * weak;
+        let gain = a.knee_compliance(role) * a.knee_weakness(knee);
         let mut knee_torque = Joint { rest: gain * ks * (knee_target - knee), damping: gain * kd };
         let q = &self.mech.q;
         let (thigh, shin) = (q[crate::feet::angle(leg, 0)], q[crate::feet::angle(leg, 1)]);
         if stance {
             if hip_falling {
-                let collapse = self.stance_knee_moment * libm::sin(thigh);
-                knee_torque.rest -= c.stance_assist * collapse.max(0.0);
+                knee_torque.rest -= a.stance_assist(libm::sin(thigh));
             }
         } else {
             if hip_target > hip {
-                let moment = self.swing_hip_moment[0] * libm::sin(thigh) + self.swing_hip_moment[1] * libm::sin(shin);
-                hip_torque.rest += c.swing_assist * moment.max(0.0);
+                hip_torque.rest += a.swing_hip_assist(libm::sin(thigh), libm::sin(shin));
             }
             if knee_target > knee {
-                let moment = -self.swing_knee_moment * libm::sin(shin);
-                knee_torque.rest += c.swing_assist * moment.max(0.0);
+                knee_torque.rest += a.swing_knee_assist(libm::sin(shin));
             }
         }
         [hip_torque, knee_torque]
@@ -362,23 +323,23 @@ impl FeetSim {
             let [st_hip, st_knee] = self.leg_torques(stance, hip_falling);
             let [sw_hip, mut sw_knee] = self.leg_torques(swing, false);
             let (angles, rates) = self.joint_angles(swing);
-            let ts = self.terminal_swing;
+            let ts = self.act.terminal_swing;
             if terminal_swing(ts, angles, rates).is_some() {
                 sw_knee = Joint { rest: ts[2] * (ts[1] - angles[1]), damping: ts[3] };
             }
             // The stance hip balances a share of the swing hip's torque (as it is now).
             let swing_hip_torque = sw_hip.now(rates[0]);
-            let b = self.pelvis_balance;
+            let b = self.act.pelvis_balance;
             let st_hip =
                 Joint { rest: (1.0 - b) * st_hip.rest - b * swing_hip_torque, damping: (1.0 - b) * st_hip.damping };
             joints[stance as usize] = [st_hip, st_knee, self.ankle_torque(stance)];
             joints[swing as usize] = [sw_hip, sw_knee, self.ankle_torque(swing)];
         }
-        let limits = [self.hip_torque_max, self.knee_torque_max, self.ankle_torque_max];
+        let limits = [self.act.hip_torque_max, self.act.knee_torque_max, self.ankle_torque_max];
         let mut stops = [[None; 3]; 2];
         for side in [Side::Left, Side::Right] {
             let (a, _) = self.mech.joint_angles(side);
-            stops[side as usize][1] = Self::stop(a[1], [0.0, f64::INFINITY], self.knee_stop);
+            stops[side as usize][1] = Self::stop(a[1], [0.0, f64::INFINITY], self.act.knee_stop);
             stops[side as usize][2] = Self::stop(a[2], self.ankle_range, self.ankle_stop);
         }
         let rest: [[f64; 3]; 2] = std::array::from_fn(|l| {
@@ -513,17 +474,7 @@ impl FeetSim {
         let from = self.footprint[1 - i];
         let length = at[0] - from[0];
         let stood = self.stood[i];
-        let kind = if (at[0] - stood[0]).abs() < IN_PLACE {
-            Landing::Replant
-        } else if !self.cleared[i] {
-            Landing::Scuff
-        } else if length < STEP_MIN {
-            Landing::Stumble
-        } else if self.last_step == Some(landed) {
-            Landing::Stutter
-        } else {
-            Landing::Step
-        };
+        let kind = Landing::of(at[0] - stood[0], self.cleared[i], length, self.last_step == Some(landed));
         self.stood[i] = at;
         if kind != Landing::Replant {
             self.footprint[i] = at;

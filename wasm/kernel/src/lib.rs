@@ -7,6 +7,7 @@
 
 pub mod archive;
 pub mod body;
+pub mod controller;
 pub mod cycle;
 pub mod dynamics;
 pub mod eval;

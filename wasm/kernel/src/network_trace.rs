@@ -170,7 +170,7 @@ mod tests {
         let g = walk();
         let settings = Settings::new(0.5, 3.0);
         let (frames, _) = network_frames(&g, &settings, 30).unwrap();
-        let ctrl = crate::sim::Controller::new(&g);
+        let ctrl = crate::controller::Controller::new(&g);
         for f in &frames {
             for leg in 0..2 {
                 let role = if f.stance as usize == leg { 0 } else { 1 };

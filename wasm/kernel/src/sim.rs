@@ -4,11 +4,16 @@
 //! Fixed order each step: read the sensors from the state at the start of the step, update
 //! the network, compute the torques, integrate one fixed time step, then handle a heel strike
 //! inside the step (found by interpolating the swing foot's height to its crossing).
+//!
+//! This file is the paper's body's step loop, and what a walk's landings and exclusions are on
+//! either body; the controller the two bodies share (genes, actuator targets, eq. 1's parts) is
+//! `controller.rs`.
 
 use crate::body::Body;
+use crate::controller::{balanced_stance_hip, terminal_swing, Actuators, STANCE, SWING};
 use crate::dynamics::{Side, Walker, STANCE_SHIN, STANCE_THIGH, SWING_SHIN, SWING_THIGH};
 use crate::genome::{Gene, Genome};
-use crate::network::{Network, HIP_ACTUATOR, HIP_BACK, HIP_FRONT, KNEE_ACTUATOR, KNEE_BACK, NODES_PER_LEG, TOUCH};
+use crate::network::{Network, NODES_PER_LEG, TOUCH};
 
 /// Physics steps per second (RK4). 240 Hz divides the export frame rates 24, 30, 60 and 120.
 pub const DEFAULT_RATE_HZ: u32 = 240;
@@ -59,75 +64,6 @@ impl Exclusion {
     }
 }
 
-/// Stance and swing roles index the role-dependent genes.
-pub(crate) const STANCE: usize = 0;
-pub(crate) const SWING: usize = 1;
-
-/// The controller's real parameters, read once from the genome.
-#[derive(Clone, Debug)]
-pub struct Controller {
-    pub ks: f64,
-    pub kd: f64,
-    pub stance_factor: f64,
-    /// Per role: hip-front, hip-back and knee-back thresholds.
-    pub thresholds: [[f64; 3]; 2],
-    /// Per role: target angle at actuator value -2 and +2, for the hip and the knee.
-    pub hip_target: [[f64; 2]; 2],
-    pub knee_target: [[f64; 2]; 2],
-    pub swing_assist: f64,
-    pub stance_assist: f64,
-}
-
-impl Controller {
-    pub fn new(g: &Genome) -> Controller {
-        Controller {
-            ks: g.real(Gene::Ks),
-            kd: g.real(Gene::Kd),
-            stance_factor: g.real(Gene::StanceFactor),
-            thresholds: [
-                [g.real(Gene::StanceHipFront), g.real(Gene::StanceHipBack), g.real(Gene::StanceKneeBack)],
-                [g.real(Gene::SwingHipFront), g.real(Gene::SwingHipBack), g.real(Gene::SwingKneeBack)],
-            ],
-            hip_target: [
-                [g.real(Gene::StanceHipMin), g.real(Gene::StanceHipMax)],
-                [g.real(Gene::SwingHipMin), g.real(Gene::SwingHipMax)],
-            ],
-            knee_target: [
-                [g.real(Gene::StanceKneeMin), g.real(Gene::StanceKneeMax)],
-                [g.real(Gene::SwingKneeMin), g.real(Gene::SwingKneeMax)],
-            ],
-            swing_assist: g.real(Gene::SwingAssist),
-            stance_assist: g.real(Gene::StanceAssist),
-        }
-    }
-}
-
-/// Actuator [2.3]: the node value, clamped to [-2, 2], maps linearly onto the target range.
-#[inline]
-pub(crate) fn target_angle(value: f64, range: [f64; 2]) -> f64 {
-    let u = (value.clamp(-2.0, 2.0) + 2.0) * 0.25;
-    range[0] + (range[1] - range[0]) * u
-}
-
-/// Terminal swing (`Body::terminal_swing_*`: thigh angle, knee target, stiffness, damping): once
-/// the swing thigh is forward of the angle and retracting, the knee torque that extends it to
-/// land; None before then (eq. 1 drives the knee).
-#[inline]
-pub(crate) fn terminal_swing(
-    [thigh, knee, stiffness, damping]: [f64; 4],
-    [hip, swing_knee]: [f64; 2],
-    [hip_rate, knee_rate]: [f64; 2],
-) -> Option<f64> {
-    (stiffness > 0.0 && hip > thigh && hip_rate < 0.0).then_some(stiffness * (knee - swing_knee) - damping * knee_rate)
-}
-
-/// The stance hip's torque when it balances `balance` of the swing hip's (`Body::pelvis_balance`):
-/// the pelvis is then held by (1 - balance) of the two hips' sum.
-#[inline]
-pub(crate) fn balanced_stance_hip(stance: f64, swing: f64, balance: f64) -> f64 {
-    (1.0 - balance) * stance - balance * swing
-}
-
 /// A landing less than this far ahead of the stance foot (m) is level with it or behind it:
 /// a viewer sees the swing foot catch the ground, not a footprint ahead.
 pub const STEP_MIN: f64 = 0.10;
@@ -176,6 +112,24 @@ impl Landing {
     pub fn from_code(code: u32) -> Option<Landing> {
         Landing::ALL.get(code as usize).copied()
     }
+
+    /// What a landing is, on either body: `moved`, how far forward the foot landed from where
+    /// it last stood; `cleared`, whether it cleared the ground since it left it; `length`, the
+    /// step's length from the other foot's footprint; `again`, whether it is the foot of the
+    /// last step.
+    pub(crate) fn of(moved: f64, cleared: bool, length: f64, again: bool) -> Landing {
+        if moved.abs() < IN_PLACE {
+            Landing::Replant
+        } else if !cleared {
+            Landing::Scuff
+        } else if length < STEP_MIN {
+            Landing::Stumble
+        } else if again {
+            Landing::Stutter
+        } else {
+            Landing::Step
+        }
+    }
 }
 
 /// A landing of the swing foot.
@@ -211,21 +165,7 @@ impl FootContact {
 pub struct Sim {
     pub walker: Walker,
     net: Network,
-    ctrl: Controller,
-    // Body constants the step loop needs, kept flat.
-    hip_torque_max: f64,
-    knee_torque_max: f64,
-    knee_stop: [f64; 2],
-    knee_weak: [f64; 2],
-    swing_knee_compliance: f64,
-    /// Terminal swing: thigh angle, knee target, stiffness, damping (`Body`).
-    terminal_swing: [f64; 4],
-    pelvis_balance: f64,
-    /// Gravity moment coefficients: swing leg about the hip (on the thigh and shin angles),
-    /// swing shin about the knee, body above the stance knee.
-    swing_hip_moment: [f64; 2],
-    swing_knee_moment: f64,
-    stance_knee_moment: f64,
+    act: Actuators,
     hip_min: f64,
     knee_min: f64,
     /// sin and cos of the chain's angles for the current state, computed once per step.
@@ -274,22 +214,13 @@ impl Sim {
         let mut sim = Sim {
             walker,
             net: Network::new(genome, genome.real(Gene::K1), genome.real(Gene::K2)),
-            ctrl: Controller::new(genome),
-            hip_torque_max: body.hip_torque_max,
-            knee_torque_max: body.knee_torque_max,
-            knee_stop: [body.knee_stop_stiffness, body.knee_stop_damping],
-            knee_weak: [body.knee_weak_floor, body.knee_weak_angle],
-            swing_knee_compliance: body.swing_knee_compliance,
-            terminal_swing: [
-                body.terminal_swing_thigh,
-                body.terminal_swing_knee,
-                body.terminal_swing_stiffness,
-                body.terminal_swing_damping,
-            ],
-            pelvis_balance: body.pelvis_balance,
-            swing_hip_moment: [g * (t.mass * t.com * t.length + s.mass * t.length), g * s.mass * s.com * s.length],
-            swing_knee_moment: g * s.mass * s.com * s.length,
-            stance_knee_moment: g * (t.mass * (1.0 - t.com) * t.length + above_knee * t.length),
+            act: Actuators::new(
+                genome,
+                body,
+                [g * (t.mass * t.com * t.length + s.mass * t.length), g * s.mass * s.com * s.length],
+                g * s.mass * s.com * s.length,
+                g * (t.mass * (1.0 - t.com) * t.length + above_knee * t.length),
+            ),
             hip_min: 0.7 * body.leg_length(),
             knee_min: 0.3 * body.leg_length(),
             sin: [0.0; 4],
@@ -335,11 +266,7 @@ impl Sim {
     fn sensors(&self, side: Side) -> u32 {
         let role = if side == self.walker.stance { STANCE } else { SWING };
         let ([hip, knee], _) = self.walker.joint_angles(side);
-        let th = &self.ctrl.thresholds[role];
-        ((role == STANCE) as u32) << TOUCH
-            | ((hip > th[0]) as u32) << HIP_FRONT
-            | ((hip < th[1]) as u32) << HIP_BACK
-            | ((knee > th[2]) as u32) << KNEE_BACK
+        ((role == STANCE) as u32) << TOUCH | self.act.angle_sensors(role, hip, knee)
     }
 
     /// Torques of one leg, [hip, knee]: eq. 1 with the stance factor, the weak straight knee,
@@ -349,38 +276,28 @@ impl Sim {
         let stance = side == self.walker.stance;
         let role = if stance { STANCE } else { SWING };
         let ([hip, knee], [hip_rate, knee_rate]) = self.walker.joint_angles(side);
-        let c = &self.ctrl;
-        let leg = side as usize;
-        let hip_target = target_angle(self.net.actuator(leg, HIP_ACTUATOR), c.hip_target[role]);
-        let knee_target = target_angle(self.net.actuator(leg, KNEE_ACTUATOR), c.knee_target[role]);
-        let factor = if stance { c.stance_factor } else { 1.0 };
-        let (ks, kd) = (c.ks * factor, c.kd * factor);
+        let a = &self.act;
+        let [hip_target, knee_target] = a.targets(&self.net, side as usize, role);
+        let (ks, kd) = a.gains(role);
         let mut hip_torque = ks * (hip_target - hip) - kd * hip_rate;
-        // Weak straight knee: the straighter the knee, the less it can do.
-        let weak = self.knee_weak[0] + (1.0 - self.knee_weak[0]) * (knee / self.knee_weak[1]).clamp(0.0, 1.0);
-        // The swing knee is compliant: its gains are a share of the leg's (docs/model.md).
-        let compliance = if stance { 1.0 } else { self.swing_knee_compliance };
+        let weak = a.knee_weakness(knee);
+        let compliance = a.knee_compliance(role);
         let mut knee_torque = compliance * (ks * (knee_target - knee) - kd * knee_rate) * weak;
         if stance {
-            // When the body starts to fall, help the stance knee against the weight above it.
             if hip_falling {
-                let collapse = self.stance_knee_moment * sin[STANCE_THIGH];
-                knee_torque -= c.stance_assist * collapse.max(0.0);
+                knee_torque -= a.stance_assist(sin[STANCE_THIGH]);
             }
         } else {
-            // While the swing leg is being raised, help it against its own weight.
             if hip_target > hip {
-                let moment = self.swing_hip_moment[0] * sin[SWING_THIGH] + self.swing_hip_moment[1] * sin[SWING_SHIN];
-                hip_torque += c.swing_assist * moment.max(0.0);
+                hip_torque += a.swing_hip_assist(sin[SWING_THIGH], sin[SWING_SHIN]);
             }
             if knee_target > knee {
-                let moment = -self.swing_knee_moment * sin[SWING_SHIN];
-                knee_torque += c.swing_assist * moment.max(0.0);
+                knee_torque += a.swing_knee_assist(sin[SWING_SHIN]);
             }
         }
         [
-            hip_torque.clamp(-self.hip_torque_max, self.hip_torque_max),
-            knee_torque.clamp(-self.knee_torque_max, self.knee_torque_max),
+            hip_torque.clamp(-a.hip_torque_max, a.hip_torque_max),
+            knee_torque.clamp(-a.knee_torque_max, a.knee_torque_max),
         ]
     }
 
@@ -388,7 +305,7 @@ impl Sim {
     #[inline]
     fn knee_stop(&self, knee: f64, knee_rate: f64) -> f64 {
         if knee < 0.0 {
-            (-self.knee_stop[0] * knee - self.knee_stop[1] * knee_rate).max(0.0)
+            (-self.act.knee_stop[0] * knee - self.act.knee_stop[1] * knee_rate).max(0.0)
         } else {
             0.0
         }
@@ -414,11 +331,12 @@ impl Sim {
             stance_torque = self.leg_torques(stance, &sin, hip_vy < 0.0);
             swing_torque = self.leg_torques(swing, &sin, false);
             let (angles, rates) = self.walker.joint_angles(swing);
-            if let Some(t) = terminal_swing(self.terminal_swing, angles, rates) {
-                swing_torque[1] = t.clamp(-self.knee_torque_max, self.knee_torque_max);
+            let a = &self.act;
+            if let Some(t) = terminal_swing(a.terminal_swing, angles, rates) {
+                swing_torque[1] = t.clamp(-a.knee_torque_max, a.knee_torque_max);
             }
-            stance_torque[0] = balanced_stance_hip(stance_torque[0], swing_torque[0], self.pelvis_balance)
-                .clamp(-self.hip_torque_max, self.hip_torque_max);
+            stance_torque[0] = balanced_stance_hip(stance_torque[0], swing_torque[0], a.pelvis_balance)
+                .clamp(-a.hip_torque_max, a.hip_torque_max);
         }
         self.pelvis_torque = stance_torque[0] + swing_torque[0];
         let w = &self.walker;
@@ -487,17 +405,7 @@ impl Sim {
             }
             let length = w.foot[0] - from[0];
             let stood = self.stood[landed as usize];
-            let kind = if (w.foot[0] - stood[0]).abs() < IN_PLACE {
-                Landing::Replant
-            } else if !self.swing_cleared {
-                Landing::Scuff
-            } else if length < STEP_MIN {
-                Landing::Stumble
-            } else if self.last_step == Some(landed) {
-                Landing::Stutter
-            } else {
-                Landing::Step
-            };
+            let kind = Landing::of(w.foot[0] - stood[0], self.swing_cleared, length, self.last_step == Some(landed));
             self.stood[landed as usize] = w.foot;
             if kind != Landing::Replant {
                 self.footprint[landed as usize] = w.foot;
@@ -595,45 +503,6 @@ impl Sim {
     /// Each actuator's target angle now (rad), [hip_l, knee_l, hip_r, knee_r]: its node value
     /// mapped onto its leg's range for the leg's current role, as `leg_torques` maps it [2.3].
     pub fn actuator_targets(&self) -> [f64; 4] {
-        let mut targets = [0.0; 4];
-        for side in [Side::Left, Side::Right] {
-            let role = if side == self.walker.stance { STANCE } else { SWING };
-            let leg = side as usize;
-            targets[2 * leg] = target_angle(self.net.actuator(leg, HIP_ACTUATOR), self.ctrl.hip_target[role]);
-            targets[2 * leg + 1] = target_angle(self.net.actuator(leg, KNEE_ACTUATOR), self.ctrl.knee_target[role]);
-        }
-        targets
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn terminal_swing_extends_the_knee_only_once_the_thigh_retracts_ahead() {
-        let b = Body::default();
-        let params =
-            [b.terminal_swing_thigh, b.terminal_swing_knee, b.terminal_swing_stiffness, b.terminal_swing_damping];
-        // Forward of 0.1 rad and swinging back: the knee bent 0.6 rad is driven towards 0.05 rad.
-        let t = terminal_swing(params, [0.3, 0.6], [-1.0, 0.0]).expect("in terminal swing");
-        assert!((t - 80.0 * (0.05 - 0.6)).abs() < 1e-12, "{t}");
-        // It damps the knee's own motion.
-        let moving = terminal_swing(params, [0.3, 0.6], [-1.0, -2.0]).unwrap();
-        assert!((moving - t - 16.0).abs() < 1e-12);
-        // Still swinging forward, or not yet ahead: eq. 1 keeps the knee.
-        assert_eq!(terminal_swing(params, [0.3, 0.6], [1.0, 0.0]), None);
-        assert_eq!(terminal_swing(params, [0.05, 0.6], [-1.0, 0.0]), None);
-        assert_eq!(terminal_swing([0.1, 0.05, 0.0, 8.0], [0.3, 0.6], [-1.0, 0.0]), None, "switched off");
-    }
-
-    #[test]
-    fn the_balanced_stance_hip_leaves_the_pelvis_a_share_of_the_hips_sum() {
-        for (stance, swing) in [(40.0, 30.0), (-25.0, 60.0), (0.0, -10.0)] {
-            for balance in [0.0, 0.5, 1.0] {
-                let held = balanced_stance_hip(stance, swing, balance) + swing;
-                assert!((held - (1.0 - balance) * (stance + swing)).abs() < 1e-12);
-            }
-        }
+        self.act.all_targets(&self.net, self.walker.stance)
     }
 }

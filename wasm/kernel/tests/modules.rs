@@ -1,12 +1,26 @@
 //! The kernel's modules use each other one way: no two modules, directly or through others, use
 //! each other (`crate::module` in a module's code, its tests left out). A cycle makes a reader
-//! hold two files in mind to understand either; this test names the cycle it finds.
+//! hold two files in mind to understand either; this test names the cycle it finds. A module split
+//! into parts (`src/run.rs` with `src/run/known.rs`, ...) is one module: its parts' uses are its.
 
 use std::collections::{BTreeMap, BTreeSet};
+use std::path::Path;
+
+/// The modules a source text's code (not its tests) uses, other than `name`.
+fn used_by(path: &Path, name: &str, used: &mut BTreeSet<String>) {
+    let text = std::fs::read_to_string(path).expect("a module's text");
+    let code = text.split("#[cfg(test)]").next().unwrap_or("");
+    for part in code.split("crate::").skip(1) {
+        let module: String = part.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
+        if !module.is_empty() && module != name {
+            used.insert(module);
+        }
+    }
+}
 
 /// Each module of src/ with the modules its code (not its tests) uses.
 fn uses() -> BTreeMap<String, BTreeSet<String>> {
-    let src = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
     let mut out = BTreeMap::new();
     for entry in std::fs::read_dir(&src).expect("the kernel's src/") {
         let path = entry.expect("a file of src/").path();
@@ -14,13 +28,16 @@ fn uses() -> BTreeMap<String, BTreeSet<String>> {
             continue;
         }
         let name = path.file_stem().and_then(|s| s.to_str()).expect("a module name").to_string();
-        let text = std::fs::read_to_string(&path).expect("a module's text");
-        let code = text.split("#[cfg(test)]").next().unwrap_or("");
         let mut used = BTreeSet::new();
-        for part in code.split("crate::").skip(1) {
-            let module: String = part.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
-            if !module.is_empty() && module != name {
-                used.insert(module);
+        used_by(&path, &name, &mut used);
+        // Its parts, if it has any; a part named tests.rs is its tests.
+        if let Ok(parts) = std::fs::read_dir(src.join(&name)) {
+            for part in parts {
+                let part = part.expect("a file of a module's folder").path();
+                if part.extension().and_then(|e| e.to_str()) == Some("rs") && part.file_stem() != Some("tests".as_ref())
+                {
+                    used_by(&part, &name, &mut used);
+                }
             }
         }
         out.insert(name, used);
@@ -61,6 +78,8 @@ fn no_two_modules_use_each_other() {
     // The scan sees the kernel: its modules, and the uses that are there.
     assert!(graph.len() >= 12, "{} modules", graph.len());
     assert!(graph["run"].contains("archive") && graph["archive"].contains("trial"), "{graph:?}");
+    // A part's uses count: `dynamics` reads the body only in its part `dynamics/walker.rs`.
+    assert!(graph["dynamics"].contains("body"), "{graph:?}");
     for module in graph.keys() {
         assert_eq!(cycle(&graph, module), None, "a cycle through {module}");
     }
