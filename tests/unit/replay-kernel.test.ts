@@ -78,7 +78,7 @@ describe('the replay kernel', () => {
     const facts = JSON.stringify(whole.kernelFacts());
     const replay = await kernelOver(REPLAY_WASM);
     expect(JSON.stringify(replay.kernelFacts())).toBe(facts);
-    walks.forEach((c, i) => expect(seen(replay, c)).toEqual(fromWhole[i]));
+    for (const [i, c] of walks.entries()) expect(seen(replay, c)).toEqual(fromWhole[i]);
   });
 
   it('walks only the paper’s body: a walk with feet is the whole kernel’s', async () => {
