@@ -69,7 +69,7 @@ const { walking } = genomeSets(pkg);
 const rk4 = mujocoRig(mujoco, 'RK4');
 const implicitfast = mujocoRig(mujoco, 'implicitfast');
 const rk4Equal = mujocoRig(mujoco, 'RK4', 1 / equalHz);
-pkg.evaluate(walking, pkg.trial(0.5, 10, Number.NaN, Number.NaN)); // untimed warm-up of the WASM kernel
+new pkg.Trial(0.5, 10).evaluate(walking); // untimed warm-up of the WASM kernel
 rk4.time(); // and of MuJoCo's
 const best = {};
 const keep = (name, r) => {

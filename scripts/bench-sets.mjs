@@ -53,7 +53,7 @@ export function timeWasm(pkg, population) {
   const count = population.length / pkg.genomeBytes();
   const time = pkg.metricNames().indexOf('time');
   const t0 = performance.now();
-  const m = pkg.evaluate(population, pkg.trial(0.5, 10, Number.NaN, Number.NaN));
+  const m = new pkg.Trial(0.5, 10).evaluate(population);
   const seconds = (performance.now() - t0) / 1000;
   let steps = 0;
   for (let k = 0; k < count; k++) steps += Math.round(m[k * pkg.metricsLen() + time] * RATE_HZ);
@@ -62,7 +62,7 @@ export function timeWasm(pkg, population) {
 
 /** Best of `tries` timings (after one untimed pass, as in the browser: the engine tiers up). */
 export function bestWasm(pkg, population, tries) {
-  pkg.evaluate(population, pkg.trial(0.5, 10, Number.NaN, Number.NaN));
+  new pkg.Trial(0.5, 10).evaluate(population);
   let best = null;
   for (let i = 0; i < tries; i++) {
     const r = timeWasm(pkg, population);

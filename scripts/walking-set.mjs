@@ -31,7 +31,7 @@ pkg.initSync({ module: fs.readFileSync(path.join(root, 'wasm', 'pkg', 'sanwalk_w
 const bytes = pkg.genomeBytes();
 const stride = pkg.metricsLen();
 // The runs' trial, made once by the kernel: every generation is evaluated at it and handed back with it.
-const trial = pkg.trial(RUN.target, RUN.seconds, Number.NaN, Number.NaN);
+const trial = new pkg.Trial(RUN.target, RUN.seconds);
 const TIME = pkg.metricNames().indexOf('time');
 if (TIME < 0) throw new Error('the kernel names no "time" metric');
 
@@ -43,10 +43,10 @@ let simulated = 0;
 let full = 0;
 for (let seed = 1; seed <= SEEDS; seed++) {
   const t0 = performance.now();
-  const run = new pkg.Evolution(new pkg.RunConfig(seed, RUN.population, RUN.generations, 0, trial), new Uint8Array());
+  const run = new pkg.Evolution(new pkg.RunConfig(seed, RUN.population, RUN.generations, RUN.target, RUN.seconds), new Uint8Array());
   while (!run.isDone()) {
     const population = run.population();
-    const metrics = pkg.evaluate(population, trial);
+    const metrics = trial.evaluate(population);
     if (run.generation() >= RUN.from) {
       const walkers = [];
       for (let k = 0; k < RUN.population; k++) {
@@ -69,7 +69,7 @@ for (let seed = 1; seed <= SEEDS; seed++) {
   process.stderr.write(`seed ${seed}: ${((performance.now() - t0) / 1000).toFixed(1)} s\n`);
 }
 
-const check = pkg.evaluate(Uint8Array.from(codes.flatMap((c) => [...pkg.decodeCode(c)])), trial);
+const check = trial.evaluate(Uint8Array.from(codes.flatMap((c) => [...pkg.decodeCode(c)])));
 let setSimulated = 0;
 for (let k = 0; k < codes.length; k++) setSimulated += check[k * stride + TIME];
 const mean = setSimulated / codes.length;

@@ -5,14 +5,15 @@
 use crate::trial::Trial;
 use crate::{genome, genomes, js, to_bytes};
 use kernel::archive::Archive;
-use kernel::eval::{self, Outcome};
+use kernel::eval::{self, Outcome, Style};
 use kernel::ga::Operators;
 use kernel::genome::Genome;
 use kernel::METRICS_LEN;
 use wasm_bindgen::prelude::*;
 
-/// What a run is (kernel::run::Config): its seed, population, generations, archive share and
-/// trial, checked once, here.
+/// What a run is (kernel::run::Config): its seed, population, generations and trial: the asked
+/// step length, each evaluation's simulated seconds and the style targets (absent where not
+/// asked), made and checked once, here, into the kernel's `Trial` the run holds.
 #[wasm_bindgen]
 pub struct RunConfig {
     inner: kernel::run::Config,
@@ -21,13 +22,19 @@ pub struct RunConfig {
 #[wasm_bindgen]
 impl RunConfig {
     #[wasm_bindgen(constructor)]
-    pub fn new(seed: u32, pop: u32, generations: u32, archive_share: f64, trial: &Trial) -> Result<RunConfig, JsError> {
+    pub fn new(
+        seed: u32,
+        pop: u32,
+        generations: u32,
+        target: f64,
+        seconds: f64,
+        cadence: Option<f64>,
+        knee_lift: Option<f64>,
+    ) -> Result<RunConfig, JsError> {
         if pop == 0 || generations == 0 {
             return Err(JsError::new("a run needs at least one genome and one generation"));
         }
-        if !(0.0..=0.5).contains(&archive_share) {
-            return Err(JsError::new(&format!("archive share {archive_share} is outside 0-0.5")));
-        }
+        let trial = kernel::trial::Trial::new(target, seconds, Style { cadence, knee_lift }).map_err(js)?;
         Ok(RunConfig {
             inner: kernel::run::Config {
                 // The page evolves the paper's body; a link to a walk with feet replays on its own.
@@ -35,8 +42,8 @@ impl RunConfig {
                 seed: seed as u64,
                 size: pop as usize,
                 generations: generations as u64,
-                trial: trial.inner.clone(),
-                ops: Operators { archive_share, ..Operators::default() },
+                trial,
+                ops: Operators::default(),
                 from: None,
             },
         })

@@ -176,11 +176,11 @@ export const facade = {
     return kernel.trial(target, seconds, style);
   },
 
-  /** A new run of `settings` (or a saved one resumed): the kernel makes its trial once, from the
-   *  asked step length and style and the kernel's evaluation seconds. Returns its handle, its
-   *  trial's numbers and the generation to evaluate. */
+  /** A new run of `settings` (or a saved one resumed): the kernel makes its trial once, with the
+   *  run, from the asked step length and style and the kernel's evaluation seconds. Returns its
+   *  handle, its trial's numbers and the generation to evaluate. */
   async runStart(settings: RunSettings, start?: RunStart): Promise<{ id: number; archived: number; generations: number; trial: kernel.Trial } & RunStep> {
-    const at = kernel.trial(settings.target, kernel.kernelFacts().evaluationSeconds, { cadence: settings.cadence ?? null, kneeLift: settings.kneeLift ?? null });
+    const at = { target: settings.target, seconds: kernel.kernelFacts().evaluationSeconds, cadence: settings.cadence ?? null, kneeLift: settings.kneeLift ?? null };
     const r = start
       ? kernel.Evolution.resume(
           settings,

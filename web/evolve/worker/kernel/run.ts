@@ -55,14 +55,10 @@ function said<T>(call: () => T): T {
   }
 }
 
-/** A run's config as the kernel makes and checks it (kernel::run::Config), with its trial. */
+/** A run's config as the kernel makes and checks it (kernel::run::Config), with its trial made
+ *  and checked there, once, from `at`'s numbers. */
 function runConfig(size: RunSize, at: Trial, generations = size.generations): raw.RunConfig {
-  const held = holdTrial(at);
-  try {
-    return said(() => new raw.RunConfig(size.seed, size.population, generations, 0, held));
-  } finally {
-    held.free();
-  }
+  return said(() => new raw.RunConfig(size.seed, size.population, generations, at.target, at.seconds, at.cadence, at.kneeLift));
 }
 
 /** One run of the GA (the kernel's `Evolution`), its trial's numbers and its summaries typed. */
