@@ -1,6 +1,6 @@
 #!/usr/bin/env node
-// The human-walk targets (docs/model.md) over the committed paper runs: the small budget (`sanwalk paper --pop 300 --gens 60 --seed S`, S = 1, 2, 3) and the
-// full budget (`sanwalk paper --seed 1`), from their JSON in docs/runs. Prints one table of
+// The human-walk targets (docs/model.md) over the committed paper runs: the small budget
+// (`sanwalk paper --pop 300 --gens 60 --seed S`, S = 1, 2, 3) and the full budget (`sanwalk paper --seed 1`), from their JSON in docs/runs. Prints one table of
 // the targets, measured, and one row per walk.
 //
 //   node scripts/paper-targets.mjs          read docs/runs
