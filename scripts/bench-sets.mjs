@@ -12,6 +12,8 @@ export const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '
 export const RATE_HZ = 240;
 export const WALKING_SET_FILE = path.join(root, 'web', 'bench', 'walking-set.txt');
 export const wasmFile = path.join(root, 'wasm', 'pkg', 'sanwalk_wasm_bg.wasm');
+/** The replay kernel, the first screen's (the bindings built without `evolve`). */
+export const replayWasmFile = path.join(root, 'wasm', 'pkg-replay', 'sanwalk_wasm_bg.wasm');
 export const sanwalkBin = path.join(root, 'wasm', 'target', 'release', 'sanwalk');
 export const log = (m) => process.stderr.write(`[bench] ${m}\n`);
 
@@ -51,7 +53,7 @@ export function timeWasm(pkg, population) {
   const count = population.length / pkg.genomeBytes();
   const time = pkg.metricNames().indexOf('time');
   const t0 = performance.now();
-  const m = pkg.evaluate(population, pkg.trial(0.5, 10, Number.NaN, Number.NaN));
+  const m = new pkg.Trial(0.5, 10).evaluate(population);
   const seconds = (performance.now() - t0) / 1000;
   let steps = 0;
   for (let k = 0; k < count; k++) steps += Math.round(m[k * pkg.metricsLen() + time] * RATE_HZ);
@@ -60,7 +62,7 @@ export function timeWasm(pkg, population) {
 
 /** Best of `tries` timings (after one untimed pass, as in the browser: the engine tiers up). */
 export function bestWasm(pkg, population, tries) {
-  pkg.evaluate(population, pkg.trial(0.5, 10, Number.NaN, Number.NaN));
+  new pkg.Trial(0.5, 10).evaluate(population);
   let best = null;
   for (let i = 0; i < tries; i++) {
     const r = timeWasm(pkg, population);

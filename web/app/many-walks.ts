@@ -6,7 +6,6 @@
 import type { RunController } from '../evolve/page/run-controller';
 import type { PaperBudget } from '../paper/paper';
 import type { PaperLineup } from '../paper/paper-panel';
-import { service } from '../evolve/page/service';
 import type { DoneGalleryItem, RunOfGallery } from '../gallery/page/links';
 import { drawCycleThumb } from '../chart/page/cycle-chart';
 import { errorLine } from '../lib/card-message';
@@ -61,11 +60,6 @@ export function mountManyWalks(stage: HTMLElement, hooks: ManyWalksHooks): ManyW
       if (state !== 'ready' && state !== 'loading') void gallery.get().catch(() => undefined);
     },
   });
-  // Start the kernel's service instance (the runs, the archive) while the page is idle, not as a run starts,
-  // when its start-up would share the main thread with the run's first generations.
-  const warm = (): void => void service().catch(() => undefined);
-  if ('requestIdleCallback' in window) requestIdleCallback(warm, { timeout: 2000 });
-  else setTimeout(warm, 500);
   lazyCard(
     paperHost,
     'paperTitle',

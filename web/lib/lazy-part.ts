@@ -19,13 +19,24 @@ export interface LazyPart<T> {
 export interface LazyPartOptions {
   /** Loads once this element comes within a screen of the viewport. */
   near?: Element;
-  /** Loads once a pointer goes over this element or the focus goes into it. */
+  /** Loads once a pointer goes over or presses this element, or the focus goes into it. */
   hint?: Element;
   /** Says in the part's card that it could not load. */
   failed(text: string): void;
 }
 
-const HINTS = ['pointerover', 'focusin'] as const;
+/** A person about to use something: a pointer over it or pressing it, the focus in it. */
+const HINTS = ['pointerover', 'pointerdown', 'focusin'] as const;
+
+/** Calls `go` once, on the first hint (a pointer over or a press on, the focus into) at any of
+ *  `elements`. */
+export function onFirstHint(elements: readonly Element[], go: () => void): void {
+  const once = (): void => {
+    for (const e of elements) for (const type of HINTS) e.removeEventListener(type, once);
+    go();
+  };
+  for (const e of elements) for (const type of HINTS) e.addEventListener(type, once, { passive: true });
+}
 
 export function lazyPart<T>(load: () => Promise<T>, options: LazyPartOptions): LazyPart<T> {
   let loaded: T | null = null;
@@ -46,14 +57,7 @@ export function lazyPart<T>(load: () => Promise<T>, options: LazyPartOptions): L
   };
   const soon = (): void => void get().catch(() => undefined);
   if (options.near) void whenNear(options.near).near.then(soon);
-  const { hint } = options;
-  if (hint) {
-    const go = (): void => {
-      for (const type of HINTS) hint.removeEventListener(type, go);
-      soon();
-    };
-    for (const type of HINTS) hint.addEventListener(type, go, { passive: true });
-  }
+  if (options.hint) onFirstHint([options.hint], soon);
   return {
     get,
     get loaded() {

@@ -7,11 +7,14 @@
 
 pub mod archive;
 pub mod body;
+pub mod controller;
 pub mod cycle;
 pub mod dynamics;
 pub mod eval;
 pub mod export;
+#[cfg(feature = "feet")]
 pub mod feet;
+#[cfg(feature = "feet")]
 pub mod feet_sim;
 pub mod ga;
 pub mod gait;
