@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// The targets of the issue "Different walks at one step length, and the person steers", over
+// The targets of different walks at one step length, and of a person steering a run, over
 // committed runs of the command (docs/runs/variety.json):
 // - the gallery of `sanwalk evolve --step T --pop 300 --gens 60 --seed S` (0.5 m with seeds 1
 //   and 2, 0.3 m and 0.7 m with seed 1): how many honest, stable walks that move differently

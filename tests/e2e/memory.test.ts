@@ -3,7 +3,7 @@
 // (with the gallery the same size at both), and no kind of object that a generation makes (promises and their reactions, plain objects,
 // arrays, closures, boxed numbers) has grown by anything like one per generation. Counts, not
 // bytes: V8's compiled code grows as the JIT warms up, which is not a leak, and `npm run heap`
-// reports the bytes over the issue's 500 generations.
+// reports the bytes over 500 generations.
 import type { CDPSession } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { heapSnapshot, type HeapSummary } from '../../scripts/heap-snapshot.mjs';

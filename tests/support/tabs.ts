@@ -122,7 +122,7 @@ async function endsAsNative(tab: Tab, spec: RunSpec, id: string): Promise<void> 
 }
 
 /**
- * The issue's three steps: tab A runs; tab B, opened meanwhile, is not offered A's live run and
+ * Three steps: tab A runs; tab B, opened meanwhile, is not offered A's live run and
  * runs its own; both closed, the app opened again offers both, newest first, each with its
  * settings and generation; each resumed (one per tab: a tab resuming A makes a later tab offer only
  * B) ends on the genome of a run that never stopped.
