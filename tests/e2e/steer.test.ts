@@ -204,12 +204,13 @@ describe('style targets and breeding from favourites in Chromium', () => {
 
     await page.locator('#b-evolve').click();
     let s = await endAt(asked);
-    await expect(page.locator('#p-status').innerText()).resolves.toBe(`Generation ${asked} of ${asked} — Done`);
+    // The status line draws on the page's next frame after the run's state changed.
+    await expect.poll(() => page.locator('#p-status').innerText(), { timeout: 10_000 }).toBe(`Generation ${asked} of ${asked} — Done`);
     const first = await breed(1, asked + more);
     // Going on past the end: running again on the same page, to the new end.
     s = await endAt(asked + more);
     expect(s.history.length).toBe(asked + more);
-    await expect(page.locator('#p-status').innerText()).resolves.toBe(`Generation ${asked + more} of ${asked + more} — Done`);
+    await expect.poll(() => page.locator('#p-status').innerText(), { timeout: 10_000 }).toBe(`Generation ${asked + more} of ${asked + more} — Done`);
     // The time left counted the generations past the asked end: none left at the old end, some
     // after it.
     const eta = (g: number): number | undefined => s.timing.find((t) => t.generation === g)?.eta;
