@@ -2,9 +2,10 @@
 // replaced pool worker cannot lose a run and opening a link never waits behind a generation:
 // the replay kernel's (a walk seen: the example, links, saved gaits; the first screen's only
 // kernel) and the whole kernel's (the runs' `Evolution`s and so the gallery's archive, exports,
-// paper mode's checks). Each is started on first use; every call also fails, rather than waits for ever, if the
-// worker dies. A kernel that trapped is not trusted again (its memory may be half-written): the
-// call fails with the panic's message and the next request starts a fresh worker.
+// paper mode's checks). Each is started on first use; every call also fails, rather than waits
+// for ever, if the worker dies. A kernel that trapped is not trusted again (its memory may be
+// half-written): the call fails with the panic's message and the next request starts a fresh
+// worker.
 import * as Comlink from 'comlink';
 import { KERNEL_TRAP, NEEDS_WHOLE_KERNEL } from '../../lib/errors';
 import { WorkerError, startKernelWorker } from './kernel-worker';
