@@ -2,18 +2,7 @@
 // it is byte-identical to what `sanwalk replay` writes; the .glb is built from `clipTrajectory`'s
 // frames (export/worker/gltf.ts).
 import * as raw from '../../../../wasm/pkg/sanwalk_wasm.js';
-import { asError } from '../../../lib/errors';
-import { assertReady } from './ready';
-
-/** A kernel call whose error, a plain string or a JsError, reaches the caller as an Error. */
-function said<T>(call: () => T): T {
-  assertReady();
-  try {
-    return call();
-  } catch (error) {
-    throw asError(error);
-  }
-}
+import { assertReady, said } from './ready';
 
 /**
  * The BVH text of a genome's walk (byte-identical to `sanwalk replay CODE --bvh`): `cycles` > 0

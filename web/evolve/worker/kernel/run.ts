@@ -2,10 +2,9 @@
 // the loop of `sanwalk evolve` and `sanwalk paper`, archive, picks and breeding all inside. The
 // run makes its trial once (`Evolution.trial()`) from the asked settings.
 import * as raw from '../../../../wasm/pkg/sanwalk_wasm.js';
-import { asError } from '../../../lib/errors';
 import type { PicksReach, Trial } from '../../../lib/kernel-facts';
 import type { Settings } from '../../shared/settings';
-import { assertReady } from './ready';
+import { assertReady, said } from './ready';
 import { holdTrial, trialOf } from './trial';
 
 /** The settings a run is made of besides its trial: seed, population and generations. */
@@ -45,14 +44,6 @@ export interface Breeding {
   contests: Int32Array;
   /** `geneCount` per child: bit 0 the gene came from the second parent, bit 1 mutation changed it. */
   genes: Uint8Array;
-}
-
-function said<T>(call: () => T): T {
-  try {
-    return call();
-  } catch (error) {
-    throw asError(error);
-  }
 }
 
 /** A run's config as the kernel makes and checks it (kernel::run::Config), with its trial made
