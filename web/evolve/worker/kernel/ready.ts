@@ -1,6 +1,6 @@
-import { asError } from '../../../lib/errors';
 // Whether this thread's kernel is instantiated (kernel.ts `initKernel*`): every wrapper asks
 // before it calls the wasm, so a call made too early says so instead of trapping.
+import { asError } from '../../../lib/errors';
 
 let ready = false;
 
