@@ -56,21 +56,38 @@ describe('words for people', () => {
       }
       return box;
     };
-    let box = await settled();
-    // And the button is what is at that point now (nothing laid over it, nothing moved since).
-    const hit = (x: number, y: number): Promise<boolean> =>
-      page.evaluate(([px, py]) => document.elementFromPoint(px!, py!)?.closest('button')?.getAttribute('aria-label') === 'What is Fitness (10 s trial)?', [x, y]);
-    for (let i = 0; i < 20 && !(await hit(box.x + box.width / 2, box.y + box.height / 2)); i++) box = await settled();
-    await expect(hit(box.x + box.width / 2, box.y + box.height / 2), 'the ⓘ button is under the touch point').resolves.toBe(true);
-    expect(box.width).toBeGreaterThanOrEqual(24);
     const cdp = await page.context().newCDPSession(page);
     await cdp.send('Emulation.setTouchEmulationEnabled', { enabled: true, maxTouchPoints: 1 });
     const touch = async (x: number, y: number): Promise<void> => {
       await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y }] });
       await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
     };
-    await touch(box.x + box.width / 2, box.y + box.height / 2);
-    await page.waitForFunction(() => !(document.querySelector('#metrics + .info-line') as HTMLElement | null)?.hidden, undefined, { timeout: 10_000 });
+    // And the button is what is at that point now (nothing laid over it, nothing moved since).
+    const hit = (x: number, y: number): Promise<boolean> =>
+      page.evaluate(([px, py]) => document.elementFromPoint(px!, py!)?.closest('button')?.getAttribute('aria-label') === 'What is Fitness (10 s trial)?', [x, y]);
+    // A tap aimed at the button while the page still moved (a part of the page loading as it
+    // scrolled near) lands beside it and shows nothing: aim again. A tap that found the button
+    // where it was aimed must open the line.
+    let box = await settled();
+    for (let tries = 0; ; tries++) {
+      for (let i = 0; i < 20 && !(await hit(box.x + box.width / 2, box.y + box.height / 2)); i++) box = await settled();
+      await expect(hit(box.x + box.width / 2, box.y + box.height / 2), 'the ⓘ button is under the touch point').resolves.toBe(true);
+      expect(box.width).toBeGreaterThanOrEqual(24);
+      await touch(box.x + box.width / 2, box.y + box.height / 2);
+      const open = await page
+        .waitForFunction(() => !(document.querySelector('#metrics + .info-line') as HTMLElement | null)?.hidden, undefined, { timeout: 10_000 })
+        .then(
+          () => true,
+          () => false,
+        );
+      if (open) break;
+      // The button did not move: the tap reached it and showed nothing.
+      const now = await info.boundingBox();
+      const where = `tapped at ${JSON.stringify(box)}, the button now at ${JSON.stringify(now)}`;
+      await expect(hit(box.x + box.width / 2, box.y + box.height / 2), `a tap on the ⓘ button, still where it was tapped, opens its line (${where})`).resolves.toBe(false);
+      expect(tries, `taps that missed a button the page kept moving (${where})`).toBeLessThan(2);
+      box = await settled();
+    }
     await expect(line.textContent()).resolves.toMatch(/score/);
     await expect(line.isVisible()).resolves.toBe(true);
     await expect(info.getAttribute('aria-expanded')).resolves.toBe('true');
