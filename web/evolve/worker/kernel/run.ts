@@ -4,7 +4,7 @@
 import * as raw from '../../../../wasm/pkg/sanwalk_wasm.js';
 import type { PicksReach, Trial } from '../../../lib/kernel-facts';
 import type { Settings } from '../../shared/settings';
-import { assertReady, said } from './ready';
+import { said } from './ready';
 import { holdTrial, trialOf } from './trial';
 
 /** The settings a run is made of besides its trial: seed, population and generations. */
@@ -58,7 +58,6 @@ export class Evolution {
 
   /** Generation 0 of a run of `size` at `trial`; `from` (a genome, or empty) replaces individual 0. */
   static start(size: RunSize, at: Trial, from: Uint8Array = new Uint8Array(0)): Evolution {
-    assertReady();
     const config = runConfig(size, at);
     try {
       return new Evolution(said(() => new raw.Evolution(config, from)));
@@ -71,7 +70,6 @@ export class Evolution {
    *  `size.generations` is the run's generations then, `asked` what it was asked for (fewer
    *  when picks at an end went on past it). */
   static resume(size: RunSize, at: Trial, asked: number, generation: number, population: Uint8Array, archiveGenomes: Uint8Array, archiveMetrics: Float64Array): Evolution {
-    assertReady();
     const config = runConfig(size, at);
     try {
       return new Evolution(said(() => raw.Evolution.resume(config, asked, generation, population, archiveGenomes, archiveMetrics)));
@@ -221,7 +219,6 @@ export class Evolution {
  *  --picks` refuses a pick past the end with). A pick at the last generation so far goes on past
  *  the end for `moreGenerations()`, so a later pick may lie in generations only it made. */
 export function picksReach(asked: number, generations: readonly number[]): PicksReach {
-  assertReady();
   // The kernel counts generations in u32s: a number that is not one would wrap silently.
   for (const n of [asked, ...generations]) if (!Number.isInteger(n) || n < 0 || n > 0xffffffff) throw new Error(`${n} is not a generation`);
   const reach = said(() => raw.picksReach(asked, Uint32Array.from(generations)));

@@ -3,21 +3,15 @@
 // in lib/kernel-facts.ts); where a kernel runs it is the kernel's own object, made once
 // (`holdTrial`) and used for every chunk.
 import * as raw from '../../../../wasm/pkg/sanwalk_wasm.js';
-import { asError } from '../../../lib/errors';
 import { NO_STYLE, type Style, type Trial } from '../../../lib/kernel-facts';
-import { assertReady } from './ready';
+import { assertReady, said } from './ready';
 
 /** The kernel's trial, held where a kernel runs: free it when done (`free()`). */
 export type KernelTrial = raw.Trial;
 
 /** The kernel's trial from a trial's numbers, checked as the kernel checks a new one. */
 export function holdTrial(t: Trial): KernelTrial {
-  assertReady();
-  try {
-    return new raw.Trial(t.target, t.seconds, t.cadence, t.kneeLift);
-  } catch (error) {
-    throw asError(error);
-  }
+  return said(() => new raw.Trial(t.target, t.seconds, t.cadence, t.kneeLift));
 }
 
 /** A kernel trial's numbers, as they cross threads. */
