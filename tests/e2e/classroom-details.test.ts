@@ -5,7 +5,7 @@
 import type { Page, Worker } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { exampleWalk } from '../../scripts/example-walk.mjs';
-import { openSite, status, waitForShared, waitForState, type Site } from '../support/browser';
+import { openSite, status, waitForAsync, waitForShared, waitForState, type Site } from '../support/browser';
 import { ROOT } from '../support/kernel-node';
 import { MAX_FRAME_SECONDS } from '../../web/walker/shared/next-frame';
 
@@ -53,13 +53,13 @@ describe('playback by the clock', () => {
           Math.max(0, scope.__lastNow + 100 - performance.now()),
         ) as unknown as number;
     });
-    await page.waitForFunction(
+    await waitForAsync(
+      page,
       async () => {
         const p = await (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<Played | null> } }).__sanwalkTest.viewPlayback();
         // A window of 10 s, and the time the reports take on a busy machine, that the walk's end (and its loop back) does not cut.
         return p?.hasGait === true && p.playing && p.time > 0.2 && p.time + 14 < p.duration;
       },
-      undefined,
       { timeout: 90_000, polling: 200 },
     );
     // The walk's time and the clock of the frame that set it, in one report (Playback.clock), so
@@ -264,7 +264,7 @@ describe('a shared link', () => {
     });
     await page.goto(`${site.server.url}?lang=en#g=${EXAMPLE.code}`);
     await waitForShared(page, EXAMPLE.code);
-    await page.waitForFunction(async () => (await (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<Played | null> } }).__sanwalkTest.viewPlayback())?.hasGait === true, undefined, {
+    await waitForAsync(page, async () => (await (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<Played | null> } }).__sanwalkTest.viewPlayback())?.hasGait === true, {
       timeout: 60_000,
     });
     await page.waitForFunction(() => /t = /.test(document.querySelector('.view-hud')?.textContent ?? ''), undefined, { timeout: 10_000 });

@@ -5,7 +5,7 @@
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { exampleWalk } from '../../scripts/example-walk.mjs';
-import { openSite, waitForState, type Site } from '../support/browser';
+import { openSite, waitForAsync, waitForState, type Site } from '../support/browser';
 import { ROOT } from '../support/kernel-node';
 
 const EXAMPLE = exampleWalk(ROOT).example!;
@@ -58,11 +58,10 @@ describe('the first screen', () => {
 
   it('on a wide screen (1440x900): the walker and the network are on screen together while the walk plays', async () => {
     const page = await openAt(1440, 900);
-    await page.waitForFunction(
-      async () => (await (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<{ playing: boolean } | null> } }).__sanwalkTest.viewPlayback())?.playing === true,
-      undefined,
-      { timeout: 60_000, polling: 100 },
-    );
+    await waitForAsync(page, async () => (await (window as unknown as { __sanwalkTest: { viewPlayback(): Promise<{ playing: boolean } | null> } }).__sanwalkTest.viewPlayback())?.playing === true, {
+      timeout: 60_000,
+      polling: 100,
+    });
     const canvas = await box(page, '#view canvas');
     const network = await box(page, '.network-svg');
     console.log(`1440x900: walker ${Math.round(canvas.top)}-${Math.round(canvas.bottom)} px, network ${Math.round(network.top)}-${Math.round(network.bottom)} px`);

@@ -8,7 +8,7 @@ import path from 'node:path';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { exampleWalk } from '../../scripts/example-walk.mjs';
-import { openSite, waitForState, watchProblems, type Site } from '../support/browser';
+import { openSite, waitForAsync, waitForState, watchProblems, type Site } from '../support/browser';
 import { cliNetwork } from '../support/cli-replay';
 import { ROOT } from '../support/kernel-node';
 import { WIDTHS, layoutProblems, textOutsideCards } from '../support/layout';
@@ -187,13 +187,13 @@ describe('the network view', () => {
     });
     for (const phase of ['20', '65']) {
       await page.locator('#view-scrub').fill(phase);
-      await page.waitForFunction(
+      await waitForAsync(
+        page,
         async () => {
           const w = window as unknown as { __sanwalkTest: { viewPlayback(): Promise<{ time: number; playing: boolean } | null> }; __sanwalkCourse: Course };
           const p = await w.__sanwalkTest.viewPlayback();
           return p !== null && !p.playing && w.__sanwalkCourse.network.frame === Math.floor(p.time * 60 + 1e-6);
         },
-        undefined,
         { timeout: 10_000, polling: 50 },
       );
     }

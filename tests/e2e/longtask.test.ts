@@ -1,10 +1,12 @@
 // The main thread stays free while paper-sized generations (population 1000) are evaluated:
 // no main-thread task that keeps the thread busy for over 50 ms (its own CPU time in Chromium's
 // trace, so load from other processes on the machine does not count as the page's), and
-// requestAnimationFrame keeps firing. The page as a person sees it during the paper's 1000 × 100
+// requestAnimationFrame keeps firing (at a quiet machine's rate, scaled by the share of the cores
+// other processes left to the browser, tests/support/machine-load.ts). The page as a person sees it during the paper's 1000 × 100
 // run, the population view drawing each generation's thousand dots among it.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openSite, status, waitForState, type Site } from '../support/browser';
+import { cpuSample, shareLeft } from '../support/machine-load';
 
 let site: Site;
 
@@ -62,8 +64,10 @@ describe('main thread during a population-1000 run', () => {
     });
     await cdp.send('Tracing.start', { traceConfig: { includedCategories: ['toplevel', 'devtools.timeline', 'disabled-by-default-devtools.timeline'] }, transferMode: 'ReportEvents' });
     const start = await page.evaluate(() => performance.now());
+    const cpuBefore = cpuSample(site.profile);
     await Promise.race([waitForState(page, ['done'], 300_000), page.waitForTimeout(4000)]);
     const end = await page.evaluate(() => performance.now());
+    const cpuAfter = cpuSample(site.profile);
     const traced = new Promise<void>((resolve) => cdp.once('Tracing.tracingComplete', () => resolve()));
     await cdp.send('Tracing.end');
     await traced;
@@ -102,10 +106,18 @@ describe('main thread during a population-1000 run', () => {
     const fps = frames.length / seconds;
     let maxGap = 0;
     for (let i = 1; i < frames.length; i++) maxGap = Math.max(maxGap, frames[i]! - frames[i - 1]!);
-    console.log(`run ${seconds.toFixed(1)} s, ${fps.toFixed(1)} frames/s, longest gap between frames ${maxGap.toFixed(0)} ms`);
+    // Other processes on the machine take frames from the page as they take the cores from it:
+    // the floors are a quiet machine's, scaled by the share of the cores that was left to the
+    // browser (1 on a quiet machine, so there the floors are as they read). The main thread's
+    // own busy time is the page's alone, loaded or not.
+    const { share, others } = shareLeft(cpuBefore, cpuAfter);
+    const own = tasks.reduce((sum, e) => sum + (e.tdur ?? e.dur ?? 0), 0) / 1e6;
+    console.log(
+      `run ${seconds.toFixed(1)} s, ${fps.toFixed(1)} frames/s, longest gap between frames ${maxGap.toFixed(0)} ms; main thread busy ${((own / seconds) * 100).toFixed(1)}% of the time by its own clock; other processes kept ${others.toFixed(2)} cores busy, ${(share * 100).toFixed(0)}% of the machine left to the browser`,
+    );
     // Lenient for software WebGL on two busy cores, yet a blocked main thread fails both.
-    expect(fps).toBeGreaterThan(15);
-    expect(maxGap).toBeLessThan(1000);
+    expect(fps, `frames/s, with ${(share * 100).toFixed(0)}% of the machine left to the browser`).toBeGreaterThan(15 * share);
+    expect(maxGap, `longest gap (ms), with ${(share * 100).toFixed(0)}% of the machine left to the browser`).toBeLessThan(1000 / share);
     await page.close();
   });
 });

@@ -13,6 +13,8 @@ export const SUB_PATH = '/sub/dir/';
 export interface Site {
   server: StaticServer;
   context: BrowserContext;
+  /** The browser's profile directory (its `--user-data-dir`): what finds its processes. */
+  profile: string;
   close(): Promise<void>;
 }
 
@@ -34,6 +36,7 @@ export async function openSite(viewport = { width: 1280, height: 800 }, options:
   return {
     server,
     context,
+    profile,
     async close() {
       await context.close();
       await server.close();
@@ -75,6 +78,20 @@ export interface Status {
 
 export function status(page: Page): Promise<Status> {
   return page.evaluate(() => JSON.parse(JSON.stringify((window as unknown as { __sanwalk: unknown }).__sanwalk)) as never);
+}
+
+/** Waits until `check` (run in the page, and awaited there) gives a truthy value, and returns
+ *  it. For an async check: `page.waitForFunction` does not await its predicate, and the promise
+ *  an async predicate returns is truthy, so it would pass at once. */
+export async function waitForAsync<R>(page: Page, check: () => Promise<R>, { timeout, polling = 100 }: { timeout: number; polling?: number }): Promise<R> {
+  const until = Date.now() + timeout;
+  let last: R | undefined;
+  for (;;) {
+    last = await page.evaluate(check);
+    if (last) return last;
+    if (Date.now() > until) throw new Error(`waited ${timeout} ms: the page's check still gave ${JSON.stringify(last)}`);
+    await page.waitForTimeout(polling);
+  }
 }
 
 /** Waits until the run reaches one of the states; fails early, with the page's message, on 'error'. */
