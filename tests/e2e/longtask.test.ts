@@ -2,8 +2,9 @@
 // no main-thread task that keeps the thread busy for over 50 ms (its own CPU time in Chromium's
 // trace, so load from other processes on the machine does not count as the page's), and
 // requestAnimationFrame keeps firing (at a quiet machine's rate, scaled by the share of the cores
-// other processes left to the browser, tests/support/machine-load.ts). The page as a person sees it during the paper's 1000 × 100
-// run, the population view drawing each generation's thousand dots among it.
+// other processes left to the browser, tests/support/machine-load.ts). The page as a person sees
+// it during the paper's 1000 × 100 run, the population view drawing each generation's thousand
+// dots among it.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openSite, status, waitForState, type Site } from '../support/browser';
 import { cpuSample, shareLeft } from '../support/machine-load';

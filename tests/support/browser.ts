@@ -85,9 +85,8 @@ export function status(page: Page): Promise<Status> {
  *  an async predicate returns is truthy, so it would pass at once. */
 export async function waitForAsync<R>(page: Page, check: () => Promise<R>, { timeout, polling = 100 }: { timeout: number; polling?: number }): Promise<R> {
   const until = Date.now() + timeout;
-  let last: R | undefined;
   for (;;) {
-    last = await page.evaluate(check);
+    const last = await page.evaluate(check);
     if (last) return last;
     if (Date.now() > until) throw new Error(`waited ${timeout} ms: the page's check still gave ${JSON.stringify(last)}`);
     await page.waitForTimeout(polling);
