@@ -56,8 +56,9 @@ export function cpuSample(profile: string): CpuSample | null {
   return { machine, browser, wall: performance.now() / 1000 };
 }
 
-/** The share of the machine's cores left to the browser between two samples, from 0 to 1: 1 when
- *  nothing else ran, 0.5 when other processes kept one of two cores busy. 1 when unknown. */
+/** The share of the machine's cores left to the browser between two samples: 1 when nothing
+ *  else ran, 0.5 when other processes kept one of two cores busy, never under 0.05 (so a floor
+ *  scaled by it stays a floor). 1 when unknown. */
 export function shareLeft(from: CpuSample | null, to: CpuSample | null, cores = os.availableParallelism()): { share: number; others: number } {
   if (!from || !to || to.wall <= from.wall) return { share: 1, others: 0 };
   // Cores' worth of CPU that other processes kept busy over the window.

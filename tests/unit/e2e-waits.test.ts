@@ -28,8 +28,9 @@ describe('waits in the Chromium tests', () => {
       for (const name of fs.readdirSync(path.join(ROOT, dir))) {
         if (!name.endsWith('.ts')) continue;
         const text = fs.readFileSync(path.join(ROOT, dir, name), 'utf8');
-        // The Firefox tests drive it through Puppeteer, whose waitForFunction awaits.
-        if (text.includes("from '../support/firefox'") || text.includes("from 'puppeteer-core'")) continue;
+        // A file that drives only Firefox (through Puppeteer, whose waitForFunction awaits) is
+        // left out; one that drives Chromium through Playwright as well is read whole.
+        if (!text.includes("from 'playwright-core'") && !text.includes('openSite(')) continue;
         for (const line of asyncWaits(text)) found.push(`${dir}/${name}:${line}`);
       }
     }
